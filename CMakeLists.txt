@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.16)
+project(hydrofit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYDROFIT_BUILD_TESTS "Build the test suite" ON)
+option(HYDROFIT_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(glog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# One library per module folder; the core templates are instantiated for
+# double and the Jet type inside src/core (see include/hydrofit/scalar.h).
+file(GLOB HYDROFIT_WAVES_SOURCES CONFIGURE_DEPENDS src/waves/*.cc)
+file(GLOB HYDROFIT_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cc)
+file(GLOB HYDROFIT_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cc)
+
+add_library(hydrofit
+  ${HYDROFIT_WAVES_SOURCES} ${HYDROFIT_CORE_SOURCES} ${HYDROFIT_IO_SOURCES})
+target_include_directories(hydrofit
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp)
+target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}")
+
+add_executable(hydrofit_cli src/cli/main.cc)
+set_target_properties(hydrofit_cli PROPERTIES OUTPUT_NAME hydrofit)
+target_link_libraries(hydrofit_cli PRIVATE hydrofit)
+target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+if(HYDROFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HYDROFIT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

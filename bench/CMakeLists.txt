@@ -1,0 +1,7 @@
+file(GLOB HYDROFIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(bench_source ${HYDROFIT_BENCH_SOURCES})
+  get_filename_component(bench_name ${bench_source} NAME_WE)
+  add_executable(${bench_name} ${bench_source})
+  target_link_libraries(${bench_name} PRIVATE hydrofit benchmark::benchmark)
+  target_compile_definitions(${bench_name} PRIVATE HYDROFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,195 @@
+// A simulation case as read from its YAML file: plain structs with defaults.
+//
+// Every field is SI; angles that come from input keys ending in _deg are
+// stored here already converted to radians (fields ending in _rad). The YAML
+// key of each field is given in its comment; docs/case_reference.md documents
+// them for users. Parsing and value checks live in src/io/case_reader.cc,
+// cross-checks that need the physics (member above water, time step against
+// the wave frequencies) in the model builder.
+
+#ifndef HYDROFIT_CASE_CONFIG_H_
+#define HYDROFIT_CASE_CONFIG_H_
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydrofit/waves.h"
+
+namespace hydrofit {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// environment:
+struct EnvironmentConfig {
+  double water_depth = 0.0;        ///< water_depth [m], required, > 0
+  double water_density = 1025.0;   ///< water_density [kg/m^3]
+  double gravity = 9.80665;        ///< gravity [m/s^2]
+};
+
+/// platform:  Positions in the platform's own coordinates at rest, which
+/// coincide with g at rest (origin on the SWL above the CG... in general the
+/// platform's reference point on the SWL).
+struct PlatformConfig {
+  std::string name;                 ///< name (optional)
+  double mass = 0.0;                ///< mass [kg], required, > 0
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();  ///< cog [m], required
+  /// Exactly one of radii_of_gyration (3 values, about the CG, body axes)
+  /// or inertia (3x3 about the CG) is required.
+  std::optional<Eigen::Vector3d> radii_of_gyration;  ///< [m]
+  std::optional<Eigen::Matrix3d> inertia;            ///< [kg m^2]
+};
+
+enum class SectionType { kCircular, kRectangular };
+
+/// members: [ ... ]   One slender member between two end points.
+struct MemberConfig {
+  std::string name;                       ///< name, required, unique
+  std::string group = "default";          ///< group
+  Eigen::Vector3d end_a = Eigen::Vector3d::Zero();  ///< end_a [m] (platform coords)
+  Eigen::Vector3d end_b = Eigen::Vector3d::Zero();  ///< end_b [m]
+  SectionType section = SectionType::kCircular;     ///< section: circular|rectangular
+  double diameter = 0.0;   ///< diameter [m] (circular), > 0
+  double width = 0.0;      ///< width [m] (rectangular) along the section's y axis
+  double height = 0.0;     ///< height [m] (rectangular) along the section's z axis
+  /// up: a vector [-] fixing the rectangular section's z axis (its component
+  /// normal to the member axis); default global z, or global x for a vertical
+  /// member.
+  std::optional<Eigen::Vector3d> up;
+  /// cd / ca: one number, or [y, z] per section direction (rectangular).
+  /// Drag on direction y uses the reference width `height` (the dimension
+  /// facing a flow along y), direction z uses `width`; circular uses the
+  /// diameter for both. Added mass uses the section area as reference.
+  std::array<double, 2> cd = {1.0, 1.0};  ///< cd [-], >= 0
+  std::array<double, 2> ca = {1.0, 1.0};  ///< ca [-], >= 0
+  /// Axial (end) coefficients at each submerged end that carries end loads:
+  /// added mass rho end_ca (2/3) pi r^3 (r = sqrt(area/pi)) and drag
+  /// 0.5 rho end_cd area |u_ax| u_ax. Default 0, as HydroDyn's defaults.
+  double end_ca = 0.0;  ///< end_ca [-]
+  double end_cd = 0.0;  ///< end_cd [-]
+  /// end_loads: [a, b]: whether each end face carries pressure (and axial
+  /// coefficients) when submerged. Default true for both: buoyancy is then
+  /// exact for a closed member.
+  std::array<bool, 2> end_loads = {true, true};
+  /// Discretisation: elements (count) or element_length [m] (the count is
+  /// then ceil(length / element_length)). Default element_length 1.0 m.
+  int elements = 0;              ///< elements; 0 means use element_length
+  double element_length = 1.0;   ///< element_length [m]
+  int line = 0;                  ///< line in the case file (for messages)
+};
+
+/// tendons: [ ... ]  A tension-leg tendon (straight elastic bar).
+struct TendonConfig {
+  std::string name;                                     ///< name, required
+  Eigen::Vector3d fairlead = Eigen::Vector3d::Zero();   ///< fairlead [m] (platform coords at rest)
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();     ///< anchor [m] (g)
+  /// pretension [N] at rest, or "auto" (pretension_auto): all tendons marked
+  /// auto share equally the vertical imbalance buoyancy - weight at rest.
+  double pretension = 0.0;
+  bool pretension_auto = false;
+  /// Exactly one of stiffness (EA/L [N/m]) or ea (EA [N]).
+  std::optional<double> stiffness;  ///< stiffness [N/m]
+  std::optional<double> ea;         ///< ea [N]
+  int line = 0;
+};
+
+/// One component given explicitly (waves.components).
+struct WaveComponentConfig {
+  double height = 0.0;     ///< height [m] (crest to trough, 2 a), >= 0
+  double period = 0.0;     ///< period [s], > 0
+  double phase_rad = 0.0;  ///< phase_deg [deg]
+  std::optional<double> heading_rad;  ///< heading_deg [deg]; default the sea's
+};
+
+enum class WaveType { kNone, kRegular, kBichromatic, kComponents, kIrregular };
+std::string WaveTypeName(WaveType t);          ///< "none", "regular", ...
+bool ParseWaveType(const std::string& name, WaveType* t);
+
+/// waves:
+struct WavesConfig {
+  WaveType type = WaveType::kNone;              ///< type
+  double heading_rad = 0.0;                     ///< heading_deg [deg]
+  Stretching stretching = Stretching::kWheeler; ///< stretching
+  // regular:
+  double height = 0.0;     ///< height [m]
+  double period = 0.0;     ///< period [s]
+  double phase_rad = 0.0;  ///< phase_deg [deg]
+  // bichromatic (exactly 2) / components (>= 1):
+  std::vector<WaveComponentConfig> components;  ///< components
+  // irregular:
+  SpectrumType spectrum = SpectrumType::kBretschneider;  ///< spectrum
+  double hs = 0.0;          ///< hs [m]
+  double tp = 0.0;          ///< tp [s] (not for pierson_moskowitz)
+  double gamma = 3.3;       ///< gamma [-] (jonswap)
+  int n_components = 200;   ///< n_components
+  double omega_min = 0.0;   ///< omega_min [rad/s]; 0: 0.5 omega_p
+  double omega_max = 0.0;   ///< omega_max [rad/s]; 0: 4.0 omega_p
+  std::uint64_t seed = 1;   ///< seed
+};
+
+enum class CurrentProfile { kUniform, kPowerLaw };
+
+/// current:
+struct CurrentConfig {
+  double speed = 0.0;          ///< speed [m/s] (at the SWL), >= 0
+  double direction_rad = 0.0;  ///< direction_deg [deg], direction the current flows to
+  CurrentProfile profile = CurrentProfile::kUniform;  ///< profile: uniform|power_law
+  /// exponent [-] of U(z) = speed ((z + h) / h)^exponent (power_law); above
+  /// the SWL the current is the surface value.
+  double exponent = 1.0 / 7.0;
+};
+
+/// Additional linear restoring and damping about the CG (generalised
+/// coordinates: surge, sway, heave [m], roll, pitch, yaw [rad]).
+struct RestoringConfig {
+  Matrix6d stiffness = Matrix6d::Zero();          ///< stiffness_matrix
+  Matrix6d linear_damping = Matrix6d::Zero();     ///< linear_damping
+  Matrix6d quadratic_damping = Matrix6d::Zero();  ///< quadratic_damping
+  Vector6d constant_force = Vector6d::Zero();     ///< constant_force [N, N m] in g
+};
+
+/// simulation:
+struct SimulationConfig {
+  double duration = 0.0;     ///< duration [s], required, > 0
+  double time_step = 0.0;    ///< time_step [s], required, > 0
+  double output_step = 0.0;  ///< output_step [s]; 0: every time step
+  double ramp_time = 0.0;    ///< ramp_time [s]: half-cosine start of waves and current
+  /// initial_displacement: {surge, sway, heave [m], roll_deg, pitch_deg,
+  /// yaw_deg}, stored as [m, m, m, rad, rad, rad].
+  Vector6d initial_displacement = Vector6d::Zero();
+  /// initial_velocity: {surge, sway, heave [m/s], roll_deg, pitch_deg,
+  /// yaw_deg [deg/s]} (Euler-angle rates), stored in SI/rad.
+  Vector6d initial_velocity = Vector6d::Zero();
+  /// probes: [[x, y], ...] [m]: extra wave-elevation output points.
+  std::vector<Eigen::Vector2d> probes;
+  /// Divergence limits: |translation| > max_translation [m] (default: water
+  /// depth), |roll|, |pitch| > max_angle_deg (default 80 deg).
+  double max_translation = 0.0;
+  double max_angle_rad = 80.0 * 3.14159265358979323846 / 180.0;
+};
+
+enum class Method { kMorison };
+
+/// The whole case.
+struct CaseConfig {
+  std::string source_file;   ///< the YAML file it came from (for messages)
+  std::string name;          ///< name
+  Method method = Method::kMorison;  ///< method: morison
+  EnvironmentConfig environment;
+  PlatformConfig platform;
+  std::vector<MemberConfig> members;
+  std::vector<TendonConfig> tendons;
+  WavesConfig waves;
+  CurrentConfig current;
+  RestoringConfig restoring;   ///< key: restoring
+  SimulationConfig simulation;
+};
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_CASE_CONFIG_H_

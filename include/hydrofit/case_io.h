@@ -1,0 +1,31 @@
+// Reading a case from YAML and writing it back with every default filled in.
+
+#ifndef HYDROFIT_CASE_IO_H_
+#define HYDROFIT_CASE_IO_H_
+
+#include <string>
+
+#include "hydrofit/case_config.h"
+
+namespace hydrofit {
+
+/// Reads and checks a case file. A case may name `base: OTHER.yaml` (path
+/// relative to the case file): the base is read first and the case's keys
+/// override it, maps merged key by key, lists and scalars replaced whole.
+/// Throws InputError naming the file, line, key path, value and expectation
+/// for: unreadable file, YAML syntax, unknown key, missing required key, wrong
+/// type, out-of-range value, unknown enumerator.
+CaseConfig ReadCase(const std::string& path);
+
+/// Parses a case from YAML text; `source_name` is used in messages and as the
+/// directory for relative paths (its parent directory).
+CaseConfig ParseCase(const std::string& yaml_text,
+                     const std::string& source_name);
+
+/// The case as YAML with every default filled in (angles back in degrees,
+/// keys as in the input). ParseCase(WriteCaseYaml(c)) reproduces c.
+std::string WriteCaseYaml(const CaseConfig& config);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_CASE_IO_H_

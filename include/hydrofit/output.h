@@ -1,0 +1,63 @@
+// Result files: written under a temporary name and renamed into place only
+// when complete, so an interrupted or failed run never leaves a file that
+// looks complete.
+
+#ifndef HYDROFIT_OUTPUT_H_
+#define HYDROFIT_OUTPUT_H_
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace hydrofit {
+
+/// A file written to `path + ".partial"` and renamed to `path` by Commit().
+/// Destroyed without Commit(), it removes the partial file (unless Keep() was
+/// called, which leaves `path + ".partial"` for diagnosis).
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ofstream& stream() { return stream_; }
+  /// Flushes, closes and renames into place; throws std::runtime_error naming
+  /// the path on an I/O error.
+  void Commit();
+  /// Leave the partial file in place when destroyed without Commit().
+  void Keep() { keep_ = true; }
+  const std::string& path() const { return path_; }
+  std::string partial_path() const { return path_ + ".partial"; }
+
+ private:
+  std::string path_;
+  std::ofstream stream_;
+  bool committed_ = false;
+  bool keep_ = false;
+};
+
+/// Writes `text` to `path` atomically.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+/// Creates a directory and its parents; throws InputError naming the path.
+void MakeDirectories(const std::string& path);
+
+/// Running statistics of one channel.
+struct ChannelStats {
+  double sum = 0.0, sum_sq = 0.0;
+  double min = 0.0, max = 0.0;
+  long count = 0;
+  void Add(double x);
+  double mean() const;
+  double std() const;  ///< population standard deviation
+};
+
+/// Escapes a string for JSON.
+std::string JsonEscape(const std::string& s);
+/// A double formatted for JSON (%.10g; non-finite values as null).
+std::string JsonNumber(double x);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_OUTPUT_H_

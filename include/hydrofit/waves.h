@@ -1,0 +1,211 @@
+// Incident waves: linear (Airy) components with finite-depth dispersion,
+// sea-state spectra, and the kinematics of the undisturbed wave field.
+//
+// The sea is data: wave kinematics do not depend on fitted parameters, so
+// everything here is double. The physics core asks for kinematics only
+// through the WaveField interface, in batches (all the points of one
+// right-hand-side evaluation at one time), so a precomputed field (inverse
+// FFT on a space-time grid, interpolated) can later serve the same calls.
+//
+// Conventions (THEORY.md sect. 1, 3): inertial frame g, origin on the
+// still-water level (SWL), z up, sea bed at z = -h. A component is
+//   eta = a cos(k (x cos(beta) + y sin(beta)) - omega t + eps).
+
+#ifndef HYDROFIT_WAVES_H_
+#define HYDROFIT_WAVES_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace hydrofit {
+
+/// How kinematics are evaluated above the still-water level and where the
+/// wetted surface of a member ends (THEORY.md sect. 3).
+enum class Stretching {
+  /// Linear theory: members are wetted up to z = 0 only, kinematics at z.
+  kNone,
+  /// Wetted up to eta; above the SWL the kinematics are those at z = 0.
+  kVertical,
+  /// Wetted up to eta; above the SWL a first-order Taylor extrapolation of
+  /// the linear kinematics from z = 0.
+  kExtrapolation,
+  /// Wetted up to eta; linear formulas at z' = h (z + h) / (h + eta) - h.
+  kWheeler,
+};
+
+/// Name used in input files ("none", "vertical", "extrapolation", "wheeler").
+std::string StretchingName(Stretching s);
+/// Parses a stretching name; returns false when the name is unknown.
+bool ParseStretching(const std::string& name, Stretching* s);
+
+/// One linear wave component.
+struct WaveComponent {
+  double amplitude = 0.0;  ///< a [m] (half the height)
+  double omega = 0.0;      ///< angular frequency [rad/s], > 0
+  double k = 0.0;          ///< wave number [rad/m], from the dispersion relation
+  double heading = 0.0;    ///< propagation direction beta from g's x [rad]
+  double phase = 0.0;      ///< eps [rad]
+};
+
+/// Solves omega^2 = g k tanh(k h) for k [rad/m], to machine precision (Newton
+/// on a well-conditioned form, deep-water start). depth h > 0, omega > 0.
+/// A depth of +infinity gives the deep-water k = omega^2 / g.
+double WaveNumber(double omega, double depth, double gravity);
+
+/// Sea-state spectra, one-sided, S(omega) in m^2 s / rad.
+enum class SpectrumType { kBretschneider, kJonswap, kPiersonMoskowitz };
+
+std::string SpectrumName(SpectrumType s);  ///< "bretschneider", ...
+bool ParseSpectrum(const std::string& name, SpectrumType* s);
+
+struct SpectrumParameters {
+  SpectrumType type = SpectrumType::kBretschneider;
+  double hs = 0.0;     ///< significant wave height [m]
+  double tp = 0.0;     ///< peak period [s]; for Pierson-Moskowitz derived
+                       ///< from hs when 0 (see PiersonMoskowitzPeakPeriod)
+  double gamma = 3.3;  ///< JONSWAP peak enhancement [-] (ignored otherwise)
+};
+
+/// The fully developed (Pierson-Moskowitz, alpha = 0.0081) sea's peak period
+/// for a given Hs: omega_p = (3.2 alpha)^(1/4) sqrt(g / Hs).
+double PiersonMoskowitzPeakPeriod(double hs, double gravity);
+
+/// S(omega) [m^2 s/rad]. Bretschneider:
+///   S = (5/16) Hs^2 wp^4 w^-5 exp(-(5/4)(wp/w)^4);
+/// JONSWAP: Bretschneider times (1 - 0.287 ln gamma) gamma^r,
+///   r = exp(-(w - wp)^2 / (2 sigma^2 wp^2)), sigma = 0.07 (w <= wp), 0.09;
+/// Pierson-Moskowitz: Bretschneider with Tp from PiersonMoskowitzPeakPeriod.
+double SpectralDensity(const SpectrumParameters& p, double omega,
+                       double gravity);
+
+/// Options for discretising a spectrum into components.
+struct IrregularSeaOptions {
+  SpectrumParameters spectrum;
+  int n_components = 200;  ///< number of equal frequency bands
+  double omega_min = 0.0;  ///< [rad/s]; 0 means 0.5 omega_p
+  double omega_max = 0.0;  ///< [rad/s]; 0 means 4.0 omega_p
+  std::uint64_t seed = 1;  ///< same seed, same sea
+  double heading = 0.0;    ///< [rad]
+};
+
+/// What DiscretiseSpectrum did, for the run metadata.
+struct IrregularSeaInfo {
+  double omega_min = 0.0;         ///< band range used [rad/s]
+  double omega_max = 0.0;
+  double delta_omega = 0.0;       ///< band width [rad/s]
+  double repetition_period = 0.0; ///< 2 pi / delta_omega [s]: an equally
+                                  ///< spaced sea repeats after this; the random
+                                  ///< offsets inside each band break the repeat
+  double variance_target = 0.0;   ///< Hs^2 / 16 [m^2]
+  double variance_discrete = 0.0; ///< sum a_n^2 / 2 [m^2]
+};
+
+/// Components a_n = sqrt(2 S(w_n) dw), w_n uniformly random inside band n,
+/// phases uniform in [0, 2 pi), from a 64-bit Mersenne twister seeded with
+/// options.seed and a portable mapping to [0, 1) (the same seed gives the same
+/// sea on every platform). k from WaveNumber.
+std::vector<WaveComponent> DiscretiseSpectrum(const IrregularSeaOptions& options,
+                                              double depth, double gravity,
+                                              IrregularSeaInfo* info);
+
+/// Kinematics of the undisturbed incident wave at one point, in g.
+struct WaveKinematics {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< u [m/s]
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< du/dt [m/s^2]
+  double dynamic_pressure = 0.0;  ///< p_d [Pa]; total p = -rho g z + p_d
+  /// Spatial gradients, filled only when requested (with_gradient): the
+  /// derivative of each quantity with respect to the point's x, y, z,
+  /// d_velocity(i, j) = d u_i / d x_j, including the dependence through
+  /// eta(x, y) of the stretched coordinate. Used to carry derivatives of the
+  /// body position through the (double) sea under automatic differentiation.
+  Eigen::Matrix3d d_velocity = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d d_acceleration = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d d_dynamic_pressure = Eigen::Vector3d::Zero();  ///< [Pa/m]
+};
+
+/// Surface height at one horizontal position, with its horizontal gradient.
+struct SurfaceSample {
+  double height = 0.0;                                  ///< [m]
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();   ///< [m/m], if asked
+};
+
+/// The interface through which the core sees the sea. All results include the
+/// start-up ramp factor. Implementations are immutable after construction and
+/// safe to call from several threads.
+class WaveField {
+ public:
+  virtual ~WaveField() = default;
+
+  /// True incident-wave elevation eta(x, y, t) at each point (for outputs and
+  /// probes). points: (x, y) [m].
+  virtual void Elevation(double t, const std::vector<Eigen::Vector2d>& points,
+                         bool with_gradient,
+                         std::vector<SurfaceSample>* out) const = 0;
+
+  /// Height up to which a member is wetted: eta for vertical, extrapolation
+  /// and Wheeler stretching; 0 (the SWL) for kNone.
+  virtual void WettedSurface(double t,
+                             const std::vector<Eigen::Vector2d>& points,
+                             bool with_gradient,
+                             std::vector<SurfaceSample>* out) const = 0;
+
+  /// Kinematics at each point (x, y, z) [m]. A point above the wetted surface
+  /// gets zeros (the caller integrates only the wetted part); a point below
+  /// the sea bed is evaluated at z = -h.
+  virtual void Kinematics(double t, const std::vector<Eigen::Vector3d>& points,
+                          bool with_gradient,
+                          std::vector<WaveKinematics>* out) const = 0;
+
+  /// Highest component frequency [rad/s] (0 for calm water), for the time-step
+  /// check.
+  virtual double MaxOmega() const = 0;
+  virtual Stretching stretching() const = 0;
+};
+
+/// Environment constants the wave field needs.
+struct SeaProperties {
+  double depth = 0.0;         ///< h [m], > 0
+  double density = 1025.0;    ///< rho [kg/m^3]
+  double gravity = 9.80665;   ///< g [m/s^2]
+};
+
+/// Half-cosine start-up ramp: 0.5 (1 - cos(pi t / ramp_time)) for
+/// t < ramp_time, 1 after; 1 everywhere when ramp_time <= 0.
+double RampFactor(double t, double ramp_time);
+
+/// The slow, exact path: sums every component at every point. Time-dependent
+/// factors cos(omega t - eps), sin(omega t - eps) are computed once per call.
+class LinearWaveField final : public WaveField {
+ public:
+  LinearWaveField(std::vector<WaveComponent> components, SeaProperties sea,
+                  Stretching stretching, double ramp_time);
+
+  void Elevation(double t, const std::vector<Eigen::Vector2d>& points,
+                 bool with_gradient,
+                 std::vector<SurfaceSample>* out) const override;
+  void WettedSurface(double t, const std::vector<Eigen::Vector2d>& points,
+                     bool with_gradient,
+                     std::vector<SurfaceSample>* out) const override;
+  void Kinematics(double t, const std::vector<Eigen::Vector3d>& points,
+                  bool with_gradient,
+                  std::vector<WaveKinematics>* out) const override;
+  double MaxOmega() const override;
+  Stretching stretching() const override { return stretching_; }
+
+  const std::vector<WaveComponent>& components() const { return components_; }
+  const SeaProperties& sea() const { return sea_; }
+
+ private:
+  std::vector<WaveComponent> components_;
+  SeaProperties sea_;
+  Stretching stretching_;
+  double ramp_time_;
+};
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_WAVES_H_

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file (tests/<module>_test.cc), each test case
+# registered with CTest.
+file(GLOB HYDROFIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(test_source ${HYDROFIT_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE hydrofit GTest::gtest GTest::gtest_main)
+  target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${test_name} PRIVATE
+    HYDROFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HYDROFIT_CLI="$<TARGET_FILE:hydrofit_cli>")
+  add_dependencies(${test_name} hydrofit_cli)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
