@@ -48,6 +48,10 @@ struct ChannelStats {
   double sum = 0.0, sum_sq = 0.0;
   double min = 0.0, max = 0.0;
   long count = 0;
+  /// Welford's running mean and sum of squared deviations from it, from
+  /// which mean() and std() are computed: sum_sq - sum^2 / count loses all
+  /// digits when the mean is large against the spread.
+  double running_mean = 0.0, m2 = 0.0;
   void Add(double x);
   double mean() const;
   double std() const;  ///< population standard deviation

@@ -1,0 +1,162 @@
+// The Morison-method rigid-body dynamics (THEORY.md sect. 2, 4, 6) and the
+// fixed-step RK4 simulator (sect. 7), templated on the scalar T and compiled
+// for double and Jet (src/core/instantiate_*.cc).
+//
+// State (12): CG position x and velocity v in g; Euler angles
+// (roll, pitch, yaw) with R = Rz(yaw) Ry(pitch) Rx(roll); body angular
+// velocity omega in b.
+
+#ifndef HYDROFIT_DYNAMICS_H_
+#define HYDROFIT_DYNAMICS_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
+#include "hydrofit/scalar.h"
+#include "hydrofit/waves.h"
+
+namespace hydrofit {
+
+template <typename T>
+using State = Eigen::Matrix<T, 12, 1>;
+
+/// Indices into State.
+enum StateIndex { kPos = 0, kVel = 3, kAngle = 6, kOmega = 9 };
+
+/// Load kinds of the breakdown (output channels use these names).
+enum LoadKind {
+  kFroudeKrylov = 0,  ///< "fk": FK + hydrostatic pressure of the undisturbed wave
+  kInertia,           ///< "inertia": added mass on the relative acceleration
+  kDrag,              ///< "drag": relative-velocity drag
+  kTendon,            ///< "tendon": tension-leg tendons
+  kDamping,           ///< "damping": additional linear + quadratic damping
+  kStiffness,         ///< "stiffness": linear stiffness matrix
+  kConstant,          ///< "constant": constant force
+  kGravity,           ///< "gravity": weight
+  kNumLoadKinds
+};
+const char* LoadKindName(int kind);
+
+/// What one evaluation of the right-hand side found, beyond the derivative.
+template <typename T>
+struct Details {
+  /// Per kind: force [N] and moment about the CG [N m], both in g. The inertia
+  /// entry includes the body-acceleration (left-hand side) part.
+  std::array<Vector6<T>, kNumLoadKinds> loads;
+  /// Instantaneous added-mass matrix on (dv/dt in g, domega/dt in b)
+  /// [kg, kg m, kg m^2].
+  Matrix6<T> added_mass = Matrix6<T>::Zero();
+  /// Accelerations: dv/dt (g) [m/s^2], domega/dt (b) [rad/s^2].
+  Vector6<T> acceleration = Vector6<T>::Zero();
+  std::vector<T> tendon_tension;   ///< [N]
+  std::vector<bool> tendon_slack;  ///< tension clipped to zero
+  T wetted_volume = T(0.0);        ///< sum of wetted element volumes [m^3]
+};
+
+/// The right-hand side dy/dt = f(t, y). Holds workspaces: not thread-safe;
+/// use one per thread.
+template <typename T>
+class Dynamics {
+ public:
+  /// Both must outlive this object.
+  Dynamics(const Model& model, const Parameters<T>& params);
+
+  /// dy/dt at (t, y). details may be null.
+  void Evaluate(double t, const State<T>& y, State<T>* ydot,
+                Details<T>* details);
+
+  /// The state at rest displaced by the parameters' initial conditions.
+  State<T> InitialState() const;
+
+  /// Force and moment (g) at (t, y) excluding the acceleration-dependent
+  /// part, with zero body accelerations assumed: the static loads when the
+  /// velocities are zero and the sea calm.
+  Vector6<T> ExternalLoads(double t, const State<T>& y);
+
+  /// The load breakdown at (t, y) with zero body accelerations (what a body
+  /// held at that state feels; the inertia entry then has no body-acceleration
+  /// part), and the generalised added mass on (dv/dt, domega/dt), both in g.
+  /// details->added_mass and ->acceleration are not filled.
+  void ComputeLoads(double t, const State<T>& y, Details<T>* details,
+                    Matrix6<T>* added_mass_g);
+
+  const Model& model() const { return model_; }
+
+ private:
+
+  const Model& model_;
+  const Parameters<T>& params_;
+  bool with_gradient_;
+  // workspaces
+  std::vector<Vector3<T>> node_g_;
+  std::vector<Eigen::Vector2d> xy_;
+  std::vector<SurfaceSample> surface_;
+  std::vector<T> depth_;  // wetted surface minus z at each node
+  struct Query {
+    int member;
+    int kind;  // 0: element, 1: end A, 2: end B
+    T s_lo, s_hi;
+    Vector3<T> p_g;
+  };
+  std::vector<Query> queries_;
+  std::vector<Eigen::Vector3d> query_points_;
+  std::vector<WaveKinematics> kinematics_;
+};
+
+/// One output sample.
+template <typename T>
+struct StepRecord {
+  double time = 0.0;  ///< [s]
+  State<T> state;
+  Details<T> details;
+  double wave_elevation = 0.0;       ///< at the CG's rest position [m]
+  std::vector<double> probe_elevation;  ///< at Model::probes [m]
+};
+
+/// Fixed-step RK4. Throws DivergenceError when the state becomes non-finite or
+/// exceeds the model's limits.
+template <typename T>
+class Simulator {
+ public:
+  Simulator(const Model& model, const Parameters<T>& params);
+
+  /// Runs from t = 0 to the model's duration, calling observer at every
+  /// output step (t = 0 included) and progress(t) every progress_every steps.
+  void Run(const std::function<void(const StepRecord<T>&)>& observer,
+           const std::function<void(double)>& progress = {},
+           int progress_every = 100);
+
+ private:
+  void CheckState(double t, const State<T>& y, const State<T>& ydot) const;
+
+  const Model& model_;
+  Dynamics<T> dynamics_;
+};
+
+/// Euler-angle rates (roll, pitch, yaw) from the body angular velocity.
+template <typename T>
+Vector3<T> EulerRates(const Vector3<T>& angles, const Vector3<T>& omega_b);
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll), body to g.
+template <typename T>
+Matrix3<T> RotationMatrix(const Vector3<T>& angles);
+
+extern template class Dynamics<double>;
+extern template class Dynamics<Jet>;
+extern template class Simulator<double>;
+extern template class Simulator<Jet>;
+extern template Vector3<double> EulerRates(const Vector3<double>&,
+                                           const Vector3<double>&);
+extern template Vector3<Jet> EulerRates(const Vector3<Jet>&,
+                                        const Vector3<Jet>&);
+extern template Matrix3<double> RotationMatrix(const Vector3<double>&);
+extern template Matrix3<Jet> RotationMatrix(const Vector3<Jet>&);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_DYNAMICS_H_

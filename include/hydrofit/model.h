@@ -1,0 +1,133 @@
+// The immutable description of a simulation: geometry, mass, tendons, sea and
+// options, built once from a CaseConfig and validated. Everything here is
+// double; what a fit may change lives in Parameters<T> (parameters.h).
+//
+// Frames (docs/conventions.md): g is the platform's input coordinate system,
+// origin on the still-water level, z up; b is fixed in the body with its
+// origin at the CG and axes parallel to g at rest. Member nodes, fairleads
+// and section axes are stored in b, anchors in g.
+
+#ifndef HYDROFIT_MODEL_H_
+#define HYDROFIT_MODEL_H_
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydrofit/case_config.h"
+#include "hydrofit/waves.h"
+
+namespace hydrofit {
+
+/// One slender member, discretised into equal elements.
+struct MemberModel {
+  std::string name;
+  std::string group;
+  int group_index = 0;                       ///< index into Model::groups
+  Eigen::Vector3d p_a_b = Eigen::Vector3d::Zero();  ///< end A from the CG, b [m]
+  Eigen::Vector3d p_b_b = Eigen::Vector3d::Zero();  ///< end B from the CG, b [m]
+  Eigen::Vector3d axis_b = Eigen::Vector3d::UnitX();  ///< unit vector A -> B, b
+  /// Section axes (unit, normal to the axis), b: e1 = local y, e2 = local z.
+  Eigen::Vector3d e1_b = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d e2_b = Eigen::Vector3d::UnitZ();
+  double length = 0.0;                        ///< [m]
+  double area = 0.0;                          ///< section area [m^2]
+  std::array<double, 2> drag_width = {0, 0};  ///< drag reference width along e1, e2 [m]
+  double end_volume = 0.0;   ///< (2/3) pi r^3, r = sqrt(area / pi) [m^3]
+  std::array<bool, 2> end_loads = {true, true};
+  int n_elements = 1;
+  int first_node = 0;        ///< index of node 0 (end A) in Model::nodes_b
+};
+
+/// One tension-leg tendon.
+struct TendonModel {
+  std::string name;
+  Eigen::Vector3d fairlead_b = Eigen::Vector3d::Zero();  ///< from the CG, b [m]
+  Eigen::Vector3d anchor_g = Eigen::Vector3d::Zero();    ///< g [m]
+  double pretension = 0.0;   ///< T0 [N] at rest
+  double stiffness = 0.0;    ///< EA / L0 [N/m]
+  double rest_length = 0.0;  ///< L0 [m], fairlead to anchor at rest
+};
+
+/// Divergence limits checked after every step.
+struct DivergenceLimits {
+  double max_translation = 0.0;  ///< [m]
+  double max_angle = 0.0;        ///< roll, pitch [rad]
+  double max_speed = 100.0;      ///< [m/s]
+  double max_angular_rate = 10.0;  ///< [rad/s]
+};
+
+/// Small-motion natural periods about the rest position in still water:
+/// mass = rigid body + the members' added mass at rest; stiffness = minus the
+/// derivative of the static loads (central differences of 1 mm / 1e-5 rad).
+struct NaturalPeriods {
+  /// Per DOF, 2 pi sqrt(M_ii / K_ii) [s]; 0 where K_ii <= 0 (no restoring).
+  Eigen::Matrix<double, 6, 1> uncoupled = Eigen::Matrix<double, 6, 1>::Zero();
+  /// Coupled: 2 pi / sqrt(lambda) for the real positive eigenvalues of
+  /// M^-1 K, ascending period order reversed (longest first) [s].
+  std::vector<double> coupled;
+  Matrix6d mass = Matrix6d::Zero();       ///< [kg, kg m, kg m^2]
+  Matrix6d stiffness = Matrix6d::Zero();  ///< [N/m, N/rad, N m/rad]
+};
+
+struct Model {
+  CaseConfig config;                ///< the case as read (defaults filled)
+  SeaProperties sea;
+  std::shared_ptr<const WaveField> waves;
+  bool irregular_sea = false;
+  IrregularSeaInfo irregular_info;  ///< valid when irregular_sea
+
+  CurrentProfile current_profile = CurrentProfile::kUniform;
+  double current_exponent = 1.0 / 7.0;
+
+  double mass = 0.0;                                       ///< [kg]
+  Eigen::Matrix3d inertia_b = Eigen::Matrix3d::Zero();     ///< about the CG, b [kg m^2]
+  Eigen::Vector3d cog_g = Eigen::Vector3d::Zero();         ///< CG at rest, g [m]
+
+  std::vector<std::string> groups;  ///< member groups, in order of appearance
+  std::vector<MemberModel> members;
+  std::vector<Eigen::Vector3d> nodes_b;  ///< all element nodes, b [m]
+  std::vector<TendonModel> tendons;
+  bool pretension_auto = false;
+
+  Matrix6d stiffness = Matrix6d::Zero();       ///< [N/m, N m/rad ...]
+  Vector6d constant_force = Vector6d::Zero();  ///< [N, N m], g
+
+  double time_step = 0.0;   ///< [s]
+  double duration = 0.0;    ///< [s]
+  int n_steps = 0;
+  int output_every = 1;     ///< output every n-th step
+  double ramp_time = 0.0;   ///< [s]
+  std::vector<Eigen::Vector2d> probes;
+  DivergenceLimits limits;
+
+  /// Smoothing speed in |u| = sqrt(u.u + eps^2) of the drag term [m/s]: keeps
+  /// derivatives finite at zero relative velocity; its effect on the force is
+  /// below eps^2 / (2|u|) relative.
+  double drag_smoothing = 1e-6;
+
+  /// Linearised natural periods at rest, computed by BuildModel.
+  NaturalPeriods natural_periods;
+  /// Warnings found while building (also written to summary.json).
+  std::vector<std::string> warnings;
+};
+
+/// Builds and validates the model. Throws InputError (naming the case file
+/// and key path) for inconsistencies that need the physics: a member entirely
+/// above water, a time step too large for the shortest wave period, tendons
+/// that cannot be pretensioned (buoyancy below weight), etc.
+Model BuildModel(const CaseConfig& config);
+
+/// Small-motion natural periods about the rest position in still water.
+NaturalPeriods ComputeNaturalPeriods(const Model& model);
+
+/// Static force and moment about the CG in still water at the rest position
+/// (g) [N, N m], with the tendons' pretension: zero for a body in equilibrium.
+Vector6d StaticImbalance(const Model& model);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_MODEL_H_

@@ -1,0 +1,54 @@
+// The `hydrofit simulate` job: read a case, run the forward simulation, write
+// DIR/timeseries.csv, DIR/summary.json and DIR/case.resolved.yaml.
+
+#ifndef HYDROFIT_SIMULATE_H_
+#define HYDROFIT_SIMULATE_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/model.h"
+
+namespace hydrofit {
+
+/// One output column: "name [unit]" in the CSV header.
+struct Channel {
+  std::string name;
+  std::string unit;
+  std::string header() const { return name + " [" + unit + "]"; }
+};
+
+/// The time-series channels of a model, in CSV column order (time first).
+std::vector<Channel> TimeSeriesChannels(const Model& model);
+
+/// The values of TimeSeriesChannels for one record.
+void ChannelValues(const Model& model, const StepRecord<double>& record,
+                   std::vector<double>* values);
+
+
+struct SimulateOptions {
+  bool progress = true;  ///< progress lines on stderr for runs over ~2 s
+};
+
+struct SimulateResult {
+  std::string timeseries_path;
+  std::string summary_path;
+  std::string resolved_path;
+  double wall_time = 0.0;  ///< [s]
+  long samples = 0;
+};
+
+/// Runs the case file into out_dir (created if missing). Outputs are written
+/// under temporary names and renamed only on success; on divergence the
+/// partial time series is kept as timeseries.csv.partial and the
+/// DivergenceError is rethrown. Throws InputError for bad input.
+SimulateResult RunSimulate(const std::string& case_path,
+                           const std::string& out_dir,
+                           const SimulateOptions& options);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_SIMULATE_H_

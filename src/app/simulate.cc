@@ -1,0 +1,269 @@
+// The simulate job and its output files.
+
+#include "hydrofit/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "hydrofit/case_io.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/output.h"
+#include "hydrofit/parameters.h"
+
+namespace hydrofit {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const char* kLoadSuffix[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+// Load kinds written to the time series (gravity is the constant -m g).
+const int kOutputKinds[] = {kFroudeKrylov, kInertia, kDrag,    kTendon,
+                            kDamping,      kStiffness, kConstant};
+
+std::string UtcNow() {
+  std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+std::vector<Channel> TimeSeriesChannels(const Model& model) {
+  std::vector<Channel> ch;
+  ch.push_back({"time", "s"});
+  for (int i = 0; i < 6; ++i) ch.push_back({kDofNames[i], i < 3 ? "m" : "deg"});
+  for (int i = 0; i < 6; ++i) {
+    ch.push_back({std::string(kDofNames[i]) + "_vel", i < 3 ? "m/s" : "deg/s"});
+  }
+  for (int i = 0; i < 6; ++i) {
+    ch.push_back(
+        {std::string(kDofNames[i]) + "_acc", i < 3 ? "m/s^2" : "deg/s^2"});
+  }
+  ch.push_back({"wave_elevation", "m"});
+  for (size_t i = 0; i < model.probes.size(); ++i) {
+    ch.push_back({"probe_" + std::to_string(i + 1) + "_elevation", "m"});
+  }
+  for (const TendonModel& t : model.tendons) {
+    ch.push_back({"tendon_" + t.name + "_tension", "N"});
+    ch.push_back({"tendon_" + t.name + "_slack", "-"});
+  }
+  for (int kind : kOutputKinds) {
+    for (int i = 0; i < 6; ++i) {
+      ch.push_back({std::string(LoadKindName(kind)) + "_" + kLoadSuffix[i],
+                    i < 3 ? "N" : "N m"});
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    ch.push_back({std::string("added_mass_") + kDofNames[i],
+                  i < 3 ? "kg" : "kg m^2"});
+  }
+  ch.push_back({"wetted_volume", "m^3"});
+  return ch;
+}
+
+void ChannelValues(const Model& model, const StepRecord<double>& r,
+                   std::vector<double>* values) {
+  std::vector<double>& v = *values;
+  v.clear();
+  const State<double>& y = r.state;
+  const Details<double>& d = r.details;
+  v.push_back(r.time);
+  for (int i = 0; i < 3; ++i) v.push_back(y(kPos + i) - model.cog_g(i));
+  for (int i = 0; i < 3; ++i) v.push_back(y(kAngle + i) * kRadToDeg);
+  for (int i = 0; i < 3; ++i) v.push_back(y(kVel + i));
+  const Eigen::Vector3d rates = EulerRates<double>(
+      y.segment<3>(kAngle), y.segment<3>(kOmega));
+  for (int i = 0; i < 3; ++i) v.push_back(rates(i) * kRadToDeg);
+  for (int i = 0; i < 3; ++i) v.push_back(d.acceleration(i));
+  for (int i = 3; i < 6; ++i) v.push_back(d.acceleration(i) * kRadToDeg);
+  v.push_back(r.wave_elevation);
+  for (double e : r.probe_elevation) v.push_back(e);
+  for (size_t i = 0; i < model.tendons.size(); ++i) {
+    v.push_back(d.tendon_tension[i]);
+    v.push_back(d.tendon_slack[i] ? 1.0 : 0.0);
+  }
+  for (int kind : kOutputKinds) {
+    for (int i = 0; i < 6; ++i) v.push_back(d.loads[kind](i));
+  }
+  for (int i = 0; i < 6; ++i) v.push_back(d.added_mass(i, i));
+  v.push_back(d.wetted_volume);
+}
+
+SimulateResult RunSimulate(const std::string& case_path,
+                           const std::string& out_dir,
+                           const SimulateOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const std::string started_at = UtcNow();
+
+  const CaseConfig config = ReadCase(case_path);
+  const Model model = BuildModel(config);
+  const NaturalPeriods& periods = model.natural_periods;
+  const Vector6d imbalance = StaticImbalance(model);
+
+  for (const std::string& w : model.warnings) {
+    std::fprintf(stderr, "hydrofit simulate: warning: %s\n", w.c_str());
+  }
+  MakeDirectories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  SimulateResult result;
+  result.timeseries_path = (dir / "timeseries.csv").string();
+  result.summary_path = (dir / "summary.json").string();
+  result.resolved_path = (dir / "case.resolved.yaml").string();
+
+  const std::vector<Channel> channels = TimeSeriesChannels(model);
+  std::vector<ChannelStats> stats(channels.size());
+  AtomicFile csv(result.timeseries_path);
+  std::ostream& os = csv.stream();
+  for (size_t i = 0; i < channels.size(); ++i) {
+    os << (i ? "," : "") << channels[i].header();
+  }
+  os << "\n";
+  os << std::setprecision(9);
+
+  std::vector<long> slack_samples(model.tendons.size(), 0);
+  std::vector<double> first_slack(model.tendons.size(), -1.0);
+  std::vector<double> values;
+  auto observer = [&](const StepRecord<double>& r) {
+    ChannelValues(model, r, &values);
+    for (size_t i = 0; i < values.size(); ++i) {
+      os << (i ? "," : "") << values[i];
+      stats[i].Add(values[i]);
+    }
+    os << "\n";
+    for (size_t i = 0; i < model.tendons.size(); ++i) {
+      if (r.details.tendon_slack[i]) {
+        if (slack_samples[i]++ == 0) first_slack[i] = r.time;
+      }
+    }
+    ++result.samples;
+  };
+
+  auto last_report = start;
+  auto progress = [&](double t) {
+    if (!options.progress) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_report).count();
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    if (since < 2.0) return;
+    last_report = now;
+    const double rate = t / elapsed;
+    const double eta = (model.duration - t) / std::max(rate, 1e-12);
+    std::fprintf(stderr,
+                 "simulate: t = %.1f / %.1f s (%3.0f%%), %.1f simulated s per "
+                 "wall s, about %.0f s left\n",
+                 t, model.duration, 100.0 * t / model.duration, rate, eta);
+  };
+
+  Parameters<double> params = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, params);
+  try {
+    sim.Run(observer, progress, 20);
+  } catch (const DivergenceError& e) {
+    csv.Keep();
+    throw DivergenceError(
+        std::string(e.what()) + ". The time series up to the divergence is in " +
+            csv.partial_path() + "; no other output was written",
+        e.time());
+  }
+  csv.Commit();
+  result.wall_time =
+      std::chrono::duration<double>(Clock::now() - start).count();
+
+  // summary.json
+  std::ostringstream js;
+  js << std::setprecision(10);
+  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
+  js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
+  js << "  \"case_name\": \"" << JsonEscape(config.name) << "\",\n";
+  js << "  \"method\": \"morison\",\n";
+  js << "  \"started_at\": \"" << started_at << "\",\n";
+  js << "  \"wall_time_s\": " << JsonNumber(result.wall_time) << ",\n";
+  js << "  \"simulated_s_per_wall_s\": "
+     << JsonNumber(model.n_steps * model.time_step / result.wall_time) << ",\n";
+  js << "  \"duration_s\": " << JsonNumber(model.n_steps * model.time_step)
+     << ",\n";
+  js << "  \"time_step_s\": " << JsonNumber(model.time_step) << ",\n";
+  js << "  \"output_step_s\": "
+     << JsonNumber(model.time_step * model.output_every) << ",\n";
+  js << "  \"steps\": " << model.n_steps << ",\n";
+  js << "  \"samples\": " << result.samples << ",\n";
+  js << "  \"members\": " << model.members.size() << ",\n";
+  int n_elements = 0;
+  for (const MemberModel& m : model.members) n_elements += m.n_elements;
+  js << "  \"elements\": " << n_elements << ",\n";
+  const auto* linear = dynamic_cast<const LinearWaveField*>(model.waves.get());
+  js << "  \"waves\": {\"type\": \"" << WaveTypeName(config.waves.type)
+     << "\", \"components\": "
+     << (linear ? linear->components().size() : 0)
+     << ", \"stretching\": \"" << StretchingName(config.waves.stretching)
+     << "\"";
+  if (model.irregular_sea) {
+    const IrregularSeaInfo& info = model.irregular_info;
+    js << ", \"omega_min_rad_s\": " << JsonNumber(info.omega_min)
+       << ", \"omega_max_rad_s\": " << JsonNumber(info.omega_max)
+       << ", \"delta_omega_rad_s\": " << JsonNumber(info.delta_omega)
+       << ", \"repetition_period_s\": " << JsonNumber(info.repetition_period)
+       << ", \"variance_target_m2\": " << JsonNumber(info.variance_target)
+       << ", \"variance_discrete_m2\": " << JsonNumber(info.variance_discrete);
+  }
+  js << "},\n";
+  js << "  \"static_imbalance_at_rest\": [";
+  for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(imbalance(i));
+  js << "],\n";
+  js << "  \"natural_periods_s\": {\"uncoupled\": {";
+  for (int i = 0; i < 6; ++i) {
+    js << (i ? ", " : "") << "\"" << kDofNames[i]
+       << "\": " << JsonNumber(periods.uncoupled(i));
+  }
+  js << "}, \"coupled\": [";
+  for (size_t i = 0; i < periods.coupled.size(); ++i) {
+    js << (i ? ", " : "") << JsonNumber(periods.coupled[i]);
+  }
+  js << "]},\n";
+  js << "  \"warnings\": [";
+  for (size_t i = 0; i < model.warnings.size(); ++i) {
+    js << (i ? ", " : "") << "\"" << JsonEscape(model.warnings[i]) << "\"";
+  }
+  js << "],\n";
+  js << "  \"tendons\": [";
+  for (size_t i = 0; i < model.tendons.size(); ++i) {
+    const TendonModel& t = model.tendons[i];
+    js << (i ? ", " : "") << "\n    {\"name\": \"" << JsonEscape(t.name)
+       << "\", \"pretension_N\": " << JsonNumber(t.pretension)
+       << ", \"pretension_auto\": " << (model.pretension_auto ? "true" : "false")
+       << ", \"stiffness_N_m\": " << JsonNumber(t.stiffness)
+       << ", \"slack_samples\": " << slack_samples[i]
+       << ", \"first_slack_time_s\": "
+       << (first_slack[i] >= 0 ? JsonNumber(first_slack[i]) : "null") << "}";
+  }
+  js << (model.tendons.empty() ? "" : "\n  ") << "],\n";
+  js << "  \"channels\": {";
+  for (size_t i = 0; i < channels.size(); ++i) {
+    const ChannelStats& s = stats[i];
+    js << (i ? "," : "") << "\n    \"" << JsonEscape(channels[i].name)
+       << "\": {\"unit\": \"" << channels[i].unit
+       << "\", \"mean\": " << JsonNumber(s.mean())
+       << ", \"std\": " << JsonNumber(s.std())
+       << ", \"min\": " << JsonNumber(s.min)
+       << ", \"max\": " << JsonNumber(s.max) << "}";
+  }
+  js << "\n  }\n}\n";
+
+  WriteFileAtomically(result.resolved_path, WriteCaseYaml(config));
+  WriteFileAtomically(result.summary_path, js.str());
+  return result;
+}
+
+}  // namespace hydrofit

@@ -1,0 +1,549 @@
+// Template bodies of dynamics.h. Included only by the instantiation files
+// src/core/instantiate_double.cc and src/core/instantiate_jet.cc.
+
+#ifndef HYDROFIT_CORE_DYNAMICS_INL_H_
+#define HYDROFIT_CORE_DYNAMICS_INL_H_
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <glog/logging.h>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/errors.h"
+
+namespace hydrofit {
+
+namespace internal {
+
+// The infinitesimal part of a position: p minus its value. Zero for double.
+template <typename T>
+Vector3<T> Infinitesimal(const Vector3<T>& p) {
+  Vector3<T> dp;
+  for (int i = 0; i < 3; ++i) dp(i) = p(i) - T(Value(p(i)));
+  return dp;
+}
+
+// A double field quantity evaluated at the double part of a T position,
+// carried to first order to the T position with its gradient, so that the
+// derivatives of the position flow through the (double) sea.
+template <typename T>
+T Lift(double value, const Eigen::Vector3d& gradient, const Vector3<T>& dp) {
+  if constexpr (kIsJet<T>) {
+    return T(value) + gradient(0) * dp(0) + gradient(1) * dp(1) +
+           gradient(2) * dp(2);
+  } else {
+    return value;
+  }
+}
+
+template <typename T>
+Vector3<T> Lift(const Eigen::Vector3d& value, const Eigen::Matrix3d& gradient,
+                const Vector3<T>& dp) {
+  if constexpr (kIsJet<T>) {
+    Vector3<T> out;
+    for (int i = 0; i < 3; ++i) {
+      out(i) = T(value(i)) + gradient(i, 0) * dp(0) + gradient(i, 1) * dp(1) +
+               gradient(i, 2) * dp(2);
+    }
+    return out;
+  } else {
+    return value;
+  }
+}
+
+template <typename T>
+Matrix3<T> Skew(const Vector3<T>& r) {
+  Matrix3<T> s;
+  s << T(0.0), -r(2), r(1), r(2), T(0.0), -r(0), -r(1), r(0), T(0.0);
+  return s;
+}
+
+// Moment about the CG (g) of a force f (g) applied at r (g, from the CG).
+template <typename T>
+void AddForce(const Vector3<T>& r, const Vector3<T>& f, Vector6<T>* load) {
+  load->template head<3>() += f;
+  load->template tail<3>() += r.cross(f);
+}
+
+// Adds a point added-mass tensor m (g) at r to the generalised added mass on
+// (dv/dt, domega/dt) both in g: [[m, -m [r]x], [[r]x m, -[r]x m [r]x]].
+template <typename T>
+void AddAddedMass(const Vector3<T>& r, const Matrix3<T>& m, Matrix6<T>* a) {
+  const Matrix3<T> s = Skew(r);
+  const Matrix3<T> ms = m * s;
+  a->template block<3, 3>(0, 0) += m;
+  a->template block<3, 3>(0, 3) -= ms;
+  a->template block<3, 3>(3, 0) += s * m;
+  a->template block<3, 3>(3, 3) -= s * ms;
+}
+
+}  // namespace internal
+
+template <typename T>
+Matrix3<T> RotationMatrix(const Vector3<T>& angles) {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(angles(0)), sr = sin(angles(0));
+  const T cp = cos(angles(1)), sp = sin(angles(1));
+  const T cy = cos(angles(2)), sy = sin(angles(2));
+  Matrix3<T> r;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+      -sp, cp * sr, cp * cr;
+  return r;
+}
+
+template <typename T>
+Vector3<T> EulerRates(const Vector3<T>& angles, const Vector3<T>& omega_b) {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(angles(0)), sr = sin(angles(0));
+  const T cp = cos(angles(1)), sp = sin(angles(1));
+  const T& p = omega_b(0);
+  const T& q = omega_b(1);
+  const T& r = omega_b(2);
+  const T a = q * sr + r * cr;
+  Vector3<T> rates;
+  rates(0) = p + a * sp / cp;
+  rates(1) = q * cr - r * sr;
+  rates(2) = a / cp;
+  return rates;
+}
+
+// omega_b = B(roll, pitch) d(angles)/dt (THEORY.md sect. 1).
+template <typename T>
+Vector3<T> BodyRates(const Vector3<T>& angles, const Vector3<T>& rates) {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(angles(0)), sr = sin(angles(0));
+  const T cp = cos(angles(1)), sp = sin(angles(1));
+  Vector3<T> w;
+  w(0) = rates(0) - sp * rates(2);
+  w(1) = cr * rates(1) + sr * cp * rates(2);
+  w(2) = -sr * rates(1) + cr * cp * rates(2);
+  return w;
+}
+
+template <typename T>
+Dynamics<T>::Dynamics(const Model& model, const Parameters<T>& params)
+    : model_(model), params_(params), with_gradient_(kIsJet<T>) {
+  CHECK(model_.waves != nullptr);
+  CHECK_EQ(params_.cd.size(), model_.members.size());
+  const size_t n = model_.nodes_b.size();
+  node_g_.resize(n);
+  xy_.resize(n);
+  depth_.resize(n);
+}
+
+template <typename T>
+State<T> Dynamics<T>::InitialState() const {
+  State<T> y = State<T>::Zero();
+  const Vector6<T>& d = params_.initial_displacement;
+  const Vector6<T>& v = params_.initial_velocity;
+  for (int i = 0; i < 3; ++i) {
+    y(kPos + i) = T(model_.cog_g(i)) + d(i);
+    y(kVel + i) = v(i);
+    y(kAngle + i) = d(3 + i);
+  }
+  const Vector3<T> angles = d.template tail<3>();
+  const Vector3<T> rates = v.template tail<3>();
+  y.template segment<3>(kOmega) = BodyRates<T>(angles, rates);
+  return y;
+}
+
+template <typename T>
+void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
+                               Matrix6<T>* added_mass_g) {
+  using std::abs;
+  using std::cos;
+  using std::pow;
+  using std::sin;
+  using std::sqrt;
+  const Model& m = model_;
+  const double rho = m.sea.density;
+  const double g = m.sea.gravity;
+  const double h = m.sea.depth;
+
+  for (auto& l : d->loads) l.setZero();
+  added_mass_g->setZero();
+  d->wetted_volume = T(0.0);
+
+  const Vector3<T> x = y.template segment<3>(kPos);
+  const Vector3<T> v = y.template segment<3>(kVel);
+  const Vector3<T> angles = y.template segment<3>(kAngle);
+  const Vector3<T> omega_b = y.template segment<3>(kOmega);
+  const Matrix3<T> rot = RotationMatrix<T>(angles);
+  const Vector3<T> omega_g = rot * omega_b;
+
+  // node positions and the wetted surface above each
+  const size_t n_nodes = m.nodes_b.size();
+  for (size_t j = 0; j < n_nodes; ++j) {
+    node_g_[j] = x + rot * m.nodes_b[j];
+    xy_[j] = Eigen::Vector2d(Value(node_g_[j](0)), Value(node_g_[j](1)));
+  }
+  m.waves->WettedSurface(t, xy_, with_gradient_, &surface_);
+  for (size_t j = 0; j < n_nodes; ++j) {
+    const Vector3<T> dp = internal::Infinitesimal(node_g_[j]);
+    const Eigen::Vector3d grad(surface_[j].gradient(0),
+                               surface_[j].gradient(1), 0.0);
+    depth_[j] = internal::Lift<T>(surface_[j].height, grad, dp) -
+                node_g_[j](2);
+  }
+
+  // wetted part of each element (one quadrature point at its midpoint) and
+  // the submerged end faces
+  queries_.clear();
+  query_points_.clear();
+  for (size_t mi = 0; mi < m.members.size(); ++mi) {
+    const MemberModel& mem = m.members[mi];
+    for (int e = 0; e < mem.n_elements; ++e) {
+      const int j0 = mem.first_node + e;
+      const T& d0 = depth_[j0];
+      const T& d1 = depth_[j0 + 1];
+      const bool wet0 = Value(d0) >= 0.0;
+      const bool wet1 = Value(d1) >= 0.0;
+      if (!wet0 && !wet1) continue;
+      Query q;
+      q.member = static_cast<int>(mi);
+      q.kind = 0;
+      if (wet0 && wet1) {
+        q.s_lo = T(0.0);
+        q.s_hi = T(1.0);
+      } else {
+        const T s = d0 / (d0 - d1);
+        q.s_lo = wet0 ? T(0.0) : s;
+        q.s_hi = wet0 ? s : T(1.0);
+      }
+      if (!(Value(q.s_hi) > Value(q.s_lo))) continue;
+      const T s_mid = T(0.5) * (q.s_lo + q.s_hi);
+      q.p_g = node_g_[j0] + s_mid * (node_g_[j0 + 1] - node_g_[j0]);
+      queries_.push_back(q);
+    }
+    for (int end = 0; end < 2; ++end) {
+      if (!mem.end_loads[end]) continue;
+      const int j = mem.first_node + (end == 0 ? 0 : mem.n_elements);
+      if (!(Value(depth_[j]) > 0.0)) continue;
+      Query q;
+      q.member = static_cast<int>(mi);
+      q.kind = 1 + end;
+      q.p_g = node_g_[j];
+      queries_.push_back(q);
+    }
+  }
+  for (const Query& q : queries_) {
+    query_points_.emplace_back(Value(q.p_g(0)), Value(q.p_g(1)),
+                               Value(q.p_g(2)));
+  }
+  m.waves->Kinematics(t, query_points_, with_gradient_, &kinematics_);
+
+  // current: the surface speed scaled by the profile, ramped like the waves
+  const double ramp = RampFactor(t, m.ramp_time);
+  const Vector3<T> current_dir(cos(params_.current_direction),
+                               sin(params_.current_direction), T(0.0));
+  auto current_at = [&](const T& z) -> Vector3<T> {
+    T speed = params_.current_speed * ramp;
+    if (m.current_profile == CurrentProfile::kPowerLaw && Value(z) < 0.0) {
+      T frac = (z + h) / h;
+      if (Value(frac) < 1e-6) frac = T(1e-6);
+      speed = speed * pow(frac, m.current_exponent);
+    }
+    return current_dir * speed;
+  };
+
+  const Vector3<T> e_z(T(0.0), T(0.0), T(1.0));
+  Vector6<T>& f_fk = d->loads[kFroudeKrylov];
+  Vector6<T>& f_in = d->loads[kInertia];
+  Vector6<T>& f_dr = d->loads[kDrag];
+  const double eps2 = m.drag_smoothing * m.drag_smoothing;
+
+  for (size_t qi = 0; qi < queries_.size(); ++qi) {
+    const Query& q = queries_[qi];
+    const MemberModel& mem = m.members[q.member];
+    const WaveKinematics& k = kinematics_[qi];
+    const Vector3<T> dp = internal::Infinitesimal(q.p_g);
+    const Vector3<T> u_w = internal::Lift<T>(k.velocity, k.d_velocity, dp);
+    const Vector3<T> a_w =
+        internal::Lift<T>(k.acceleration, k.d_acceleration, dp);
+    const Vector3<T> axis = rot * mem.axis_b;
+    const Vector3<T> r = q.p_g - x;
+    const Vector3<T> v_body = v + omega_g.cross(r);
+    const Vector3<T> centripetal = omega_g.cross(omega_g.cross(r));
+    const Vector3<T> u_rel = u_w + current_at(q.p_g(2)) - v_body;
+
+    if (q.kind == 0) {
+      const T wet_length = (q.s_hi - q.s_lo) * (mem.length / mem.n_elements);
+      const T mass_per_area = rho * mem.area * wet_length;  // rho A dl
+      d->wetted_volume += mem.area * wet_length;
+      // Froude-Krylov + hydrostatic on the lateral surface: the normal part of
+      // rho A dl (du/dt + g e_z)
+      Vector3<T> a_fk = a_w + g * e_z;
+      a_fk -= axis.dot(a_fk) * axis;
+      internal::AddForce<T>(r, mass_per_area * a_fk, &f_fk);
+
+      // added mass along the section axes, on the relative acceleration; the
+      // body-acceleration part is linear in dv/dt, domega/dt and goes to the
+      // left-hand side; the centripetal part stays here
+      const Vector3<T> e1 = rot * mem.e1_b;
+      const Vector3<T> e2 = rot * mem.e2_b;
+      const T ca1 = params_.ca[q.member][0], ca2 = params_.ca[q.member][1];
+      const Matrix3<T> m_el =
+          mass_per_area * (ca1 * e1 * e1.transpose() + ca2 * e2 * e2.transpose());
+      internal::AddForce<T>(r, m_el * (a_w - centripetal), &f_in);
+      internal::AddAddedMass<T>(r, m_el, added_mass_g);
+
+      // drag on the normal relative velocity
+      const T u1 = u_rel.dot(e1), u2 = u_rel.dot(e2);
+      const T speed = sqrt(u1 * u1 + u2 * u2 + eps2);
+      const T half_rho_dl = 0.5 * rho * wet_length;
+      const Vector3<T> f_drag =
+          half_rho_dl * speed *
+          (params_.cd[q.member][0] * mem.drag_width[0] * u1 * e1 +
+           params_.cd[q.member][1] * mem.drag_width[1] * u2 * e2);
+      internal::AddForce<T>(r, f_drag, &f_dr);
+    } else {
+      // a submerged end face: pressure on the area, and the axial
+      // coefficients; the outward normal is -axis at end A, +axis at end B
+      const T p_d = internal::Lift<T>(
+          k.dynamic_pressure, k.d_dynamic_pressure, dp);
+      const T pressure = -rho * g * q.p_g(2) + p_d;
+      const double sign = q.kind == 1 ? 1.0 : -1.0;
+      internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
+      const T end_ca = params_.end_ca[q.member];
+      if (Value(end_ca) != 0.0) {
+        const Matrix3<T> m_end =
+            (rho * mem.end_volume) * end_ca * axis * axis.transpose();
+        internal::AddForce<T>(r, m_end * (a_w - centripetal), &f_in);
+        internal::AddAddedMass<T>(r, m_end, added_mass_g);
+      }
+      const T end_cd = params_.end_cd[q.member];
+      if (Value(end_cd) != 0.0) {
+        const T u_ax = u_rel.dot(axis);
+        const T speed = sqrt(u_ax * u_ax + eps2);
+        internal::AddForce<T>(
+            r, (0.5 * rho * mem.area) * end_cd * speed * u_ax * axis, &f_dr);
+      }
+    }
+  }
+
+  // weight
+  d->loads[kGravity](2) = T(-m.mass * g);
+
+  // tendons: tension along the fairlead-to-anchor line, never negative
+  const size_t n_tendons = m.tendons.size();
+  d->tendon_tension.resize(n_tendons);
+  d->tendon_slack.resize(n_tendons);
+  for (size_t i = 0; i < n_tendons; ++i) {
+    const TendonModel& td = m.tendons[i];
+    const Vector3<T> r = rot * td.fairlead_b;
+    const Vector3<T> to_anchor = td.anchor_g - (x + r);
+    const T length = to_anchor.norm();
+    T tension = td.pretension + td.stiffness * (length - td.rest_length);
+    const bool slack = Value(tension) < 0.0;
+    if (slack) tension = T(0.0);
+    d->tendon_tension[i] = tension;
+    d->tendon_slack[i] = slack;
+    internal::AddForce<T>(r, (tension / length) * to_anchor,
+                          &d->loads[kTendon]);
+  }
+
+  // linear stiffness on the displacement from rest, damping on (v, omega_g)
+  Vector6<T> xi;
+  xi.template head<3>() = x - m.cog_g;
+  xi.template tail<3>() = angles;
+  d->loads[kStiffness] = -(m.stiffness * xi);
+  Vector6<T> nu;
+  nu.template head<3>() = v;
+  nu.template tail<3>() = omega_g;
+  Vector6<T> nu_abs_nu;
+  for (int i = 0; i < 6; ++i) nu_abs_nu(i) = abs(nu(i)) * nu(i);
+  d->loads[kDamping] =
+      -(params_.linear_damping * nu) - params_.quadratic_damping * nu_abs_nu;
+  d->loads[kConstant] = m.constant_force.cast<T>();
+}
+
+template <typename T>
+Vector6<T> Dynamics<T>::ExternalLoads(double t, const State<T>& y) {
+  Details<T> d;
+  Matrix6<T> a;
+  ComputeLoads(t, y, &d, &a);
+  Vector6<T> total = Vector6<T>::Zero();
+  for (const auto& l : d.loads) total += l;
+  return total;
+}
+
+template <typename T>
+void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
+                           Details<T>* details) {
+  thread_local Details<T> scratch;
+  Details<T>& d = details != nullptr ? *details : scratch;
+  Matrix6<T> a_g;
+  ComputeLoads(t, y, &d, &a_g);
+
+  Vector6<T> total = Vector6<T>::Zero();
+  for (const auto& l : d.loads) total += l;
+
+  const Vector3<T> v = y.template segment<3>(kVel);
+  const Vector3<T> angles = y.template segment<3>(kAngle);
+  const Vector3<T> omega_b = y.template segment<3>(kOmega);
+  const Matrix3<T> rot = RotationMatrix<T>(angles);
+  const Matrix3<T> rot_t = rot.transpose();
+
+  // the 6x6 system on (dv/dt in g, domega/dt in b), THEORY.md sect. 2
+  Matrix6<T> added;
+  added.template block<3, 3>(0, 0) = a_g.template block<3, 3>(0, 0);
+  added.template block<3, 3>(0, 3) = a_g.template block<3, 3>(0, 3) * rot;
+  added.template block<3, 3>(3, 0) = rot_t * a_g.template block<3, 3>(3, 0);
+  added.template block<3, 3>(3, 3) =
+      rot_t * a_g.template block<3, 3>(3, 3) * rot;
+  Matrix6<T> lhs = added;
+  for (int i = 0; i < 3; ++i) lhs(i, i) += model_.mass;
+  lhs.template block<3, 3>(3, 3) += model_.inertia_b;
+
+  const Vector3<T> i_omega = model_.inertia_b * omega_b;
+  Vector6<T> rhs;
+  rhs.template head<3>() = total.template head<3>();
+  rhs.template tail<3>() =
+      rot_t * total.template tail<3>() - omega_b.cross(i_omega);
+  const Vector6<T> acc = lhs.partialPivLu().solve(rhs);
+
+  ydot->template segment<3>(kPos) = v;
+  ydot->template segment<3>(kVel) = acc.template head<3>();
+  ydot->template segment<3>(kAngle) = EulerRates<T>(angles, omega_b);
+  ydot->template segment<3>(kOmega) = acc.template tail<3>();
+
+  if (details != nullptr) {
+    Vector6<T> acc_g;
+    acc_g.template head<3>() = acc.template head<3>();
+    acc_g.template tail<3>() = rot * acc.template tail<3>();
+    d.loads[kInertia] -= a_g * acc_g;
+    d.added_mass = added;
+    d.acceleration = acc;
+  }
+}
+
+template <typename T>
+Simulator<T>::Simulator(const Model& model, const Parameters<T>& params)
+    : model_(model), dynamics_(model, params) {}
+
+namespace internal {
+inline std::string FormatNumber(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+}  // namespace internal
+
+template <typename T>
+void Simulator<T>::CheckState(double t, const State<T>& y,
+                              const State<T>& ydot) const {
+  static const char* kDof[6] = {"surge", "sway", "heave",
+                                "roll",  "pitch", "yaw"};
+  const DivergenceLimits& lim = model_.limits;
+  const double dt = model_.time_step;
+  std::string what;
+  for (int i = 0; i < 12 && what.empty(); ++i) {
+    if (!std::isfinite(Value(y(i))) || !std::isfinite(Value(ydot(i)))) {
+      static const char* kNames[12] = {
+          "surge",      "sway",      "heave",     "surge velocity",
+          "sway velocity", "heave velocity", "roll", "pitch", "yaw",
+          "roll rate",  "pitch rate", "yaw rate"};
+      what = std::string(kNames[i]) + " is not finite (" +
+             internal::FormatNumber(Value(y(i))) + ")";
+    }
+  }
+  for (int i = 0; i < 3 && what.empty(); ++i) {
+    const double dx = Value(y(kPos + i)) - model_.cog_g(i);
+    if (std::abs(dx) > lim.max_translation) {
+      what = std::string(kDof[i]) + " = " + internal::FormatNumber(dx) +
+             " m exceeds the limit " +
+             internal::FormatNumber(lim.max_translation) +
+             " m (simulation.max_translation)";
+    }
+  }
+  for (int i = 0; i < 2 && what.empty(); ++i) {
+    const double a = Value(y(kAngle + i));
+    if (std::abs(a) > lim.max_angle) {
+      what = std::string(kDof[3 + i]) + " = " +
+             internal::FormatNumber(a * 180.0 / M_PI) +
+             " deg exceeds the limit " +
+             internal::FormatNumber(lim.max_angle * 180.0 / M_PI) +
+             " deg (simulation.max_angle_deg)";
+    }
+  }
+  for (int i = 0; i < 3 && what.empty(); ++i) {
+    const double s = Value(y(kVel + i));
+    if (std::abs(s) > lim.max_speed) {
+      what = std::string(kDof[i]) + " velocity = " +
+             internal::FormatNumber(s) + " m/s exceeds " +
+             internal::FormatNumber(lim.max_speed) + " m/s";
+    }
+    const double w = Value(y(kOmega + i));
+    if (what.empty() && std::abs(w) > lim.max_angular_rate) {
+      what = std::string(kDof[3 + i]) + " rate = " +
+             internal::FormatNumber(w * 180.0 / M_PI) + " deg/s exceeds " +
+             internal::FormatNumber(lim.max_angular_rate * 180.0 / M_PI) +
+             " deg/s";
+    }
+  }
+  if (what.empty()) return;
+  std::ostringstream msg;
+  msg << "simulation diverged at t = " << internal::FormatNumber(t)
+      << " s: " << what
+      << ". Likely causes: the time step (simulation.time_step = "
+      << internal::FormatNumber(dt)
+      << " s) is too large for the fastest dynamics of the model (try "
+      << internal::FormatNumber(dt / 2)
+      << " s or smaller), or unstable coefficients (negative or huge "
+         "damping or stiffness, coefficients far from physical values, a "
+         "tendon going slack)";
+  throw DivergenceError(msg.str(), t);
+}
+
+template <typename T>
+void Simulator<T>::Run(
+    const std::function<void(const StepRecord<T>&)>& observer,
+    const std::function<void(double)>& progress, int progress_every) {
+  const double dt = model_.time_step;
+  const int n = model_.n_steps;
+  State<T> y = dynamics_.InitialState();
+  State<T> k1, k2, k3, k4;
+  StepRecord<T> rec;
+  std::vector<Eigen::Vector2d> cg_xy = {model_.cog_g.head<2>()};
+  std::vector<SurfaceSample> eta;
+  for (int step = 0; step <= n; ++step) {
+    const double t = step * dt;
+    const bool output = observer && (step % model_.output_every == 0);
+    dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
+    CheckState(t, y, k1);
+    if (output) {
+      rec.time = t;
+      rec.state = y;
+      model_.waves->Elevation(t, cg_xy, false, &eta);
+      rec.wave_elevation = eta[0].height;
+      if (!model_.probes.empty()) {
+        model_.waves->Elevation(t, model_.probes, false, &eta);
+        rec.probe_elevation.resize(eta.size());
+        for (size_t i = 0; i < eta.size(); ++i) {
+          rec.probe_elevation[i] = eta[i].height;
+        }
+      }
+      observer(rec);
+    }
+    if (step == n) break;
+    dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k1, &k2, nullptr);
+    dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k2, &k3, nullptr);
+    dynamics_.Evaluate(t + dt, y + dt * k3, &k4, nullptr);
+    y += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {
+      progress(t + dt);
+    }
+  }
+}
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_CORE_DYNAMICS_INL_H_

@@ -1,0 +1,13 @@
+// Explicit instantiation of the physics core for double.
+
+#include "core/dynamics-inl.h"
+
+namespace hydrofit {
+
+template class Dynamics<double>;
+template class Simulator<double>;
+template Vector3<double> EulerRates(const Vector3<double>&,
+                                    const Vector3<double>&);
+template Matrix3<double> RotationMatrix(const Vector3<double>&);
+
+}  // namespace hydrofit

@@ -1,0 +1,12 @@
+// Explicit instantiation of the physics core for the Jet scalar.
+
+#include "core/dynamics-inl.h"
+
+namespace hydrofit {
+
+template class Dynamics<Jet>;
+template class Simulator<Jet>;
+template Vector3<Jet> EulerRates(const Vector3<Jet>&, const Vector3<Jet>&);
+template Matrix3<Jet> RotationMatrix(const Vector3<Jet>&);
+
+}  // namespace hydrofit

@@ -1,0 +1,339 @@
+// BuildModel: from a CaseConfig to the immutable Model, with the checks that
+// need the physics.
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <sstream>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
+
+namespace hydrofit {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Number formatting for messages.
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+[[noreturn]] void Fail(const CaseConfig& c, int line, const std::string& key,
+                       const std::string& message) {
+  std::string where = c.source_file.empty() ? "<case>" : c.source_file;
+  if (line > 0) where += ":" + std::to_string(line);
+  throw InputError(where + ": " + key + ": " + message);
+}
+
+std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
+  const WavesConfig& w = c.waves;
+  const double h = c.environment.water_depth;
+  const double g = c.environment.gravity;
+  std::vector<WaveComponent> out;
+  auto add = [&](double height, double period, double phase, double heading) {
+    WaveComponent wc;
+    wc.amplitude = 0.5 * height;
+    wc.omega = 2.0 * kPi / period;
+    wc.k = WaveNumber(wc.omega, h, g);
+    wc.phase = phase;
+    wc.heading = heading;
+    out.push_back(wc);
+  };
+  switch (w.type) {
+    case WaveType::kNone:
+      break;
+    case WaveType::kRegular:
+      add(w.height, w.period, w.phase_rad, w.heading_rad);
+      break;
+    case WaveType::kBichromatic:
+    case WaveType::kComponents:
+      for (const WaveComponentConfig& wc : w.components) {
+        add(wc.height, wc.period, wc.phase_rad,
+            wc.heading_rad.value_or(w.heading_rad));
+      }
+      break;
+    case WaveType::kIrregular: {
+      IrregularSeaOptions o;
+      o.spectrum.type = w.spectrum;
+      o.spectrum.hs = w.hs;
+      o.spectrum.tp = w.tp;
+      o.spectrum.gamma = w.gamma;
+      o.n_components = w.n_components;
+      o.omega_min = w.omega_min;
+      o.omega_max = w.omega_max;
+      o.seed = w.seed;
+      o.heading = w.heading_rad;
+      out = DiscretiseSpectrum(o, h, g, &model->irregular_info);
+      model->irregular_sea = true;
+      break;
+    }
+  }
+  return out;
+}
+
+// A copy of the model in calm water (no waves, no current).
+Model CalmCopy(const Model& model) {
+  Model calm = model;
+  calm.waves = std::make_shared<LinearWaveField>(
+      std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
+  calm.config.current.speed = 0.0;
+  return calm;
+}
+
+}  // namespace
+
+const char* LoadKindName(int kind) {
+  static const char* kNames[kNumLoadKinds] = {
+      "fk", "inertia", "drag", "tendon", "damping", "stiffness", "constant",
+      "gravity"};
+  return kNames[kind];
+}
+
+Vector6d StaticImbalance(const Model& model) {
+  const Model calm = CalmCopy(model);
+  Parameters<double> p = Parameters<double>::FromModel(calm);
+  p.initial_displacement.setZero();
+  p.initial_velocity.setZero();
+  Dynamics<double> dyn(calm, p);
+  return dyn.ExternalLoads(0.0, dyn.InitialState());
+}
+
+Model BuildModel(const CaseConfig& c) {
+  Model m;
+  m.config = c;
+  m.sea.depth = c.environment.water_depth;
+  m.sea.density = c.environment.water_density;
+  m.sea.gravity = c.environment.gravity;
+  if (!(m.sea.depth > 0.0)) {
+    Fail(c, 0, "environment.water_depth",
+         "must be positive; got " + Num(m.sea.depth) + ", expected a depth > 0 [m]");
+  }
+
+  // sea
+  std::vector<WaveComponent> components = BuildWaves(c, &m);
+  m.ramp_time = c.simulation.ramp_time;
+  m.waves = std::make_shared<LinearWaveField>(components, m.sea,
+                                              c.waves.stretching, m.ramp_time);
+  m.current_profile = c.current.profile;
+  m.current_exponent = c.current.exponent;
+
+  // body
+  m.mass = c.platform.mass;
+  m.cog_g = c.platform.cog;
+  if (c.platform.inertia) {
+    m.inertia_b = *c.platform.inertia;
+  } else if (c.platform.radii_of_gyration) {
+    const Eigen::Vector3d& r = *c.platform.radii_of_gyration;
+    m.inertia_b = (m.mass * r.cwiseProduct(r)).asDiagonal();
+  } else {
+    Fail(c, 0, "platform",
+         "missing the inertia; expected radii_of_gyration [m] or inertia "
+         "[kg m^2]");
+  }
+
+  // members
+  if (c.members.empty()) {
+    Fail(c, 0, "members", "no members; expected at least one member");
+  }
+  for (size_t i = 0; i < c.members.size(); ++i) {
+    const MemberConfig& mc = c.members[i];
+    const std::string key = "members[" + std::to_string(i) + "] ('" +
+                            mc.name + "')";
+    MemberModel mm;
+    mm.name = mc.name;
+    mm.group = mc.group;
+    auto it = std::find(m.groups.begin(), m.groups.end(), mc.group);
+    mm.group_index = static_cast<int>(it - m.groups.begin());
+    if (it == m.groups.end()) m.groups.push_back(mc.group);
+
+    const Eigen::Vector3d ab = mc.end_b - mc.end_a;
+    mm.length = ab.norm();
+    if (!(mm.length > 0.0)) {
+      Fail(c, mc.line, key, "end_a and end_b coincide; expected two distinct "
+           "end points [m]");
+    }
+    if (mc.end_a.z() > 0.0 && mc.end_b.z() > 0.0) {
+      Fail(c, mc.line, key,
+           "entirely above the still-water level (end_a z = " +
+               Num(mc.end_a.z()) + " m, end_b z = " + Num(mc.end_b.z()) +
+               " m); expected a member at least partly submerged at rest "
+               "(z < 0 at one end at least)");
+    }
+    mm.axis_b = ab / mm.length;
+    Eigen::Vector3d up;
+    if (mc.up) {
+      up = *mc.up;
+    } else {
+      up = std::abs(mm.axis_b.z()) > 0.999 ? Eigen::Vector3d::UnitX()
+                                           : Eigen::Vector3d::UnitZ();
+    }
+    Eigen::Vector3d z_l = up - up.dot(mm.axis_b) * mm.axis_b;
+    if (!(z_l.norm() > 1e-6 * up.norm())) {
+      Fail(c, mc.line, key + ".up",
+           "parallel to the member axis; expected a vector not parallel to "
+           "end_b - end_a");
+    }
+    z_l.normalize();
+    mm.e2_b = z_l;
+    mm.e1_b = z_l.cross(mm.axis_b);
+    if (mc.section == SectionType::kCircular) {
+      mm.area = 0.25 * kPi * mc.diameter * mc.diameter;
+      mm.drag_width = {mc.diameter, mc.diameter};
+    } else {
+      mm.area = mc.width * mc.height;
+      mm.drag_width = {mc.height, mc.width};
+    }
+    const double r_eq = std::sqrt(mm.area / kPi);
+    mm.end_volume = 2.0 / 3.0 * kPi * r_eq * r_eq * r_eq;
+    mm.end_loads = mc.end_loads;
+    mm.n_elements = mc.elements > 0
+                        ? mc.elements
+                        : std::max(1, static_cast<int>(std::ceil(
+                                          mm.length / mc.element_length - 1e-9)));
+    mm.first_node = static_cast<int>(m.nodes_b.size());
+    const Eigen::Vector3d a_b = mc.end_a - m.cog_g;
+    mm.p_a_b = a_b;
+    mm.p_b_b = mc.end_b - m.cog_g;
+    for (int k = 0; k <= mm.n_elements; ++k) {
+      m.nodes_b.push_back(a_b + (static_cast<double>(k) / mm.n_elements) * ab);
+    }
+    m.members.push_back(mm);
+  }
+
+  // tendons
+  int n_auto = 0;
+  for (size_t i = 0; i < c.tendons.size(); ++i) {
+    const TendonConfig& tc = c.tendons[i];
+    const std::string key = "tendons[" + std::to_string(i) + "] ('" + tc.name + "')";
+    TendonModel t;
+    t.name = tc.name;
+    t.fairlead_b = tc.fairlead - m.cog_g;
+    t.anchor_g = tc.anchor;
+    t.rest_length = (tc.fairlead - tc.anchor).norm();
+    if (!(t.rest_length > 0.0)) {
+      Fail(c, tc.line, key, "fairlead and anchor coincide; expected a tendon "
+           "of positive length [m]");
+    }
+    if (tc.stiffness) {
+      t.stiffness = *tc.stiffness;
+    } else if (tc.ea) {
+      t.stiffness = *tc.ea / t.rest_length;
+    } else {
+      Fail(c, tc.line, key, "missing the axial stiffness; expected stiffness "
+           "[N/m] or ea [N]");
+    }
+    t.pretension = tc.pretension;
+    if (tc.pretension_auto) ++n_auto;
+    m.tendons.push_back(t);
+  }
+  m.pretension_auto = n_auto > 0;
+
+  m.stiffness = c.restoring.stiffness;
+  m.constant_force = c.restoring.constant_force;
+
+  // time stepping
+  const SimulationConfig& s = c.simulation;
+  m.time_step = s.time_step;
+  m.duration = s.duration;
+  if (!(s.time_step > 0.0) || !(s.duration > 0.0)) {
+    Fail(c, 0, "simulation", "duration and time_step must be positive; got "
+         "duration " + Num(s.duration) + " s, time_step " + Num(s.time_step) +
+         " s");
+  }
+  m.n_steps = static_cast<int>(std::ceil(s.duration / s.time_step - 1e-9));
+  m.output_every =
+      s.output_step > 0.0
+          ? std::max(1, static_cast<int>(std::lround(s.output_step / s.time_step)))
+          : 1;
+  const double omega_max = m.waves->MaxOmega();
+  if (omega_max > 0.0) {
+    // RK4 needs ~10 steps per period of the fastest forcing for a phase and
+    // amplitude error of the order of 1e-3 per cycle.
+    const double t_min = 2.0 * kPi / omega_max;
+    if (s.time_step > t_min / 10.0) {
+      Fail(c, 0, "simulation.time_step",
+           "too large for the shortest wave period in the sea; got " +
+               Num(s.time_step) + " s, expected at most T_min / 10 = " +
+               Num(t_min / 10.0) + " s (T_min = " + Num(t_min) +
+               " s). Reduce time_step, or lower waves.omega_max for an "
+               "irregular sea");
+    }
+  }
+  if (m.irregular_sea && m.irregular_info.repetition_period < s.duration) {
+    m.warnings.push_back(
+        "waves: the band width " + Num(m.irregular_info.delta_omega) +
+        " rad/s gives a nominal repetition period of " +
+        Num(m.irregular_info.repetition_period) + " s, shorter than the " +
+        Num(s.duration) + " s simulated; the random frequency offsets inside "
+        "the bands break an exact repeat, but more components "
+        "(waves.n_components) make the record truly non-repeating");
+  }
+  m.probes = s.probes;
+  m.limits.max_translation =
+      s.max_translation > 0.0 ? s.max_translation : m.sea.depth;
+  m.limits.max_angle = s.max_angle_rad;
+
+  // pretension "auto": the tendons share the vertical imbalance at rest
+  if (m.pretension_auto) {
+    for (TendonModel& t : m.tendons) t.pretension = 0.0;
+    const Vector6d f = StaticImbalance(m);
+    if (!(f(2) > 0.0)) {
+      Fail(c, c.tendons.front().line, "tendons[*].pretension",
+           "'auto' needs buoyancy above weight at rest; got a net vertical "
+           "force of " + Num(f(2)) + " N without tendons, expected > 0 (the "
+           "platform would sink onto slack tendons)");
+    }
+    double vertical = 0.0;  // sum of the tendons' vertical unit components
+    for (const TendonModel& t : m.tendons) {
+      vertical += (t.fairlead_b + m.cog_g - t.anchor_g).z() / t.rest_length;
+    }
+    for (TendonModel& t : m.tendons) t.pretension = f(2) / vertical;
+  }
+
+  // the time step against the model's own fastest dynamics: RK4 is unstable
+  // for w dt > 2.83 (dt > 0.45 T) and loses accuracy well before
+  m.natural_periods = ComputeNaturalPeriods(m);
+  double t_fast = 0.0;
+  std::string which;
+  static const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    const double t_i = m.natural_periods.uncoupled(i);
+    if (t_i > 0.0 && (t_fast == 0.0 || t_i < t_fast)) {
+      t_fast = t_i;
+      which = std::string(kDof[i]) + " natural period";
+    }
+  }
+  for (double t_i : m.natural_periods.coupled) {
+    if (t_i > 0.0 && t_i < t_fast) {
+      t_fast = t_i;
+      which = "shortest coupled natural period";
+    }
+  }
+  if (t_fast > 0.0) {
+    if (s.time_step > t_fast / 4.0) {
+      Fail(c, 0, "simulation.time_step",
+           "too large for the model's " + which + " of " + Num(t_fast) +
+               " s (RK4 is unstable above 0.45 T and inaccurate well before); "
+               "got " + Num(s.time_step) + " s, expected at most T / 4 = " +
+               Num(t_fast / 4.0) + " s, better T / 20 = " +
+               Num(t_fast / 20.0) + " s");
+    } else if (s.time_step > t_fast / 10.0) {
+      m.warnings.push_back(
+          "simulation.time_step = " + Num(s.time_step) + " s is more than a "
+          "tenth of the " + which + " (" + Num(t_fast) + " s): RK4 damps and "
+          "shifts that mode noticeably; T / 20 = " + Num(t_fast / 20.0) +
+          " s is safer");
+    }
+  }
+  return m;
+}
+
+}  // namespace hydrofit

@@ -1,0 +1,65 @@
+// Linearised natural periods of a model at rest in still water.
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
+
+namespace hydrofit {
+
+NaturalPeriods ComputeNaturalPeriods(const Model& model) {
+  // calm water, at rest
+  Model calm = model;
+  calm.waves = std::make_shared<LinearWaveField>(
+      std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
+  Parameters<double> p = Parameters<double>::FromModel(calm);
+  p.current_speed = 0.0;
+  p.initial_displacement.setZero();
+  p.initial_velocity.setZero();
+  Dynamics<double> dyn(calm, p);
+  const State<double> rest = dyn.InitialState();
+
+  NaturalPeriods out;
+  State<double> ydot;
+  Details<double> d;
+  dyn.Evaluate(0.0, rest, &ydot, &d);
+  out.mass = d.added_mass;
+  for (int i = 0; i < 3; ++i) out.mass(i, i) += model.mass;
+  out.mass.block<3, 3>(3, 3) += model.inertia_b;
+
+  for (int j = 0; j < 6; ++j) {
+    const double step = j < 3 ? 1e-3 : 1e-5;
+    State<double> plus = rest, minus = rest;
+    const int index = j < 3 ? kPos + j : kAngle + (j - 3);
+    plus(index) += step;
+    minus(index) -= step;
+    out.stiffness.col(j) =
+        -(dyn.ExternalLoads(0.0, plus) - dyn.ExternalLoads(0.0, minus)) /
+        (2.0 * step);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double k = out.stiffness(i, i);
+    out.uncoupled(i) =
+        k > 0.0 ? 2.0 * 3.14159265358979323846 * std::sqrt(out.mass(i, i) / k)
+                : 0.0;
+  }
+  Eigen::EigenSolver<Matrix6d> es(out.mass.inverse() * out.stiffness);
+  for (int i = 0; i < 6; ++i) {
+    const std::complex<double> lambda = es.eigenvalues()(i);
+    if (lambda.real() > 0.0 &&
+        std::abs(lambda.imag()) < 1e-6 * std::abs(lambda.real())) {
+      out.coupled.push_back(2.0 * 3.14159265358979323846 /
+                            std::sqrt(lambda.real()));
+    }
+  }
+  std::sort(out.coupled.rbegin(), out.coupled.rend());
+  return out;
+}
+
+}  // namespace hydrofit

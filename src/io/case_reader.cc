@@ -1,0 +1,1648 @@
+// Reading a case file.
+//
+// The file and its chain of bases are loaded into a small tree that remembers
+// for every value the file and the line it came from; the bases are merged
+// into it (maps key by key, lists and scalars whole); then the tree is read
+// section by section into a CaseConfig. Every user mistake throws InputError
+//   <file>:<line>: <key.path>: <what is wrong>; got <value>, expected <...>
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "hydrofit/case_config.h"
+#include "hydrofit/case_io.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/waves.h"
+#include "io/case_format.h"
+
+namespace hydrofit {
+
+std::string WaveTypeName(WaveType t) {
+  switch (t) {
+    case WaveType::kNone:
+      return "none";
+    case WaveType::kRegular:
+      return "regular";
+    case WaveType::kBichromatic:
+      return "bichromatic";
+    case WaveType::kComponents:
+      return "components";
+    case WaveType::kIrregular:
+      return "irregular";
+  }
+  return "none";
+}
+
+bool ParseWaveType(const std::string& name, WaveType* t) {
+  for (WaveType v :
+       {WaveType::kNone, WaveType::kRegular, WaveType::kBichromatic,
+        WaveType::kComponents, WaveType::kIrregular}) {
+    if (name == WaveTypeName(v)) {
+      *t = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using io_internal::DegreesToRadians;
+
+// ---------------------------------------------------------------------------
+// The tree.
+
+struct Node;
+using NodePtr = std::shared_ptr<const Node>;
+
+struct Entry {
+  std::string key;
+  int key_line = 0;  // 1-based, in value->file
+  NodePtr value;
+};
+
+struct Node {
+  enum class Kind { kNull, kScalar, kList, kMap };
+  Kind kind = Kind::kNull;
+  std::string text;            // kScalar
+  bool plain = true;           // kScalar written without quotes or tag
+  std::vector<NodePtr> items;  // kList
+  std::vector<Entry> entries;  // kMap, in file order
+  std::string file;            // where this value was written
+  int line = 1;                // 1-based, where the value starts
+  // The line of the key that holds the value (its own line for list items
+  // and the top level): where messages about a whole map or list point.
+  int key_line = 1;
+
+  const Entry* Find(const std::string& key) const {
+    for (const Entry& e : entries) {
+      if (e.key == key) return &e;
+    }
+    return nullptr;
+  }
+};
+
+using Kind = Node::Kind;
+
+// ---------------------------------------------------------------------------
+// Messages.
+
+[[noreturn]] void Fail(const std::string& file, int line,
+                       const std::string& path, const std::string& what) {
+  std::string message = file + ":" + std::to_string(line) + ": ";
+  if (!path.empty()) message += path + ": ";
+  throw InputError(message + what);
+}
+
+// A scalar's message points to the scalar, a map's or list's to its key.
+[[noreturn]] void Fail(const Node& node, const std::string& path,
+                       const std::string& what) {
+  const bool container =
+      node.kind == Node::Kind::kMap || node.kind == Node::Kind::kList;
+  Fail(node.file, container ? node.key_line : node.line, path, what);
+}
+
+std::string Child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string Index(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string Join(const std::vector<std::string>& words) {
+  std::string out;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i) out += ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The candidate the user most likely meant, or "" when none is close.
+std::string Suggest(const std::string& word,
+                    const std::vector<std::string>& candidates) {
+  const std::string w = Lower(word);
+  // An angle given without its unit suffix, or in radians.
+  for (const std::string& c : candidates) {
+    if (c == w + "_deg") return c;
+    if (w.size() > 4 && w.compare(w.size() - 4, 4, "_rad") == 0 &&
+        c == w.substr(0, w.size() - 4) + "_deg") {
+      return c;
+    }
+  }
+  // A key cut short: ramp for ramp_time.
+  if (w.size() >= 3) {
+    for (const std::string& c : candidates) {
+      if (c.size() > w.size() && c.compare(0, w.size(), w) == 0 &&
+          c[w.size()] == '_') {
+        return c;
+      }
+    }
+  }
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const std::string& c : candidates) {
+    const size_t d = EditDistance(w, Lower(c));
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  if (best_distance <= 2 && 2 * best_distance <= w.size()) return best;
+  return "";
+}
+
+std::string DidYouMean(const std::string& word,
+                       const std::vector<std::string>& candidates) {
+  const std::string s = Suggest(word, candidates);
+  if (s.empty()) return "";
+  std::string hint = "; did you mean '" + s + "'?";
+  if (s.size() > 4 && s.compare(s.size() - 4, 4, "_deg") == 0) {
+    hint += " (angles are given in degrees)";
+  }
+  return hint;
+}
+
+std::string Truncate(const std::string& s, size_t n) {
+  return s.size() <= n ? s : s.substr(0, n) + "...";
+}
+
+// A plain scalar shown without quotes: numbers (also malformed ones) and
+// booleans. Everything else is shown in quotes so that it reads as a string.
+bool ShowsBare(const Node& n) {
+  if (!n.plain || n.text.empty()) return false;
+  if (n.text.find_first_of(" \t") != std::string::npos) return false;
+  const char c = n.text[0];
+  if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' ||
+      c == '.') {
+    return true;
+  }
+  const std::string l = Lower(n.text);
+  return l == "true" || l == "false" || l == "nan" || l == "inf" ||
+         l == "infinity";
+}
+
+// YAML-like inline text of a value.
+std::string Inline(const Node& n) {
+  switch (n.kind) {
+    case Kind::kNull:
+      return "~";
+    case Kind::kScalar:
+      return ShowsBare(n) ? Truncate(n.text, 40)
+                          : "'" + Truncate(n.text, 40) + "'";
+    case Kind::kList: {
+      std::string s = "[";
+      for (size_t i = 0; i < n.items.size(); ++i) {
+        if (i) s += ", ";
+        s += Inline(*n.items[i]);
+      }
+      return s + "]";
+    }
+    case Kind::kMap: {
+      std::string s = "{";
+      for (size_t i = 0; i < n.entries.size(); ++i) {
+        if (i) s += ", ";
+        s += n.entries[i].key + ": " + Inline(*n.entries[i].value);
+      }
+      return s + "}";
+    }
+  }
+  return "";
+}
+
+// How a value is shown after "got".
+std::string Describe(const Node& n) {
+  switch (n.kind) {
+    case Kind::kNull:
+      return "an empty value";
+    case Kind::kScalar:
+      if (n.text.empty()) return "an empty string";
+      return Inline(n);
+    case Kind::kList: {
+      if (n.items.empty()) return "an empty list";
+      const std::string s = Inline(n);
+      if (s.size() <= 80) return s;
+      return "a list of " + std::to_string(n.items.size()) + " items";
+    }
+    case Kind::kMap: {
+      std::vector<std::string> keys;
+      for (const Entry& e : n.entries) keys.push_back(e.key);
+      if (keys.empty()) return "an empty map";
+      return "a map with keys " + Truncate(Join(keys), 80);
+    }
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------
+// Loading YAML into the tree.
+
+// `key_line`: the line of the key holding `y`, or 0 for list items and the
+// top level; `fallback_line` for values without a mark.
+NodePtr Convert(const YAML::Node& y, const std::string& file, int fallback_line,
+                int key_line, const std::string& path, int depth = 0) {
+  auto n = std::make_shared<Node>();
+  n->file = file;
+  const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
+  n->key_line = key_line > 0 ? key_line : mark_line;
+  // No case nests deeper than a few levels; this also stops an alias that
+  // refers to itself (&a [*a]).
+  constexpr int kMaxDepth = 32;
+  if (depth > kMaxDepth) {
+    Fail(file, mark_line, path,
+         "nested too deeply; got more than " + std::to_string(kMaxDepth) +
+             " levels of lists and maps (a recursive alias?), expected a "
+             "case file");
+  }
+  switch (y.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      // yaml-cpp marks an empty value at the token after it; the key's line
+      // is the useful one.
+      n->kind = Kind::kNull;
+      n->line = fallback_line;
+      break;
+    case YAML::NodeType::Scalar:
+      n->kind = Kind::kScalar;
+      n->text = y.Scalar();
+      n->plain = y.Tag() == "?";
+      n->line = mark_line;
+      break;
+    case YAML::NodeType::Sequence: {
+      n->kind = Kind::kList;
+      n->line = mark_line;
+      size_t i = 0;
+      for (const YAML::Node& item : y) {
+        n->items.push_back(
+            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1));
+      }
+      break;
+    }
+    case YAML::NodeType::Map: {
+      n->kind = Kind::kMap;
+      n->line = mark_line;
+      for (auto it = y.begin(); it != y.end(); ++it) {
+        // Copies: it-> yields a proxy that dies with the expression.
+        const YAML::Node key = it->first;
+        const YAML::Node value = it->second;
+        const int entry_line =
+            key.Mark().line >= 0 ? key.Mark().line + 1 : mark_line;
+        if (!key.IsScalar()) {
+          Fail(file, entry_line, path,
+               "a key must be a plain name; got a " +
+                   std::string(key.IsSequence() ? "list" : "map") +
+                   " as a key, expected a name such as 'diameter'");
+        }
+        const std::string name = key.Scalar();
+        for (const Entry& e : n->entries) {
+          if (e.key == name) {
+            Fail(file, entry_line, path,
+                 "duplicate key '" + name +
+                     "'; got it again here, expected "
+                     "each key once (first given on line " +
+                     std::to_string(e.key_line) + ")");
+          }
+        }
+        Entry entry;
+        entry.key = name;
+        entry.key_line = entry_line;
+        entry.value = Convert(value, file, entry_line, entry_line,
+                              Child(path, name), depth + 1);
+        n->entries.push_back(std::move(entry));
+      }
+      break;
+    }
+  }
+  return n;
+}
+
+const char kTopLevelKeysHint[] =
+    "name, method, base, environment, platform, members, tendons, waves, "
+    "current, restoring, simulation";
+
+NodePtr LoadDocument(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
+    std::string what = "YAML syntax error: " + e.msg;
+    if (e.mark.column >= 0) {
+      what += " (column " + std::to_string(e.mark.column + 1) + ")";
+    }
+    Fail(file, line, "", what);
+  }
+  if (docs.empty() || docs[0].IsNull()) {
+    Fail(file, 1, "",
+         std::string("the case file is empty; expected a map of case keys (") +
+             kTopLevelKeysHint + ")");
+  }
+  if (docs.size() > 1) {
+    const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 1;
+    Fail(file, line, "",
+         "a second YAML document (after '---'); expected a case file with "
+         "one document");
+  }
+  NodePtr root = Convert(docs[0], file, 1, 0, "");
+  if (root->kind != Kind::kMap) {
+    Fail(*root, "",
+         "wrong type at the top level; got " + Describe(*root) +
+             ", expected a map of case keys (" + kTopLevelKeysHint + ")");
+  }
+  return root;
+}
+
+bool ReadTextFile(const std::string& path, std::string* text,
+                  std::string* error) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    *error = std::strerror(EISDIR);
+    return false;
+  }
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *error = std::strerror(errno != 0 ? errno : ENOENT);
+    return false;
+  }
+  text->clear();
+  char buffer[65536];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
+    text->append(buffer, n);
+  }
+  const bool failed = std::ferror(f) != 0;
+  const int read_errno = errno;
+  std::fclose(f);
+  if (failed) {
+    *error = std::strerror(read_errno != 0 ? read_errno : EIO);
+    return false;
+  }
+  return true;
+}
+
+std::string CannotOpen(const std::string& path, const std::string& reason) {
+  return "cannot open case file '" + path + "': " + reason;
+}
+
+// Identity of a file for cycle detection.
+std::string FileKey(const std::string& file) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(file, ec);
+  if (ec) return file;
+  fs::path canonical = fs::weakly_canonical(absolute, ec);
+  if (ec) return absolute.lexically_normal().string();
+  return canonical.string();
+}
+
+// `over` on top of `base`: maps merged key by key, everything else replaced.
+// An empty value in `over` removes the base's key (to drop, say, the base's
+// waves.height when changing the wave type).
+NodePtr Merge(const NodePtr& base, const NodePtr& over) {
+  if (base->kind != Kind::kMap || over->kind != Kind::kMap) return over;
+  auto out = std::make_shared<Node>();
+  out->kind = Kind::kMap;
+  out->file = over->file;
+  out->line = over->line;
+  out->key_line = over->key_line;
+  for (const Entry& b : base->entries) {
+    const Entry* o = over->Find(b.key);
+    if (o == nullptr) {
+      out->entries.push_back(b);
+    } else if (o->value->kind != Kind::kNull) {
+      Entry merged = *o;
+      merged.value = Merge(b.value, o->value);
+      out->entries.push_back(std::move(merged));
+    }
+  }
+  for (const Entry& o : over->entries) {
+    if (base->Find(o.key) == nullptr) out->entries.push_back(o);
+  }
+  return out;
+}
+
+struct ChainLink {
+  std::string file;  // as shown in messages
+  std::string key;   // FileKey(file)
+};
+
+NodePtr LoadWithBases(const std::string& text, const std::string& file,
+                      std::vector<ChainLink>* chain) {
+  NodePtr root = LoadDocument(text, file);
+  const Entry* base = root->Find("base");
+  if (base == nullptr) return root;
+
+  const Node& v = *base->value;
+  if (v.kind != Kind::kScalar || v.text.empty()) {
+    Fail(v, "base",
+         "wrong type; got " + Describe(v) +
+             ", expected the path of a base case file (relative to the "
+             "directory of " +
+             file + ")");
+  }
+  const fs::path relative(v.text);
+  const std::string base_file =
+      (relative.is_absolute() ? relative
+                              : fs::path(file).parent_path() / relative)
+          .lexically_normal()
+          .string();
+  chain->push_back({file, FileKey(file)});
+  const std::string key = FileKey(base_file);
+  for (const ChainLink& link : *chain) {
+    if (link.key == key) {
+      std::string cycle;
+      for (const ChainLink& l : *chain) cycle += l.file + " -> ";
+      cycle += base_file;
+      Fail(v, "base",
+           "the chain of bases is a cycle (" + cycle + "); got '" + v.text +
+               "', expected a base that does not lead back to this file");
+    }
+  }
+  std::string base_text, error;
+  if (!ReadTextFile(base_file, &base_text, &error)) {
+    Fail(v, "base", CannotOpen(base_file, error));
+  }
+  NodePtr base_root = LoadWithBases(base_text, base_file, chain);
+  chain->pop_back();
+
+  auto own = std::make_shared<Node>(*root);
+  own->entries.erase(
+      std::remove_if(own->entries.begin(), own->entries.end(),
+                     [](const Entry& e) { return e.key == "base"; }),
+      own->entries.end());
+  return Merge(base_root, own);
+}
+
+// ---------------------------------------------------------------------------
+// Scalars.
+
+enum class NumberStatus { kOk, kNotNumber, kNotFinite, kOutOfRange };
+
+NumberStatus ParseNumber(const std::string& s, double* x) {
+  const std::string l = Lower(s);
+  for (const char* special :
+       {".nan", ".inf", "+.inf", "-.inf", "nan", "inf", "+inf", "-inf",
+        "infinity", "+infinity", "-infinity", "+nan", "-nan"}) {
+    if (l == special) return NumberStatus::kNotFinite;
+  }
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end || *begin == '+' ||
+      (*begin == '-' && end - begin > 1 && begin[1] == '+')) {
+    return NumberStatus::kNotNumber;
+  }
+  const auto result = std::from_chars(begin, end, *x);
+  if (result.ec == std::errc::result_out_of_range) {
+    return NumberStatus::kOutOfRange;
+  }
+  if (result.ec != std::errc() || result.ptr != end) {
+    return NumberStatus::kNotNumber;
+  }
+  if (!std::isfinite(*x)) return NumberStatus::kNotFinite;
+  return NumberStatus::kOk;
+}
+
+enum class Bound { kAny, kPositive, kNonNegative };
+
+// What a number stands for: "a diameter", "m", kPositive reads
+// "a diameter > 0 [m]" in messages.
+struct Quantity {
+  const char* noun;
+  const char* unit;
+  Bound bound = Bound::kAny;
+};
+
+std::string UnitSuffix(const char* unit) {
+  return (unit != nullptr && *unit) ? std::string(" [") + unit + "]" : "";
+}
+
+std::string Expectation(const Quantity& q) {
+  std::string s = q.noun;
+  if (q.bound == Bound::kPositive) s += " > 0";
+  if (q.bound == Bound::kNonNegative) s += " >= 0";
+  return s + UnitSuffix(q.unit);
+}
+
+double ReadNumber(const Node& n, const std::string& path, const Quantity& q) {
+  const std::string expected = Expectation(q);
+  const std::string a_number = std::strcmp(q.noun, "a number") == 0
+                                   ? expected
+                                   : "a number (" + expected + ")";
+  if (n.kind != Kind::kScalar) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + a_number);
+  }
+  double x = 0.0;
+  switch (ParseNumber(n.text, &x)) {
+    case NumberStatus::kOk:
+      break;
+    case NumberStatus::kNotNumber:
+      Fail(n, path,
+           "not a number; got " + Describe(n) + ", expected " + a_number);
+    case NumberStatus::kNotFinite:
+      Fail(n, path,
+           "must be a finite number; got " + Describe(n) + ", expected " +
+               expected);
+    case NumberStatus::kOutOfRange:
+      Fail(n, path,
+           "out of the range of a double; got " + Describe(n) + ", expected " +
+               expected);
+  }
+  if (q.bound == Bound::kPositive && !(x > 0.0)) {
+    Fail(n, path,
+         "must be positive; got " + Describe(n) + ", expected " + expected);
+  }
+  if (q.bound == Bound::kNonNegative && x < 0.0) {
+    Fail(n, path,
+         "must not be negative; got " + Describe(n) + ", expected " + expected);
+  }
+  return x;
+}
+
+// An integer in [min, max]; `noun` as in Quantity ("a number of elements").
+long long ReadInteger(const Node& n, const std::string& path, const char* noun,
+                      long long min, long long max) {
+  const std::string expected =
+      std::string(noun) + ", an integer >= " + std::to_string(min);
+  if (n.kind != Kind::kScalar) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  const char* begin = n.text.data();
+  const char* end = begin + n.text.size();
+  if (begin != end && *begin == '+') ++begin;
+  long long value = 0;
+  const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc::result_out_of_range) {
+    Fail(n, path,
+         "too large; got " + Describe(n) + ", expected " + expected +
+             " and <= " + std::to_string(max));
+  }
+  if (result.ec != std::errc() || result.ptr != end || begin == end ||
+      *begin == '+') {
+    double x;
+    if (ParseNumber(n.text, &x) == NumberStatus::kOk) {
+      Fail(n, path,
+           "must be an integer; got " + Describe(n) + ", expected " + expected);
+    }
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  if (value < min) {
+    Fail(n, path, "too small; got " + Describe(n) + ", expected " + expected);
+  }
+  if (value > max) {
+    Fail(n, path,
+         "too large; got " + Describe(n) + ", expected " + expected +
+             " and <= " + std::to_string(max));
+  }
+  return value;
+}
+
+std::uint64_t ReadSeed(const Node& n, const std::string& path) {
+  const std::string expected =
+      "a seed, a non-negative integer < 2^64 (the same seed gives the same "
+      "sea)";
+  if (n.kind != Kind::kScalar) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  const char* begin = n.text.data();
+  const char* end = begin + n.text.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && *begin == '-') {
+    Fail(n, path,
+         "must not be negative; got " + Describe(n) + ", expected " + expected);
+  }
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc::result_out_of_range) {
+    Fail(n, path, "too large; got " + Describe(n) + ", expected " + expected);
+  }
+  if (result.ec != std::errc() || result.ptr != end || begin == end) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  return value;
+}
+
+bool ParseBool(const Node& n, bool* b) {
+  if (n.kind != Kind::kScalar || !n.plain) return false;
+  const std::string l = Lower(n.text);
+  if (l == "true" || l == "yes" || l == "on") {
+    *b = true;
+    return true;
+  }
+  if (l == "false" || l == "no" || l == "off") {
+    *b = false;
+    return true;
+  }
+  return false;
+}
+
+std::string ReadString(const Node& n, const std::string& path, const char* noun,
+                       bool allow_empty) {
+  if (n.kind != Kind::kScalar) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + noun);
+  }
+  if (!allow_empty && n.text.empty()) {
+    Fail(n, path,
+         "must not be empty; got an empty string, expected " +
+             std::string(noun));
+  }
+  return n.text;
+}
+
+// A list of N numbers.
+Eigen::VectorXd ReadVector(const Node& n, const std::string& path, int size,
+                           const char* components, const char* unit) {
+  const std::string expected = "a list of " + std::to_string(size) +
+                               " numbers (" + components + ")" +
+                               UnitSuffix(unit);
+  if (n.kind != Kind::kList || static_cast<int>(n.items.size()) != size) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) {
+    v(i) = ReadNumber(*n.items[i], Index(path, i), {"a number", unit});
+  }
+  return v;
+}
+
+Eigen::Vector3d ReadVector3(const Node& n, const std::string& path,
+                            const char* unit) {
+  return ReadVector(n, path, 3, "x, y, z", unit);
+}
+
+// A rows x cols matrix as a list of rows.
+Eigen::MatrixXd ReadMatrix(const Node& n, const std::string& path, int rows,
+                           int cols, const char* unit) {
+  const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
+  const std::string expected = "a " + shape + " matrix: a list of " +
+                               std::to_string(rows) + " rows, each a list of " +
+                               std::to_string(cols) + " numbers";
+  if (n.kind != Kind::kList || static_cast<int>(n.items.size()) != rows) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (int i = 0; i < rows; ++i) {
+    const Node& row = *n.items[i];
+    const std::string row_path = Index(path, i);
+    if (row.kind != Kind::kList || static_cast<int>(row.items.size()) != cols) {
+      Fail(row, row_path,
+           "wrong type; got " + Describe(row) + ", expected row " +
+               std::to_string(i) + " of " + expected);
+    }
+    for (int j = 0; j < cols; ++j) {
+      m(i, j) =
+          ReadNumber(*row.items[j], Index(row_path, j), {"a number", unit});
+    }
+  }
+  return m;
+}
+
+template <typename E>
+struct EnumSpec {
+  const char* what;  // "spectrum"
+  std::vector<E> values;
+  std::string (*name)(E);
+  bool (*parse)(const std::string&, E*);
+};
+
+template <typename E>
+E ReadEnum(const Node& n, const std::string& path, const EnumSpec<E>& spec) {
+  std::vector<std::string> names;
+  for (E v : spec.values) names.push_back(spec.name(v));
+  if (n.kind != Kind::kScalar) {
+    Fail(n, path,
+         "wrong type; got " + Describe(n) + ", expected one of " + Join(names));
+  }
+  E value;
+  if (!spec.parse(n.text, &value)) {
+    Fail(n, path,
+         std::string("unknown ") + spec.what + " '" + n.text +
+             "'; expected one of " + Join(names) + DidYouMean(n.text, names));
+  }
+  return value;
+}
+
+const EnumSpec<SectionType>& SectionSpec() {
+  static const EnumSpec<SectionType> spec{
+      "section",
+      {SectionType::kCircular, SectionType::kRectangular},
+      &io_internal::SectionTypeName,
+      &io_internal::ParseSectionType};
+  return spec;
+}
+
+// ---------------------------------------------------------------------------
+// Maps.
+
+// For a key that must not be there but came from a base file: how to drop it.
+std::string InheritedHint(const Entry& e, const Node& map) {
+  if (e.value->file == map.file) return "";
+  return " (inherited from the base; an empty value '" + e.key + ":' in " +
+         map.file + " removes it)";
+}
+
+// Reports the first key of `map` that is not in `allowed`.
+void CheckKeys(const Node& map, const std::string& path,
+               const std::vector<std::string>& allowed) {
+  for (const Entry& e : map.entries) {
+    if (std::find(allowed.begin(), allowed.end(), e.key) != allowed.end()) {
+      continue;
+    }
+    Fail(e.value->file, e.key_line, path,
+         std::string(path.empty() ? "unknown top-level key '"
+                                  : "unknown key '") +
+             e.key + "'; allowed keys: " + Join(allowed) +
+             DidYouMean(e.key, allowed));
+  }
+}
+
+// One map of the case with its key path; typed accessors for its keys.
+class MapReader {
+ public:
+  MapReader(const Node& node, std::string path,
+            const std::vector<std::string>& allowed, bool check_keys = true)
+      : node_(node), path_(std::move(path)) {
+    if (node.kind != Kind::kMap) {
+      Fail(node, path_,
+           "wrong type; got " + Describe(node) + ", expected a map with keys " +
+               Join(allowed));
+    }
+    if (check_keys) CheckKeys(node, path_, allowed);
+  }
+
+  const Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  std::string Sub(const std::string& key) const { return Child(path_, key); }
+
+  const Entry* FindEntry(const std::string& key) const {
+    return node_.Find(key);
+  }
+  const Node* Find(const std::string& key) const {
+    const Entry* e = node_.Find(key);
+    return e == nullptr ? nullptr : e->value.get();
+  }
+  bool Has(const std::string& key) const { return Find(key) != nullptr; }
+
+  const Node& Need(const std::string& key, const char* unit = "") const {
+    const Node* v = Find(key);
+    if (v == nullptr) {
+      Fail(node_, path_,
+           std::string(path_.empty() ? "missing required top-level key '"
+                                     : "missing required key '") +
+               key + "'" + UnitSuffix(unit));
+    }
+    return *v;
+  }
+
+  // Fails at `key`'s line: for keys that are present but must not be.
+  [[noreturn]] void FailAtKey(const std::string& key,
+                              const std::string& what) const {
+    const Entry* e = FindEntry(key);
+    Fail(e->value->file, e->key_line, Sub(key),
+         what + InheritedHint(*e, node_));
+  }
+
+  bool Number(const std::string& key, const Quantity& q, double* out) const {
+    const Node* v = Find(key);
+    if (v == nullptr) return false;
+    *out = ReadNumber(*v, Sub(key), q);
+    return true;
+  }
+  double NeedNumber(const std::string& key, const Quantity& q) const {
+    return ReadNumber(Need(key, q.unit), Sub(key), q);
+  }
+  // A key ending in _deg, stored in radians.
+  bool Angle(const std::string& key, const char* noun, double* out_rad,
+             const char* unit = "deg") const {
+    double deg;
+    if (!Number(key, {noun, unit}, &deg)) return false;
+    *out_rad = DegreesToRadians(deg);
+    return true;
+  }
+  bool String(const std::string& key, const char* noun, bool allow_empty,
+              std::string* out) const {
+    const Node* v = Find(key);
+    if (v == nullptr) return false;
+    *out = ReadString(*v, Sub(key), noun, allow_empty);
+    return true;
+  }
+  Eigen::Vector3d NeedVector3(const std::string& key, const char* unit) const {
+    return ReadVector3(Need(key, unit), Sub(key), unit);
+  }
+  // Of two keys given together that exclude each other, the one to blame:
+  // one inherited from a base, else the later one.
+  std::string Later(const std::string& a, const std::string& b) const {
+    const Entry* ea = FindEntry(a);
+    const Entry* eb = FindEntry(b);
+    if (ea->value->file != node_.file) return a;
+    if (eb->value->file != node_.file) return b;
+    return eb->key_line >= ea->key_line ? b : a;
+  }
+
+  template <typename E>
+  bool Enum(const std::string& key, const EnumSpec<E>& spec, E* out) const {
+    const Node* v = Find(key);
+    if (v == nullptr) return false;
+    *out = ReadEnum(*v, Sub(key), spec);
+    return true;
+  }
+
+ private:
+  const Node& node_;
+  std::string path_;
+};
+
+// Items of a list-valued key (`what` names them: "members").
+const std::vector<NodePtr>& ReadList(const Node& n, const std::string& path,
+                                     const char* what) {
+  if (n.kind != Kind::kList) {
+    Fail(n, path,
+         "wrong type; got " + Describe(n) + ", expected a list of " + what);
+  }
+  return n.items;
+}
+
+// ---------------------------------------------------------------------------
+// Sections.
+
+EnvironmentConfig ReadEnvironment(const Node& n) {
+  MapReader m(n, "environment", {"water_depth", "water_density", "gravity"});
+  EnvironmentConfig env;
+  env.water_depth =
+      m.NeedNumber("water_depth", {"a water depth", "m", Bound::kPositive});
+  m.Number("water_density", {"a water density", "kg/m^3", Bound::kPositive},
+           &env.water_density);
+  m.Number("gravity",
+           {"a gravitational acceleration", "m/s^2", Bound::kPositive},
+           &env.gravity);
+  return env;
+}
+
+PlatformConfig ReadPlatform(const Node& n) {
+  MapReader m(n, "platform",
+              {"name", "mass", "cog", "radii_of_gyration", "inertia"});
+  PlatformConfig p;
+  m.String("name", "a platform name", true, &p.name);
+  p.mass = m.NeedNumber("mass", {"a mass", "kg", Bound::kPositive});
+  p.cog = m.NeedVector3("cog", "m");
+
+  const Node* radii = m.Find("radii_of_gyration");
+  const Node* inertia = m.Find("inertia");
+  if (radii != nullptr && inertia != nullptr) {
+    m.FailAtKey(m.Later("radii_of_gyration", "inertia"),
+                "give exactly one of radii_of_gyration or inertia; got both, "
+                "expected radii_of_gyration [m] or a 3x3 inertia [kg m^2] "
+                "about the CG");
+  }
+  if (radii == nullptr && inertia == nullptr) {
+    Fail(n, "platform",
+         "missing required key 'radii_of_gyration' [m] or 'inertia' "
+         "[kg m^2] (give exactly one)");
+  }
+  if (radii != nullptr) {
+    const std::string path = m.Sub("radii_of_gyration");
+    if (radii->kind != Kind::kList || radii->items.size() != 3) {
+      ReadVector3(*radii, path, "m");  // throws the shape error
+    }
+    Eigen::Vector3d r;
+    for (int i = 0; i < 3; ++i) {
+      r(i) = ReadNumber(*radii->items[i], Index(path, i),
+                        {"a radius of gyration", "m", Bound::kPositive});
+    }
+    p.radii_of_gyration = r;
+  } else {
+    const std::string path = m.Sub("inertia");
+    Eigen::Matrix3d inertia_matrix = ReadMatrix(*inertia, path, 3, 3, "kg m^2");
+    const double scale = inertia_matrix.cwiseAbs().maxCoeff();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i + 1; j < 3; ++j) {
+        if (std::abs(inertia_matrix(i, j) - inertia_matrix(j, i)) >
+            1e-9 * scale) {
+          const Node& ji = *inertia->items[j]->items[i];
+          Fail(ji, Index(Index(path, j), i),
+               "the inertia matrix must be symmetric; got " + Describe(ji) +
+                   ", expected " + Inline(*inertia->items[i]->items[j]) +
+                   " as " + Index(Index(path, i), j));
+        }
+      }
+    }
+    inertia_matrix =
+        (0.5 * (inertia_matrix + inertia_matrix.transpose())).eval();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(
+        inertia_matrix, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d eig = solver.eigenvalues();
+    if (!(eig.minCoeff() > 0.0)) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "eigenvalues %.6g, %.6g, %.6g", eig(0),
+                    eig(1), eig(2));
+      Fail(*inertia, path,
+           std::string("must be positive definite; got ") + Describe(*inertia) +
+               " with " + buf +
+               ", expected an inertia matrix about the CG with all "
+               "eigenvalues > 0 [kg m^2]");
+    }
+    p.inertia = inertia_matrix;
+  }
+  return p;
+}
+
+std::array<double, 2> ReadCoefficients(const Node& v, const std::string& path,
+                                       bool rectangular, const char* noun) {
+  if (v.kind == Kind::kList) {
+    if (!rectangular) {
+      Fail(v, path,
+           "a [y, z] pair applies only to rectangular sections; got " +
+               Describe(v) + ", expected one number (" + noun +
+               " >= 0) for a circular member");
+    }
+    if (v.items.size() != 2) {
+      Fail(v, path,
+           "wrong type; got " + Describe(v) +
+               ", expected one number or a list of 2 numbers [y, z] (" + noun +
+               " >= 0)");
+    }
+    return {ReadNumber(*v.items[0], Index(path, 0),
+                       {noun, "", Bound::kNonNegative}),
+            ReadNumber(*v.items[1], Index(path, 1),
+                       {noun, "", Bound::kNonNegative})};
+  }
+  const double c = ReadNumber(v, path, {noun, "", Bound::kNonNegative});
+  return {c, c};
+}
+
+MemberConfig ReadMember(const Node& n, const std::string& path) {
+  MapReader m(n, path,
+              {"name", "group", "end_a", "end_b", "section", "diameter",
+               "width", "height", "up", "cd", "ca", "end_ca", "end_cd",
+               "end_loads", "elements", "element_length"});
+  MemberConfig mc;
+  mc.line = n.line;
+  mc.name = ReadString(m.Need("name"), m.Sub("name"), "a member name", false);
+  m.String("group", "a group name", false, &mc.group);
+  mc.end_a = m.NeedVector3("end_a", "m");
+  mc.end_b = m.NeedVector3("end_b", "m");
+  const Eigen::Vector3d axis = mc.end_b - mc.end_a;
+  const double scale = std::max({1.0, mc.end_a.norm(), mc.end_b.norm()});
+  if (axis.norm() <= 1e-12 * scale) {
+    Fail(*m.Find("end_b"), m.Sub("end_b"),
+         "must differ from end_a; got " + Describe(*m.Find("end_b")) +
+             " for both ends, expected a member of non-zero length");
+  }
+
+  m.Enum("section", SectionSpec(), &mc.section);
+  const bool rectangular = mc.section == SectionType::kRectangular;
+  if (rectangular) {
+    if (m.Has("diameter")) {
+      m.FailAtKey("diameter",
+                  "applies only to circular sections; got " +
+                      Describe(*m.Find("diameter")) +
+                      ", expected width and height for a rectangular member");
+    }
+    mc.width = m.NeedNumber("width", {"a width", "m", Bound::kPositive});
+    mc.height = m.NeedNumber("height", {"a height", "m", Bound::kPositive});
+    if (const Node* up = m.Find("up")) {
+      const Eigen::Vector3d u = ReadVector3(*up, m.Sub("up"), "");
+      if (u.norm() == 0.0 ||
+          u.cross(axis).norm() <= 1e-9 * u.norm() * axis.norm()) {
+        char buf[200];
+        std::snprintf(buf, sizeof(buf), "[%.6g, %.6g, %.6g]", axis(0), axis(1),
+                      axis(2));
+        Fail(*up, m.Sub("up"),
+             "must not be parallel to the member axis; got " + Describe(*up) +
+                 ", expected a vector with a component normal to "
+                 "end_b - end_a = " +
+                 buf);
+      }
+      mc.up = u;
+    }
+  } else {
+    for (const char* key : {"width", "height", "up"}) {
+      if (m.Has(key)) {
+        m.FailAtKey(key, std::string("applies only to rectangular sections; "
+                                     "got ") +
+                             Describe(*m.Find(key)) +
+                             ", expected only a diameter for a circular "
+                             "member (or section: rectangular)");
+      }
+    }
+    mc.diameter =
+        m.NeedNumber("diameter", {"a diameter", "m", Bound::kPositive});
+  }
+
+  if (const Node* v = m.Find("cd")) {
+    mc.cd =
+        ReadCoefficients(*v, m.Sub("cd"), rectangular, "a drag coefficient");
+  }
+  if (const Node* v = m.Find("ca")) {
+    mc.ca = ReadCoefficients(*v, m.Sub("ca"), rectangular,
+                             "an added-mass coefficient");
+  }
+  m.Number("end_ca",
+           {"an axial added-mass coefficient", "", Bound::kNonNegative},
+           &mc.end_ca);
+  m.Number("end_cd", {"an axial drag coefficient", "", Bound::kNonNegative},
+           &mc.end_cd);
+  if (const Node* v = m.Find("end_loads")) {
+    const std::string p = m.Sub("end_loads");
+    const char* expected =
+        ", expected true, false or a list of 2 of them [end_a, end_b]";
+    bool b;
+    if (v->kind == Kind::kList && v->items.size() == 2) {
+      for (int i = 0; i < 2; ++i) {
+        if (!ParseBool(*v->items[i], &b)) {
+          Fail(*v->items[i], Index(p, i),
+               "wrong type; got " + Describe(*v->items[i]) +
+                   ", expected true or false");
+        }
+        mc.end_loads[i] = b;
+      }
+    } else if (ParseBool(*v, &b)) {
+      mc.end_loads = {b, b};
+    } else {
+      Fail(*v, p, "wrong type; got " + Describe(*v) + expected);
+    }
+  }
+  if (m.Has("elements") && m.Has("element_length")) {
+    m.FailAtKey(m.Later("elements", "element_length"),
+                "give elements or element_length, not both; got both, "
+                "expected elements (a count) or element_length [m]");
+  }
+  if (const Node* v = m.Find("elements")) {
+    mc.elements = static_cast<int>(
+        ReadInteger(*v, m.Sub("elements"), "a number of elements", 1, 1000000));
+  }
+  m.Number("element_length", {"an element length", "m", Bound::kPositive},
+           &mc.element_length);
+  return mc;
+}
+
+TendonConfig ReadTendon(const Node& n, const std::string& path) {
+  MapReader m(n, path,
+              {"name", "fairlead", "anchor", "pretension", "stiffness", "ea"});
+  TendonConfig t;
+  t.line = n.line;
+  t.name = ReadString(m.Need("name"), m.Sub("name"), "a tendon name", false);
+  t.fairlead = m.NeedVector3("fairlead", "m");
+  t.anchor = m.NeedVector3("anchor", "m");
+  if ((t.fairlead - t.anchor).norm() <=
+      1e-12 * std::max({1.0, t.fairlead.norm(), t.anchor.norm()})) {
+    Fail(*m.Find("anchor"), m.Sub("anchor"),
+         "must differ from the fairlead; got " + Describe(*m.Find("anchor")) +
+             " for both, expected a tendon of non-zero length");
+  }
+
+  const Node& pre = m.Need("pretension", "N");
+  const std::string pre_path = m.Sub("pretension");
+  if (pre.kind == Kind::kScalar && pre.text == "auto") {
+    t.pretension_auto = true;
+  } else {
+    double x;
+    if (pre.kind != Kind::kScalar ||
+        ParseNumber(pre.text, &x) == NumberStatus::kNotNumber) {
+      Fail(pre, pre_path,
+           "wrong type; got " + Describe(pre) +
+               ", expected a pretension >= 0 [N] or auto" +
+               (pre.kind == Kind::kScalar ? DidYouMean(pre.text, {"auto"})
+                                          : std::string()));
+    }
+    t.pretension =
+        ReadNumber(pre, pre_path, {"a pretension", "N", Bound::kNonNegative});
+  }
+
+  const bool has_k = m.Has("stiffness");
+  const bool has_ea = m.Has("ea");
+  if (has_k && has_ea) {
+    m.FailAtKey(m.Later("stiffness", "ea"),
+                "give exactly one of stiffness or ea; got both, expected "
+                "stiffness (EA/L) [N/m] or ea (EA) [N]");
+  }
+  if (!has_k && !has_ea) {
+    Fail(n, path,
+         "missing required key 'stiffness' [N/m] or 'ea' [N] (give exactly "
+         "one)");
+  }
+  double x;
+  if (m.Number("stiffness",
+               {"an axial stiffness EA/L", "N/m", Bound::kPositive}, &x)) {
+    t.stiffness = x;
+  }
+  if (m.Number("ea", {"an axial rigidity EA", "N", Bound::kPositive}, &x)) {
+    t.ea = x;
+  }
+  return t;
+}
+
+const std::vector<std::string>& WaveKeysFor(WaveType type) {
+  static const std::map<WaveType, std::vector<std::string>> keys = {
+      {WaveType::kNone, {}},
+      {WaveType::kRegular, {"height", "period", "phase_deg"}},
+      {WaveType::kBichromatic, {"components"}},
+      {WaveType::kComponents, {"components"}},
+      {WaveType::kIrregular,
+       {"spectrum", "hs", "tp", "gamma", "n_components", "omega_min",
+        "omega_max", "seed"}},
+  };
+  return keys.at(type);
+}
+
+const std::vector<WaveType>& AllWaveTypes() {
+  static const std::vector<WaveType> types = {
+      WaveType::kNone, WaveType::kRegular, WaveType::kBichromatic,
+      WaveType::kComponents, WaveType::kIrregular};
+  return types;
+}
+
+WaveComponentConfig ReadComponent(const Node& n, const std::string& path) {
+  MapReader m(n, path, {"height", "period", "phase_deg", "heading_deg"});
+  WaveComponentConfig c;
+  c.height = m.NeedNumber(
+      "height", {"a wave height (crest to trough)", "m", Bound::kNonNegative});
+  c.period = m.NeedNumber("period", {"a wave period", "s", Bound::kPositive});
+  m.Angle("phase_deg", "a phase", &c.phase_rad);
+  double heading;
+  if (m.Angle("heading_deg", "a heading", &heading)) c.heading_rad = heading;
+  return c;
+}
+
+WavesConfig ReadWaves(const Node& n) {
+  const std::string path = "waves";
+  const std::vector<std::string> common = {"type", "heading_deg", "stretching"};
+  std::vector<std::string> all_keys = common;
+  for (WaveType t : AllWaveTypes()) {
+    for (const std::string& k : WaveKeysFor(t)) {
+      if (std::find(all_keys.begin(), all_keys.end(), k) == all_keys.end()) {
+        all_keys.push_back(k);
+      }
+    }
+  }
+  MapReader m(n, path, all_keys, /*check_keys=*/false);
+  WavesConfig w;
+  const EnumSpec<WaveType> type_spec{"wave type", AllWaveTypes(), &WaveTypeName,
+                                     &ParseWaveType};
+  if (!m.Has("type")) {
+    std::vector<std::string> type_names;
+    for (WaveType t : AllWaveTypes()) type_names.push_back(WaveTypeName(t));
+    Fail(n, path,
+         "missing required key 'type' (one of " + Join(type_names) + ")");
+  }
+  m.Enum("type", type_spec, &w.type);
+
+  // Keys must belong to the chosen type: catches a typo of intent such as
+  // hs with type regular.
+  std::vector<std::string> allowed = common;
+  for (const std::string& k : WaveKeysFor(w.type)) allowed.push_back(k);
+  const std::string type_name = WaveTypeName(w.type);
+  for (const Entry& e : n.entries) {
+    if (std::find(allowed.begin(), allowed.end(), e.key) != allowed.end()) {
+      continue;
+    }
+    std::string owners;
+    for (WaveType t : AllWaveTypes()) {
+      const std::vector<std::string>& keys = WaveKeysFor(t);
+      if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) {
+        owners += (owners.empty() ? "" : " or ") + WaveTypeName(t);
+      }
+    }
+    if (!owners.empty()) {
+      Fail(e.value->file, e.key_line, Child(path, e.key),
+           "does not apply to waves of type " + type_name +
+               " (it is a key of type " + owners + "); got " +
+               Describe(*e.value) + ", expected only the keys of type " +
+               type_name + ": " + Join(allowed) + InheritedHint(e, n));
+    }
+    std::string hint = DidYouMean(e.key, allowed);
+    if (hint.empty()) hint = DidYouMean(e.key, all_keys);
+    Fail(e.value->file, e.key_line, path,
+         "unknown key '" + e.key + "'; allowed keys for type " + type_name +
+             ": " + Join(allowed) + hint);
+  }
+
+  m.Angle("heading_deg", "a heading (direction the waves travel to)",
+          &w.heading_rad);
+  const EnumSpec<Stretching> stretching_spec{
+      "stretching",
+      {Stretching::kNone, Stretching::kVertical, Stretching::kExtrapolation,
+       Stretching::kWheeler},
+      &StretchingName,
+      &ParseStretching};
+  m.Enum("stretching", stretching_spec, &w.stretching);
+
+  switch (w.type) {
+    case WaveType::kNone:
+      break;
+    case WaveType::kRegular:
+      w.height = m.NeedNumber(
+          "height", {"a wave height (crest to trough)", "m", Bound::kPositive});
+      w.period =
+          m.NeedNumber("period", {"a wave period", "s", Bound::kPositive});
+      m.Angle("phase_deg", "a phase", &w.phase_rad);
+      break;
+    case WaveType::kBichromatic:
+    case WaveType::kComponents: {
+      const Node& list = m.Need("components");
+      const std::string list_path = m.Sub("components");
+      const std::vector<NodePtr>& items =
+          ReadList(list, list_path,
+                   "components {height, period, phase_deg, heading_deg}");
+      if (w.type == WaveType::kBichromatic && items.size() != 2) {
+        Fail(list, list_path,
+             "bichromatic waves need exactly 2 components; got " +
+                 std::to_string(items.size()) +
+                 ", expected 2 (or type components for any number)");
+      }
+      if (items.empty()) {
+        Fail(list, list_path,
+             "needs at least one component; got an empty list, expected a "
+             "list of components {height, period, phase_deg, heading_deg}");
+      }
+      for (size_t i = 0; i < items.size(); ++i) {
+        w.components.push_back(ReadComponent(*items[i], Index(list_path, i)));
+      }
+      break;
+    }
+    case WaveType::kIrregular: {
+      const EnumSpec<SpectrumType> spectrum_spec{
+          "spectrum",
+          {SpectrumType::kBretschneider, SpectrumType::kJonswap,
+           SpectrumType::kPiersonMoskowitz},
+          &SpectrumName,
+          &ParseSpectrum};
+      w.spectrum =
+          ReadEnum(m.Need("spectrum"), m.Sub("spectrum"), spectrum_spec);
+      const std::string spectrum_name = SpectrumName(w.spectrum);
+      w.hs = m.NeedNumber("hs",
+                          {"a significant wave height", "m", Bound::kPositive});
+      if (w.spectrum == SpectrumType::kPiersonMoskowitz) {
+        if (m.Has("tp")) {
+          m.FailAtKey(
+              "tp",
+              "not used with spectrum pierson_moskowitz: the "
+              "Pierson-Moskowitz spectrum is the one-parameter fully "
+              "developed sea, whose peak period follows from hs; got " +
+                  Describe(*m.Find("tp")) +
+                  ", expected no tp (use spectrum bretschneider to give both "
+                  "hs and tp)");
+        }
+      } else {
+        if (!m.Has("tp")) {
+          Fail(n, path,
+               "missing required key 'tp' [s] (spectrum " + spectrum_name +
+                   " needs hs and tp)");
+        }
+        w.tp = m.NeedNumber("tp", {"a peak period", "s", Bound::kPositive});
+      }
+      if (const Node* g = m.Find("gamma")) {
+        if (w.spectrum != SpectrumType::kJonswap) {
+          m.FailAtKey("gamma", "applies only to spectrum jonswap; got " +
+                                   Describe(*g) +
+                                   ", expected no gamma for "
+                                   "spectrum " +
+                                   spectrum_name);
+        }
+        w.gamma =
+            ReadNumber(*g, m.Sub("gamma"), {"a peak enhancement factor", ""});
+        if (w.gamma < 1.0 || w.gamma > 10.0) {
+          Fail(*g, m.Sub("gamma"),
+               "out of range; got " + Describe(*g) +
+                   ", expected a peak enhancement factor 1 <= gamma <= 10");
+        }
+      }
+      if (const Node* v = m.Find("n_components")) {
+        w.n_components = static_cast<int>(
+            ReadInteger(*v, m.Sub("n_components"), "a number of components", 1,
+                        std::numeric_limits<int>::max()));
+      }
+      const Quantity omega_q{"a frequency (0: automatic)", "rad/s",
+                             Bound::kNonNegative};
+      m.Number("omega_min", omega_q, &w.omega_min);
+      m.Number("omega_max", omega_q, &w.omega_max);
+      if (w.omega_min > 0.0 && w.omega_max > 0.0 &&
+          w.omega_min >= w.omega_max) {
+        const Node& v = *m.Find("omega_max");
+        Fail(v, m.Sub("omega_max"),
+             "must exceed omega_min; got " + Describe(v) +
+                 ", expected omega_max > omega_min = " +
+                 Inline(*m.Find("omega_min")) + " [rad/s] (or 0: automatic)");
+      }
+      if (const Node* v = m.Find("seed")) w.seed = ReadSeed(*v, m.Sub("seed"));
+      break;
+    }
+  }
+  return w;
+}
+
+CurrentConfig ReadCurrent(const Node& n) {
+  MapReader m(n, "current", {"speed", "direction_deg", "profile", "exponent"});
+  CurrentConfig c;
+  m.Number("speed", {"a current speed at the SWL", "m/s", Bound::kNonNegative},
+           &c.speed);
+  m.Angle("direction_deg", "a direction (the current flows to)",
+          &c.direction_rad);
+  const EnumSpec<CurrentProfile> profile_spec{
+      "current profile",
+      {CurrentProfile::kUniform, CurrentProfile::kPowerLaw},
+      &io_internal::CurrentProfileName,
+      &io_internal::ParseCurrentProfile};
+  m.Enum("profile", profile_spec, &c.profile);
+  if (const Node* v = m.Find("exponent")) {
+    if (c.profile != CurrentProfile::kPowerLaw) {
+      m.FailAtKey("exponent", "applies only to profile power_law; got " +
+                                  Describe(*v) +
+                                  ", expected no exponent for profile uniform");
+    }
+    c.exponent = ReadNumber(*v, m.Sub("exponent"),
+                            {"an exponent 0 < exponent <= 1", ""});
+    if (!(c.exponent > 0.0) || c.exponent > 1.0) {
+      Fail(*v, m.Sub("exponent"),
+           "out of range; got " + Describe(*v) +
+               ", expected an exponent 0 < exponent <= 1 (1/7 is usual)");
+    }
+  }
+  return c;
+}
+
+RestoringConfig ReadRestoring(const Node& n) {
+  MapReader m(n, "restoring",
+              {"stiffness_matrix", "linear_damping", "quadratic_damping",
+               "constant_force"});
+  RestoringConfig r;
+  if (const Node* v = m.Find("stiffness_matrix")) {
+    r.stiffness = ReadMatrix(*v, m.Sub("stiffness_matrix"), 6, 6, "");
+  }
+  const auto damping = [&](const char* key, Matrix6d* out) {
+    const Node* v = m.Find(key);
+    if (v == nullptr) return;
+    const std::string p = m.Sub(key);
+    *out = ReadMatrix(*v, p, 6, 6, "");
+    for (int i = 0; i < 6; ++i) {
+      if ((*out)(i, i) < 0.0) {
+        const Node& d = *v->items[i]->items[i];
+        Fail(d, Index(Index(p, i), i),
+             "a diagonal entry must not be negative (it would feed energy "
+             "in); got " +
+                 Describe(d) + ", expected a damping >= 0");
+      }
+    }
+  };
+  damping("linear_damping", &r.linear_damping);
+  damping("quadratic_damping", &r.quadratic_damping);
+  if (const Node* v = m.Find("constant_force")) {
+    r.constant_force = ReadVector(*v, m.Sub("constant_force"), 6,
+                                  "Fx, Fy, Fz [N], Mx, My, Mz [N m]", "");
+  }
+  return r;
+}
+
+Vector6d ReadDofMap(const Node& n, const std::string& path, bool rates) {
+  MapReader m(n, path,
+              {"surge", "sway", "heave", "roll_deg", "pitch_deg", "yaw_deg"});
+  Vector6d x = Vector6d::Zero();
+  const char* length_unit = rates ? "m/s" : "m";
+  const char* angle_unit = rates ? "deg/s" : "deg";
+  m.Number("surge", {"a surge", length_unit}, &x(0));
+  m.Number("sway", {"a sway", length_unit}, &x(1));
+  m.Number("heave", {"a heave", length_unit}, &x(2));
+  m.Angle("roll_deg", "a roll", &x(3), angle_unit);
+  m.Angle("pitch_deg", "a pitch", &x(4), angle_unit);
+  m.Angle("yaw_deg", "a yaw", &x(5), angle_unit);
+  return x;
+}
+
+SimulationConfig ReadSimulation(const Node& n) {
+  MapReader m(n, "simulation",
+              {"duration", "time_step", "output_step", "ramp_time",
+               "initial_displacement", "initial_velocity", "probes",
+               "max_translation", "max_angle_deg"});
+  SimulationConfig s;
+  s.duration = m.NeedNumber("duration", {"a duration", "s", Bound::kPositive});
+  s.time_step =
+      m.NeedNumber("time_step", {"a time step", "s", Bound::kPositive});
+  if (s.time_step > s.duration) {
+    const Node& v = *m.Find("time_step");
+    Fail(v, m.Sub("time_step"),
+         "must not exceed the duration; got " + Describe(v) +
+             ", expected a time step <= duration = " +
+             Inline(*m.Find("duration")) + " [s]");
+  }
+  if (const Node* v = m.Find("output_step")) {
+    const std::string p = m.Sub("output_step");
+    s.output_step = ReadNumber(
+        *v, p,
+        {"an output step (0: every time step)", "s", Bound::kNonNegative});
+    if (s.output_step > 0.0) {
+      const double ratio = s.output_step / s.time_step;
+      const double k = std::round(ratio);
+      if (k < 1.0 || std::abs(ratio - k) > 1e-9 * ratio) {
+        char buf[200];
+        if (ratio < 1.0) {
+          std::snprintf(buf, sizeof(buf),
+                        "an output step >= time_step = %.10g [s] (or 0: every "
+                        "time step)",
+                        s.time_step);
+        } else {
+          std::snprintf(buf, sizeof(buf),
+                        "an integer multiple of time_step = %.10g [s], such "
+                        "as %.10g or %.10g",
+                        s.time_step, std::floor(ratio) * s.time_step,
+                        std::ceil(ratio) * s.time_step);
+        }
+        Fail(*v, p,
+             std::string(ratio < 1.0 ? "must not be smaller than time_step"
+                                     : "must be an integer multiple of "
+                                       "time_step") +
+                 "; got " + Describe(*v) + ", expected " + buf);
+      }
+    }
+  }
+  m.Number("ramp_time", {"a ramp time", "s", Bound::kNonNegative},
+           &s.ramp_time);
+  if (const Node* v = m.Find("initial_displacement")) {
+    s.initial_displacement =
+        ReadDofMap(*v, m.Sub("initial_displacement"), false);
+  }
+  if (const Node* v = m.Find("initial_velocity")) {
+    s.initial_velocity = ReadDofMap(*v, m.Sub("initial_velocity"), true);
+  }
+  if (const Node* v = m.Find("probes")) {
+    const std::string p = m.Sub("probes");
+    const std::vector<NodePtr>& items =
+        ReadList(*v, p, "probe positions [x, y] [m]");
+    for (size_t i = 0; i < items.size(); ++i) {
+      s.probes.push_back(ReadVector(*items[i], Index(p, i), 2, "x, y", "m"));
+    }
+  }
+  m.Number(
+      "max_translation",
+      {"a divergence limit on |surge|, |sway|, |heave|", "m", Bound::kPositive},
+      &s.max_translation);
+  if (const Node* v = m.Find("max_angle_deg")) {
+    const std::string p = m.Sub("max_angle_deg");
+    const double deg = ReadNumber(*v, p, {"an angle limit", "deg"});
+    if (!(deg > 0.0 && deg < 90.0)) {
+      Fail(*v, p,
+           "out of range; got " + Describe(*v) +
+               ", expected a divergence limit on |roll|, |pitch| with "
+               "0 < max_angle_deg < 90 [deg]");
+    }
+    s.max_angle_rad = DegreesToRadians(deg);
+  }
+  return s;
+}
+
+CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
+  MapReader m(root, "",
+              {"name", "method", "base", "environment", "platform", "members",
+               "tendons", "waves", "current", "restoring", "simulation"});
+  CaseConfig c;
+  c.source_file = source_name;
+  m.String("name", "a case name", true, &c.name);
+  const EnumSpec<Method> method_spec{"method",
+                                     {Method::kMorison},
+                                     &io_internal::MethodName,
+                                     &io_internal::ParseMethod};
+  m.Enum("method", method_spec, &c.method);
+  c.environment = ReadEnvironment(m.Need("environment"));
+  c.platform = ReadPlatform(m.Need("platform"));
+
+  {
+    const Node& list = m.Need("members");
+    const std::vector<NodePtr>& items = ReadList(
+        list, "members", "members {name, end_a, end_b, diameter, ...}");
+    if (items.empty()) {
+      Fail(list, "members",
+           "needs at least one member; got an empty list, expected a list of "
+           "members {name, end_a, end_b, diameter, ...}");
+    }
+    std::map<std::string, size_t> seen;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("members", i);
+      MemberConfig mc = ReadMember(*items[i], path);
+      const auto it = seen.find(mc.name);
+      if (it != seen.end()) {
+        const Node& name = *items[i]->Find("name")->value;
+        Fail(name, Child(path, "name"),
+             "duplicate member name; got '" + mc.name +
+                 "', expected a name not used before (members[" +
+                 std::to_string(it->second) + "] on line " +
+                 std::to_string(c.members[it->second].line) + " has it)");
+      }
+      seen[mc.name] = i;
+      c.members.push_back(std::move(mc));
+    }
+  }
+
+  if (const Node* list = m.Find("tendons")) {
+    const std::vector<NodePtr>& items = ReadList(
+        *list, "tendons",
+        "tendons {name, fairlead, anchor, pretension, stiffness or ea}");
+    std::map<std::string, size_t> seen;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("tendons", i);
+      TendonConfig t = ReadTendon(*items[i], path);
+      const auto it = seen.find(t.name);
+      if (it != seen.end()) {
+        const Node& name = *items[i]->Find("name")->value;
+        Fail(name, Child(path, "name"),
+             "duplicate tendon name; got '" + t.name +
+                 "', expected a name not used before (tendons[" +
+                 std::to_string(it->second) + "] on line " +
+                 std::to_string(c.tendons[it->second].line) + " has it)");
+      }
+      if (i > 0 && t.pretension_auto != c.tendons[0].pretension_auto) {
+        const Node& pre = *items[i]->Find("pretension")->value;
+        Fail(pre, Child(path, "pretension"),
+             "either all tendons have pretension auto or none; got " +
+                 Describe(pre) + ", expected " +
+                 (c.tendons[0].pretension_auto ? std::string("auto")
+                                               : std::string("a number")) +
+                 " as for tendons[0] on line " +
+                 std::to_string(c.tendons[0].line));
+      }
+      seen[t.name] = i;
+      c.tendons.push_back(std::move(t));
+    }
+  }
+
+  if (const Node* v = m.Find("waves")) c.waves = ReadWaves(*v);
+  if (const Node* v = m.Find("current")) c.current = ReadCurrent(*v);
+  if (const Node* v = m.Find("restoring")) c.restoring = ReadRestoring(*v);
+  c.simulation = ReadSimulation(m.Need("simulation"));
+  if (c.simulation.max_translation <= 0.0) {
+    c.simulation.max_translation = c.environment.water_depth;
+  }
+  return c;
+}
+
+CaseConfig ParseText(const std::string& text, const std::string& source_name) {
+  try {
+    std::vector<ChainLink> chain;
+    const NodePtr root = LoadWithBases(text, source_name, &chain);
+    return ReadRoot(*root, source_name);
+  } catch (const InputError& e) {
+    // A mistake in a base file: say which case it was reached from.
+    const std::string message = e.what();
+    if (message.compare(0, source_name.size() + 1, source_name + ":") == 0) {
+      throw;
+    }
+    throw InputError(message + " (in a base of " + source_name + ")");
+  }
+}
+
+}  // namespace
+
+CaseConfig ReadCase(const std::string& path) {
+  std::string text, error;
+  if (!ReadTextFile(path, &text, &error)) {
+    throw InputError(CannotOpen(path, error));
+  }
+  return ParseText(text, path);
+}
+
+CaseConfig ParseCase(const std::string& yaml_text,
+                     const std::string& source_name) {
+  return ParseText(yaml_text, source_name);
+}
+
+}  // namespace hydrofit

@@ -1,0 +1,153 @@
+// Result files written atomically, output directories, channel statistics
+// and the small JSON helpers of the run summary.
+
+#include "hydrofit/output.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include "hydrofit/errors.h"
+
+namespace hydrofit {
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+  errno = 0;
+  stream_.open(partial_path(),
+               std::ios::out | std::ios::binary | std::ios::trunc);
+  if (!stream_.is_open()) {
+    const int error = errno;
+    throw std::runtime_error(
+        "cannot create output file '" + partial_path() +
+        "': " + (error != 0 ? std::strerror(error) : "open failed"));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  if (stream_.is_open()) stream_.close();
+  if (!keep_) std::remove(partial_path().c_str());
+}
+
+void AtomicFile::Commit() {
+  if (committed_) return;
+  stream_.flush();
+  if (!stream_) {
+    throw std::runtime_error("error writing output file '" + partial_path() +
+                             "' (disk full?); '" + path_ + "' was not written");
+  }
+  stream_.close();
+  if (stream_.fail()) {
+    throw std::runtime_error("error closing output file '" + partial_path() +
+                             "'; '" + path_ + "' was not written");
+  }
+  errno = 0;
+  if (std::rename(partial_path().c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    throw std::runtime_error(
+        "cannot rename '" + partial_path() + "' to '" + path_ +
+        "': " + (error != 0 ? std::strerror(error) : "rename failed"));
+  }
+  committed_ = true;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  file.stream() << text;
+  file.Commit();
+}
+
+void MakeDirectories(const std::string& path) {
+  if (path.empty()) return;  // the current directory
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) {
+    throw InputError("cannot create directory '" + path + "': " + ec.message());
+  }
+  if (!std::filesystem::is_directory(path, ec)) {
+    throw InputError("cannot create directory '" + path +
+                     "': a file of that name exists and is not a directory");
+  }
+}
+
+void ChannelStats::Add(double x) {
+  ++count;
+  sum += x;
+  sum_sq += x * x;
+  if (count == 1) {
+    min = max = x;
+  } else {
+    if (x < min) min = x;
+    if (x > max) max = x;
+  }
+  // Welford: mean and squared deviations updated with the deviation from the
+  // running mean, never with the difference of two large sums.
+  const double delta = x - running_mean;
+  running_mean += delta / static_cast<double>(count);
+  m2 += delta * (x - running_mean);
+}
+
+double ChannelStats::mean() const { return count > 0 ? running_mean : 0.0; }
+
+double ChannelStats::std() const {
+  if (count == 0) return 0.0;
+  return std::sqrt(std::max(0.0, m2) / static_cast<double>(count));
+}
+
+std::string JsonEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out += buf;
+        } else {
+          out += ch;  // UTF-8 passes through
+        }
+    }
+  }
+  return out;
+}
+
+std::string JsonNumber(double x) {
+  if (!std::isfinite(x)) return "null";
+  // %.10g, but independent of the C locale's decimal point.
+  char buf[64];
+  const auto result =
+      std::to_chars(buf, buf + sizeof(buf), x, std::chars_format::general, 10);
+  return std::string(buf, result.ptr);
+}
+
+}  // namespace hydrofit

@@ -1,0 +1,204 @@
+// End-to-end tests of the hydrofit command line: outputs of a successful
+// run, exit codes and messages of bad input and of a diverged run, and that a
+// failed run leaves nothing that looks complete.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result RunCli(const std::string& args) {
+  const std::string cmd = std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hydrofit_cli_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+const char kSmallCase[] = R"(name: small cylinder
+environment:
+  water_depth: 50.0
+platform:
+  mass: 402517.0
+  cog: [0.0, 0.0, -3.0]
+  radii_of_gyration: [3.0, 3.0, 3.5]
+members:
+  - name: hull
+    end_a: [0.0, 0.0, -5.0]
+    end_b: [0.0, 0.0, 5.0]
+    diameter: 10.0
+    cd: 1.0
+    ca: 1.0
+    end_ca: 0.6
+    element_length: 0.5
+waves:
+  type: regular
+  height: 1.0
+  period: 6.0
+current:
+  speed: 0.5
+simulation:
+  duration: 30.0
+  time_step: 0.05
+  output_step: 0.1
+  ramp_time: 5.0
+  probes: [[10.0, 0.0]]
+)";
+
+TEST_F(CliTest, SimulateWritesAllOutputs) {
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("timeseries.csv"), std::string::npos) << r.output;
+
+  const std::string csv = ReadFile(out / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.rfind("time [s],surge [m],sway [m],heave [m],roll [deg],"
+                         "pitch [deg],yaw [deg],surge_vel [m/s]",
+                         0),
+            0u)
+      << header;
+  for (const char* col :
+       {"wave_elevation [m]", "probe_1_elevation [m]", "fk_fx [N]",
+        "inertia_fx [N]", "drag_fx [N]", "damping_fx [N]", "tendon_fx [N]",
+        "added_mass_surge [kg]", "added_mass_pitch [kg m^2]",
+        "heave_acc [m/s^2]"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
+  // 30 s at 0.1 s: 301 rows plus the header
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 302);
+
+  const std::string summary = ReadFile(out / "summary.json");
+  for (const char* key :
+       {"\"wall_time_s\"", "\"channels\"", "\"surge\": {\"unit\": \"m\", "
+        "\"mean\"", "\"natural_periods_s\"", "\"hydrofit_version\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
+  const std::string resolved = ReadFile(out / "case.resolved.yaml");
+  EXPECT_NE(resolved.find("stretching: wheeler"), std::string::npos)
+      << resolved;
+  // no temporary files left behind
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos)
+        << e.path();
+  }
+
+  // the resolved case runs as it is and gives the same time series
+  const fs::path out2 = dir_ / "out2";
+  const Result r2 = RunCli("simulate " + (out / "case.resolved.yaml").string() +
+                           " --out " + out2.string() + " --quiet");
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(ReadFile(out2 / "timeseries.csv"), csv);
+}
+
+TEST_F(CliTest, BadInputNamesFileKeyAndValueAndWritesNothing) {
+  std::string text = kSmallCase;
+  text.replace(text.find("diameter: 10.0"), 14, "diameter: -10.0");
+  const fs::path c = Write("bad.yaml", text);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad.yaml:12"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("members[0].diameter"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("-10"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST_F(CliTest, UnreadableCaseFile) {
+  const Result r = RunCli("simulate " + (dir_ / "missing.yaml").string() +
+                          " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, DivergenceKeepsOnlyAPartialSeries) {
+  std::string text = kSmallCase;
+  // a negative heave stiffness beyond the hydrostatic one: statically
+  // unstable, the heave grows like exp(2.6 t) until it passes the limit
+  text += "restoring:\n  stiffness_matrix: [[0,0,0,0,0,0],[0,0,0,0,0,0],"
+          "[0,0,-5.0e6,0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0]]\n";
+  text.replace(text.find("duration: 30.0"), 14, "duration: 600.0");
+  const fs::path c = Write("diverge.yaml", text);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " + out.string() +
+                          " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("diverged at t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("heave"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv.partial"));
+}
+
+TEST_F(CliTest, HelpTexts) {
+  Result r = RunCli("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("simulate CASE.yaml --out DIR"), std::string::npos);
+  r = RunCli("simulate --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("DIR/timeseries.csv"), std::string::npos);
+  EXPECT_NE(r.output.find("DIR/summary.json"), std::string::npos);
+  EXPECT_NE(r.output.find("DIR/case.resolved.yaml"), std::string::npos);
+  r = RunCli("frobnicate");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos);
+  r = RunCli("simulate only_a_case.yaml");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--out DIR"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydrofit

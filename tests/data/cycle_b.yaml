@@ -1,0 +1,2 @@
+name: b
+base: cycle_a.yaml

@@ -1,0 +1,2 @@
+name: missing_base
+base: no_such_base.yaml

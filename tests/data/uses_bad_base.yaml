@@ -1,0 +1,2 @@
+base: bad_base.yaml
+name: uses_bad_base

@@ -1,0 +1,73 @@
+// Helpers shared by the tests: small cases built in code.
+
+#ifndef HYDROFIT_TESTS_TEST_UTIL_H_
+#define HYDROFIT_TESTS_TEST_UTIL_H_
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "hydrofit/case_config.h"
+
+namespace hydrofit {
+namespace testing {
+
+constexpr double kPi = 3.14159265358979323846;
+
+inline std::string SourcePath(const std::string& relative) {
+  return std::string(HYDROFIT_SOURCE_DIR) + "/" + relative;
+}
+
+/// A vertical circular cylinder of diameter d from z = z_bottom to z_top at
+/// (0, 0), in water of depth h; mass and CG free to set.
+inline CaseConfig VerticalCylinderCase(double d, double z_bottom, double z_top,
+                                       double h, int elements) {
+  CaseConfig c;
+  c.source_file = "test-case";
+  c.name = "vertical cylinder";
+  c.environment.water_depth = h;
+  c.platform.mass = 1.0;
+  c.platform.cog = Eigen::Vector3d(0, 0, 0.5 * (z_bottom + std::min(z_top, 0.0)));
+  c.platform.radii_of_gyration = Eigen::Vector3d(1.0, 1.0, 1.0);
+  MemberConfig m;
+  m.name = "cylinder";
+  m.group = "cylinder";
+  m.end_a = Eigen::Vector3d(0, 0, z_bottom);
+  m.end_b = Eigen::Vector3d(0, 0, z_top);
+  m.diameter = d;
+  m.cd = {0.0, 0.0};
+  m.ca = {0.0, 0.0};
+  m.elements = elements;
+  m.end_loads = {true, false};
+  c.members.push_back(m);
+  c.simulation.duration = 10.0;
+  c.simulation.time_step = 0.01;
+  return c;
+}
+
+/// Zero crossings (upward) of a sampled signal, linearly interpolated.
+inline std::vector<double> UpCrossings(const std::vector<double>& t,
+                                       const std::vector<double>& x,
+                                       double level) {
+  std::vector<double> out;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] < level && x[i] >= level) {
+      const double f = (level - x[i - 1]) / (x[i] - x[i - 1]);
+      out.push_back(t[i - 1] + f * (t[i] - t[i - 1]));
+    }
+  }
+  return out;
+}
+
+/// Mean period from upward crossings (first to last).
+inline double MeanPeriod(const std::vector<double>& t,
+                         const std::vector<double>& x, double level) {
+  const std::vector<double> c = UpCrossings(t, x, level);
+  if (c.size() < 2) return 0.0;
+  return (c.back() - c.front()) / static_cast<double>(c.size() - 1);
+}
+
+}  // namespace testing
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_TESTS_TEST_UTIL_H_
