@@ -772,8 +772,8 @@ TEST(CaseErrors, SecondDocument) {
 }
 
 TEST(CaseErrors, RecursiveAlias) {
-  EXPECT_TRUE(FailsWith("name: &a [*a]\n", "name:",
-                        {"nested too deeply", "recursive alias"}));
+  EXPECT_TRUE(FailsWith("name: &a [*a]\n",
+                        "name:", {"nested too deeply", "recursive alias"}));
 }
 
 TEST(CaseErrors, DuplicateKey) {
@@ -889,7 +889,7 @@ TEST(CaseReader, QuotedNumbersAndYamlBooleans) {
   t.environment = "environment:\n  water_depth: '100'\n  gravity: +9.8\n";
   t.members =
       "members:\n  - {name: 7, end_a: [0, 0, -1e1], end_b: [0, 0, .5], "
-      "diameter: 2., end_loads: [yes, False]}\n";
+      "diameter: 2., end_loads: [yes, False], elements: 1e1}\n";
   const CaseConfig c = ParseCase(t.Text(), kFile);
   EXPECT_EQ(c.environment.water_depth, 100.0);
   EXPECT_EQ(c.environment.gravity, 9.8);
@@ -898,6 +898,7 @@ TEST(CaseReader, QuotedNumbersAndYamlBooleans) {
   EXPECT_EQ(c.members[0].end_b.z(), 0.5);
   EXPECT_EQ(c.members[0].diameter, 2.0);
   EXPECT_EQ(c.members[0].end_loads, (std::array<bool, 2>{true, false}));
+  EXPECT_EQ(c.members[0].elements, 10);  // an integral number
 }
 
 TEST(CaseErrors, NonFiniteNumbers) {

@@ -166,6 +166,55 @@ TEST(FreeDecay, UndampedHeaveConservesEnergy) {
   EXPECT_LT(worst, 1e-3);
 }
 
+TEST(RigidBody, TorqueFreeRotationConservesEnergyAndAngularMomentum) {
+  // A neutrally buoyant, fully submerged cylinder with its CG at the centre
+  // of buoyancy, no added mass or drag, in calm water: no external moment.
+  // A full (non-diagonal) inertia tensor and a spin about a non-principal
+  // axis exercise the gyroscopic term and the Euler-angle kinematics. RK4 at
+  // 1/100 of the fastest rotation period keeps energy and the angular
+  // momentum in g to ~1e-9; require 1e-7.
+  CaseConfig c = testing::VerticalCylinderCase(2.0, -25.0, -15.0, 100.0, 10);
+  c.members[0].end_a = Eigen::Vector3d(-5.0, 0.0, -20.0);
+  c.members[0].end_b = Eigen::Vector3d(5.0, 0.0, -20.0);
+  c.members[0].end_loads = {true, true};
+  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -20.0);
+  c.platform.mass = kRho * kPi * 10.0;
+  Eigen::Matrix3d inertia;
+  inertia << 4.0e5, 2.0e4, -1.0e4, 2.0e4, 3.0e5, 5.0e3, -1.0e4, 5.0e3, 2.0e5;
+  c.platform.radii_of_gyration.reset();
+  c.platform.inertia = inertia;
+  c.simulation.initial_velocity.tail<3>() << 0.02, -0.03, 0.3;  // rad/s
+  c.simulation.duration = 40.0;
+  c.simulation.time_step = 0.02;
+  const Model model = BuildModel(c);
+  const Series s = RunModel(model);
+  auto energy = [&](const State<double>& y) {
+    const Eigen::Vector3d w = y.segment<3>(kOmega);
+    return 0.5 * w.dot(inertia * w);
+  };
+  auto momentum = [&](const State<double>& y) {
+    const Eigen::Vector3d w = y.segment<3>(kOmega);
+    return Eigen::Vector3d(
+        RotationMatrix<double>(y.segment<3>(kAngle)) * (inertia * w));
+  };
+  const double e0 = energy(s.y.front());
+  const Eigen::Vector3d h0 = momentum(s.y.front());
+  for (const State<double>& y : s.y) {
+    EXPECT_NEAR(energy(y), e0, 1e-7 * e0);
+    EXPECT_LT((momentum(y) - h0).norm(), 1e-7 * h0.norm());
+    EXPECT_LT((y.segment<3>(kPos) - model.cog_g).norm(), 1e-9);
+  }
+  // it did rotate (yaw grows by about 0.3 rad/s * 40 s = 12 rad), and the
+  // body angular velocity wobbled, so the gyroscopic term was at work
+  EXPECT_GT(std::abs(s.y.back()(kAngle + 2)), 6.0);
+  double wobble = 0.0;
+  for (const State<double>& y : s.y) {
+    wobble = std::max(wobble, (y.segment<3>(kOmega) -
+                               s.y.front().segment<3>(kOmega)).norm());
+  }
+  EXPECT_GT(wobble, 1e-3);
+}
+
 TEST(FreeDecay, TlpSurgePeriodFromParticulars) {
   // Surge of a TLP is a pendulum on its tendons: T = 2 pi sqrt((m + A11) /
   // (sum T0 / L)), with A11 from the particulars (columns and the two

@@ -227,5 +227,87 @@ TEST(MorisonFixedCylinder, HydrostaticBuoyancyOfClosedMember) {
   EXPECT_NEAR(Value(d.wetted_volume), volume, 1e-10 * volume);
 }
 
+TEST(MorisonFixedCylinder, PowerLawCurrentDrag) {
+  // U(z) = U0 ((z + h)/h)^a: the drag integrates to
+  // 0.5 rho Cd D U0^2 h / (2 a + 1). The integrand is smooth except at the
+  // bed, where (z + h)^(2a) has an unbounded slope: the midpoint rule on 400
+  // elements is then within ~1e-4 relative.
+  CaseConfig c = FixedCylinder(460, 0.0, 1.0, 1.2);  // 0.05 m elements
+  c.waves.type = WaveType::kNone;
+  c.current.profile = CurrentProfile::kPowerLaw;
+  c.current.exponent = 1.0 / 7.0;
+  const Model model = BuildModel(c);
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Dynamics<double> dyn(model, p);
+  Details<double> d;
+  Matrix6<double> a;
+  dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+  const double expected =
+      0.5 * kRho * kDiameter * 1.2 * 1.2 * kDepth / (2.0 / 7.0 + 1.0);
+  EXPECT_NEAR(d.loads[kDrag](0), expected, 1e-4 * expected);
+}
+
+// A submerged horizontal rectangular member along y (the TLP's pontoon
+// orientation), 7.5 m wide (horizontal) and 10.5 m high.
+CaseConfig Pontoon() {
+  CaseConfig c = testing::VerticalCylinderCase(1.0, -30.0, -20.0, 100.0, 10);
+  MemberConfig& m = c.members[0];
+  m.section = SectionType::kRectangular;
+  m.diameter = 0.0;
+  m.width = 7.5;
+  m.height = 10.5;
+  m.end_a = Eigen::Vector3d(0.0, -20.0, -30.0);
+  m.end_b = Eigen::Vector3d(0.0, 20.0, -30.0);
+  m.cd = {1.3, 0.7};   // [y (horizontal), z (vertical)]
+  m.ca = {0.9, 0.6};
+  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -30.0);
+  return c;
+}
+
+TEST(MorisonRectangular, PerDirectionAddedMassAndDrag) {
+  // Added mass rho Ca_i A L on each section axis, none along the axis;
+  // drag 0.5 rho Cd_y height L U^2 for a horizontal cross flow (the 10.5 m
+  // face meets it) and 0.5 rho Cd_z width L U^2 for a vertical one. Exact:
+  // the integrands are constant along the member.
+  const double area = 7.5 * 10.5, length = 40.0;
+  {
+    const Model model = BuildModel(Pontoon());
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Dynamics<double> dyn(model, p);
+    Details<double> d;
+    Matrix6<double> a;
+    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    EXPECT_NEAR(a(0, 0), kRho * 0.9 * area * length, 1e-9 * a(0, 0));
+    EXPECT_NEAR(a(2, 2), kRho * 0.6 * area * length, 1e-9 * a(2, 2));
+    EXPECT_NEAR(a(1, 1), 0.0, 1e-9 * a(0, 0));
+  }
+  {
+    CaseConfig c = Pontoon();
+    c.current.speed = 0.8;  // along x: normal to the pontoon, horizontal
+    const Model model = BuildModel(c);
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Dynamics<double> dyn(model, p);
+    Details<double> d;
+    Matrix6<double> a;
+    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    const double expected = 0.5 * kRho * 1.3 * 10.5 * length * 0.8 * 0.8;
+    EXPECT_NEAR(d.loads[kDrag](0), expected, 1e-9 * expected);
+    EXPECT_NEAR(d.loads[kDrag](2), 0.0, 1e-9 * expected);
+  }
+  {
+    // the body heaving upwards at 0.5 m/s sees a downward relative flow
+    CaseConfig c = Pontoon();
+    c.simulation.initial_velocity(2) = 0.5;
+    const Model model = BuildModel(c);
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Dynamics<double> dyn(model, p);
+    Details<double> d;
+    Matrix6<double> a;
+    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    const double expected = -0.5 * kRho * 0.7 * 7.5 * length * 0.5 * 0.5;
+    EXPECT_NEAR(d.loads[kDrag](2), expected, 1e-9 * std::abs(expected));
+  }
+}
+
 }  // namespace
 }  // namespace hydrofit

@@ -818,6 +818,7 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
        {Stretching::kNone, Stretching::kVertical, Stretching::kExtrapolation,
         Stretching::kWheeler}) {
     LinearWaveField field(sea, Sea(depth), stretching, 25.0);
+    int above_swl = 0;
     for (double t : {9.0, 33.3, 71.9}) {  // the first inside the ramp
       for (int j = 0; j < 6; ++j) {
         const double x = -35.0 + 14.0 * j, y = 20.0 - 9.0 * j;
@@ -857,9 +858,9 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
           analytic.topRows<3>() = kin.d_velocity;
           analytic.middleRows<3>(3) = kin.d_acceleration;
           analytic.bottomRows<1>() = kin.d_dynamic_pressure.transpose();
-          // per quantity: velocity, acceleration, pressure rows; a floor of
-          // 1e-9 of the field scale per metre keeps near-zero gradients
-          // (deep points) from asking for more than rounding allows
+          // per quantity: velocity, acceleration, pressure rows; the floor
+          // (1e-9 of the field scale per metre) only matters where a whole
+          // gradient vanishes
           const int first[3] = {0, 3, 6}, rows[3] = {3, 3, 1};
           const double floor[3] = {1e-9 * scale.velocity,
                                    1e-9 * scale.acceleration,
@@ -876,11 +877,15 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
                 << f;
           }
           ++checked;
+          above_swl += z > 0.0;
         }
       }
     }
+    // the branches above the SWL were exercised too
+    if (stretching != Stretching::kNone) {
+      EXPECT_GE(above_swl, 10) << StretchingName(stretching);
+    }
   }
-  // enough points above the SWL were reached to mean something
   EXPECT_GT(checked, 4 * 3 * 6 * 4);
 }
 

@@ -622,11 +622,21 @@ long long ReadInteger(const Node& n, const std::string& path, const char* noun,
   if (result.ec != std::errc() || result.ptr != end || begin == end ||
       *begin == '+') {
     double x;
-    if (ParseNumber(n.text, &x) == NumberStatus::kOk) {
+    if (ParseNumber(n.text, &x) != NumberStatus::kOk) {
+      Fail(n, path,
+           "wrong type; got " + Describe(n) + ", expected " + expected);
+    }
+    if (x != std::floor(x)) {
       Fail(n, path,
            "must be an integer; got " + Describe(n) + ", expected " + expected);
     }
-    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+    // An integral number written as such (1e3, 200.0).
+    if (std::abs(x) > 9.0e15) {
+      Fail(n, path,
+           "too large; got " + Describe(n) + ", expected " + expected +
+               " and <= " + std::to_string(max));
+    }
+    value = static_cast<long long>(x);
   }
   if (value < min) {
     Fail(n, path, "too small; got " + Describe(n) + ", expected " + expected);
