@@ -116,6 +116,21 @@ double MaxRelativeError(const std::vector<Loads>& loads, Get get, Ref ref) {
   return err / peak;
 }
 
+// Loads on the body of case c held at its initial state at time t, and the
+// generalised added mass (g).
+struct HeldLoads {
+  Details<double> d;
+  Matrix6<double> a;
+};
+HeldLoads LoadsAtInitialState(const CaseConfig& c, double t) {
+  const Model model = BuildModel(c);
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Dynamics<double> dyn(model, p);
+  HeldLoads out;
+  dyn.ComputeLoads(t, dyn.InitialState(), &out.d, &out.a);
+  return out;
+}
+
 TEST(MorisonFixedCylinder, FroudeKrylovAndAddedMassMatchClosedForm) {
   // The midpoint rule on elements of length dl integrates cosh k(z+h) with
   // relative error ~ (k dl)^2 / 24: 4e-4 at 20 elements over 23 m, 2.5e-5 at
@@ -193,13 +208,9 @@ TEST(MorisonFixedCylinder, CurrentAloneGivesSteadyDrag) {
   CaseConfig c = FixedCylinder(10, 1.0, 1.2, 0.8);
   c.waves.type = WaveType::kNone;
   c.current.direction_rad = 0.5 * kPi;  // flows towards +y
-  const std::vector<Loads> loads = LoadsOverPeriod(c, 1);
-  const Model model = BuildModel(c);
-  const Parameters<double> p = Parameters<double>::FromModel(model);
-  Dynamics<double> dyn(model, p);
-  Details<double> d;
-  Matrix6<double> a;
-  dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+  const HeldLoads held = LoadsAtInitialState(c, 0.0);
+  const Details<double>& d = held.d;
+  const Matrix6<double>& a = held.a;
   const double expected = 0.5 * kRho * 1.2 * kDiameter * 0.8 * 0.8 * kDepth;
   EXPECT_NEAR(d.loads[kDrag](1), expected, 1e-9 * expected);
   EXPECT_NEAR(d.loads[kDrag](0), 0.0, 1e-9 * expected);
@@ -213,13 +224,10 @@ TEST(MorisonFixedCylinder, HydrostaticBuoyancyOfClosedMember) {
   c.members[0].end_a = Eigen::Vector3d(-3.0, 1.0, -10.0);
   c.members[0].end_b = Eigen::Vector3d(4.0, -2.0, -3.0);
   c.members[0].end_loads = {true, true};
-  const Model model = BuildModel(c);
-  const Parameters<double> p = Parameters<double>::FromModel(model);
-  Dynamics<double> dyn(model, p);
-  Details<double> d;
-  Matrix6<double> a;
-  dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
-  const double volume = model.members[0].area * model.members[0].length;
+  const HeldLoads held = LoadsAtInitialState(c, 0.0);
+  const Details<double>& d = held.d;
+  const Eigen::Vector3d axis = c.members[0].end_b - c.members[0].end_a;
+  const double volume = kPi * axis.norm();  // D = 2 m
   const double buoyancy = kRho * kG * volume;
   EXPECT_NEAR(d.loads[kFroudeKrylov](2), buoyancy, 1e-10 * buoyancy);
   EXPECT_NEAR(d.loads[kFroudeKrylov](0), 0.0, 1e-10 * buoyancy);
@@ -236,12 +244,9 @@ TEST(MorisonFixedCylinder, PowerLawCurrentDrag) {
   c.waves.type = WaveType::kNone;
   c.current.profile = CurrentProfile::kPowerLaw;
   c.current.exponent = 1.0 / 7.0;
-  const Model model = BuildModel(c);
-  const Parameters<double> p = Parameters<double>::FromModel(model);
-  Dynamics<double> dyn(model, p);
-  Details<double> d;
-  Matrix6<double> a;
-  dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+  const HeldLoads held = LoadsAtInitialState(c, 0.0);
+  const Details<double>& d = held.d;
+  const Matrix6<double>& a = held.a;
   const double expected =
       0.5 * kRho * kDiameter * 1.2 * 1.2 * kDepth / (2.0 / 7.0 + 1.0);
   EXPECT_NEAR(d.loads[kDrag](0), expected, 1e-4 * expected);
@@ -271,12 +276,9 @@ TEST(MorisonRectangular, PerDirectionAddedMassAndDrag) {
   // the integrands are constant along the member.
   const double area = 7.5 * 10.5, length = 40.0;
   {
-    const Model model = BuildModel(Pontoon());
-    const Parameters<double> p = Parameters<double>::FromModel(model);
-    Dynamics<double> dyn(model, p);
-    Details<double> d;
-    Matrix6<double> a;
-    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    const HeldLoads held = LoadsAtInitialState(Pontoon(), 0.0);
+    const Details<double>& d = held.d;
+    const Matrix6<double>& a = held.a;
     EXPECT_NEAR(a(0, 0), kRho * 0.9 * area * length, 1e-9 * a(0, 0));
     EXPECT_NEAR(a(2, 2), kRho * 0.6 * area * length, 1e-9 * a(2, 2));
     EXPECT_NEAR(a(1, 1), 0.0, 1e-9 * a(0, 0));
@@ -284,12 +286,9 @@ TEST(MorisonRectangular, PerDirectionAddedMassAndDrag) {
   {
     CaseConfig c = Pontoon();
     c.current.speed = 0.8;  // along x: normal to the pontoon, horizontal
-    const Model model = BuildModel(c);
-    const Parameters<double> p = Parameters<double>::FromModel(model);
-    Dynamics<double> dyn(model, p);
-    Details<double> d;
-    Matrix6<double> a;
-    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    const HeldLoads held = LoadsAtInitialState(c, 0.0);
+    const Details<double>& d = held.d;
+    const Matrix6<double>& a = held.a;
     const double expected = 0.5 * kRho * 1.3 * 10.5 * length * 0.8 * 0.8;
     EXPECT_NEAR(d.loads[kDrag](0), expected, 1e-9 * expected);
     EXPECT_NEAR(d.loads[kDrag](2), 0.0, 1e-9 * expected);
@@ -298,12 +297,9 @@ TEST(MorisonRectangular, PerDirectionAddedMassAndDrag) {
     // the body heaving upwards at 0.5 m/s sees a downward relative flow
     CaseConfig c = Pontoon();
     c.simulation.initial_velocity(2) = 0.5;
-    const Model model = BuildModel(c);
-    const Parameters<double> p = Parameters<double>::FromModel(model);
-    Dynamics<double> dyn(model, p);
-    Details<double> d;
-    Matrix6<double> a;
-    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    const HeldLoads held = LoadsAtInitialState(c, 0.0);
+    const Details<double>& d = held.d;
+    const Matrix6<double>& a = held.a;
     const double expected = -0.5 * kRho * 0.7 * 7.5 * length * 0.5 * 0.5;
     EXPECT_NEAR(d.loads[kDrag](2), expected, 1e-9 * std::abs(expected));
   }
