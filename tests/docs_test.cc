@@ -225,6 +225,7 @@ TEST(Docs, CaseBlocksParseAndBuild) {
     }
     ++checked;
   }
+  std::printf("checked %d complete cases\n", checked);
   EXPECT_GT(checked, 0);
 }
 
@@ -266,8 +267,10 @@ TEST(Docs, CommandsRunWithExitStatusZero) {
                m.suffix().str();
       }
       const fs::path log = tmp.path() / ("log" + std::to_string(n));
-      const std::string cmd = "cd " + Quote(kRoot.string()) + " && " +
-                              Quote(HYDROFIT_CLI) + args + " > " +
+      // the line runs in a subshell, so that a line like
+      // `hydrofit ... && echo ok` has all its output in the log
+      const std::string cmd = "cd " + Quote(kRoot.string()) + " && (" +
+                              Quote(HYDROFIT_CLI) + args + ") > " +
                               Quote(log.string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -276,6 +279,7 @@ TEST(Docs, CommandsRunWithExitStatusZero) {
                          << ReadFile(log);
     }
   }
+  std::printf("ran %d commands\n", n);
   EXPECT_GT(n, 0);
 }
 

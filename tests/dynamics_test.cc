@@ -308,17 +308,32 @@ TEST(ModelErrors, TimeStepTooLargeForWaves) {
                        "T_min / 10 = 0.5 s"});
 }
 
+TEST(ModelErrors, EmptyIrregularFrequencyBand) {
+  // omega_min above the automatic upper limit 4 omega_p (0.42 rad/s for
+  // Tp = 15 s): an input error, not a crash
+  CaseConfig c = FloatingCylinder();
+  c.source_file = "cases/cyl.yaml";
+  c.waves.type = WaveType::kIrregular;
+  c.waves.hs = 2.0;
+  c.waves.tp = 15.0;
+  c.waves.omega_min = 2.0;
+  ExpectInputError(c, {"cases/cyl.yaml", "waves.omega_min",
+                       "empty frequency band", "omega_max = 1.67552 rad/s",
+                       "give both limits"});
+}
+
 TEST(ModelErrors, MemberEntirelyAboveWater) {
   CaseConfig c = FloatingCylinder();
   c.source_file = "cases/cyl.yaml";
   MemberConfig deck = c.members[0];
   deck.name = "deck_brace";
-  deck.end_a = Eigen::Vector3d(0, 0, 6.0);
-  deck.end_b = Eigen::Vector3d(5, 0, 6.0);
+  deck.end_a = Eigen::Vector3d(0, 0, 0.0);  // touching the SWL is not wet
+  deck.end_b = Eigen::Vector3d(5, 0, 6.0);  // an inclined brace
   deck.line = 17;
   c.members.push_back(deck);
   ExpectInputError(c, {"cases/cyl.yaml:17", "members[1] ('deck_brace')",
-                       "entirely above the still-water level", "z = 6 m"});
+                       "entirely above the still-water level", "end_a z = 0 m",
+                       "end_b z = 6 m"});
 }
 
 TEST(ModelErrors, AutoPretensionNeedsBuoyancyAboveWeight) {

@@ -144,8 +144,11 @@ struct CurrentConfig {
   double exponent = 1.0 / 7.0;
 };
 
-/// Additional linear restoring and damping about the CG (generalised
-/// coordinates: surge, sway, heave [m], roll, pitch, yaw [rad]).
+/// Additional linear restoring and damping about the CG. The stiffness acts on
+/// the displacement (surge, sway, heave [m] of the CG; roll, pitch, yaw
+/// Euler angles [rad]); the damping on the velocity (of the CG [m/s]; the
+/// angular velocity in g [rad/s]); both give a force [N] and a moment about
+/// the CG [N m] in g.
 struct RestoringConfig {
   Matrix6d stiffness = Matrix6d::Zero();          ///< stiffness_matrix
   Matrix6d linear_damping = Matrix6d::Zero();     ///< linear_damping

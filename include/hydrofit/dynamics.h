@@ -98,10 +98,10 @@ class Dynamics {
   std::vector<SurfaceSample> surface_;
   std::vector<T> depth_;  // wetted surface minus z at each node
   struct Query {
-    int member;
-    int kind;  // 0: element, 1: end A, 2: end B
-    T s_lo, s_hi;
-    Vector3<T> p_g;
+    int member = 0;
+    int kind = 0;  // 0: element, 1: end A, 2: end B
+    T s_lo = T(0.0), s_hi = T(0.0);
+    Vector3<T> p_g = Vector3<T>::Zero();
   };
   std::vector<Query> queries_;
   std::vector<Eigen::Vector3d> query_points_;

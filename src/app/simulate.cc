@@ -138,7 +138,7 @@ SimulateResult RunSimulate(const std::string& case_path,
   auto observer = [&](const StepRecord<double>& r) {
     ChannelValues(model, r, &values);
     for (size_t i = 0; i < values.size(); ++i) {
-      os << (i ? "," : "") << values[i];
+      os << (i ? "," : "") << values[i] + 0.0;  // + 0.0: no "-0"
       stats[i].Add(values[i]);
     }
     os << "\n";
@@ -174,7 +174,8 @@ SimulateResult RunSimulate(const std::string& case_path,
     csv.Keep();
     throw DivergenceError(
         std::string(e.what()) + ". The time series up to the divergence is in " +
-            csv.partial_path() + "; no other output was written",
+            csv.partial_path() + "; no other output was written (outputs of an earlier run in the "
+            "directory, if any, were left as they were)",
         e.time());
   }
   csv.Commit();

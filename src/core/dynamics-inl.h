@@ -312,14 +312,15 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       const double sign = q.kind == 1 ? 1.0 : -1.0;
       internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
       const T end_ca = params_.end_ca[q.member];
-      if (Value(end_ca) != 0.0) {
+      // skipped at zero only for double: a Jet keeps the derivative
+      if (kIsJet<T> || Value(end_ca) != 0.0) {
         const Matrix3<T> m_end =
             (rho * mem.end_volume) * end_ca * axis * axis.transpose();
         internal::AddForce<T>(r, m_end * (a_w - centripetal), &f_in);
         internal::AddAddedMass<T>(r, m_end, added_mass_g);
       }
       const T end_cd = params_.end_cd[q.member];
-      if (Value(end_cd) != 0.0) {
+      if (kIsJet<T> || Value(end_cd) != 0.0) {
         const T u_ax = u_rel.dot(axis);
         const T speed = sqrt(u_ax * u_ax + eps2);
         internal::AddForce<T>(

@@ -71,6 +71,23 @@ std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
       o.omega_max = w.omega_max;
       o.seed = w.seed;
       o.heading = w.heading_rad;
+      // the automatic band limits depend on the peak: check the resolved range
+      const double tp = w.spectrum == SpectrumType::kPiersonMoskowitz
+                            ? PiersonMoskowitzPeakPeriod(w.hs, g)
+                            : w.tp;
+      const double wp = 2.0 * kPi / tp;
+      const double lo = w.omega_min > 0.0 ? w.omega_min : 0.5 * wp;
+      const double hi = w.omega_max > 0.0 ? w.omega_max : 4.0 * wp;
+      if (!(hi > lo)) {
+        Fail(c, 0, w.omega_min > 0.0 ? "waves.omega_min" : "waves.omega_max",
+             "empty frequency band: omega_min = " + Num(lo) +
+                 " rad/s, omega_max = " + Num(hi) + " rad/s (" +
+                 (w.omega_min > 0.0 ? "omega_max" : "omega_min") +
+                 " is automatic: " +
+                 (w.omega_min > 0.0 ? "4 omega_p" : "0.5 omega_p") +
+                 ", omega_p = " + Num(wp) +
+                 " rad/s); expected omega_min < omega_max: give both limits");
+      }
       out = DiscretiseSpectrum(o, h, g, &model->irregular_info);
       model->irregular_sea = true;
       break;
@@ -160,7 +177,7 @@ Model BuildModel(const CaseConfig& c) {
       Fail(c, mc.line, key, "end_a and end_b coincide; expected two distinct "
            "end points [m]");
     }
-    if (mc.end_a.z() > 0.0 && mc.end_b.z() > 0.0) {
+    if (mc.end_a.z() >= 0.0 && mc.end_b.z() >= 0.0) {
       Fail(c, mc.line, key,
            "entirely above the still-water level (end_a z = " +
                Num(mc.end_a.z()) + " m, end_b z = " + Num(mc.end_b.z()) +
@@ -315,6 +332,16 @@ Model BuildModel(const CaseConfig& c) {
     if (t_i > 0.0 && t_i < t_fast) {
       t_fast = t_i;
       which = "shortest coupled natural period";
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (m.natural_periods.stiffness(i, i) < 0.0) {
+      m.warnings.push_back(
+          std::string("the ") + kDof[i] + " stiffness at rest is negative (" +
+          Num(m.natural_periods.stiffness(i, i)) +
+          "): the rest position is statically unstable in " + kDof[i] +
+          " (check restoring.stiffness_matrix, the CG height and the "
+          "tendons)");
     }
   }
   if (t_fast > 0.0) {

@@ -143,6 +143,7 @@ std::string JsonEscape(const std::string& s) {
 
 std::string JsonNumber(double x) {
   if (!std::isfinite(x)) return "null";
+  x += 0.0;  // no "-0"
   // %.10g, but independent of the C locale's decimal point.
   char buf[64];
   const auto result =
