@@ -1490,10 +1490,25 @@ TEST(CaseErrors, SimulationLimitsAndInitialState) {
 
 TEST(CaseErrors, UnknownMethod) {
   CaseText t;
+  t.head = "name: x\nmethod: boundary_element\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "boundary_element",
+                        {"method: unknown method 'boundary_element'; expected "
+                         "one of morison, potential"}));
+}
+
+TEST(CaseErrors, PotentialMethodNeedsItsSection) {
+  CaseText t;
   t.head = "name: x\nmethod: potential\n";
+  // a missing top-level key is reported at the top of the file
+  EXPECT_TRUE(FailsWith(t.Text(), "name: x",
+                        {"missing required top-level key 'potential'"}));
+}
+
+TEST(CaseErrors, PotentialSectionOnlyForPotentialMethod) {
+  CaseText t;
+  t.head = "name: x\npotential:\n  database: tlp\n";
   EXPECT_TRUE(FailsWith(t.Text(), "potential",
-                        {"method: unknown method 'potential'; expected one of "
-                         "morison"}));
+                        {"potential: applies only to method potential"}));
 }
 
 }  // namespace

@@ -176,7 +176,50 @@ struct SimulationConfig {
   double max_angle_rad = 80.0 * 3.14159265358979323846 / 180.0;
 };
 
-enum class Method { kMorison };
+/// method: morison (THEORY.md sect. 4) or potential (sect. 5).
+enum class Method { kMorison, kPotential };
+
+/// How radiation forces are resolved (the paper's methods (1) and (2)).
+enum class RadiationFormulation {
+  kSmallRotations,  ///< small_rotations: velocities and forces in g (method 1)
+  kBodyFrame,       ///< body_frame: resolved in b, rotated with R (method 2)
+};
+
+/// Which excitation of the database the diffraction force uses.
+enum class ExcitationSource {
+  kAuto,          ///< auto: .3sc if the database has it, else total_minus_fk
+  kScattering,    ///< scattering: the database's .3sc
+  kTotalMinusFk,  ///< total_minus_fk: .3 minus the members' linear FK
+};
+
+/// potential:  (method potential only)
+struct PotentialConfig {
+  /// database [path]: WAMIT-format files without extension (.1 .3 .hst,
+  /// .3sc optional), relative to the case file that names it; stored
+  /// resolved (relative to the working directory, or absolute).
+  std::string database;
+  /// reference_point [m]: the database's reference point in platform
+  /// coordinates (the BEM frame is taken parallel to g).
+  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
+  bool frequency_is_period = true;  ///< frequency_column: period|omega
+  double ulen = 1.0;                ///< ulen [m]: WAMIT's length scale
+  double tau_max = 30.0;            ///< tau_max [s]: memory truncation
+  /// taper_fraction [-]: the kernel is multiplied by a half-cosine taper from
+  /// (1 - taper_fraction) tau_max to tau_max, where it reaches zero.
+  double taper_fraction = 0.2;
+  /// kernel_extent [s]: how far the kernel is computed (the largest tau_max a
+  /// fit may reach); 0 means 2 tau_max.
+  double kernel_extent = 0.0;
+  /// cutoff_factor [-]: B is extended to zero at cutoff_factor x the last
+  /// database frequency.
+  double cutoff_factor = 1.5;
+  RadiationFormulation radiation = RadiationFormulation::kSmallRotations;  ///< radiation
+  ExcitationSource excitation = ExcitationSource::kAuto;  ///< excitation
+  /// added_mass_infinite: ogilvie (the paper's: A_inf from the kernel,
+  /// averaged over frequency) or database (the database's limit row).
+  bool use_database_added_mass_infinite = false;
+  int line = 0;  ///< line of the potential: key
+};
 
 /// The whole case.
 struct CaseConfig {
@@ -190,6 +233,7 @@ struct CaseConfig {
   WavesConfig waves;
   CurrentConfig current;
   RestoringConfig restoring;   ///< key: restoring
+  PotentialConfig potential;   ///< key: potential (method potential)
   SimulationConfig simulation;
 };
 

@@ -37,6 +37,8 @@ enum LoadKind {
   kDamping,           ///< "damping": additional linear + quadratic damping
   kStiffness,         ///< "stiffness": linear stiffness matrix
   kConstant,          ///< "constant": constant force
+  kRadiation,         ///< "radiation": -A_inf a - memory (potential method)
+  kDiffraction,       ///< "diffraction": scattering force (potential method)
   kGravity,           ///< "gravity": weight
   kNumLoadKinds
 };
@@ -56,6 +58,32 @@ struct Details {
   std::vector<T> tendon_tension;   ///< [N]
   std::vector<bool> tendon_slack;  ///< tension clipped to zero
   T wetted_volume = T(0.0);        ///< sum of wetted element volumes [m^3]
+};
+
+/// Velocity history for the radiation memory: V = (v, omega_g) (small
+/// rotations) or (R^T v, omega_b) (body frame) at the step points, newest
+/// first. Velocities before t = 0 are zero (the body was at rest).
+template <typename T>
+class RadiationHistory {
+ public:
+  explicit RadiationHistory(int capacity = 0) : buffer_(capacity) {}
+  void Push(const Vector6<T>& v) {
+    if (buffer_.empty()) return;
+    head_ = (head_ + static_cast<int>(buffer_.size()) - 1) %
+            static_cast<int>(buffer_.size());
+    buffer_[head_] = v;
+    if (size_ < static_cast<int>(buffer_.size())) ++size_;
+  }
+  /// j = 0: the newest (the last step point).
+  const Vector6<T>& operator[](int j) const {
+    return buffer_[(head_ + j) % static_cast<int>(buffer_.size())];
+  }
+  int size() const { return size_; }
+
+ private:
+  std::vector<Vector6<T>> buffer_;
+  int head_ = 0;
+  int size_ = 0;
 };
 
 /// The right-hand side dy/dt = f(t, y). Holds workspaces: not thread-safe;
@@ -87,7 +115,21 @@ class Dynamics {
 
   const Model& model() const { return model_; }
 
+  /// Potential method: the velocity history the memory integral reads, and
+  /// the stage's offset c in (0, 0.5, 1) time steps after the newest history
+  /// point (RK4's stages). Without a history the memory term is zero.
+  void SetRadiationStage(const RadiationHistory<T>* history, double c) {
+    history_ = history;
+    stage_offset_ = c;
+  }
+  /// The velocity the history stores for state y.
+  Vector6<T> RadiationVelocity(const State<T>& y) const;
+
  private:
+  Vector6<T> MemoryForce(const Vector6<T>& v_now) const;
+  const RadiationHistory<T>* history_ = nullptr;
+  double stage_offset_ = 0.0;
+
 
   const Model& model_;
   const Parameters<T>& params_;
@@ -106,6 +148,7 @@ class Dynamics {
   std::vector<Query> queries_;
   std::vector<Eigen::Vector3d> query_points_;
   std::vector<WaveKinematics> kinematics_;
+  Matrix6<T> radiation_added_mass_g_ = Matrix6<T>::Zero();
 };
 
 /// One output sample.
@@ -136,6 +179,7 @@ class Simulator {
 
   const Model& model_;
   Dynamics<T> dynamics_;
+  RadiationHistory<T> history_;
 };
 
 /// Euler-angle rates (roll, pitch, yaw) from the body angular velocity.

@@ -132,8 +132,9 @@ struct WamitOptions {
 ///
 /// Layout rules checked (each violation throws InputError naming the file,
 /// the line, the offending text and what was expected):
-///  - one optional non-numeric header line (the first non-blank line); blank
-///    lines are skipped; any other non-numeric line is an error;
+///  - one optional header line: the first non-blank line when its first
+///    field is not a number; blank lines are skipped; any other line that
+///    starts with text is an error;
 ///  - field counts: .1 finite-frequency rows 5, limit rows 4 (or 5, the
 ///    damping then ignored); .3 rows 7; .hst rows 3;
 ///  - numbers finite; mode indices integers 1..6;

@@ -63,6 +63,36 @@ struct DivergenceLimits {
 /// Small-motion natural periods about the rest position in still water:
 /// mass = rigid body + the members' added mass at rest; stiffness = minus the
 /// derivative of the static loads (central differences of 1 mm / 1e-5 rad).
+/// The potential-theory part of a model (method potential, THEORY.md sect. 5):
+/// radiation kernel, infinite-frequency added mass and the diffraction force,
+/// all about the CG, built once from the hydrodynamic database.
+struct PotentialModel {
+  bool enabled = false;
+  RadiationFormulation radiation = RadiationFormulation::kSmallRotations;
+  std::string database;        ///< base path of the database read
+  double tau_max = 30.0;       ///< the case's memory truncation [s]
+  double taper_fraction = 0.2;
+  /// Kernel L(m kernel_dt), m = 0..M, about the CG, g axes, sampled at half
+  /// the time step (RK4's stages fall on that grid) [kg/s^2 ...].
+  double kernel_dt = 0.0;
+  std::vector<Matrix6d> kernel;
+  /// A_inf used, about the CG [kg, kg m, kg m^2].
+  Matrix6d added_mass_infinite = Matrix6d::Zero();
+  Matrix6d added_mass_infinite_ogilvie = Matrix6d::Zero();
+  bool has_database_added_mass_infinite = false;
+  Matrix6d added_mass_infinite_database = Matrix6d::Zero();
+  /// Diffraction (scattering) force and moment about the CG in g, per unit of
+  /// nothing: the force itself, ramped, at t = m kernel_dt [N, N m].
+  std::vector<Vector6d> diffraction;
+  /// What the diffraction force was made from, in words, and the share the
+  /// subtracted members' linear FK had: max over frequency of |X_FK| over max
+  /// over frequency of |X_total|, per mode, worst heading (0 when the
+  /// scattering file was used).
+  std::string excitation_used;
+  Vector6d froude_krylov_share = Vector6d::Zero();
+  std::vector<std::string> notes;  ///< kernel metadata, in words
+};
+
 struct NaturalPeriods {
   /// Per DOF, 2 pi sqrt(M_ii / K_ii) [s]; 0 where K_ii <= 0 (no restoring).
   Eigen::Matrix<double, 6, 1> uncoupled = Eigen::Matrix<double, 6, 1>::Zero();
@@ -109,6 +139,8 @@ struct Model {
   /// below eps^2 / (2|u|) relative.
   double drag_smoothing = 1e-6;
 
+  PotentialModel potential;
+
   /// Linearised natural periods at rest, computed by BuildModel.
   NaturalPeriods natural_periods;
   /// Warnings found while building (also written to summary.json).
@@ -120,6 +152,18 @@ struct Model {
 /// above water, a time step too large for the shortest wave period, tendons
 /// that cannot be pretensioned (buoyancy below weight), etc.
 Model BuildModel(const CaseConfig& config);
+
+/// A copy of the model in calm water: no waves, no current, no diffraction.
+Model CalmWaterCopy(const Model& model);
+
+/// Builds model->potential from the case's potential section (called by
+/// BuildModel after the members; throws InputError for database problems).
+void BuildPotentialModel(Model* model);
+
+/// Half-cosine taper of the radiation kernel: 1 up to (1 - f) tau_max, then
+/// 0.5 (1 + cos(pi (tau - (1 - f) tau_max) / (f tau_max))) down to 0 at
+/// tau_max, 0 beyond. Smooth in tau_max, so tau_max can be fitted.
+double KernelTaper(double tau, double tau_max, double taper_fraction);
 
 /// Small-motion natural periods about the rest position in still water.
 NaturalPeriods ComputeNaturalPeriods(const Model& model);

@@ -41,6 +41,10 @@ struct Parameters {
   /// velocity [m/s] and Euler-angle rates [rad/s].
   Vector6<T> initial_displacement = Vector6<T>::Zero();
   Vector6<T> initial_velocity = Vector6<T>::Zero();
+  /// Potential method: memory truncation [s]; scale s_i of the
+  /// infinite-frequency added mass, A_ij -> sqrt(s_i s_j) A_ij [-].
+  T tau_max = T(30.0);
+  Vector6<T> added_mass_scale = Vector6<T>::Ones();
 
   /// The case's values.
   static Parameters FromModel(const Model& model) {
@@ -58,6 +62,7 @@ struct Parameters {
     p.quadratic_damping = c.restoring.quadratic_damping.cast<T>();
     p.initial_displacement = c.simulation.initial_displacement.cast<T>();
     p.initial_velocity = c.simulation.initial_velocity.cast<T>();
+    p.tau_max = T(c.potential.tau_max);
     return p;
   }
 };

@@ -8,23 +8,33 @@
 //   A(w) = A_inf - (1/w) int_0^tmax L sin(w tau) dtau,  B(w) = int_0^tmax L cos.
 //
 // Numerics (all double; the kernel is data, built once):
-//  - Filon's method for the cosine transform of B: B is interpolated
-//    piecewise linearly on the database frequencies and each segment's
-//    polynomial x cos(w tau) is integrated exactly; the moments
-//    int_0^1 v^n {cos, sin}(x v) dv are summed as Taylor series for x < 2 (no
-//    cancellation at small w tau) and by the closed-form recurrence above.
+//  - Filon's method for the cosine transform of B: B is interpolated on the
+//    database frequencies (piecewise linearly by default, or by quadratics
+//    through pairs of intervals) and each piece's polynomial x cos(w tau) is
+//    integrated exactly; the moments int_0^1 v^n {cos, sin}(x v) dv are
+//    summed as Taylor series for x < 2 (no cancellation at small w tau) and by
+//    the closed-form recurrence above. Linear is the default because it keeps
+//    B >= 0 between non-negative samples (a passive radiation force) and does
+//    not overshoot at the sharp, coarsely sampled peaks of real databases
+//    (the ISSC TLP's heave damping between 0.6 and 1.0 rad/s); quadratic is
+//    an order more accurate for smooth, well-sampled damping (error ~ h^3
+//    against h^2).
+//  - A sampled B resolves the kernel only up to tau ~ 2 pi / dw (dw the
+//    frequency spacing; pi / dw for the quadratic pairs): later, the
+//    interpolation error's periodicity shows as echoes. The metadata give
+//    2 pi / max dw and warn when tau_extent exceeds it.
 //  - Below the first frequency: B(0) = 0 and a straight line to B(w_1).
 //    WAMIT gives no damping at zero frequency; for a floating body in 3D the
 //    radiated wave vanishes as w -> 0, so B(w) -> 0 (the hemisphere's
 //    B33 ~ w^3). Quasi-2D sections do not have this limit: a warning says so
 //    when B_jj(w_1) is more than 10 % of its maximum.
 //  - Above the last frequency w_N, B is extended to zero by a cubic (Hermite)
-//    that matches B(w_N) and the slope of the last interval and reaches zero
+//    that matches B(w_N) and the interpolant's slope there and reaches zero
 //    with zero slope at the cut-off w_c = cutoff_factor * w_N (default 1.5),
 //    the paper's cubic cut-off. The slope is limited (Fritsch-Carlson: same
 //    sign as the secant -B(w_N)/(w_c - w_N), at most three times it) so the
 //    tail is monotone between B(w_N) and 0 and never changes sign. Why this
-//    and not an w^-n law: it has compact support, so the kernel is an exact
+//    and not a w^-n law: it has compact support, so the kernel is an exact
 //    Filon sum with no infinite-range quadrature; it makes no claim about the
 //    decay law, which differs by mode and body; and for a database that
 //    reaches the frequencies where B has decayed (as a BEM database for the
@@ -51,8 +61,15 @@
 
 namespace hydrofit {
 
+/// How B is interpolated between the database frequencies.
+enum class DampingInterpolation {
+  kLinear,     ///< straight lines between nodes
+  kQuadratic,  ///< quadratics through pairs of intervals (Filon-Simpson)
+};
+
 /// How the kernel is sampled and how B is extended.
 struct KernelOptions {
+  DampingInterpolation interpolation = DampingInterpolation::kLinear;
   double dt = 0.05;            ///< kernel time step [s], > 0
   double tau_extent = 60.0;    ///< kernel extent tau_max [s], >= dt
   double cutoff_factor = 1.5;  ///< w_c / w_N of the cubic tail, > 1
@@ -67,6 +84,11 @@ struct KernelMetadata {
   double omega_first = 0.0;   ///< w_1, first database frequency [rad/s]
   double omega_last = 0.0;    ///< w_N, last database frequency [rad/s]
   double omega_cutoff = 0.0;  ///< w_c, where the tail reaches zero [rad/s]
+  /// Largest spacing of the database frequencies, dw_max [rad/s], and the
+  /// lag 2 pi / dw_max up to which the sampled damping resolves the kernel
+  /// [s].
+  double max_frequency_spacing = 0.0;
+  double tau_resolved = 0.0;
   /// Entries (i, j) whose tail slope was limited to keep the tail monotone.
   int tail_slopes_limited = 0;
   /// Per mode j: share of int_0^inf B_jj dw carried by the tail (0 when
@@ -74,7 +96,8 @@ struct KernelMetadata {
   std::array<double, 6> tail_share{};
   /// Diagonal damping values B_jj(w) < 0 in the database, over all j and w.
   int negative_damping_count = 0;
-  /// The most negative of them [kg/s or kg m^2/s], 0 when there is none.
+  /// The most negative of them, chosen by its fraction of max_w |B_jj| (the
+  /// modes have different units) [kg/s or kg m^2/s]; 0 when there is none.
   double most_negative_damping = 0.0;
   /// ... as a fraction of max_w |B_jj| of its mode.
   double most_negative_damping_relative = 0.0;

@@ -26,9 +26,27 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char* kLoadSuffix[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-// Load kinds written to the time series (gravity is the constant -m g).
-const int kOutputKinds[] = {kFroudeKrylov, kInertia, kDrag,    kTendon,
+// Load kinds written to the time series (gravity is the constant -m g);
+// radiation and diffraction with the potential method only.
+std::vector<int> OutputKinds(const Model& model) {
+  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
                             kDamping,      kStiffness, kConstant};
+  if (model.potential.enabled) {
+    kinds.push_back(kRadiation);
+    kinds.push_back(kDiffraction);
+  }
+  return kinds;
+}
+
+void JsonMatrix(std::ostream& js, const Matrix6d& a) {
+  js << "[";
+  for (int i = 0; i < 6; ++i) {
+    js << (i ? ", " : "") << "[";
+    for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
+    js << "]";
+  }
+  js << "]";
+}
 
 std::string UtcNow() {
   std::time_t now = std::time(nullptr);
@@ -58,7 +76,7 @@ std::vector<Channel> TimeSeriesChannels(const Model& model) {
     ch.push_back({"tendon_" + t.name + "_tension", "N"});
     ch.push_back({"tendon_" + t.name + "_slack", "-"});
   }
-  for (int kind : kOutputKinds) {
+  for (int kind : OutputKinds(model)) {
     for (int i = 0; i < 6; ++i) {
       ch.push_back({std::string(LoadKindName(kind)) + "_" + kLoadSuffix[i],
                     i < 3 ? "N" : "N m"});
@@ -93,7 +111,7 @@ void ChannelValues(const Model& model, const StepRecord<double>& r,
     v.push_back(d.tendon_tension[i]);
     v.push_back(d.tendon_slack[i] ? 1.0 : 0.0);
   }
-  for (int kind : kOutputKinds) {
+  for (int kind : OutputKinds(model)) {
     for (int i = 0; i < 6; ++i) v.push_back(d.loads[kind](i));
   }
   for (int i = 0; i < 6; ++i) v.push_back(d.added_mass(i, i));
@@ -188,7 +206,42 @@ SimulateResult RunSimulate(const std::string& case_path,
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
   js << "  \"case_name\": \"" << JsonEscape(config.name) << "\",\n";
-  js << "  \"method\": \"morison\",\n";
+  js << "  \"method\": \""
+     << (model.potential.enabled ? "potential" : "morison") << "\",\n";
+  if (model.potential.enabled) {
+    const PotentialModel& pm = model.potential;
+    js << "  \"potential\": {\n    \"database\": \"" << JsonEscape(pm.database)
+       << "\",\n    \"radiation\": \""
+       << (pm.radiation == RadiationFormulation::kBodyFrame ? "body_frame"
+                                                           : "small_rotations")
+       << "\",\n    \"tau_max_s\": " << JsonNumber(pm.tau_max)
+       << ",\n    \"taper\": \"half-cosine from "
+       << JsonNumber((1.0 - pm.taper_fraction) * pm.tau_max) << " s to "
+       << JsonNumber(pm.tau_max) << " s\""
+       << ",\n    \"kernel_dt_s\": " << JsonNumber(pm.kernel_dt)
+       << ",\n    \"kernel_extent_s\": "
+       << JsonNumber(pm.kernel_dt * (pm.kernel.size() - 1))
+       << ",\n    \"excitation\": \"" << JsonEscape(pm.excitation_used)
+       << "\",\n    \"froude_krylov_share\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
+    }
+    js << "],\n    \"added_mass_infinite_used\": ";
+    JsonMatrix(js, pm.added_mass_infinite);
+    js << ",\n    \"added_mass_infinite_ogilvie\": ";
+    JsonMatrix(js, pm.added_mass_infinite_ogilvie);
+    js << ",\n    \"added_mass_infinite_database\": ";
+    if (pm.has_database_added_mass_infinite) {
+      JsonMatrix(js, pm.added_mass_infinite_database);
+    } else {
+      js << "null";
+    }
+    js << ",\n    \"notes\": [";
+    for (size_t i = 0; i < pm.notes.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << JsonEscape(pm.notes[i]) << "\"";
+    }
+    js << "]\n  },\n";
+  }
   js << "  \"started_at\": \"" << started_at << "\",\n";
   js << "  \"wall_time_s\": " << JsonNumber(result.wall_time) << ",\n";
   js << "  \"simulated_s_per_wall_s\": "

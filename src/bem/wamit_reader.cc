@@ -81,16 +81,8 @@ bool ParseNumber(const std::string& text, double* value) {
   return true;
 }
 
-bool IsNumericLine(const Line& line) {
-  double v;
-  for (const std::string& f : line.fields) {
-    if (!ParseNumber(f, &v)) return false;
-  }
-  return !line.fields.empty();
-}
-
 // Reads the non-blank lines of a file; the first non-blank line is dropped
-// when it is not numeric (a header such as "WAMIT Numeric Output -- ...").
+// when it starts with text (a header such as "WAMIT Numeric Output -- ...").
 std::vector<Line> ReadLines(const std::string& path,
                             const std::string& what_file) {
   std::ifstream in(path);
@@ -112,9 +104,17 @@ std::vector<Line> ReadLines(const std::string& path,
     std::string f;
     while (ss >> f) line.fields.push_back(f);
     if (line.fields.empty()) continue;
+    // a header line starts with text ("WAMIT Numeric Output -- ..."); a row
+    // that starts with a number is data even on the first line, so that a
+    // bad field there is reported, not skipped
+    double v;
+    const bool text = !ParseNumber(line.fields[0], &v);
     if (first) {
       first = false;
-      if (!IsNumericLine(line)) continue;  // the optional header line
+      if (text) continue;  // the optional header line
+    } else if (text) {
+      FailAt(path, line, "a text line", line.fields[0],
+             "numeric rows (only the first non-blank line may be a header)");
     }
     lines.push_back(std::move(line));
   }

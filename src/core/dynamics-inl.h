@@ -253,6 +253,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     return current_dir * speed;
   };
 
+  const bool potential = m.potential.enabled;
   const Vector3<T> e_z(T(0.0), T(0.0), T(1.0));
   Vector6<T>& f_fk = d->loads[kFroudeKrylov];
   Vector6<T>& f_in = d->loads[kInertia];
@@ -286,13 +287,16 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       // added mass along the section axes, on the relative acceleration; the
       // body-acceleration part is linear in dv/dt, domega/dt and goes to the
       // left-hand side; the centripetal part stays here
+      // (off in the potential method: radiation supplies the added mass)
       const Vector3<T> e1 = rot * mem.e1_b;
       const Vector3<T> e2 = rot * mem.e2_b;
-      const T ca1 = params_.ca[q.member][0], ca2 = params_.ca[q.member][1];
-      const Matrix3<T> m_el =
-          mass_per_area * (ca1 * e1 * e1.transpose() + ca2 * e2 * e2.transpose());
-      internal::AddForce<T>(r, m_el * (a_w - centripetal), &f_in);
-      internal::AddAddedMass<T>(r, m_el, added_mass_g);
+      if (!potential) {
+        const T ca1 = params_.ca[q.member][0], ca2 = params_.ca[q.member][1];
+        const Matrix3<T> m_el = mass_per_area * (ca1 * e1 * e1.transpose() +
+                                                 ca2 * e2 * e2.transpose());
+        internal::AddForce<T>(r, m_el * (a_w - centripetal), &f_in);
+        internal::AddAddedMass<T>(r, m_el, added_mass_g);
+      }
 
       // drag on the normal relative velocity
       const T u1 = u_rel.dot(e1), u2 = u_rel.dot(e2);
@@ -313,7 +317,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
       const T end_ca = params_.end_ca[q.member];
       // skipped at zero only for double: a Jet keeps the derivative
-      if (kIsJet<T> || Value(end_ca) != 0.0) {
+      if (!potential && (kIsJet<T> || Value(end_ca) != 0.0)) {
         const Matrix3<T> m_end =
             (rho * mem.end_volume) * end_ca * axis * axis.transpose();
         internal::AddForce<T>(r, m_end * (a_w - centripetal), &f_in);
@@ -363,6 +367,105 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   d->loads[kDamping] =
       -(params_.linear_damping * nu) - params_.quadratic_damping * nu_abs_nu;
   d->loads[kConstant] = m.constant_force.cast<T>();
+
+  // potential method: infinite-frequency added mass (to the left-hand side),
+  // radiation memory and the diffraction force
+  radiation_added_mass_g_.setZero();
+  if (potential) {
+    const PotentialModel& pm = m.potential;
+    Matrix6<T> a_inf;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        a_inf(i, j) = pm.added_mass_infinite(i, j) *
+                      sqrt(params_.added_mass_scale(i) *
+                           params_.added_mass_scale(j));
+      }
+    }
+    const Vector6<T> v_now = RadiationVelocity(y);
+    Vector6<T> f_rad = -MemoryForce(v_now);
+    if (pm.radiation == RadiationFormulation::kBodyFrame) {
+      // in b: a_b = (R^T dv/dt - omega_b x v_b, domega_b/dt); the known
+      // part of -A_inf a_b stays here, forces and moments rotate to g
+      Vector6<T> known = Vector6<T>::Zero();
+      known.template head<3>() =
+          omega_b.cross(Vector3<T>(v_now.template head<3>()));
+      f_rad += a_inf * known;
+      Matrix6<T> rb = Matrix6<T>::Zero();
+      rb.template block<3, 3>(0, 0) = rot;
+      rb.template block<3, 3>(3, 3) = rot;
+      f_rad = rb * f_rad;
+      radiation_added_mass_g_ = rb * a_inf * rb.transpose();
+    } else {
+      radiation_added_mass_g_ = a_inf;
+    }
+    d->loads[kRadiation] = f_rad;
+    *added_mass_g += radiation_added_mass_g_;
+    if (!pm.diffraction.empty()) {
+      const double x = t / pm.kernel_dt;
+      const int last = static_cast<int>(pm.diffraction.size()) - 1;
+      const int i0 = std::min(std::max(static_cast<int>(std::floor(x)), 0),
+                              std::max(last - 1, 0));
+      const double f = std::min(std::max(x - i0, 0.0), 1.0);
+      const Vector6d fd =
+          last == 0 ? pm.diffraction[0]
+                    : ((1.0 - f) * pm.diffraction[i0] +
+                       f * pm.diffraction[i0 + 1]).eval();
+      d->loads[kDiffraction] = fd.cast<T>();
+    }
+  }
+}
+
+template <typename T>
+Vector6<T> Dynamics<T>::RadiationVelocity(const State<T>& y) const {
+  const Vector3<T> v = y.template segment<3>(kVel);
+  const Vector3<T> omega_b = y.template segment<3>(kOmega);
+  const Matrix3<T> rot = RotationMatrix<T>(y.template segment<3>(kAngle));
+  Vector6<T> out;
+  if (model_.potential.radiation == RadiationFormulation::kBodyFrame) {
+    out.template head<3>() = rot.transpose() * v;
+    out.template tail<3>() = omega_b;
+  } else {
+    out.template head<3>() = v;
+    out.template tail<3>() = rot * omega_b;
+  }
+  return out;
+}
+
+// The memory integral int_0^tau_max w(tau) L(tau) V(t - tau) dtau by the
+// trapezoidal rule on the history's step points, the stage at t = t_n + c dt:
+// nodes tau = 0 (the stage velocity), then c dt + j dt (history point j; for
+// c = 0 the history's own points j >= 1). The kernel is sampled every dt / 2,
+// so node tau = c dt + j dt is kernel index 2 j + 2 c.
+template <typename T>
+Vector6<T> Dynamics<T>::MemoryForce(const Vector6<T>& v_now) const {
+  using std::cos;
+  Vector6<T> out = Vector6<T>::Zero();
+  const PotentialModel& pm = model_.potential;
+  if (history_ == nullptr || pm.kernel.empty()) return out;
+  const double dt = model_.time_step;
+  const T& tau_max = params_.tau_max;
+  const T tau_taper = (1.0 - pm.taper_fraction) * tau_max;
+  const double pi = 3.14159265358979323846;
+  auto weight = [&](double tau) -> T {
+    if (tau <= Value(tau_taper)) return T(1.0);
+    if (tau >= Value(tau_max)) return T(0.0);
+    return 0.5 * (1.0 + cos(pi * (tau - tau_taper) / (tau_max - tau_taper)));
+  };
+  const int c2 = static_cast<int>(std::lround(2.0 * stage_offset_));
+  const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;  // first interval
+  const int kernel_size = static_cast<int>(pm.kernel.size());
+  // node 0: tau = 0, the stage velocity
+  out += (0.5 * h0) * (pm.kernel[0] * v_now);
+  const int first = c2 == 0 ? 1 : 0;
+  for (int j = first; j < history_->size(); ++j) {
+    const int m = 2 * j + c2;
+    if (m >= kernel_size) break;
+    const double tau = m * pm.kernel_dt;
+    if (tau >= Value(tau_max)) break;
+    const double width = (j == first) ? 0.5 * (h0 + dt) : dt;
+    out += (weight(tau) * width) * (pm.kernel[m] * (*history_)[j]);
+  }
+  return out;
 }
 
 template <typename T>
@@ -419,7 +522,8 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
     Vector6<T> acc_g;
     acc_g.template head<3>() = acc.template head<3>();
     acc_g.template tail<3>() = rot * acc.template tail<3>();
-    d.loads[kInertia] -= a_g * acc_g;
+    d.loads[kInertia] -= (a_g - radiation_added_mass_g_) * acc_g;
+    d.loads[kRadiation] -= radiation_added_mass_g_ * acc_g;
     d.added_mass = added;
     d.acceleration = acc;
   }
@@ -427,7 +531,12 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
 
 template <typename T>
 Simulator<T>::Simulator(const Model& model, const Parameters<T>& params)
-    : model_(model), dynamics_(model, params) {}
+    : model_(model),
+      dynamics_(model, params),
+      history_(model.potential.enabled
+                   ? static_cast<int>(std::ceil(
+                         model.potential.kernel.size() / 2.0)) + 2
+                   : 0) {}
 
 namespace internal {
 inline std::string FormatNumber(double x) {
@@ -518,6 +627,11 @@ void Simulator<T>::Run(
   for (int step = 0; step <= n; ++step) {
     const double t = step * dt;
     const bool output = observer && (step % model_.output_every == 0);
+    const bool potential = model_.potential.enabled;
+    if (potential) {
+      history_.Push(dynamics_.RadiationVelocity(y));
+      dynamics_.SetRadiationStage(&history_, 0.0);
+    }
     dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
     CheckState(t, y, k1);
     if (output) {
@@ -535,8 +649,10 @@ void Simulator<T>::Run(
       observer(rec);
     }
     if (step == n) break;
+    if (potential) dynamics_.SetRadiationStage(&history_, 0.5);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k1, &k2, nullptr);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k2, &k3, nullptr);
+    if (potential) dynamics_.SetRadiationStage(&history_, 1.0);
     dynamics_.Evaluate(t + dt, y + dt * k3, &k4, nullptr);
     y += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {

@@ -96,26 +96,26 @@ std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
   return out;
 }
 
-// A copy of the model in calm water (no waves, no current).
-Model CalmCopy(const Model& model) {
+}  // namespace
+
+Model CalmWaterCopy(const Model& model) {
   Model calm = model;
   calm.waves = std::make_shared<LinearWaveField>(
       std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
   calm.config.current.speed = 0.0;
+  calm.potential.diffraction.clear();
   return calm;
 }
-
-}  // namespace
 
 const char* LoadKindName(int kind) {
   static const char* kNames[kNumLoadKinds] = {
       "fk", "inertia", "drag", "tendon", "damping", "stiffness", "constant",
-      "gravity"};
+      "radiation", "diffraction", "gravity"};
   return kNames[kind];
 }
 
 Vector6d StaticImbalance(const Model& model) {
-  const Model calm = CalmCopy(model);
+  const Model calm = CalmWaterCopy(model);
   Parameters<double> p = Parameters<double>::FromModel(calm);
   p.initial_displacement.setZero();
   p.initial_velocity.setZero();
@@ -297,6 +297,9 @@ Model BuildModel(const CaseConfig& c) {
   m.limits.max_translation =
       s.max_translation > 0.0 ? s.max_translation : m.sea.depth;
   m.limits.max_angle = s.max_angle_rad;
+
+  // potential method: database, kernel, diffraction force
+  BuildPotentialModel(&m);
 
   // pretension "auto": the tendons share the vertical imbalance at rest
   if (m.pretension_auto) {

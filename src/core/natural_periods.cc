@@ -15,9 +15,7 @@ namespace hydrofit {
 
 NaturalPeriods ComputeNaturalPeriods(const Model& model) {
   // calm water, at rest
-  Model calm = model;
-  calm.waves = std::make_shared<LinearWaveField>(
-      std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
+  const Model calm = CalmWaterCopy(model);
   Parameters<double> p = Parameters<double>::FromModel(calm);
   p.current_speed = 0.0;
   p.initial_displacement.setZero();

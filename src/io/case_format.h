@@ -47,10 +47,86 @@ inline bool ParseCurrentProfile(const std::string& name, CurrentProfile* p) {
   return true;
 }
 
-inline std::string MethodName(Method m) { return "morison"; }
+inline std::string MethodName(Method m) {
+  return m == Method::kPotential ? "potential" : "morison";
+}
 inline bool ParseMethod(const std::string& name, Method* m) {
-  if (name != "morison") return false;
-  *m = Method::kMorison;
+  if (name == "morison") {
+    *m = Method::kMorison;
+  } else if (name == "potential") {
+    *m = Method::kPotential;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+inline std::string RadiationFormulationName(RadiationFormulation r) {
+  return r == RadiationFormulation::kBodyFrame ? "body_frame"
+                                                 : "small_rotations";
+}
+inline bool ParseRadiationFormulation(const std::string& name,
+                                      RadiationFormulation* r) {
+  if (name == "small_rotations") {
+    *r = RadiationFormulation::kSmallRotations;
+  } else if (name == "body_frame") {
+    *r = RadiationFormulation::kBodyFrame;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+inline std::string ExcitationSourceName(ExcitationSource e) {
+  switch (e) {
+    case ExcitationSource::kScattering:
+      return "scattering";
+    case ExcitationSource::kTotalMinusFk:
+      return "total_minus_fk";
+    case ExcitationSource::kAuto:
+      break;
+  }
+  return "auto";
+}
+inline bool ParseExcitationSource(const std::string& name,
+                                  ExcitationSource* e) {
+  if (name == "auto") {
+    *e = ExcitationSource::kAuto;
+  } else if (name == "scattering") {
+    *e = ExcitationSource::kScattering;
+  } else if (name == "total_minus_fk") {
+    *e = ExcitationSource::kTotalMinusFk;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+inline std::string FrequencyColumnName(bool is_period) {
+  return is_period ? "period" : "omega";
+}
+inline bool ParseFrequencyColumn(const std::string& name, bool* is_period) {
+  if (name == "period") {
+    *is_period = true;
+  } else if (name == "omega") {
+    *is_period = false;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+inline std::string AddedMassInfiniteName(bool database) {
+  return database ? "database" : "ogilvie";
+}
+inline bool ParseAddedMassInfinite(const std::string& name, bool* database) {
+  if (name == "ogilvie") {
+    *database = false;
+  } else if (name == "database") {
+    *database = true;
+  } else {
+    return false;
+  }
   return true;
 }
 

@@ -1413,6 +1413,84 @@ CurrentConfig ReadCurrent(const Node& n) {
   return c;
 }
 
+PotentialConfig ReadPotential(const Node& n) {
+  MapReader m(n, "potential",
+              {"database", "reference_point", "frequency_column", "ulen",
+               "tau_max", "taper_fraction", "kernel_extent", "cutoff_factor",
+               "radiation", "excitation", "added_mass_infinite"});
+  PotentialConfig p;
+  p.line = n.key_line;
+  {
+    const Node& v = m.Need("database", "path");
+    const std::string raw =
+        ReadString(v, m.Sub("database"), "a database path", false);
+    // relative to the file that names it
+    fs::path path(raw);
+    if (path.is_relative()) {
+      path = fs::path(v.file).parent_path() / path;
+    }
+    // stored absolute, so the resolved case written elsewhere still finds it
+    p.database = fs::absolute(path).lexically_normal().string();
+  }
+  if (m.Has("reference_point")) {
+    p.reference_point = m.NeedVector3("reference_point", "m");
+  }
+  const EnumSpec<bool> column_spec{"frequency column",
+                                   {true, false},
+                                   &io_internal::FrequencyColumnName,
+                                   &io_internal::ParseFrequencyColumn};
+  m.Enum("frequency_column", column_spec, &p.frequency_is_period);
+  m.Number("ulen", {"a length scale", "m", Bound::kPositive}, &p.ulen);
+  m.Number("tau_max", {"a memory truncation", "s", Bound::kPositive},
+           &p.tau_max);
+  if (const Node* v = m.Find("taper_fraction")) {
+    p.taper_fraction =
+        ReadNumber(*v, m.Sub("taper_fraction"), {"a taper fraction", ""});
+    if (!(p.taper_fraction > 0.0) || p.taper_fraction > 1.0) {
+      Fail(*v, m.Sub("taper_fraction"),
+           "out of range; got " + Describe(*v) +
+               ", expected a fraction 0 < taper_fraction <= 1 of tau_max");
+    }
+  }
+  m.Number("kernel_extent", {"a kernel extent", "s", Bound::kNonNegative},
+           &p.kernel_extent);
+  if (p.kernel_extent > 0.0 && p.kernel_extent < p.tau_max) {
+    const Node& v = *m.Find("kernel_extent");
+    Fail(v, m.Sub("kernel_extent"),
+         "shorter than tau_max; got " + Describe(v) +
+             ", expected kernel_extent >= tau_max (or 0: 2 tau_max) [s]");
+  }
+  if (const Node* v = m.Find("cutoff_factor")) {
+    p.cutoff_factor =
+        ReadNumber(*v, m.Sub("cutoff_factor"), {"a cut-off factor", ""});
+    if (!(p.cutoff_factor > 1.0)) {
+      Fail(*v, m.Sub("cutoff_factor"),
+           "out of range; got " + Describe(*v) +
+               ", expected a factor > 1 of the last database frequency");
+    }
+  }
+  const EnumSpec<RadiationFormulation> radiation_spec{
+      "radiation formulation",
+      {RadiationFormulation::kSmallRotations, RadiationFormulation::kBodyFrame},
+      &io_internal::RadiationFormulationName,
+      &io_internal::ParseRadiationFormulation};
+  m.Enum("radiation", radiation_spec, &p.radiation);
+  const EnumSpec<ExcitationSource> excitation_spec{
+      "excitation source",
+      {ExcitationSource::kAuto, ExcitationSource::kScattering,
+       ExcitationSource::kTotalMinusFk},
+      &io_internal::ExcitationSourceName,
+      &io_internal::ParseExcitationSource};
+  m.Enum("excitation", excitation_spec, &p.excitation);
+  const EnumSpec<bool> ainf_spec{"infinite-frequency added mass",
+                                 {false, true},
+                                 &io_internal::AddedMassInfiniteName,
+                                 &io_internal::ParseAddedMassInfinite};
+  m.Enum("added_mass_infinite", ainf_spec,
+         &p.use_database_added_mass_infinite);
+  return p;
+}
+
 RestoringConfig ReadRestoring(const Node& n) {
   MapReader m(n, "restoring",
               {"stiffness_matrix", "linear_damping", "quadratic_damping",
@@ -1544,12 +1622,13 @@ SimulationConfig ReadSimulation(const Node& n) {
 CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   MapReader m(root, "",
               {"name", "method", "base", "environment", "platform", "members",
-               "tendons", "waves", "current", "restoring", "simulation"});
+               "tendons", "waves", "current", "restoring", "potential",
+               "simulation"});
   CaseConfig c;
   c.source_file = source_name;
   m.String("name", "a case name", true, &c.name);
   const EnumSpec<Method> method_spec{"method",
-                                     {Method::kMorison},
+                                     {Method::kMorison, Method::kPotential},
                                      &io_internal::MethodName,
                                      &io_internal::ParseMethod};
   m.Enum("method", method_spec, &c.method);
@@ -1618,6 +1697,18 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   if (const Node* v = m.Find("waves")) c.waves = ReadWaves(*v);
   if (const Node* v = m.Find("current")) c.current = ReadCurrent(*v);
   if (const Node* v = m.Find("restoring")) c.restoring = ReadRestoring(*v);
+  if (const Node* v = m.Find("potential")) {
+    if (c.method != Method::kPotential) {
+      m.FailAtKey("potential",
+                  "applies only to method potential; got method " +
+                      io_internal::MethodName(c.method) +
+                      ", expected no potential section (or method: "
+                      "potential)");
+    }
+    c.potential = ReadPotential(*v);
+  } else if (c.method == Method::kPotential) {
+    m.Need("potential", "a map with at least the database path");
+  }
   c.simulation = ReadSimulation(m.Need("simulation"));
   if (c.simulation.max_translation <= 0.0) {
     c.simulation.max_translation = c.environment.water_depth;

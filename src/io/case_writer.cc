@@ -282,6 +282,32 @@ std::string WriteCaseYaml(const CaseConfig& c) {
   FlowNumbers(out, r.constant_force);
   out << YAML::EndMap;
 
+  if (c.method == Method::kPotential) {
+    const PotentialConfig& pc = c.potential;
+    out << YAML::Key << "potential" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "database" << YAML::Value << pc.database;
+    out << YAML::Key << "reference_point" << YAML::Value;
+    FlowNumbers(out, pc.reference_point);
+    out << YAML::Key << "frequency_column" << YAML::Value
+        << io_internal::FrequencyColumnName(pc.frequency_is_period);
+    out << YAML::Key << "ulen" << YAML::Value << Number(pc.ulen);
+    out << YAML::Key << "tau_max" << YAML::Value << Number(pc.tau_max);
+    out << YAML::Key << "taper_fraction" << YAML::Value
+        << Number(pc.taper_fraction);
+    out << YAML::Key << "kernel_extent" << YAML::Value
+        << Number(pc.kernel_extent);
+    out << YAML::Key << "cutoff_factor" << YAML::Value
+        << Number(pc.cutoff_factor);
+    out << YAML::Key << "radiation" << YAML::Value
+        << io_internal::RadiationFormulationName(pc.radiation);
+    out << YAML::Key << "excitation" << YAML::Value
+        << io_internal::ExcitationSourceName(pc.excitation);
+    out << YAML::Key << "added_mass_infinite" << YAML::Value
+        << io_internal::AddedMassInfiniteName(
+               pc.use_database_added_mass_infinite);
+    out << YAML::EndMap;
+  }
+
   const SimulationConfig& s = c.simulation;
   out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "duration" << YAML::Value << Number(s.duration);

@@ -1,0 +1,306 @@
+// BuildPotentialModel: the potential-theory part of a model (THEORY.md
+// sect. 5) from the case's hydrodynamic database: radiation kernel and
+// infinite-frequency added mass about the CG, and the diffraction force
+// precomputed on the half-step time grid (the sea is data).
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <sstream>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/hydro_database.h"
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
+#include "hydrofit/radiation.h"
+
+namespace hydrofit {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Complex = std::complex<double>;
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+[[noreturn]] void Fail(const CaseConfig& c, const std::string& key,
+                       const std::string& message) {
+  std::string where = c.source_file.empty() ? "<case>" : c.source_file;
+  if (c.potential.line > 0) where += ":" + std::to_string(c.potential.line);
+  throw InputError(where + ": " + key + ": " + message);
+}
+
+// The members' linear Froude-Krylov force (dynamic part, at rest, linear
+// kinematics up to the SWL) per unit wave amplitude, as a complex amplitude
+// H with F(t) = Re{H e^{i(-w t)}} for a wave of phase 0 at g's origin.
+Vector6cd MembersFroudeKrylov(const Model& model, double omega,
+                              double heading) {
+  Model one = model;
+  one.potential = PotentialModel();
+  one.config.current.speed = 0.0;
+  WaveComponent wc;
+  wc.amplitude = 1.0;
+  wc.omega = omega;
+  wc.k = WaveNumber(omega, model.sea.depth, model.sea.gravity);
+  wc.heading = heading;
+  Vector6d f[3];
+  // phase 0, phase -pi/2 (F = Re H, Im H), and calm water (the hydrostatics)
+  const double phases[3] = {0.0, -0.5 * kPi, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    std::vector<WaveComponent> comps;
+    if (i < 2) {
+      wc.phase = phases[i];
+      comps.push_back(wc);
+    }
+    one.waves = std::make_shared<LinearWaveField>(comps, model.sea,
+                                                  Stretching::kNone, 0.0);
+    Parameters<double> p = Parameters<double>::FromModel(one);
+    p.current_speed = 0.0;
+    p.initial_displacement.setZero();
+    p.initial_velocity.setZero();
+    Dynamics<double> dyn(one, p);
+    Details<double> d;
+    Matrix6<double> a;
+    dyn.ComputeLoads(0.0, dyn.InitialState(), &d, &a);
+    f[i] = d.loads[kFroudeKrylov];
+  }
+  Vector6cd h;
+  for (int j = 0; j < 6; ++j) h(j) = Complex(f[0](j) - f[2](j), f[1](j) - f[2](j));
+  return h;
+}
+
+// Linear interpolation of per-frequency complex vectors; clamped outside.
+Vector6cd InterpolateFrequency(const std::vector<double>& omega,
+                               const std::vector<Vector6cd>& h, double w) {
+  if (w <= omega.front()) return h.front();
+  if (w >= omega.back()) return h.back();
+  const size_t i =
+      std::upper_bound(omega.begin(), omega.end(), w) - omega.begin() - 1;
+  const double f = (w - omega[i]) / (omega[i + 1] - omega[i]);
+  return (1.0 - f) * h[i] + f * h[i + 1];
+}
+
+}  // namespace
+
+double KernelTaper(double tau, double tau_max, double taper_fraction) {
+  const double start = (1.0 - taper_fraction) * tau_max;
+  if (tau <= start) return 1.0;
+  if (tau >= tau_max) return 0.0;
+  return 0.5 * (1.0 + std::cos(kPi * (tau - start) / (tau_max - start)));
+}
+
+void BuildPotentialModel(Model* model) {
+  Model& m = *model;
+  const CaseConfig& c = m.config;
+  if (c.method != Method::kPotential) return;
+  const PotentialConfig& pc = c.potential;
+  PotentialModel& pm = m.potential;
+  pm = PotentialModel();
+  pm.radiation = pc.radiation;
+  pm.database = pc.database;
+  pm.tau_max = pc.tau_max;
+  pm.taper_fraction = pc.taper_fraction;
+
+  WamitOptions options;
+  options.rho = m.sea.density;
+  options.g = m.sea.gravity;
+  options.ulen = pc.ulen;
+  options.frequency_column = pc.frequency_is_period
+                                 ? WamitFrequencyColumn::kPeriod
+                                 : WamitFrequencyColumn::kAngularFrequency;
+  options.require_hydrostatics = false;
+  HydroDatabase db;
+  try {
+    db = ReadWamit(pc.database, options);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (the database of " +
+                     (c.source_file.empty() ? "<case>" : c.source_file) +
+                     ", potential.database)");
+  }
+  // coefficients about the CG; the BEM frame is parallel to g
+  const Eigen::Vector3d r_cg = m.cog_g - pc.reference_point;
+  const HydroDatabase at_cg = TransferToPoint(db, r_cg);
+
+  // radiation kernel on the half-step grid
+  KernelOptions ko;
+  ko.dt = 0.5 * m.time_step;
+  ko.tau_extent = pc.kernel_extent > 0.0 ? pc.kernel_extent : 2.0 * pc.tau_max;
+  ko.cutoff_factor = pc.cutoff_factor;
+  const RadiationKernel kernel = ComputeRadiationKernel(at_cg, ko);
+  pm.kernel_dt = ko.dt;
+  pm.kernel = kernel.kernel;
+  pm.added_mass_infinite_ogilvie = kernel.added_mass_infinite;
+  if (kernel.added_mass_infinite_database) {
+    pm.has_database_added_mass_infinite = true;
+    pm.added_mass_infinite_database = *kernel.added_mass_infinite_database;
+  }
+  if (pc.use_database_added_mass_infinite) {
+    if (!pm.has_database_added_mass_infinite) {
+      Fail(c, "potential.added_mass_infinite",
+           "'database' but the database " + pc.database +
+               " has no infinite-frequency rows; expected ogilvie, or a "
+               "database with the limit (WAMIT period 0 rows)");
+    }
+    pm.added_mass_infinite = pm.added_mass_infinite_database;
+  } else {
+    pm.added_mass_infinite = pm.added_mass_infinite_ogilvie;
+  }
+  pm.notes.push_back("kernel: " + kernel.metadata.integration + "; " +
+                     kernel.metadata.tail + "; " +
+                     kernel.metadata.low_frequency);
+  for (const std::string& w : kernel.metadata.warnings) {
+    pm.notes.push_back("kernel warning: " + w);
+  }
+
+  // the sea's components
+  const auto* linear = dynamic_cast<const LinearWaveField*>(m.waves.get());
+  std::vector<WaveComponent> components;
+  if (linear != nullptr) components = linear->components();
+
+  // scattering transfer functions (our convention, phase at the database
+  // reference point): H = conj(X_sc), or conj(X_total) - members' FK
+  const size_t n_head = at_cg.headings.size();
+  const size_t n_freq = at_cg.omega.size();
+  if (!components.empty() && n_head == 0) {
+    Fail(c, "potential.database",
+         "the database " + pc.database +
+             " has no excitation (.3) file; expected one for a sea with "
+             "waves");
+  }
+  bool use_scattering = false;
+  if (pc.excitation == ExcitationSource::kScattering) {
+    if (!at_cg.excitation_scattering) {
+      Fail(c, "potential.excitation",
+           "'scattering' but " + pc.database +
+               ".3sc does not exist; expected total_minus_fk or auto");
+    }
+    use_scattering = true;
+  } else if (pc.excitation == ExcitationSource::kAuto) {
+    use_scattering = at_cg.excitation_scattering.has_value();
+  }
+  std::vector<std::vector<Vector6cd>> h_sc(n_head,
+                                           std::vector<Vector6cd>(n_freq));
+  if (!components.empty()) {
+    const Eigen::Vector2d xr = pc.reference_point.head<2>();
+    std::vector<Vector6d> max_fk(n_head, Vector6d::Zero());
+    std::vector<Vector6d> max_total(n_head, Vector6d::Zero());
+    for (size_t ih = 0; ih < n_head; ++ih) {
+      const double beta = at_cg.headings[ih];
+      for (size_t f = 0; f < n_freq; ++f) {
+        if (use_scattering) {
+          h_sc[ih][f] = (*at_cg.excitation_scattering)[ih][f].conjugate();
+          continue;
+        }
+        const Vector6cd total = at_cg.excitation[ih][f].conjugate();
+        const double k = WaveNumber(at_cg.omega[f], m.sea.depth, m.sea.gravity);
+        // members' FK with the phase moved from g's origin to the reference
+        const Complex shift = std::exp(
+            Complex(0.0, -k * (xr.x() * std::cos(beta) + xr.y() * std::sin(beta))));
+        const Vector6cd fk =
+            MembersFroudeKrylov(m, at_cg.omega[f], beta) * shift;
+        h_sc[ih][f] = total - fk;
+        for (int j = 0; j < 6; ++j) {
+          max_fk[ih][j] = std::max(max_fk[ih][j], std::abs(fk(j)));
+          max_total[ih][j] = std::max(max_total[ih][j], std::abs(total(j)));
+        }
+      }
+    }
+    // how large the subtracted part was: max over frequency of |FK| against
+    // max over frequency of |total|, per mode, worst heading
+    for (size_t ih = 0; ih < n_head && !use_scattering; ++ih) {
+      for (int j = 0; j < 6; ++j) {
+        if (max_total[ih](j) > 0.0) {
+          pm.froude_krylov_share(j) = std::max(
+              pm.froude_krylov_share(j), max_fk[ih](j) / max_total[ih](j));
+        }
+      }
+    }
+    pm.excitation_used =
+        use_scattering
+            ? "scattering: the database's .3sc"
+            : "total_minus_fk: the database's total excitation (.3) minus "
+              "the members' linear Froude-Krylov force at the mean position";
+  } else {
+    pm.excitation_used = "none (calm water)";
+  }
+
+  // per component: H interpolated in frequency and heading, with the phase
+  // moved back to g's origin
+  std::vector<Vector6cd> h_comp(components.size());
+  int outside = 0;
+  for (size_t n = 0; n < components.size(); ++n) {
+    const WaveComponent& wc = components[n];
+    double beta = std::remainder(wc.heading, 2.0 * kPi);
+    const double lo = at_cg.headings.front(), hi = at_cg.headings.back();
+    for (double shift : {0.0, 2.0 * kPi, -2.0 * kPi}) {
+      if (beta + shift >= lo - 1e-9 && beta + shift <= hi + 1e-9) {
+        beta += shift;
+        break;
+      }
+    }
+    if (beta < lo - 1e-9 || beta > hi + 1e-9) {
+      Fail(c, "waves.heading_deg",
+           "a wave heading of " + Num(wc.heading * 180.0 / kPi) +
+               " deg is outside the database's headings [" +
+               Num(lo * 180.0 / kPi) + ", " + Num(hi * 180.0 / kPi) +
+               "] deg (" + pc.database +
+               ".3); expected a heading within them (hydrofit does not "
+               "assume a symmetry of the body)");
+    }
+    if (wc.omega < at_cg.omega.front() || wc.omega > at_cg.omega.back()) {
+      ++outside;
+    }
+    size_t i0 = 0;
+    double fh = 0.0;
+    if (n_head > 1) {
+      i0 = std::min<size_t>(
+          std::upper_bound(at_cg.headings.begin(), at_cg.headings.end(), beta) -
+              at_cg.headings.begin() - 1,
+          n_head - 2);
+      fh = (beta - at_cg.headings[i0]) /
+           (at_cg.headings[i0 + 1] - at_cg.headings[i0]);
+      fh = std::min(std::max(fh, 0.0), 1.0);
+    }
+    Vector6cd h = (1.0 - fh) * InterpolateFrequency(at_cg.omega, h_sc[i0], wc.omega);
+    if (n_head > 1) {
+      h += fh * InterpolateFrequency(at_cg.omega, h_sc[i0 + 1], wc.omega);
+    }
+    const Eigen::Vector2d xr = pc.reference_point.head<2>();
+    h *= std::exp(Complex(0.0, wc.k * (xr.x() * std::cos(wc.heading) +
+                                       xr.y() * std::sin(wc.heading))));
+    h_comp[n] = h;
+  }
+  if (outside > 0) {
+    m.warnings.push_back(
+        std::to_string(outside) + " of " + std::to_string(components.size()) +
+        " wave components lie outside the database's frequency range [" +
+        Num(at_cg.omega.front()) + ", " + Num(at_cg.omega.back()) +
+        "] rad/s; their diffraction force uses the nearest database "
+        "frequency");
+  }
+
+  // the diffraction force on the half-step grid, ramped like the waves
+  if (!components.empty()) {
+    const int n_samples = 2 * m.n_steps + 1;
+    pm.diffraction.assign(n_samples, Vector6d::Zero());
+    for (int s = 0; s < n_samples; ++s) {
+      const double t = s * pm.kernel_dt;
+      Vector6d f = Vector6d::Zero();
+      for (size_t n = 0; n < components.size(); ++n) {
+        const WaveComponent& wc = components[n];
+        const Complex e = std::exp(Complex(0.0, -wc.omega * t + wc.phase));
+        f += wc.amplitude * (h_comp[n] * e).real();
+      }
+      pm.diffraction[s] = RampFactor(t, m.ramp_time) * f;
+    }
+  }
+  pm.enabled = true;
+}
+
+}  // namespace hydrofit
