@@ -112,7 +112,8 @@ TEST(ReadWamit, IsscTlpDeepReadmeValues) {
   }
   EXPECT_NEAR(db.hydrostatic(2, 2), 8.998e6, 0.0005e6);
   // line 2175: 2.094395E+00 3 3 2.857862E+04 -1.246490E-01   (w = 3.0)
-  ExpectRel(db.damping.back()(2, 2), -1.246490e-1 * kRho * (2 * kPi / 2.094395));
+  ExpectRel(db.damping.back()(2, 2),
+            -1.246490e-1 * kRho * (2 * kPi / 2.094395));
   EXPECT_NEAR(db.damping.back()(2, 2), -383.0, 0.5);
 }
 
@@ -333,7 +334,7 @@ class BrokenCopy {
   std::string base_;
 };
 
-#define EXPECT_HAS(message, part) \
+#define EXPECT_HAS(message, part)                    \
   EXPECT_NE((message).find(part), std::string::npos) \
       << "message: " << (message) << "\nmissing: " << (part)
 
@@ -496,8 +497,9 @@ TEST(ReadWamitErrors, HeadingsInconsistent) {
   EXPECT_HAS(m, c.path(".3") + ":13:");
   EXPECT_HAS(m, "inconsistent headings");
   EXPECT_HAS(m, "has headings {0} deg");
-  EXPECT_HAS(m, "expected the headings of the first frequency (line 1), "
-                "{0, 45} deg, at every frequency");
+  EXPECT_HAS(m,
+             "expected the headings of the first frequency (line 1), "
+             "{0, 45} deg, at every frequency");
 }
 
 TEST(ReadWamitErrors, ExcitationFrequencyNotInRadiationFile) {

@@ -6,6 +6,8 @@
 // frequencies; the metadata (negative damping, warnings); option errors.
 // The measured errors are printed ("[ measured ]") for the record.
 
+#include "hydrofit/radiation.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +20,6 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/hydro_database.h"
-#include "hydrofit/radiation.h"
 #include "radiation/filon.h"
 
 namespace hydrofit {
@@ -62,8 +63,8 @@ TEST(FilonMoments, MatchBruteForceQuadrature) {
   // composite Simpson with 200000 intervals: error ~ (t h)^4 / 180 relative,
   // below 1e-13 even at x = t H = 60; the series/recurrence switch is at 2
   const double h_half = 0.7;
-  for (double x : {1e-9, 1e-3, 0.3, 1.0, 1.999999, 2.0, 2.000001, 3.7, 11.0,
-                   60.0}) {
+  for (double x :
+       {1e-9, 1e-3, 0.3, 1.0, 1.999999, 2.0, 2.000001, 3.7, 11.0, 60.0}) {
     const double t = x / h_half;
     const int n = 200000;
     const double du = 2.0 * h_half / n;
@@ -123,9 +124,10 @@ TEST(RadiationKernel, ClosedFormCosineTransform) {
       EXPECT_EQ(k.kernel[n](0, 0), 0.0);  // no damping, no kernel
     }
     const bool quadratic = interp == DampingInterpolation::kQuadratic;
-    std::printf("[ measured ] closed form, %s B: max |L - L_exact| = %.2e "
-                "of the peak\n",
-                quadratic ? "quadratic" : "linear", err / peak);
+    std::printf(
+        "[ measured ] closed form, %s B: max |L - L_exact| = %.2e "
+        "of the peak\n",
+        quadratic ? "quadratic" : "linear", err / peak);
     // quadratic: error ~ h^3 B''' / 24 per piece, measured 1.9e-5 of the
     // peak; linear: ~ h^2 tau^2 L / 12 (the interpolant's curvature error),
     // measured 1.6e-3 at tau = 3 s
@@ -234,10 +236,11 @@ TEST(RadiationKernel, HulmeHemisphere) {
   for (size_t i = 0; i < rows.size(); ++i) {
     const double a33 = rec.added_mass[i](2, 2) / m0;
     const double b33 = rec.damping[i](2, 2) / (m0 * omega[i]);
-    std::printf("[ measured ] Hulme Ka %.2f: a33 %.4f (Hulme %.4f, %+.4f), "
-                "b33 %.4f (Hulme %.4f, %+.4f)\n",
-                rows[i].ka, a33, rows[i].a33, a33 - rows[i].a33, b33,
-                rows[i].b33, b33 - rows[i].b33);
+    std::printf(
+        "[ measured ] Hulme Ka %.2f: a33 %.4f (Hulme %.4f, %+.4f), "
+        "b33 %.4f (Hulme %.4f, %+.4f)\n",
+        rows[i].ka, a33, rows[i].a33, a33 - rows[i].a33, b33, rows[i].b33,
+        b33 - rows[i].b33);
     worst_a = std::max(worst_a, std::abs(a33 - rows[i].a33));
     worst_b = std::max(worst_b, std::abs(b33 - rows[i].b33));
     // 2 % of (2/3) pi rho a^3 (resp. times w). The budget: the WAMIT panels
@@ -250,11 +253,12 @@ TEST(RadiationKernel, HulmeHemisphere) {
   }
   const double a_inf = k.added_mass_infinite(2, 2) / m0;
   const double a_inf_db = (*k.added_mass_infinite_database)(2, 2) / m0;
-  std::printf("[ measured ] Hulme: worst |da33| %.4f, |db33| %.4f; A33(inf) "
-              "Ogilvie %.5f (std over frequency %.5f), WAMIT row %.5f, Hulme "
-              "0.5; relative difference Ogilvie - row %.2e of max A33\n",
-              worst_a, worst_b, a_inf, k.added_mass_infinite_std(2, 2) / m0,
-              a_inf_db, (*k.added_mass_infinite_relative_difference)(2, 2));
+  std::printf(
+      "[ measured ] Hulme: worst |da33| %.4f, |db33| %.4f; A33(inf) "
+      "Ogilvie %.5f (std over frequency %.5f), WAMIT row %.5f, Hulme "
+      "0.5; relative difference Ogilvie - row %.2e of max A33\n",
+      worst_a, worst_b, a_inf, k.added_mass_infinite_std(2, 2) / m0, a_inf_db,
+      (*k.added_mass_infinite_relative_difference)(2, 2));
   // 1 %: WAMIT's own limit row is 0.7 % low (0.4966), the panels' bias; the
   // Ogilvie average lands 0.8 % low.
   EXPECT_NEAR(a_inf, 0.5, 0.005);
@@ -281,14 +285,14 @@ TEST(RadiationKernel, IsscTlpReconstruction) {
   const ReconstructionCheck c200 = CheckReconstruction(db, k200);
   const char* names[6] = {"11", "22", "33", "44", "55", "66"};
   for (int j : {0, 2, 4}) {
-    std::printf("[ measured ] TLP h450 %s: max |A err| %.2e, |B err| %.2e "
-                "(60 s); %.2e, %.2e (200 s); A_inf Ogilvie %.5g (std %.2g), "
-                "database %.5g\n",
-                names[j], c.added_mass_max_error(j, j),
-                c.damping_max_error(j, j), c200.added_mass_max_error(j, j),
-                c200.damping_max_error(j, j), k.added_mass_infinite(j, j),
-                k.added_mass_infinite_std(j, j),
-                (*k.added_mass_infinite_database)(j, j));
+    std::printf(
+        "[ measured ] TLP h450 %s: max |A err| %.2e, |B err| %.2e "
+        "(60 s); %.2e, %.2e (200 s); A_inf Ogilvie %.5g (std %.2g), "
+        "database %.5g\n",
+        names[j], c.added_mass_max_error(j, j), c.damping_max_error(j, j),
+        c200.added_mass_max_error(j, j), c200.damping_max_error(j, j),
+        k.added_mass_infinite(j, j), k.added_mass_infinite_std(j, j),
+        (*k.added_mass_infinite_database)(j, j));
   }
   // Errors relative to each entry's max over frequency. At the database
   // frequencies (B) the reconstruction returns the interpolated B exactly

@@ -63,9 +63,9 @@ struct HydroDatabase {
   std::string source;
   /// The files actually read, in order.
   std::vector<std::string> files_read;
-  double rho = 1025.0;   ///< water density used to dimensionalise [kg/m^3]
-  double g = 9.80665;    ///< gravity used to dimensionalise [m/s^2]
-  double ulen = 1.0;     ///< WAMIT length scale ULEN used [m]
+  double rho = 1025.0;  ///< water density used to dimensionalise [kg/m^3]
+  double g = 9.80665;   ///< gravity used to dimensionalise [m/s^2]
+  double ulen = 1.0;    ///< WAMIT length scale ULEN used [m]
 
   /// Point about which A, B, X (and the limits) are expressed, from the BEM
   /// reference point, in the BEM frame [m]. Zero as read; TransferToPoint adds
@@ -117,12 +117,12 @@ enum class WamitFrequencyColumn {
 
 /// How to read and dimensionalise a WAMIT database.
 struct WamitOptions {
-  double rho = 1025.0;   ///< density [kg/m^3] of the BEM run (WAMIT files
-                         ///< are nondimensional: the user supplies it)
-  double g = 9.80665;    ///< gravity [m/s^2]
-  double ulen = 1.0;     ///< WAMIT ULEN [m]
+  double rho = 1025.0;  ///< density [kg/m^3] of the BEM run (WAMIT files
+                        ///< are nondimensional: the user supplies it)
+  double g = 9.80665;   ///< gravity [m/s^2]
+  double ulen = 1.0;    ///< WAMIT ULEN [m]
   WamitFrequencyColumn frequency_column = WamitFrequencyColumn::kPeriod;
-  bool require_excitation = true;   ///< the .3 file must exist
+  bool require_excitation = true;    ///< the .3 file must exist
   bool require_hydrostatics = true;  ///< the .hst file must exist
 };
 

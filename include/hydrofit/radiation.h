@@ -5,7 +5,8 @@
 // added mass by Ogilvie's relation
 //   A_inf = A(s) + (1/s) int_0^inf L(tau) sin(s tau) dtau      (any s > 0),
 // and the check that (A_inf, L) give back A(w) and B(w):
-//   A(w) = A_inf - (1/w) int_0^tmax L sin(w tau) dtau,  B(w) = int_0^tmax L cos.
+//   A(w) = A_inf - (1/w) int_0^tmax L sin(w tau) dtau,
+//   B(w) = int_0^tmax L cos(w tau) dtau.
 //
 // Numerics (all double; the kernel is data, built once):
 //  - Filon's method for the cosine transform of B: B is interpolated on the
@@ -77,9 +78,9 @@ struct KernelOptions {
 
 /// What was assumed and found while building a kernel.
 struct KernelMetadata {
-  std::string source;       ///< the database's source path
-  std::string integration;  ///< the quadrature, in words
-  std::string tail;         ///< the extension of B past w_N, in words
+  std::string source;         ///< the database's source path
+  std::string integration;    ///< the quadrature, in words
+  std::string tail;           ///< the extension of B past w_N, in words
   std::string low_frequency;  ///< the assumption below w_1, in words
   double omega_first = 0.0;   ///< w_1, first database frequency [rad/s]
   double omega_last = 0.0;    ///< w_N, last database frequency [rad/s]
@@ -101,16 +102,16 @@ struct KernelMetadata {
   double most_negative_damping = 0.0;
   /// ... as a fraction of max_w |B_jj| of its mode.
   double most_negative_damping_relative = 0.0;
-  int most_negative_mode = 0;          ///< its mode j (1..6), 0 when none
-  double most_negative_omega = 0.0;    ///< its frequency [rad/s]
+  int most_negative_mode = 0;        ///< its mode j (1..6), 0 when none
+  double most_negative_omega = 0.0;  ///< its frequency [rad/s]
   /// Human-readable warnings (negative damping, large tails, ...).
   std::vector<std::string> warnings;
 };
 
 /// A radiation kernel with its infinite-frequency added mass.
 struct RadiationKernel {
-  double dt = 0.0;            ///< [s]
-  std::vector<double> tau;    ///< tau_n = n dt, n = 0..N [s]
+  double dt = 0.0;          ///< [s]
+  std::vector<double> tau;  ///< tau_n = n dt, n = 0..N [s]
   /// L(tau_n) per tau [kg/s^2, kg m/s^2, kg m^2/s^2 by entry].
   std::vector<Matrix6d> kernel;
   /// A_inf used (the mean over the database frequencies of the Ogilvie

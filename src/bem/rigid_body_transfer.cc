@@ -7,8 +7,9 @@
 // i.e. xi_O = T xi_P with T = [I S(r); 0 I], S(r) w = r x w. Generalised
 // forces: F_P = F_O, M_P = M_O + (O - P) x F_O = M_O - r x F_O, i.e.
 // f_P = T^T f_O (the power f . xi is the same about either point). A force
-// f_O = -A_O xi''_O = -A_O T xi''_P about O is therefore f_P = -T^T A_O T xi''_P
-// about P:  A_P = T^T A_O T, B_P = T^T B_O T, X_P = T^T X_O.
+// f_O = -A_O xi''_O = -A_O T xi''_P about O is therefore
+// f_P = -T^T A_O T xi''_P about P:
+//   A_P = T^T A_O T,  B_P = T^T B_O T,  X_P = T^T X_O.
 
 #include <Eigen/Core>
 #include <vector>

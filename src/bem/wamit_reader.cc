@@ -59,9 +59,8 @@ std::string Location(const std::string& path, const Line& line) {
 [[noreturn]] void FailAt(const std::string& path, const Line& line,
                          const std::string& what, const std::string& got,
                          const std::string& expected) {
-  throw InputError(Location(path, line) + what + " in \"" +
-                   Trimmed(line.text) + "\"; got '" + got + "', expected " +
-                   expected);
+  throw InputError(Location(path, line) + what + " in \"" + Trimmed(line.text) +
+                   "\"; got '" + got + "', expected " + expected);
 }
 
 // Parses a real number (Fortran 'D' exponents accepted). Returns false when
@@ -146,8 +145,9 @@ double Real(const std::string& path, const Line& line, size_t index,
   const std::string& f = line.fields[index];
   double v = 0.0;
   if (!ParseNumber(f, &v)) {
-    FailAt(path, line, "field " + std::to_string(index + 1) + " is not a number",
-           f, meaning + " (a real number)");
+    FailAt(path, line,
+           "field " + std::to_string(index + 1) + " is not a number", f,
+           meaning + " (a real number)");
   }
   if (!std::isfinite(v)) {
     FailAt(path, line, "field " + std::to_string(index + 1) + " is not finite",
@@ -165,9 +165,10 @@ int Mode(const std::string& path, const Line& line, size_t index,
   const long v = std::strtol(f.c_str(), &end, 10);
   if (f.empty() || end != f.c_str() + f.size() || errno != 0 || v < 1 ||
       v > 6) {
-    FailAt(path, line,
-           "field " + std::to_string(index + 1) + " is not a mode index", f,
-           meaning + " (an integer 1..6: surge, sway, heave, roll, pitch, yaw)");
+    FailAt(
+        path, line,
+        "field " + std::to_string(index + 1) + " is not a mode index", f,
+        meaning + " (an integer 1..6: surge, sway, heave, roll, pitch, yaw)");
   }
   return static_cast<int>(v) - 1;
 }
@@ -449,8 +450,8 @@ struct ExcitationRecord {
 };
 
 struct ExcitationTable {
-  std::vector<double> headings_deg;                  // ascending
-  std::vector<std::vector<Vector6cd>> values;        // [heading][omega]
+  std::vector<double> headings_deg;            // ascending
+  std::vector<std::vector<Vector6cd>> values;  // [heading][omega]
   std::array<bool, 6> modes{};
 };
 
@@ -529,9 +530,9 @@ ExcitationTable ReadExcitation(const std::string& path,
     if (reference == nullptr) {
       reference = &block;
       table.headings_deg = headings;
-      table.values.assign(headings.size(),
-                          std::vector<Vector6cd>(omega.size(),
-                                                 Vector6cd::Zero()));
+      table.values.assign(
+          headings.size(),
+          std::vector<Vector6cd>(omega.size(), Vector6cd::Zero()));
     } else {
       bool same = headings.size() == table.headings_deg.size();
       for (size_t h = 0; same && h < headings.size(); ++h) {
@@ -566,9 +567,9 @@ ExcitationTable ReadExcitation(const std::string& path,
     std::vector<std::array<const Line*, 6>> seen(headings.size());
     for (size_t r = block.begin; r < block.end; ++r) {
       const ExcitationRecord& rec = records[r];
-      const size_t h = std::lower_bound(headings.begin(), headings.end(),
-                                        rec.heading_deg) -
-                       headings.begin();
+      const size_t h =
+          std::lower_bound(headings.begin(), headings.end(), rec.heading_deg) -
+          headings.begin();
       if (seen[h][rec.mode] != nullptr) {
         FailAt(path, *rec.line, "duplicate entry",
                "mode " + std::to_string(rec.mode + 1) + ", heading " +
@@ -633,7 +634,8 @@ Matrix6d ReadHydrostatics(const std::string& path, const WamitOptions& o) {
     CheckFieldCount(path, line, {3}, "i j Cbar_ij");
     const int i = Mode(path, line, 0, "the mode i");
     const int j = Mode(path, line, 1, "the mode j");
-    const double v = Real(path, line, 2, "the nondimensional restoring Cbar_ij");
+    const double v =
+        Real(path, line, 2, "the nondimensional restoring Cbar_ij");
     if (seen[i][j] != nullptr) {
       FailAt(path, line, "duplicate entry",
              "mode pair " + PairName(i, j) + " again (first on line " +

@@ -65,8 +65,8 @@ SymmetricMoments Moments(double t, double half_width) {
   return m;
 }
 
-void KernelTransforms(const std::vector<Matrix6d>& kernel, double dt,
-                      double s, Matrix6d* cos_part, Matrix6d* sin_over_s) {
+void KernelTransforms(const std::vector<Matrix6d>& kernel, double dt, double s,
+                      Matrix6d* cos_part, Matrix6d* sin_over_s) {
   CHECK_GE(kernel.size(), 2u);
   CHECK_GT(dt, 0.0);
   CHECK_GE(s, 0.0);

@@ -37,8 +37,8 @@ SymmetricMoments Moments(double t, double half_width);
 /// (piecewise quadratic on pairs of intervals; a last odd interval linear):
 ///   *cos_part = int_0^tau_N L cos(s tau) dtau,
 ///   *sin_over_s = (1/s) int_0^tau_N L sin(s tau) dtau (s = 0: int L tau).
-void KernelTransforms(const std::vector<Matrix6d>& kernel, double dt,
-                      double s, Matrix6d* cos_part, Matrix6d* sin_over_s);
+void KernelTransforms(const std::vector<Matrix6d>& kernel, double dt, double s,
+                      Matrix6d* cos_part, Matrix6d* sin_over_s);
 
 }  // namespace radiation_internal
 }  // namespace hydrofit

@@ -82,8 +82,8 @@ void CheckInputs(const HydroDatabase& db, const KernelOptions& o) {
 // frequencies, then the cubic tail; each piece a polynomial in u = w - c.
 struct Piece {
   double center = 0.0, half_width = 0.0;
-  Matrix6d p0 = Matrix6d::Zero(), p1 = Matrix6d::Zero(),
-           p2 = Matrix6d::Zero(), p3 = Matrix6d::Zero();
+  Matrix6d p0 = Matrix6d::Zero(), p1 = Matrix6d::Zero(), p2 = Matrix6d::Zero(),
+           p3 = Matrix6d::Zero();
   bool higher_order = false;  // p2, p3 used
 };
 
@@ -164,8 +164,10 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
           if (m != 0.0) ++meta.tail_slopes_limited;
           if (i == j && m * y0 > 0.0) {
             meta.warnings.push_back(
-                Entry("B", i, j) + " is still moving away from zero at the "
-                "last frequency " + Num(wn) + " rad/s (slope " + Num(m) +
+                Entry("B", i, j) +
+                " is still moving away from zero at the "
+                "last frequency " +
+                Num(wn) + " rad/s (slope " + Num(m) +
                 "): the database does not resolve its decay, the tail to " +
                 Num(wc) + " rad/s is a guess");
           }
@@ -202,19 +204,16 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
   }
   if (meta.max_frequency_spacing > 0.0) {
     meta.tau_resolved = 2.0 * kPi / meta.max_frequency_spacing;
-    const double resolved =
-        o.interpolation == DampingInterpolation::kQuadratic
-            ? 0.5 * meta.tau_resolved
-            : meta.tau_resolved;
+    const double resolved = o.interpolation == DampingInterpolation::kQuadratic
+                                ? 0.5 * meta.tau_resolved
+                                : meta.tau_resolved;
     if (o.tau_extent > resolved) {
       meta.warnings.push_back(
-          "the database frequencies are " +
-          Num(meta.max_frequency_spacing) + " rad/s apart between " +
-          Num(spacing_lo) + " and " +
+          "the database frequencies are " + Num(meta.max_frequency_spacing) +
+          " rad/s apart between " + Num(spacing_lo) + " and " +
           Num(spacing_lo + meta.max_frequency_spacing) +
-          " rad/s: the kernel past " + Num(resolved) +
-          " s (< tau_extent " + Num(o.tau_extent) +
-          " s) may hold interpolation echoes");
+          " rad/s: the kernel past " + Num(resolved) + " s (< tau_extent " +
+          Num(o.tau_extent) + " s) may hold interpolation echoes");
     }
   }
   if (meta.tail_slopes_limited > 0) {
@@ -307,7 +306,8 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
       Num(meta.omega_first) + " rad/s)";
 
   // the kernel
-  const int n_tau = std::max(1, static_cast<int>(std::lround(o.tau_extent / o.dt)));
+  const int n_tau =
+      std::max(1, static_cast<int>(std::lround(o.tau_extent / o.dt)));
   out.dt = o.dt;
   out.tau.resize(n_tau + 1);
   out.kernel.assign(n_tau + 1, Matrix6d::Zero());
@@ -319,8 +319,8 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
       const SymmetricMoments m = Moments(tau, p.half_width);
       const double cs = std::cos(tau * p.center), sn = std::sin(tau * p.center);
       if (p.higher_order) {
-        sum += cs * (m.c0 * p.p0 + m.c2 * p.p2) -
-               sn * (m.s1 * p.p1 + m.s3 * p.p3);
+        sum +=
+            cs * (m.c0 * p.p0 + m.c2 * p.p2) - sn * (m.s1 * p.p1 + m.s3 * p.p3);
       } else {
         sum += (cs * m.c0) * p.p0 - (sn * m.s1) * p.p1;
       }
@@ -352,7 +352,8 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         if (a_max(i, j) > 0.0) {
-          rel(i, j) = (mean(i, j) - (*db.added_mass_infinite)(i, j)) / a_max(i, j);
+          rel(i, j) =
+              (mean(i, j) - (*db.added_mass_infinite)(i, j)) / a_max(i, j);
         }
       }
     }

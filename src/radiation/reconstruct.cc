@@ -28,8 +28,8 @@ FrequencyCoefficients Reconstruct(const Matrix6d& added_mass_infinite,
   out.damping.reserve(omega.size());
   for (size_t f = 0; f < omega.size(); ++f) {
     if (!(omega[f] >= 0.0) || !std::isfinite(omega[f])) {
-      throw InputError("Reconstruct: omega[" + std::to_string(f) + "] = " +
-                       std::to_string(omega[f]) +
+      throw InputError("Reconstruct: omega[" + std::to_string(f) +
+                       "] = " + std::to_string(omega[f]) +
                        "; expected finite frequencies >= 0 [rad/s]");
     }
     Matrix6d cos_part, sin_over_s;
@@ -61,7 +61,8 @@ ReconstructionCheck CheckReconstruction(const HydroDatabase& db,
   c.database.damping = db.damping;
   c.reconstructed = Reconstruct(kernel, db.omega);
   for (size_t f = 0; f < db.omega.size(); ++f) {
-    c.added_mass_scale = c.added_mass_scale.cwiseMax(db.added_mass[f].cwiseAbs());
+    c.added_mass_scale =
+        c.added_mass_scale.cwiseMax(db.added_mass[f].cwiseAbs());
     c.damping_scale = c.damping_scale.cwiseMax(db.damping[f].cwiseAbs());
   }
   auto relative = [](const Matrix6d& d, const Matrix6d& scale) {
@@ -76,8 +77,8 @@ ReconstructionCheck CheckReconstruction(const HydroDatabase& db,
   for (size_t f = 0; f < db.omega.size(); ++f) {
     c.added_mass_error.push_back(relative(
         c.reconstructed.added_mass[f] - db.added_mass[f], c.added_mass_scale));
-    c.damping_error.push_back(relative(
-        c.reconstructed.damping[f] - db.damping[f], c.damping_scale));
+    c.damping_error.push_back(
+        relative(c.reconstructed.damping[f] - db.damping[f], c.damping_scale));
     c.added_mass_max_error =
         c.added_mass_max_error.cwiseMax(c.added_mass_error.back().cwiseAbs());
     c.damping_max_error =
