@@ -1,5 +1,6 @@
 // The hydrofit command-line front end.
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "hydrofit/irf.h"
 #include "hydrofit/simulate.h"
 
 namespace {
@@ -21,6 +23,11 @@ const char kMainHelp[] =
     "  simulate CASE.yaml --out DIR   forward simulation of a case (Morison\n"
     "                                 method); writes DIR/timeseries.csv,\n"
     "                                 DIR/summary.json, DIR/case.resolved.yaml\n"
+    "                                 (method: morison or potential)\n"
+    "  irf DATABASE --out DIR         radiation kernels, A_inf and the\n"
+    "                                 A(w)/B(w) reconstruction of a WAMIT-format\n"
+    "                                 database; DIR/kernel.csv,\n"
+    "                                 DIR/reconstruction.csv, DIR/irf.json\n"
     "\n"
     "options:\n"
     "  --help, -h     this help; 'hydrofit COMMAND --help' for a command\n"
@@ -34,10 +41,11 @@ const char kSimulateHelp[] =
     "usage: hydrofit simulate CASE.yaml --out DIR [--quiet]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
-    "every key) with the Morison method: nonlinear 6-DOF rigid body, Morison\n"
-    "loads (Froude-Krylov + hydrostatic, added mass, relative-velocity drag)\n"
-    "over the instantaneous wetted length, tendons, extra restoring and\n"
-    "damping, fixed-step RK4.\n"
+    "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
+    "wetted length of the members (Froude-Krylov + hydrostatic, relative-\n"
+    "velocity drag, and with method morison the members' added mass; with\n"
+    "method potential radiation (A_inf + memory) and diffraction from a BEM\n"
+    "database instead), tendons, extra restoring and damping, fixed-step RK4.\n"
     "\n"
     "arguments:\n"
     "  CASE.yaml      the case file; paths inside it are relative to it\n"
@@ -52,7 +60,8 @@ const char kSimulateHelp[] =
     "                         accelerations, wave elevation at the CG, tendon\n"
     "                         tensions and slack flags, loads by kind (fk,\n"
     "                         inertia, drag, tendon, damping, stiffness,\n"
-    "                         constant), added-mass diagonal, wetted volume\n"
+    "                         constant; radiation, diffraction with method\n"
+    "                         potential), added-mass diagonal, wetted volume\n"
     "  DIR/summary.json       per channel mean, std, min, max; run metadata\n"
     "                         (wall time, steps, sea, natural periods, static\n"
     "                         imbalance, tendon pretension and slack)\n"
@@ -61,6 +70,146 @@ const char kSimulateHelp[] =
     "If the simulation diverges, the message names the time, degree of\n"
     "freedom and value, and the partial time series is left as\n"
     "DIR/timeseries.csv.partial (exit status 2).\n";
+
+const char kIrfHelp[] =
+    "usage: hydrofit irf DATABASE --out DIR [options]\n"
+    "\n"
+    "Radiation kernels L(tau) = (2/pi) int B(w) cos(w tau) dw of a WAMIT-format\n"
+    "database (DATABASE.1 required; .3 and .hst read if present), the\n"
+    "infinite-frequency added mass by Ogilvie's relation (mean over the\n"
+    "database frequencies) beside the database's own limit, and A(w), B(w)\n"
+    "rebuilt from (A_inf, L) beside the database with their errors.\n"
+    "\n"
+    "arguments:\n"
+    "  DATABASE             path without extension, e.g.\n"
+    "                       data/issc_tlp/issc_tlp_h450\n"
+    "  --out DIR            output directory (created if missing)\n"
+    "  --rho R              water density of the BEM run [kg/m^3] (1025)\n"
+    "  --g G                gravity [m/s^2] (9.80665)\n"
+    "  --ulen L             WAMIT length scale ULEN [m] (1)\n"
+    "  --frequency-column C period (default) or omega: what column 1 holds\n"
+    "  --dt S               kernel time step [s] (0.05)\n"
+    "  --extent S           kernel extent [s] (60)\n"
+    "  --cutoff-factor F    B extended to zero at F x the last frequency (1.5)\n"
+    "  --point X,Y,Z        move the coefficients to this point from the\n"
+    "                       database reference point [m] (e.g. the CG)\n"
+    "\n"
+    "outputs (docs/outputs.md):\n"
+    "  DIR/kernel.csv          tau [s], L_ij for every pair the database gives\n"
+    "  DIR/reconstruction.csv  omega, period, A_ij and B_ij of the database and\n"
+    "                          of the kernel, and their error relative to\n"
+    "                          max_w |A_ij|, max_w |B_ij|\n"
+    "  DIR/irf.json            A_inf (Ogilvie, its spread, the database's),\n"
+    "                          the numerics used, tail shares, warnings\n";
+
+bool ParseNumberArg(const std::string& flag, const std::string& text,
+                    double* x) {
+  try {
+    size_t used = 0;
+    *x = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(*x)) return true;
+  } catch (const std::exception&) {
+  }
+  std::fprintf(stderr, "hydrofit irf: %s: got '%s', expected a number\n",
+               flag.c_str(), text.c_str());
+  return false;
+}
+
+int Irf(const std::vector<std::string>& args) {
+  hydrofit::IrfOptions o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "hydrofit irf: %s needs a value\n", a.c_str());
+        return false;
+      }
+      *out = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kIrfHelp, stdout);
+      return 0;
+    } else if (a == "--out") {
+      if (!value(&o.out_dir)) return 1;
+    } else if (a == "--rho" || a == "--g" || a == "--ulen" || a == "--dt" ||
+               a == "--extent" || a == "--cutoff-factor") {
+      double x;
+      if (!value(&v) || !ParseNumberArg(a, v, &x)) return 1;
+      if (!(x > 0.0)) {
+        std::fprintf(stderr, "hydrofit irf: %s: got %s, expected a positive "
+                     "number\n", a.c_str(), v.c_str());
+        return 1;
+      }
+      if (a == "--rho") o.wamit.rho = x;
+      if (a == "--g") o.wamit.g = x;
+      if (a == "--ulen") o.wamit.ulen = x;
+      if (a == "--dt") o.kernel.dt = x;
+      if (a == "--extent") o.kernel.tau_extent = x;
+      if (a == "--cutoff-factor") o.kernel.cutoff_factor = x;
+    } else if (a == "--frequency-column") {
+      if (!value(&v)) return 1;
+      if (v == "period") {
+        o.wamit.frequency_column = hydrofit::WamitFrequencyColumn::kPeriod;
+      } else if (v == "omega") {
+        o.wamit.frequency_column =
+            hydrofit::WamitFrequencyColumn::kAngularFrequency;
+      } else {
+        std::fprintf(stderr, "hydrofit irf: --frequency-column: got '%s', "
+                     "expected period or omega\n", v.c_str());
+        return 1;
+      }
+    } else if (a == "--point") {
+      if (!value(&v)) return 1;
+      std::vector<double> xyz;
+      size_t start = 0;
+      while (start <= v.size()) {
+        const size_t comma = v.find(',', start);
+        const std::string part = v.substr(
+            start, comma == std::string::npos ? std::string::npos : comma - start);
+        double x;
+        if (!ParseNumberArg("--point", part, &x)) return 1;
+        xyz.push_back(x);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      if (xyz.size() != 3) {
+        std::fprintf(stderr, "hydrofit irf: --point: got '%s', expected "
+                     "X,Y,Z [m]\n", v.c_str());
+        return 1;
+      }
+      o.point = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "hydrofit irf: unknown option '%s'; see 'hydrofit "
+                   "irf --help'\n", a.c_str());
+      return 1;
+    } else if (o.database.empty()) {
+      o.database = a;
+    } else {
+      std::fprintf(stderr, "hydrofit irf: unexpected argument '%s' (the "
+                   "database is '%s')\n", a.c_str(), o.database.c_str());
+      return 1;
+    }
+  }
+  if (o.database.empty() || o.out_dir.empty()) {
+    std::fprintf(stderr, "hydrofit irf: expected a database path and --out "
+                 "DIR; see 'hydrofit irf --help'\n");
+    return 1;
+  }
+  const hydrofit::IrfResult r = hydrofit::RunIrf(o);
+  for (const std::string& w : r.kernel.metadata.warnings) {
+    std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
+  }
+  std::printf("hydrofit irf: %zu lags of %g s, %zu frequencies\n",
+              r.kernel.tau.size(), r.kernel.dt,
+              r.check.database.omega.size());
+  std::printf("  kernel:         %s\n  reconstruction: %s\n  summary:        "
+              "%s\n",
+              r.kernel_path.c_str(), r.reconstruction_path.c_str(),
+              r.summary_path.c_str());
+  return 0;
+}
 
 int Simulate(const std::vector<std::string>& args) {
   std::string case_path, out_dir;
@@ -131,8 +280,10 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "simulate") return Simulate(args);
+    if (command == "irf") return Irf(args);
     std::fprintf(stderr,
-                 "hydrofit: unknown command '%s'; expected one of: simulate. "
+                 "hydrofit: unknown command '%s'; expected one of: simulate, "
+                 "irf. "
                  "See 'hydrofit --help'\n",
                  command.c_str());
     return 1;

@@ -1,0 +1,152 @@
+// The irf job.
+
+#include "hydrofit/irf.h"
+
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "hydrofit/output.h"
+
+namespace hydrofit {
+
+namespace {
+
+// Units of entry (i, j) of a kernel, added mass and damping matrix.
+std::string LengthPower(int i, int j) {
+  const int n = (i >= 3) + (j >= 3);
+  return n == 0 ? "" : (n == 1 ? " m" : " m^2");
+}
+
+std::string PairName(int i, int j) {
+  return std::to_string(i + 1) + std::to_string(j + 1);
+}
+
+}  // namespace
+
+IrfResult RunIrf(const IrfOptions& o) {
+  HydroDatabase db = ReadWamit(o.database, o.wamit);
+  if (o.point.norm() > 0.0) db = TransferToPoint(db, o.point);
+  IrfResult r;
+  r.kernel = ComputeRadiationKernel(db, o.kernel);
+  r.check = CheckReconstruction(db, r.kernel);
+
+  // the pairs the database gives (after a transfer, those that can be
+  // non-zero)
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      if (db.pair_present[i][j]) pairs.emplace_back(i, j);
+    }
+  }
+
+  MakeDirectories(o.out_dir);
+  const std::filesystem::path dir(o.out_dir);
+  r.kernel_path = (dir / "kernel.csv").string();
+  r.reconstruction_path = (dir / "reconstruction.csv").string();
+  r.summary_path = (dir / "irf.json").string();
+
+  {
+    std::ostringstream os;
+    os.precision(10);
+    os << "tau [s]";
+    for (const auto& [i, j] : pairs) {
+      os << ",L" << PairName(i, j) << " [kg" << LengthPower(i, j) << "/s^2]";
+    }
+    os << "\n";
+    for (size_t n = 0; n < r.kernel.tau.size(); ++n) {
+      os << r.kernel.tau[n];
+      for (const auto& [i, j] : pairs) os << "," << r.kernel.kernel[n](i, j) + 0.0;
+      os << "\n";
+    }
+    WriteFileAtomically(r.kernel_path, os.str());
+  }
+  {
+    std::ostringstream os;
+    os.precision(10);
+    os << "omega [rad/s],period [s]";
+    for (const auto& [i, j] : pairs) {
+      const std::string p = PairName(i, j), u = LengthPower(i, j);
+      os << ",A" << p << "_database [kg" << u << "],A" << p << "_kernel [kg"
+         << u << "],A" << p << "_error [-],B" << p << "_database [kg" << u
+         << "/s],B" << p << "_kernel [kg" << u << "/s],B" << p
+         << "_error [-]";
+    }
+    os << "\n";
+    const ReconstructionCheck& c = r.check;
+    for (size_t f = 0; f < c.database.omega.size(); ++f) {
+      const double w = c.database.omega[f];
+      os << w << "," << 2.0 * 3.14159265358979323846 / w;
+      for (const auto& [i, j] : pairs) {
+        os << "," << c.database.added_mass[f](i, j) << ","
+           << c.reconstructed.added_mass[f](i, j) << ","
+           << c.added_mass_error[f](i, j) << "," << c.database.damping[f](i, j)
+           << "," << c.reconstructed.damping[f](i, j) << ","
+           << c.damping_error[f](i, j);
+      }
+      os << "\n";
+    }
+    WriteFileAtomically(r.reconstruction_path, os.str());
+  }
+  {
+    const RadiationKernel& k = r.kernel;
+    std::ostringstream js;
+    auto matrix = [&](const Matrix6d& a) {
+      js << "[";
+      for (int i = 0; i < 6; ++i) {
+        js << (i ? ", " : "") << "[";
+        for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
+        js << "]";
+      }
+      js << "]";
+    };
+    js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
+    js << "  \"database\": \"" << JsonEscape(o.database) << "\",\n";
+    js << "  \"files_read\": [";
+    for (size_t i = 0; i < db.files_read.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << JsonEscape(db.files_read[i]) << "\"";
+    }
+    js << "],\n";
+    js << "  \"rho_kg_m3\": " << JsonNumber(db.rho) << ", \"g_m_s2\": "
+       << JsonNumber(db.g) << ", \"ulen_m\": " << JsonNumber(db.ulen) << ",\n";
+    js << "  \"point_m\": [" << JsonNumber(o.point.x()) << ", "
+       << JsonNumber(o.point.y()) << ", " << JsonNumber(o.point.z()) << "],\n";
+    js << "  \"kernel_dt_s\": " << JsonNumber(k.dt) << ",\n";
+    js << "  \"kernel_extent_s\": " << JsonNumber(k.tau.back()) << ",\n";
+    js << "  \"integration\": \"" << JsonEscape(k.metadata.integration)
+       << "\",\n";
+    js << "  \"tail\": \"" << JsonEscape(k.metadata.tail) << "\",\n";
+    js << "  \"low_frequency\": \"" << JsonEscape(k.metadata.low_frequency)
+       << "\",\n";
+    js << "  \"tail_share\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << JsonNumber(k.metadata.tail_share[i]);
+    }
+    js << "],\n  \"added_mass_infinite_ogilvie\": ";
+    matrix(k.added_mass_infinite);
+    js << ",\n  \"added_mass_infinite_ogilvie_std\": ";
+    matrix(k.added_mass_infinite_std);
+    js << ",\n  \"added_mass_infinite_database\": ";
+    if (k.added_mass_infinite_database) {
+      matrix(*k.added_mass_infinite_database);
+      js << ",\n  \"added_mass_infinite_relative_difference\": ";
+      matrix(*k.added_mass_infinite_relative_difference);
+    } else {
+      js << "null";
+    }
+    js << ",\n  \"reconstruction_max_error\": {\"added_mass\": ";
+    matrix(r.check.added_mass_max_error);
+    js << ", \"damping\": ";
+    matrix(r.check.damping_max_error);
+    js << "},\n  \"warnings\": [";
+    for (size_t i = 0; i < k.metadata.warnings.size(); ++i) {
+      js << (i ? ", " : "") << "\n    \""
+         << JsonEscape(k.metadata.warnings[i]) << "\"";
+    }
+    js << "]\n}\n";
+    WriteFileAtomically(r.summary_path, js.str());
+  }
+  return r;
+}
+
+}  // namespace hydrofit
