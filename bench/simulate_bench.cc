@@ -1,10 +1,15 @@
 // Forward-simulation speed: the seed's TLP in the paper's Bretschneider sea
-// with current (data/issc_tlp/bretschneider_current.yaml), 600 s simulated,
-// with the double and the Jet scalar. Reports simulated seconds per wall
-// second (counter sim_s_per_wall_s). Run: ./build/bench/simulate_bench
+// with current, 600 s simulated: the Morison method
+// (data/issc_tlp/bretschneider_current.yaml) with the double and the Jet
+// scalar, the potential method (bretschneider_current_potential.yaml) with
+// double. Reports simulated seconds per wall second (counter
+// sim_s_per_wall_s), and for the potential method the share of the
+// right-hand side's time spent in the radiation convolution
+// (BM_PotentialConvolutionShare, counter convolution_share). Run: ./build/bench/simulate_bench
 // (docs/benchmarks.md). No thresholds: these machines are shared and noisy,
 // compare ratios measured in one run.
 
+#include <chrono>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -17,9 +22,9 @@
 namespace hydrofit {
 namespace {
 
-Model TlpModel(double duration) {
+Model TlpModel(double duration, const char* file = "bretschneider_current") {
   CaseConfig c = ReadCase(std::string(HYDROFIT_SOURCE_DIR) +
-                          "/data/issc_tlp/bretschneider_current.yaml");
+                          "/data/issc_tlp/" + file + ".yaml");
   c.simulation.duration = duration;
   return BuildModel(c);
 }
@@ -49,10 +54,67 @@ void BM_TlpBretschneider(benchmark::State& state) {
   state.counters["steps"] = model.n_steps;
 }
 
+void BM_TlpBretschneiderPotential(benchmark::State& state) {
+  const double duration = static_cast<double>(state.range(0));
+  const Model model = TlpModel(duration, "bretschneider_current_potential");
+  const Parameters<double> params = Parameters<double>::FromModel(model);
+  double last_surge = 0.0;
+  for (auto _ : state) {
+    Simulator<double> sim(model, params);
+    sim.Run([&](const StepRecord<double>& r) { last_surge = r.state(0); });
+    benchmark::DoNotOptimize(last_surge);
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      duration * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["kernel_lags"] = model.potential.kernel.size();
+}
+
+// One right-hand-side evaluation of the potential method at a state in the
+// irregular sea, with the memory integral (a full history) and without it;
+// convolution_share = 1 - t_without / t_with, timed in the same run.
+void BM_PotentialConvolutionShare(benchmark::State& state) {
+  const Model model = TlpModel(600.0, "bretschneider_current_potential");
+  const Parameters<double> params = Parameters<double>::FromModel(model);
+  Dynamics<double> dyn(model, params);
+  RadiationHistory<double> history(
+      static_cast<int>(model.potential.kernel.size()) / 2 + 2);
+  State<double> y = dyn.InitialState();
+  y(3) = 0.3;   // surge velocity [m/s]
+  y(10) = 0.01;  // pitch rate [rad/s]
+  for (int i = 0; i < static_cast<int>(model.potential.kernel.size()); ++i) {
+    history.Push(dyn.RadiationVelocity(y));
+  }
+  State<double> ydot;
+  const int n = 2000;
+  double with = 0.0, without = 0.0;
+  for (auto _ : state) {
+    using Clock = std::chrono::steady_clock;
+    auto t0 = Clock::now();
+    dyn.SetRadiationStage(&history, 0.5);
+    for (int i = 0; i < n; ++i) dyn.Evaluate(300.0 + 0.05 * i, y, &ydot, nullptr);
+    auto t1 = Clock::now();
+    dyn.SetRadiationStage(nullptr, 0.0);
+    for (int i = 0; i < n; ++i) dyn.Evaluate(300.0 + 0.05 * i, y, &ydot, nullptr);
+    auto t2 = Clock::now();
+    with += std::chrono::duration<double>(t1 - t0).count();
+    without += std::chrono::duration<double>(t2 - t1).count();
+    benchmark::DoNotOptimize(ydot);
+  }
+  state.counters["convolution_share"] = 1.0 - without / with;
+  state.counters["us_per_rhs_with_memory"] =
+      1e6 * with / (n * state.iterations());
+  state.counters["us_per_rhs_without_memory"] =
+      1e6 * without / (n * state.iterations());
+}
+
 BENCHMARK_TEMPLATE(BM_TlpBretschneider, double)
     ->Arg(600)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK_TEMPLATE(BM_TlpBretschneider, Jet)
     ->Arg(600)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_TlpBretschneiderPotential)
+    ->Arg(600)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_PotentialConvolutionShare)
+    ->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hydrofit

@@ -200,5 +200,85 @@ TEST_F(CliTest, HelpTexts) {
   EXPECT_NE(r.output.find("--out DIR"), std::string::npos);
 }
 
+TEST_F(CliTest, IrfWritesKernelsAndReconstruction) {
+  // the WAMIT hemisphere (radius 1 m, heave): A33(inf) by Ogilvie within
+  // 1 % of Hulme's 0.5 (2/3) pi rho a^3 (radiation_test checks the numbers;
+  // here that the command writes them where it says)
+  const fs::path out = dir_ / "irf";
+  const Result r = RunCli("irf " + testing::SourcePath("data/hemisphere_r1_wamit/sphere") +
+                          " --out " + out.string() + " --extent 30");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string kernel = ReadFile(out / "kernel.csv");
+  EXPECT_EQ(kernel.rfind("tau [s],L11 [kg/s^2],", 0), 0u) << kernel.substr(0, 80);
+  EXPECT_NE(kernel.find("L33 [kg/s^2]"), std::string::npos);
+  EXPECT_NE(kernel.find("L55 [kg m^2/s^2]"), std::string::npos);
+  // 30 s at 0.05 s: 601 rows and the header
+  EXPECT_EQ(std::count(kernel.begin(), kernel.end(), '\n'), 602);
+  const std::string rec = ReadFile(out / "reconstruction.csv");
+  EXPECT_NE(rec.find("A33_database [kg],A33_kernel [kg],A33_error [-]"),
+            std::string::npos);
+  const std::string js = ReadFile(out / "irf.json");
+  // the 6x6 matrix after the key, as 36 numbers
+  const std::string key = "\"added_mass_infinite_ogilvie\": ";
+  const size_t begin = js.find(key);
+  ASSERT_NE(begin, std::string::npos);
+  const size_t end = js.find("]]", begin);
+  std::string matrix = js.substr(begin + key.size(), end - begin - key.size());
+  for (char& ch : matrix) {
+    if (ch == '[' || ch == ']' || ch == ',') ch = ' ';
+  }
+  std::stringstream ss(matrix);
+  std::vector<double> values;
+  double x;
+  while (ss >> x) values.push_back(x);
+  ASSERT_EQ(values.size(), 36u) << matrix;
+  const double a33 = values[2 * 6 + 2];
+  const double hulme = 0.5 * 2.0 / 3.0 * testing::kPi * 1025.0;
+  EXPECT_NEAR(a33, hulme, 0.01 * hulme) << matrix;
+}
+
+TEST_F(CliTest, IrfBadDatabaseAndFlags) {
+  Result r = RunCli("irf " + (dir_ / "nothing").string() + " --out " +
+                    (dir_ / "o").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("nothing.1"), std::string::npos) << r.output;
+  r = RunCli("irf x --out y --dt fast");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--dt: got 'fast', expected a number"),
+            std::string::npos)
+      << r.output;
+  r = RunCli("irf --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("DIR/reconstruction.csv"), std::string::npos);
+}
+
+TEST_F(CliTest, PotentialMethodRunWritesRadiationAndDiffraction) {
+  // the shipped regular-wave case by the potential method, shortened
+  std::string text = "base: " +
+      testing::SourcePath("data/issc_tlp/regular_current_potential.yaml") +
+      "\nsimulation:\n  duration: 20.0\n";
+  const fs::path c = Write("p.yaml", text);
+  const fs::path out = dir_ / "p";
+  const Result r = RunCli("simulate " + c.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string csv = ReadFile(out / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find("radiation_fx [N]"), std::string::npos);
+  EXPECT_NE(header.find("diffraction_my [N m]"), std::string::npos);
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"method\": \"potential\""), std::string::npos);
+  EXPECT_NE(summary.find("\"excitation\": \"total_minus_fk"),
+            std::string::npos);
+  EXPECT_NE(summary.find("\"added_mass_infinite_database\": [["),
+            std::string::npos);
+  // the resolved case names the database by an absolute path and runs
+  const std::string resolved = ReadFile(out / "case.resolved.yaml");
+  EXPECT_NE(resolved.find("database: /"), std::string::npos) << resolved;
+  const Result r2 = RunCli("simulate " + (out / "case.resolved.yaml").string() +
+                           " --out " + (dir_ / "p2").string() + " --quiet");
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(ReadFile(dir_ / "p2" / "timeseries.csv"), csv);
+}
+
 }  // namespace
 }  // namespace hydrofit
