@@ -13,6 +13,7 @@
 
 #include "hydrofit/case_io.h"
 #include "hydrofit/dynamics.h"
+#include "hydrofit/errors.h"
 #include "hydrofit/hydro_database.h"
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
@@ -370,6 +371,100 @@ TEST(PotentialJet, DerivativesWithRespectToTauMaxAndAddedMassScale) {
           << "response " << r << ", parameter " << k;
     }
   }
+}
+
+TEST(RadiationFormulation, BodyFrameAgreesWithSmallRotationsForSmallMotions) {
+  // The paper's methods (1) and (2) differ only by terms of the order of the
+  // rotations (here below 0.02 deg) times the radiation force: the TLP's
+  // responses in the regular wave with current agree within 0.5 % of their
+  // range (the paper: "both methods gave very similar results").
+  CaseConfig c = TlpPotential();
+  c.simulation.duration = 120.0;
+  std::vector<double> series[2][2];
+  for (int method = 0; method < 2; ++method) {
+    c.potential.radiation = method == 0 ? RadiationFormulation::kSmallRotations
+                                        : RadiationFormulation::kBodyFrame;
+    const Model model = BuildModel(c);
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Simulator<double> sim(model, p);
+    sim.Run([&](const StepRecord<double>& r) {
+      series[method][0].push_back(r.state(kPos) - model.cog_g(0));
+      series[method][1].push_back(r.state(kAngle + 1));
+    });
+  }
+  for (int k = 0; k < 2; ++k) {
+    const auto [lo, hi] =
+        std::minmax_element(series[0][k].begin(), series[0][k].end());
+    const double range = *hi - *lo;
+    ASSERT_GT(range, 0.0);
+    double worst = 0.0;
+    for (size_t i = 0; i < series[0][k].size(); ++i) {
+      worst = std::max(worst, std::abs(series[0][k][i] - series[1][k][i]));
+    }
+    EXPECT_LT(worst, 0.005 * range) << (k == 0 ? "surge" : "pitch");
+  }
+}
+
+TEST(PotentialErrors, HeadingOutsideTheDatabase) {
+  // the TLP database has headings 0 and 45 deg only: 90 deg is refused with
+  // the heading, the database's range and the file
+  CaseConfig c = TlpPotential();
+  c.waves.heading_rad = 0.5 * kPi;
+  try {
+    BuildModel(c);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("waves.heading_deg"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("90 deg is outside the database's headings [0, 45]"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("issc_tlp_h450.3"), std::string::npos) << msg;
+  }
+}
+
+TEST(PotentialErrors, MissingDatabaseNamesTheCase) {
+  CaseConfig c = TlpPotential();
+  c.source_file = "cases/tlp_potential.yaml";
+  c.potential.database = "/nonexistent/tlp";
+  try {
+    BuildModel(c);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/nonexistent/tlp.1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cases/tlp_potential.yaml, potential.database"),
+              std::string::npos)
+        << msg;
+  }
+}
+
+TEST(Diffraction, HeadingInterpolationBetweenDatabaseHeadings) {
+  // At 22.5 deg, halfway between the database's 0 and 45 deg, the
+  // diffraction force is the mean of the forces at the two headings (linear
+  // interpolation of the transfer functions; the sea and its phases are the
+  // same). Exact up to round-off.
+  CaseConfig c = TlpPotential();
+  c.current.speed = 0.0;
+  c.simulation.duration = 40.0;
+  std::vector<Vector6d> f[3];
+  const double headings[3] = {0.0, 0.25 * kPi, 0.125 * kPi};
+  for (int h = 0; h < 3; ++h) {
+    c.waves.heading_rad = headings[h];
+    const Model model = BuildModel(c);
+    f[h] = model.potential.diffraction;
+  }
+  ASSERT_EQ(f[0].size(), f[2].size());
+  // H_sc = conj(X) - FK_members is formed at the database headings and
+  // interpolated: at the midpoint the transfer function, hence the force, is
+  // the mean of the two
+  double worst = 0.0, scale = 0.0;
+  for (size_t i = f[0].size() / 2; i < f[0].size(); ++i) {
+    const Vector6d mean = 0.5 * (f[0][i] + f[1][i]);
+    worst = std::max(worst, (f[2][i] - mean).norm());
+    scale = std::max(scale, mean.norm());
+  }
+  EXPECT_LT(worst, 1e-9 * scale);
 }
 
 }  // namespace
