@@ -1,0 +1,142 @@
+// Identification (THEORY.md sect. 8): the forward simulator as the residual
+// model of a Ceres least-squares problem. Derivatives by automatic
+// differentiation through the whole simulation (Jet, stride kJetSize, in as
+// many passes as there are parameters / kJetSize), or by central differences
+// as an option; uncertainty from the Jacobian at the solution,
+// Cov = s^2 (J^T J)^-1 with s^2 = 2 cost / (m - n).
+//
+// This is the library layer (issue 4, first part): parameters, records in SI
+// and time-series residuals. The fit file and the `hydrofit fit` command come
+// on top of it.
+
+#ifndef HYDROFIT_FIT_H_
+#define HYDROFIT_FIT_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydrofit/dynamics.h"
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
+
+namespace hydrofit {
+
+/// What a fitted parameter is.
+enum class FitParameterKind {
+  kDrag,               ///< C_d of a member group (both section directions, or one)
+  kAddedMass,          ///< C_a of a member group
+  kLinearDamping,      ///< entry (row, col) of the additional linear damping
+  kQuadraticDamping,   ///< entry (row, col) of the additional quadratic damping
+  kCurrentSpeed,       ///< current speed at the SWL [m/s]
+  kCurrentDirection,   ///< current direction [rad]
+  kTauMax,             ///< memory truncation [s] (potential method)
+  kAddedMassScale,     ///< scale of A_inf for mode `row` (-1: all modes)
+  kInitialDisplacement,  ///< initial displacement of DOF `row` [m or rad]
+};
+
+struct FitParameter {
+  std::string name;  ///< for reports, e.g. "cd.columns"
+  FitParameterKind kind = FitParameterKind::kDrag;
+  std::string group;   ///< member group (kDrag, kAddedMass)
+  int direction = -1;  ///< section direction 0 (y) or 1 (z); -1 both
+  int row = 0, col = 0;
+  double start = 0.0;
+  double lower = -1e300, upper = 1e300;
+  std::optional<double> prior_mean, prior_std;
+  /// Typical magnitude: the solver sees value / scale. 0: |start| (or 1).
+  double scale = 0.0;
+  /// Indices of the records it applies to; empty: all.
+  std::vector<int> records;
+};
+
+/// A response channel of the simulation.
+struct QuantitySpec {
+  /// surge, sway, heave [m]; roll, pitch, yaw [rad]; surge_vel ... heave_vel
+  /// [m/s]; tendon_tension [N] (with `tendon`).
+  std::string name;
+  int tendon = -1;
+};
+
+/// One measured channel, SI, with its weight.
+struct RecordChannel {
+  QuantitySpec quantity;
+  std::vector<double> time;   ///< [s], ascending, inside the simulation
+  std::vector<double> value;  ///< SI
+  double weight = 1.0;        ///< residual = weight (sim - meas)
+};
+
+/// One record with the model that reproduces its conditions.
+struct FitRecord {
+  std::string name;
+  const Model* model = nullptr;  ///< not owned; outlives the fit
+  std::vector<RecordChannel> channels;
+};
+
+struct FitOptions {
+  int max_iterations = 50;
+  bool numeric_derivatives = false;  ///< central differences instead of Jets
+  std::string loss = "none";         ///< none, huber, cauchy
+  double loss_scale = 1.0;
+  bool progress = false;             ///< per-iteration lines on stderr
+  double function_tolerance = 1e-8;
+};
+
+struct FitResult {
+  std::vector<std::string> names;
+  std::vector<double> start, value, std_error;
+  Eigen::MatrixXd correlation;
+  std::string termination;
+  int iterations = 0;
+  double initial_cost = 0.0, final_cost = 0.0;
+  int residuals = 0;  ///< m (data residuals, priors excluded)
+  int rank = 0;       ///< numerical rank of the data Jacobian
+  std::vector<std::string> warnings;  ///< in words
+};
+
+/// Sets the parameters' values (SI) into p for record `record`.
+template <typename T>
+void ApplyFitParameters(const Model& model,
+                        const std::vector<FitParameter>& parameters,
+                        const std::vector<T>& values, int record,
+                        Parameters<T>* p);
+
+/// The simulated channel at the record's output samples, interpolated
+/// linearly to each record time. Throws DivergenceError when the simulation
+/// diverges.
+template <typename T>
+void SimulateChannels(const Model& model, const Parameters<T>& p,
+                      const std::vector<RecordChannel>& channels,
+                      std::vector<std::vector<T>>* simulated);
+
+/// Solves the problem from the parameters' start values.
+FitResult Fit(const std::vector<FitRecord>& records,
+              const std::vector<FitParameter>& parameters,
+              const FitOptions& options);
+
+/// The data Jacobian d(residuals)/d(values) (SI) at the given values, by
+/// automatic differentiation (numeric = false) or central differences.
+Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
+                            const std::vector<FitParameter>& parameters,
+                            const std::vector<double>& values, bool numeric);
+
+extern template void ApplyFitParameters(const Model&,
+                                        const std::vector<FitParameter>&,
+                                        const std::vector<double>&, int,
+                                        Parameters<double>*);
+extern template void ApplyFitParameters(const Model&,
+                                        const std::vector<FitParameter>&,
+                                        const std::vector<Jet>&, int,
+                                        Parameters<Jet>*);
+extern template void SimulateChannels(const Model&, const Parameters<double>&,
+                                      const std::vector<RecordChannel>&,
+                                      std::vector<std::vector<double>>*);
+extern template void SimulateChannels(const Model&, const Parameters<Jet>&,
+                                      const std::vector<RecordChannel>&,
+                                      std::vector<std::vector<Jet>>*);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_FIT_H_

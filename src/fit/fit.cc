@@ -1,0 +1,469 @@
+// The identification layer: parameters into the model, simulated channels at
+// record times, the Ceres problem and the uncertainty of its solution.
+
+#include "hydrofit/fit.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <ceres/ceres.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
+#include <ceres/dynamic_numeric_diff_cost_function.h>
+#include <glog/logging.h>
+
+#include "hydrofit/errors.h"
+
+namespace hydrofit {
+
+namespace {
+
+bool AppliesTo(const FitParameter& p, int record) {
+  return p.records.empty() ||
+         std::find(p.records.begin(), p.records.end(), record) !=
+             p.records.end();
+}
+
+template <typename T>
+T QuantityValue(const Model& model, const StepRecord<T>& r,
+                const QuantitySpec& q) {
+  static const char* kNames[] = {"surge", "sway", "heave", "roll", "pitch",
+                                 "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    if (q.name == kNames[i]) {
+      return i < 3 ? r.state(kPos + i) - model.cog_g(i) : r.state(kAngle + i - 3);
+    }
+    if (q.name == std::string(kNames[i]) + "_vel" && i < 3) {
+      return r.state(kVel + i);
+    }
+  }
+  if (q.name == "tendon_tension") {
+    CHECK_GE(q.tendon, 0);
+    CHECK_LT(q.tendon, static_cast<int>(r.details.tendon_tension.size()));
+    return r.details.tendon_tension[q.tendon];
+  }
+  LOG(FATAL) << "unknown quantity " << q.name;
+  return T(0.0);
+}
+
+// The residual of one record as a Ceres functor over all parameter blocks
+// (one scalar each, scaled: value = x * scale).
+class RecordResidual {
+ public:
+  RecordResidual(const FitRecord* record, int index,
+                 const std::vector<FitParameter>* parameters,
+                 std::vector<double> scales)
+      : record_(record),
+        index_(index),
+        parameters_(parameters),
+        scales_(std::move(scales)) {}
+
+  int NumResiduals() const {
+    int m = 0;
+    for (const RecordChannel& c : record_->channels) {
+      m += static_cast<int>(c.time.size());
+    }
+    return m;
+  }
+
+  template <typename T>
+  bool operator()(T const* const* x, T* residuals) const {
+    const size_t n = parameters_->size();
+    std::vector<T> values(n);
+    for (size_t i = 0; i < n; ++i) values[i] = x[i][0] * scales_[i];
+    const Model& model = *record_->model;
+    Parameters<T> p = Parameters<T>::FromModel(model);
+    ApplyFitParameters(model, *parameters_, values, index_, &p);
+    std::vector<std::vector<T>> sim;
+    try {
+      SimulateChannels(model, p, record_->channels, &sim);
+    } catch (const DivergenceError& e) {
+      if (!diverged_logged_.exchange(true)) {
+        std::fprintf(stderr,
+                     "fit: record '%s': the simulation diverged at trial "
+                     "parameters; the solver will step back (%s). Shown "
+                     "once.\n",
+                     record_->name.c_str(), e.what());
+      }
+      return false;
+    }
+    int k = 0;
+    for (size_t c = 0; c < record_->channels.size(); ++c) {
+      const RecordChannel& ch = record_->channels[c];
+      for (size_t i = 0; i < ch.time.size(); ++i) {
+        residuals[k] = ch.weight * (sim[c][i] - ch.value[i]);
+        if (!std::isfinite(Value(residuals[k]))) return false;
+        ++k;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const FitRecord* record_;
+  int index_;
+  const std::vector<FitParameter>* parameters_;
+  std::vector<double> scales_;
+  mutable std::atomic<bool> diverged_logged_{false};
+};
+
+// (x - mean) / std in solver units.
+struct PriorResidual {
+  double mean, std, scale;
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = (x[0] * scale - mean) / std;
+    return true;
+  }
+};
+
+std::vector<double> Scales(const std::vector<FitParameter>& parameters) {
+  std::vector<double> s;
+  for (const FitParameter& p : parameters) {
+    double v = p.scale > 0.0 ? p.scale : std::abs(p.start);
+    if (!(v > 0.0)) v = 1.0;
+    s.push_back(v);
+  }
+  return s;
+}
+
+ceres::CostFunction* MakeCost(const FitRecord* record, int index,
+                              const std::vector<FitParameter>* parameters,
+                              const std::vector<double>& scales,
+                              bool numeric) {
+  auto* functor = new RecordResidual(record, index, parameters, scales);
+  const int m = functor->NumResiduals();
+  if (numeric) {
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<RecordResidual,
+                                                           ceres::CENTRAL>(
+        functor);
+    for (size_t i = 0; i < parameters->size(); ++i) cost->AddParameterBlock(1);
+    cost->SetNumResiduals(m);
+    return cost;
+  }
+  auto* cost =
+      new ceres::DynamicAutoDiffCostFunction<RecordResidual, kJetSize>(functor);
+  for (size_t i = 0; i < parameters->size(); ++i) cost->AddParameterBlock(1);
+  cost->SetNumResiduals(m);
+  return cost;
+}
+
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& s) override {
+    std::fprintf(stderr,
+                 "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
+                 "%.3e  %s\n",
+                 s.iteration, s.cost, s.gradient_max_norm, s.step_norm,
+                 s.step_is_successful ? "" : "(step rejected)");
+    return ceres::SOLVER_CONTINUE;
+  }
+};
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(4);
+  os << x;
+  return os.str();
+}
+
+}  // namespace
+
+template <typename T>
+void ApplyFitParameters(const Model& model,
+                        const std::vector<FitParameter>& parameters,
+                        const std::vector<T>& values, int record,
+                        Parameters<T>* p) {
+  for (size_t k = 0; k < parameters.size(); ++k) {
+    const FitParameter& f = parameters[k];
+    if (!AppliesTo(f, record)) continue;
+    const T& v = values[k];
+    switch (f.kind) {
+      case FitParameterKind::kDrag:
+      case FitParameterKind::kAddedMass:
+        for (size_t i = 0; i < model.members.size(); ++i) {
+          if (model.members[i].group != f.group) continue;
+          auto& c = f.kind == FitParameterKind::kDrag ? p->cd[i] : p->ca[i];
+          if (f.direction < 0 || f.direction == 0) c[0] = v;
+          if (f.direction < 0 || f.direction == 1) c[1] = v;
+        }
+        break;
+      case FitParameterKind::kLinearDamping:
+        p->linear_damping(f.row, f.col) = v;
+        break;
+      case FitParameterKind::kQuadraticDamping:
+        p->quadratic_damping(f.row, f.col) = v;
+        break;
+      case FitParameterKind::kCurrentSpeed:
+        p->current_speed = v;
+        break;
+      case FitParameterKind::kCurrentDirection:
+        p->current_direction = v;
+        break;
+      case FitParameterKind::kTauMax:
+        p->tau_max = v;
+        break;
+      case FitParameterKind::kAddedMassScale:
+        for (int i = 0; i < 6; ++i) {
+          if (f.row < 0 || f.row == i) p->added_mass_scale(i) = v;
+        }
+        break;
+      case FitParameterKind::kInitialDisplacement:
+        p->initial_displacement(f.row) = v;
+        break;
+    }
+  }
+}
+
+template <typename T>
+void SimulateChannels(const Model& model, const Parameters<T>& p,
+                      const std::vector<RecordChannel>& channels,
+                      std::vector<std::vector<T>>* simulated) {
+  std::vector<double> times;
+  std::vector<std::vector<T>> samples(channels.size());
+  Simulator<T> sim(model, p);
+  sim.Run([&](const StepRecord<T>& r) {
+    times.push_back(r.time);
+    for (size_t c = 0; c < channels.size(); ++c) {
+      samples[c].push_back(QuantityValue(model, r, channels[c].quantity));
+    }
+  });
+  simulated->assign(channels.size(), {});
+  for (size_t c = 0; c < channels.size(); ++c) {
+    std::vector<T>& out = (*simulated)[c];
+    out.reserve(channels[c].time.size());
+    for (double t : channels[c].time) {
+      CHECK(t >= times.front() - 1e-9 && t <= times.back() + 1e-9)
+          << "record time " << t << " outside the simulation";
+      size_t i = std::upper_bound(times.begin(), times.end(), t) -
+                 times.begin();
+      i = std::min(std::max<size_t>(i, 1), times.size() - 1);
+      const double f = (t - times[i - 1]) / (times[i] - times[i - 1]);
+      out.push_back((1.0 - f) * samples[c][i - 1] + f * samples[c][i]);
+    }
+  }
+}
+
+template void ApplyFitParameters(const Model&, const std::vector<FitParameter>&,
+                                 const std::vector<double>&, int,
+                                 Parameters<double>*);
+template void ApplyFitParameters(const Model&, const std::vector<FitParameter>&,
+                                 const std::vector<Jet>&, int,
+                                 Parameters<Jet>*);
+template void SimulateChannels(const Model&, const Parameters<double>&,
+                               const std::vector<RecordChannel>&,
+                               std::vector<std::vector<double>>*);
+template void SimulateChannels(const Model&, const Parameters<Jet>&,
+                               const std::vector<RecordChannel>&,
+                               std::vector<std::vector<Jet>>*);
+
+Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
+                            const std::vector<FitParameter>& parameters,
+                            const std::vector<double>& values, bool numeric) {
+  const std::vector<double> scales = Scales(parameters);
+  const size_t n = parameters.size();
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = values[i] / scales[i];
+  std::vector<const double*> blocks(n);
+  for (size_t i = 0; i < n; ++i) blocks[i] = &x[i];
+  int m = 0;
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
+  for (size_t r = 0; r < records.size(); ++r) {
+    costs.emplace_back(MakeCost(&records[r], static_cast<int>(r), &parameters,
+                                scales, numeric));
+    m += costs.back()->num_residuals();
+  }
+  Eigen::MatrixXd jac(m, n);
+  int row = 0;
+  for (const auto& cost : costs) {
+    const int mr = cost->num_residuals();
+    std::vector<double> res(mr);
+    std::vector<std::vector<double>> jb(n, std::vector<double>(mr));
+    std::vector<double*> jp(n);
+    for (size_t i = 0; i < n; ++i) jp[i] = jb[i].data();
+    if (!cost->Evaluate(blocks.data(), res.data(), jp.data())) {
+      throw DivergenceError("fit: the simulation failed at the solution", 0.0);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < mr; ++k) jac(row + k, i) = jb[i][k] / scales[i];
+    }
+    row += mr;
+  }
+  return jac;
+}
+
+FitResult Fit(const std::vector<FitRecord>& records,
+              const std::vector<FitParameter>& parameters,
+              const FitOptions& options) {
+  const size_t n = parameters.size();
+  CHECK_GT(n, 0u);
+  const std::vector<double> scales = Scales(parameters);
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = parameters[i].start / scales[i];
+
+  ceres::Problem problem;
+  std::vector<double*> blocks(n);
+  for (size_t i = 0; i < n; ++i) {
+    blocks[i] = &x[i];
+    problem.AddParameterBlock(blocks[i], 1);
+    if (parameters[i].lower > -1e299) {
+      problem.SetParameterLowerBound(blocks[i], 0,
+                                     parameters[i].lower / scales[i]);
+    }
+    if (parameters[i].upper < 1e299) {
+      problem.SetParameterUpperBound(blocks[i], 0,
+                                     parameters[i].upper / scales[i]);
+    }
+  }
+  int m = 0;
+  for (size_t r = 0; r < records.size(); ++r) {
+    ceres::CostFunction* cost = MakeCost(&records[r], static_cast<int>(r),
+                                         &parameters, scales,
+                                         options.numeric_derivatives);
+    m += cost->num_residuals();
+    ceres::LossFunction* loss = nullptr;
+    if (options.loss == "huber") loss = new ceres::HuberLoss(options.loss_scale);
+    if (options.loss == "cauchy") {
+      loss = new ceres::CauchyLoss(options.loss_scale);
+    }
+    problem.AddResidualBlock(cost, loss, blocks);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const FitParameter& p = parameters[i];
+    if (p.prior_mean && p.prior_std) {
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PriorResidual, 1, 1>(
+              new PriorResidual{*p.prior_mean, *p.prior_std, scales[i]}),
+          nullptr, blocks[i]);
+    }
+  }
+
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
+  so.minimizer_progress_to_stdout = false;
+  so.logging_type = ceres::SILENT;
+  ProgressCallback progress;
+  if (options.progress) so.callbacks.push_back(&progress);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+
+  FitResult out;
+  for (size_t i = 0; i < n; ++i) {
+    out.names.push_back(parameters[i].name);
+    out.start.push_back(parameters[i].start);
+    out.value.push_back(x[i] * scales[i]);
+  }
+  out.termination = ceres::TerminationTypeToString(summary.termination_type) +
+                    std::string(": ") + summary.message;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.residuals = m;
+
+  // uncertainty from the data Jacobian at the solution (in solver units)
+  const Eigen::MatrixXd jac_si = FitJacobian(records, parameters, out.value,
+                                             options.numeric_derivatives);
+  Eigen::MatrixXd jac = jac_si;
+  for (size_t i = 0; i < n; ++i) jac.col(i) *= scales[i];
+  double data_cost = 0.0;
+  {
+    // the cost of the data residuals alone (priors excluded)
+    std::vector<double> values = out.value;
+    for (size_t r = 0; r < records.size(); ++r) {
+      Parameters<double> p = Parameters<double>::FromModel(*records[r].model);
+      ApplyFitParameters(*records[r].model, parameters, values,
+                         static_cast<int>(r), &p);
+      std::vector<std::vector<double>> sim;
+      SimulateChannels(*records[r].model, p, records[r].channels, &sim);
+      for (size_t c = 0; c < records[r].channels.size(); ++c) {
+        const RecordChannel& ch = records[r].channels[c];
+        for (size_t k = 0; k < ch.time.size(); ++k) {
+          const double e = ch.weight * (sim[c][k] - ch.value[k]);
+          data_cost += 0.5 * e * e;
+        }
+      }
+    }
+  }
+  const int dof = m - static_cast<int>(n);
+  const double s2 = dof > 0 ? 2.0 * data_cost / dof : 0.0;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac,
+                                        Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double tol = 1e-8 * (sv.size() > 0 ? sv(0) : 0.0);
+  out.rank = 0;
+  Eigen::VectorXd inv_sv2 = Eigen::VectorXd::Zero(sv.size());
+  for (int i = 0; i < sv.size(); ++i) {
+    if (sv(i) > tol) {
+      ++out.rank;
+      inv_sv2(i) = 1.0 / (sv(i) * sv(i));
+    }
+  }
+  const Eigen::MatrixXd v = svd.matrixV();
+  Eigen::MatrixXd cov = s2 * v * inv_sv2.asDiagonal() * v.transpose();
+  // back to SI
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) cov(i, j) *= scales[i] * scales[j];
+  }
+  out.correlation = Eigen::MatrixXd::Identity(n, n);
+  for (size_t i = 0; i < n; ++i) {
+    out.std_error.push_back(std::sqrt(std::max(cov(i, i), 0.0)));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      const double d = out.std_error[i] * out.std_error[j];
+      out.correlation(i, j) = d > 0.0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+  }
+
+  // what the data cannot determine, in words
+  if (out.rank < static_cast<int>(n)) {
+    for (int k = out.rank; k < sv.size(); ++k) {
+      std::ostringstream os;
+      os << "the records cannot determine the combination";
+      for (size_t i = 0; i < n; ++i) {
+        if (std::abs(v(i, k)) > 0.05) {
+          os << " " << (v(i, k) >= 0 ? "+" : "-") << Num(std::abs(v(i, k)))
+             << " " << parameters[i].name;
+        }
+      }
+      os << " (in scaled units): the Jacobian is rank deficient ("
+         << out.rank << " of " << n
+         << "); fix one of these parameters or add a record that separates "
+            "them; their standard errors ignore this direction";
+      out.warnings.push_back(os.str());
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      if (std::abs(out.correlation(i, j)) > 0.95) {
+        out.warnings.push_back(
+            parameters[i].name + " and " + parameters[j].name +
+            " are correlated (" + Num(out.correlation(i, j)) +
+            "): the records hardly tell them apart; their individual values "
+            "are uncertain even where their standard errors look small");
+      }
+    }
+    if (2.0 * 1.96 * out.std_error[i] > std::abs(out.value[i])) {
+      out.warnings.push_back(
+          parameters[i].name + " = " + Num(out.value[i]) +
+          ": its 95 % interval (+-" + Num(1.96 * out.std_error[i]) +
+          ") is wider than the value: the records do not determine it well");
+    }
+  }
+  if (summary.termination_type == ceres::NO_CONVERGENCE) {
+    out.warnings.push_back("the solver stopped at its iteration limit (" +
+                           std::to_string(options.max_iterations) +
+                           ") before converging");
+  }
+  return out;
+}
+
+}  // namespace hydrofit
