@@ -178,5 +178,6 @@ TEST(Fit, ParametersSeenOnlyAsASumAreReported) {
   EXPECT_NEAR(r.value[0] + r.value[1], 1.0, 0.05);
 }
 
+
 }  // namespace
 }  // namespace hydrofit

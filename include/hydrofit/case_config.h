@@ -218,6 +218,9 @@ struct PotentialConfig {
   /// added_mass_infinite: ogilvie (the paper's: A_inf from the kernel,
   /// averaged over frequency) or database (the database's limit row).
   bool use_database_added_mass_infinite = false;
+  /// added_mass_scale [-]: 6 factors s_i on A_inf, A_ij -> sqrt(s_i s_j)
+  /// A_ij (what a fit of the A_inf scale writes back); default all 1.
+  Vector6d added_mass_scale = Vector6d::Ones();
   int line = 0;  ///< line of the potential: key
 };
 

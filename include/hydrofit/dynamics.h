@@ -9,6 +9,7 @@
 #ifndef HYDROFIT_DYNAMICS_H_
 #define HYDROFIT_DYNAMICS_H_
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -149,6 +150,7 @@ class Dynamics {
   std::vector<Eigen::Vector3d> query_points_;
   std::vector<WaveKinematics> kinematics_;
   Matrix6<T> radiation_added_mass_g_ = Matrix6<T>::Zero();
+  std::vector<std::array<Vector3<T>, 3>> member_axes_;  // axis, e1, e2 in g
 };
 
 /// One output sample.

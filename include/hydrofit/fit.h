@@ -12,6 +12,8 @@
 #ifndef HYDROFIT_FIT_H_
 #define HYDROFIT_FIT_H_
 
+#include <algorithm>
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,7 @@ enum class FitParameterKind {
   kTauMax,             ///< memory truncation [s] (potential method)
   kAddedMassScale,     ///< scale of A_inf for mode `row` (-1: all modes)
   kInitialDisplacement,  ///< initial displacement of DOF `row` [m or rad]
+  kTimeShift,          ///< record time shift [s]: sim compared at t + shift
 };
 
 struct FitParameter {
@@ -68,14 +71,42 @@ struct RecordChannel {
   double weight = 1.0;        ///< residual = weight (sim - meas)
 };
 
+/// How a record is compared.
+enum class FitResidualKind {
+  kTimeSeries,  ///< weight (sim(t_i) - meas(t_i)) at every record time
+  kSpectrum,    ///< per band: weight_b (log) band power difference
+  kStatistics,  ///< weight (stat_sim - stat_meas) for each statistic
+};
+
 /// One record with the model that reproduces its conditions.
 struct FitRecord {
   std::string name;
   const Model* model = nullptr;  ///< not owned; outlives the fit
   std::vector<RecordChannel> channels;
+  FitResidualKind kind = FitResidualKind::kTimeSeries;
+  /// kSpectrum: bands [rad/s]; residual log(P_sim / P_meas) (log) or
+  /// (P_sim - P_meas) / P_meas per band, times the channel weight... see
+  /// RecordResiduals. Periodograms with a Hann taper over the record times
+  /// (uniformly sampled).
+  std::vector<std::pair<double, double>> bands;
+  bool log_spectrum = true;
+  /// kStatistics: any of "mean", "std", "min", "max".
+  std::vector<std::string> statistics = {"mean", "std", "min", "max"};
 };
 
+/// The residuals of one record for simulated channels `sim` (at the record
+/// times) against the measurements: what the solver sees.
+template <typename T>
+void RecordResiduals(const FitRecord& record,
+                     const std::vector<std::vector<T>>& sim,
+                     std::vector<T>* residuals);
+/// Their number for a record.
+int NumRecordResiduals(const FitRecord& record);
+
 struct FitOptions {
+  /// When set and true, the solver stops after the current iteration and the
+  /// best estimate so far is returned (interrupted = true).
+  const std::atomic<bool>* stop = nullptr;
   int max_iterations = 50;
   bool numeric_derivatives = false;  ///< central differences instead of Jets
   std::string loss = "none";         ///< none, huber, cauchy
@@ -94,6 +125,8 @@ struct FitResult {
   int residuals = 0;  ///< m (data residuals, priors excluded)
   int rank = 0;       ///< numerical rank of the data Jacobian
   std::vector<std::string> warnings;  ///< in words
+  bool interrupted = false;           ///< stopped by FitOptions::stop
+  double residual_variance = 0.0;     ///< s^2 = 2 cost / (m - n)
 };
 
 /// Sets the parameters' values (SI) into p for record `record`.
@@ -109,7 +142,8 @@ void ApplyFitParameters(const Model& model,
 template <typename T>
 void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const std::vector<RecordChannel>& channels,
-                      std::vector<std::vector<T>>* simulated);
+                      std::vector<std::vector<T>>* simulated,
+                      const T& time_shift = T(0.0));
 
 /// Solves the problem from the parameters' start values.
 FitResult Fit(const std::vector<FitRecord>& records,
@@ -132,10 +166,33 @@ extern template void ApplyFitParameters(const Model&,
                                         Parameters<Jet>*);
 extern template void SimulateChannels(const Model&, const Parameters<double>&,
                                       const std::vector<RecordChannel>&,
-                                      std::vector<std::vector<double>>*);
+                                      std::vector<std::vector<double>>*,
+                                      const double&);
 extern template void SimulateChannels(const Model&, const Parameters<Jet>&,
                                       const std::vector<RecordChannel>&,
-                                      std::vector<std::vector<Jet>>*);
+                                      std::vector<std::vector<Jet>>*,
+                                      const Jet&);
+extern template void RecordResiduals(const FitRecord&,
+                                     const std::vector<std::vector<double>>&,
+                                     std::vector<double>*);
+extern template void RecordResiduals(const FitRecord&,
+                                     const std::vector<std::vector<Jet>>&,
+                                     std::vector<Jet>*);
+
+/// The time shift of record `record` among the parameter values.
+template <typename T>
+T RecordTimeShift(const std::vector<FitParameter>& parameters,
+                  const std::vector<T>& values, int record) {
+  T shift = T(0.0);
+  for (size_t k = 0; k < parameters.size(); ++k) {
+    if (parameters[k].kind != FitParameterKind::kTimeShift) continue;
+    const auto& r = parameters[k].records;
+    if (r.empty() || std::find(r.begin(), r.end(), record) != r.end()) {
+      shift += values[k];
+    }
+  }
+  return shift;
+}
 
 }  // namespace hydrofit
 

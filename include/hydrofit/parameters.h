@@ -63,6 +63,7 @@ struct Parameters {
     p.initial_displacement = c.simulation.initial_displacement.cast<T>();
     p.initial_velocity = c.simulation.initial_velocity.cast<T>();
     p.tau_max = T(c.potential.tau_max);
+    p.added_mass_scale = c.potential.added_mass_scale.cast<T>();
     return p;
   }
 };

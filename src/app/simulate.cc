@@ -227,7 +227,12 @@ SimulateResult RunSimulate(const std::string& case_path,
       js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
     }
     js << "],\n    \"added_mass_infinite_used\": ";
-    JsonMatrix(js, pm.added_mass_infinite);
+    Matrix6d scaled = pm.added_mass_infinite;
+    const Vector6d& s = model.config.potential.added_mass_scale;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) scaled(i, j) *= std::sqrt(s(i) * s(j));
+    }
+    JsonMatrix(js, scaled);
     js << ",\n    \"added_mass_infinite_ogilvie\": ";
     JsonMatrix(js, pm.added_mass_infinite_ogilvie);
     js << ",\n    \"added_mass_infinite_database\": ";

@@ -1,13 +1,18 @@
 // The hydrofit command-line front end.
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <atomic>
+#include <csignal>
+
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_job.h"
 #include "hydrofit/irf.h"
 #include "hydrofit/simulate.h"
 
@@ -20,14 +25,19 @@ const char kMainHelp[] =
     "usage: hydrofit COMMAND [ARGS] [--help]\n"
     "\n"
     "commands:\n"
-    "  simulate CASE.yaml --out DIR   forward simulation of a case (Morison\n"
-    "                                 method); writes DIR/timeseries.csv,\n"
+    "  simulate CASE.yaml --out DIR   forward simulation of a case; writes\n"
+    "                                 DIR/timeseries.csv,\n"
     "                                 DIR/summary.json, DIR/case.resolved.yaml\n"
     "                                 (method: morison or potential)\n"
     "  irf DATABASE --out DIR         radiation kernels, A_inf and the\n"
     "                                 A(w)/B(w) reconstruction of a WAMIT-format\n"
     "                                 database; DIR/kernel.csv,\n"
     "                                 DIR/reconstruction.csv, DIR/irf.json\n"
+    "  fit FIT.yaml --out DIR         fit coefficients to records; DIR/fit.json,\n"
+    "                                 DIR/fitted_case_<record>.yaml,\n"
+    "                                 DIR/comparison_<record>.csv\n"
+    "  record CASE.yaml --channels A,B --out FILE.csv\n"
+    "                                 a synthetic record (simulation + noise)\n"
     "\n"
     "options:\n"
     "  --help, -h     this help; 'hydrofit COMMAND --help' for a command\n"
@@ -75,7 +85,7 @@ const char kIrfHelp[] =
     "usage: hydrofit irf DATABASE --out DIR [options]\n"
     "\n"
     "Radiation kernels L(tau) = (2/pi) int B(w) cos(w tau) dw of a WAMIT-format\n"
-    "database (DATABASE.1 required; .3 and .hst read if present), the\n"
+    "database (DATABASE.1 required; .3, .hst read and checked if present), the\n"
     "infinite-frequency added mass by Ogilvie's relation (mean over the\n"
     "database frequencies) beside the database's own limit, and A(w), B(w)\n"
     "rebuilt from (A_inf, L) beside the database with their errors.\n"
@@ -117,6 +127,8 @@ bool ParseNumberArg(const std::string& flag, const std::string& text,
 
 int Irf(const std::vector<std::string>& args) {
   hydrofit::IrfOptions o;
+  o.wamit.require_excitation = false;     // the kernel needs only .1
+  o.wamit.require_hydrostatics = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string* out) {
@@ -211,6 +223,154 @@ int Irf(const std::vector<std::string>& args) {
   return 0;
 }
 
+const char kFitHelp[] =
+    "usage: hydrofit fit FIT.yaml --out DIR [--quiet]\n"
+    "\n"
+    "Fits the parameters of FIT.yaml (docs/fit_reference.md: records, each\n"
+    "with the case that reproduces it and the channels compared; parameters\n"
+    "with start, bounds and priors; solver options) by Ceres least squares\n"
+    "with the forward simulator as the residual model, derivatives by\n"
+    "automatic differentiation through the whole simulation.\n"
+    "\n"
+    "  --out DIR     output directory (created if missing)\n"
+    "  --quiet       no progress lines on stderr\n"
+    "\n"
+    "Ctrl-C stops after the current iteration and still writes the best\n"
+    "estimate so far (fit.json says interrupted: true).\n"
+    "\n"
+    "outputs (docs/outputs.md):\n"
+    "  DIR/fit.json                  start, value, standard error, 95 % interval\n"
+    "                                of every parameter; correlation matrix;\n"
+    "                                termination, iterations, cost before and\n"
+    "                                after; per channel RMSE, NRMSE, R^2;\n"
+    "                                warnings in words\n"
+    "  DIR/fitted_case_<record>.yaml the record's case with the fitted values,\n"
+    "                                runnable by hydrofit simulate (and\n"
+    "                                DIR/fitted_case.yaml for one record)\n"
+    "  DIR/comparison_<record>.csv   time, measured, simulated before and after\n"
+    "                                for every fitted channel\n";
+
+const char kRecordHelp[] =
+    "usage: hydrofit record CASE.yaml --channels A,B,... --out FILE.csv\n"
+    "                       [--noise F] [--seed N]\n"
+    "\n"
+    "Simulates CASE.yaml and writes the channels as a record file (header\n"
+    "'name [unit]', time first, angles in deg) with Gaussian noise of F times\n"
+    "each channel's standard deviation (default 0), from a seeded generator\n"
+    "(same seed, same noise). Channels: surge, sway, heave, roll, pitch, yaw,\n"
+    "surge_vel, sway_vel, heave_vel, tendon_<name>_tension. Use it to make\n"
+    "reference records and to check what a planned test can identify.\n";
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnInterrupt(int) { g_stop = true; }
+
+int Fit(const std::vector<std::string>& args) {
+  std::string fit_path, out_dir;
+  bool quiet = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kFitHelp, stdout);
+      return 0;
+    } else if (a == "--out" && i + 1 < args.size()) {
+      out_dir = args[++i];
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "hydrofit fit: unknown option '%s'; see 'hydrofit "
+                   "fit --help'\n", a.c_str());
+      return 1;
+    } else if (fit_path.empty()) {
+      fit_path = a;
+    } else {
+      std::fprintf(stderr, "hydrofit fit: unexpected argument '%s'\n", a.c_str());
+      return 1;
+    }
+  }
+  if (fit_path.empty() || out_dir.empty()) {
+    std::fprintf(stderr, "hydrofit fit: expected a fit file and --out DIR; "
+                 "see 'hydrofit fit --help'\n");
+    return 1;
+  }
+  std::signal(SIGINT, OnInterrupt);
+  hydrofit::FitJobOptions o;
+  o.progress = !quiet;
+  o.stop = &g_stop;
+  const hydrofit::FitJobResult r = hydrofit::RunFitJob(fit_path, out_dir, o);
+  std::printf("hydrofit fit: %s after %d iterations, cost %.6g -> %.6g%s\n",
+              r.fit.termination.substr(0, r.fit.termination.find(':')).c_str(),
+              r.fit.iterations, r.fit.initial_cost, r.fit.final_cost,
+              r.fit.interrupted ? " (interrupted: best estimate so far)" : "");
+  for (size_t i = 0; i < r.fit.names.size(); ++i) {
+    std::printf("  %-28s %.6g +- %.3g (start %.6g)\n", r.fit.names[i].c_str(),
+                r.fit.value[i], r.fit.std_error[i], r.fit.start[i]);
+  }
+  for (const std::string& w : r.fit.warnings) {
+    std::printf("  warning: %s\n", w.c_str());
+  }
+  std::printf("  results:  %s\n", r.fit_json.c_str());
+  for (const std::string& f : r.fitted_cases) std::printf("  case:     %s\n", f.c_str());
+  for (const std::string& f : r.comparisons) std::printf("  compared: %s\n", f.c_str());
+  return 0;
+}
+
+int Record(const std::vector<std::string>& args) {
+  std::string case_path, out;
+  hydrofit::RecordJobOptions o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      std::fputs(kRecordHelp, stdout);
+      return 0;
+    } else if (a == "--out" && has_value) {
+      out = args[++i];
+    } else if (a == "--channels" && has_value) {
+      std::string list = args[++i];
+      size_t start = 0;
+      while (start <= list.size()) {
+        const size_t comma = list.find(',', start);
+        o.channels.push_back(list.substr(
+            start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else if (a == "--noise" && has_value) {
+      if (!ParseNumberArg("--noise", args[++i], &o.noise)) return 1;
+      if (o.noise < 0.0) {
+        std::fprintf(stderr, "hydrofit record: --noise: expected >= 0\n");
+        return 1;
+      }
+    } else if (a == "--seed" && has_value) {
+      double seed;
+      if (!ParseNumberArg("--seed", args[++i], &seed)) return 1;
+      if (seed < 0 || seed != std::floor(seed)) {
+        std::fprintf(stderr, "hydrofit record: --seed: expected a "
+                     "non-negative integer\n");
+        return 1;
+      }
+      o.seed = static_cast<std::uint64_t>(seed);
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "hydrofit record: unknown option '%s' (or missing "
+                   "value); see 'hydrofit record --help'\n", a.c_str());
+      return 1;
+    } else if (case_path.empty()) {
+      case_path = a;
+    } else {
+      std::fprintf(stderr, "hydrofit record: unexpected argument '%s'\n", a.c_str());
+      return 1;
+    }
+  }
+  if (case_path.empty() || out.empty() || o.channels.empty()) {
+    std::fprintf(stderr, "hydrofit record: expected a case file, --channels "
+                 "and --out FILE; see 'hydrofit record --help'\n");
+    return 1;
+  }
+  const long rows = hydrofit::RunRecordJob(case_path, out, o);
+  std::printf("hydrofit record: %ld rows in %s\n", rows, out.c_str());
+  return 0;
+}
+
 int Simulate(const std::vector<std::string>& args) {
   std::string case_path, out_dir;
   bool quiet = false;
@@ -281,9 +441,11 @@ int main(int argc, char** argv) {
   try {
     if (command == "simulate") return Simulate(args);
     if (command == "irf") return Irf(args);
+    if (command == "fit") return Fit(args);
+    if (command == "record") return Record(args);
     std::fprintf(stderr,
                  "hydrofit: unknown command '%s'; expected one of: simulate, "
-                 "irf. "
+                 "irf, fit, record. "
                  "See 'hydrofit --help'\n",
                  command.c_str());
     return 1;

@@ -54,13 +54,6 @@ Vector3<T> Lift(const Eigen::Vector3d& value, const Eigen::Matrix3d& gradient,
   }
 }
 
-template <typename T>
-Matrix3<T> Skew(const Vector3<T>& r) {
-  Matrix3<T> s;
-  s << T(0.0), -r(2), r(1), r(2), T(0.0), -r(0), -r(1), r(0), T(0.0);
-  return s;
-}
-
 // Moment about the CG (g) of a force f (g) applied at r (g, from the CG).
 template <typename T>
 void AddForce(const Vector3<T>& r, const Vector3<T>& f, Vector6<T>* load) {
@@ -68,16 +61,27 @@ void AddForce(const Vector3<T>& r, const Vector3<T>& f, Vector6<T>* load) {
   load->template tail<3>() += r.cross(f);
 }
 
-// Adds a point added-mass tensor m (g) at r to the generalised added mass on
-// (dv/dt, domega/dt) both in g: [[m, -m [r]x], [[r]x m, -[r]x m [r]x]].
+// Adds c q q^T, q = (e, r x e), to the upper triangle of the generalised
+// added mass on (dv/dt, domega/dt) in g: the same as AddAddedMass for the
+// point tensor c e e^T, at a fraction of the cost under Jets. The lower
+// triangle is filled by SymmetrizeUpper.
 template <typename T>
-void AddAddedMass(const Vector3<T>& r, const Matrix3<T>& m, Matrix6<T>* a) {
-  const Matrix3<T> s = Skew(r);
-  const Matrix3<T> ms = m * s;
-  a->template block<3, 3>(0, 0) += m;
-  a->template block<3, 3>(0, 3) -= ms;
-  a->template block<3, 3>(3, 0) += s * m;
-  a->template block<3, 3>(3, 3) -= s * ms;
+void AddRankOneAddedMass(const Vector3<T>& r, const Vector3<T>& e, const T& c,
+                         Matrix6<T>* a) {
+  Vector6<T> q;
+  q.template head<3>() = e;
+  q.template tail<3>() = r.cross(e);
+  for (int i = 0; i < 6; ++i) {
+    const T cq = c * q(i);
+    for (int j = i; j < 6; ++j) (*a)(i, j) += cq * q(j);
+  }
+}
+
+template <typename T>
+void SymmetrizeUpper(Matrix6<T>* a) {
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < i; ++j) (*a)(i, j) = (*a)(j, i);
+  }
 }
 
 }  // namespace internal
@@ -260,6 +264,16 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   Vector6<T>& f_dr = d->loads[kDrag];
   const double eps2 = m.drag_smoothing * m.drag_smoothing;
 
+  // the members' axes in g, once per member
+  member_axes_.resize(m.members.size());
+  for (size_t mi = 0; mi < m.members.size(); ++mi) {
+    member_axes_[mi][0] = rot * m.members[mi].axis_b;
+    member_axes_[mi][1] = rot * m.members[mi].e1_b;
+    member_axes_[mi][2] = rot * m.members[mi].e2_b;
+  }
+  // the members' added mass, upper triangle (mirrored below)
+  Matrix6<T> members_added_mass = Matrix6<T>::Zero();
+
   for (size_t qi = 0; qi < queries_.size(); ++qi) {
     const Query& q = queries_[qi];
     const MemberModel& mem = m.members[q.member];
@@ -268,7 +282,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     const Vector3<T> u_w = internal::Lift<T>(k.velocity, k.d_velocity, dp);
     const Vector3<T> a_w =
         internal::Lift<T>(k.acceleration, k.d_acceleration, dp);
-    const Vector3<T> axis = rot * mem.axis_b;
+    const Vector3<T>& axis = member_axes_[q.member][0];
     const Vector3<T> r = q.p_g - x;
     const Vector3<T> v_body = v + omega_g.cross(r);
     const Vector3<T> centripetal = omega_g.cross(omega_g.cross(r));
@@ -288,14 +302,17 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       // body-acceleration part is linear in dv/dt, domega/dt and goes to the
       // left-hand side; the centripetal part stays here
       // (off in the potential method: radiation supplies the added mass)
-      const Vector3<T> e1 = rot * mem.e1_b;
-      const Vector3<T> e2 = rot * mem.e2_b;
+      const Vector3<T>& e1 = member_axes_[q.member][1];
+      const Vector3<T>& e2 = member_axes_[q.member][2];
       if (!potential) {
-        const T ca1 = params_.ca[q.member][0], ca2 = params_.ca[q.member][1];
-        const Matrix3<T> m_el = mass_per_area * (ca1 * e1 * e1.transpose() +
-                                                 ca2 * e2 * e2.transpose());
-        internal::AddForce<T>(r, m_el * (a_w - centripetal), &f_in);
-        internal::AddAddedMass<T>(r, m_el, added_mass_g);
+        // m_el = rho A dl (ca1 e1 e1^T + ca2 e2 e2^T), applied by directions
+        const T c1 = mass_per_area * params_.ca[q.member][0];
+        const T c2 = mass_per_area * params_.ca[q.member][1];
+        const Vector3<T> a_rel = a_w - centripetal;
+        internal::AddForce<T>(
+            r, (c1 * e1.dot(a_rel)) * e1 + (c2 * e2.dot(a_rel)) * e2, &f_in);
+        internal::AddRankOneAddedMass<T>(r, e1, c1, &members_added_mass);
+        internal::AddRankOneAddedMass<T>(r, e2, c2, &members_added_mass);
       }
 
       // drag on the normal relative velocity
@@ -318,10 +335,10 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       const T end_ca = params_.end_ca[q.member];
       // skipped at zero only for double: a Jet keeps the derivative
       if (!potential && (kIsJet<T> || Value(end_ca) != 0.0)) {
-        const Matrix3<T> m_end =
-            (rho * mem.end_volume) * end_ca * axis * axis.transpose();
-        internal::AddForce<T>(r, m_end * (a_w - centripetal), &f_in);
-        internal::AddAddedMass<T>(r, m_end, added_mass_g);
+        const T c_end = (rho * mem.end_volume) * end_ca;
+        internal::AddForce<T>(
+            r, (c_end * axis.dot(Vector3<T>(a_w - centripetal))) * axis, &f_in);
+        internal::AddRankOneAddedMass<T>(r, axis, c_end, &members_added_mass);
       }
       const T end_cd = params_.end_cd[q.member];
       if (kIsJet<T> || Value(end_cd) != 0.0) {
@@ -332,6 +349,9 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       }
     }
   }
+
+  internal::SymmetrizeUpper(&members_added_mass);
+  *added_mass_g += members_added_mass;
 
   // weight
   d->loads[kGravity](2) = T(-m.mass * g);

@@ -29,10 +29,14 @@ std::string Num(double x) {
   return os.str();
 }
 
+// The line of the potential: key only for keys of that section (it may
+// also come from a base file, so other keys get no line).
 [[noreturn]] void Fail(const CaseConfig& c, const std::string& key,
                        const std::string& message) {
   std::string where = c.source_file.empty() ? "<case>" : c.source_file;
-  if (c.potential.line > 0) where += ":" + std::to_string(c.potential.line);
+  if (c.potential.line > 0 && key.rfind("potential.", 0) == 0) {
+    where += ":" + std::to_string(c.potential.line);
+  }
   throw InputError(where + ": " + key + ": " + message);
 }
 
@@ -115,6 +119,9 @@ void BuildPotentialModel(Model* model) {
                                  ? WamitFrequencyColumn::kPeriod
                                  : WamitFrequencyColumn::kAngularFrequency;
   options.require_hydrostatics = false;
+  // the excitation file is needed only for a sea with waves
+  const auto* field = dynamic_cast<const LinearWaveField*>(m.waves.get());
+  options.require_excitation = field != nullptr && !field->components().empty();
   HydroDatabase db;
   try {
     db = ReadWamit(pc.database, options);
@@ -155,7 +162,7 @@ void BuildPotentialModel(Model* model) {
                      kernel.metadata.tail + "; " +
                      kernel.metadata.low_frequency);
   for (const std::string& w : kernel.metadata.warnings) {
-    pm.notes.push_back("kernel warning: " + w);
+    m.warnings.push_back("radiation kernel of " + pc.database + ": " + w);
   }
 
   // the sea's components

@@ -63,13 +63,7 @@ class RecordResidual {
         parameters_(parameters),
         scales_(std::move(scales)) {}
 
-  int NumResiduals() const {
-    int m = 0;
-    for (const RecordChannel& c : record_->channels) {
-      m += static_cast<int>(c.time.size());
-    }
-    return m;
-  }
+  int NumResiduals() const { return NumRecordResiduals(*record_); }
 
   template <typename T>
   bool operator()(T const* const* x, T* residuals) const {
@@ -80,8 +74,9 @@ class RecordResidual {
     Parameters<T> p = Parameters<T>::FromModel(model);
     ApplyFitParameters(model, *parameters_, values, index_, &p);
     std::vector<std::vector<T>> sim;
+    const T shift = RecordTimeShift(*parameters_, values, index_);
     try {
-      SimulateChannels(model, p, record_->channels, &sim);
+      SimulateChannels(model, p, record_->channels, &sim, shift);
     } catch (const DivergenceError& e) {
       if (!diverged_logged_.exchange(true)) {
         std::fprintf(stderr,
@@ -92,14 +87,11 @@ class RecordResidual {
       }
       return false;
     }
-    int k = 0;
-    for (size_t c = 0; c < record_->channels.size(); ++c) {
-      const RecordChannel& ch = record_->channels[c];
-      for (size_t i = 0; i < ch.time.size(); ++i) {
-        residuals[k] = ch.weight * (sim[c][i] - ch.value[i]);
-        if (!std::isfinite(Value(residuals[k]))) return false;
-        ++k;
-      }
+    std::vector<T> r;
+    RecordResiduals(*record_, sim, &r);
+    for (size_t k = 0; k < r.size(); ++k) {
+      residuals[k] = r[k];
+      if (!std::isfinite(Value(r[k]))) return false;
     }
     return true;
   }
@@ -155,8 +147,16 @@ ceres::CostFunction* MakeCost(const FitRecord* record, int index,
 
 class ProgressCallback : public ceres::IterationCallback {
  public:
+  ProgressCallback(bool print, const std::atomic<bool>* stop)
+      : print_(print), stop_(stop) {}
+  bool stopped() const { return stopped_; }
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
+    if (stop_ != nullptr && stop_->load()) {
+      stopped_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    if (!print_) return ceres::SOLVER_CONTINUE;
     std::fprintf(stderr,
                  "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
                  "%.3e  %s\n",
@@ -164,6 +164,11 @@ class ProgressCallback : public ceres::IterationCallback {
                  s.step_is_successful ? "" : "(step rejected)");
     return ceres::SOLVER_CONTINUE;
   }
+
+ private:
+  bool print_;
+  const std::atomic<bool>* stop_;
+  bool stopped_ = false;
 };
 
 std::string Num(double x) {
@@ -217,6 +222,8 @@ void ApplyFitParameters(const Model& model,
       case FitParameterKind::kInitialDisplacement:
         p->initial_displacement(f.row) = v;
         break;
+      case FitParameterKind::kTimeShift:
+        break;  // applied to the record times (RecordTimeShift)
     }
   }
 }
@@ -224,7 +231,8 @@ void ApplyFitParameters(const Model& model,
 template <typename T>
 void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const std::vector<RecordChannel>& channels,
-                      std::vector<std::vector<T>>* simulated) {
+                      std::vector<std::vector<T>>* simulated,
+                      const T& time_shift) {
   std::vector<double> times;
   std::vector<std::vector<T>> samples(channels.size());
   Simulator<T> sim(model, p);
@@ -238,14 +246,17 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
   for (size_t c = 0; c < channels.size(); ++c) {
     std::vector<T>& out = (*simulated)[c];
     out.reserve(channels[c].time.size());
-    for (double t : channels[c].time) {
-      CHECK(t >= times.front() - 1e-9 && t <= times.back() + 1e-9)
-          << "record time " << t << " outside the simulation";
-      size_t i = std::upper_bound(times.begin(), times.end(), t) -
+    for (double t_record : channels[c].time) {
+      // the simulation at t + shift, linear between output samples (clamped
+      // to the simulated span)
+      T t = T(t_record) + time_shift;
+      if (Value(t) < times.front()) t = T(times.front());
+      if (Value(t) > times.back()) t = T(times.back());
+      size_t i = std::upper_bound(times.begin(), times.end(), Value(t)) -
                  times.begin();
       i = std::min(std::max<size_t>(i, 1), times.size() - 1);
-      const double f = (t - times[i - 1]) / (times[i] - times[i - 1]);
-      out.push_back((1.0 - f) * samples[c][i - 1] + f * samples[c][i]);
+      const T f = (t - times[i - 1]) / (times[i] - times[i - 1]);
+      out.push_back(samples[c][i - 1] + f * (samples[c][i] - samples[c][i - 1]));
     }
   }
 }
@@ -258,10 +269,139 @@ template void ApplyFitParameters(const Model&, const std::vector<FitParameter>&,
                                  Parameters<Jet>*);
 template void SimulateChannels(const Model&, const Parameters<double>&,
                                const std::vector<RecordChannel>&,
-                               std::vector<std::vector<double>>*);
+                               std::vector<std::vector<double>>*,
+                               const double&);
 template void SimulateChannels(const Model&, const Parameters<Jet>&,
                                const std::vector<RecordChannel>&,
-                               std::vector<std::vector<Jet>>*);
+                               std::vector<std::vector<Jet>>*, const Jet&);
+
+namespace {
+
+// Band powers of a uniformly sampled signal: Hann-tapered periodogram
+// summed over the DFT bins inside each band (mean removed). Constant factors
+// are left out: they cancel in the residuals.
+template <typename T>
+std::vector<T> BandPowers(const std::vector<double>& time,
+                          const std::vector<T>& x,
+                          const std::vector<std::pair<double, double>>& bands) {
+  using std::cos;
+  const size_t n = x.size();
+  T mean = T(0.0);
+  for (const T& v : x) mean += v;
+  mean /= static_cast<double>(n);
+  const double dt = (time.back() - time.front()) / (n - 1);
+  const double pi = 3.14159265358979323846;
+  std::vector<double> taper(n);
+  for (size_t i = 0; i < n; ++i) {
+    taper[i] = 0.5 * (1.0 - std::cos(2.0 * pi * i / (n - 1)));
+  }
+  std::vector<T> out;
+  for (const auto& [lo, hi] : bands) {
+    T power = T(0.0);
+    const int k0 = std::max(1, static_cast<int>(std::ceil(lo * n * dt / (2 * pi))));
+    for (int k = k0;; ++k) {
+      const double w = 2.0 * pi * k / (n * dt);
+      if (w >= hi || k > static_cast<int>(n / 2)) break;
+      if (w < lo) continue;
+      T re = T(0.0), im = T(0.0);
+      for (size_t i = 0; i < n; ++i) {
+        const double phase = w * (time[i] - time.front());
+        const double c = taper[i] * std::cos(phase);
+        const double s = taper[i] * std::sin(phase);
+        const T v = x[i] - mean;
+        re += c * v;
+        im -= s * v;
+      }
+      power += re * re + im * im;
+    }
+    out.push_back(power);
+  }
+  return out;
+}
+
+}  // namespace
+
+int NumRecordResiduals(const FitRecord& record) {
+  int m = 0;
+  for (const RecordChannel& c : record.channels) {
+    switch (record.kind) {
+      case FitResidualKind::kTimeSeries:
+        m += static_cast<int>(c.time.size());
+        break;
+      case FitResidualKind::kSpectrum:
+        m += static_cast<int>(record.bands.size());
+        break;
+      case FitResidualKind::kStatistics:
+        m += static_cast<int>(record.statistics.size());
+        break;
+    }
+  }
+  return m;
+}
+
+template <typename T>
+void RecordResiduals(const FitRecord& record,
+                     const std::vector<std::vector<T>>& sim,
+                     std::vector<T>* residuals) {
+  using std::log;
+  using std::sqrt;
+  residuals->clear();
+  for (size_t c = 0; c < record.channels.size(); ++c) {
+    const RecordChannel& ch = record.channels[c];
+    const std::vector<T>& s = sim[c];
+    switch (record.kind) {
+      case FitResidualKind::kTimeSeries:
+        for (size_t i = 0; i < ch.time.size(); ++i) {
+          residuals->push_back(ch.weight * (s[i] - ch.value[i]));
+        }
+        break;
+      case FitResidualKind::kSpectrum: {
+        const std::vector<T> ps = BandPowers(ch.time, s, record.bands);
+        const std::vector<double> pm = BandPowers(ch.time, ch.value, record.bands);
+        for (size_t b = 0; b < ps.size(); ++b) {
+          residuals->push_back(record.log_spectrum
+                                   ? ch.weight * log(ps[b] / pm[b])
+                                   : ch.weight * (ps[b] - pm[b]) / pm[b]);
+        }
+        break;
+      }
+      case FitResidualKind::kStatistics: {
+        auto stats = [](const auto& v, const std::string& what) {
+          using V = std::decay_t<decltype(v[0])>;
+          V mean = V(0.0);
+          for (const auto& x : v) mean += x;
+          mean /= static_cast<double>(v.size());
+          if (what == "mean") return mean;
+          if (what == "std") {
+            V var = V(0.0);
+            for (const auto& x : v) var += (x - mean) * (x - mean);
+            using std::sqrt;
+            return V(sqrt(var / static_cast<double>(v.size())));
+          }
+          size_t best = 0;
+          for (size_t i = 1; i < v.size(); ++i) {
+            const bool better = what == "max" ? Value(v[i]) > Value(v[best])
+                                              : Value(v[i]) < Value(v[best]);
+            if (better) best = i;
+          }
+          return v[best];
+        };
+        for (const std::string& what : record.statistics) {
+          residuals->push_back(ch.weight *
+                               (stats(s, what) - stats(ch.value, what)));
+        }
+        break;
+      }
+    }
+  }
+}
+
+template void RecordResiduals(const FitRecord&,
+                              const std::vector<std::vector<double>>&,
+                              std::vector<double>*);
+template void RecordResiduals(const FitRecord&,
+                              const std::vector<std::vector<Jet>>&,
+                              std::vector<Jet>*);
 
 Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
                             const std::vector<FitParameter>& parameters,
@@ -350,8 +490,9 @@ FitResult Fit(const std::vector<FitRecord>& records,
   so.function_tolerance = options.function_tolerance;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
-  ProgressCallback progress;
-  if (options.progress) so.callbacks.push_back(&progress);
+  ProgressCallback progress(options.progress, options.stop);
+  so.callbacks.push_back(&progress);
+  so.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
 
@@ -367,6 +508,7 @@ FitResult Fit(const std::vector<FitRecord>& records,
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
   out.residuals = m;
+  out.interrupted = progress.stopped();
 
   // uncertainty from the data Jacobian at the solution (in solver units)
   const Eigen::MatrixXd jac_si = FitJacobian(records, parameters, out.value,
@@ -382,18 +524,16 @@ FitResult Fit(const std::vector<FitRecord>& records,
       ApplyFitParameters(*records[r].model, parameters, values,
                          static_cast<int>(r), &p);
       std::vector<std::vector<double>> sim;
-      SimulateChannels(*records[r].model, p, records[r].channels, &sim);
-      for (size_t c = 0; c < records[r].channels.size(); ++c) {
-        const RecordChannel& ch = records[r].channels[c];
-        for (size_t k = 0; k < ch.time.size(); ++k) {
-          const double e = ch.weight * (sim[c][k] - ch.value[k]);
-          data_cost += 0.5 * e * e;
-        }
-      }
+      SimulateChannels(*records[r].model, p, records[r].channels, &sim,
+                       RecordTimeShift(parameters, values, static_cast<int>(r)));
+      std::vector<double> res;
+      RecordResiduals(records[r], sim, &res);
+      for (double e : res) data_cost += 0.5 * e * e;
     }
   }
   const int dof = m - static_cast<int>(n);
   const double s2 = dof > 0 ? 2.0 * data_cost / dof : 0.0;
+  out.residual_variance = s2;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac,
                                         Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();

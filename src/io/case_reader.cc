@@ -1417,7 +1417,8 @@ PotentialConfig ReadPotential(const Node& n) {
   MapReader m(n, "potential",
               {"database", "reference_point", "frequency_column", "ulen",
                "tau_max", "taper_fraction", "kernel_extent", "cutoff_factor",
-               "radiation", "excitation", "added_mass_infinite"});
+               "radiation", "excitation", "added_mass_infinite",
+               "added_mass_scale"});
   PotentialConfig p;
   p.line = n.key_line;
   {
@@ -1488,6 +1489,19 @@ PotentialConfig ReadPotential(const Node& n) {
                                  &io_internal::ParseAddedMassInfinite};
   m.Enum("added_mass_infinite", ainf_spec,
          &p.use_database_added_mass_infinite);
+  if (const Node* v = m.Find("added_mass_scale")) {
+    const Eigen::VectorXd s =
+        ReadVector(*v, m.Sub("added_mass_scale"), 6,
+                   "surge, sway, heave, roll, pitch, yaw", "");
+    for (int i = 0; i < 6; ++i) {
+      if (!(s(i) > 0.0)) {
+        Fail(*v, m.Sub("added_mass_scale"),
+             "scale " + std::to_string(i + 1) + " must be positive; got " +
+                 Describe(*v) + ", expected 6 factors > 0 on A_inf");
+      }
+    }
+    p.added_mass_scale = s;
+  }
   return p;
 }
 

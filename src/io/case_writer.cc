@@ -305,6 +305,8 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     out << YAML::Key << "added_mass_infinite" << YAML::Value
         << io_internal::AddedMassInfiniteName(
                pc.use_database_added_mass_infinite);
+    out << YAML::Key << "added_mass_scale" << YAML::Value;
+    FlowNumbers(out, pc.added_mass_scale);
     out << YAML::EndMap;
   }
 

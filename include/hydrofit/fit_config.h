@@ -1,0 +1,122 @@
+// A fit problem as read from its YAML file (`hydrofit fit FIT.yaml`), and
+// measured records as read from delimited text files. Plain structs; the
+// keys of each field are in its comment; docs/fit_reference.md documents
+// them for users. Parsed and checked in src/io/fit_reader.cc and
+// src/io/record_reader.cc.
+
+#ifndef HYDROFIT_FIT_CONFIG_H_
+#define HYDROFIT_FIT_CONFIG_H_
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hydrofit {
+
+/// A record file: a time column and named channels, values converted to SI.
+struct RecordTable {
+  std::string source;                ///< the file read
+  std::vector<std::string> names;    ///< column names without units, in order
+  std::vector<std::string> units;    ///< the units as written ("" if none)
+  std::vector<double> si_factor;     ///< multiplier applied to reach SI
+  std::vector<std::vector<double>> columns;  ///< SI values, one per column
+};
+
+/// Reads a comma-separated file whose first non-comment line is a header of
+/// `name [unit]` cells (lines starting with # are comments). A header without
+/// a comma makes the file tab- or blank-separated. Units converted to SI: m,
+/// mm, cm, km; s, ms; deg, rad; N, kN, MN; N m, kN m, MN m (also Nm, kNm,
+/// MNm); m/s, mm/s; deg/s, rad/s; m/s^2 (m/s2); kg, t; Pa, kPa;
+/// - (dimensionless); a missing unit is taken as SI. Throws InputError naming
+/// the file, line and column for: unreadable file, empty header, duplicate
+/// column names, unknown unit, a row with a different number of fields, a
+/// non-numeric or non-finite field, no data rows.
+RecordTable ReadRecordCsv(const std::string& path);
+
+/// records[i].channels[j]:
+struct FitChannelConfig {
+  std::string column;    ///< column: name in the record file (without unit)
+  /// quantity: the model quantity it measures (default: the column name):
+  /// surge, sway, heave [m]; roll, pitch, yaw [rad in SI, deg in files];
+  /// surge_vel, sway_vel, heave_vel [m/s]; tendon_<name>_tension [N].
+  std::string quantity;
+  /// weight: a number [1/unit of the quantity], or "auto" (weight_auto):
+  /// 1 / std of the measured channel over the window, so that channels in
+  /// different units count alike. Default auto.
+  double weight = 1.0;
+  bool weight_auto = true;
+  int line = 0;
+};
+
+enum class ResidualKind {
+  kTimeSeries,  ///< time_series: sample by sample at the record's times
+  kSpectrum,    ///< spectrum: band powers of the PSD (phases need not match)
+  kStatistics,  ///< statistics: mean, std, min, max over the window
+};
+
+/// records[i]:
+struct FitRecordConfig {
+  std::string name;   ///< name, required, unique
+  std::string case_file;  ///< case: the case file (relative to the fit file)
+  std::string file;       ///< file: the record CSV (relative to the fit file)
+  std::string time_column = "time";  ///< time_column
+  /// window: [start, end] [s] of the record compared (default: all of it,
+  /// clipped to the simulation's duration).
+  std::optional<double> window_start, window_end;
+  ResidualKind residual = ResidualKind::kTimeSeries;  ///< residual
+  /// spectrum: bands: [[w_lo, w_hi], ...] [rad/s]; log: bool (default
+  /// true: residual = log(P_sim / P_meas)); taper: Hann window (always).
+  std::vector<std::pair<double, double>> bands;
+  bool log_spectrum = true;
+  /// statistics: [mean, std, min, max] (any subset, default all four).
+  std::vector<std::string> statistics;
+  std::vector<FitChannelConfig> channels;  ///< channels, at least one
+  int line = 0;
+};
+
+/// parameters[i]:
+struct FitParameterConfig {
+  std::string name;  ///< name (default: derived, e.g. "cd.columns")
+  /// kind: drag, added_mass (with group, direction), linear_damping,
+  /// quadratic_damping (with dofs: [row, col] as DOF names), current_speed,
+  /// current_direction_deg, tau_max, added_mass_scale (with dof or "all"),
+  /// initial_displacement (with dof), time_shift (with records: [one]).
+  std::string kind;
+  std::string group;          ///< group (drag, added_mass)
+  int direction = -1;         ///< direction: both (-1), y (0), z (1)
+  int row = 0, col = 0;       ///< dofs: [row, col], or dof: one (row)
+  /// start, lower, upper: in the kind's unit (deg for angles and for
+  /// rotational initial displacements; stored here already in SI/rad).
+  double start = 0.0;
+  std::optional<double> lower, upper;
+  std::optional<double> prior_mean, prior_std;  ///< prior: {mean, std}
+  std::optional<double> scale;                  ///< scale: typical magnitude
+  std::vector<std::string> records;  ///< records: names (default: all)
+  int line = 0;
+};
+
+/// solver:
+struct FitSolverConfig {
+  int max_iterations = 50;           ///< max_iterations
+  bool numeric_derivatives = false;  ///< derivatives: automatic|numeric
+  std::string loss = "none";         ///< loss: none|huber|cauchy
+  double loss_scale = 1.0;           ///< loss_scale (in weighted residual units)
+};
+
+struct FitConfig {
+  std::string source_file;
+  std::string name;
+  std::vector<FitRecordConfig> records;       ///< records, at least one
+  std::vector<FitParameterConfig> parameters;  ///< parameters, at least one
+  FitSolverConfig solver;
+};
+
+/// Reads and checks a fit file; record and case paths are resolved relative
+/// to it (stored as given-resolved paths). Throws InputError naming the file,
+/// line, key path, value and expectation.
+FitConfig ReadFitConfig(const std::string& path);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_FIT_CONFIG_H_

@@ -1,0 +1,606 @@
+// The fit and record jobs.
+
+#include "hydrofit/fit_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "hydrofit/case_io.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/fit_config.h"
+#include "hydrofit/output.h"
+
+namespace hydrofit {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+// A model quantity name to its spec, its display unit and the factor from SI
+// to that unit (angles in degrees).
+struct QuantityInfo {
+  QuantitySpec spec;
+  std::string unit;
+  double display = 1.0;
+};
+
+bool ParseQuantity(const std::string& name, const Model& model,
+                   QuantityInfo* q) {
+  auto set = [&](const std::string& spec, int tendon, const char* unit,
+                 double display) {
+    q->spec.name = spec;
+    q->spec.tendon = tendon;
+    q->unit = unit;
+    q->display = display;
+  };
+  for (int i = 0; i < 6; ++i) {
+    if (name == kDof[i]) {
+      set(name, -1, i < 3 ? "m" : "deg", i < 3 ? 1.0 : 180.0 / kPi);
+      return true;
+    }
+    if (i < 3 && name == std::string(kDof[i]) + "_vel") {
+      set(name, -1, "m/s", 1.0);
+      return true;
+    }
+  }
+  const std::string prefix = "tendon_", suffix = "_tension";
+  if (name.size() > prefix.size() + suffix.size() &&
+      name.compare(0, prefix.size(), prefix) == 0 &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    const std::string tendon = name.substr(
+        prefix.size(), name.size() - prefix.size() - suffix.size());
+    for (size_t i = 0; i < model.tendons.size(); ++i) {
+      if (model.tendons[i].name == tendon) {
+        set("tendon_tension", static_cast<int>(i), "N", 1.0);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+std::string KnownQuantities(const Model& model) {
+  std::string s =
+      "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel";
+  for (const TendonModel& t : model.tendons) {
+    s += ", tendon_" + t.name + "_tension";
+  }
+  return s;
+}
+
+[[noreturn]] void Fail(const FitConfig& f, int line, const std::string& key,
+                       const std::string& what) {
+  throw InputError(f.source_file + (line > 0 ? ":" + std::to_string(line) : "") +
+                   ": " + key + ": " + what);
+}
+
+FitParameterKind KindOf(const std::string& kind) {
+  static const std::map<std::string, FitParameterKind> kKinds = {
+      {"drag", FitParameterKind::kDrag},
+      {"added_mass", FitParameterKind::kAddedMass},
+      {"linear_damping", FitParameterKind::kLinearDamping},
+      {"quadratic_damping", FitParameterKind::kQuadraticDamping},
+      {"current_speed", FitParameterKind::kCurrentSpeed},
+      {"current_direction_deg", FitParameterKind::kCurrentDirection},
+      {"tau_max", FitParameterKind::kTauMax},
+      {"added_mass_scale", FitParameterKind::kAddedMassScale},
+      {"initial_displacement", FitParameterKind::kInitialDisplacement},
+      {"time_shift", FitParameterKind::kTimeShift}};
+  return kKinds.at(kind);
+}
+
+// The unit of a parameter's value in fit.json (SI, rad for angles).
+std::string ParameterUnit(const FitParameter& p) {
+  switch (p.kind) {
+    case FitParameterKind::kDrag:
+    case FitParameterKind::kAddedMass:
+    case FitParameterKind::kAddedMassScale:
+      return "-";
+    case FitParameterKind::kLinearDamping: {
+      const int n = (p.row >= 3) + (p.col >= 3);
+      return n == 0 ? "N s/m" : (n == 1 ? "N s" : "N m s");
+    }
+    case FitParameterKind::kQuadraticDamping: {
+      const int n = (p.row >= 3) + (p.col >= 3);
+      return n == 0 ? "N s^2/m^2" : (n == 1 ? "N s^2/m" : "N m s^2");
+    }
+    case FitParameterKind::kCurrentSpeed:
+      return "m/s";
+    case FitParameterKind::kCurrentDirection:
+      return "rad";
+    case FitParameterKind::kTauMax:
+    case FitParameterKind::kTimeShift:
+      return "s";
+    case FitParameterKind::kInitialDisplacement:
+      return p.row < 3 ? "m" : "rad";
+  }
+  return "";
+}
+
+// The case with the fitted values of the parameters that apply to record r.
+CaseConfig FittedCase(CaseConfig c, const std::vector<FitParameter>& params,
+                      const std::vector<double>& values, int r) {
+  for (size_t k = 0; k < params.size(); ++k) {
+    const FitParameter& p = params[k];
+    if (!p.records.empty() &&
+        std::find(p.records.begin(), p.records.end(), r) == p.records.end()) {
+      continue;
+    }
+    const double v = values[k];
+    switch (p.kind) {
+      case FitParameterKind::kDrag:
+      case FitParameterKind::kAddedMass:
+        for (MemberConfig& m : c.members) {
+          if (m.group != p.group) continue;
+          auto& co = p.kind == FitParameterKind::kDrag ? m.cd : m.ca;
+          if (p.direction < 0 || p.direction == 0) co[0] = v;
+          if (p.direction < 0 || p.direction == 1) co[1] = v;
+        }
+        break;
+      case FitParameterKind::kLinearDamping:
+        c.restoring.linear_damping(p.row, p.col) = v;
+        break;
+      case FitParameterKind::kQuadraticDamping:
+        c.restoring.quadratic_damping(p.row, p.col) = v;
+        break;
+      case FitParameterKind::kCurrentSpeed:
+        c.current.speed = v;
+        break;
+      case FitParameterKind::kCurrentDirection:
+        c.current.direction_rad = v;
+        break;
+      case FitParameterKind::kTauMax:
+        c.potential.tau_max = v;
+        if (c.potential.kernel_extent > 0.0 && c.potential.kernel_extent < v) {
+          c.potential.kernel_extent = v;
+        }
+        break;
+      case FitParameterKind::kAddedMassScale:
+        for (int i = 0; i < 6; ++i) {
+          if (p.row < 0 || p.row == i) c.potential.added_mass_scale(i) = v;
+        }
+        break;
+      case FitParameterKind::kInitialDisplacement:
+        c.simulation.initial_displacement(p.row) = v;
+        break;
+      case FitParameterKind::kTimeShift:
+        break;  // a property of the record, not of the case
+    }
+  }
+  return c;
+}
+
+void JsonMatrix(std::ostream& js, const Eigen::MatrixXd& a) {
+  js << "[";
+  for (int i = 0; i < a.rows(); ++i) {
+    js << (i ? ", " : "") << "[";
+    for (int j = 0; j < a.cols(); ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
+    js << "]";
+  }
+  js << "]";
+}
+
+struct LoadedRecord {
+  std::string name;
+  std::string column_names;  // for messages
+  CaseConfig case_config;
+  std::unique_ptr<Model> model;
+  std::vector<QuantityInfo> quantities;
+  std::vector<std::string> columns;
+};
+
+}  // namespace
+
+FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
+                       const FitJobOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start_time = Clock::now();
+  const FitConfig fc = ReadFitConfig(fit_path);
+
+  // records with their models and measured channels
+  std::vector<LoadedRecord> loaded(fc.records.size());
+  std::vector<FitRecord> records(fc.records.size());
+  for (size_t r = 0; r < fc.records.size(); ++r) {
+    const FitRecordConfig& rc = fc.records[r];
+    const std::string key = "records[" + std::to_string(r) + "] ('" + rc.name + "')";
+    LoadedRecord& lr = loaded[r];
+    lr.name = rc.name;
+    lr.case_config = ReadCase(rc.case_file);
+    lr.model = std::make_unique<Model>(BuildModel(lr.case_config));
+    const Model& model = *lr.model;
+    const RecordTable table = ReadRecordCsv(rc.file);
+    auto column = [&](const std::string& name, int line,
+                      const std::string& what) -> int {
+      for (size_t i = 0; i < table.names.size(); ++i) {
+        if (table.names[i] == name) return static_cast<int>(i);
+      }
+      std::string all;
+      for (const std::string& n : table.names) all += (all.empty() ? "" : ", ") + n;
+      Fail(fc, line, key + "." + what,
+           "no column '" + name + "' in " + rc.file + "; expected one of " + all);
+    };
+    const int tcol = column(rc.time_column, rc.line, "time_column");
+    const std::vector<double>& t_all = table.columns[tcol];
+    const double sim_end = model.n_steps * model.time_step;
+    const double w0 = rc.window_start.value_or(t_all.front());
+    const double w1 = std::min(rc.window_end.value_or(t_all.back()), sim_end);
+    if (!(w1 > w0)) {
+      Fail(fc, rc.line, key + ".window",
+           "no overlap between the window [" + Num(w0) + ", " + Num(w1) +
+               "] s, the record (" + Num(t_all.front()) + " to " +
+               Num(t_all.back()) + " s) and the simulation (0 to " +
+               Num(sim_end) + " s of " + rc.case_file +
+               "); expected a window inside both");
+    }
+    FitRecord& fr = records[r];
+    fr.name = rc.name;
+    fr.model = lr.model.get();
+    fr.kind = rc.residual == ResidualKind::kSpectrum
+                  ? FitResidualKind::kSpectrum
+                  : (rc.residual == ResidualKind::kStatistics
+                         ? FitResidualKind::kStatistics
+                         : FitResidualKind::kTimeSeries);
+    fr.bands = rc.bands;
+    fr.log_spectrum = rc.log_spectrum;
+    if (!rc.statistics.empty()) fr.statistics = rc.statistics;
+    for (const FitChannelConfig& ch : rc.channels) {
+      const int col = column(ch.column, ch.line, "channels");
+      QuantityInfo q;
+      const std::string quantity = ch.quantity.empty() ? ch.column : ch.quantity;
+      if (!ParseQuantity(quantity, model, &q)) {
+        Fail(fc, ch.line, key + ".channels",
+             "unknown quantity '" + quantity + "'; expected one of " +
+                 KnownQuantities(model));
+      }
+      RecordChannel rch;
+      rch.quantity = q.spec;
+      for (size_t i = 0; i < t_all.size(); ++i) {
+        if (t_all[i] >= w0 - 1e-9 && t_all[i] <= w1 + 1e-9) {
+          rch.time.push_back(t_all[i]);
+          rch.value.push_back(table.columns[col][i]);
+        }
+      }
+      if (rch.time.size() < 3) {
+        Fail(fc, ch.line, key + ".channels",
+             "only " + std::to_string(rch.time.size()) +
+                 " samples of '" + ch.column + "' in the window; expected at "
+                 "least 3");
+      }
+      if (ch.weight_auto) {
+        double mean = 0.0, var = 0.0;
+        for (double v : rch.value) mean += v / rch.value.size();
+        for (double v : rch.value) var += (v - mean) * (v - mean) / rch.value.size();
+        if (fr.kind == FitResidualKind::kSpectrum) {
+          rch.weight = 1.0;  // log band powers are dimensionless
+        } else if (var > 0.0) {
+          rch.weight = 1.0 / std::sqrt(var);
+        } else {
+          Fail(fc, ch.line, key + ".channels",
+               "'" + ch.column + "' is constant in the window, so weight auto "
+               "(1 / std) is undefined; expected a given weight");
+        }
+      } else {
+        rch.weight = ch.weight;
+      }
+      if (fr.kind == FitResidualKind::kSpectrum) {
+        const double dt = (rch.time.back() - rch.time.front()) / (rch.time.size() - 1);
+        for (size_t i = 1; i < rch.time.size(); ++i) {
+          if (std::abs(rch.time[i] - rch.time[i - 1] - dt) > 1e-6 * dt) {
+            Fail(fc, rc.line, key + ".residual",
+                 "spectrum needs uniformly sampled records; " + rc.file +
+                     " has a step of " + Num(rch.time[i] - rch.time[i - 1]) +
+                     " s at t = " + Num(rch.time[i]) + " s against " +
+                     Num(dt) + " s");
+          }
+        }
+        const double span = (rch.time.size()) * dt;
+        for (const auto& [lo, hi] : fr.bands) {
+          const double first = std::ceil(lo * span / (2 * kPi)) * 2 * kPi / span;
+          if (!(first < hi)) {
+            Fail(fc, rc.line, key + ".bands",
+                 "the band [" + Num(lo) + ", " + Num(hi) +
+                     "] rad/s holds no frequency of the record's spectrum "
+                     "(resolution 2 pi / " + Num(span) + " s = " +
+                     Num(2 * kPi / span) + " rad/s); expected wider bands or "
+                     "a longer window");
+          }
+        }
+      }
+      fr.channels.push_back(std::move(rch));
+      lr.quantities.push_back(q);
+      lr.columns.push_back(ch.column);
+    }
+  }
+
+  // parameters
+  std::vector<FitParameter> params;
+  for (size_t i = 0; i < fc.parameters.size(); ++i) {
+    const FitParameterConfig& pc = fc.parameters[i];
+    FitParameter p;
+    p.name = pc.name;
+    p.kind = KindOf(pc.kind);
+    p.group = pc.group;
+    p.direction = pc.direction;
+    p.row = pc.row;
+    p.col = pc.col;
+    p.start = pc.start;
+    if (pc.lower) p.lower = *pc.lower;
+    if (pc.upper) p.upper = *pc.upper;
+    p.prior_mean = pc.prior_mean;
+    p.prior_std = pc.prior_std;
+    if (pc.scale) p.scale = *pc.scale;
+    for (const std::string& name : pc.records) {
+      for (size_t r = 0; r < fc.records.size(); ++r) {
+        if (fc.records[r].name == name) p.records.push_back(static_cast<int>(r));
+      }
+    }
+    // the parameter must act on something in each record it applies to
+    for (size_t r = 0; r < records.size(); ++r) {
+      if (!p.records.empty() &&
+          std::find(p.records.begin(), p.records.end(), static_cast<int>(r)) ==
+              p.records.end()) {
+        continue;
+      }
+      const Model& m = *records[r].model;
+      const std::string key = "parameters[" + std::to_string(i) + "] ('" + p.name + "')";
+      if (p.kind == FitParameterKind::kDrag || p.kind == FitParameterKind::kAddedMass) {
+        bool any = false;
+        for (const MemberModel& mm : m.members) any = any || mm.group == p.group;
+        if (!any) {
+          std::string groups;
+          for (const std::string& g : m.groups) groups += (groups.empty() ? "" : ", ") + g;
+          Fail(fc, pc.line, key + ".group",
+               "no member of group '" + p.group + "' in the case of record '" +
+                   fc.records[r].name + "'; expected one of " + groups);
+        }
+        if (p.kind == FitParameterKind::kAddedMass && m.potential.enabled) {
+          Fail(fc, pc.line, key + ".kind",
+               "added_mass acts on the members' C_a, which the potential method "
+               "switches off (record '" + fc.records[r].name + "'); expected "
+               "added_mass_scale for the potential method");
+        }
+      }
+      if ((p.kind == FitParameterKind::kTauMax ||
+           p.kind == FitParameterKind::kAddedMassScale) &&
+          !m.potential.enabled) {
+        Fail(fc, pc.line, key + ".kind",
+             pc.kind + " needs the potential method; the case of record '" +
+                 fc.records[r].name + "' uses morison");
+      }
+      if (p.kind == FitParameterKind::kTauMax) {
+        const double extent = m.potential.kernel_dt * (m.potential.kernel.size() - 1);
+        const double hi = p.upper < 1e299 ? p.upper : p.start;
+        if (hi > extent + 1e-9) {
+          Fail(fc, pc.line, key + ".upper",
+               "tau_max may reach " + Num(hi) + " s but the kernel of record '" +
+                   fc.records[r].name + "' extends to " + Num(extent) +
+                   " s; expected potential.kernel_extent >= the upper bound in "
+                   "the case");
+        }
+      }
+    }
+    params.push_back(p);
+  }
+
+  // solve
+  FitOptions fo;
+  fo.max_iterations = fc.solver.max_iterations;
+  fo.numeric_derivatives = fc.solver.numeric_derivatives;
+  fo.loss = fc.solver.loss;
+  fo.loss_scale = fc.solver.loss_scale;
+  fo.progress = options.progress;
+  fo.stop = options.stop;
+  if (options.progress) {
+    int m = 0;
+    for (const FitRecord& r : records) m += NumRecordResiduals(r);
+    std::fprintf(stderr, "fit: %zu parameters, %zu records, %d residuals, %s "
+                 "derivatives\n", params.size(), records.size(), m,
+                 fo.numeric_derivatives ? "numeric" : "automatic");
+  }
+  FitJobResult out;
+  out.fit = Fit(records, params, fo);
+  const FitResult& f = out.fit;
+
+  // outputs
+  MakeDirectories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  std::ostringstream js;
+  js << std::setprecision(10);
+  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
+  js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
+  js << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
+  js << "  \"interrupted\": " << (f.interrupted ? "true" : "false") << ",\n";
+  js << "  \"termination\": \"" << JsonEscape(f.termination) << "\",\n";
+  js << "  \"iterations\": " << f.iterations << ",\n";
+  js << "  \"cost_before\": " << JsonNumber(f.initial_cost) << ",\n";
+  js << "  \"cost_after\": " << JsonNumber(f.final_cost) << ",\n";
+  js << "  \"residuals\": " << f.residuals << ",\n";
+  js << "  \"parameters_count\": " << params.size() << ",\n";
+  js << "  \"residual_variance\": " << JsonNumber(f.residual_variance) << ",\n";
+  js << "  \"jacobian_rank\": " << f.rank << ",\n";
+  js << "  \"derivatives\": \"" << (fo.numeric_derivatives ? "numeric" : "automatic")
+     << "\",\n";
+  js << "  \"parameters\": [";
+  for (size_t i = 0; i < params.size(); ++i) {
+    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(f.names[i])
+       << "\", \"unit\": \"" << ParameterUnit(params[i])
+       << "\", \"start\": " << JsonNumber(f.start[i])
+       << ", \"value\": " << JsonNumber(f.value[i])
+       << ", \"std_error\": " << JsonNumber(f.std_error[i])
+       << ", \"ci95\": [" << JsonNumber(f.value[i] - 1.96 * f.std_error[i])
+       << ", " << JsonNumber(f.value[i] + 1.96 * f.std_error[i]) << "]"
+       << ", \"lower\": "
+       << (params[i].lower > -1e299 ? JsonNumber(params[i].lower) : "null")
+       << ", \"upper\": "
+       << (params[i].upper < 1e299 ? JsonNumber(params[i].upper) : "null") << "}";
+  }
+  js << "\n  ],\n  \"correlation\": ";
+  JsonMatrix(js, f.correlation);
+  js << ",\n  \"warnings\": [";
+  for (size_t i = 0; i < f.warnings.size(); ++i) {
+    js << (i ? "," : "") << "\n    \"" << JsonEscape(f.warnings[i]) << "\"";
+  }
+  js << "\n  ],\n  \"records\": [";
+
+  std::vector<double> start_values = f.start;
+  for (size_t r = 0; r < records.size(); ++r) {
+    const FitRecord& fr = records[r];
+    const LoadedRecord& lr = loaded[r];
+    // before and after
+    std::vector<std::vector<double>> before, after;
+    {
+      Parameters<double> p = Parameters<double>::FromModel(*fr.model);
+      ApplyFitParameters(*fr.model, params, start_values, static_cast<int>(r), &p);
+      SimulateChannels(*fr.model, p, fr.channels, &before,
+                       RecordTimeShift(params, start_values, static_cast<int>(r)));
+    }
+    {
+      Parameters<double> p = Parameters<double>::FromModel(*fr.model);
+      ApplyFitParameters(*fr.model, params, f.value, static_cast<int>(r), &p);
+      SimulateChannels(*fr.model, p, fr.channels, &after,
+                       RecordTimeShift(params, f.value, static_cast<int>(r)));
+    }
+    js << (r ? "," : "") << "\n    {\"name\": \"" << JsonEscape(fr.name)
+       << "\", \"residual\": \""
+       << (fr.kind == FitResidualKind::kSpectrum
+               ? "spectrum"
+               : (fr.kind == FitResidualKind::kStatistics ? "statistics"
+                                                          : "time_series"))
+       << "\", \"channels\": [";
+    std::ostringstream csv;
+    csv << std::setprecision(9) << "time [s]";
+    for (size_t c = 0; c < fr.channels.size(); ++c) {
+      const std::string& u = lr.quantities[c].unit;
+      csv << "," << lr.columns[c] << "_measured [" << u << "],"
+          << lr.columns[c] << "_before [" << u << "]," << lr.columns[c]
+          << "_after [" << u << "]";
+      // NRMSE (by the measured range) and R^2 of the time series, after
+      const RecordChannel& ch = fr.channels[c];
+      double mean = 0.0, ss_tot = 0.0, ss_res = 0.0, lo = ch.value[0],
+             hi = ch.value[0];
+      for (double v : ch.value) mean += v / ch.value.size();
+      for (size_t i = 0; i < ch.value.size(); ++i) {
+        ss_tot += (ch.value[i] - mean) * (ch.value[i] - mean);
+        ss_res += (after[c][i] - ch.value[i]) * (after[c][i] - ch.value[i]);
+        lo = std::min(lo, ch.value[i]);
+        hi = std::max(hi, ch.value[i]);
+      }
+      const double rmse = std::sqrt(ss_res / ch.value.size());
+      js << (c ? ", " : "") << "{\"column\": \"" << JsonEscape(lr.columns[c])
+         << "\", \"weight\": " << JsonNumber(ch.weight)
+         << ", \"samples\": " << ch.value.size()
+         << ", \"rmse\": " << JsonNumber(rmse * lr.quantities[c].display)
+         << ", \"unit\": \"" << lr.quantities[c].unit
+         << "\", \"nrmse\": " << JsonNumber(hi > lo ? rmse / (hi - lo) : 0.0)
+         << ", \"r2\": " << JsonNumber(ss_tot > 0 ? 1.0 - ss_res / ss_tot : 0.0)
+         << "}";
+    }
+    js << "]}";
+    csv << "\n";
+    const RecordChannel& first = fr.channels[0];
+    for (size_t i = 0; i < first.time.size(); ++i) {
+      csv << first.time[i];
+      for (size_t c = 0; c < fr.channels.size(); ++c) {
+        const double d = loaded[r].quantities[c].display;
+        const bool has = i < fr.channels[c].time.size();
+        csv << "," << (has ? fr.channels[c].value[i] * d : NAN) << ","
+            << (has ? before[c][i] * d : NAN) << ","
+            << (has ? after[c][i] * d : NAN);
+      }
+      csv << "\n";
+    }
+    const std::string cmp = (dir / ("comparison_" + fr.name + ".csv")).string();
+    WriteFileAtomically(cmp, csv.str());
+    out.comparisons.push_back(cmp);
+    // the fitted case, runnable by hydrofit simulate
+    CaseConfig fitted = FittedCase(lr.case_config, params, f.value, static_cast<int>(r));
+    std::string yaml = "# fitted by hydrofit fit " + fit_path + " (record " +
+                       fr.name + ")\n" + WriteCaseYaml(fitted);
+    const std::string path = (dir / ("fitted_case_" + fr.name + ".yaml")).string();
+    WriteFileAtomically(path, yaml);
+    out.fitted_cases.push_back(path);
+    if (records.size() == 1) {
+      const std::string single = (dir / "fitted_case.yaml").string();
+      WriteFileAtomically(single, yaml);
+      out.fitted_cases.push_back(single);
+    }
+  }
+  out.wall_time = std::chrono::duration<double>(Clock::now() - start_time).count();
+  js << "\n  ],\n  \"wall_time_s\": " << JsonNumber(out.wall_time) << "\n}\n";
+  out.fit_json = (dir / "fit.json").string();
+  WriteFileAtomically(out.fit_json, js.str());
+  return out;
+}
+
+long RunRecordJob(const std::string& case_path, const std::string& out_file,
+                  const RecordJobOptions& options) {
+  const CaseConfig c = ReadCase(case_path);
+  const Model model = BuildModel(c);
+  std::vector<QuantityInfo> qs;
+  std::vector<RecordChannel> channels;
+  for (const std::string& name : options.channels) {
+    QuantityInfo q;
+    if (!ParseQuantity(name, model, &q)) {
+      throw InputError("hydrofit record: --channels: unknown quantity '" + name +
+                       "'; expected one of " + KnownQuantities(model));
+    }
+    qs.push_back(q);
+    RecordChannel ch;
+    ch.quantity = q.spec;
+    channels.push_back(ch);
+  }
+  std::vector<double> times;
+  for (int i = 0; i <= model.n_steps; i += model.output_every) {
+    times.push_back(i * model.time_step);
+  }
+  for (RecordChannel& ch : channels) ch.time = times;
+  std::vector<std::vector<double>> sim;
+  SimulateChannels(model, Parameters<double>::FromModel(model), channels, &sim);
+  // Gaussian noise by Box-Muller on a 64-bit Mersenne twister (portable)
+  std::mt19937_64 gen(options.seed);
+  auto uniform = [&]() { return ((gen() >> 11) + 0.5) * 0x1.0p-53; };
+  for (size_t c = 0; c < sim.size(); ++c) {
+    double mean = 0.0, var = 0.0;
+    for (double v : sim[c]) mean += v / sim[c].size();
+    for (double v : sim[c]) var += (v - mean) * (v - mean) / sim[c].size();
+    const double sigma = options.noise * std::sqrt(var);
+    for (double& v : sim[c]) {
+      const double z = std::sqrt(-2.0 * std::log(uniform())) *
+                       std::cos(2.0 * kPi * uniform());
+      v += sigma * z;
+    }
+  }
+  std::ostringstream os;
+  os << std::setprecision(10);
+  os << "# synthetic record: hydrofit record " << case_path << " (noise "
+     << options.noise << " x std per channel, seed " << options.seed << ")\n";
+  os << "time [s]";
+  for (size_t c = 0; c < qs.size(); ++c) {
+    os << "," << options.channels[c] << " [" << qs[c].unit << "]";
+  }
+  os << "\n";
+  for (size_t i = 0; i < times.size(); ++i) {
+    os << times[i];
+    for (size_t c = 0; c < qs.size(); ++c) os << "," << sim[c][i] * qs[c].display;
+    os << "\n";
+  }
+  WriteFileAtomically(out_file, os.str());
+  return static_cast<long>(times.size());
+}
+
+}  // namespace hydrofit

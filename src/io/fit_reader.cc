@@ -1,0 +1,1188 @@
+// Reading a fit file (`hydrofit fit FIT.yaml`).
+//
+// The YAML document is loaded into a small tree that remembers the line of
+// every value and key, then read section by section into a FitConfig: the
+// records first (the parameters name them), then the parameters and the
+// solver. Every user mistake throws InputError in the house format of
+// src/io/case_reader.cc,
+//   <file>:<line>: <key.path>: <what is wrong>; got <value>, expected <...>
+// with the same format rules (finite numbers, unquoted booleans, no empty
+// values, unknown keys listed with the closest suggested). The helpers of
+// case_reader.cc are private to it, so the few needed here are restated.
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "hydrofit/errors.h"
+#include "hydrofit/fit_config.h"
+#include "io/case_format.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+using io_internal::DegreesToRadians;
+
+// ---------------------------------------------------------------------------
+// The tree.
+
+struct Value;
+using ValuePtr = std::unique_ptr<Value>;
+
+struct Member {
+  std::string key;
+  int key_line = 0;  // 1-based
+  ValuePtr value;
+};
+
+struct Value {
+  enum class Kind { kNull, kScalar, kList, kMap };
+  Kind kind = Kind::kNull;
+  std::string text;             // kScalar
+  bool plain = true;            // kScalar written without quotes or tag
+  std::vector<ValuePtr> items;  // kList
+  std::vector<Member> members;  // kMap, in file order
+  std::string file;
+  int line = 1;  // where the value starts
+  // The line of the key holding the value (the value's own line for list
+  // items and the top level): where messages about a whole map or list point.
+  int key_line = 1;
+
+  const Value* Find(const std::string& key) const {
+    for (const Member& m : members) {
+      if (m.key == key) return m.value.get();
+    }
+    return nullptr;
+  }
+  const Member* FindMember(const std::string& key) const {
+    for (const Member& m : members) {
+      if (m.key == key) return &m;
+    }
+    return nullptr;
+  }
+};
+
+using Kind = Value::Kind;
+
+// ---------------------------------------------------------------------------
+// Messages.
+
+[[noreturn]] void Fail(const std::string& file, int line,
+                       const std::string& path, const std::string& what) {
+  std::string message = file + ":" + std::to_string(line) + ": ";
+  if (!path.empty()) message += path + ": ";
+  throw InputError(message + what);
+}
+
+// A scalar's message points to the scalar, a map's or list's to its key.
+[[noreturn]] void Fail(const Value& v, const std::string& path,
+                       const std::string& what) {
+  const bool container = v.kind == Kind::kMap || v.kind == Kind::kList;
+  Fail(v.file, container ? v.key_line : v.line, path, what);
+}
+
+std::string Child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string Index(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string Join(const std::vector<std::string>& words) {
+  std::string out;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i) out += ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return s;
+}
+
+bool Contains(const std::vector<std::string>& words, const std::string& w) {
+  return std::find(words.begin(), words.end(), w) != words.end();
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest candidate, or "" when none is close:
+// a word cut short (aut for auto, time for time_column), else one within two
+// edits (and at most half the word).
+std::string DidYouMean(const std::string& word,
+                       const std::vector<std::string>& candidates) {
+  const std::string w = Lower(word);
+  std::string best;
+  if (w.size() >= 3) {
+    for (const std::string& c : candidates) {
+      if (c.size() > w.size() && c.compare(0, w.size(), w) == 0) {
+        best = c;
+        break;
+      }
+    }
+  }
+  if (best.empty()) {
+    size_t best_distance = std::numeric_limits<size_t>::max();
+    for (const std::string& c : candidates) {
+      const size_t d = EditDistance(w, Lower(c));
+      if (d < best_distance) {
+        best_distance = d;
+        best = c;
+      }
+    }
+    if (best_distance > 2 || 2 * best_distance > w.size()) best.clear();
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+std::string Truncate(const std::string& s, size_t n) {
+  return s.size() <= n ? s : s.substr(0, n) + "...";
+}
+
+// Numbers (also malformed ones) and booleans are shown bare, other scalars
+// in quotes so that they read as strings.
+bool ShowsBare(const Value& v) {
+  if (!v.plain || v.text.empty()) return false;
+  if (v.text.find_first_of(" \t") != std::string::npos) return false;
+  const char c = v.text[0];
+  if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' ||
+      c == '.') {
+    return true;
+  }
+  const std::string l = Lower(v.text);
+  return l == "true" || l == "false" || l == "nan" || l == "inf";
+}
+
+std::string Inline(const Value& v) {
+  switch (v.kind) {
+    case Kind::kNull:
+      return "~";
+    case Kind::kScalar:
+      return ShowsBare(v) ? Truncate(v.text, 40)
+                          : "'" + Truncate(v.text, 40) + "'";
+    case Kind::kList: {
+      std::string s = "[";
+      for (size_t i = 0; i < v.items.size(); ++i) {
+        if (i) s += ", ";
+        s += Inline(*v.items[i]);
+      }
+      return s + "]";
+    }
+    case Kind::kMap: {
+      std::string s = "{";
+      for (size_t i = 0; i < v.members.size(); ++i) {
+        if (i) s += ", ";
+        s += v.members[i].key + ": " + Inline(*v.members[i].value);
+      }
+      return s + "}";
+    }
+  }
+  return "";
+}
+
+// How a value is shown after "got".
+std::string Describe(const Value& v) {
+  switch (v.kind) {
+    case Kind::kNull:
+      return "an empty value";
+    case Kind::kScalar:
+      return v.text.empty() ? "an empty string" : Inline(v);
+    case Kind::kList: {
+      if (v.items.empty()) return "an empty list";
+      const std::string s = Inline(v);
+      if (s.size() <= 80) return s;
+      return "a list of " + std::to_string(v.items.size()) + " items";
+    }
+    case Kind::kMap: {
+      if (v.members.empty()) return "an empty map";
+      std::vector<std::string> keys;
+      for (const Member& m : v.members) keys.push_back(m.key);
+      return "a map with keys " + Truncate(Join(keys), 80);
+    }
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------
+// Loading.
+
+const char kTopLevelKeys[] = "name, records, parameters, solver";
+
+// `key_line`: the line of the key holding `y`, 0 for list items and the top
+// level; `fallback_line` for values without a mark (empty ones).
+ValuePtr Convert(const YAML::Node& y, const std::string& file,
+                 int fallback_line, int key_line, const std::string& path,
+                 int depth) {
+  auto v = std::make_unique<Value>();
+  v->file = file;
+  const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
+  v->line = mark_line;
+  v->key_line = key_line > 0 ? key_line : mark_line;
+  // A fit file nests four levels deep; this also stops a recursive alias.
+  constexpr int kMaxDepth = 32;
+  if (depth > kMaxDepth) {
+    Fail(file, mark_line, path,
+         "nested too deeply; got more than " + std::to_string(kMaxDepth) +
+             " levels of lists and maps (a recursive alias?), expected a fit "
+             "file");
+  }
+  switch (y.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      // yaml-cpp marks an empty value at the token after it.
+      v->kind = Kind::kNull;
+      v->line = fallback_line;
+      break;
+    case YAML::NodeType::Scalar:
+      v->kind = Kind::kScalar;
+      v->text = y.Scalar();
+      v->plain = y.Tag() == "?";
+      break;
+    case YAML::NodeType::Sequence: {
+      v->kind = Kind::kList;
+      size_t i = 0;
+      for (const YAML::Node& item : y) {
+        v->items.push_back(
+            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1));
+      }
+      break;
+    }
+    case YAML::NodeType::Map: {
+      v->kind = Kind::kMap;
+      for (auto it = y.begin(); it != y.end(); ++it) {
+        const YAML::Node key = it->first;
+        const YAML::Node value = it->second;
+        const int line = key.Mark().line >= 0 ? key.Mark().line + 1 : mark_line;
+        if (!key.IsScalar()) {
+          Fail(file, line, path,
+               "a key must be a plain name; got a " +
+                   std::string(key.IsSequence() ? "list" : "map") +
+                   " as a key, expected a name such as 'records'");
+        }
+        const std::string name = key.Scalar();
+        if (const Member* first = v->FindMember(name)) {
+          Fail(file, line, path,
+               "duplicate key '" + name +
+                   "'; got it again here, expected each key once (first "
+                   "given on line " +
+                   std::to_string(first->key_line) + ")");
+        }
+        Member m;
+        m.key = name;
+        m.key_line = line;
+        m.value =
+            Convert(value, file, line, line, Child(path, name), depth + 1);
+        v->members.push_back(std::move(m));
+      }
+      break;
+    }
+  }
+  return v;
+}
+
+bool ReadTextFile(const std::string& path, std::string* text,
+                  std::string* error) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    *error = std::strerror(EISDIR);
+    return false;
+  }
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *error = std::strerror(errno != 0 ? errno : ENOENT);
+    return false;
+  }
+  text->clear();
+  char buffer[65536];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
+    text->append(buffer, n);
+  }
+  const bool failed = std::ferror(f) != 0;
+  const int read_errno = errno;
+  std::fclose(f);
+  if (failed) {
+    *error = std::strerror(read_errno != 0 ? read_errno : EIO);
+    return false;
+  }
+  return true;
+}
+
+ValuePtr LoadDocument(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    std::string what = "YAML syntax error: " + e.msg;
+    if (e.mark.column >= 0) {
+      what += " (column " + std::to_string(e.mark.column + 1) + ")";
+    }
+    Fail(file, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", what);
+  }
+  if (docs.empty() || docs[0].IsNull()) {
+    Fail(file, 1, "",
+         std::string("the fit file is empty; expected a map of fit keys (") +
+             kTopLevelKeys + ")");
+  }
+  if (docs.size() > 1) {
+    Fail(file, docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 1, "",
+         "a second YAML document (after '---'); expected a fit file with one "
+         "document");
+  }
+  ValuePtr root = Convert(docs[0], file, 1, 0, "", 0);
+  if (root->kind != Kind::kMap) {
+    Fail(*root, "",
+         "wrong type at the top level; got " + Describe(*root) +
+             ", expected a map of fit keys (" + kTopLevelKeys + ")");
+  }
+  return root;
+}
+
+// ---------------------------------------------------------------------------
+// Scalars.
+
+enum class Bound { kAny, kPositive, kNonNegative };
+
+// What a number stands for, as shown in messages: {"a start value", "deg"}
+// reads "a start value [deg]", with kPositive "a scale > 0 [deg]".
+struct Quantity {
+  std::string noun;
+  std::string unit;
+  Bound bound = Bound::kAny;
+};
+
+std::string UnitSuffix(const std::string& unit) {
+  return unit.empty() ? "" : " [" + unit + "]";
+}
+
+std::string Expectation(const Quantity& q) {
+  std::string s = q.noun;
+  if (q.bound == Bound::kPositive) s += " > 0";
+  if (q.bound == Bound::kNonNegative) s += " >= 0";
+  return s + UnitSuffix(q.unit);
+}
+
+enum class NumberStatus { kOk, kNotNumber, kNotFinite, kOutOfRange };
+
+NumberStatus ParseNumber(const std::string& s, double* x) {
+  const std::string l = Lower(s);
+  for (const char* special :
+       {".nan", ".inf", "+.inf", "-.inf", "+nan", "-nan", "nan", "inf", "+inf",
+        "-inf", "infinity", "+infinity", "-infinity"}) {
+    if (l == special) return NumberStatus::kNotFinite;
+  }
+  const char* begin = s.data();
+  const char* end = begin + s.size();
+  // from_chars takes no '+'; one is allowed, not followed by another sign.
+  if (begin != end && *begin == '+') {
+    ++begin;
+    if (begin != end && (*begin == '+' || *begin == '-')) {
+      return NumberStatus::kNotNumber;
+    }
+  }
+  if (begin == end) return NumberStatus::kNotNumber;
+  const auto result = std::from_chars(begin, end, *x);
+  if (result.ec == std::errc::result_out_of_range) {
+    return NumberStatus::kOutOfRange;
+  }
+  if (result.ec != std::errc() || result.ptr != end) {
+    return NumberStatus::kNotNumber;
+  }
+  return std::isfinite(*x) ? NumberStatus::kOk : NumberStatus::kNotFinite;
+}
+
+double ReadNumber(const Value& v, const std::string& path, const Quantity& q) {
+  const std::string expected = Expectation(q);
+  const std::string a_number = "a number (" + expected + ")";
+  if (v.kind != Kind::kScalar) {
+    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + a_number);
+  }
+  double x = 0.0;
+  switch (ParseNumber(v.text, &x)) {
+    case NumberStatus::kOk:
+      break;
+    case NumberStatus::kNotNumber:
+      Fail(v, path,
+           "not a number; got " + Describe(v) + ", expected " + a_number);
+    case NumberStatus::kNotFinite:
+      Fail(v, path,
+           "must be a finite number; got " + Describe(v) + ", expected " +
+               expected);
+    case NumberStatus::kOutOfRange:
+      Fail(v, path,
+           "out of the range of a double; got " + Describe(v) + ", expected " +
+               expected);
+  }
+  if (q.bound == Bound::kPositive && !(x > 0.0)) {
+    Fail(v, path,
+         "must be positive; got " + Describe(v) + ", expected " + expected);
+  }
+  if (q.bound == Bound::kNonNegative && x < 0.0) {
+    Fail(v, path,
+         "must not be negative; got " + Describe(v) + ", expected " + expected);
+  }
+  return x;
+}
+
+// An integer in [min, max]; also an integral number written as 1e3 or 50.0.
+int ReadInteger(const Value& v, const std::string& path,
+                const std::string& noun, int min, int max) {
+  const std::string expected = noun + ", an integer >= " + std::to_string(min);
+  if (v.kind != Kind::kScalar) {
+    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + expected);
+  }
+  double x = 0.0;
+  const NumberStatus status = ParseNumber(v.text, &x);
+  if (status == NumberStatus::kNotNumber) {
+    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + expected);
+  }
+  if (status != NumberStatus::kOk) {
+    Fail(v, path,
+         "too large; got " + Describe(v) + ", expected " + expected +
+             " and <= " + std::to_string(max));
+  }
+  if (x != std::floor(x)) {
+    Fail(v, path,
+         "must be an integer; got " + Describe(v) + ", expected " + expected);
+  }
+  if (x < min) {
+    Fail(v, path, "too small; got " + Describe(v) + ", expected " + expected);
+  }
+  if (x > max) {
+    Fail(v, path,
+         "too large; got " + Describe(v) + ", expected " + expected +
+             " and <= " + std::to_string(max));
+  }
+  return static_cast<int>(x);
+}
+
+bool ReadBool(const Value& v, const std::string& path) {
+  if (v.kind == Kind::kScalar && v.plain) {
+    const std::string l = Lower(v.text);
+    if (l == "true" || l == "yes" || l == "on") return true;
+    if (l == "false" || l == "no" || l == "off") return false;
+  }
+  Fail(
+      v, path,
+      "wrong type; got " + Describe(v) + ", expected true or false (unquoted)");
+}
+
+std::string ReadString(const Value& v, const std::string& path,
+                       const std::string& noun) {
+  if (v.kind != Kind::kScalar) {
+    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + noun);
+  }
+  if (v.text.empty()) {
+    Fail(v, path, "must not be empty; got an empty string, expected " + noun);
+  }
+  return v.text;
+}
+
+// One of `names`; `what` names the choice in messages ("residual").
+std::string ReadChoice(const Value& v, const std::string& path,
+                       const std::string& what,
+                       const std::vector<std::string>& names) {
+  if (v.kind != Kind::kScalar) {
+    Fail(v, path,
+         "wrong type; got " + Describe(v) + ", expected one of " + Join(names));
+  }
+  if (!Contains(names, v.text)) {
+    Fail(v, path,
+         "unknown " + what + "; got " + Describe(v) + ", expected one of " +
+             Join(names) + DidYouMean(v.text, names));
+  }
+  return v.text;
+}
+
+// The items of a list, at least `min_items` of them.
+const std::vector<ValuePtr>& ReadList(const Value& v, const std::string& path,
+                                      const std::string& of_what,
+                                      size_t min_items) {
+  if (v.kind != Kind::kList) {
+    Fail(v, path,
+         "wrong type; got " + Describe(v) + ", expected a list of " + of_what);
+  }
+  if (v.items.size() < min_items) {
+    Fail(v, path,
+         "needs at least " + std::to_string(min_items) + " item" +
+             (min_items == 1 ? "" : "s") + "; got " + Describe(v) +
+             ", expected a list of " + of_what);
+  }
+  return v.items;
+}
+
+// A list of exactly two numbers [a, b] with a < b.
+std::pair<double, double> ReadInterval(const Value& v, const std::string& path,
+                                       const std::string& what,
+                                       const Quantity& q) {
+  const std::string expected =
+      "a list of 2 numbers " + what + " with " + Expectation(q);
+  if (v.kind != Kind::kList || v.items.size() != 2) {
+    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + expected);
+  }
+  const double a = ReadNumber(*v.items[0], Index(path, 0), q);
+  const double b = ReadNumber(*v.items[1], Index(path, 1), q);
+  if (!(a < b)) {
+    Fail(*v.items[1], Index(path, 1),
+         "the end must exceed the start; got " + Describe(v) + ", expected " +
+             expected + " and the second > the first");
+  }
+  return {a, b};
+}
+
+// ---------------------------------------------------------------------------
+// Maps.
+
+// One map of the file with its key path.
+class MapReader {
+ public:
+  // Checks the type and that every key is in `allowed`.
+  MapReader(const Value& v, std::string path,
+            const std::vector<std::string>& allowed)
+      : v_(v), path_(std::move(path)) {
+    if (v.kind != Kind::kMap) {
+      Fail(v, path_,
+           "wrong type; got " + Describe(v) + ", expected a map with keys " +
+               Join(allowed));
+    }
+    for (const Member& m : v.members) {
+      if (Contains(allowed, m.key)) continue;
+      Fail(v.file, m.key_line, path_,
+           std::string(path_.empty() ? "unknown top-level key '"
+                                     : "unknown key '") +
+               m.key + "'; allowed keys: " + Join(allowed) +
+               DidYouMean(m.key, allowed));
+    }
+  }
+
+  const Value& value() const { return v_; }
+  const std::string& path() const { return path_; }
+  std::string Sub(const std::string& key) const { return Child(path_, key); }
+  const Value* Find(const std::string& key) const { return v_.Find(key); }
+
+  // `what` says what the key holds: "a record name".
+  const Value& Need(const std::string& key, const std::string& what) const {
+    const Value* v = Find(key);
+    if (v == nullptr) {
+      Fail(v_, path_,
+           std::string(path_.empty() ? "missing required top-level key '"
+                                     : "missing required key '") +
+               key + "'; expected " + what);
+    }
+    return *v;
+  }
+
+  // At `key`'s line: for a key that is there but must not be.
+  [[noreturn]] void FailAtKey(const std::string& key,
+                              const std::string& what) const {
+    Fail(v_.file, v_.FindMember(key)->key_line, Sub(key), what);
+  }
+
+  // Keys that belong to one variant of the map (residual spectrum, kind
+  // drag): a key of another variant is reported as not applying to this one.
+  // `variants` maps each variant to its own keys; `common` apply to all.
+  void CheckVariantKeys(
+      const std::string& what, const std::string& chosen,
+      const std::vector<std::string>& common,
+      const std::vector<std::pair<std::string, std::vector<std::string>>>&
+          variants) const {
+    std::vector<std::string> allowed = common;
+    for (const auto& [name, keys] : variants) {
+      if (name == chosen)
+        allowed.insert(allowed.end(), keys.begin(), keys.end());
+    }
+    for (const Member& m : v_.members) {
+      if (Contains(allowed, m.key)) continue;
+      std::vector<std::string> owners;
+      for (const auto& [name, keys] : variants) {
+        if (Contains(keys, m.key)) owners.push_back(name);
+      }
+      std::string owner_text;
+      for (size_t i = 0; i < owners.size(); ++i) {
+        owner_text += (i == 0                   ? ""
+                       : i + 1 == owners.size() ? " or "
+                                                : ", ") +
+                      owners[i];
+      }
+      FailAtKey(m.key, "does not apply to " + what + " " + chosen +
+                           " (it is a key of " + what + " " + owner_text +
+                           "); got " + Describe(*m.value) +
+                           ", expected only the keys of " + what + " " +
+                           chosen + ": " + Join(allowed));
+    }
+  }
+
+  bool Number(const std::string& key, const Quantity& q, double* out) const {
+    const Value* v = Find(key);
+    if (v == nullptr) return false;
+    *out = ReadNumber(*v, Sub(key), q);
+    return true;
+  }
+
+ private:
+  const Value& v_;
+  std::string path_;
+};
+
+// ---------------------------------------------------------------------------
+// Records.
+
+const std::vector<std::string>& DofNames() {
+  static const std::vector<std::string> names = {"surge", "sway",  "heave",
+                                                 "roll",  "pitch", "yaw"};
+  return names;
+}
+
+const std::vector<std::string>& ModelQuantities() {
+  static const std::vector<std::string> names = {
+      "surge", "sway",      "heave",    "roll",     "pitch",
+      "yaw",   "surge_vel", "sway_vel", "heave_vel"};
+  return names;
+}
+
+// tendon_<name>_tension with a non-empty name (the case's tendon names are
+// checked when the fit is built).
+bool IsTendonTension(const std::string& q) {
+  const std::string head = "tendon_", tail = "_tension";
+  return q.size() > head.size() + tail.size() &&
+         q.compare(0, head.size(), head) == 0 &&
+         q.compare(q.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string QuantityList() {
+  return Join(ModelQuantities()) + ", or tendon_<name>_tension";
+}
+
+// A path relative to the fit file's directory (or absolute), checked to name
+// an existing file, returned absolute so that it stays valid when the working
+// directory changes. `noun`: "case file".
+std::string ReadExistingFile(const Value& v, const std::string& path,
+                             const std::string& noun) {
+  const std::string expected = "the path of an existing " + noun +
+                               " (relative to the directory of the fit file, "
+                               "or absolute)";
+  const std::string raw = ReadString(v, path, expected);
+  fs::path p(raw);
+  if (p.is_relative()) p = fs::path(v.file).parent_path() / p;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(p, ec);
+  const std::string resolved = (ec ? p : absolute).lexically_normal().string();
+  const fs::file_status status = fs::status(resolved, ec);
+  if (!fs::exists(status)) {
+    Fail(v, path,
+         "file not found (looked for " + resolved + "); got " + Describe(v) +
+             ", expected " + expected);
+  }
+  if (fs::is_directory(status)) {
+    Fail(v, path,
+         "a directory, not a file (" + resolved + "); got " + Describe(v) +
+             ", expected " + expected);
+  }
+  return resolved;
+}
+
+FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
+  MapReader m(n, path, {"column", "quantity", "weight"});
+  FitChannelConfig c;
+  c.line = n.line;
+  const Value& column =
+      m.Need("column", "the name of a column of the record file");
+  c.column = ReadString(column, m.Sub("column"),
+                        "the name of a column of the record file (without "
+                        "its unit)");
+  const std::string expected_quantity = "a model quantity: " + QuantityList();
+  if (const Value* q = m.Find("quantity")) {
+    c.quantity = ReadString(*q, m.Sub("quantity"), expected_quantity);
+    if (!Contains(ModelQuantities(), c.quantity) &&
+        !IsTendonTension(c.quantity)) {
+      Fail(*q, m.Sub("quantity"),
+           "unknown quantity; got " + Describe(*q) + ", expected " +
+               expected_quantity + DidYouMean(c.quantity, ModelQuantities()));
+    }
+  } else {
+    c.quantity = c.column;
+    if (!Contains(ModelQuantities(), c.quantity) &&
+        !IsTendonTension(c.quantity)) {
+      Fail(column, m.Sub("column"),
+           "not the name of a model quantity, and no quantity key names one; "
+           "got " +
+               Describe(column) + ", expected a quantity: key (" +
+               QuantityList() + ") or a column named after the quantity" +
+               DidYouMean(c.quantity, ModelQuantities()));
+    }
+  }
+  if (const Value* w = m.Find("weight")) {
+    const std::string p = m.Sub("weight");
+    const std::string expected =
+        "a weight > 0 [1/SI unit of the quantity] or auto (1/std of the "
+        "channel)";
+    double x = 0.0;
+    if (w->kind == Kind::kScalar && w->text == "auto") {
+      c.weight_auto = true;
+    } else if (w->kind != Kind::kScalar ||
+               ParseNumber(w->text, &x) == NumberStatus::kNotNumber) {
+      Fail(*w, p,
+           "wrong type; got " + Describe(*w) + ", expected " + expected +
+               (w->kind == Kind::kScalar ? DidYouMean(w->text, {"auto"})
+                                         : std::string()));
+    } else {
+      c.weight = ReadNumber(
+          *w, p, {"a weight", "1/SI unit of the quantity", Bound::kPositive});
+      c.weight_auto = false;
+    }
+  }
+  return c;
+}
+
+const std::vector<std::string>& StatisticNames() {
+  static const std::vector<std::string> names = {"mean", "std", "min", "max"};
+  return names;
+}
+
+FitRecordConfig ReadRecord(const Value& n, const std::string& path) {
+  const std::vector<std::string> common = {
+      "name", "case", "file", "time_column", "window", "residual", "channels"};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> variants =
+      {{"time_series", {}},
+       {"spectrum", {"bands", "log"}},
+       {"statistics", {"statistics"}}};
+  std::vector<std::string> all = common;
+  for (const auto& v : variants) {
+    all.insert(all.end(), v.second.begin(), v.second.end());
+  }
+  MapReader m(n, path, all);
+  FitRecordConfig r;
+  r.line = n.line;
+  r.name = ReadString(m.Need("name", "a record name"), m.Sub("name"),
+                      "a record name");
+
+  std::string residual = "time_series";
+  if (const Value* v = m.Find("residual")) {
+    residual = ReadChoice(*v, m.Sub("residual"), "residual",
+                          {"time_series", "spectrum", "statistics"});
+  }
+  m.CheckVariantKeys("residual", residual, common, variants);
+  r.residual = residual == "spectrum"     ? ResidualKind::kSpectrum
+               : residual == "statistics" ? ResidualKind::kStatistics
+                                          : ResidualKind::kTimeSeries;
+
+  r.case_file = ReadExistingFile(
+      m.Need("case", "the path of the case file that reproduces the record"),
+      m.Sub("case"), "case file");
+  r.file = ReadExistingFile(m.Need("file", "the path of the record file (CSV)"),
+                            m.Sub("file"), "record file");
+  if (const Value* v = m.Find("time_column")) {
+    r.time_column =
+        ReadString(*v, m.Sub("time_column"),
+                   "the name of the time column of the record file");
+  }
+  if (const Value* v = m.Find("window")) {
+    const auto [start, end] =
+        ReadInterval(*v, m.Sub("window"), "[start, end]",
+                     {"a time", "s", Bound::kNonNegative});
+    r.window_start = start;
+    r.window_end = end;
+  }
+
+  if (r.residual == ResidualKind::kSpectrum) {
+    const std::string p = m.Sub("bands");
+    const char* of_what = "bands [w_lo, w_hi] [rad/s]";
+    const Value& list = m.Need("bands",
+                               "a list of frequency bands [w_lo, w_hi] [rad/s] "
+                               "(residual spectrum compares band powers)");
+    const std::vector<ValuePtr>& items = ReadList(list, p, of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      r.bands.push_back(
+          ReadInterval(*items[i], Index(p, i), "[w_lo, w_hi]",
+                       {"a frequency", "rad/s", Bound::kPositive}));
+    }
+    if (const Value* v = m.Find("log"))
+      r.log_spectrum = ReadBool(*v, m.Sub("log"));
+  }
+
+  if (r.residual == ResidualKind::kStatistics) {
+    if (const Value* v = m.Find("statistics")) {
+      const std::string p = m.Sub("statistics");
+      const std::string of_what = "statistics (" + Join(StatisticNames()) + ")";
+      const std::vector<ValuePtr>& items = ReadList(*v, p, of_what, 1);
+      for (size_t i = 0; i < items.size(); ++i) {
+        const std::string s =
+            ReadChoice(*items[i], Index(p, i), "statistic", StatisticNames());
+        const auto first =
+            std::find(r.statistics.begin(), r.statistics.end(), s);
+        if (first != r.statistics.end()) {
+          Fail(*items[i], Index(p, i),
+               "duplicate statistic; got " + Describe(*items[i]) +
+                   ", expected each statistic once (" +
+                   Index(p, first - r.statistics.begin()) + " has it)");
+        }
+        r.statistics.push_back(s);
+      }
+    } else {
+      r.statistics = StatisticNames();
+    }
+  }
+
+  const std::string p = m.Sub("channels");
+  const Value& list =
+      m.Need("channels", "a list of channels {column, quantity, weight}");
+  const std::vector<ValuePtr>& items =
+      ReadList(list, p, "channels {column, quantity, weight}", 1);
+  for (size_t i = 0; i < items.size(); ++i) {
+    FitChannelConfig c = ReadChannel(*items[i], Index(p, i));
+    for (size_t j = 0; j < r.channels.size(); ++j) {
+      if (r.channels[j].column == c.column) {
+        const Value& column = *items[i]->Find("column");
+        Fail(column, Child(Index(p, i), "column"),
+             "duplicate column; got " + Describe(column) +
+                 ", expected each column once per record (" + Index(p, j) +
+                 " on line " + std::to_string(r.channels[j].line) +
+                 " has it; to count a channel more, raise its weight)");
+      }
+    }
+    r.channels.push_back(std::move(c));
+  }
+  return r;
+}
+
+// ---------------------------------------------------------------------------
+// Parameters.
+
+struct KindInfo {
+  std::string kind;
+  std::vector<std::string> keys;  // beyond the common ones
+  std::string unit;               // of start, lower, upper, prior, scale
+  bool natural_lower_zero;        // lower defaults to 0
+};
+
+const std::vector<KindInfo>& Kinds() {
+  // The lower bound of a coefficient, a speed, a truncation time or a scale
+  // defaults to 0 (negative values are unphysical); give lower: to override.
+  // Damping entries have no default bound (off-diagonal ones may be negative).
+  static const std::vector<KindInfo> kinds = {
+      {"drag", {"group", "direction"}, "-", true},
+      {"added_mass", {"group", "direction"}, "-", true},
+      {"linear_damping", {"dofs"}, "SI", false},
+      {"quadratic_damping", {"dofs"}, "SI", false},
+      {"current_speed", {}, "m/s", true},
+      {"current_direction_deg", {}, "deg", false},
+      {"tau_max", {}, "s", true},
+      {"added_mass_scale", {"dof"}, "-", true},
+      {"initial_displacement", {"dof"}, "m or deg", false},
+      {"time_shift", {}, "s", false},
+  };
+  return kinds;
+}
+
+int ReadDof(const Value& v, const std::string& path, bool allow_all) {
+  std::vector<std::string> names = DofNames();
+  if (allow_all) names.push_back("all");
+  const std::string s = ReadChoice(v, path, "degree of freedom", names);
+  if (s == "all") return -1;
+  return static_cast<int>(std::find(DofNames().begin(), DofNames().end(), s) -
+                          DofNames().begin());
+}
+
+// `records`: the fit's records, read before (its records key names them).
+FitParameterConfig ReadParameter(const Value& n, const std::string& path,
+                                 const std::vector<FitRecordConfig>& records) {
+  const std::vector<std::string> common = {
+      "kind", "name", "start", "lower", "upper", "prior", "scale", "records"};
+  std::vector<std::pair<std::string, std::vector<std::string>>> variants;
+  std::vector<std::string> all = common, kind_names;
+  for (const KindInfo& k : Kinds()) {
+    variants.emplace_back(k.kind, k.keys);
+    kind_names.push_back(k.kind);
+    for (const std::string& key : k.keys) {
+      if (!Contains(all, key)) all.push_back(key);
+    }
+  }
+  MapReader m(n, path, all);
+  FitParameterConfig p;
+  p.line = n.line;
+  p.kind = ReadChoice(m.Need("kind", "one of " + Join(kind_names)),
+                      m.Sub("kind"), "parameter kind", kind_names);
+  const KindInfo& info =
+      *std::find_if(Kinds().begin(), Kinds().end(),
+                    [&](const KindInfo& k) { return k.kind == p.kind; });
+  m.CheckVariantKeys("kind", p.kind, common, variants);
+
+  std::string derived;
+  if (p.kind == "drag" || p.kind == "added_mass") {
+    p.group = ReadString(m.Need("group", "the member group it applies to"),
+                         m.Sub("group"), "a member group");
+    if (const Value* v = m.Find("direction")) {
+      const std::string d =
+          ReadChoice(*v, m.Sub("direction"), "direction", {"both", "y", "z"});
+      p.direction = d == "y" ? 0 : d == "z" ? 1 : -1;
+    }
+    derived = (p.kind == "drag" ? "cd." : "ca.") + p.group +
+              (p.direction == 0   ? ".y"
+               : p.direction == 1 ? ".z"
+                                  : "");
+  } else if (p.kind == "linear_damping" || p.kind == "quadratic_damping") {
+    const std::string dp = m.Sub("dofs");
+    const Value& v = m.Need(
+        "dofs", "[row, col] of the damping matrix as degrees of freedom (" +
+                    Join(DofNames()) + ")");
+    if (v.kind != Kind::kList || v.items.size() != 2) {
+      Fail(v, dp,
+           "wrong type; got " + Describe(v) + ", expected [row, col], two of " +
+               Join(DofNames()));
+    }
+    p.row = ReadDof(*v.items[0], Index(dp, 0), false);
+    p.col = ReadDof(*v.items[1], Index(dp, 1), false);
+    derived = p.kind + "." + DofNames()[p.row] + "." + DofNames()[p.col];
+  } else if (p.kind == "added_mass_scale") {
+    p.row = -1;
+    if (const Value* v = m.Find("dof")) p.row = ReadDof(*v, m.Sub("dof"), true);
+    derived = "added_mass_scale." +
+              (p.row < 0 ? std::string("all") : DofNames()[p.row]);
+  } else if (p.kind == "initial_displacement") {
+    p.row =
+        ReadDof(m.Need("dof", "a degree of freedom (" + Join(DofNames()) + ")"),
+                m.Sub("dof"), false);
+    derived = "initial." + DofNames()[p.row];
+  } else if (p.kind == "current_direction_deg") {
+    derived = "current_direction";
+  } else {
+    derived = p.kind;  // current_speed, tau_max, time_shift (below)
+  }
+
+  if (const Value* v = m.Find("records")) {
+    const std::string rp = m.Sub("records");
+    std::vector<std::string> names;
+    for (const FitRecordConfig& r : records) names.push_back(r.name);
+    const std::vector<ValuePtr>& items =
+        ReadList(*v, rp, "record names (" + Join(names) + ")", 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string name =
+          ReadChoice(*items[i], Index(rp, i), "record", names);
+      if (Contains(p.records, name)) {
+        Fail(*items[i], Index(rp, i),
+             "duplicate record; got " + Describe(*items[i]) +
+                 ", expected each record once");
+      }
+      p.records.push_back(name);
+    }
+  }
+  if (p.kind == "time_shift") {
+    const Value* v = m.Find("records");
+    if (v == nullptr) {
+      Fail(n, path,
+           "missing required key 'records'; expected a list of the one record "
+           "the time shift applies to (each record needs its own)");
+    }
+    if (p.records.size() != 1) {
+      Fail(*v, m.Sub("records"),
+           "a time shift applies to exactly one record; got " + Describe(*v) +
+               ", expected a list of one record name (one time_shift per "
+               "record)");
+    }
+    derived = "time_shift." + p.records[0];
+  }
+  p.name = derived;
+  if (const Value* v = m.Find("name")) {
+    p.name = ReadString(*v, m.Sub("name"), "a parameter name");
+  }
+
+  // Values: in the kind's unit in the file; angles in degrees, stored in
+  // radians. Checked in the file's unit, converted last.
+  const bool degrees = p.kind == "current_direction_deg" ||
+                       (p.kind == "initial_displacement" && p.row >= 3);
+  const std::string unit =
+      p.kind == "initial_displacement" ? (degrees ? "deg" : "m") : info.unit;
+  p.start = ReadNumber(m.Need("start", "a start value" + UnitSuffix(unit)),
+                       m.Sub("start"), {"a start value", unit});
+  double x = 0.0;
+  if (m.Number("lower", {"a lower bound", unit}, &x)) p.lower = x;
+  if (m.Number("upper", {"an upper bound", unit}, &x)) p.upper = x;
+  const bool natural = info.natural_lower_zero && !p.lower.has_value();
+  if (natural) p.lower = 0.0;
+  const std::string natural_note =
+      natural ? " (lower defaults to 0 for kind " + p.kind +
+                    "; give lower: to allow negative values)"
+              : "";
+  if (p.lower && p.upper && !(*p.lower < *p.upper)) {
+    const Value& u = *m.Find("upper");
+    Fail(u, m.Sub("upper"),
+         "must exceed the lower bound; got " + Describe(u) +
+             ", expected upper > lower = " +
+             (natural ? std::string("0") : Inline(*m.Find("lower"))) +
+             UnitSuffix(unit) + natural_note);
+  }
+  if ((p.lower && p.start < *p.lower) || (p.upper && p.start > *p.upper)) {
+    const Value& s = *m.Find("start");
+    std::string range = "start";
+    const auto text = [&](const char* key) {
+      const Value* v = m.Find(key);
+      return v != nullptr ? Inline(*v) : std::string("0");
+    };
+    if (p.lower) range = text("lower") + " <= " + range;
+    if (p.upper) range += " <= " + text("upper");
+    Fail(s, m.Sub("start"),
+         "outside the bounds; got " + Describe(s) + ", expected " + range +
+             UnitSuffix(unit) + natural_note);
+  }
+  if (const Value* v = m.Find("prior")) {
+    MapReader prior(*v, m.Sub("prior"), {"mean", "std"});
+    p.prior_mean =
+        ReadNumber(prior.Need("mean", "the prior mean" + UnitSuffix(unit)),
+                   prior.Sub("mean"), {"a prior mean", unit});
+    p.prior_std = ReadNumber(
+        prior.Need("std", "the prior standard deviation" + UnitSuffix(unit)),
+        prior.Sub("std"),
+        {"a prior standard deviation", unit, Bound::kPositive});
+  }
+  if (m.Number("scale", {"a typical magnitude", unit, Bound::kPositive}, &x)) {
+    p.scale = x;
+  }
+  if (degrees) {
+    p.start = DegreesToRadians(p.start);
+    for (std::optional<double>* o :
+         {&p.lower, &p.upper, &p.prior_mean, &p.prior_std, &p.scale}) {
+      if (o->has_value()) **o = DegreesToRadians(**o);
+    }
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------------------
+// Solver and the whole file.
+
+FitSolverConfig ReadSolver(const Value& n) {
+  MapReader m(n, "solver",
+              {"max_iterations", "derivatives", "loss", "loss_scale"});
+  FitSolverConfig s;
+  if (const Value* v = m.Find("max_iterations")) {
+    s.max_iterations =
+        ReadInteger(*v, m.Sub("max_iterations"), "a number of iterations", 1,
+                    std::numeric_limits<int>::max());
+  }
+  if (const Value* v = m.Find("derivatives")) {
+    s.numeric_derivatives = ReadChoice(*v, m.Sub("derivatives"), "derivatives",
+                                       {"automatic", "numeric"}) == "numeric";
+  }
+  if (const Value* v = m.Find("loss")) {
+    s.loss = ReadChoice(*v, m.Sub("loss"), "loss", {"none", "huber", "cauchy"});
+  }
+  if (m.Find("loss_scale") != nullptr && s.loss == "none") {
+    m.FailAtKey("loss_scale",
+                "applies only to loss huber or cauchy; got " +
+                    Describe(*m.Find("loss_scale")) +
+                    ", expected no loss_scale with loss none (or loss: huber "
+                    "or cauchy)");
+  }
+  m.Number("loss_scale",
+           {"a loss scale (in weighted residual units)", "", Bound::kPositive},
+           &s.loss_scale);
+  return s;
+}
+
+FitConfig ReadRoot(const Value& root, const std::string& source) {
+  MapReader m(root, "", {"name", "records", "parameters", "solver"});
+  FitConfig c;
+  c.source_file = source;
+  if (const Value* v = m.Find("name")) {
+    c.name = ReadString(*v, "name", "a fit name");
+  }
+  {
+    const char* of_what = "records {name, case, file, channels, ...}";
+    const std::vector<ValuePtr>& items =
+        ReadList(m.Need("records", std::string("a list of ") + of_what),
+                 "records", of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("records", i);
+      FitRecordConfig r = ReadRecord(*items[i], path);
+      for (size_t j = 0; j < c.records.size(); ++j) {
+        if (c.records[j].name == r.name) {
+          const Value& name = *items[i]->Find("name");
+          Fail(name, Child(path, "name"),
+               "duplicate record name; got " + Describe(name) +
+                   ", expected a name not used before (records[" +
+                   std::to_string(j) + "] on line " +
+                   std::to_string(c.records[j].line) + " has it)");
+        }
+      }
+      c.records.push_back(std::move(r));
+    }
+  }
+  {
+    const char* of_what = "parameters {kind, start, ...}";
+    const std::vector<ValuePtr>& items =
+        ReadList(m.Need("parameters", std::string("a list of ") + of_what),
+                 "parameters", of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("parameters", i);
+      FitParameterConfig p = ReadParameter(*items[i], path, c.records);
+      for (size_t j = 0; j < c.parameters.size(); ++j) {
+        if (c.parameters[j].name != p.name) continue;
+        const Value* name = items[i]->Find("name");
+        const std::string where =
+            "parameters[" + std::to_string(j) + "] on line " +
+            std::to_string(c.parameters[j].line) + " has it";
+        if (name != nullptr) {
+          Fail(*name, Child(path, "name"),
+               "duplicate parameter name; got " + Describe(*name) +
+                   ", expected a name not used before (" + where + ")");
+        }
+        Fail(*items[i], path,
+             "duplicate parameter name; got '" + p.name +
+                 "' (derived from its kind), expected a name not used before "
+                 "(" +
+                 where + "; give a name: to tell them apart)");
+      }
+      c.parameters.push_back(std::move(p));
+    }
+  }
+  if (const Value* v = m.Find("solver")) c.solver = ReadSolver(*v);
+  return c;
+}
+
+}  // namespace
+
+FitConfig ReadFitConfig(const std::string& path) {
+  std::string text, error;
+  if (!ReadTextFile(path, &text, &error)) {
+    throw InputError("cannot open fit file '" + path + "': " + error);
+  }
+  const ValuePtr root = LoadDocument(text, path);
+  return ReadRoot(*root, path);
+}
+
+}  // namespace hydrofit
