@@ -62,8 +62,9 @@ void AddForce(const Vector3<T>& r, const Vector3<T>& f, Vector6<T>* load) {
 }
 
 // Adds c q q^T, q = (e, r x e), to the upper triangle of the generalised
-// added mass on (dv/dt, domega/dt) in g: the same as AddAddedMass for the
-// point tensor c e e^T, at a fraction of the cost under Jets. The lower
+// added mass on (dv/dt, domega/dt) in g, for the
+// point tensor c e e^T: [[m, -m [r]x], [[r]x m, -[r]x m [r]x]] with m = c e e^T
+// equals c q q^T, at a fraction of the cost under Jets. The lower
 // triangle is filled by SymmetrizeUpper.
 template <typename T>
 void AddRankOneAddedMass(const Vector3<T>& r, const Vector3<T>& e, const T& c,
