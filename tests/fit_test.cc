@@ -179,5 +179,53 @@ TEST(Fit, ParametersSeenOnlyAsASumAreReported) {
 }
 
 
+
+TEST(Fit, ConfidenceIntervalsCoverTheTruth) {
+  // Coverage of the 95 % intervals over 20 noise seeds of a small problem
+  // (the cylinder's heave decay, B_lin and B_quad free, 5 % noise, 20 s).
+  // With n = 20 independent trials and p = 0.95, the number of intervals that
+  // contain the truth is Binomial(20, 0.95): P(X <= 15) = 0.016, so
+  // requiring >= 16 of 20 for each parameter fails a correct method about
+  // 1.6 % of the time for a given seed set; the seeds are fixed, so the test
+  // is deterministic. A method whose intervals were half as wide (true
+  // coverage ~ 67 %) would pass with probability below 1 %.
+  CaseConfig truth = FloatingCylinder();
+  truth.restoring.linear_damping(2, 2) = 3e4;
+  truth.restoring.quadratic_damping(2, 2) = 4e5;
+  truth.simulation.initial_displacement(2) = 1.0;
+  truth.simulation.duration = 20.0;
+  truth.simulation.output_step = 0.1;
+  const Model true_model = BuildModel(truth);
+  CaseConfig start = truth;
+  start.restoring.linear_damping.setZero();
+  start.restoring.quadratic_damping.setZero();
+  const Model model = BuildModel(start);
+  std::vector<FitParameter> params(2);
+  params[0] = {"linear_damping.heave", FitParameterKind::kLinearDamping};
+  params[0].row = params[0].col = 2;
+  params[0].start = 1.5e4;
+  params[1] = {"quadratic_damping.heave", FitParameterKind::kQuadraticDamping};
+  params[1].row = params[1].col = 2;
+  params[1].start = 6e5;
+  const double expected[2] = {3e4, 4e5};
+  int covered[2] = {0, 0};
+  const int n = 20;
+  for (int seed = 0; seed < n; ++seed) {
+    const RecordChannel record =
+        Synthesise(true_model, {"heave"}, 0.05, 100 + seed);
+    std::vector<FitRecord> records = {{"decay", &model, {record}}};
+    const FitResult r = Fit(records, params, FitOptions());
+    for (int i = 0; i < 2; ++i) {
+      if (std::abs(r.value[i] - expected[i]) <= 1.96 * r.std_error[i]) {
+        ++covered[i];
+      }
+    }
+  }
+  std::printf("coverage of the 95 %% intervals over %d seeds: B_lin %d, "
+              "B_quad %d\n", n, covered[0], covered[1]);
+  EXPECT_GE(covered[0], 16);
+  EXPECT_GE(covered[1], 16);
+}
+
 }  // namespace
 }  // namespace hydrofit
