@@ -9,6 +9,8 @@
 // (docs/benchmarks.md). No thresholds: these machines are shared and noisy,
 // compare ratios measured in one run.
 
+#include <time.h>
+
 #include <chrono>
 #include <string>
 
@@ -71,7 +73,8 @@ void BM_TlpBretschneiderPotential(benchmark::State& state) {
 
 // One right-hand-side evaluation of the potential method at a state in the
 // irregular sea, with the memory integral (a full history) and without it;
-// convolution_share = 1 - t_without / t_with, timed in the same run.
+// convolution_share = 1 - t_without / t_with, timed in the same run on the
+// thread's CPU clock (less sensitive to other jobs than the wall clock).
 void BM_PotentialConvolutionShare(benchmark::State& state) {
   const Model model = TlpModel(600.0, "bretschneider_current_potential");
   const Parameters<double> params = Parameters<double>::FromModel(model);
@@ -87,17 +90,21 @@ void BM_PotentialConvolutionShare(benchmark::State& state) {
   State<double> ydot;
   const int n = 2000;
   double with = 0.0, without = 0.0;
+  auto cpu = []() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
   for (auto _ : state) {
-    using Clock = std::chrono::steady_clock;
-    auto t0 = Clock::now();
+    const double t0 = cpu();
     dyn.SetRadiationStage(&history, 0.5);
     for (int i = 0; i < n; ++i) dyn.Evaluate(300.0 + 0.05 * i, y, &ydot, nullptr);
-    auto t1 = Clock::now();
+    const double t1 = cpu();
     dyn.SetRadiationStage(nullptr, 0.0);
     for (int i = 0; i < n; ++i) dyn.Evaluate(300.0 + 0.05 * i, y, &ydot, nullptr);
-    auto t2 = Clock::now();
-    with += std::chrono::duration<double>(t1 - t0).count();
-    without += std::chrono::duration<double>(t2 - t1).count();
+    const double t2 = cpu();
+    with += t1 - t0;
+    without += t2 - t1;
     benchmark::DoNotOptimize(ydot);
   }
   state.counters["convolution_share"] = 1.0 - without / with;
