@@ -196,7 +196,7 @@ enum class ExcitationSource {
 struct PotentialConfig {
   /// database [path]: WAMIT-format files without extension (.1 .3 .hst,
   /// .3sc optional), relative to the case file that names it; stored
-  /// resolved (relative to the working directory, or absolute).
+  /// absolute (so a resolved case written elsewhere still finds it).
   std::string database;
   /// reference_point [m]: the database's reference point in platform
   /// coordinates (the BEM frame is taken parallel to g).
