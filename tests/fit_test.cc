@@ -399,5 +399,55 @@ TEST(Fit, RecoversEveryKindWithinThreeStandardErrors) {
   }
 }
 
+
+TEST(Fit, HuberLossResistsSpikes) {
+  // The heave decay record with 8 spikes of +1 m (a probe glitch): with
+  // the Huber loss applied residual by residual (scale 2 in weighted units,
+  // i.e. twice the channel's std) the damping estimates stay within 5 % of
+  // the truth, while plain least squares is pulled away by more than that
+  // in at least one of them. Same record, same start.
+  CaseConfig truth = FloatingCylinder();
+  truth.restoring.linear_damping(2, 2) = 3e4;
+  truth.restoring.quadratic_damping(2, 2) = 4e5;
+  truth.simulation.initial_displacement(2) = 1.0;
+  const Model true_model = BuildModel(truth);
+  RecordChannel record = Synthesise(true_model, {"heave"}, 0.02, 5);
+  for (int k = 0; k < 8; ++k) record.value[40 + 37 * k] += 1.0;
+  double mean = 0.0, var = 0.0;
+  for (double v : record.value) mean += v / record.value.size();
+  for (double v : record.value) var += (v - mean) * (v - mean) / record.value.size();
+  record.weight = 1.0 / std::sqrt(var);
+  CaseConfig start = truth;
+  start.restoring.linear_damping.setZero();
+  start.restoring.quadratic_damping.setZero();
+  const Model model = BuildModel(start);
+  std::vector<FitRecord> records = {{"decay", &model, {record}}};
+  std::vector<FitParameter> params(2);
+  params[0] = {"linear_damping.heave", FitParameterKind::kLinearDamping};
+  params[0].row = params[0].col = 2;
+  params[0].start = 1.5e4;
+  params[1] = {"quadratic_damping.heave", FitParameterKind::kQuadraticDamping};
+  params[1].row = params[1].col = 2;
+  params[1].start = 6e5;
+  const double expected[2] = {3e4, 4e5};
+  FitOptions plain, huber;
+  huber.loss = "huber";
+  huber.loss_scale = 2.0;
+  const FitResult rp = Fit(records, params, plain);
+  const FitResult rh = Fit(records, params, huber);
+  double worst_plain = 0.0, worst_huber = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    worst_plain = std::max(worst_plain,
+                           std::abs(rp.value[i] / expected[i] - 1.0));
+    worst_huber = std::max(worst_huber,
+                           std::abs(rh.value[i] / expected[i] - 1.0));
+  }
+  std::printf("spiky decay: worst relative error %.3f plain, %.3f huber\n",
+              worst_plain, worst_huber);
+  EXPECT_LT(worst_huber, 0.05);
+  EXPECT_GT(worst_plain, 0.05);
+  EXPECT_GT(worst_plain, worst_huber);
+}
+
 }  // namespace
 }  // namespace hydrofit

@@ -2,8 +2,10 @@
 // model of a Ceres least-squares problem. Derivatives by automatic
 // differentiation through the whole simulation (Jet, stride kJetSize, in as
 // many passes as there are parameters / kJetSize), or by central differences
-// as an option; uncertainty from the Jacobian at the solution,
-// Cov = s^2 (J^T J)^-1 with s^2 = 2 cost / (m - n).
+// as an option; uncertainty from the data Jacobian at the solution,
+// Cov = s^2 (J^T J)^+ (pseudo-inverse: singular values below 1e-8 of the
+// largest dropped and reported as undetermined combinations) with
+// s^2 = 2 cost / (m - n), the data residuals alone (priors excluded).
 //
 // This is the library layer (issue 4, first part): parameters, records in SI
 // and time-series residuals. The fit file and the `hydrofit fit` command come
@@ -109,7 +111,10 @@ struct FitOptions {
   const std::atomic<bool>* stop = nullptr;
   int max_iterations = 50;
   bool numeric_derivatives = false;  ///< central differences instead of Jets
-  std::string loss = "none";         ///< none, huber, cauchy
+  /// none, huber, cauchy: applied residual by residual (each weighted
+  /// residual r enters as sign(r) sqrt(rho(r^2))); the uncertainty is
+  /// computed from the plain (unrobustified) data residuals.
+  std::string loss = "none";
   double loss_scale = 1.0;
   bool progress = false;             ///< per-iteration lines on stderr
   double function_tolerance = 1e-8;

@@ -237,7 +237,16 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     const int tcol = column(rc.time_column, rc.line, "time_column");
     const std::vector<double>& t_all = table.columns[tcol];
     const double sim_end = model.n_steps * model.time_step;
-    const double w0 = rc.window_start.value_or(t_all.front());
+    for (size_t i = 1; i < t_all.size(); ++i) {
+      if (!(t_all[i] > t_all[i - 1])) {
+        Fail(fc, rc.line, key + ".time_column",
+             "the times of " + rc.file + " do not ascend at row " +
+                 std::to_string(i + 1) + " (" + Num(t_all[i - 1]) + " then " +
+                 Num(t_all[i]) + " s); expected strictly increasing times");
+      }
+    }
+    // the simulation starts at t = 0
+    const double w0 = std::max(rc.window_start.value_or(t_all.front()), 0.0);
     const double w1 = std::min(rc.window_end.value_or(t_all.back()), sim_end);
     if (!(w1 > w0)) {
       Fail(fc, rc.line, key + ".window",
@@ -321,6 +330,25 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
           }
         }
       }
+      if (fr.kind == FitResidualKind::kSpectrum) {
+        FitRecord probe;
+        probe.kind = fr.kind;
+        probe.bands = fr.bands;
+        probe.log_spectrum = false;
+        probe.channels = {rch};
+        std::vector<double> res;
+        // residuals of the record against itself are 0 unless a band power
+        // of the measurement is 0 (then not finite)
+        RecordResiduals(probe, {rch.value}, &res);
+        for (double e : res) {
+          if (!std::isfinite(e)) {
+            Fail(fc, ch.line, key + ".channels",
+                 "'" + ch.column + "' has no power in one of the bands "
+                 "(constant in the window?); expected a channel whose "
+                 "spectrum the bands can compare");
+          }
+        }
+      }
       fr.channels.push_back(std::move(rch));
       lr.quantities.push_back(q);
       lr.columns.push_back(ch.column);
@@ -344,6 +372,19 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     p.prior_mean = pc.prior_mean;
     p.prior_std = pc.prior_std;
     if (pc.scale) p.scale = *pc.scale;
+    // natural bounds the case would otherwise reject: a damping diagonal is
+    // non-negative; tau_max and an A_inf scale are positive
+    if (!pc.lower) {
+      if ((p.kind == FitParameterKind::kLinearDamping ||
+           p.kind == FitParameterKind::kQuadraticDamping) &&
+          p.row == p.col) {
+        p.lower = 0.0;
+      }
+      if (p.kind == FitParameterKind::kTauMax ||
+          p.kind == FitParameterKind::kAddedMassScale) {
+        p.lower = 1e-3 * std::abs(p.start);
+      }
+    }
     for (const std::string& name : pc.records) {
       for (size_t r = 0; r < fc.records.size(); ++r) {
         if (fc.records[r].name == name) p.records.push_back(static_cast<int>(r));
@@ -556,7 +597,7 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
   for (const std::string& name : options.channels) {
     QuantityInfo q;
     if (!ParseQuantity(name, model, &q)) {
-      throw InputError("hydrofit record: --channels: unknown quantity '" + name +
+      throw InputError("--channels: unknown quantity '" + name +
                        "'; expected one of " + KnownQuantities(model));
     }
     qs.push_back(q);

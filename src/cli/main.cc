@@ -113,15 +113,15 @@ const char kIrfHelp[] =
     "                          the numerics used, tail shares, warnings\n";
 
 bool ParseNumberArg(const std::string& flag, const std::string& text,
-                    double* x) {
+                    double* x, const char* command = "irf") {
   try {
     size_t used = 0;
     *x = std::stod(text, &used);
     if (used == text.size() && std::isfinite(*x)) return true;
   } catch (const std::exception&) {
   }
-  std::fprintf(stderr, "hydrofit irf: %s: got '%s', expected a number\n",
-               flag.c_str(), text.c_str());
+  std::fprintf(stderr, "hydrofit %s: %s: got '%s', expected a number\n",
+               command, flag.c_str(), text.c_str());
   return false;
 }
 
@@ -274,11 +274,13 @@ int Fit(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--out" && i + 1 < args.size()) {
       out_dir = args[++i];
+    } else if (a.rfind("--out=", 0) == 0) {
+      out_dir = a.substr(6);
     } else if (a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "hydrofit fit: unknown option '%s'; see 'hydrofit "
-                   "fit --help'\n", a.c_str());
+      std::fprintf(stderr, "hydrofit fit: unknown option '%s' (or a missing "
+                   "value); see 'hydrofit fit --help'\n", a.c_str());
       return 1;
     } else if (fit_path.empty()) {
       fit_path = a;
@@ -336,14 +338,14 @@ int Record(const std::vector<std::string>& args) {
         start = comma + 1;
       }
     } else if (a == "--noise" && has_value) {
-      if (!ParseNumberArg("--noise", args[++i], &o.noise)) return 1;
+      if (!ParseNumberArg("--noise", args[++i], &o.noise, "record")) return 1;
       if (o.noise < 0.0) {
         std::fprintf(stderr, "hydrofit record: --noise: expected >= 0\n");
         return 1;
       }
     } else if (a == "--seed" && has_value) {
       double seed;
-      if (!ParseNumberArg("--seed", args[++i], &seed)) return 1;
+      if (!ParseNumberArg("--seed", args[++i], &seed, "record")) return 1;
       if (seed < 0 || seed != std::floor(seed)) {
         std::fprintf(stderr, "hydrofit record: --seed: expected a "
                      "non-negative integer\n");

@@ -53,15 +53,42 @@ T QuantityValue(const Model& model, const StepRecord<T>& r,
 
 // The residual of one record as a Ceres functor over all parameter blocks
 // (one scalar each, scaled: value = x * scale).
+// A robust loss applied residual by residual: r -> sign(r) sqrt(rho(r^2)),
+// so that the sum of squares is sum rho(r^2) (Ceres' LossFunction would act
+// on a whole record's squared norm instead). rho(s) = s near 0, so the
+// transform is smooth there. Huber: rho = s for s <= a^2, 2 a sqrt(s) - a^2
+// beyond; Cauchy: rho = a^2 log(1 + s / a^2).
+struct RobustTransform {
+  std::string loss = "none";
+  double scale = 1.0;
+  template <typename T>
+  T operator()(const T& r) const {
+    using std::log;
+    using std::sqrt;
+    if (loss == "none") return r;
+    const T s = r * r;
+    const double a2 = scale * scale;
+    T rho;
+    if (loss == "huber") {
+      rho = Value(s) <= a2 ? s : T(2.0 * scale) * sqrt(s) - a2;
+    } else {
+      rho = a2 * log(1.0 + s / a2);
+    }
+    const T out = sqrt(rho + 1e-300);
+    return Value(r) >= 0.0 ? out : T(-out);
+  }
+};
+
 class RecordResidual {
  public:
   RecordResidual(const FitRecord* record, int index,
                  const std::vector<FitParameter>* parameters,
-                 std::vector<double> scales)
+                 std::vector<double> scales, RobustTransform robust = {})
       : record_(record),
         index_(index),
         parameters_(parameters),
-        scales_(std::move(scales)) {}
+        scales_(std::move(scales)),
+        robust_(std::move(robust)) {}
 
   int NumResiduals() const { return NumRecordResiduals(*record_); }
 
@@ -90,8 +117,8 @@ class RecordResidual {
     std::vector<T> r;
     RecordResiduals(*record_, sim, &r);
     for (size_t k = 0; k < r.size(); ++k) {
-      residuals[k] = r[k];
-      if (!std::isfinite(Value(r[k]))) return false;
+      residuals[k] = robust_(r[k]);
+      if (!std::isfinite(Value(residuals[k]))) return false;
     }
     return true;
   }
@@ -101,6 +128,7 @@ class RecordResidual {
   int index_;
   const std::vector<FitParameter>* parameters_;
   std::vector<double> scales_;
+  RobustTransform robust_;
   mutable std::atomic<bool> diverged_logged_{false};
 };
 
@@ -126,9 +154,10 @@ std::vector<double> Scales(const std::vector<FitParameter>& parameters) {
 
 ceres::CostFunction* MakeCost(const FitRecord* record, int index,
                               const std::vector<FitParameter>* parameters,
-                              const std::vector<double>& scales,
-                              bool numeric) {
-  auto* functor = new RecordResidual(record, index, parameters, scales);
+                              const std::vector<double>& scales, bool numeric,
+                              RobustTransform robust = {}) {
+  auto* functor =
+      new RecordResidual(record, index, parameters, scales, std::move(robust));
   const int m = functor->NumResiduals();
   if (numeric) {
     auto* cost = new ceres::DynamicNumericDiffCostFunction<RecordResidual,
@@ -463,16 +492,12 @@ FitResult Fit(const std::vector<FitRecord>& records,
   }
   int m = 0;
   for (size_t r = 0; r < records.size(); ++r) {
-    ceres::CostFunction* cost = MakeCost(&records[r], static_cast<int>(r),
-                                         &parameters, scales,
-                                         options.numeric_derivatives);
+    ceres::CostFunction* cost = MakeCost(
+        &records[r], static_cast<int>(r), &parameters, scales,
+        options.numeric_derivatives,
+        RobustTransform{options.loss, options.loss_scale});
     m += cost->num_residuals();
-    ceres::LossFunction* loss = nullptr;
-    if (options.loss == "huber") loss = new ceres::HuberLoss(options.loss_scale);
-    if (options.loss == "cauchy") {
-      loss = new ceres::CauchyLoss(options.loss_scale);
-    }
-    problem.AddResidualBlock(cost, loss, blocks);
+    problem.AddResidualBlock(cost, nullptr, blocks);
   }
   for (size_t i = 0; i < n; ++i) {
     const FitParameter& p = parameters[i];
