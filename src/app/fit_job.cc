@@ -197,7 +197,6 @@ void JsonMatrix(std::ostream& js, const Eigen::MatrixXd& a) {
 
 struct LoadedRecord {
   std::string name;
-  std::string column_names;  // for messages
   CaseConfig case_config;
   std::unique_ptr<Model> model;
   std::vector<QuantityInfo> quantities;
