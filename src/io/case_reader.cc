@@ -30,6 +30,7 @@
 #include "hydrofit/case_config.h"
 #include "hydrofit/case_io.h"
 #include "hydrofit/errors.h"
+#include "io/text_util.h"
 #include "hydrofit/waves.h"
 #include "io/case_format.h"
 
@@ -64,6 +65,13 @@ bool ParseWaveType(const std::string& name, WaveType* t) {
 }
 
 namespace {
+
+using io_internal::Child;
+using io_internal::Index;
+using io_internal::Join;
+using io_internal::EditDistance;
+using io_internal::Truncate;
+using io_internal::ReadTextFile;
 
 namespace fs = std::filesystem;
 using io_internal::DegreesToRadians;
@@ -121,22 +129,8 @@ using Kind = Node::Kind;
   Fail(node.file, container ? node.key_line : node.line, path, what);
 }
 
-std::string Child(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
 
-std::string Index(const std::string& path, size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
 
-std::string Join(const std::vector<std::string>& words) {
-  std::string out;
-  for (size_t i = 0; i < words.size(); ++i) {
-    if (i) out += ", ";
-    out += words[i];
-  }
-  return out;
-}
 
 std::string Lower(std::string s) {
   for (char& c : s)
@@ -144,21 +138,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
-                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // The candidate the user most likely meant, or "" when none is close.
 std::string Suggest(const std::string& word,
@@ -205,9 +184,6 @@ std::string DidYouMean(const std::string& word,
   return hint;
 }
 
-std::string Truncate(const std::string& s, size_t n) {
-  return s.size() <= n ? s : s.substr(0, n) + "...";
-}
 
 // A plain scalar shown without quotes: numbers (also malformed ones) and
 // booleans. Everything else is shown in quotes so that it reads as a string.
@@ -394,34 +370,6 @@ NodePtr LoadDocument(const std::string& text, const std::string& file) {
   return root;
 }
 
-bool ReadTextFile(const std::string& path, std::string* text,
-                  std::string* error) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    *error = std::strerror(EISDIR);
-    return false;
-  }
-  errno = 0;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno != 0 ? errno : ENOENT);
-    return false;
-  }
-  text->clear();
-  char buffer[65536];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
-    text->append(buffer, n);
-  }
-  const bool failed = std::ferror(f) != 0;
-  const int read_errno = errno;
-  std::fclose(f);
-  if (failed) {
-    *error = std::strerror(read_errno != 0 ? read_errno : EIO);
-    return false;
-  }
-  return true;
-}
 
 std::string CannotOpen(const std::string& path, const std::string& reason) {
   return "cannot open case file '" + path + "': " + reason;

@@ -29,11 +29,19 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "io/text_util.h"
 #include "hydrofit/fit_config.h"
 #include "io/case_format.h"
 
 namespace hydrofit {
 namespace {
+
+using io_internal::Child;
+using io_internal::Index;
+using io_internal::Join;
+using io_internal::EditDistance;
+using io_internal::Truncate;
+using io_internal::ReadTextFile;
 
 namespace fs = std::filesystem;
 using io_internal::DegreesToRadians;
@@ -96,22 +104,8 @@ using Kind = Value::Kind;
   Fail(v.file, container ? v.key_line : v.line, path, what);
 }
 
-std::string Child(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
 
-std::string Index(const std::string& path, size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
 
-std::string Join(const std::vector<std::string>& words) {
-  std::string out;
-  for (size_t i = 0; i < words.size(); ++i) {
-    if (i) out += ", ";
-    out += words[i];
-  }
-  return out;
-}
 
 std::string Lower(std::string s) {
   for (char& c : s) {
@@ -124,21 +118,6 @@ bool Contains(const std::vector<std::string>& words, const std::string& w) {
   return std::find(words.begin(), words.end(), w) != words.end();
 }
 
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
-                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // "; did you mean 'x'?" for the closest candidate, or "" when none is close:
 // a word cut short (aut for auto, time for time_column), else one within two
@@ -169,9 +148,6 @@ std::string DidYouMean(const std::string& word,
   return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
-std::string Truncate(const std::string& s, size_t n) {
-  return s.size() <= n ? s : s.substr(0, n) + "...";
-}
 
 // Numbers (also malformed ones) and booleans are shown bare, other scalars
 // in quotes so that they read as strings.
@@ -314,34 +290,6 @@ ValuePtr Convert(const YAML::Node& y, const std::string& file,
   return v;
 }
 
-bool ReadTextFile(const std::string& path, std::string* text,
-                  std::string* error) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    *error = std::strerror(EISDIR);
-    return false;
-  }
-  errno = 0;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno != 0 ? errno : ENOENT);
-    return false;
-  }
-  text->clear();
-  char buffer[65536];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
-    text->append(buffer, n);
-  }
-  const bool failed = std::ferror(f) != 0;
-  const int read_errno = errno;
-  std::fclose(f);
-  if (failed) {
-    *error = std::strerror(read_errno != 0 ? read_errno : EIO);
-    return false;
-  }
-  return true;
-}
 
 ValuePtr LoadDocument(const std::string& text, const std::string& file) {
   std::vector<YAML::Node> docs;

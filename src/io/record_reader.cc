@@ -25,11 +25,14 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "io/text_util.h"
 #include "hydrofit/fit_config.h"
 #include "io/case_format.h"
 
 namespace hydrofit {
 namespace {
+
+using io_internal::ReadTextFile;
 
 namespace fs = std::filesystem;
 
@@ -160,34 +163,6 @@ std::vector<std::string_view> SplitHeader(std::string_view line, Delimiter d) {
   return cells;
 }
 
-bool ReadTextFile(const std::string& path, std::string* text,
-                  std::string* error) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    *error = std::strerror(EISDIR);
-    return false;
-  }
-  errno = 0;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno != 0 ? errno : ENOENT);
-    return false;
-  }
-  text->clear();
-  char buffer[1 << 16];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
-    text->append(buffer, n);
-  }
-  const bool failed = std::ferror(f) != 0;
-  const int read_errno = errno;
-  std::fclose(f);
-  if (failed) {
-    *error = std::strerror(read_errno != 0 ? read_errno : EIO);
-    return false;
-  }
-  return true;
-}
 
 enum class FieldStatus { kOk, kEmpty, kNotNumber, kNotFinite, kOutOfRange };
 

@@ -1,0 +1,34 @@
+// Private to src/io: small text helpers shared by the readers of case files,
+// fit files and record files (key paths for messages, word lists, the edit
+// distance behind "did you mean", whole-file reading with the OS's reason on
+// failure).
+
+#ifndef HYDROFIT_IO_TEXT_UTIL_H_
+#define HYDROFIT_IO_TEXT_UTIL_H_
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace hydrofit {
+namespace io_internal {
+
+/// "a.b" from ("a", "b"); "b" from ("", "b").
+std::string Child(const std::string& path, const std::string& key);
+/// "a[3]" from ("a", 3).
+std::string Index(const std::string& path, size_t i);
+/// "x, y, z".
+std::string Join(const std::vector<std::string>& words);
+/// Levenshtein distance.
+size_t EditDistance(const std::string& a, const std::string& b);
+/// At most n characters, with "..." when cut.
+std::string Truncate(const std::string& s, size_t n);
+/// Reads a whole file; false with the OS's reason in *error (a directory
+/// reads as "Is a directory").
+bool ReadTextFile(const std::string& path, std::string* text,
+                  std::string* error);
+
+}  // namespace io_internal
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_IO_TEXT_UTIL_H_
