@@ -54,36 +54,50 @@ RecordChannel Synthesise(const Model& model, const QuantitySpec& q,
   return ch;
 }
 
+// The cylinder's heave free decay from 1 m with known extra damping
+// B_lin = 3e4 N s/m, B_quad = 4e5 N s^2/m^2 (the truth of the decay fits).
+CaseConfig HeaveDecayTruth() {
+  CaseConfig c = FloatingCylinder();
+  c.restoring.linear_damping(2, 2) = 3e4;
+  c.restoring.quadratic_damping(2, 2) = 4e5;
+  c.simulation.initial_displacement(2) = 1.0;
+  return c;
+}
+
+// The same case without the extra damping (what a fit starts from).
+CaseConfig WithoutExtraDamping(CaseConfig c) {
+  c.restoring.linear_damping.setZero();
+  c.restoring.quadratic_damping.setZero();
+  return c;
+}
+
+// B_lin and B_quad in heave, started 50 % off (1.5e4 and 6e5).
+std::vector<FitParameter> HeaveDampingParameters() {
+  std::vector<FitParameter> params(2);
+  params[0] = {"linear_damping.heave", FitParameterKind::kLinearDamping};
+  params[0].row = params[0].col = 2;
+  params[0].start = 1.5e4;
+  params[1] = {"quadratic_damping.heave", FitParameterKind::kQuadraticDamping};
+  params[1].row = params[1].col = 2;
+  params[1].start = 6e5;
+  return params;
+}
+
 TEST(Fit, DecayTestRecoversLinearAndQuadraticDamping) {
   // Heave free decay from 1 m with known extra damping B_lin = 3e4 N s/m and
   // B_quad = 4e5 N s^2/m^2; 5 % noise (of the record's std); both started
   // 50 % off. Recovered within 3 standard errors and within 5 %: the decay
   // spans velocities from 1 m/s (quadratic dominant) to 0.05 m/s (linear
   // dominant), so the two are separable.
-  CaseConfig truth = FloatingCylinder();
-  truth.restoring.linear_damping(2, 2) = 3e4;
-  truth.restoring.quadratic_damping(2, 2) = 4e5;
-  truth.simulation.initial_displacement(2) = 1.0;
+  const CaseConfig truth = HeaveDecayTruth();
   const Model true_model = BuildModel(truth);
   const RecordChannel record =
       Synthesise(true_model, {"heave"}, 0.05, 7);
 
-  CaseConfig start = truth;
-  start.restoring.linear_damping.setZero();
-  start.restoring.quadratic_damping.setZero();
-  const Model model = BuildModel(start);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
   std::vector<FitRecord> records = {{"decay", &model, {record}}};
-  std::vector<FitParameter> params(2);
-  params[0].name = "linear_damping.heave";
-  params[0].kind = FitParameterKind::kLinearDamping;
-  params[0].row = params[0].col = 2;
-  params[0].start = 1.5e4;
-  params[0].lower = 0.0;
-  params[1].name = "quadratic_damping.heave";
-  params[1].kind = FitParameterKind::kQuadraticDamping;
-  params[1].row = params[1].col = 2;
-  params[1].start = 6e5;
-  params[1].lower = 0.0;
+  std::vector<FitParameter> params = HeaveDampingParameters();
+  for (FitParameter& p : params) p.lower = 0.0;
   FitOptions options;
   const FitResult r = Fit(records, params, options);
   const double expected[2] = {3e4, 4e5};
@@ -107,10 +121,7 @@ TEST(Fit, AutodiffJacobianMatchesCentralDifferences) {
   // by Jets through the whole simulation against Ceres' central differences
   // (relative step 1e-6: truncation ~1e-12, round-off ~1e-10): 1e-6 of the
   // largest entry of each column.
-  CaseConfig c = FloatingCylinder();
-  c.restoring.linear_damping(2, 2) = 3e4;
-  c.restoring.quadratic_damping(2, 2) = 4e5;
-  c.simulation.initial_displacement(2) = 1.0;
+  CaseConfig c = HeaveDecayTruth();
   c.simulation.duration = 15.0;
   const Model model = BuildModel(c);
   RecordChannel ch = Synthesise(model, {"heave"}, 0.0, 1);
@@ -189,24 +200,12 @@ TEST(Fit, ConfidenceIntervalsCoverTheTruth) {
   // 1.6 % of the time for a given seed set; the seeds are fixed, so the test
   // is deterministic. A method whose intervals were half as wide (true
   // coverage ~ 67 %) would pass with probability below 1 %.
-  CaseConfig truth = FloatingCylinder();
-  truth.restoring.linear_damping(2, 2) = 3e4;
-  truth.restoring.quadratic_damping(2, 2) = 4e5;
-  truth.simulation.initial_displacement(2) = 1.0;
+  CaseConfig truth = HeaveDecayTruth();
   truth.simulation.duration = 20.0;
   truth.simulation.output_step = 0.1;
   const Model true_model = BuildModel(truth);
-  CaseConfig start = truth;
-  start.restoring.linear_damping.setZero();
-  start.restoring.quadratic_damping.setZero();
-  const Model model = BuildModel(start);
-  std::vector<FitParameter> params(2);
-  params[0] = {"linear_damping.heave", FitParameterKind::kLinearDamping};
-  params[0].row = params[0].col = 2;
-  params[0].start = 1.5e4;
-  params[1] = {"quadratic_damping.heave", FitParameterKind::kQuadraticDamping};
-  params[1].row = params[1].col = 2;
-  params[1].start = 6e5;
+  const Model model = BuildModel(WithoutExtraDamping(truth));
+  const std::vector<FitParameter> params = HeaveDampingParameters();
   const double expected[2] = {3e4, 4e5};
   int covered[2] = {0, 0};
   const int n = 20;
@@ -406,10 +405,7 @@ TEST(Fit, HuberLossResistsSpikes) {
   // i.e. twice the channel's std) the damping estimates stay within 5 % of
   // the truth, while plain least squares is pulled away by more than that
   // in at least one of them. Same record, same start.
-  CaseConfig truth = FloatingCylinder();
-  truth.restoring.linear_damping(2, 2) = 3e4;
-  truth.restoring.quadratic_damping(2, 2) = 4e5;
-  truth.simulation.initial_displacement(2) = 1.0;
+  const CaseConfig truth = HeaveDecayTruth();
   const Model true_model = BuildModel(truth);
   RecordChannel record = Synthesise(true_model, {"heave"}, 0.02, 5);
   for (int k = 0; k < 8; ++k) record.value[40 + 37 * k] += 1.0;
@@ -417,18 +413,9 @@ TEST(Fit, HuberLossResistsSpikes) {
   for (double v : record.value) mean += v / record.value.size();
   for (double v : record.value) var += (v - mean) * (v - mean) / record.value.size();
   record.weight = 1.0 / std::sqrt(var);
-  CaseConfig start = truth;
-  start.restoring.linear_damping.setZero();
-  start.restoring.quadratic_damping.setZero();
-  const Model model = BuildModel(start);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
   std::vector<FitRecord> records = {{"decay", &model, {record}}};
-  std::vector<FitParameter> params(2);
-  params[0] = {"linear_damping.heave", FitParameterKind::kLinearDamping};
-  params[0].row = params[0].col = 2;
-  params[0].start = 1.5e4;
-  params[1] = {"quadratic_damping.heave", FitParameterKind::kQuadraticDamping};
-  params[1].row = params[1].col = 2;
-  params[1].start = 6e5;
+  const std::vector<FitParameter> params = HeaveDampingParameters();
   const double expected[2] = {3e4, 4e5};
   FitOptions plain, huber;
   huber.loss = "huber";
