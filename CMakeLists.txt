@@ -16,21 +16,14 @@ find_package(Ceres REQUIRED)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-# One library per module folder; the core templates are instantiated for
-# double and the Jet type inside src/core (see include/hydrofit/scalar.h).
-file(GLOB HYDROFIT_WAVES_SOURCES CONFIGURE_DEPENDS src/waves/*.cc)
-file(GLOB HYDROFIT_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cc)
-file(GLOB HYDROFIT_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cc)
-file(GLOB HYDROFIT_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cc)
-file(GLOB HYDROFIT_FIT_SOURCES CONFIGURE_DEPENDS src/fit/*.cc)
-file(GLOB HYDROFIT_BEM_SOURCES CONFIGURE_DEPENDS src/bem/*.cc)
-file(GLOB HYDROFIT_RADIATION_SOURCES CONFIGURE_DEPENDS src/radiation/*.cc)
+# One library per module folder (src/<module>/*.cc; src/cli is the front
+# end); the core templates are instantiated for double and the Jet type
+# inside src/core (see include/hydrofit/scalar.h).
+file(GLOB HYDROFIT_SOURCES CONFIGURE_DEPENDS src/*/*.cc)
+list(FILTER HYDROFIT_SOURCES EXCLUDE REGEX "/src/cli/")
+file(GLOB HYDROFIT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cc)
 
-add_library(hydrofit
-  ${HYDROFIT_WAVES_SOURCES} ${HYDROFIT_CORE_SOURCES} ${HYDROFIT_IO_SOURCES}
-  ${HYDROFIT_APP_SOURCES}
-  ${HYDROFIT_FIT_SOURCES} ${HYDROFIT_BEM_SOURCES}
-  ${HYDROFIT_RADIATION_SOURCES})
+add_library(hydrofit ${HYDROFIT_SOURCES})
 target_include_directories(hydrofit
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -38,7 +31,7 @@ target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}")
 
-add_executable(hydrofit_cli src/cli/main.cc)
+add_executable(hydrofit_cli ${HYDROFIT_CLI_SOURCES})
 set_target_properties(hydrofit_cli PROPERTIES OUTPUT_NAME hydrofit)
 target_link_libraries(hydrofit_cli PRIVATE hydrofit)
 target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

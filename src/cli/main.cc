@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "hydrofit/fit_job.h"
 #include "hydrofit/irf.h"
 #include "hydrofit/simulate.h"
+#include "cli/command_registry.h"
 
 namespace {
 
@@ -37,7 +39,10 @@ const char kMainHelp[] =
     "                                 DIR/fitted_case_<record>.yaml,\n"
     "                                 DIR/comparison_<record>.csv\n"
     "  record CASE.yaml --channels A,B --out FILE.csv\n"
-    "                                 a synthetic record (simulation + noise)\n"
+    "                                 a synthetic record (simulation + noise)\n";
+
+// After the registered commands (src/cli/command_registry.h).
+const char kMainHelpTail[] =
     "\n"
     "options:\n"
     "  --help, -h     this help; 'hydrofit COMMAND --help' for a command\n"
@@ -425,13 +430,50 @@ int Simulate(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The main help: the built-in commands, then the registered ones, then the
+// options.
+void PrintMainHelp(FILE* to) {
+  std::fputs(kMainHelp, to);
+  std::vector<hydrofit::cli::Command> commands =
+      hydrofit::cli::RegisteredCommands();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) {
+              return std::strcmp(a.name, b.name) < 0;
+            });
+  for (const auto& c : commands) {
+    std::fprintf(to, "  %s\n", c.usage);
+    std::string summary = c.summary;
+    size_t start = 0;
+    while (start < summary.size()) {
+      size_t end = summary.find('\n', start);
+      if (end == std::string::npos) end = summary.size();
+      std::fprintf(to, "                                 %s\n",
+                   summary.substr(start, end - start).c_str());
+      start = end + 1;
+    }
+  }
+  std::fputs(kMainHelpTail, to);
+}
+
+std::string CommandNames() {
+  std::vector<std::string> names = {"simulate", "irf", "fit", "record"};
+  for (const auto& c : hydrofit::cli::RegisteredCommands()) {
+    names.push_back(c.name);
+  }
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) {
+    s += (i == 0 ? "" : ", ") + names[i];
+  }
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
       args[0] == "help") {
-    std::fputs(kMainHelp, args.empty() ? stderr : stdout);
+    PrintMainHelp(args.empty() ? stderr : stdout);
     return args.empty() ? 1 : 0;
   }
   if (args[0] == "--version") {
@@ -445,11 +487,13 @@ int main(int argc, char** argv) {
     if (command == "irf") return Irf(args);
     if (command == "fit") return Fit(args);
     if (command == "record") return Record(args);
+    for (const auto& c : hydrofit::cli::RegisteredCommands()) {
+      if (command == c.name) return c.run(args);
+    }
     std::fprintf(stderr,
-                 "hydrofit: unknown command '%s'; expected one of: simulate, "
-                 "irf, fit, record. "
+                 "hydrofit: unknown command '%s'; expected one of: %s. "
                  "See 'hydrofit --help'\n",
-                 command.c_str());
+                 command.c_str(), CommandNames().c_str());
     return 1;
   } catch (const hydrofit::InputError& e) {
     std::fprintf(stderr, "hydrofit %s: error: %s\n", command.c_str(), e.what());
