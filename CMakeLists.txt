@@ -15,6 +15,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(LibLZMA REQUIRED)  # .xz-compressed records
 
 # One library per module folder (src/<module>/*.cc; src/cli is the front
 # end); the core templates are instantiated for double and the Jet type
@@ -27,7 +28,8 @@ add_library(hydrofit ${HYDROFIT_SOURCES})
 target_include_directories(hydrofit
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp)
+target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
+  PRIVATE LibLZMA::LibLZMA)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}")
 
