@@ -29,7 +29,7 @@ target_include_directories(hydrofit
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
-  PRIVATE LibLZMA::LibLZMA)
+  LibLZMA::LibLZMA)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}")
 
