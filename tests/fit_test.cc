@@ -227,84 +227,91 @@ TEST(Fit, ConfidenceIntervalsCoverTheTruth) {
 }
 
 
-// A small moored body for the recovery test: the floating cylinder with a
-// submerged horizontal brace (group "braces"), in equilibrium, on a surge
-// spring, in a regular wave with current (Morison method).
-CaseConfig SmallMooredBody() {
-  CaseConfig c = FloatingCylinder();
-  c.members[0].group = "hull";
-  c.members[0].cd = {1.0, 1.0};
-  c.members[0].ca = {1.0, 1.0};
-  // two slender legs (group "columns"): at KC ~ 3 their drag matters
-  for (double x : {-8.0, 8.0}) {
-    MemberConfig leg;
-    leg.name = x < 0 ? "leg_a" : "leg_b";
-    leg.group = "columns";
-    leg.end_a = Eigen::Vector3d(x, 0.0, -6.0);
-    leg.end_b = Eigen::Vector3d(x, 0.0, 3.0);
-    leg.diameter = 1.5;
-    leg.cd = {1.0, 1.0};
-    leg.ca = {1.0, 1.0};
-    leg.elements = 18;
-    leg.end_loads = {true, false};
-    c.members.push_back(leg);
-  }
+// The frame of the recovery test: two surface-piercing columns (group
+// "columns", D = 2 m, draft 8 m, 16 m apart along x) and a submerged brace
+// along y (group "braces", D = 2 m, 16 m long, at z = -6 m), neutrally
+// buoyant, held by springs in surge, heave and pitch. With the stiff surge
+// spring (natural period about 3 s) the frame stands in for a model on force
+// gauges: its surge is nearly the wave force over k, in which the columns'
+// inertia (1 + C_a) and the drag (at KC ~ 6 in the 4 m, 9 s wave) appear
+// in quadrature; the heave sees the brace's drag (vertical flow across it)
+// but not the columns'.
+CaseConfig RecoveryFrame() {
+  CaseConfig c = testing::VerticalCylinderCase(2.0, -8.0, 4.0, 100.0, 24);
+  c.members[0].name = "leg_a";
+  c.members[0].group = "columns";
+  c.members[0].end_a.x() = c.members[0].end_b.x() = -8.0;
+  c.members[0].end_loads = {true, false};
+  MemberConfig leg_b = c.members[0];
+  leg_b.name = "leg_b";
+  leg_b.end_a.x() = leg_b.end_b.x() = 8.0;
+  c.members.push_back(leg_b);
   MemberConfig brace;
   brace.name = "brace";
   brace.group = "braces";
-  brace.end_a = Eigen::Vector3d(-12.0, 0.0, -4.0);
-  brace.end_b = Eigen::Vector3d(12.0, 0.0, -4.0);
+  brace.end_a = Eigen::Vector3d(0.0, -8.0, -6.0);
+  brace.end_b = Eigen::Vector3d(0.0, 8.0, -6.0);
   brace.diameter = 2.0;
-  brace.cd = {1.0, 1.0};
-  brace.ca = {1.0, 1.0};
-  brace.elements = 12;
+  brace.elements = 16;
   c.members.push_back(brace);
-  // mass = rho (column + brace volume): still in equilibrium; CG and the
-  // centre of buoyancy on one vertical
-  c.platform.mass =
-      kRho * 0.25 * kPi * (100.0 * 5.0 + 4.0 * 24.0 + 2.0 * 2.25 * 6.0);
+  for (MemberConfig& m : c.members) {
+    m.cd = {1.0, 1.0};
+    m.ca = {1.0, 1.0};
+  }
+  c.platform.mass = kRho * 0.25 * kPi * 4.0 * (2.0 * 8.0 + 16.0);
+  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -5.0);
   c.platform.radii_of_gyration = Eigen::Vector3d(6.0, 6.0, 6.0);
-  c.restoring.stiffness(0, 0) = 2e5;  // surge spring
-  c.restoring.stiffness(4, 4) = 2e7;  // and some pitch restoring
+  c.restoring.stiffness(0, 0) = 9e5;  // surge
+  c.restoring.stiffness(2, 2) = 8e5;  // heave (on top of the waterplane's)
+  c.restoring.stiffness(4, 4) = 1e8;  // pitch
   c.waves.type = WaveType::kRegular;
-  c.waves.height = 1.5;
-  c.waves.period = 6.0;
-  c.current.speed = 0.8;
-  c.simulation.duration = 60.0;
+  c.waves.height = 4.0;
+  c.waves.period = 9.0;
+  c.simulation.duration = 40.0;
   c.simulation.ramp_time = 10.0;
+  c.simulation.time_step = 0.05;
   c.simulation.output_step = 0.2;
   return c;
 }
 
-TEST(Fit, RecoversEveryKindWithinThreeStandardErrors) {
-  // Recovery with every kind the issue names, at a size the suite can
-  // afford. This checks that the estimates are unbiased and their standard
-  // errors honest (within 3 of them); it does not yet reach the issue's
-  // "within 5 %" for all six: measured, the legs' C_d comes back 0.94 +- 0.19
-  // (drag of slender legs at KC ~ 3 is a small part of the loads) and C_a
-  // 0.753 +- 0.036, the other four within 1 % -- a richer record design is
-  // needed for 5 % on every kind (see the notes of issue 4). Two synthetic records, 5 % noise (of each channel's std),
-  // every parameter started 50 % off:
-  //  A (Morison): the small moored body in a regular wave with current:
-  //    C_d of the columns and of the braces, C_a of the columns, the current
-  //    speed, a quadratic surge damping (surge, heave, pitch recorded);
-  //  B (potential): a heave free decay of a vertical cylinder with the
-  //    WAMIT hemisphere's radiation (radius 1 m), tau_max of its kernel
-  //    (1 s: the kernel is still large there, so the decay depends on it);
-  //  C (Morison): the same wave without current, which separates the
-  //    columns' C_d from the current speed (in A they act together through
-  //    the drag on u + U) -- as a test campaign pairs runs with and without
-  //    current.
-  // Each must come back within 3 standard errors and within 5 %.
+TEST(Fit, RecoversEveryKindWithinFivePercentAndThreeStandardErrors) {
+  // Recovery with every kind the issue names: C_d of two groups, C_a of
+  // one, the current speed, a quadratic damping entry and tau_max. Four
+  // synthetic records, as a test campaign would run them, 5 % noise (of each
+  // channel's std), every parameter started 50 % off:
+  //  A: the frame in the regular wave with current (surge, heave, pitch):
+  //     the current speed through the mean offset and the drag on U + u;
+  //  B: the same wave without current, which separates the drag
+  //     coefficients from the current speed (in A they act together);
+  //  C: a surge free decay of the frame from 3 m on a soft spring (period
+  //     about 20 s), in still water: the quadratic surge damping, beside the
+  //     members' drag that A and B fix;
+  //  D (potential method): a heave free decay of a vertical cylinder with
+  //     the WAMIT hemisphere's radiation (radius 1 m): tau_max of its kernel
+  //     (1 s, where the kernel is still large, so the decay depends on it).
+  // The design was checked before the fit by its predicted standard errors
+  // (0.05 sqrt(diag((J^T J)^-1)) at the truth): 0.3-1 % for every
+  // parameter. Measured: every estimate within 1 % of the truth and 2
+  // standard errors of it. The 5 % bound is therefore met with a margin of
+  // at least 5 predicted standard errors, and 3 SE tests that the errors
+  // are honest.
   const double truth[6] = {1.0, 1.4, 0.8, 1.2, 5e4, 1.0};
-  CaseConfig a = SmallMooredBody();
-  CaseConfig b;
-  b.source_file = "hemisphere";
-  b.method = Method::kPotential;
-  b.environment.water_depth = 50.0;
-  b.platform.mass = kRho * 2.0 / 3.0 * kPi;  // the hemisphere's mass
-  b.platform.cog = Eigen::Vector3d(0.0, 0.0, -0.2);
-  b.platform.radii_of_gyration = Eigen::Vector3d(0.5, 0.5, 0.5);
+  CaseConfig a = RecoveryFrame();
+  a.current.speed = 0.8;  // the case's value; the truth is 1.2
+  CaseConfig no_current = RecoveryFrame();
+  CaseConfig decay = RecoveryFrame();
+  decay.waves.type = WaveType::kNone;
+  decay.restoring.stiffness(0, 0) = 2e4;
+  decay.simulation.duration = 60.0;
+  decay.simulation.ramp_time = 0.0;
+  decay.simulation.initial_displacement(0) = 3.0;
+  CaseConfig d;
+  d.source_file = "hemisphere";
+  d.method = Method::kPotential;
+  d.environment.water_depth = 50.0;
+  d.platform.mass = kRho * 2.0 / 3.0 * kPi;  // the hemisphere's mass
+  d.platform.cog = Eigen::Vector3d(0.0, 0.0, -0.2);
+  d.platform.radii_of_gyration = Eigen::Vector3d(0.5, 0.5, 0.5);
   MemberConfig hull;
   hull.name = "hull";
   hull.group = "hull";
@@ -314,29 +321,29 @@ TEST(Fit, RecoversEveryKindWithinThreeStandardErrors) {
   hull.cd = {0.0, 0.0};
   hull.elements = 10;
   hull.end_loads = {true, false};
-  b.members.push_back(hull);
-  b.potential.database =
+  d.members.push_back(hull);
+  d.potential.database =
       testing::SourcePath("data/hemisphere_r1_wamit/sphere");
-  b.potential.tau_max = 1.5;
-  b.potential.kernel_extent = 5.0;
-  b.simulation.duration = 12.0;
-  b.simulation.time_step = 0.01;
-  b.simulation.output_step = 0.05;
-  b.simulation.initial_displacement(2) = 0.2;
+  d.potential.tau_max = 1.5;
+  d.potential.kernel_extent = 5.0;
+  d.simulation.duration = 12.0;
+  d.simulation.time_step = 0.01;
+  d.simulation.output_step = 0.05;
+  d.simulation.initial_displacement(2) = 0.2;
 
   std::vector<FitParameter> params(6);
   params[0] = {"cd.columns", FitParameterKind::kDrag, "columns"};
-  params[0].records = {0, 2};
+  params[0].records = {0, 1, 2};
   params[1] = {"cd.braces", FitParameterKind::kDrag, "braces"};
-  params[1].records = {0, 2};
+  params[1].records = {0, 1, 2};
   params[2] = {"ca.columns", FitParameterKind::kAddedMass, "columns"};
-  params[2].records = {0, 2};
+  params[2].records = {0, 1, 2};
   params[3] = {"current_speed", FitParameterKind::kCurrentSpeed};
   params[3].records = {0};
   params[4] = {"quadratic_damping.surge", FitParameterKind::kQuadraticDamping};
-  params[4].records = {0, 2};
+  params[4].records = {0, 1, 2};
   params[5] = {"tau_max", FitParameterKind::kTauMax};
-  params[5].records = {1};
+  params[5].records = {3};
   params[5].lower = 0.3;
   params[5].upper = 5.0;
   const double off[6] = {1.5, 0.5, 1.5, 0.5, 1.5, 1.5};
@@ -345,19 +352,22 @@ TEST(Fit, RecoversEveryKindWithinThreeStandardErrors) {
     if (i < 5) params[i].lower = 0.0;
   }
 
-  CaseConfig cdecay = SmallMooredBody();
-  cdecay.current.speed = 0.0;
   const Model model_a = BuildModel(a);
-  const Model model_b = BuildModel(b);
-  const Model model_c = BuildModel(cdecay);
-  std::vector<FitRecord> records(3);
-  records[0] = {"regular", &model_a, {}};
-  records[1] = {"heave decay", &model_b, {}};
-  records[2] = {"regular, no current", &model_c, {}};
+  const Model model_b = BuildModel(no_current);
+  const Model model_c = BuildModel(decay);
+  const Model model_d = BuildModel(d);
+  std::vector<FitRecord> records(4);
+  records[0] = {"regular, current", &model_a, {}};
+  records[1] = {"regular, no current", &model_b, {}};
+  records[2] = {"surge decay", &model_c, {}};
+  records[3] = {"heave decay", &model_d, {}};
   const std::vector<double> values(truth, truth + 6);
   const std::vector<std::vector<QuantitySpec>> quantities = {
-      {{"surge"}, {"heave"}, {"pitch"}}, {{"heave"}}, {{"surge"}, {"pitch"}}};
-  for (int r = 0; r < 3; ++r) {
+      {{"surge"}, {"heave"}, {"pitch"}},
+      {{"surge"}, {"heave"}, {"pitch"}},
+      {{"surge"}},
+      {{"heave"}}};
+  for (int r = 0; r < 4; ++r) {
     const Model& m = *records[r].model;
     Parameters<double> p = Parameters<double>::FromModel(m);
     ApplyFitParameters(m, params, values, r, &p);
@@ -386,18 +396,16 @@ TEST(Fit, RecoversEveryKindWithinThreeStandardErrors) {
   }
   const FitResult r = Fit(records, params, FitOptions());
   for (int i = 0; i < 6; ++i) {
-    std::printf("%-24s true %-8g start %-8g fitted %.5g +- %.3g\n",
+    std::printf("%-24s true %-8g start %-8g fitted %.5g +- %.3g (%+.2f %%)\n",
                 r.names[i].c_str(), truth[i], params[i].start, r.value[i],
-                r.std_error[i]);
+                r.std_error[i], 100.0 * (r.value[i] / truth[i] - 1.0));
   }
   for (int i = 0; i < 6; ++i) {
+    EXPECT_LT(std::abs(r.value[i] - truth[i]), 0.05 * truth[i]) << r.names[i];
     EXPECT_LT(std::abs(r.value[i] - truth[i]), 3.0 * r.std_error[i])
         << r.names[i];
-    // and the standard errors say something (below 25 % of the value)
-    EXPECT_LT(r.std_error[i], 0.25 * truth[i]) << r.names[i];
   }
 }
-
 
 TEST(Fit, HuberLossResistsSpikes) {
   // The heave decay record with 8 spikes of +1 m (a probe glitch): with
