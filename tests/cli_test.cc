@@ -2,6 +2,7 @@
 // run, exit codes and messages of bad input and of a diverged run, and that a
 // failed run leaves nothing that looks complete.
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -181,6 +182,74 @@ TEST_F(CliTest, DivergenceKeepsOnlyAPartialSeries) {
   EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "timeseries.csv.partial"));
+}
+
+// Runs `hydrofit fit FIT --out OUT` with stderr on a pipe, sends SIGINT
+// `interrupts` times (50 ms apart) once the solver's first iteration line
+// has appeared, and returns the wait status.
+int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts) {
+  int err[2];
+  if (pipe(err) != 0) return -1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(err[1], 2);
+    close(err[0]);
+    close(err[1]);
+    if (!freopen("/dev/null", "w", stdout)) _exit(127);
+    execl(HYDROFIT_CLI, HYDROFIT_CLI, "fit", fit.c_str(), "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(err[1]);
+  std::string seen;
+  char buf[512];
+  ssize_t n;
+  bool sent = false;
+  while ((n = read(err[0], buf, sizeof(buf))) > 0) {
+    seen.append(buf, n);
+    if (!sent && seen.find("iteration   0") != std::string::npos) {
+      for (int i = 0; i < interrupts; ++i) {
+        kill(pid, SIGINT);
+        usleep(50000);
+      }
+      sent = true;
+    }
+  }
+  close(err[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return sent ? status : -1;
+}
+
+TEST_F(CliTest, CtrlCKeepsTheBestEstimateAndASecondOneAborts) {
+  // The shipped one-parameter fit, shortened to 50 s: the solver's first
+  // iteration takes a few seconds, so the interrupt lands inside it.
+  const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
+  Write("short.yaml", "base: " + example + "/truth.yaml\n"
+        "simulation:\n  duration: 50.0\n");
+  const fs::path fit = Write("fit.yaml",
+      "records:\n"
+      "  - name: regular\n"
+      "    case: short.yaml\n"
+      "    file: " + example + "/record.csv\n"
+      "    window: [30.0, 50.0]\n"
+      "    channels:\n"
+      "      - column: surge\n"
+      "parameters:\n"
+      "  - kind: drag\n"
+      "    group: columns\n"
+      "    start: 0.5\n");
+  const int once = FitInterrupted(fit, dir_ / "once", 1);
+  ASSERT_TRUE(WIFEXITED(once)) << once;
+  EXPECT_EQ(WEXITSTATUS(once), 0);
+  const std::string json = ReadFile(dir_ / "once" / "fit.json");
+  EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
+  EXPECT_TRUE(fs::exists(dir_ / "once" / "fitted_case.yaml"));
+
+  const int twice = FitInterrupted(fit, dir_ / "twice", 2);
+  ASSERT_TRUE(WIFSIGNALED(twice)) << twice;
+  EXPECT_EQ(WTERMSIG(twice), SIGINT);
+  EXPECT_FALSE(fs::exists(dir_ / "twice" / "fit.json"));
 }
 
 TEST_F(CliTest, HelpTexts) {

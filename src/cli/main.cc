@@ -241,7 +241,8 @@ const char kFitHelp[] =
     "  --quiet       no progress lines on stderr\n"
     "\n"
     "Ctrl-C stops after the current iteration and still writes the best\n"
-    "estimate so far (fit.json says interrupted: true).\n"
+    "estimate so far (fit.json says interrupted: true); a second Ctrl-C\n"
+    "aborts at once and writes nothing.\n"
     "\n"
     "outputs (docs/outputs.md):\n"
     "  DIR/fit.json                  start, value, standard error, 95 % interval\n"
@@ -267,7 +268,15 @@ const char kRecordHelp[] =
     "reference records and to check what a planned test can identify.\n";
 
 std::atomic<bool> g_stop{false};
-extern "C" void OnInterrupt(int) { g_stop = true; }
+// The first Ctrl-C asks the solver to stop after its iteration; a second one
+// kills the process at once by the default action (outputs are written
+// under temporary names and renamed, so none is left looking complete).
+extern "C" void OnInterrupt(int) {
+  if (g_stop.exchange(true)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
 
 int Fit(const std::vector<std::string>& args) {
   std::string fit_path, out_dir;
