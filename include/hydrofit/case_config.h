@@ -43,6 +43,12 @@ struct PlatformConfig {
   /// or inertia (3x3 about the CG) is required.
   std::optional<Eigen::Vector3d> radii_of_gyration;  ///< [m]
   std::optional<Eigen::Matrix3d> inertia;            ///< [kg m^2]
+  /// restrained: [surge, sway, heave, roll, pitch, yaw] (any subset), all or
+  /// none (default): degrees of freedom held at their initial value, as by a
+  /// rig (a 2-D flume model free in sway, heave and roll only; all: a fixed
+  /// model). Translations are held in g, rotations as Euler angles. The force
+  /// the restraint exerts is the load kind "restraint". Order surge..yaw.
+  std::array<bool, 6> restrained = {false, false, false, false, false, false};
 };
 
 enum class SectionType { kCircular, kRectangular };

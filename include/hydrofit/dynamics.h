@@ -41,6 +41,9 @@ enum LoadKind {
   kRadiation,         ///< "radiation": -A_inf a - memory (potential method)
   kDiffraction,       ///< "diffraction": scattering force (potential method)
   kGravity,           ///< "gravity": weight
+  /// "restraint": what platform.restrained's rig exerts on the body to hold
+  /// its restrained degrees of freedom (zero without restraints).
+  kRestraint,
   kNumLoadKinds
 };
 const char* LoadKindName(int kind);
@@ -127,6 +130,11 @@ class Dynamics {
   Vector6<T> RadiationVelocity(const State<T>& y) const;
 
  private:
+  Vector6<T> RestrainedAccelerations(const Matrix6<T>& lhs,
+                                     const Vector6<T>& rhs,
+                                     const Vector3<T>& angles,
+                                     const Vector3<T>& omega_b,
+                                     Vector6<T>* restraint) const;
   Vector6<T> MemoryForce(const Vector6<T>& v_now) const;
   const RadiationHistory<T>* history_ = nullptr;
   double stage_offset_ = 0.0;

@@ -94,10 +94,11 @@ struct PotentialModel {
 };
 
 struct NaturalPeriods {
-  /// Per DOF, 2 pi sqrt(M_ii / K_ii) [s]; 0 where K_ii <= 0 (no restoring).
+  /// Per DOF, 2 pi sqrt(M_ii / K_ii) [s]; 0 where K_ii <= 0 (no restoring)
+  /// and for restrained DOFs.
   Eigen::Matrix<double, 6, 1> uncoupled = Eigen::Matrix<double, 6, 1>::Zero();
   /// Coupled: 2 pi / sqrt(lambda) for the real positive eigenvalues of
-  /// M^-1 K, ascending period order reversed (longest first) [s].
+  /// M^-1 K over the free (unrestrained) DOFs, longest first [s].
   std::vector<double> coupled;
   Matrix6d mass = Matrix6d::Zero();       ///< [kg, kg m, kg m^2]
   Matrix6d stiffness = Matrix6d::Zero();  ///< [N/m, N/rad, N m/rad]
@@ -116,6 +117,15 @@ struct Model {
   double mass = 0.0;                                       ///< [kg]
   Eigen::Matrix3d inertia_b = Eigen::Matrix3d::Zero();     ///< about the CG, b [kg m^2]
   Eigen::Vector3d cog_g = Eigen::Vector3d::Zero();         ///< CG at rest, g [m]
+  /// Degrees of freedom held at their initial value (surge..yaw; rotations as
+  /// Euler angles), from platform.restrained; none by default.
+  std::array<bool, 6> restrained = {false, false, false, false, false, false};
+  bool AnyRestrained() const {
+    for (bool r : restrained) {
+      if (r) return true;
+    }
+    return false;
+  }
 
   std::vector<std::string> groups;  ///< member groups, in order of appearance
   std::vector<MemberModel> members;

@@ -35,6 +35,7 @@ std::vector<int> OutputKinds(const Model& model) {
     kinds.push_back(kRadiation);
     kinds.push_back(kDiffraction);
   }
+  if (model.AnyRestrained()) kinds.push_back(kRestraint);
   return kinds;
 }
 

@@ -499,6 +499,74 @@ Vector6<T> Dynamics<T>::ExternalLoads(double t, const State<T>& y) {
   return total;
 }
 
+// The accelerations under platform.restrained, by Lagrange multipliers:
+//   lhs acc = rhs + C^T lambda,   C acc = c,
+// one row of C per restrained degree of freedom: e_i for a translation (its
+// velocity, zero from the start, stays zero), and for an Euler angle j the
+// row E_j of d(angles)/dt = E(angles) omega_b, with c_j = -(dE_j/dt) omega_b,
+// so that its rate stays zero. C^T lambda is the restraint's generalised
+// force (force in g, moment in b), returned in *restraint.
+template <typename T>
+Vector6<T> Dynamics<T>::RestrainedAccelerations(const Matrix6<T>& lhs,
+                                                const Vector6<T>& rhs,
+                                                const Vector3<T>& angles,
+                                                const Vector3<T>& omega_b,
+                                                Vector6<T>* restraint) const {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(angles(0)), sr = sin(angles(0));
+  const T cp = cos(angles(1)), sp = sin(angles(1));
+  const T tp = sp / cp;
+  const Vector3<T> rates = EulerRates<T>(angles, omega_b);
+  const T a = omega_b(1) * sr + omega_b(2) * cr;  // yaw rate times cos(pitch)
+  int n_c = 0;
+  for (bool r : model_.restrained) n_c += r ? 1 : 0;
+  using Kkt = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
+  using KktVector = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, 12, 1>;
+  Kkt k = Kkt::Zero(6 + n_c, 6 + n_c);
+  KktVector b = KktVector::Zero(6 + n_c);
+  k.template topLeftCorner<6, 6>() = lhs;
+  b.template head<6>() = rhs;
+  int row = 6;
+  for (int i = 0; i < 6; ++i) {
+    if (!model_.restrained[i]) continue;
+    Vector6<T> c = Vector6<T>::Zero();
+    T c_rhs = T(0.0);
+    if (i < 3) {
+      c(i) = T(1.0);
+    } else if (i == 3) {  // roll rate = p + (q sr + r cr) tan(pitch)
+      c(3) = T(1.0);
+      c(4) = sr * tp;
+      c(5) = cr * tp;
+      c_rhs = -(tp * rates(0) * rates(1) + rates(1) * a / (cp * cp));
+    } else if (i == 4) {  // pitch rate = q cr - r sr
+      c(4) = cr;
+      c(5) = -sr;
+      c_rhs = rates(0) * a;
+    } else {  // yaw rate = (q sr + r cr) / cos(pitch)
+      c(4) = sr / cp;
+      c(5) = cr / cp;
+      c_rhs = -(rates(0) * rates(1) + tp * rates(1) * a) / cp;
+    }
+    for (int j = 0; j < 6; ++j) {
+      k(row, j) = c(j);
+      k(j, row) = -c(j);
+    }
+    b(row) = c_rhs;
+    ++row;
+  }
+  const KktVector x = k.partialPivLu().solve(b);
+  Vector6<T> acc = x.template head<6>();
+  restraint->setZero();
+  row = 6;
+  for (int i = 0; i < 6; ++i) {
+    if (!model_.restrained[i]) continue;
+    for (int j = 0; j < 6; ++j) (*restraint)(j) -= k(j, row) * x(row);
+    ++row;
+  }
+  return acc;
+}
+
 template <typename T>
 void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
                            Details<T>* details) {
@@ -532,12 +600,29 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
   rhs.template head<3>() = total.template head<3>();
   rhs.template tail<3>() =
       rot_t * total.template tail<3>() - omega_b.cross(i_omega);
-  const Vector6<T> acc = lhs.partialPivLu().solve(rhs);
+  Vector6<T> acc;
+  Vector6<T> restraint_b = Vector6<T>::Zero();  // force in g, moment in b
+  if (!model_.AnyRestrained()) {
+    acc = lhs.partialPivLu().solve(rhs);
+  } else {
+    acc = RestrainedAccelerations(lhs, rhs, angles, omega_b, &restraint_b);
+  }
 
   ydot->template segment<3>(kPos) = v;
   ydot->template segment<3>(kVel) = acc.template head<3>();
   ydot->template segment<3>(kAngle) = EulerRates<T>(angles, omega_b);
   ydot->template segment<3>(kOmega) = acc.template tail<3>();
+  // held exactly (the constrained solve leaves round-off)
+  for (int i = 0; i < 3; ++i) {
+    if (model_.restrained[i]) {
+      (*ydot)(kPos + i) = T(0.0);
+      (*ydot)(kVel + i) = T(0.0);
+    }
+    if (model_.restrained[3 + i]) (*ydot)(kAngle + i) = T(0.0);
+  }
+  if (model_.restrained[3] && model_.restrained[4] && model_.restrained[5]) {
+    ydot->template segment<3>(kOmega).setZero();  // omega stays zero
+  }
 
   if (details != nullptr) {
     Vector6<T> acc_g;
@@ -545,6 +630,9 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
     acc_g.template tail<3>() = rot * acc.template tail<3>();
     d.loads[kInertia] -= (a_g - radiation_added_mass_g_) * acc_g;
     d.loads[kRadiation] -= radiation_added_mass_g_ * acc_g;
+    d.loads[kRestraint].template head<3>() = restraint_b.template head<3>();
+    d.loads[kRestraint].template tail<3>() =
+        rot * restraint_b.template tail<3>();
     d.added_mass = added;
     d.acceleration = acc;
   }

@@ -110,7 +110,7 @@ Model CalmWaterCopy(const Model& model) {
 const char* LoadKindName(int kind) {
   static const char* kNames[kNumLoadKinds] = {
       "fk", "inertia", "drag", "tendon", "damping", "stiffness", "constant",
-      "radiation", "diffraction", "gravity"};
+      "radiation", "diffraction", "gravity", "restraint"};
   return kNames[kind];
 }
 
@@ -145,6 +145,7 @@ Model BuildModel(const CaseConfig& c) {
   // body
   m.mass = c.platform.mass;
   m.cog_g = c.platform.cog;
+  m.restrained = c.platform.restrained;
   if (c.platform.inertia) {
     m.inertia_b = *c.platform.inertia;
   } else if (c.platform.radii_of_gyration) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -41,19 +42,35 @@ NaturalPeriods ComputeNaturalPeriods(const Model& model) {
         -(dyn.ExternalLoads(0.0, plus) - dyn.ExternalLoads(0.0, minus)) /
         (2.0 * step);
   }
+  // restrained degrees of freedom have no period; the coupled periods are
+  // those of the free ones
+  std::vector<int> free;
   for (int i = 0; i < 6; ++i) {
+    if (!model.restrained[i]) free.push_back(i);
+  }
+  for (int i : free) {
     const double k = out.stiffness(i, i);
     out.uncoupled(i) =
         k > 0.0 ? 2.0 * 3.14159265358979323846 * std::sqrt(out.mass(i, i) / k)
                 : 0.0;
   }
-  Eigen::EigenSolver<Matrix6d> es(out.mass.inverse() * out.stiffness);
-  for (int i = 0; i < 6; ++i) {
-    const std::complex<double> lambda = es.eigenvalues()(i);
-    if (lambda.real() > 0.0 &&
-        std::abs(lambda.imag()) < 1e-6 * std::abs(lambda.real())) {
-      out.coupled.push_back(2.0 * 3.14159265358979323846 /
-                            std::sqrt(lambda.real()));
+  const int n = static_cast<int>(free.size());
+  if (n > 0) {
+    Eigen::MatrixXd m_ff(n, n), k_ff(n, n);
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        m_ff(a, b) = out.mass(free[a], free[b]);
+        k_ff(a, b) = out.stiffness(free[a], free[b]);
+      }
+    }
+    Eigen::EigenSolver<Eigen::MatrixXd> es(m_ff.inverse() * k_ff);
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> lambda = es.eigenvalues()(i);
+      if (lambda.real() > 0.0 &&
+          std::abs(lambda.imag()) < 1e-6 * std::abs(lambda.real())) {
+        out.coupled.push_back(2.0 * 3.14159265358979323846 /
+                              std::sqrt(lambda.real()));
+      }
     }
   }
   std::sort(out.coupled.rbegin(), out.coupled.rend());

@@ -878,9 +878,50 @@ EnvironmentConfig ReadEnvironment(const Node& n) {
   return env;
 }
 
+// platform.restrained: all, none, or a list of DOF names (each once).
+std::array<bool, 6> ReadRestrained(const Node& n, const std::string& path) {
+  static const std::vector<std::string> kDofs = {"surge", "sway",  "heave",
+                                                 "roll",  "pitch", "yaw"};
+  const std::string expected =
+      "all, none, or a list of degrees of freedom out of " + Join(kDofs);
+  std::array<bool, 6> r = {false, false, false, false, false, false};
+  if (n.kind == Kind::kScalar && (n.text == "all" || n.text == "none")) {
+    if (n.text == "all") r.fill(true);
+    return r;
+  }
+  if (n.kind != Kind::kList) {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected +
+                      (n.kind == Kind::kScalar
+                           ? DidYouMean(n.text, {"all", "none"})
+                           : std::string()));
+  }
+  for (size_t i = 0; i < n.items.size(); ++i) {
+    const Node& item = *n.items[i];
+    const std::string item_path = Index(path, static_cast<int>(i));
+    const auto it = item.kind == Kind::kScalar
+                        ? std::find(kDofs.begin(), kDofs.end(), item.text)
+                        : kDofs.end();
+    if (it == kDofs.end()) {
+      Fail(item, item_path,
+           "unknown degree of freedom; got " + Describe(item) +
+               ", expected one of " + Join(kDofs) +
+               (item.kind == Kind::kScalar ? DidYouMean(item.text, kDofs)
+                                           : std::string()));
+    }
+    const size_t k = static_cast<size_t>(it - kDofs.begin());
+    if (r[k]) {
+      Fail(item, item_path,
+           "listed twice; got " + Describe(item) + ", expected each degree "
+           "of freedom once");
+    }
+    r[k] = true;
+  }
+  return r;
+}
+
 PlatformConfig ReadPlatform(const Node& n) {
-  MapReader m(n, "platform",
-              {"name", "mass", "cog", "radii_of_gyration", "inertia"});
+  MapReader m(n, "platform", {"name", "mass", "cog", "radii_of_gyration",
+                              "inertia", "restrained"});
   PlatformConfig p;
   m.String("name", "a platform name", true, &p.name);
   p.mass = m.NeedNumber("mass", {"a mass", "kg", Bound::kPositive});
@@ -942,6 +983,9 @@ PlatformConfig ReadPlatform(const Node& n) {
                "eigenvalues > 0 [kg m^2]");
     }
     p.inertia = inertia_matrix;
+  }
+  if (const Node* r = m.Find("restrained")) {
+    p.restrained = ReadRestrained(*r, m.Sub("restrained"));
   }
   return p;
 }
@@ -1672,6 +1716,31 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
     m.Need("potential", "a map with at least the database path");
   }
   c.simulation = ReadSimulation(m.Need("simulation"));
+  {
+    static const char* kVelocityKeys[6] = {"surge", "sway", "heave",
+                                           "roll_deg", "pitch_deg", "yaw_deg"};
+    static const char* kDofs[6] = {"surge", "sway", "heave",
+                                   "roll", "pitch", "yaw"};
+    for (int i = 0; i < 6; ++i) {
+      if (!c.platform.restrained[i] ||
+          c.simulation.initial_velocity(i) == 0.0) {
+        continue;
+      }
+      const Node& sim = m.Need("simulation");
+      const Entry* v = sim.Find("initial_velocity");
+      const Entry* e = v != nullptr && v->value->kind == Kind::kMap
+                           ? v->value->Find(kVelocityKeys[i])
+                           : nullptr;
+      const Node* entry = e != nullptr ? e->value.get() : nullptr;
+      Fail(entry != nullptr ? *entry : sim,
+           std::string("simulation.initial_velocity.") + kVelocityKeys[i],
+           std::string("platform.restrained holds ") + kDofs[i] +
+               " fixed; got " +
+               (entry != nullptr ? Describe(*entry) : std::string("a value")) +
+               ", expected 0 (or no entry) for a restrained degree of "
+               "freedom");
+    }
+  }
   if (c.simulation.max_translation <= 0.0) {
     c.simulation.max_translation = c.environment.water_depth;
   }

@@ -6,6 +6,7 @@
 // reader's input format, so ParseCase(WriteCaseYaml(c)) reproduces c (all but
 // the `line` fields, which point into the file a case was read from).
 
+#include <algorithm>
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -242,6 +243,22 @@ std::string WriteCaseYaml(const CaseConfig& c) {
   } else if (p.inertia) {
     out << YAML::Key << "inertia" << YAML::Value;
     MatrixRows(out, *p.inertia, /*flow=*/false);
+  }
+  {
+    static const char* kDofs[6] = {"surge", "sway", "heave",
+                                   "roll",  "pitch", "yaw"};
+    const int n = static_cast<int>(
+        std::count(p.restrained.begin(), p.restrained.end(), true));
+    out << YAML::Key << "restrained" << YAML::Value;
+    if (n == 0 || n == 6) {
+      out << (n == 0 ? "none" : "all");
+    } else {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (int i = 0; i < 6; ++i) {
+        if (p.restrained[i]) out << kDofs[i];
+      }
+      out << YAML::EndSeq;
+    }
   }
   out << YAML::EndMap;
 
