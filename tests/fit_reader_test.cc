@@ -719,8 +719,15 @@ TEST(FitReaderErrors, UnknownQuantity) {
                         {"records[0].channels[0].quantity: unknown quantity; "
                          "got 'heav', expected a model quantity: surge, sway, "
                          "heave, roll, pitch, yaw, surge_vel, sway_vel, "
-                         "heave_vel, or tendon_<name>_tension; did you mean "
-                         "'heave'?"}));
+                         "heave_vel, tendon_<name>_tension, or a load "
+                         "KIND_fx ... KIND_mz; did you mean 'heave'?"}));
+  // a load column: the kind and the component must both exist
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: x\n        quantity: drag_fw\n").Text(),
+      "quantity:", {"unknown quantity; got 'drag_fw'"}));
+  EXPECT_NO_THROW(ReadFitConfig(WriteFit(
+      WithRecord("", "      - column: x\n        quantity: restraint_fx\n")
+          .Text())));
 }
 
 TEST(FitReaderErrors, TendonTensionWithoutName) {

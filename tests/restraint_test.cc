@@ -6,6 +6,7 @@
 // derivatives through the constrained solve, and the case keys' errors.
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -246,6 +247,67 @@ TEST(Restraint, JetDerivativesThroughTheConstrainedSolve) {
   EXPECT_GT(scale, 0.0);
   EXPECT_LT((jet - numeric).cwiseAbs().maxCoeff(), 1e-6 * scale)
       << (jet - numeric).cwiseAbs().maxCoeff() / scale;
+}
+
+TEST(Restraint, AFixedModelTestFitsCaAndCdFromTheRestraintLoad) {
+  // The classic fixed-model test: a vertical cylinder held by a force gauge
+  // in a regular wave (KC ~ 2.5 at the surface: inertia and drag both
+  // matter), the gauge's surge force and pitch moment recorded with 5 %
+  // noise; C_a and C_d fitted from starts 50 % off come back within 1 % and
+  // 3 standard errors (the records determine both well: the inertia force
+  // leads the drag force by 90 deg).
+  CaseConfig c = SpringCylinder();
+  c.restoring.stiffness.setZero();
+  c.members[0].diameter = 4.0;
+  c.platform.mass = kRho * 0.25 * kPi * 16.0 * 5.0;
+  c.platform.restrained.fill(true);
+  c.waves.type = WaveType::kRegular;
+  c.waves.height = 4.0;
+  c.waves.period = 8.0;
+  c.simulation.duration = 40.0;
+  c.simulation.ramp_time = 8.0;
+  c.simulation.output_step = 0.1;
+  const double truth[2] = {0.9, 1.2};  // C_a, C_d
+  c.members[0].ca = {truth[0], truth[0]};
+  c.members[0].cd = {truth[1], truth[1]};
+  const Model model = BuildModel(c);
+  std::vector<RecordChannel> chans;
+  for (int component : {0, 4}) {
+    RecordChannel ch;
+    ch.quantity.name = "load";
+    ch.quantity.load_kind = kRestraint;
+    ch.quantity.component = component;
+    for (int i = 0; i <= model.n_steps; i += model.output_every) {
+      ch.time.push_back(i * model.time_step);
+    }
+    chans.push_back(ch);
+  }
+  std::vector<std::vector<double>> sim;
+  SimulateChannels(model, Parameters<double>::FromModel(model), chans, &sim);
+  std::mt19937 gen(5);
+  for (size_t k = 0; k < chans.size(); ++k) {
+    double mean = 0.0, var = 0.0;
+    for (double v : sim[k]) mean += v / sim[k].size();
+    for (double v : sim[k]) var += (v - mean) * (v - mean) / sim[k].size();
+    std::normal_distribution<double> noise(0.0, 0.05 * std::sqrt(var));
+    chans[k].value = sim[k];
+    for (double& v : chans[k].value) v += noise(gen);
+    chans[k].weight = 1.0 / std::sqrt(var);
+  }
+  std::vector<FitParameter> params(2);
+  params[0] = {"ca", FitParameterKind::kAddedMass, "cylinder"};
+  params[1] = {"cd", FitParameterKind::kDrag, "cylinder"};
+  params[0].start = 0.5 * truth[0];
+  params[1].start = 1.5 * truth[1];
+  params[0].lower = params[1].lower = 0.0;
+  const FitResult r = Fit({{"gauge", &model, chans}}, params, FitOptions());
+  for (int i = 0; i < 2; ++i) {
+    std::printf("%s true %g fitted %.5g +- %.3g\n", r.names[i].c_str(),
+                truth[i], r.value[i], r.std_error[i]);
+    EXPECT_LT(std::abs(r.value[i] / truth[i] - 1.0), 0.01) << r.names[i];
+    EXPECT_LT(std::abs(r.value[i] - truth[i]), 3.0 * r.std_error[i])
+        << r.names[i];
+  }
 }
 
 std::string ErrorOf(const std::string& yaml) {

@@ -60,9 +60,12 @@ struct FitParameter {
 /// A response channel of the simulation.
 struct QuantitySpec {
   /// surge, sway, heave [m]; roll, pitch, yaw [rad]; surge_vel ... heave_vel
-  /// [m/s]; tendon_tension [N] (with `tendon`).
+  /// [m/s]; tendon_tension [N] (with `tendon`); load [N, N m] (with
+  /// `load_kind` and `component`: the output column KIND_fx ... KIND_mz).
   std::string name;
   int tendon = -1;
+  int load_kind = -1;  ///< a LoadKind (dynamics.h), for name "load"
+  int component = -1;  ///< 0..5: fx, fy, fz (g) [N], mx, my, mz (g, CG) [N m]
 };
 
 /// One measured channel, SI, with its weight.

@@ -39,6 +39,20 @@ struct QuantityInfo {
   double display = 1.0;
 };
 
+// The load kinds a record may compare, as the time series writes them:
+// radiation and diffraction with the potential method, the restraint with
+// platform.restrained.
+std::vector<int> FittableLoadKinds(const Model& model) {
+  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
+                            kDamping,      kStiffness, kConstant};
+  if (model.potential.enabled) {
+    kinds.push_back(kRadiation);
+    kinds.push_back(kDiffraction);
+  }
+  if (model.AnyRestrained()) kinds.push_back(kRestraint);
+  return kinds;
+}
+
 bool ParseQuantity(const std::string& name, const Model& model,
                    QuantityInfo* q) {
   auto set = [&](const std::string& spec, int tendon, const char* unit,
@@ -56,6 +70,17 @@ bool ParseQuantity(const std::string& name, const Model& model,
     if (i < 3 && name == std::string(kDof[i]) + "_vel") {
       set(name, -1, "m/s", 1.0);
       return true;
+    }
+  }
+  for (int kind : FittableLoadKinds(model)) {
+    static const char* kComponent[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+    for (int c = 0; c < 6; ++c) {
+      if (name == std::string(LoadKindName(kind)) + "_" + kComponent[c]) {
+        set("load", -1, c < 3 ? "N" : "N m", 1.0);
+        q->spec.load_kind = kind;
+        q->spec.component = c;
+        return true;
+      }
     }
   }
   const std::string prefix = "tendon_", suffix = "_tension";
@@ -79,6 +104,9 @@ std::string KnownQuantities(const Model& model) {
       "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel";
   for (const TendonModel& t : model.tendons) {
     s += ", tendon_" + t.name + "_tension";
+  }
+  for (int kind : FittableLoadKinds(model)) {
+    s += std::string(", ") + LoadKindName(kind) + "_fx ... _mz";
   }
   return s;
 }

@@ -47,6 +47,13 @@ T QuantityValue(const Model& model, const StepRecord<T>& r,
     CHECK_LT(q.tendon, static_cast<int>(r.details.tendon_tension.size()));
     return r.details.tendon_tension[q.tendon];
   }
+  if (q.name == "load") {
+    CHECK_GE(q.load_kind, 0);
+    CHECK_LT(q.load_kind, static_cast<int>(kNumLoadKinds));
+    CHECK_GE(q.component, 0);
+    CHECK_LT(q.component, 6);
+    return r.details.loads[q.load_kind](q.component);
+  }
   LOG(FATAL) << "unknown quantity " << q.name;
   return T(0.0);
 }

@@ -632,8 +632,27 @@ bool IsTendonTension(const std::string& q) {
          q.compare(q.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// KIND_fx ... KIND_mz for a load kind of the time series (whether the
+// record's case has that kind is checked when the fit is set up).
+bool IsLoad(const std::string& q) {
+  static const std::vector<std::string> kinds = {
+      "fk",        "inertia",  "drag",      "tendon",      "damping",
+      "stiffness", "constant", "radiation", "diffraction", "restraint"};
+  static const std::vector<std::string> components = {"fx", "fy", "fz",
+                                                      "mx", "my", "mz"};
+  const size_t underscore = q.rfind('_');
+  return underscore != std::string::npos &&
+         Contains(kinds, q.substr(0, underscore)) &&
+         Contains(components, q.substr(underscore + 1));
+}
+
+bool IsQuantity(const std::string& q) {
+  return Contains(ModelQuantities(), q) || IsTendonTension(q) || IsLoad(q);
+}
+
 std::string QuantityList() {
-  return Join(ModelQuantities()) + ", or tendon_<name>_tension";
+  return Join(ModelQuantities()) +
+         ", tendon_<name>_tension, or a load KIND_fx ... KIND_mz";
 }
 
 // A path relative to the fit file's directory (or absolute), checked to name
@@ -676,16 +695,14 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
   const std::string expected_quantity = "a model quantity: " + QuantityList();
   if (const Value* q = m.Find("quantity")) {
     c.quantity = ReadString(*q, m.Sub("quantity"), expected_quantity);
-    if (!Contains(ModelQuantities(), c.quantity) &&
-        !IsTendonTension(c.quantity)) {
+    if (!IsQuantity(c.quantity)) {
       Fail(*q, m.Sub("quantity"),
            "unknown quantity; got " + Describe(*q) + ", expected " +
                expected_quantity + DidYouMean(c.quantity, ModelQuantities()));
     }
   } else {
     c.quantity = c.column;
-    if (!Contains(ModelQuantities(), c.quantity) &&
-        !IsTendonTension(c.quantity)) {
+    if (!IsQuantity(c.quantity)) {
       Fail(column, m.Sub("column"),
            "not the name of a model quantity, and no quantity key names one; "
            "got " +
