@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs hydrofit's dependencies from Debian's packages (idempotent; needs
-# root or sudo) and builds it (Release, -j2) into build/.
+# root or sudo) and builds it (Release, -j2) into build/. gnuplot-nox draws
+# the plots of `hydrofit report`; hydrofit runs without it (no plots).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
-          liblzma-dev)
+          liblzma-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
