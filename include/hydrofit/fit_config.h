@@ -16,22 +16,64 @@ namespace hydrofit {
 
 /// A record file: a time column and named channels, values converted to SI.
 struct RecordTable {
-  std::string source;                ///< the file read
-  std::vector<std::string> names;    ///< column names without units, in order
-  std::vector<std::string> units;    ///< the units as written ("" if none)
+  std::string source;                ///< the file read (as given)
+  /// "delimited" (comma, tab or blank separated with a `name [unit]` header)
+  /// or "openfast" (an OpenFAST text output: names line, units line).
+  std::string format = "delimited";
+  bool compressed = false;           ///< the file was xz-compressed
+  /// Column names without units, in order. An OpenFAST `Time` column is
+  /// named `time`; an index column (see ReadRecord) is not among them.
+  std::vector<std::string> names;
+  /// The units as written, without brackets or parentheses ("" if none;
+  /// OpenFAST's `(-)` is "-", its `(kN-m)` is "kN-m").
+  std::vector<std::string> units;
   std::vector<double> si_factor;     ///< multiplier applied to reach SI
   std::vector<std::vector<double>> columns;  ///< SI values, one per column
 };
 
-/// Reads a comma-separated file whose first non-comment line is a header of
-/// `name [unit]` cells (lines starting with # are comments). A header without
-/// a comma makes the file tab- or blank-separated. Units converted to SI: m,
-/// mm, cm, km; s, ms; deg, rad; N, kN, MN; N m, kN m, MN m (also Nm, kNm,
-/// MNm); m/s, mm/s; deg/s, rad/s; m/s^2 (m/s2); kg, t; Pa, kPa;
-/// - (dimensionless); a missing unit is taken as SI. Throws InputError naming
-/// the file, line and column for: unreadable file, empty header, duplicate
-/// column names, unknown unit, a row with a different number of fields, a
-/// non-numeric or non-finite field, no data rows.
+/// A unit a record column may have: its factor to SI and the exponents of
+/// mass, length and time in its SI unit (angles are dimensionless, so deg
+/// and rad are 0, 0, 0 and deg/s is 0, 0, -1). The missing unit "" has
+/// dimension_known false: it is read as SI but its dimension is unknown.
+struct RecordUnit {
+  const char* name;         ///< the spelling, exact ("kN m", "kN-m")
+  double si_factor;         ///< value [SI] = value [unit] * si_factor
+  int mass, length, time;   ///< exponents of kg, m, s
+  bool dimension_known;     ///< false only for ""
+};
+
+/// The unit spelled exactly `name` (without brackets), or nullptr.
+const RecordUnit* FindRecordUnit(const std::string& name);
+
+/// Every known record unit, in the order of the documentation.
+const std::vector<RecordUnit>& RecordUnits();
+
+/// Reads a record file in any of the supported formats, decided by the name
+/// and the content:
+/// - `NAME.xz` (or any file starting with xz's magic bytes) is decompressed
+///   with liblzma first; the rest is decided on NAME.
+/// - `NAME.out`, or a file with a line starting `Time` followed by a line
+///   starting `(` within its first 40 lines: an OpenFAST text output. Free
+///   text lines up to the line of channel names (first `Time`, renamed
+///   `time`), then a line of units in parentheses (`(s)`, `(kN-m)`, `(-)`),
+///   then blank- or tab-separated rows of numbers.
+/// - anything else: a delimited file whose first non-comment line is a
+///   header of `name [unit]` cells (lines starting with # are comments). A
+///   header without a comma makes the file tab- or blank-separated.
+/// An index column (a first header cell that is empty in a comma file, or a
+/// first column named `index` or `Unnamed: 0` in any case) is dropped
+/// without reading its fields. Units converted to SI: m, mm, cm, km; s, ms;
+/// deg, rad; N, kN, MN; N m, kN m, MN m (also Nm, kNm, MNm, N-m, kN-m,
+/// MN-m); m/s, mm/s; deg/s, rad/s, rpm, Hz; m/s^2 (m/s2), deg/s^2, rad/s^2;
+/// kg, t; Pa, kPa; W, kW; - (dimensionless); a missing unit is taken as SI.
+/// Throws InputError naming the file, line and column for: unreadable file,
+/// corrupt xz data (naming the file and that it is not valid xz), empty
+/// header, missing or malformed OpenFAST unit line, duplicate column names,
+/// unknown unit, a row with a different number of fields, a non-numeric or
+/// non-finite field, no data rows. Lines are those of the decompressed text.
+RecordTable ReadRecord(const std::string& path);
+
+/// The same as ReadRecord (kept for existing callers; every format is read).
 RecordTable ReadRecordCsv(const std::string& path);
 
 /// records[i].channels[j]:
