@@ -1221,11 +1221,11 @@ TEST(CaseErrors, DuplicateTendonNameAndZeroLength) {
 TEST(CaseErrors, WavesTypeRequiredAndKnown) {
   EXPECT_TRUE(FailsWith(WithExtra("waves:\n  height: 3\n").Text(), "waves:",
                         {"waves: missing required key 'type' (one of none, "
-                         "regular, bichromatic, components, irregular)"}));
+                         "regular, bichromatic, components, irregular, measured)"}));
   EXPECT_TRUE(
       FailsWith(WithExtra("waves:\n  type: regualr\n").Text(), "regualr",
                 {"waves.type: unknown wave type 'regualr'; expected one "
-                 "of none, regular, bichromatic, components, irregular; "
+                 "of none, regular, bichromatic, components, irregular, measured; "
                  "did you mean 'regular'?"}));
 }
 

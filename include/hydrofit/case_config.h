@@ -112,7 +112,14 @@ struct WaveComponentConfig {
   std::optional<double> heading_rad;  ///< heading_deg [deg]; default the sea's
 };
 
-enum class WaveType { kNone, kRegular, kBichromatic, kComponents, kIrregular };
+enum class WaveType {
+  kNone,
+  kRegular,
+  kBichromatic,
+  kComponents,
+  kIrregular,
+  kMeasured,
+};
 std::string WaveTypeName(WaveType t);          ///< "none", "regular", ...
 bool ParseWaveType(const std::string& name, WaveType* t);
 
@@ -136,6 +143,21 @@ struct WavesConfig {
   double omega_min = 0.0;   ///< omega_min [rad/s]; 0: 0.5 omega_p
   double omega_max = 0.0;   ///< omega_max [rad/s]; 0: 4.0 omega_p
   std::uint64_t seed = 1;   ///< seed
+  // measured (an elevation record at a probe; omega_max as above, 0:
+  // automatic, see MeasuredElevationOptions):
+  std::string record;               ///< record: the record file (stored absolute)
+  std::string column;               ///< column: the elevation column's name
+  std::string time_column = "time"; ///< time_column
+  Eigen::Vector2d probe = Eigen::Vector2d::Zero();  ///< probe [m] (x, y) in g
+  /// window [s]: [t0, t1] of the record's time; t = 0 of the simulation is
+  /// the first sample at or after t0. Default: the whole record.
+  std::optional<std::array<double, 2>> window;
+  double taper_fraction = 0.05;     ///< taper_fraction [-], in [0, 0.5)
+  /// check_column / check_probe [m]: a second probe's column, compared with
+  /// the sea propagated to its position (reported, not used).
+  std::string check_column;
+  Eigen::Vector2d check_probe = Eigen::Vector2d::Zero();
+  int line = 0;  ///< line of the waves key (for messages)
 };
 
 enum class CurrentProfile { kUniform, kPowerLaw };

@@ -110,6 +110,17 @@ struct Model {
   std::shared_ptr<const WaveField> waves;
   bool irregular_sea = false;
   IrregularSeaInfo irregular_info;  ///< valid when irregular_sea
+  /// waves type measured: the decomposition's metadata; the record's time of
+  /// the simulation's t = 0 [s]; the RMS error at waves.check_probe relative
+  /// to that record's RMS (-1 without a check probe).
+  bool measured_sea = false;
+  MeasuredElevationInfo measured_info;
+  double measured_time_origin = 0.0;
+  double measured_check_rms_error = -1.0;
+  /// Time left out of the check at each end [s] (beyond the taper): 1.2 x the
+  /// probes' distance over the group velocity at MeasuredElevationInfo's
+  /// omega_99.
+  double measured_check_excluded = 0.0;
 
   CurrentProfile current_profile = CurrentProfile::kUniform;
   double current_exponent = 1.0 / 7.0;

@@ -112,6 +112,53 @@ std::vector<WaveComponent> DiscretiseSpectrum(const IrregularSeaOptions& options
                                               double depth, double gravity,
                                               IrregularSeaInfo* info);
 
+/// A measured elevation record as the incident sea: the record (after the
+/// window's mean is removed and a cosine (Tukey) taper applied at each end)
+/// is decomposed by FFT into components at omega_n = n 2 pi / T_w (T_w the
+/// window's length), which are propagated from the probe by linear
+/// dispersion in the case's depth along `heading`. Time t = 0 of the
+/// components is the window's first sample; the sea repeats after T_w.
+struct MeasuredElevationOptions {
+  Eigen::Vector2d probe = Eigen::Vector2d::Zero();  ///< probe (x, y) in g [m]
+  double heading = 0.0;         ///< direction the waves travel to [rad]
+  double taper_fraction = 0.05;  ///< [0, 0.5): tapered share at each end
+  /// Components above are dropped [rad/s]; 0: the lowest frequency below
+  /// which the components hold all but 2.5e-5 of the tapered record's
+  /// variance (the cut then costs at most 0.5 % RMS).
+  double omega_max = 0.0;
+};
+
+/// What DecomposeElevation did, for the run metadata.
+struct MeasuredElevationInfo {
+  int samples = 0;              ///< samples in the window
+  double time_step = 0.0;       ///< [s]
+  double window = 0.0;          ///< T_w = samples x time_step [s]: the sea repeats after it
+  double delta_omega = 0.0;     ///< 2 pi / T_w [rad/s]
+  double omega_max = 0.0;       ///< highest component kept [rad/s]
+  int n_components = 0;         ///< components kept (zero amplitudes dropped)
+  double mean_omega = 0.0;      ///< variance-weighted mean frequency [rad/s]
+  double omega_99 = 0.0;        ///< below it 99 % of the kept variance [rad/s]
+  double mean_removed = 0.0;    ///< the window's mean elevation [m]
+  double variance_record = 0.0;   ///< of the untapered record, mean removed [m^2]
+  double variance_retained = 0.0; ///< sum a_n^2 / 2 of the kept components [m^2]
+  /// RMS of (reconstruction - record) at the probe over the untapered part
+  /// of the window, relative to the record's RMS there [-].
+  double probe_rms_error = 0.0;
+};
+
+/// Decomposes a uniformly sampled elevation record (time [s], eta [m], at
+/// least 8 samples; steps equal within 1 %, else std::invalid_argument with
+/// the offending sample) into components (k from WaveNumber).
+std::vector<WaveComponent> DecomposeElevation(
+    const std::vector<double>& time, const std::vector<double>& eta,
+    const MeasuredElevationOptions& options, double depth, double gravity,
+    MeasuredElevationInfo* info);
+
+/// sum a cos(k (x cos(beta) + y sin(beta)) - omega t + eps) at (x, y) [m],
+/// time t [s]: the elevation of components, without ramp (for checks).
+double ComponentsElevation(const std::vector<WaveComponent>& components,
+                           const Eigen::Vector2d& xy, double t);
+
 /// Kinematics of the undisturbed incident wave at one point, in g.
 struct WaveKinematics {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< u [m/s]

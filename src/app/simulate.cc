@@ -278,6 +278,26 @@ SimulateResult RunSimulate(const std::string& case_path,
        << ", \"variance_target_m2\": " << JsonNumber(info.variance_target)
        << ", \"variance_discrete_m2\": " << JsonNumber(info.variance_discrete);
   }
+  if (model.measured_sea) {
+    const MeasuredElevationInfo& info = model.measured_info;
+    js << ", \"record\": \"" << JsonEscape(config.waves.record) << "\""
+       << ", \"time_origin_s\": " << JsonNumber(model.measured_time_origin)
+       << ", \"samples\": " << info.samples
+       << ", \"time_step_s\": " << JsonNumber(info.time_step)
+       << ", \"window_s\": " << JsonNumber(info.window)
+       << ", \"delta_omega_rad_s\": " << JsonNumber(info.delta_omega)
+       << ", \"omega_max_rad_s\": " << JsonNumber(info.omega_max)
+       << ", \"mean_removed_m\": " << JsonNumber(info.mean_removed)
+       << ", \"variance_record_m2\": " << JsonNumber(info.variance_record)
+       << ", \"variance_retained_m2\": " << JsonNumber(info.variance_retained)
+       << ", \"probe_rms_error\": " << JsonNumber(info.probe_rms_error);
+    if (model.measured_check_rms_error >= 0.0) {
+      js << ", \"check_probe_rms_error\": "
+         << JsonNumber(model.measured_check_rms_error)
+         << ", \"check_excluded_s\": "
+         << JsonNumber(model.measured_check_excluded);
+    }
+  }
   js << "},\n";
   js << "  \"static_imbalance_at_rest\": [";
   for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(imbalance(i));

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 #include <sstream>
 
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_config.h"
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
 
@@ -31,6 +33,104 @@ std::string Num(double x) {
   std::string where = c.source_file.empty() ? "<case>" : c.source_file;
   if (line > 0) where += ":" + std::to_string(line);
   throw InputError(where + ": " + key + ": " + message);
+}
+
+// A column of a record file, by name (waves.<key> names it in messages).
+const std::vector<double>& RecordColumn(const CaseConfig& c,
+                                        const RecordTable& t,
+                                        const std::string& name,
+                                        const std::string& key) {
+  for (size_t i = 0; i < t.names.size(); ++i) {
+    if (t.names[i] == name) return t.columns[i];
+  }
+  std::string names;
+  for (const std::string& n : t.names) names += (names.empty() ? "" : ", ") + n;
+  Fail(c, c.waves.line, "waves." + key,
+       "no column '" + name + "' in " + t.source + "; expected one of " +
+           names);
+}
+
+// waves type measured: the record's window decomposed into components
+// (waves.h, DecomposeElevation), with the checks at the probe and, when
+// given, at the second probe.
+std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
+  const WavesConfig& w = c.waves;
+  const RecordTable table = ReadRecord(w.record);
+  const std::vector<double>& time = RecordColumn(c, table, w.time_column, "time_column");
+  const std::vector<double>& eta = RecordColumn(c, table, w.column, "column");
+  const std::vector<double>* check =
+      w.check_column.empty()
+          ? nullptr
+          : &RecordColumn(c, table, w.check_column, "check_column");
+  size_t first = 0, last = time.size();
+  if (w.window) {
+    while (first < time.size() && time[first] < (*w.window)[0]) ++first;
+    last = first;
+    while (last < time.size() && time[last] <= (*w.window)[1]) ++last;
+  }
+  if (last - first < 8) {
+    Fail(c, c.waves.line, "waves.window",
+         std::to_string(last - first) + " samples of " + w.record +
+             " in the window; expected at least 8");
+  }
+  std::vector<double> t(time.begin() + first, time.begin() + last);
+  std::vector<double> e(eta.begin() + first, eta.begin() + last);
+  MeasuredElevationOptions o;
+  o.probe = w.probe;
+  o.heading = w.heading_rad;
+  o.taper_fraction = w.taper_fraction;
+  o.omega_max = w.omega_max;
+  MeasuredElevationInfo& info = model->measured_info;
+  std::vector<WaveComponent> out;
+  try {
+    out = DecomposeElevation(t, e, o, c.environment.water_depth,
+                             c.environment.gravity, &info);
+  } catch (const std::invalid_argument& ex) {
+    Fail(c, c.waves.line, "waves.record",
+         w.record + " column '" + w.column + "': " + ex.what());
+  }
+  model->measured_sea = true;
+  model->measured_time_origin = t.front();
+  if (info.probe_rms_error > 0.01) {
+    model->warnings.push_back(
+        "waves: the components reproduce the record at the probe with an RMS "
+        "error of " + Num(100.0 * info.probe_rms_error) +
+        " % over the untapered window (above 1 %): raise waves.omega_max "
+        "(now " + Num(info.omega_max) + " rad/s)");
+  }
+  if (check != nullptr) {
+    const int n = static_cast<int>(t.size());
+    const int m = static_cast<int>(std::floor(w.taper_fraction * n));
+    double mean = 0.0;
+    for (int i = 0; i < n; ++i) mean += (*check)[first + i] / n;
+    // the periodic extension of the window wraps around for the time a wave
+    // needs from one probe to the other: leave out 1.2 times that, at the
+    // group velocity of the frequency below which 99 % of the variance lies
+    // (the slowest that matters), at both ends
+    const double distance =
+        std::abs((w.check_probe - w.probe).dot(
+            Eigen::Vector2d(std::cos(w.heading_rad), std::sin(w.heading_rad))));
+    const double h = c.environment.water_depth;
+    const double om = info.omega_99;
+    const double k = om > 0.0 ? WaveNumber(om, h, c.environment.gravity) : 0.0;
+    const double cg =
+        k > 0.0 ? 0.5 * om / k * (1.0 + 2.0 * k * h / std::sinh(2.0 * k * h))
+                : 0.0;
+    const int skip = cg > 0.0 ? static_cast<int>(std::ceil(
+                                    1.2 * distance / cg / info.time_step))
+                              : 0;
+    model->measured_check_excluded = skip * info.time_step;
+    double err = 0.0, ref = 0.0;
+    for (int i = m + skip; i < n - m - skip; ++i) {
+      const double rec = (*check)[first + i] - mean;
+      const double d =
+          ComponentsElevation(out, w.check_probe, t[i] - t.front()) - rec;
+      err += d * d;
+      ref += rec * rec;
+    }
+    model->measured_check_rms_error = ref > 0.0 ? std::sqrt(err / ref) : 0.0;
+  }
+  return out;
 }
 
 std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
@@ -92,6 +192,9 @@ std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
       model->irregular_sea = true;
       break;
     }
+    case WaveType::kMeasured:
+      out = MeasuredWaves(c, model);
+      break;
   }
   return out;
 }
@@ -284,6 +387,13 @@ Model BuildModel(const CaseConfig& c) {
                " s). Reduce time_step, or lower waves.omega_max for an "
                "irregular sea");
     }
+  }
+  if (m.measured_sea && s.duration > m.measured_info.window * (1.0 + 1e-9)) {
+    Fail(c, c.waves.line, "simulation.duration",
+         "longer than the measured window: got " + Num(s.duration) +
+             " s, expected at most " + Num(m.measured_info.window) +
+             " s (the record's window, after which the decomposed sea "
+             "repeats): shorten the simulation or widen waves.window");
   }
   if (m.irregular_sea && m.irregular_info.repetition_period < s.duration) {
     m.warnings.push_back(

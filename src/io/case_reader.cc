@@ -48,6 +48,8 @@ std::string WaveTypeName(WaveType t) {
       return "components";
     case WaveType::kIrregular:
       return "irregular";
+    case WaveType::kMeasured:
+      return "measured";
   }
   return "none";
 }
@@ -55,7 +57,7 @@ std::string WaveTypeName(WaveType t) {
 bool ParseWaveType(const std::string& name, WaveType* t) {
   for (WaveType v :
        {WaveType::kNone, WaveType::kRegular, WaveType::kBichromatic,
-        WaveType::kComponents, WaveType::kIrregular}) {
+        WaveType::kComponents, WaveType::kIrregular, WaveType::kMeasured}) {
     if (name == WaveTypeName(v)) {
       *t = v;
       return true;
@@ -1185,6 +1187,9 @@ const std::vector<std::string>& WaveKeysFor(WaveType type) {
       {WaveType::kIrregular,
        {"spectrum", "hs", "tp", "gamma", "n_components", "omega_min",
         "omega_max", "seed"}},
+      {WaveType::kMeasured,
+       {"record", "column", "time_column", "probe", "window",
+        "taper_fraction", "omega_max", "check_column", "check_probe"}},
   };
   return keys.at(type);
 }
@@ -1192,7 +1197,7 @@ const std::vector<std::string>& WaveKeysFor(WaveType type) {
 const std::vector<WaveType>& AllWaveTypes() {
   static const std::vector<WaveType> types = {
       WaveType::kNone, WaveType::kRegular, WaveType::kBichromatic,
-      WaveType::kComponents, WaveType::kIrregular};
+      WaveType::kComponents, WaveType::kIrregular, WaveType::kMeasured};
   return types;
 }
 
@@ -1371,7 +1376,64 @@ WavesConfig ReadWaves(const Node& n) {
       if (const Node* v = m.Find("seed")) w.seed = ReadSeed(*v, m.Sub("seed"));
       break;
     }
+    case WaveType::kMeasured: {
+      const Node& rec = m.Need("record", "path");
+      const std::string raw = ReadString(
+          rec, m.Sub("record"), "the path of an elevation record file", false);
+      fs::path file(raw);
+      if (file.is_relative()) file = fs::path(rec.file).parent_path() / file;
+      // stored absolute, so the resolved case written elsewhere still finds it
+      w.record = fs::absolute(file).lexically_normal().string();
+      w.column = ReadString(m.Need("column"), m.Sub("column"),
+                            "the name of the record's elevation column", false);
+      if (const Node* v = m.Find("time_column")) {
+        w.time_column = ReadString(*v, m.Sub("time_column"),
+                                   "the name of the record's time column", false);
+      }
+      if (const Node* v = m.Find("probe")) {
+        w.probe = ReadVector(*v, m.Sub("probe"), 2, "x, y", "m");
+      }
+      if (const Node* v = m.Find("window")) {
+        const Eigen::VectorXd t = ReadVector(*v, m.Sub("window"), 2, "t0, t1", "s");
+        if (!(t(1) > t(0))) {
+          Fail(*v, m.Sub("window"),
+               "empty window; got " + Describe(*v) +
+                   ", expected [t0, t1] with t1 > t0 [s]");
+        }
+        w.window = std::array<double, 2>{t(0), t(1)};
+      }
+      if (const Node* v = m.Find("taper_fraction")) {
+        w.taper_fraction = ReadNumber(
+            *v, m.Sub("taper_fraction"),
+            {"a tapered fraction at each end", "", Bound::kNonNegative});
+        if (w.taper_fraction >= 0.5) {
+          Fail(*v, m.Sub("taper_fraction"),
+               "out of range; got " + Describe(*v) +
+                   ", expected 0 <= taper_fraction < 0.5");
+        }
+      }
+      m.Number("omega_max",
+               {"a frequency (0: automatic)", "rad/s", Bound::kNonNegative},
+               &w.omega_max);
+      const Node* check = m.Find("check_column");
+      const Node* check_probe = m.Find("check_probe");
+      if ((check == nullptr) != (check_probe == nullptr)) {
+        m.FailAtKey(check != nullptr ? "check_column" : "check_probe",
+                    "check_column and check_probe go together; expected "
+                    "both (a second probe's column and its [x, y] [m]) or "
+                    "neither");
+      }
+      if (check != nullptr) {
+        w.check_column = ReadString(*check, m.Sub("check_column"),
+                                    "the name of a second elevation column",
+                                    false);
+        w.check_probe =
+            ReadVector(*check_probe, m.Sub("check_probe"), 2, "x, y", "m");
+      }
+      break;
+    }
   }
+  w.line = n.key_line;
   return w;
 }
 

@@ -198,6 +198,28 @@ void WriteWaves(YAML::Emitter& out, const WavesConfig& w) {
       out << YAML::Key << "omega_max" << YAML::Value << Number(w.omega_max);
       out << YAML::Key << "seed" << YAML::Value << std::to_string(w.seed);
       break;
+    case WaveType::kMeasured:
+      out << YAML::Key << "record" << YAML::Value << w.record;
+      out << YAML::Key << "column" << YAML::Value << w.column;
+      out << YAML::Key << "time_column" << YAML::Value << w.time_column;
+      out << YAML::Key << "probe" << YAML::Value << YAML::Flow
+          << YAML::BeginSeq << Number(w.probe.x()) << Number(w.probe.y())
+          << YAML::EndSeq;
+      if (w.window) {
+        out << YAML::Key << "window" << YAML::Value << YAML::Flow
+            << YAML::BeginSeq << Number((*w.window)[0])
+            << Number((*w.window)[1]) << YAML::EndSeq;
+      }
+      out << YAML::Key << "taper_fraction" << YAML::Value
+          << Number(w.taper_fraction);
+      out << YAML::Key << "omega_max" << YAML::Value << Number(w.omega_max);
+      if (!w.check_column.empty()) {
+        out << YAML::Key << "check_column" << YAML::Value << w.check_column;
+        out << YAML::Key << "check_probe" << YAML::Value << YAML::Flow
+            << YAML::BeginSeq << Number(w.check_probe.x())
+            << Number(w.check_probe.y()) << YAML::EndSeq;
+      }
+      break;
   }
   out << YAML::EndMap;
 }

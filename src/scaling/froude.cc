@@ -88,6 +88,16 @@ CaseConfig ScaleCase(const CaseConfig& in, const FroudeScale& s) {
   auto k = [&](const Dimension& d) { return FroudeFactor(d, s); };
   const double length = k(kLength), time = k(kTime);
   CaseConfig c = in;  // names, method, flags, counts, coefficients kept
+  if (in.waves.type == WaveType::kMeasured) {
+    // the sea is a record file: its times and elevations must be scaled with
+    // it, which a case cannot do for a file it only names
+    throw InputError(
+        in.source_file + ": waves.type: measured waves are a record (" +
+        in.waves.record + "); expected a case whose sea is given by "
+        "parameters: scale the record with hydrofit scale RECORD and the case "
+        "with its waves set to another type, then set waves back to measured "
+        "(record, probe, window and omega_max scaled by hand)");
+  }
 
   // environment
   const double rho = in.environment.water_density;
