@@ -16,13 +16,20 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
+#include "app/fit_setup.h"
 
 namespace hydrofit {
 
 namespace {
 
+using app_internal::CheckParameterOnModel;
+using app_internal::KnownQuantities;
+using app_internal::MakeFitParameter;
+using app_internal::ParameterUnit;
+using app_internal::ParseQuantity;
+using app_internal::QuantityInfo;
+
 constexpr double kPi = 3.14159265358979323846;
-const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 std::string Num(double x) {
   std::ostringstream os;
@@ -31,133 +38,10 @@ std::string Num(double x) {
   return os.str();
 }
 
-// A model quantity name to its spec, its display unit and the factor from SI
-// to that unit (angles in degrees).
-struct QuantityInfo {
-  QuantitySpec spec;
-  std::string unit;
-  double display = 1.0;
-};
-
-// The load kinds a record may compare, as the time series writes them:
-// radiation and diffraction with the potential method, the restraint with
-// platform.restrained.
-std::vector<int> FittableLoadKinds(const Model& model) {
-  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
-                            kDamping,      kStiffness, kConstant};
-  if (model.potential.enabled) {
-    kinds.push_back(kRadiation);
-    kinds.push_back(kDiffraction);
-  }
-  if (model.AnyRestrained()) kinds.push_back(kRestraint);
-  return kinds;
-}
-
-bool ParseQuantity(const std::string& name, const Model& model,
-                   QuantityInfo* q) {
-  auto set = [&](const std::string& spec, int tendon, const char* unit,
-                 double display) {
-    q->spec.name = spec;
-    q->spec.tendon = tendon;
-    q->unit = unit;
-    q->display = display;
-  };
-  for (int i = 0; i < 6; ++i) {
-    if (name == kDof[i]) {
-      set(name, -1, i < 3 ? "m" : "deg", i < 3 ? 1.0 : 180.0 / kPi);
-      return true;
-    }
-    if (i < 3 && name == std::string(kDof[i]) + "_vel") {
-      set(name, -1, "m/s", 1.0);
-      return true;
-    }
-  }
-  for (int kind : FittableLoadKinds(model)) {
-    static const char* kComponent[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-    for (int c = 0; c < 6; ++c) {
-      if (name == std::string(LoadKindName(kind)) + "_" + kComponent[c]) {
-        set("load", -1, c < 3 ? "N" : "N m", 1.0);
-        q->spec.load_kind = kind;
-        q->spec.component = c;
-        return true;
-      }
-    }
-  }
-  const std::string prefix = "tendon_", suffix = "_tension";
-  if (name.size() > prefix.size() + suffix.size() &&
-      name.compare(0, prefix.size(), prefix) == 0 &&
-      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    const std::string tendon = name.substr(
-        prefix.size(), name.size() - prefix.size() - suffix.size());
-    for (size_t i = 0; i < model.tendons.size(); ++i) {
-      if (model.tendons[i].name == tendon) {
-        set("tendon_tension", static_cast<int>(i), "N", 1.0);
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
-std::string KnownQuantities(const Model& model) {
-  std::string s =
-      "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel";
-  for (const TendonModel& t : model.tendons) {
-    s += ", tendon_" + t.name + "_tension";
-  }
-  for (int kind : FittableLoadKinds(model)) {
-    s += std::string(", ") + LoadKindName(kind) + "_fx ... _mz";
-  }
-  return s;
-}
-
 [[noreturn]] void Fail(const FitConfig& f, int line, const std::string& key,
                        const std::string& what) {
   throw InputError(f.source_file + (line > 0 ? ":" + std::to_string(line) : "") +
                    ": " + key + ": " + what);
-}
-
-FitParameterKind KindOf(const std::string& kind) {
-  static const std::map<std::string, FitParameterKind> kKinds = {
-      {"drag", FitParameterKind::kDrag},
-      {"added_mass", FitParameterKind::kAddedMass},
-      {"linear_damping", FitParameterKind::kLinearDamping},
-      {"quadratic_damping", FitParameterKind::kQuadraticDamping},
-      {"current_speed", FitParameterKind::kCurrentSpeed},
-      {"current_direction_deg", FitParameterKind::kCurrentDirection},
-      {"tau_max", FitParameterKind::kTauMax},
-      {"added_mass_scale", FitParameterKind::kAddedMassScale},
-      {"initial_displacement", FitParameterKind::kInitialDisplacement},
-      {"time_shift", FitParameterKind::kTimeShift}};
-  return kKinds.at(kind);
-}
-
-// The unit of a parameter's value in fit.json (SI, rad for angles).
-std::string ParameterUnit(const FitParameter& p) {
-  switch (p.kind) {
-    case FitParameterKind::kDrag:
-    case FitParameterKind::kAddedMass:
-    case FitParameterKind::kAddedMassScale:
-      return "-";
-    case FitParameterKind::kLinearDamping: {
-      const int n = (p.row >= 3) + (p.col >= 3);
-      return n == 0 ? "N s/m" : (n == 1 ? "N s" : "N m s");
-    }
-    case FitParameterKind::kQuadraticDamping: {
-      const int n = (p.row >= 3) + (p.col >= 3);
-      return n == 0 ? "N s^2/m^2" : (n == 1 ? "N s^2/m" : "N m s^2");
-    }
-    case FitParameterKind::kCurrentSpeed:
-      return "m/s";
-    case FitParameterKind::kCurrentDirection:
-      return "rad";
-    case FitParameterKind::kTauMax:
-    case FitParameterKind::kTimeShift:
-      return "s";
-    case FitParameterKind::kInitialDisplacement:
-      return p.row < 3 ? "m" : "rad";
-  }
-  return "";
 }
 
 // The case with the fitted values of the parameters that apply to record r.
@@ -386,32 +270,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   std::vector<FitParameter> params;
   for (size_t i = 0; i < fc.parameters.size(); ++i) {
     const FitParameterConfig& pc = fc.parameters[i];
-    FitParameter p;
-    p.name = pc.name;
-    p.kind = KindOf(pc.kind);
-    p.group = pc.group;
-    p.direction = pc.direction;
-    p.row = pc.row;
-    p.col = pc.col;
-    p.start = pc.start;
-    if (pc.lower) p.lower = *pc.lower;
-    if (pc.upper) p.upper = *pc.upper;
-    p.prior_mean = pc.prior_mean;
-    p.prior_std = pc.prior_std;
-    if (pc.scale) p.scale = *pc.scale;
-    // natural bounds the case would otherwise reject: a damping diagonal is
-    // non-negative; tau_max and an A_inf scale are positive
-    if (!pc.lower) {
-      if ((p.kind == FitParameterKind::kLinearDamping ||
-           p.kind == FitParameterKind::kQuadraticDamping) &&
-          p.row == p.col) {
-        p.lower = 0.0;
-      }
-      if (p.kind == FitParameterKind::kTauMax ||
-          p.kind == FitParameterKind::kAddedMassScale) {
-        p.lower = 1e-3 * std::abs(p.start);
-      }
-    }
+    FitParameter p = MakeFitParameter(pc);
     for (const std::string& name : pc.records) {
       for (size_t r = 0; r < fc.records.size(); ++r) {
         if (fc.records[r].name == name) p.records.push_back(static_cast<int>(r));
@@ -426,40 +285,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       }
       const Model& m = *records[r].model;
       const std::string key = "parameters[" + std::to_string(i) + "] ('" + p.name + "')";
-      if (p.kind == FitParameterKind::kDrag || p.kind == FitParameterKind::kAddedMass) {
-        bool any = false;
-        for (const MemberModel& mm : m.members) any = any || mm.group == p.group;
-        if (!any) {
-          std::string groups;
-          for (const std::string& g : m.groups) groups += (groups.empty() ? "" : ", ") + g;
-          Fail(fc, pc.line, key + ".group",
-               "no member of group '" + p.group + "' in the case of record '" +
-                   fc.records[r].name + "'; expected one of " + groups);
-        }
-        if (p.kind == FitParameterKind::kAddedMass && m.potential.enabled) {
-          Fail(fc, pc.line, key + ".kind",
-               "added_mass acts on the members' C_a, which the potential method "
-               "switches off (record '" + fc.records[r].name + "'); expected "
-               "added_mass_scale for the potential method");
-        }
-      }
-      if ((p.kind == FitParameterKind::kTauMax ||
-           p.kind == FitParameterKind::kAddedMassScale) &&
-          !m.potential.enabled) {
-        Fail(fc, pc.line, key + ".kind",
-             pc.kind + " needs the potential method; the case of record '" +
-                 fc.records[r].name + "' uses morison");
-      }
-      if (p.kind == FitParameterKind::kTauMax) {
-        const double extent = m.potential.kernel_dt * (m.potential.kernel.size() - 1);
-        const double hi = p.upper < 1e299 ? p.upper : p.start;
-        if (hi > extent + 1e-9) {
-          Fail(fc, pc.line, key + ".upper",
-               "tau_max may reach " + Num(hi) + " s but the kernel of record '" +
-                   fc.records[r].name + "' extends to " + Num(extent) +
-                   " s; expected potential.kernel_extent >= the upper bound in "
-                   "the case");
-        }
+      if (const auto problem =
+              CheckParameterOnModel(p, pc.kind, m, fc.records[r].name)) {
+        Fail(fc, pc.line, key + problem->key, problem->what);
       }
     }
     params.push_back(p);

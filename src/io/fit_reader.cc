@@ -9,6 +9,12 @@
 // with the same format rules (finite numbers, unquoted booleans, no empty
 // values, unknown keys listed with the closest suggested). The helpers of
 // case_reader.cc are private to it, so the few needed here are restated.
+//
+// A sensitivity file (`hydrofit sensitivity CASE --params PARAMS.yaml`,
+// sensitivity_config.h) is read here too, with the same tree, readers and
+// messages: its parameters are a fit file's (ReadParameter) without the
+// keys only a fit uses, plus a sweep; its statistics name the channels as a
+// fit file's quantities.
 
 #include <yaml-cpp/yaml.h>
 
@@ -31,6 +37,7 @@
 #include "hydrofit/errors.h"
 #include "io/text_util.h"
 #include "hydrofit/fit_config.h"
+#include "hydrofit/sensitivity_config.h"
 #include "io/case_format.h"
 
 namespace hydrofit {
@@ -291,7 +298,12 @@ ValuePtr Convert(const YAML::Node& y, const std::string& file,
 }
 
 
-ValuePtr LoadDocument(const std::string& text, const std::string& file) {
+// `what`: "fit" (a fit file, a map of fit keys); `top_level_keys`: listed
+// in the messages.
+ValuePtr LoadDocument(const std::string& text, const std::string& file,
+                      const std::string& what = "fit",
+                      const std::string& top_level_keys = kTopLevelKeys) {
+  const std::string noun = what + " file";
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -304,19 +316,19 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file) {
   }
   if (docs.empty() || docs[0].IsNull()) {
     Fail(file, 1, "",
-         std::string("the fit file is empty; expected a map of fit keys (") +
-             kTopLevelKeys + ")");
+         "the " + noun + " is empty; expected a map of " + what + " keys (" +
+             top_level_keys + ")");
   }
   if (docs.size() > 1) {
     Fail(file, docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 1, "",
-         "a second YAML document (after '---'); expected a fit file with one "
-         "document");
+         "a second YAML document (after '---'); expected a " + noun +
+             " with one document");
   }
   ValuePtr root = Convert(docs[0], file, 1, 0, "", 0);
   if (root->kind != Kind::kMap) {
     Fail(*root, "",
          "wrong type at the top level; got " + Describe(*root) +
-             ", expected a map of fit keys (" + kTopLevelKeys + ")");
+             ", expected a map of " + what + " keys (" + top_level_keys + ")");
   }
   return root;
 }
@@ -883,14 +895,59 @@ int ReadDof(const Value& v, const std::string& path, bool allow_all) {
                           DofNames().begin());
 }
 
+// The keys of a fit parameter that a sensitivity parameter does not take,
+// and why.
+const std::vector<std::pair<std::string, std::string>>&
+FitOnlyParameterKeys() {
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"lower", "bounds are for the solver of a fit"},
+      {"upper", "bounds are for the solver of a fit"},
+      {"prior", "a prior is a residual of a fit"},
+      {"scale", "the scale is for the solver of a fit"},
+      {"records",
+       "a sensitivity study runs one case, to which every parameter "
+       "applies"}};
+  return keys;
+}
+
 // `records`: the fit's records, read before (its records key names them).
+// `sensitivity`: null for a fit file; for a sensitivity file, set to whether
+// start was given. A sensitivity parameter takes the keys of a fit parameter
+// but lower, upper, prior, scale and records (refused with the reason),
+// start is optional (the case's value) and kind time_shift is refused; its
+// range, values and points are allowed here and read by the caller.
 FitParameterConfig ReadParameter(const Value& n, const std::string& path,
-                                 const std::vector<FitRecordConfig>& records) {
-  const std::vector<std::string> common = {
-      "kind", "name", "start", "lower", "upper", "prior", "scale", "records"};
+                                 const std::vector<FitRecordConfig>& records,
+                                 bool* sensitivity = nullptr) {
+  const std::vector<std::string> common =
+      sensitivity == nullptr
+          ? std::vector<std::string>{"kind",  "name",  "start", "lower",
+                                     "upper", "prior", "scale", "records"}
+          : std::vector<std::string>{"kind",  "name",   "start",
+                                     "range", "values", "points"};
+  if (sensitivity != nullptr && n.kind == Kind::kMap) {
+    for (const auto& [key, why] : FitOnlyParameterKeys()) {
+      const Member* member = n.FindMember(key);
+      if (member == nullptr) continue;
+      Fail(n.file, member->key_line, Child(path, key),
+           "does not apply to a sensitivity parameter (" + why + "); got " +
+               Describe(*member->value) + ", expected only the keys " +
+               Join(common) + " and those of the kind");
+    }
+    if (const Value* kind = n.Find("kind")) {
+      if (kind->kind == Kind::kScalar && kind->text == "time_shift") {
+        Fail(*kind, Child(path, "kind"),
+             "does not apply to a sensitivity study (a time shift moves a "
+             "record against the simulation, and a sensitivity study has no "
+             "records); got " +
+                 Describe(*kind) + ", expected a kind of the case");
+      }
+    }
+  }
   std::vector<std::pair<std::string, std::vector<std::string>>> variants;
   std::vector<std::string> all = common, kind_names;
   for (const KindInfo& k : Kinds()) {
+    if (sensitivity != nullptr && k.kind == "time_shift") continue;
     variants.emplace_back(k.kind, k.keys);
     kind_names.push_back(k.kind);
     for (const std::string& key : k.keys) {
@@ -992,6 +1049,21 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
                        (p.kind == "initial_displacement" && p.row >= 3);
   const std::string unit =
       p.kind == "initial_displacement" ? (degrees ? "deg" : "m") : info.unit;
+  if (sensitivity != nullptr) {
+    // optional: the nominal value, by default the case's
+    *sensitivity = m.Find("start") != nullptr;
+    if (*sensitivity) {
+      const bool positive = p.kind == "tau_max" || p.kind == "added_mass_scale";
+      p.start = ReadNumber(
+          *m.Find("start"), m.Sub("start"),
+          {"a nominal value", unit,
+           positive ? Bound::kPositive
+                    : (info.natural_lower_zero ? Bound::kNonNegative
+                                               : Bound::kAny)});
+    }
+    if (degrees) p.start = DegreesToRadians(p.start);
+    return p;
+  }
   p.start = ReadNumber(m.Need("start", "a start value" + UnitSuffix(unit)),
                        m.Sub("start"), {"a start value", unit});
   double x = 0.0;
@@ -1139,6 +1211,179 @@ FitConfig ReadRoot(const Value& root, const std::string& source) {
   return c;
 }
 
+// ---------------------------------------------------------------------------
+// Sensitivity files (include/hydrofit/sensitivity_config.h): the parameters
+// with ReadParameter's syntax, the statistics and the sweeps.
+
+const char kSensitivityTopLevelKeys[] = "name, parameters, statistics, sweep";
+
+// range and points of a sweep map or a parameter (and values, for a
+// parameter: `unit` its kind's unit in the file, `degrees` whether values
+// are converted, `bound` of the kind's values). Keys absent keep `sweep`'s.
+void ReadSweepKeys(const MapReader& m, const std::string& kind,
+                   const std::string& unit, bool degrees, Bound bound,
+                   bool with_values, SweepConfig* sweep) {
+  // a truncation time or an A_inf scale must stay > 0
+  const bool positive = kind == "tau_max" || kind == "added_mass_scale";
+  if (const Value* v = m.Find("range")) {
+    const auto [lo, hi] = ReadInterval(
+        *v, m.Sub("range"), "[low, high]",
+        {"a factor on the nominal value", "-",
+         positive ? Bound::kPositive : Bound::kNonNegative});
+    sweep->low_factor = lo;
+    sweep->high_factor = hi;
+    sweep->values.reset();
+  }
+  if (with_values) {
+    if (const Value* v = m.Find("values")) {
+      if (m.Find("range") != nullptr) {
+        m.FailAtKey("values",
+                    "given with range; got values " + Describe(*v) +
+                        " and range " + Describe(*m.Find("range")) +
+                        ", expected one of them (range: factors on the "
+                        "nominal value, values: the ends in the kind's unit)");
+      }
+      auto interval =
+          ReadInterval(*v, m.Sub("values"), "[low, high]",
+                       {"a parameter value", unit,
+                        positive ? Bound::kPositive : bound});
+      if (degrees) {
+        interval.first = DegreesToRadians(interval.first);
+        interval.second = DegreesToRadians(interval.second);
+      }
+      sweep->values = interval;
+    }
+  }
+  if (const Value* v = m.Find("points")) {
+    sweep->points =
+        ReadInteger(*v, m.Sub("points"), "a number of sweep points", 3, 1001);
+  }
+}
+
+SensitivityParameterConfig ReadSensitivityParameter(
+    const Value& n, const std::string& path, const SweepConfig& sweep) {
+  SensitivityParameterConfig out;
+  out.line = n.line;
+  out.parameter = ReadParameter(n, path, {}, &out.start_given);
+  const FitParameterConfig& p = out.parameter;
+  const bool degrees = p.kind == "current_direction_deg" ||
+                       (p.kind == "initial_displacement" && p.row >= 3);
+  const KindInfo& info =
+      *std::find_if(Kinds().begin(), Kinds().end(),
+                    [&](const KindInfo& k) { return k.kind == p.kind; });
+  const std::string unit =
+      p.kind == "initial_displacement" ? (degrees ? "deg" : "m") : info.unit;
+  out.sweep = sweep;
+  // ReadParameter has checked the keys
+  std::vector<std::string> keys;
+  for (const Member& member : n.members) keys.push_back(member.key);
+  const MapReader m(n, path, keys);
+  ReadSweepKeys(m, p.kind, unit, degrees,
+                info.natural_lower_zero ? Bound::kNonNegative : Bound::kAny,
+                true, &out.sweep);
+  return out;
+}
+
+SensitivityStatisticConfig ReadSensitivityStatistic(const Value& n,
+                                                    const std::string& path) {
+  MapReader m(n, path, {"channel", "statistic", "window", "name"});
+  SensitivityStatisticConfig s;
+  s.line = n.line;
+  const std::string expected_channel = "a model quantity: " + QuantityList();
+  const Value& channel = m.Need("channel", expected_channel);
+  s.channel = ReadString(channel, m.Sub("channel"), expected_channel);
+  if (!IsQuantity(s.channel)) {
+    Fail(channel, m.Sub("channel"),
+         "unknown channel; got " + Describe(channel) + ", expected " +
+             expected_channel + DidYouMean(s.channel, ModelQuantities()));
+  }
+  s.statistic = ReadChoice(
+      m.Need("statistic", "one of " + Join(SensitivityStatisticNames())),
+      m.Sub("statistic"), "statistic", SensitivityStatisticNames());
+  s.name = s.channel + "." + s.statistic;
+  if (const Value* v = m.Find("window")) {
+    s.window = ReadInterval(*v, m.Sub("window"), "[t0, t1]",
+                            {"a time", "s", Bound::kNonNegative});
+    s.name += "@" + v->items[0]->text + "-" + v->items[1]->text;
+  }
+  if (const Value* v = m.Find("name")) {
+    s.name = ReadString(*v, m.Sub("name"), "a statistic name");
+  }
+  return s;
+}
+
+SensitivityConfig ReadSensitivityRoot(const Value& root,
+                                      const std::string& source) {
+  MapReader m(root, "", {"name", "parameters", "statistics", "sweep"});
+  SensitivityConfig c;
+  c.source_file = source;
+  if (const Value* v = m.Find("name")) {
+    c.name = ReadString(*v, "name", "a study name");
+  }
+  if (const Value* v = m.Find("sweep")) {
+    const MapReader sweep(*v, "sweep", {"enabled", "range", "points"});
+    if (const Value* e = sweep.Find("enabled")) {
+      c.sweep_enabled = ReadBool(*e, sweep.Sub("enabled"));
+    }
+    ReadSweepKeys(sweep, "", "", false, Bound::kAny, false, &c.sweep);
+  }
+  {
+    const char* of_what = "parameters {kind, start, range, ...}";
+    const std::vector<ValuePtr>& items =
+        ReadList(m.Need("parameters", std::string("a list of ") + of_what),
+                 "parameters", of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("parameters", i);
+      SensitivityParameterConfig p =
+          ReadSensitivityParameter(*items[i], path, c.sweep);
+      for (size_t j = 0; j < c.parameters.size(); ++j) {
+        if (c.parameters[j].parameter.name != p.parameter.name) continue;
+        const Value* name = items[i]->Find("name");
+        const std::string where = "parameters[" + std::to_string(j) +
+                                  "] on line " +
+                                  std::to_string(c.parameters[j].line) +
+                                  " has it";
+        if (name != nullptr) {
+          Fail(*name, Child(path, "name"),
+               "duplicate parameter name; got " + Describe(*name) +
+                   ", expected a name not used before (" + where + ")");
+        }
+        Fail(*items[i], path,
+             "duplicate parameter name; got '" + p.parameter.name +
+                 "' (derived from its kind), expected a name not used "
+                 "before (" +
+                 where + "; give a name: to tell them apart)");
+      }
+      c.parameters.push_back(std::move(p));
+    }
+  }
+  {
+    const char* of_what = "statistics {channel, statistic, window, name}";
+    const std::vector<ValuePtr>& items =
+        ReadList(m.Need("statistics", std::string("a list of ") + of_what),
+                 "statistics", of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("statistics", i);
+      SensitivityStatisticConfig s = ReadSensitivityStatistic(*items[i], path);
+      for (size_t j = 0; j < c.statistics.size(); ++j) {
+        if (c.statistics[j].name != s.name) continue;
+        const Value* name = items[i]->Find("name");
+        Fail(name != nullptr ? *name : *items[i],
+             name != nullptr ? Child(path, "name") : path,
+             "duplicate statistic name; got '" + s.name + "'" +
+                 (name != nullptr ? "" : " (derived from its channel, "
+                                         "statistic and window)") +
+                 ", expected a name not used before (statistics[" +
+                 std::to_string(j) + "] on line " +
+                 std::to_string(c.statistics[j].line) +
+                 " has it; give a name: to tell them apart)");
+      }
+      c.statistics.push_back(std::move(s));
+    }
+  }
+  return c;
+}
+
 }  // namespace
 
 FitConfig ReadFitConfig(const std::string& path) {
@@ -1148,6 +1393,22 @@ FitConfig ReadFitConfig(const std::string& path) {
   }
   const ValuePtr root = LoadDocument(text, path);
   return ReadRoot(*root, path);
+}
+
+const std::vector<std::string>& SensitivityStatisticNames() {
+  static const std::vector<std::string> names = {
+      "mean", "std", "max", "min", "range", "sda", "peak_period", "peak_value"};
+  return names;
+}
+
+SensitivityConfig ReadSensitivityConfig(const std::string& path) {
+  std::string text, error;
+  if (!ReadTextFile(path, &text, &error)) {
+    throw InputError("cannot open sensitivity file '" + path + "': " + error);
+  }
+  const ValuePtr root =
+      LoadDocument(text, path, "sensitivity", kSensitivityTopLevelKeys);
+  return ReadSensitivityRoot(*root, path);
 }
 
 }  // namespace hydrofit

@@ -1,0 +1,429 @@
+// A sensitivity study on the identification layer's differentiated
+// simulator: statistics of the simulated channels, their derivatives by
+// Jets, elasticities, rankings and one-at-a-time sweeps (sensitivity.h).
+
+#include "hydrofit/sensitivity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+#include "hydrofit/errors.h"
+
+namespace hydrofit {
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Num(double x, int precision = 4) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << x;
+  return os.str();
+}
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+bool SameQuantity(const QuantitySpec& a, const QuantitySpec& b) {
+  return a.name == b.name && a.tendon == b.tendon &&
+         a.load_kind == b.load_kind && a.component == b.component;
+}
+
+// Statistics whose value may be 0 by symmetry (signed ones): their
+// elasticity is undefined when they are zero at the channel's scale.
+bool Signed(StatisticKind k) {
+  return k == StatisticKind::kMean || k == StatisticKind::kMax ||
+         k == StatisticKind::kMin;
+}
+
+}  // namespace
+
+std::vector<double> OutputTimes(const Model& model) {
+  std::vector<double> t;
+  for (int i = 0; i <= model.n_steps; i += model.output_every) {
+    t.push_back(i * model.time_step);
+  }
+  return t;
+}
+
+std::vector<int> WindowSamples(const Model& model,
+                               const ResponseStatistic& statistic) {
+  const std::vector<double> t = OutputTimes(model);
+  std::vector<int> out;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= statistic.window_start - 1e-9 &&
+        t[i] <= statistic.window_end + 1e-9) {
+      out.push_back(static_cast<int>(i));
+    }
+  }
+  return out;
+}
+
+template <typename T>
+std::vector<T> EvaluateStatistics(const Model& model,
+                                  const std::vector<FitParameter>& parameters,
+                                  const std::vector<T>& values,
+                                  const std::vector<ResponseStatistic>& stats,
+                                  std::vector<double>* magnitude) {
+  // one channel per distinct quantity, sampled at every output time
+  const std::vector<double> times = OutputTimes(model);
+  std::vector<RecordChannel> channels;
+  std::vector<int> channel_of(stats.size());
+  for (size_t s = 0; s < stats.size(); ++s) {
+    int c = -1;
+    for (size_t k = 0; k < channels.size(); ++k) {
+      if (SameQuantity(channels[k].quantity, stats[s].quantity)) c = k;
+    }
+    if (c < 0) {
+      RecordChannel ch;
+      ch.quantity = stats[s].quantity;
+      ch.time = times;
+      channels.push_back(std::move(ch));
+      c = static_cast<int>(channels.size()) - 1;
+    }
+    channel_of[s] = c;
+  }
+  Parameters<T> p = Parameters<T>::FromModel(model);
+  ApplyFitParameters(model, parameters, values, 0, &p);
+  std::vector<std::vector<T>> sim;
+  SimulateChannels(model, p, channels, &sim);
+
+  const double dt = model.output_every * model.time_step;
+  std::vector<T> out;
+  if (magnitude != nullptr) magnitude->clear();
+  for (size_t s = 0; s < stats.size(); ++s) {
+    const std::vector<int> window = WindowSamples(model, stats[s]);
+    std::vector<T> x;
+    x.reserve(window.size());
+    double largest = 0.0;
+    for (int i : window) {
+      x.push_back(sim[channel_of[s]][i]);
+      largest = std::max(largest, std::abs(Value(x.back())));
+    }
+    out.push_back(ComputeStatistic(stats[s].kind, x, dt));
+    if (magnitude != nullptr) magnitude->push_back(largest);
+  }
+  return out;
+}
+
+template std::vector<double> EvaluateStatistics(
+    const Model&, const std::vector<FitParameter>&, const std::vector<double>&,
+    const std::vector<ResponseStatistic>&, std::vector<double>*);
+template std::vector<Jet> EvaluateStatistics(
+    const Model&, const std::vector<FitParameter>&, const std::vector<Jet>&,
+    const std::vector<ResponseStatistic>&, std::vector<double>*);
+
+Eigen::MatrixXd StatisticDerivatives(
+    const Model& model, const std::vector<FitParameter>& parameters,
+    const std::vector<double>& values,
+    const std::vector<ResponseStatistic>& stats,
+    std::vector<double>* nominal_from_jets, bool progress) {
+  const int n = static_cast<int>(parameters.size());
+  const int passes = (n + kJetSize - 1) / kJetSize;
+  Eigen::MatrixXd d(stats.size(), n);
+  for (int pass = 0; pass < passes; ++pass) {
+    const int first = pass * kJetSize;
+    const int last = std::min(n, first + kJetSize);
+    const auto start = std::chrono::steady_clock::now();
+    if (progress) {
+      std::fprintf(stderr,
+                   "sensitivity: derivatives, Jet pass %d of %d (parameters "
+                   "%d to %d)...\n",
+                   pass + 1, passes, first + 1, last);
+    }
+    std::vector<Jet> x(n);
+    for (int k = 0; k < n; ++k) {
+      x[k] =
+          (k >= first && k < last) ? Jet(values[k], k - first) : Jet(values[k]);
+    }
+    const std::vector<Jet> s =
+        EvaluateStatistics(model, parameters, x, stats, nullptr);
+    for (size_t i = 0; i < stats.size(); ++i) {
+      for (int k = first; k < last; ++k) d(i, k) = s[i].v[k - first];
+    }
+    if (pass == 0 && nominal_from_jets != nullptr) {
+      nominal_from_jets->clear();
+      for (const Jet& j : s) nominal_from_jets->push_back(j.a);
+    }
+    if (progress) {
+      std::fprintf(stderr, "sensitivity: Jet pass %d done in %.1f s\n",
+                   pass + 1, Seconds(start));
+    }
+  }
+  return d;
+}
+
+std::vector<double> SweepValues(double low, double high, int points,
+                                double nominal) {
+  std::vector<double> v;
+  if (points < 2 || !(high > low)) return {nominal};
+  const double step = (high - low) / (points - 1);
+  bool has_nominal = false;
+  for (int i = 0; i < points; ++i) {
+    double x = i + 1 == points ? high : low + i * step;
+    if (std::abs(x - nominal) <= 1e-9 * step) {
+      x = nominal;
+      has_nominal = true;
+    }
+    v.push_back(x);
+  }
+  if (!has_nominal && nominal > low && nominal < high) {
+    v.insert(std::upper_bound(v.begin(), v.end(), nominal), nominal);
+  }
+  return v;
+}
+
+namespace {
+
+// The sweep of statistic s against the tangent line at the nominal point.
+void Assess(const SensitivityResult& r, const ParameterSweep& sw, int s, int p,
+            double p0, std::string* words, double* nonlinearity,
+            double* local_slope, double* lo, double* hi) {
+  const double s0 = r.nominal[s];
+  const double d = r.derivative(s, p);
+  const std::vector<double>& y = sw.statistic[s];
+  double dev = 0.0, span = 0.0;
+  *lo = std::numeric_limits<double>::infinity();
+  *hi = -*lo;
+  int valid = 0, diverged = 0;
+  for (size_t i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(y[i])) {
+      ++diverged;
+      continue;
+    }
+    ++valid;
+    *lo = std::min(*lo, y[i]);
+    *hi = std::max(*hi, y[i]);
+    dev = std::max(dev, std::abs(y[i] - (s0 + d * (sw.values[i] - p0))));
+    span = std::max(span, std::abs(y[i] - s0));
+  }
+  if (valid == 0) {
+    *lo = *hi = *nonlinearity = *local_slope = kNaN;
+    *words = "not assessed: every run of the sweep failed";
+    return;
+  }
+  // the local slope at the nominal point
+  *local_slope = kNaN;
+  const int j = sw.nominal_index;
+  if (j >= 0) {
+    const int a = j > 0 && std::isfinite(y[j - 1]) ? j - 1 : j;
+    const int b = j + 1 < static_cast<int>(y.size()) && std::isfinite(y[j + 1])
+                      ? j + 1
+                      : j;
+    if (b > a) *local_slope = (y[b] - y[a]) / (sw.values[b] - sw.values[a]);
+  }
+  const double scale = std::max({std::abs(s0), r.magnitude[s], 1e-300});
+  if (span <= 1e-9 * scale) {
+    *nonlinearity = 0.0;
+    *words = "insensitive over the range";
+  } else {
+    *nonlinearity = dev / span;
+    const double q = *nonlinearity;
+    *words = q <= 0.02  ? "linear over the range"
+             : q <= 0.1 ? "nearly linear"
+             : q <= 0.3 ? "mildly nonlinear"
+                        : "nonlinear";
+    // a change of direction: an extreme of S inside the range
+    int sign = 0;
+    for (size_t i = 1; i < y.size(); ++i) {
+      if (!std::isfinite(y[i]) || !std::isfinite(y[i - 1])) continue;
+      const double dy = y[i] - y[i - 1];
+      if (std::abs(dy) <= 1e-9 * span) continue;
+      const int now = dy > 0 ? 1 : -1;
+      if (sign != 0 && now != sign) {
+        *words += "; not monotonic: S turns near " +
+                  (std::isfinite(sw.factors[i - 1])
+                       ? "factor " + Num(sw.factors[i - 1], 3)
+                       : "p = " + Num(sw.values[i - 1]));
+        break;
+      }
+      sign = now;
+    }
+    if (std::isfinite(*local_slope)) {
+      const double ref = std::max(std::abs(d), std::abs(*local_slope));
+      if (std::abs(*local_slope - d) > 0.1 * ref &&
+          std::abs(*local_slope - d) * (sw.values.back() - sw.values.front()) >
+              1e-6 * span) {
+        *words += "; the sweep's local slope (" + Num(*local_slope) +
+                  ") differs from the derivative (" + Num(d) +
+                  ") by more than 10 %: S is not smooth here (a sampled "
+                  "extreme, a wave or a spectral bin that jumps) or curves "
+                  "strongly within one sweep step";
+      }
+    }
+  }
+  if (diverged > 0) {
+    *words += "; " + std::to_string(diverged) + " of " +
+              std::to_string(y.size()) + " runs diverged (not used)";
+  }
+}
+
+}  // namespace
+
+SensitivityResult RunSensitivity(
+    const Model& model, const std::vector<FitParameter>& parameters,
+    const std::vector<double>& nominal,
+    const std::vector<ResponseStatistic>& stats,
+    const std::vector<std::vector<double>>& sweep_values,
+    const SensitivityOptions& options) {
+  const int ns = static_cast<int>(stats.size());
+  const int np = static_cast<int>(parameters.size());
+  SensitivityResult r;
+  auto start = std::chrono::steady_clock::now();
+  if (options.progress) {
+    std::fprintf(stderr, "sensitivity: nominal run (%d statistics)...\n", ns);
+  }
+  r.nominal =
+      EvaluateStatistics(model, parameters, nominal, stats, &r.magnitude);
+  r.double_runs = 1;
+  const double one_run = Seconds(start);
+  if (options.progress) {
+    std::fprintf(stderr, "sensitivity: nominal run done in %.1f s\n", one_run);
+  }
+
+  std::vector<double> from_jets;
+  r.derivative = StatisticDerivatives(model, parameters, nominal, stats,
+                                      &from_jets, options.progress);
+  r.jet_passes = (np + kJetSize - 1) / kJetSize;
+  for (int s = 0; s < ns; ++s) {
+    if (std::isnan(r.nominal[s]) && std::isnan(from_jets[s])) continue;
+    const double scale = std::max(std::abs(r.nominal[s]), 1e-300);
+    r.jet_double_mismatch = std::max(
+        r.jet_double_mismatch, std::abs(from_jets[s] - r.nominal[s]) / scale);
+  }
+
+  // elasticities and rankings
+  r.elasticity.resize(ns, np);
+  r.rank.resize(ns, np);
+  r.ranking.assign(ns, {});
+  for (int s = 0; s < ns; ++s) {
+    const double S = r.nominal[s];
+    const bool zero = S == 0.0 || (Signed(stats[s].kind) &&
+                                   std::abs(S) <= 1e-9 * r.magnitude[s]);
+    if (!std::isfinite(S)) {
+      r.warnings.push_back(stats[s].name +
+                           " is not defined at the nominal "
+                           "values (" +
+                           (stats[s].kind == StatisticKind::kSda
+                                ? std::string("fewer than two up-crossings of "
+                                              "the mean in the window")
+                                : std::string("a flat spectrum")) +
+                           "): no derivatives");
+    } else if (zero) {
+      r.warnings.push_back(
+          stats[s].name + " = " + Num(S) +
+          " is zero at the channel's scale (largest |value| " +
+          Num(r.magnitude[s]) +
+          "): its elasticities are undefined (null); the ranking uses "
+          "|p dS/dp|");
+    }
+    std::vector<double> influence(np);
+    for (int p = 0; p < np; ++p) {
+      r.elasticity(s, p) = (zero || !std::isfinite(S))
+                               ? kNaN
+                               : nominal[p] / S * r.derivative(s, p);
+      influence[p] = std::abs(nominal[p] * r.derivative(s, p));
+      if (!std::isfinite(influence[p])) influence[p] = -1.0;
+    }
+    std::vector<int> order(np);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return influence[a] > influence[b]; });
+    r.ranking[s] = order;
+    for (int k = 0; k < np; ++k) r.rank(s, order[k]) = k + 1;
+  }
+  for (int p = 0; p < np; ++p) {
+    if (nominal[p] == 0.0) {
+      r.warnings.push_back(
+          parameters[p].name +
+          " is 0 at the nominal point: its elasticities are 0 by "
+          "definition and it ranks last; read its derivatives instead");
+    }
+  }
+  if (r.jet_double_mismatch > 1e-8) {
+    r.warnings.push_back(
+        "the Jet and double runs differ by " + Num(r.jet_double_mismatch) +
+        " (relative) in a statistic's value: more than round-off; the "
+        "derivatives may be unreliable");
+  }
+
+  // sweeps
+  r.sweep_min = r.sweep_max = r.local_slope = r.nonlinearity =
+      Eigen::MatrixXd::Constant(ns, np, kNaN);
+  r.assessment.assign(ns, std::vector<std::string>(np, "not swept"));
+  if (!options.sweep) return r;
+  int total = 0, done = 0;
+  for (const auto& v : sweep_values) total += static_cast<int>(v.size());
+  r.sweeps.resize(np);
+  start = std::chrono::steady_clock::now();
+  for (int p = 0; p < np; ++p) {
+    ParameterSweep& sw = r.sweeps[p];
+    if (p >= static_cast<int>(sweep_values.size()) || sweep_values[p].empty()) {
+      continue;
+    }
+    sw.values = sweep_values[p];
+    sw.statistic.assign(ns, std::vector<double>(sw.values.size(), kNaN));
+    sw.diverged.assign(sw.values.size(), false);
+    for (size_t i = 0; i < sw.values.size(); ++i) {
+      sw.factors.push_back(nominal[p] != 0.0 ? sw.values[i] / nominal[p]
+                                             : kNaN);
+      if (sw.values[i] == nominal[p]) sw.nominal_index = static_cast<int>(i);
+      std::vector<double> x = nominal;
+      x[p] = sw.values[i];
+      if (options.progress) {
+        const double eta =
+            done > 0 ? Seconds(start) / done * (total - done) : one_run * total;
+        std::fprintf(stderr,
+                     "sensitivity: sweep %s %zu of %zu (%s = %.6g), run %d "
+                     "of %d, about %.0f s left\n",
+                     parameters[p].name.c_str(), i + 1, sw.values.size(),
+                     parameters[p].name.c_str(), sw.values[i], done + 1, total,
+                     eta);
+      }
+      try {
+        const std::vector<double> y =
+            EvaluateStatistics(model, parameters, x, stats, nullptr);
+        for (int s = 0; s < ns; ++s) sw.statistic[s][i] = y[s];
+      } catch (const DivergenceError& e) {
+        sw.diverged[i] = true;
+        r.warnings.push_back("sweep of " + parameters[p].name +
+                             ": the run at " + Num(sw.values[i], 6) +
+                             " diverged (" + e.what() +
+                             "); its point is left out");
+      }
+      ++r.double_runs;
+      ++done;
+    }
+    for (int s = 0; s < ns; ++s) {
+      if (!std::isfinite(r.nominal[s])) {
+        r.assessment[s][p] =
+            "not assessed: the statistic is undefined at "
+            "the nominal values";
+        continue;
+      }
+      double lo, hi, q, slope;
+      std::string words;
+      Assess(r, sw, s, p, nominal[p], &words, &q, &slope, &lo, &hi);
+      r.sweep_min(s, p) = lo;
+      r.sweep_max(s, p) = hi;
+      r.nonlinearity(s, p) = q;
+      r.local_slope(s, p) = slope;
+      r.assessment[s][p] = words;
+    }
+  }
+  if (options.progress && total > 0) {
+    std::fprintf(stderr, "sensitivity: %d sweep runs done in %.1f s\n", total,
+                 Seconds(start));
+  }
+  return r;
+}
+
+}  // namespace hydrofit
