@@ -1,0 +1,1237 @@
+// The sections of the report, one function per producing command, and the
+// job that runs them. To add a section (say for `hydrofit sensitivity`):
+// write a function `void XSection(const Inputs&, ReportPage*)` below that
+// reads its files, adds tables and figures, and add a row to kSections.
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hydrofit/errors.h"
+#include "hydrofit/output.h"
+#include "hydrofit/report.h"
+
+namespace hydrofit {
+namespace report {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+const char* const kDofs[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+// What a section function reads from: the directory and the files in it.
+struct Inputs {
+  fs::path dir;
+  bool Has(const std::string& name) const {
+    return fs::is_regular_file(dir / name);
+  }
+  std::string Path(const std::string& name) const {
+    return (dir / name).string();
+  }
+  // Files in dir named PREFIX*SUFFIX, sorted.
+  std::vector<std::string> Glob(const std::string& prefix,
+                                const std::string& suffix) const {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (e.is_regular_file() && n.size() > prefix.size() + suffix.size() &&
+          n.compare(0, prefix.size(), prefix) == 0 &&
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        names.push_back(n);
+      }
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+std::string Fmt(double x) {
+  if (std::isnan(x)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+std::string Text(const JsonValue* v) {
+  return v == nullptr || v->is_null() ? "-" : v->ToText();
+}
+
+std::string TextAt(const JsonValue& j, const std::string& path) {
+  return Text(j.At(path));
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot be read (" + std::strerror(errno) + ")");
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The strings of a JSON array (warnings, notes); others as text.
+std::vector<std::string> Strings(const JsonValue* v) {
+  std::vector<std::string> out;
+  if (v == nullptr || !v->is_array()) return out;
+  for (const JsonValue& item : v->items()) out.push_back(item.ToText());
+  return out;
+}
+
+// Entry (i, j) of a 6x6 (array of arrays), NaN when absent.
+double MatrixEntry(const JsonValue* m, size_t i, size_t j) {
+  if (m == nullptr || !m->is_array() || i >= m->items().size()) return kNaN;
+  const JsonValue& row = m->items()[i];
+  if (!row.is_array() || j >= row.items().size() ||
+      !row.items()[j].is_number()) {
+    return kNaN;
+  }
+  return row.items()[j].number();
+}
+
+double VectorEntry(const JsonValue* v, size_t i) {
+  if (v == nullptr || !v->is_array() || i >= v->items().size() ||
+      !v->items()[i].is_number()) {
+    return kNaN;
+  }
+  return v->items()[i].number();
+}
+
+// A readable scale for loads: N -> kN or MN, N m -> kN m or MN m.
+struct Scaled {
+  std::string unit;
+  double factor = 1.0;
+};
+
+Scaled ScaleFor(const std::string& unit, double max_abs) {
+  if (unit != "N" && unit != "N m") return {unit, 1.0};
+  const std::string rest = unit.substr(1);
+  if (max_abs >= 1e6) return {"MN" + rest, 1e-6};
+  if (max_abs >= 1e3) return {"kN" + rest, 1e-3};
+  return {unit, 1.0};
+}
+
+double MaxAbs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) {
+    if (std::isfinite(x)) m = std::max(m, std::abs(x));
+  }
+  return m;
+}
+
+std::vector<double> Times(const std::vector<double>& v, double factor) {
+  std::vector<double> out(v);
+  for (double& x : out) x *= factor;
+  return out;
+}
+
+std::string WithUnit(const std::string& name, const std::string& unit) {
+  return unit.empty() || unit == "-" ? name : name + " [" + unit + "]";
+}
+
+// A file-name-safe form of a record name.
+std::string SafeName(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                    (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    out += ok ? c : '_';
+  }
+  return out.empty() ? "record" : out;
+}
+
+Series Line(const std::string& label, std::vector<double> x,
+            std::vector<double> y, const std::string& style = "lines") {
+  Series s;
+  s.label = label;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.style = style;
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit simulate: timeseries.csv, summary.json, case.resolved.yaml
+
+void SimulateSection(const Inputs& in, ReportPage* page) {
+  page->Section("simulate", "Simulation (hydrofit simulate)");
+  JsonValue summary;
+  const bool has_summary = in.Has("summary.json");
+  if (has_summary) {
+    summary = ReadJsonFile(in.Path("summary.json"));
+    page->Table("Run", {"item", "value"},
+                {{"case", summary.StringAt("case_name", "-")},
+                 {"case file", summary.StringAt("case_file", "-")},
+                 {"method", summary.StringAt("method", "-")},
+                 {"waves", TextAt(summary, "waves.type") + " (" +
+                               TextAt(summary, "waves.components") +
+                               " components, stretching " +
+                               TextAt(summary, "waves.stretching") + ")"},
+                 {"duration [s]", TextAt(summary, "duration_s")},
+                 {"time step [s]", TextAt(summary, "time_step_s")},
+                 {"output step [s]", TextAt(summary, "output_step_s")},
+                 {"samples", TextAt(summary, "samples")},
+                 {"members / elements", TextAt(summary, "members") + " / " +
+                                            TextAt(summary, "elements")},
+                 {"started at", TextAt(summary, "started_at")},
+                 {"wall time [s]", TextAt(summary, "wall_time_s")},
+                 {"hydrofit version", TextAt(summary, "hydrofit_version")}});
+    page->Subheading("Warnings");
+    page->List(Strings(summary.Find("warnings")), "No warnings.");
+  } else {
+    page->Note("summary.json is missing from " + in.dir.string() +
+               ": no run data, statistics or natural periods.");
+  }
+
+  if (in.Has("timeseries.csv")) {
+    const CsvTable ts = ReadCsvTable(in.Path("timeseries.csv"));
+    const std::vector<double>& t = ts.Column("time");
+    Figure motions;
+    motions.file = "motions.png";
+    motions.caption =
+        "Motions of the CG against time: surge, sway, heave [m] and the "
+        "Euler angles roll, pitch, yaw [deg] (timeseries.csv).";
+    motions.columns = 2;
+    for (const char* dof : {"surge", "roll", "sway", "pitch", "heave", "yaw"}) {
+      Panel p;
+      p.title = dof;
+      p.x_label = "time [s]";
+      const int j = ts.Find(dof);
+      if (j >= 0) {
+        p.y_label = WithUnit(dof, ts.units[j]);
+        p.series.push_back(Line("", t, ts.columns[j]));
+      }
+      motions.panels.push_back(p);
+    }
+    page->Subheading("Time series");
+    page->AddFigure(motions);
+
+    Figure waves;
+    waves.file = "waves.png";
+    waves.caption =
+        "Incident-wave elevation at the CG at rest, and at each probe, "
+        "start-up ramp included (timeseries.csv).";
+    Panel wp;
+    wp.x_label = "time [s]";
+    wp.y_label = "elevation [m]";
+    for (size_t j = 0; j < ts.names.size(); ++j) {
+      const std::string& n = ts.names[j];
+      if (n == "wave_elevation" ||
+          (n.rfind("probe_", 0) == 0 && n.size() > 16 &&
+           n.compare(n.size() - 10, 10, "_elevation") == 0)) {
+        wp.series.push_back(
+            Line(n == "wave_elevation" ? "at the CG" : n, t, ts.columns[j]));
+      }
+    }
+    if (!wp.series.empty()) {
+      waves.panels.push_back(wp);
+      waves.height_px = 380;
+      page->AddFigure(waves);
+    }
+
+    Figure tendons;
+    tendons.file = "tendons.png";
+    Panel tp;
+    tp.x_label = "time [s]";
+    double max_tension = 0.0;
+    std::vector<size_t> tension_columns;
+    for (size_t j = 0; j < ts.names.size(); ++j) {
+      const std::string& n = ts.names[j];
+      if (n.rfind("tendon_", 0) == 0 && n.size() > 15 &&
+          n.compare(n.size() - 8, 8, "_tension") == 0) {
+        tension_columns.push_back(j);
+        max_tension = std::max(max_tension, MaxAbs(ts.columns[j]));
+      }
+    }
+    if (!tension_columns.empty()) {
+      const Scaled s = ScaleFor(ts.units[tension_columns[0]], max_tension);
+      tp.y_label = WithUnit("tension", s.unit);
+      for (size_t j : tension_columns) {
+        const std::string& n = ts.names[j];
+        tp.series.push_back(Line(n.substr(7, n.size() - 15), t,
+                                 Times(ts.columns[j], s.factor)));
+      }
+      tendons.panels.push_back(tp);
+      tendons.height_px = 380;
+      tendons.caption =
+          "Tendon tensions against time, one curve per tendon "
+          "(timeseries.csv, tendon_*_tension).";
+      page->AddFigure(tendons);
+    }
+  } else {
+    page->Note("timeseries.csv is missing from " + in.dir.string() +
+               ": no time series plots.");
+  }
+
+  if (has_summary) {
+    const JsonValue* channels = summary.Find("channels");
+    if (channels != nullptr && channels->is_object()) {
+      std::vector<std::vector<std::string>> main_rows, all_rows;
+      for (const auto& m : channels->members()) {
+        const std::string& n = m.first;
+        std::vector<std::string> row = {n,
+                                        m.second.StringAt("unit", "-"),
+                                        Fmt(m.second.NumberAt("mean")),
+                                        Fmt(m.second.NumberAt("std")),
+                                        Fmt(m.second.NumberAt("min")),
+                                        Fmt(m.second.NumberAt("max"))};
+        all_rows.push_back(row);
+        bool main = n == "wave_elevation" || (n.rfind("probe_", 0) == 0) ||
+                    (n.rfind("tendon_", 0) == 0 &&
+                     n.find("_tension") != std::string::npos);
+        for (const char* d : kDofs) main = main || n == d;
+        if (main) main_rows.push_back(row);
+      }
+      page->Subheading("Statistics");
+      const std::vector<std::string> header = {"channel", "unit", "mean",
+                                               "std",     "min",  "max"};
+      page->Table(
+          "Statistics of the motions, waves and tendon tensions over "
+          "all rows (ramp included; summary.json)",
+          header, main_rows);
+      std::ostringstream all;
+      char line[256];
+      std::snprintf(line, sizeof(line), "%-24s %-10s %14s %14s %14s %14s\n",
+                    "channel", "unit", "mean", "std", "min", "max");
+      all << line;
+      for (const auto& r : all_rows) {
+        std::snprintf(line, sizeof(line), "%-24s %-10s %14s %14s %14s %14s\n",
+                      r[0].c_str(), r[1].c_str(), r[2].c_str(), r[3].c_str(),
+                      r[4].c_str(), r[5].c_str());
+        all << line;
+      }
+      page->Preformatted("Statistics of every channel (" +
+                             std::to_string(all_rows.size()) + ")",
+                         all.str());
+    }
+    const JsonValue* np = summary.At("natural_periods_s");
+    if (np != nullptr) {
+      std::vector<std::vector<std::string>> rows;
+      const JsonValue* coupled = np->Find("coupled");
+      for (size_t k = 0; k < 6; ++k) {
+        rows.push_back({kDofs[k],
+                        Fmt(np->NumberAt(std::string("uncoupled.") + kDofs[k])),
+                        Fmt(VectorEntry(coupled, k))});
+      }
+      page->Subheading("Natural periods");
+      page->Table(
+          "Natural periods of the linearisation at rest [s] "
+          "(uncoupled 2 pi sqrt(M_ii / K_ii); coupled from the "
+          "eigenvalues of M^-1 K, longest first; 0 or - where there "
+          "is no restoring)",
+          {"DOF", "uncoupled [s]", "coupled [s]"}, rows);
+    }
+    const JsonValue* tendons = summary.Find("tendons");
+    if (tendons != nullptr && tendons->is_array() &&
+        !tendons->items().empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const JsonValue& t : tendons->items()) {
+        rows.push_back({t.StringAt("name", "-"), TextAt(t, "pretension_N"),
+                        TextAt(t, "pretension_auto"),
+                        TextAt(t, "stiffness_N_m"), TextAt(t, "slack_samples"),
+                        TextAt(t, "first_slack_time_s")});
+      }
+      page->Table("Tendons",
+                  {"tendon", "pretension [N]", "auto", "stiffness [N/m]",
+                   "slack samples", "first slack [s]"},
+                  rows);
+    }
+    const JsonValue* potential = summary.Find("potential");
+    if (potential != nullptr && potential->is_object()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& m : potential->members()) {
+        if (m.first.rfind("added_mass_infinite", 0) == 0) continue;
+        rows.push_back({m.first, Text(&m.second)});
+      }
+      page->Table("Potential method (summary.json, potential)",
+                  {"item", "value"}, rows);
+    }
+  }
+  page->Subheading("Inputs");
+  if (in.Has("case.resolved.yaml")) {
+    page->Preformatted(
+        "case.resolved.yaml: the case as simulated, every "
+        "default filled in",
+        ReadText(in.Path("case.resolved.yaml")), true);
+  } else {
+    page->Note("case.resolved.yaml is missing from " + in.dir.string() + ".");
+  }
+  if (has_summary) {
+    page->Preformatted("summary.json", ReadText(in.Path("summary.json")));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit irf: kernel.csv, reconstruction.csv, irf.json
+
+std::string Pair(size_t i, size_t j) {
+  return std::to_string(i + 1) + std::to_string(j + 1);
+}
+
+void IrfSection(const Inputs& in, ReportPage* page) {
+  page->Section("irf", "Radiation kernels (hydrofit irf)");
+  JsonValue irf;
+  const bool has_json = in.Has("irf.json");
+  if (has_json) {
+    irf = ReadJsonFile(in.Path("irf.json"));
+    page->Table("Settings (irf.json)", {"item", "value"},
+                {{"database", irf.StringAt("database", "-")},
+                 {"files read", TextAt(irf, "files_read")},
+                 {"rho [kg/m^3], g [m/s^2], ulen [m]",
+                  TextAt(irf, "rho_kg_m3") + ", " + TextAt(irf, "g_m_s2") +
+                      ", " + TextAt(irf, "ulen_m")},
+                 {"reference point [m]", TextAt(irf, "point_m")},
+                 {"kernel dt [s]", TextAt(irf, "kernel_dt_s")},
+                 {"kernel extent [s]", TextAt(irf, "kernel_extent_s")},
+                 {"integration", irf.StringAt("integration", "-")},
+                 {"tail", irf.StringAt("tail", "-")},
+                 {"low frequency", irf.StringAt("low_frequency", "-")}});
+    std::vector<std::vector<std::string>> rows;
+    const JsonValue* og = irf.Find("added_mass_infinite_ogilvie");
+    const JsonValue* og_std = irf.Find("added_mass_infinite_ogilvie_std");
+    const JsonValue* db = irf.Find("added_mass_infinite_database");
+    const JsonValue* ea = irf.At("reconstruction_max_error.added_mass");
+    const JsonValue* eb = irf.At("reconstruction_max_error.damping");
+    for (size_t k = 0; k < 6; ++k) {
+      rows.push_back(
+          {Pair(k, k) + " (" + kDofs[k] + ")", Fmt(MatrixEntry(og, k, k)),
+           Fmt(MatrixEntry(og_std, k, k)), Fmt(MatrixEntry(db, k, k)),
+           Fmt(VectorEntry(irf.Find("tail_share"), k)),
+           Fmt(MatrixEntry(ea, k, k)), Fmt(MatrixEntry(eb, k, k))});
+    }
+    page->Table(
+        "Diagonal entries: A_inf by Ogilvie's relation (mean and spread over "
+        "the frequencies) and the database's own, the share of int B dw in "
+        "the extended tail, and the largest reconstruction errors of A and B "
+        "(relative to each entry's largest value). kg, kg m^2 for rotations",
+        {"entry", "A_inf Ogilvie", "spread", "A_inf database", "tail share",
+         "max error A", "max error B"},
+        rows);
+    page->Subheading("Warnings");
+    page->List(Strings(irf.Find("warnings")), "No warnings.");
+  } else {
+    page->Note("irf.json is missing from " + in.dir.string() + ".");
+  }
+
+  if (in.Has("kernel.csv")) {
+    const CsvTable k = ReadCsvTable(in.Path("kernel.csv"));
+    const std::vector<double>& tau = k.Column("tau");
+    Figure diag;
+    diag.file = "irf_kernels.png";
+    diag.caption =
+        "Retardation kernels L_ii(tau) of the diagonal entries "
+        "against the lag (kernel.csv).";
+    diag.columns = 2;
+    std::vector<double> peak(6, 0.0);
+    for (size_t i = 0; i < 6; ++i) {
+      const int j = k.Find("L" + Pair(i, i));
+      if (j < 0) continue;
+      peak[i] = MaxAbs(k.columns[j]);
+      Panel p;
+      p.title = "L" + Pair(i, i) + " (" + kDofs[i] + ")";
+      p.x_label = "tau [s]";
+      p.y_label = WithUnit("L" + Pair(i, i), k.units[j]);
+      p.series.push_back(Line("", tau, k.columns[j]));
+      diag.panels.push_back(p);
+    }
+    if (!diag.panels.empty()) {
+      page->Subheading("Kernels");
+      page->AddFigure(diag);
+    }
+    // the off-diagonal pairs that matter, largest relative size first
+    struct Coupling {
+      size_t i, j;
+      double ratio;
+    };
+    std::vector<Coupling> couplings;
+    for (size_t i = 0; i < 6; ++i) {
+      for (size_t j = i + 1; j < 6; ++j) {
+        const int a = k.Find("L" + Pair(i, j)), b = k.Find("L" + Pair(j, i));
+        if (a < 0 && b < 0) continue;
+        const double m = std::max(a >= 0 ? MaxAbs(k.columns[a]) : 0.0,
+                                  b >= 0 ? MaxAbs(k.columns[b]) : 0.0);
+        const double scale = std::sqrt(peak[i] * peak[j]);
+        if (scale > 0 && m > 1e-3 * scale)
+          couplings.push_back({i, j, m / scale});
+      }
+    }
+    std::sort(
+        couplings.begin(), couplings.end(),
+        [](const Coupling& x, const Coupling& y) { return x.ratio > y.ratio; });
+    if (couplings.size() > 6) couplings.resize(6);
+    if (!couplings.empty()) {
+      Figure off;
+      off.file = "irf_kernels_coupling.png";
+      off.caption =
+          "Coupling kernels L_ij(tau), i != j, of the pairs whose largest "
+          "value exceeds 0.1 % of sqrt(max|L_ii| max|L_jj|), at most six, "
+          "largest first; L_ij solid, L_ji dashed (kernel.csv).";
+      off.columns = 2;
+      for (const Coupling& c : couplings) {
+        Panel p;
+        p.title = "L" + Pair(c.i, c.j) + ", L" + Pair(c.j, c.i) + " (" +
+                  kDofs[c.i] + "-" + kDofs[c.j] + ")";
+        p.x_label = "tau [s]";
+        const int a = k.Find("L" + Pair(c.i, c.j)),
+                  b = k.Find("L" + Pair(c.j, c.i));
+        p.y_label = WithUnit("L", k.units[a >= 0 ? a : b]);
+        if (a >= 0)
+          p.series.push_back(Line("L" + Pair(c.i, c.j), tau, k.columns[a]));
+        if (b >= 0) {
+          p.series.push_back(
+              Line("L" + Pair(c.j, c.i), tau, k.columns[b], "dashed"));
+        }
+        off.panels.push_back(p);
+      }
+      page->AddFigure(off);
+    }
+  } else {
+    page->Note("kernel.csv is missing from " + in.dir.string() + ".");
+  }
+
+  if (in.Has("reconstruction.csv")) {
+    const CsvTable r = ReadCsvTable(in.Path("reconstruction.csv"));
+    const std::vector<double>& w = r.Column("omega");
+    const JsonValue* og =
+        has_json ? irf.Find("added_mass_infinite_ogilvie") : nullptr;
+    for (const char kind : {'A', 'B'}) {
+      Figure f;
+      f.file = kind == 'A' ? "irf_added_mass.png" : "irf_damping.png";
+      f.caption =
+          kind == 'A'
+              ? "Added mass A_ii(omega): the database (points) and the "
+                "reconstruction from the kernel (line), A_inf - (1/omega) "
+                "int L sin(omega tau) dtau, with Ogilvie's A_inf dashed "
+                "(reconstruction.csv, irf.json)."
+              : "Radiation damping B_ii(omega): the database (points) and "
+                "the reconstruction from the kernel (line), int L cos(omega "
+                "tau) dtau (reconstruction.csv).";
+      f.columns = 2;
+      for (size_t i = 0; i < 6; ++i) {
+        const std::string e = std::string(1, kind) + Pair(i, i);
+        const int d = r.Find(e + "_database"), q = r.Find(e + "_kernel");
+        if (d < 0 || q < 0) continue;
+        Panel p;
+        p.title = e + " (" + kDofs[i] + ")";
+        p.x_label = "omega [rad/s]";
+        p.y_label = WithUnit(e, r.units[d]);
+        p.series.push_back(Line("database", w, r.columns[d], "points"));
+        p.series.push_back(Line("from the kernel", w, r.columns[q]));
+        const double a_inf = MatrixEntry(og, i, i);
+        if (kind == 'A' && std::isfinite(a_inf) && !w.empty()) {
+          const auto range = std::minmax_element(w.begin(), w.end());
+          p.series.push_back(Line("A_inf (Ogilvie)",
+                                  {*range.first, *range.second}, {a_inf, a_inf},
+                                  "dashed"));
+        }
+        f.panels.push_back(p);
+      }
+      if (!f.panels.empty()) {
+        if (kind == 'A')
+          page->Subheading("Reconstruction of A(omega) and B(omega)");
+        page->AddFigure(f);
+      }
+    }
+  } else {
+    page->Note("reconstruction.csv is missing from " + in.dir.string() + ".");
+  }
+  page->Subheading("Inputs");
+  if (has_json) {
+    page->Paragraph("Database " + irf.StringAt("database", "-") +
+                    "; the settings are in the first table.");
+    page->Preformatted("irf.json", ReadText(in.Path("irf.json")));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit fit: fit.json, comparison_<record>.csv, fitted_case*.yaml
+
+void FitSection(const Inputs& in, ReportPage* page) {
+  page->Section("fit", "Fit (hydrofit fit)");
+  JsonValue fit;
+  const bool has_json = in.Has("fit.json");
+  std::vector<std::string> records;
+  if (has_json) {
+    fit = ReadJsonFile(in.Path("fit.json"));
+    page->Table("Solver (fit.json)", {"item", "value"},
+                {{"fit file", fit.StringAt("fit_file", "-")},
+                 {"name", fit.StringAt("name", "-")},
+                 {"termination", fit.StringAt("termination", "-")},
+                 {"interrupted", TextAt(fit, "interrupted")},
+                 {"iterations", TextAt(fit, "iterations")},
+                 {"cost before", TextAt(fit, "cost_before")},
+                 {"cost after", TextAt(fit, "cost_after")},
+                 {"residuals", TextAt(fit, "residuals")},
+                 {"parameters", TextAt(fit, "parameters_count")},
+                 {"residual variance s^2", TextAt(fit, "residual_variance")},
+                 {"Jacobian rank", TextAt(fit, "jacobian_rank")},
+                 {"derivatives", TextAt(fit, "derivatives")},
+                 {"wall time [s]", TextAt(fit, "wall_time_s")}});
+    page->Note(
+        "Convergence: fit.json holds the cost at the start and at the "
+        "solution only, not per iteration, so there is no convergence "
+        "plot (the cost per iteration is printed on stderr by "
+        "hydrofit fit).");
+    const JsonValue* params = fit.Find("parameters");
+    std::vector<std::string> names;
+    if (params != nullptr && params->is_array()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const JsonValue& p : params->items()) {
+        names.push_back(p.StringAt("name", "?"));
+        const JsonValue* ci = p.Find("ci95");
+        rows.push_back(
+            {p.StringAt("name", "-"), p.StringAt("unit", "-"),
+             TextAt(p, "start"), TextAt(p, "value"), TextAt(p, "std_error"),
+             Fmt(VectorEntry(ci, 0)) + " .. " + Fmt(VectorEntry(ci, 1)),
+             TextAt(p, "lower"), TextAt(p, "upper")});
+      }
+      page->Subheading("Parameters");
+      page->Table(
+          "Parameters: start, fitted value, standard error and the "
+          "95 % interval value +- 1.96 std_error (bounds ignored), in "
+          "SI, angles in rad",
+          {"parameter", "unit", "start", "value", "std error", "95 % interval",
+           "lower", "upper"},
+          rows);
+    }
+    const JsonValue* corr = fit.Find("correlation");
+    if (corr != nullptr && corr->is_array() && !names.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      HeatMap h;
+      h.labels = names;
+      for (size_t i = 0; i < names.size(); ++i) {
+        std::vector<std::string> row = {names[i]};
+        std::vector<double> values;
+        for (size_t j = 0; j < names.size(); ++j) {
+          const double c = MatrixEntry(corr, i, j);
+          row.push_back(Fmt(c));
+          values.push_back(c);
+        }
+        rows.push_back(row);
+        h.values.push_back(values);
+      }
+      std::vector<std::string> header = {""};
+      header.insert(header.end(), names.begin(), names.end());
+      page->Table("Correlation of the estimates", header, rows);
+      if (names.size() >= 2) {
+        Figure f;
+        f.file = "fit_correlation.png";
+        f.caption =
+            "Correlation matrix of the estimates as a heat map, from "
+            "-1 (blue) to +1 (red) (fit.json, correlation).";
+        f.has_heat_map = true;
+        f.heat_map = h;
+        const int side =
+            std::min(900, 260 + 70 * static_cast<int>(names.size()));
+        f.width_px = side + 120;
+        f.height_px = side;
+        page->AddFigure(f);
+      } else {
+        page->Paragraph("One parameter: no correlation matrix to draw.");
+      }
+    }
+    const JsonValue* recs = fit.Find("records");
+    if (recs != nullptr && recs->is_array()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const JsonValue& r : recs->items()) {
+        records.push_back(r.StringAt("name", "?"));
+        const JsonValue* chans = r.Find("channels");
+        if (chans == nullptr || !chans->is_array()) continue;
+        for (const JsonValue& c : chans->items()) {
+          rows.push_back({r.StringAt("name", "-"), r.StringAt("residual", "-"),
+                          c.StringAt("column", "-"), TextAt(c, "weight"),
+                          TextAt(c, "samples"),
+                          TextAt(c, "rmse") + " " + c.StringAt("unit", ""),
+                          TextAt(c, "nrmse"), TextAt(c, "r2")});
+        }
+      }
+      page->Subheading("Fit quality");
+      page->Table(
+          "Per record and channel: weight, samples in the window, "
+          "rmse of fitted - measured, nrmse (rmse over the measured "
+          "range) and r^2",
+          {"record", "residual", "channel", "weight", "samples", "rmse",
+           "nrmse", "r^2"},
+          rows);
+    }
+    page->Subheading("Warnings");
+    page->List(Strings(fit.Find("warnings")), "No warnings.");
+  } else {
+    page->Note("fit.json is missing from " + in.dir.string() +
+               ": only the comparisons are shown.");
+    for (const std::string& f : in.Glob("comparison_", ".csv")) {
+      records.push_back(f.substr(11, f.size() - 15));
+    }
+  }
+
+  bool first = true;
+  for (const std::string& record : records) {
+    const std::string file = "comparison_" + record + ".csv";
+    if (!in.Has(file)) {
+      page->Note(file + " is missing from " + in.dir.string() + ".");
+      continue;
+    }
+    const CsvTable c = ReadCsvTable(in.Path(file));
+    const std::vector<double>& t = c.Column("time");
+    Figure f;
+    f.file = "fit_comparison_" + SafeName(record) + ".png";
+    f.caption = "Record '" + record +
+                "': measured (points), simulated with the start values "
+                "(dashed) and with the fitted values (line), per channel (" +
+                file + ").";
+    for (size_t j = 0; j < c.names.size(); ++j) {
+      const std::string& n = c.names[j];
+      const std::string suffix = "_measured";
+      if (n.size() <= suffix.size() ||
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        continue;
+      }
+      const std::string channel = n.substr(0, n.size() - suffix.size());
+      const int before = c.Find(channel + "_before");
+      const int after = c.Find(channel + "_after");
+      double m = MaxAbs(c.columns[j]);
+      if (before >= 0) m = std::max(m, MaxAbs(c.columns[before]));
+      if (after >= 0) m = std::max(m, MaxAbs(c.columns[after]));
+      const Scaled s = ScaleFor(c.units[j], m);
+      Panel p;
+      p.title = channel;
+      p.key = "outside right top";
+      p.x_label = "time [s]";
+      p.y_label = WithUnit(channel, s.unit);
+      p.series.push_back(
+          Line("measured", t, Times(c.columns[j], s.factor), "points"));
+      if (before >= 0) {
+        p.series.push_back(Line("start values", t,
+                                Times(c.columns[before], s.factor), "dashed"));
+      }
+      if (after >= 0) {
+        p.series.push_back(
+            Line("fitted", t, Times(c.columns[after], s.factor)));
+      }
+      f.panels.push_back(p);
+    }
+    if (f.panels.empty()) {
+      page->Note(file + " has no <channel>_measured columns to plot.");
+      continue;
+    }
+    if (first) page->Subheading("Measured and simulated");
+    first = false;
+    page->AddFigure(f);
+  }
+
+  page->Subheading("Inputs");
+  if (has_json) {
+    const std::string fit_file = fit.StringAt("fit_file");
+    // the path as given to hydrofit fit: relative to where it ran, which may
+    // not be here; shown when it can be found
+    if (!fit_file.empty() && fs::is_regular_file(fit_file)) {
+      page->Preformatted(fit_file + " (the fit file)", ReadText(fit_file));
+    } else if (!fit_file.empty()) {
+      page->Paragraph("The fit file was " + fit_file +
+                      " (not found from here, so not shown).");
+    }
+  }
+  for (const std::string& name : in.Glob("fitted_case", ".yaml")) {
+    page->Preformatted(name, ReadText(in.Path(name)));
+  }
+  if (has_json) page->Preformatted("fit.json", ReadText(in.Path("fit.json")));
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit spectrum: spectrum.csv, spectrum.json, rao.csv
+
+void SpectrumSection(const Inputs& in, ReportPage* page) {
+  page->Section("spectrum", "Spectra (hydrofit spectrum)");
+  JsonValue spec;
+  const bool has_json = in.Has("spectrum.json");
+  if (has_json) {
+    spec = ReadJsonFile(in.Path("spectrum.json"));
+    page->Table(
+        "Analysis (spectrum.json)", {"item", "value"},
+        {{"record", spec.StringAt("record", "-")},
+         {"window [s]", TextAt(spec, "window_s")},
+         {"samples, time step [s]",
+          TextAt(spec, "samples") + ", " + TextAt(spec, "time_step_s")},
+         {"resampled", TextAt(spec, "resampled")},
+         {"density", spec.StringAt("density", "-")},
+         {"Welch window, detrend",
+          TextAt(spec, "welch.window") + ", " + TextAt(spec, "welch.detrend")},
+         {"segment [s], overlap, segments",
+          TextAt(spec, "welch.segment_s") + ", " +
+              TextAt(spec, "welch.overlap") + ", " +
+              TextAt(spec, "welch.segments")},
+         {"resolution [rad/s]", TextAt(spec, "welch.delta_omega_rad_s")}});
+    const JsonValue* channels = spec.Find("channels");
+    if (channels != nullptr && channels->is_object()) {
+      std::vector<std::vector<std::string>> stats, moments;
+      for (const auto& m : channels->members()) {
+        const JsonValue& c = m.second;
+        stats.push_back(
+            {m.first, c.StringAt("unit", "-"), TextAt(c, "statistics.mean"),
+             TextAt(c, "statistics.std"), TextAt(c, "statistics.min"),
+             TextAt(c, "statistics.max"),
+             TextAt(c, "statistics.zero_crossing_period_s"),
+             TextAt(c, "statistics.significant_double_amplitude")});
+        moments.push_back(
+            {m.first, TextAt(c, "spectrum.m0"), TextAt(c, "spectrum.hs"),
+             TextAt(c, "spectrum.tp_s"), TextAt(c, "spectrum.tz_s"),
+             TextAt(c, "spectrum.tm01_s"), TextAt(c, "spectrum.bandwidth"),
+             TextAt(c, "spectrum.m0_over_variance")});
+      }
+      page->Table(
+          "Time-domain statistics, in each channel's unit",
+          {"channel", "unit", "mean", "std", "min", "max",
+           "zero-up-crossing period [s]", "significant double amplitude"},
+          stats);
+      page->Table("Spectral moments and parameters (hs = 4 sqrt(m0))",
+                  {"channel", "m0", "hs", "Tp [s]", "Tz [s]", "Tm01 [s]",
+                   "bandwidth", "m0 / variance"},
+                  moments);
+    }
+    const JsonValue* rao = spec.Find("rao");
+    if (rao != nullptr && rao->is_object()) {
+      std::vector<std::vector<std::string>> rows;
+      const JsonValue* rc = rao->Find("channels");
+      if (rc != nullptr && rc->is_object()) {
+        for (const auto& m : rc->members()) {
+          const JsonValue& c = m.second;
+          rows.push_back(
+              {m.first, c.StringAt("unit", "-"), TextAt(c, "coherent_bins"),
+               TextAt(c, "peak_amplitude"), TextAt(c, "omega_at_peak_rad_s"),
+               TextAt(c, "phase_at_peak_deg")});
+        }
+      }
+      page->Table("Transfer functions against " + rao->StringAt("input", "?") +
+                      " (the largest |H| among the bins with coherence > " +
+                      TextAt(*rao, "coherence_threshold") + ")",
+                  {"channel", "unit", "coherent bins", "peak |H|",
+                   "omega at peak [rad/s]", "phase at peak [deg]"},
+                  rows);
+    }
+  } else {
+    page->Note("spectrum.json is missing from " + in.dir.string() + ".");
+  }
+  if (in.Has("spectrum.csv")) {
+    const CsvTable s = ReadCsvTable(in.Path("spectrum.csv"));
+    const std::vector<double>& w = s.Column("omega");
+    Figure f;
+    f.file = "spectrum_psd.png";
+    f.caption =
+        "One-sided power spectral densities per rad/s, Welch's "
+        "method, one panel per channel (spectrum.csv).";
+    f.columns = 2;
+    for (size_t j = 0; j < s.names.size(); ++j) {
+      if (s.names[j].rfind("S_", 0) != 0) continue;
+      Panel p;
+      p.title = s.names[j].substr(2);
+      p.x_label = "omega [rad/s]";
+      p.y_label = WithUnit("S", s.units[j]);
+      p.series.push_back(Line("", w, s.columns[j], "linespoints"));
+      f.panels.push_back(p);
+    }
+    if (f.panels.size() == 1) f.columns = 1;
+    if (!f.panels.empty()) page->AddFigure(f);
+  }
+  if (in.Has("rao.csv")) {
+    const CsvTable r = ReadCsvTable(in.Path("rao.csv"));
+    const std::vector<double>& w = r.Column("omega");
+    Figure f;
+    f.file = "spectrum_rao.png";
+    const std::string input =
+        has_json ? spec.StringAt("rao.input", "the input") : "the input";
+    f.caption = "Transfer functions against " + input +
+                ": amplitude |H|, phase and coherence gamma^2 (0.9 dashed), "
+                "one row per channel (rao.csv).";
+    f.columns = 3;
+    for (size_t j = 0; j < r.names.size(); ++j) {
+      if (r.names[j].rfind("rao_", 0) != 0) continue;
+      const std::string n = r.names[j].substr(4);
+      const int ph = r.Find("phase_" + n), co = r.Find("coherence_" + n);
+      Panel a, p, c;
+      a.title = n + ": |H|";
+      a.x_label = p.x_label = c.x_label = "omega [rad/s]";
+      a.y_label = WithUnit("|H|", r.units[j]);
+      a.series.push_back(Line("", w, r.columns[j], "linespoints"));
+      p.title = n + ": phase";
+      p.y_label = "phase [deg]";
+      if (ph >= 0) p.series.push_back(Line("", w, r.columns[ph], "points"));
+      c.title = n + ": coherence";
+      c.y_label = "gamma^2 [-]";
+      if (co >= 0) {
+        c.series.push_back(Line("", w, r.columns[co], "linespoints"));
+        if (!w.empty()) {
+          c.series.push_back(
+              Line("", {w.front(), w.back()}, {0.9, 0.9}, "dashed"));
+        }
+      }
+      f.panels.push_back(a);
+      f.panels.push_back(p);
+      f.panels.push_back(c);
+    }
+    if (!f.panels.empty()) page->AddFigure(f);
+  }
+  page->Subheading("Inputs");
+  if (has_json) {
+    page->Paragraph("Record " + spec.StringAt("record", "-") +
+                    "; the settings are in the first table.");
+    page->Preformatted("spectrum.json", ReadText(in.Path("spectrum.json")));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit decay: decay.json, decay_cycles.csv (and the record, if found)
+
+void DecaySection(const Inputs& in, ReportPage* page) {
+  page->Section("decay", "Free decay (hydrofit decay)");
+  JsonValue d;
+  const bool has_json = in.Has("decay.json");
+  if (has_json) {
+    d = ReadJsonFile(in.Path("decay.json"));
+    const std::string q_unit = d.StringAt("pq.q_unit", "");
+    page->Table(
+        "Results (decay.json)", {"quantity", "value"},
+        {{"record, channel",
+          d.StringAt("record_file", "-") + ", " + d.StringAt("channel", "-")},
+         {"window [s]", TextAt(d, "window_s")},
+         {"equilibrium [" + d.StringAt("unit", "SI") + "]",
+          TextAt(d, "equilibrium") + " (" + TextAt(d, "equilibrium_method") +
+              ")"},
+         {"extrema found / used",
+          TextAt(d, "extrema_found") + " / " + TextAt(d, "extrema_used")},
+         {"decrement rows", TextAt(d, "cycles_used")},
+         {"damped period [s]", TextAt(d, "damped_period_s.mean") + " (std " +
+                                   TextAt(d, "damped_period_s.std") + ")"},
+         {"natural period [s]", TextAt(d, "natural_period_s")},
+         {"mean damping ratio", TextAt(d, "damping_ratio_mean")},
+         {"p", TextAt(d, "pq.p") + " +- " + TextAt(d, "pq.p_std_error")},
+         {"q [" + q_unit + "]",
+          TextAt(d, "pq.q") + " +- " + TextAt(d, "pq.q_std_error")},
+         {"amplitude range of the fit", TextAt(d, "pq.amplitude_min") + " .. " +
+                                            TextAt(d, "pq.amplitude_max")},
+         {"rms residual of zeta", TextAt(d, "pq.rms_residual")}});
+    const JsonValue* dim = d.Find("dimensional");
+    if (dim != nullptr && dim->is_object()) {
+      page->Table(
+          "Dimensional damping", {"quantity", "value", "unit"},
+          {{"m", TextAt(*dim, "mass"), dim->StringAt("mass_unit", "")},
+           {"C", TextAt(*dim, "stiffness"),
+            dim->StringAt("stiffness_unit", "")},
+           {"B1", TextAt(*dim, "b1") + " +- " + TextAt(*dim, "b1_std_error"),
+            dim->StringAt("b1_unit", "")},
+           {"B2", TextAt(*dim, "b2") + " +- " + TextAt(*dim, "b2_std_error"),
+            dim->StringAt("b2_unit", "")}});
+    }
+    page->Subheading("Warnings and notes");
+    std::vector<std::string> items = Strings(d.Find("warnings"));
+    for (const std::string& n : Strings(d.Find("notes"))) {
+      items.push_back("note: " + n);
+    }
+    page->List(items, "No warnings.");
+  } else {
+    page->Note("decay.json is missing from " + in.dir.string() + ".");
+  }
+  if (in.Has("decay_cycles.csv")) {
+    const CsvTable c = ReadCsvTable(in.Path("decay_cycles.csv"));
+    const std::vector<double>& x = c.Column("amplitude");
+    const std::string unit = c.units[c.Find("amplitude")];
+    Figure f;
+    f.file = "decay_damping.png";
+    f.caption =
+        "Damping ratio per decrement row against its amplitude X "
+        "(points) with the fitted line zeta = p + q X, and the "
+        "damped and natural periods per row (decay_cycles.csv, "
+        "decay.json).";
+    f.columns = 2;
+    Panel z;
+    z.title = "damping ratio";
+    z.key = "top left";
+    z.x_label = WithUnit("amplitude X", unit);
+    z.y_label = "zeta [-]";
+    z.series.push_back(Line("per row", x, c.Column("damping_ratio"), "points"));
+    if (has_json) {
+      const double p = d.NumberAt("pq.p"), q = d.NumberAt("pq.q");
+      const double lo = d.NumberAt("pq.amplitude_min");
+      const double hi = d.NumberAt("pq.amplitude_max");
+      if (std::isfinite(p) && std::isfinite(q) && std::isfinite(lo) &&
+          std::isfinite(hi)) {
+        char label[96];
+        std::snprintf(label, sizeof(label), "p + q X (p = %.4g, q = %.4g)", p,
+                      q);
+        z.series.push_back(Line(label, {lo, hi}, {p + q * lo, p + q * hi}));
+      }
+    }
+    Panel t;
+    t.title = "periods";
+    t.x_label = z.x_label;
+    t.y_label = "period [s]";
+    t.series.push_back(
+        Line("damped (crossings)", x, c.Column("period_crossings"), "points"));
+    t.series.push_back(
+        Line("natural", x, c.Column("natural_period"), "points"));
+    f.panels = {z, t};
+    f.height_px = 420;
+    page->AddFigure(f);
+
+    // the record itself, when its path (as given to hydrofit decay) can be
+    // found from here and holds the channel
+    const std::string record = has_json ? d.StringAt("record_file") : "";
+    const std::string channel = has_json ? d.StringAt("channel") : "";
+    const std::string time_column =
+        has_json ? d.StringAt("settings.time_column", "time") : "time";
+    if (!record.empty() && fs::is_regular_file(record)) {
+      CsvTable r;
+      bool ok = true;
+      try {
+        r = ReadCsvTable(record);
+      } catch (const InputError& e) {
+        ok = false;
+        page->Note(std::string("the record could not be plotted: ") + e.what());
+      }
+      const int tj = ok ? r.Find(time_column) : -1;
+      const int xj = ok ? r.Find(channel) : -1;
+      if (tj >= 0 && xj >= 0) {
+        // amplitudes are in SI; the record may be in deg
+        const double to_record =
+            r.units[xj] == "deg" && d.StringAt("unit") == "rad" ? 180.0 / kPi
+                                                                : 1.0;
+        const double eq = d.NumberAt("equilibrium") * to_record;
+        Figure g;
+        g.file = "decay_record.png";
+        g.caption = "The record's " + channel + " (" + record +
+                    ") with the extrema used (points) and the equilibrium "
+                    "(dashed).";
+        Panel p;
+        p.x_label = "time [s]";
+        p.y_label = WithUnit(channel, r.units[xj]);
+        p.series.push_back(Line("record", r.columns[tj], r.columns[xj]));
+        // the extrema, signed as the record is at their times
+        std::vector<double> et, ex;
+        const std::vector<double>& rt = r.columns[tj];
+        const std::vector<double>& rx = r.columns[xj];
+        auto add = [&](double time, double amplitude) {
+          if (!std::isfinite(time) || rt.empty()) return;
+          const size_t k = std::min<size_t>(
+              rt.size() - 1,
+              std::lower_bound(rt.begin(), rt.end(), time) - rt.begin());
+          const double sign = rx[k] >= eq ? 1.0 : -1.0;
+          et.push_back(time);
+          ex.push_back(eq + sign * std::abs(amplitude) * to_record);
+        };
+        const std::vector<double>& t1 = c.Column("time_first");
+        const std::vector<double>& a1 = c.Column("amplitude_first");
+        const std::vector<double>& t2 = c.Column("time_second");
+        const std::vector<double>& a2 = c.Column("amplitude_second");
+        for (size_t k = 0; k < t1.size(); ++k) {
+          if (k == 0 || t1[k] != t2[k - 1]) add(t1[k], a1[k]);
+          add(t2[k], a2[k]);
+        }
+        p.series.push_back(Line("extrema used", et, ex, "points"));
+        if (!rt.empty() && std::isfinite(eq)) {
+          p.series.push_back(
+              Line("equilibrium", {rt.front(), rt.back()}, {eq, eq}, "dashed"));
+        }
+        g.panels = {p};
+        g.height_px = 380;
+        page->AddFigure(g);
+      }
+    } else if (!record.empty()) {
+      page->Paragraph("The record " + record +
+                      " is not found from here, so it is not plotted.");
+    }
+  } else {
+    page->Note("decay_cycles.csv is missing from " + in.dir.string() + ".");
+  }
+  page->Subheading("Inputs");
+  if (has_json) {
+    page->Preformatted("decay.json (settings under \"settings\")",
+                       ReadText(in.Path("decay.json")));
+  }
+  if (in.Has("fit_seed.yaml")) {
+    page->Preformatted("fit_seed.yaml", ReadText(in.Path("fit_seed.yaml")));
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+struct SectionKind {
+  const char* id;
+  /// Any of these files in DIR makes the section appear.
+  std::vector<const char*> files;
+  const char* comparison_prefix;  ///< or a file starting with this ("" none)
+  void (*build)(const Inputs&, ReportPage*);
+};
+
+// The sections, in report order. A section for `hydrofit sensitivity`
+// (sensitivity.json, sensitivity.csv) would be added here.
+const std::vector<SectionKind>& Sections() {
+  static const std::vector<SectionKind> kSections = {
+      {"simulate", {"summary.json", "timeseries.csv"}, "", SimulateSection},
+      {"irf", {"irf.json", "kernel.csv", "reconstruction.csv"}, "", IrfSection},
+      {"fit", {"fit.json"}, "comparison_", FitSection},
+      {"spectrum",
+       {"spectrum.json", "spectrum.csv", "rao.csv"},
+       "",
+       SpectrumSection},
+      {"decay", {"decay.json", "decay_cycles.csv"}, "", DecaySection},
+  };
+  return kSections;
+}
+
+std::string NowUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string DefaultTitle(const Inputs& in,
+                         const std::vector<std::string>& sections) {
+  try {
+    if (in.Has("summary.json")) {
+      const std::string name =
+          ReadJsonFile(in.Path("summary.json")).StringAt("case_name");
+      if (!name.empty()) return "hydrofit report: " + name;
+    }
+    if (in.Has("fit.json")) {
+      const JsonValue f = ReadJsonFile(in.Path("fit.json"));
+      const std::string name = f.StringAt("name");
+      return "hydrofit report: fit " +
+             (name.empty() ? f.StringAt("fit_file", "") : name);
+    }
+  } catch (const InputError&) {
+    // the section reports the error; the title falls back to the directory
+  }
+  std::string words;
+  for (const std::string& s : sections)
+    words += (words.empty() ? "" : ", ") + s;
+  return "hydrofit report: " + words + " in " + in.dir.string();
+}
+
+}  // namespace
+}  // namespace report
+
+ReportResult RunReportJob(const std::string& dir,
+                          const ReportOptions& options) {
+  namespace fs = std::filesystem;
+  using report::ReportPage;
+  if (!fs::is_directory(dir)) {
+    throw InputError(
+        dir + ": " +
+        (fs::exists(dir) ? "not a directory" : "no such directory") +
+        "; expected the output directory of a hydrofit command "
+        "(simulate, irf, fit, spectrum or decay)");
+  }
+  if (options.width_px < 300 || options.width_px > 4000) {
+    throw InputError("--width: got " + std::to_string(options.width_px) +
+                     ", expected a width in pixels from 300 to 4000");
+  }
+  report::Inputs in{fs::path(dir)};
+  ReportPage page;
+  ReportResult result;
+  for (const report::SectionKind& s : report::Sections()) {
+    bool present = false;
+    for (const char* f : s.files) present = present || in.Has(f);
+    if (*s.comparison_prefix != '\0') {
+      present = present || !in.Glob(s.comparison_prefix, ".csv").empty();
+    }
+    if (!present) continue;
+    result.sections.push_back(s.id);
+    s.build(in, &page);
+  }
+  if (result.sections.empty()) {
+    throw InputError(
+        dir +
+        ": no hydrofit outputs found; expected timeseries.csv or "
+        "summary.json (hydrofit simulate), kernel.csv, "
+        "reconstruction.csv or irf.json (irf), fit.json or "
+        "comparison_<record>.csv (fit), spectrum.csv, spectrum.json or "
+        "rao.csv (spectrum), decay.json or decay_cycles.csv (decay)");
+  }
+  result.notes = page.notes();
+
+  result.report_path = options.out_path.empty()
+                           ? (fs::path(dir) / "report.html").string()
+                           : options.out_path;
+  fs::path report_dir = fs::path(result.report_path).parent_path();
+  if (report_dir.empty()) report_dir = ".";
+  MakeDirectories(report_dir.string());
+  result.plots_dir = (report_dir / "plots").string();
+
+  const std::vector<report::Figure>& figures = page.figures();
+  std::vector<std::string> png(figures.size());
+  std::string missing;
+  if (!options.plots) {
+    result.plots_note = "plots skipped: --no-plots";
+    missing = "Figure not drawn (--no-plots).";
+  } else {
+    const std::string gnuplot = report::FindGnuplot(options.gnuplot);
+    if (gnuplot.empty()) {
+      result.plots_note =
+          "plots skipped: gnuplot not found; install gnuplot-nox";
+      const char* env = std::getenv("HYDROFIT_GNUPLOT");
+      if (!options.gnuplot.empty()) {
+        result.plots_note += " (looked for " + options.gnuplot + ")";
+      } else if (env != nullptr && *env != '\0') {
+        result.plots_note += std::string(" (HYDROFIT_GNUPLOT=") + env + ")";
+      }
+      missing =
+          "Figure not drawn: gnuplot was not found (install the Debian "
+          "package gnuplot-nox, or set HYDROFIT_GNUPLOT).";
+    } else {
+      report::RenderFigures(figures, gnuplot, result.plots_dir,
+                            options.width_px / 900.0);
+      for (size_t k = 0; k < figures.size(); ++k) {
+        const std::string path =
+            (fs::path(result.plots_dir) / figures[k].file).string();
+        png[k] = report::ReadText(path);
+        result.figures.push_back(path);
+      }
+    }
+  }
+  result.figures_skipped =
+      static_cast<int>(figures.size() - result.figures.size());
+
+  const std::string title = options.title.empty()
+                                ? report::DefaultTitle(in, result.sections)
+                                : options.title;
+  std::string files;
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file()) names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& n : names) {
+    if (n == fs::path(result.report_path).filename().string() ||
+        n.find(".partial") != std::string::npos) {
+      continue;
+    }
+    files += (files.empty() ? "" : ", ") + n;
+  }
+  const std::string footer =
+      "Written by hydrofit report " HYDROFIT_VERSION " at " + report::NowUtc() +
+      " from " + fs::absolute(dir).lexically_normal().string() + " (" + files +
+      "). Figures drawn with gnuplot; the PNG files are also in plots/.";
+  WriteFileAtomically(
+      result.report_path,
+      page.Html(title, png, missing, "plots", result.plots_note, footer));
+  return result;
+}
+
+}  // namespace hydrofit

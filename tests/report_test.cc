@@ -1,0 +1,671 @@
+// Tests of the report module (include/hydrofit/report.h): the JSON and CSV
+// readers, base64, the gnuplot renderer, and `hydrofit report` end to end on
+// the outputs of simulate, irf, fit (a small hand-made fit.json and
+// comparison), spectrum and decay: plots exist and are PNG, report.html
+// embeds each of them once and holds the tables; --no-plots, a missing and a
+// failing gnuplot; a headless-Chromium render when Chromium is installed.
+
+#include "hydrofit/report.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hydrofit/errors.h"
+#include "test_util.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+using report::CsvTable;
+using report::JsonValue;
+using report::ParseJson;
+using testing::SourcePath;
+
+// ---------------------------------------------------------------------------
+// JSON
+
+TEST(ReportJson, ParsesWhatHydrofitWrites) {
+  const JsonValue v = ParseJson(R"({
+  "hydrofit_version": "0.1.0",
+  "samples": 4001,
+  "static_imbalance_at_rest": [0, 0, 0, -1.490116119e-07, 1.2E+3, -0.5],
+  "natural_periods_s": {"uncoupled": {"surge": 99.96751122}, "coupled": []},
+  "warnings": [],
+  "first_slack_time_s": null, "interrupted": false, "ok": true
+})",
+                                "summary.json");
+  ASSERT_TRUE(v.is_object());
+  EXPECT_EQ(v.StringAt("hydrofit_version"), "0.1.0");
+  EXPECT_EQ(v.NumberAt("samples"), 4001);
+  EXPECT_DOUBLE_EQ(v.NumberAt("natural_periods_s.uncoupled.surge"),
+                   99.96751122);
+  const JsonValue* a = v.Find("static_imbalance_at_rest");
+  ASSERT_NE(a, nullptr);
+  ASSERT_EQ(a->items().size(), 6u);
+  EXPECT_DOUBLE_EQ(a->items()[3].number(), -1.490116119e-07);
+  EXPECT_DOUBLE_EQ(a->items()[4].number(), 1200.0);
+  EXPECT_TRUE(v.At("natural_periods_s.coupled")->is_array());
+  EXPECT_TRUE(v.Find("first_slack_time_s")->is_null());
+  EXPECT_TRUE(std::isnan(v.NumberAt("first_slack_time_s")));
+  EXPECT_TRUE(std::isnan(v.NumberAt("no.such.key")));
+  EXPECT_EQ(v.At("no.such"), nullptr);
+  EXPECT_FALSE(v.Find("interrupted")->bool_value());
+  EXPECT_TRUE(v.Find("ok")->bool_value());
+  EXPECT_EQ(v.members().front().first, "hydrofit_version");  // file order
+  EXPECT_EQ(v.Find("static_imbalance_at_rest")->ToText(),
+            "[0, 0, 0, -1.49012e-07, 1200, -0.5]");
+}
+
+TEST(ReportJson, StringEscapesAndUnicode) {
+  const JsonValue v = ParseJson(
+      R"(["a\"b\\c\/d", "\b\f\n\r\t", "\u00e9\u20ac", "\ud83d\ude00", "é"])",
+      "x");
+  ASSERT_EQ(v.items().size(), 5u);
+  EXPECT_EQ(v.items()[0].string(), "a\"b\\c/d");
+  EXPECT_EQ(v.items()[1].string(), "\b\f\n\r\t");
+  EXPECT_EQ(v.items()[2].string(), "\xc3\xa9\xe2\x82\xac");
+  EXPECT_EQ(v.items()[3].string(), "\xf0\x9f\x98\x80");
+  EXPECT_EQ(v.items()[4].string(), "\xc3\xa9");
+  EXPECT_EQ(ParseJson(" \n 42 \n", "x").number(), 42);
+  EXPECT_EQ(ParseJson("{\"a\": 1, \"a\": 2}", "x").NumberAt("a"), 2);
+}
+
+// The message of the InputError that parsing `text` throws ("" if none).
+std::string JsonError(const std::string& text) {
+  try {
+    ParseJson(text, "f.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReportJson, ErrorsNameLineColumnAndExpectation) {
+  EXPECT_EQ(JsonError("{\n  \"a\": 1,\n  \"b\" 2\n}"),
+            "f.json: line 3, column 7: unexpected '2' after the key \"b\"; "
+            "expected ':'");
+  EXPECT_EQ(JsonError("[1, 2"),
+            "f.json: line 1, column 6: unexpected end of file in an array; "
+            "expected ',' or ']'");
+  EXPECT_EQ(JsonError("{\"a\": 1,}"),
+            "f.json: line 1, column 9: unexpected '}'; expected a key in "
+            "double quotes");
+  EXPECT_EQ(JsonError("[01]"),
+            "f.json: line 1, column 3: a number with a leading zero; expected "
+            "no leading zeros");
+  EXPECT_EQ(JsonError("[1.]"),
+            "f.json: line 1, column 4: unexpected ']' after the decimal "
+            "point; expected a digit");
+  EXPECT_EQ(JsonError("[nan]"),
+            "f.json: line 1, column 2: unexpected 'n'; expected a value "
+            "(object, array, string, number, true, false or null)");
+  EXPECT_EQ(JsonError("{} x"),
+            "f.json: line 1, column 4: unexpected 'x' after the end of the "
+            "document; expected nothing more");
+  EXPECT_EQ(JsonError("\"a\nb\""),
+            "f.json: line 1, column 3: unexpected control character 0x0a in "
+            "a string; expected it escaped (\\n, \\t, \\u00XX)");
+  EXPECT_NE(JsonError("\"\\x\"").find("unknown escape '\\x'"),
+            std::string::npos);
+  EXPECT_NE(JsonError("\"\\ud83d\"").find("high surrogate"), std::string::npos);
+  EXPECT_NE(JsonError("\"\\u12g4\"").find("4 hexadecimal digits"),
+            std::string::npos);
+  EXPECT_NE(JsonError(""), "");
+  EXPECT_NE(JsonError(std::string(500, '[')).find("nesting deeper"),
+            std::string::npos);
+  EXPECT_EQ(JsonError("[1, -0.5e-3, true, null, {\"k\": []}]"), "");
+}
+
+TEST(ReportJson, ReadJsonFileNamesAMissingFile) {
+  try {
+    report::ReadJsonFile("/nonexistent/fit.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("/nonexistent/fit.json: cannot be read"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
+// ---------------------------------------------------------------------------
+// CSV, base64, HTML
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    path_ = fs::temp_directory_path() /
+            ("hydrofit_report_test_" + std::to_string(::getpid()) + "_" + tag);
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  fs::path Write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+
+ private:
+  fs::path path_;
+};
+
+TEST(ReportCsv, ReadsAnyUnitCommentsAndNan) {
+  TempDir tmp("csv");
+  const fs::path p =
+      tmp.Write("t.csv",
+                "# hydrofit decay x.csv\n"
+                "time [s],added_mass_roll [kg m^2],wetted_volume [m^3],flag\n"
+                "0,1.5e10,100,nan\n"
+                "\n"
+                "0.1, -2 ,101,\n");
+  const CsvTable t = report::ReadCsvTable(p.string());
+  ASSERT_EQ(t.comments.size(), 1u);
+  EXPECT_EQ(t.comments[0], "hydrofit decay x.csv");
+  EXPECT_EQ(t.names, (std::vector<std::string>{"time", "added_mass_roll",
+                                               "wetted_volume", "flag"}));
+  EXPECT_EQ(t.units, (std::vector<std::string>{"s", "kg m^2", "m^3", ""}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.Column("added_mass_roll")[1], -2.0);
+  EXPECT_TRUE(std::isnan(t.Column("flag")[0]));
+  EXPECT_TRUE(std::isnan(t.Column("flag")[1]));
+  EXPECT_EQ(t.Find("nope"), -1);
+  EXPECT_THROW(t.Column("nope"), InputError);
+}
+
+TEST(ReportCsv, ErrorsNameFileLineAndColumn) {
+  TempDir tmp("csv_errors");
+  const fs::path bad = tmp.Write("bad.csv", "time [s],x [m]\n0,1\n0.1,abc\n");
+  try {
+    report::ReadCsvTable(bad.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              bad.string() +
+                  ": line 3, column 2 ('x'): got 'abc', expected a "
+                  "number");
+  }
+  const fs::path short_row = tmp.Write("short.csv", "time [s],x [m]\n0\n");
+  try {
+    report::ReadCsvTable(short_row.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              short_row.string() +
+                  ": line 2: 1 cells; expected 2 as in the "
+                  "header");
+  }
+}
+
+TEST(ReportHtml, Base64AndEscape) {
+  EXPECT_EQ(report::Base64(""), "");
+  EXPECT_EQ(report::Base64("f"), "Zg==");
+  EXPECT_EQ(report::Base64("fo"), "Zm8=");
+  EXPECT_EQ(report::Base64("foo"), "Zm9v");
+  EXPECT_EQ(report::Base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(report::Base64(std::string("\x89PNG\r\n\x1a\n", 8)),
+            "iVBORw0KGgo=");
+  EXPECT_EQ(report::HtmlEscape("<a href=\"x\">R&D's</a>"),
+            "&lt;a href=&quot;x&quot;&gt;R&amp;D&#39;s&lt;/a&gt;");
+}
+
+// ---------------------------------------------------------------------------
+// gnuplot
+
+bool IsPng(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char magic[8] = {0};
+  in.read(magic, 8);
+  return in && std::string(magic, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+TEST(ReportGnuplot, FindsProgramsAndRejectsMissingOnes) {
+  EXPECT_EQ(report::FindGnuplot("/nonexistent/gnuplot"), "");
+  EXPECT_EQ(report::FindGnuplot("no-such-program-hydrofit"), "");
+  EXPECT_NE(report::FindGnuplot("sh"), "");  // found on PATH
+}
+
+TEST(ReportGnuplot, ScriptQuotesLabelsAndSkipsEmptySeries) {
+  TempDir tmp("script");
+  report::Figure f;
+  f.file = "a.png";
+  report::Panel p;
+  p.title = "it's";
+  p.series.push_back({"all NaN", {0, 1}, {NAN, NAN}, "lines"});
+  f.panels.push_back(p);
+  const std::string gp = report::WriteGnuplotInputs({f}, tmp.path().string());
+  EXPECT_NE(gp.find("set title 'it''s'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("no data"), std::string::npos) << gp;  // nothing to plot
+  EXPECT_NE(gp.find("noenhanced"), std::string::npos);
+}
+
+TEST(ReportGnuplot, RendersPanelsBarsAndHeatMap) {
+  const std::string gnuplot = report::FindGnuplot("");
+  if (gnuplot.empty()) GTEST_SKIP() << "gnuplot not found; install gnuplot-nox";
+  TempDir tmp("render");
+  std::vector<report::Figure> figures(2);
+  figures[0].file = "panels.png";
+  figures[0].columns = 2;
+  report::Panel line, bars;
+  line.title = "sin_x (underscores stay)";
+  std::vector<double> x, y;
+  for (int i = 0; i < 30000; ++i) {  // decimated to the envelope
+    x.push_back(0.001 * i);
+    y.push_back(std::sin(x.back()));
+  }
+  line.series.push_back({"sin", x, y, "lines"});
+  line.series.push_back({"pts", {0, 1, 2}, {0, 1, 0}, "points"});
+  line.log_y = true;  // no positive value in one series, some in another
+  bars.series.push_back({"effect", {-0.3, 0.8, 0.1}, {0, 1, 2}, "bars"});
+  bars.y_tick_labels = {"cd", "ca", "current"};
+  figures[0].panels = {line, bars};
+  figures[1].file = "heat.png";
+  figures[1].has_heat_map = true;
+  figures[1].heat_map.labels = {"a", "b"};
+  figures[1].heat_map.values = {{1, -0.4}, {-0.4, 1}};
+  report::RenderFigures(figures, gnuplot, (tmp.path() / "plots").string());
+  for (const char* name : {"panels.png", "heat.png"}) {
+    const fs::path p = tmp.path() / "plots" / name;
+    EXPECT_TRUE(IsPng(p)) << p;
+    EXPECT_GT(fs::file_size(p), 2000u) << p;
+    EXPECT_FALSE(fs::exists(p.string() + ".partial"));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The command, end to end
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+CliRun Cli(const std::string& args, const std::string& env = "") {
+  static int n = 0;
+  const fs::path base = fs::temp_directory_path() /
+                        ("hydrofit_report_test_" + std::to_string(::getpid()) +
+                         "_cli" + std::to_string(n++));
+  const std::string cmd = env + (env.empty() ? "" : " ") + "'" + HYDROFIT_CLI +
+                          "' " + args + " > '" + base.string() + ".out' 2> '" +
+                          base.string() + ".err'";
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::error_code ec;
+    fs::remove(p, ec);
+    return ss.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          slurp(base.string() + ".out"), slurp(base.string() + ".err")};
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+size_t Count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos;
+       at = text.find(what, at + what.size())) {
+    ++n;
+  }
+  return n;
+}
+
+// The outputs of the producing commands, made once for the whole suite.
+class ReportCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir("suite");
+    const fs::path root = HYDROFIT_SOURCE_DIR;
+    // a 40 s run of the shipped regular-wave case (4 tendons, current)
+    tmp_->Write(
+        "short.yaml",
+        "base: " + (root / "data/issc_tlp/regular_current.yaml").string() +
+            "\nsimulation:\n  duration: 40.0\n");
+    const std::string d = tmp_->path().string();
+    runs_ = new std::vector<CliRun>{
+        Cli("simulate '" + d + "/short.yaml' --out '" + d + "/sim' --quiet"),
+        Cli("irf '" + (root / "data/issc_tlp/issc_tlp_h450").string() +
+            "' --out '" + d + "/irf'"),
+        Cli("spectrum '" +
+            (root / "data/issc_tlp/fit_example/record.csv").string() +
+            "' --rao-input heave --segment 40 --quiet --out '" + d + "/spec'"),
+        Cli("decay '" + (root / "data/decay_example/record.csv").string() +
+            "' --channel heave --mass 402516.56 --out '" + d + "/decay'")};
+    // fit: a hand-made fit.json and comparison in the documented format (a
+    // real fit takes about a minute), two parameters for the heat map
+    tmp_->Write("fit/fit.json", R"({
+  "hydrofit_version": "0.1.0", "fit_file": "nowhere/fit.yaml", "name": "two",
+  "interrupted": false, "termination": "CONVERGENCE: test", "iterations": 4,
+  "cost_before": 300.5, "cost_after": 1.25, "residuals": 60,
+  "parameters_count": 2, "residual_variance": 0.01, "jacobian_rank": 2,
+  "derivatives": "automatic",
+  "parameters": [
+    {"name": "cd.columns", "unit": "-", "start": 0.5, "value": 0.987654,
+     "std_error": 0.002, "ci95": [0.98373, 0.99157], "lower": 0, "upper": 3},
+    {"name": "current_speed", "unit": "m/s", "start": 0.5, "value": 0.91,
+     "std_error": 0.01, "ci95": [0.8904, 0.9296], "lower": 0, "upper": null}],
+  "correlation": [[1, -0.625], [-0.625, 1]],
+  "warnings": ["a test warning <with> markup & more"],
+  "records": [{"name": "regular", "residual": "time_series", "channels": [
+    {"column": "surge", "weight": 1, "samples": 30, "rmse": 0.1, "unit": "m",
+     "nrmse": 0.02, "r2": 0.99},
+    {"column": "tendon_t1_tension", "weight": 1e-6, "samples": 30,
+     "rmse": 4e4, "unit": "N", "nrmse": 0.01, "r2": 0.98}]}],
+  "wall_time_s": 1.5
+}
+)");
+    std::string csv =
+        "time [s],surge_measured [m],surge_before [m],surge_after [m],"
+        "tendon_t1_tension_measured [N],tendon_t1_tension_before [N],"
+        "tendon_t1_tension_after [N]\n";
+    for (int i = 0; i < 30; ++i) {
+      const double t = 0.5 * i, s = std::sin(0.9 * t);
+      char row[256];
+      std::snprintf(row, sizeof(row), "%g,%g,%g,%g,%g,%g,%g\n", t,
+                    5 + s + 0.05 * std::cos(7.0 * i), 4 + 0.8 * s, 5 + s,
+                    3.4e7 + 1e6 * s, 3.4e7 + 0.8e6 * s, 3.4e7 + 1e6 * s);
+      csv += row;
+    }
+    tmp_->Write("fit/comparison_regular.csv", csv);
+    tmp_->Write("fit/fitted_case_regular.yaml",
+                "# fitted by a test\nname: x\n");
+  }
+  static void TearDownTestSuite() {
+    delete tmp_;
+    delete runs_;
+    tmp_ = nullptr;
+    runs_ = nullptr;
+  }
+  void SetUp() override {
+    for (const CliRun& r : *runs_) {
+      ASSERT_EQ(r.status, 0) << r.out << r.err;
+    }
+  }
+  static fs::path Dir(const std::string& name) { return tmp_->path() / name; }
+
+  // Runs `hydrofit report` on a copy of `name` (each test its own), checks
+  // that it succeeds, that every figure is a PNG, that the HTML embeds each
+  // one once and lists it; returns the HTML.
+  static std::string ReportOf(const std::string& name,
+                              const std::vector<std::string>& expected_pngs,
+                              size_t* figures_out = nullptr) {
+    const fs::path src = Dir(name);
+    const fs::path dir = tmp_->path() / ("report_" + name);
+    fs::remove_all(dir);
+    fs::copy(src, dir, fs::copy_options::recursive);
+    const CliRun r = Cli("report '" + dir.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(r.err, "") << "no messages on stderr with gnuplot present";
+    const std::string html = ReadFile(dir / "report.html");
+    EXPECT_FALSE(html.empty());
+    EXPECT_FALSE(fs::exists(dir / "report.html.partial"));
+    std::set<std::string> pngs;
+    if (fs::is_directory(dir / "plots")) {
+      for (const auto& e : fs::directory_iterator(dir / "plots")) {
+        pngs.insert(e.path().filename().string());
+        EXPECT_TRUE(IsPng(e.path())) << e.path();
+        EXPECT_GT(fs::file_size(e.path()), 5000u) << e.path();
+      }
+    }
+    for (const std::string& p : expected_pngs) {
+      EXPECT_TRUE(pngs.count(p)) << name << ": no plots/" << p;
+    }
+    EXPECT_EQ(Count(html, "data:image/png;base64,"), pngs.size())
+        << "one embedded image per PNG file";
+    EXPECT_EQ(Count(html, "<figure "), pngs.size());
+    for (const std::string& p : pngs) {
+      // listed in the contents and under its figure
+      EXPECT_EQ(Count(html, "<code>plots/" + p + "</code>"), 2u) << p;
+      // the embedded bytes are the file's
+      EXPECT_NE(html.find(report::Base64(ReadFile(dir / "plots" / p))),
+                std::string::npos)
+          << p;
+    }
+    EXPECT_NE(html.find("<table>"), std::string::npos);
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+    EXPECT_EQ(html.find("http://"), std::string::npos);
+    EXPECT_EQ(html.find("https://"), std::string::npos);
+    EXPECT_NE(r.out.find("report: " + (dir / "report.html").string()),
+              std::string::npos)
+        << r.out;
+    if (figures_out != nullptr) *figures_out = pngs.size();
+    return html;
+  }
+
+  static bool HaveGnuplot() { return !report::FindGnuplot("").empty(); }
+
+  static TempDir* tmp_;
+  static std::vector<CliRun>* runs_;
+};
+
+TempDir* ReportCli::tmp_ = nullptr;
+std::vector<CliRun>* ReportCli::runs_ = nullptr;
+
+#define REQUIRE_GNUPLOT()                                                     \
+  if (!HaveGnuplot()) {                                                       \
+    GTEST_SKIP() << "gnuplot not found (install gnuplot-nox): the figures "   \
+                    "cannot be checked; the no-gnuplot path is tested apart"; \
+  }
+
+TEST_F(ReportCli, Simulate) {
+  REQUIRE_GNUPLOT();
+  const std::string html =
+      ReportOf("sim", {"motions.png", "waves.png", "tendons.png"});
+  EXPECT_NE(html.find("Statistics of the motions"), std::string::npos);
+  EXPECT_NE(html.find("<td>tendon_t4_tension</td>"), std::string::npos);
+  EXPECT_NE(html.find("Natural periods"), std::string::npos);
+  EXPECT_NE(html.find("case.resolved.yaml"), std::string::npos);
+  EXPECT_NE(html.find("name: ISSC TLP, regular 5 m 7 s"), std::string::npos)
+      << "the resolved case is embedded";
+  EXPECT_NE(html.find("<title>hydrofit report: ISSC TLP"), std::string::npos);
+}
+
+TEST_F(ReportCli, Irf) {
+  REQUIRE_GNUPLOT();
+  const std::string html =
+      ReportOf("irf", {"irf_kernels.png", "irf_kernels_coupling.png",
+                       "irf_added_mass.png", "irf_damping.png"});
+  EXPECT_NE(html.find("A_inf Ogilvie"), std::string::npos);
+  EXPECT_NE(html.find("issc_tlp_h450"), std::string::npos);
+  EXPECT_NE(html.find("the tail past w_N"), std::string::npos)  // warnings
+      << "irf.json's warnings are listed";
+}
+
+TEST_F(ReportCli, FitHandMade) {
+  REQUIRE_GNUPLOT();
+  const std::string html =
+      ReportOf("fit", {"fit_comparison_regular.png", "fit_correlation.png"});
+  EXPECT_NE(html.find("<td>cd.columns</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"n\">0.987654</td>"), std::string::npos);
+  EXPECT_NE(html.find("0.98373 .. 0.99157"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"n\">-0.625</td>"), std::string::npos);
+  EXPECT_NE(html.find("a test warning &lt;with&gt; markup &amp; more"),
+            std::string::npos);
+  EXPECT_NE(html.find("not per iteration"), std::string::npos);
+  EXPECT_NE(html.find("# fitted by a test"), std::string::npos);
+  EXPECT_NE(html.find("nowhere/fit.yaml (not found from here"),
+            std::string::npos);
+}
+
+TEST_F(ReportCli, Spectrum) {
+  REQUIRE_GNUPLOT();
+  const std::string html =
+      ReportOf("spec", {"spectrum_psd.png", "spectrum_rao.png"});
+  EXPECT_NE(html.find("Spectral moments"), std::string::npos);
+  EXPECT_NE(html.find("Transfer functions against heave"), std::string::npos);
+}
+
+TEST_F(ReportCli, Decay) {
+  REQUIRE_GNUPLOT();
+  // the record path in decay.json is absolute here, so it is plotted too
+  const std::string html =
+      ReportOf("decay", {"decay_damping.png", "decay_record.png"});
+  EXPECT_NE(html.find("Dimensional damping"), std::string::npos);
+  EXPECT_NE(html.find("<td>B2</td>"), std::string::npos);
+  EXPECT_NE(html.find("kind: quadratic_damping"), std::string::npos)
+      << "fit_seed.yaml is embedded";
+}
+
+TEST_F(ReportCli, SeveralOutputsInOneDirectoryAndOutAndTitle) {
+  REQUIRE_GNUPLOT();
+  const fs::path dir = tmp_->path() / "mixed";
+  fs::remove_all(dir);
+  fs::copy(Dir("spec"), dir);
+  for (const char* f : {"decay.json", "decay_cycles.csv"}) {
+    fs::copy(Dir("decay") / f, dir / f);
+  }
+  const fs::path out = tmp_->path() / "elsewhere" / "r.html";
+  const CliRun r = Cli("report '" + dir.string() + "' --out '" + out.string() +
+                       "' --title 'Two <things>' --width 600");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("spectrum, decay"), std::string::npos) << r.out;
+  const std::string html = ReadFile(out);
+  EXPECT_NE(html.find("<title>Two &lt;things&gt;</title>"), std::string::npos);
+  EXPECT_TRUE(IsPng(out.parent_path() / "plots" / "spectrum_psd.png"));
+  EXPECT_TRUE(IsPng(out.parent_path() / "plots" / "decay_damping.png"));
+  // the PNG's IHDR width, big-endian at byte 16
+  const std::string png =
+      ReadFile(out.parent_path() / "plots" / "spectrum_psd.png");
+  ASSERT_GT(png.size(), 24u);
+  const auto byte = [&](int k) { return static_cast<unsigned char>(png[k]); };
+  EXPECT_EQ((byte(16) << 24) | (byte(17) << 16) | (byte(18) << 8) | byte(19),
+            600);
+  EXPECT_EQ(Cli("report '" + dir.string() + "' --width 20").status, 1);
+  EXPECT_FALSE(fs::exists(dir / "plots")) << "DIR itself is only read";
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+  EXPECT_LT(html.find("id=\"spectrum\""), html.find("id=\"decay\""));
+}
+
+// --no-plots and a missing gnuplot: the report with its tables, no figures,
+// exit 0; the missing gnuplot says so on stderr.
+TEST_F(ReportCli, NoPlotsAndMissingGnuplot) {
+  for (const bool missing : {false, true}) {
+    SCOPED_TRACE(missing ? "HYDROFIT_GNUPLOT=/nonexistent" : "--no-plots");
+    const fs::path dir = tmp_->path() / (missing ? "nognuplot" : "noplots");
+    fs::remove_all(dir);
+    fs::copy(Dir("fit"), dir);
+    const CliRun r = missing ? Cli("report '" + dir.string() + "'",
+                                   "HYDROFIT_GNUPLOT=/nonexistent/gnuplot")
+                             : Cli("report '" + dir.string() + "' --no-plots");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    if (missing) {
+      EXPECT_EQ(r.err,
+                "hydrofit report: plots skipped: gnuplot not found; install "
+                "gnuplot-nox (HYDROFIT_GNUPLOT=/nonexistent/gnuplot)\n");
+    } else {
+      EXPECT_EQ(r.err, "");
+    }
+    EXPECT_NE(r.out.find("0 figures (2 not drawn)"), std::string::npos)
+        << r.out;
+    const std::string html = ReadFile(dir / "report.html");
+    EXPECT_EQ(Count(html, "data:image/png"), 0u);
+    EXPECT_EQ(Count(html, "<div class=\"missing\">"), 2u);
+    EXPECT_EQ(Count(html, "(not drawn)"), 2u);
+    EXPECT_NE(html.find("<td>cd.columns</td>"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "plots"));
+    if (missing) {
+      EXPECT_NE(html.find("gnuplot was not found"), std::string::npos);
+    }
+  }
+}
+
+TEST_F(ReportCli, FailingGnuplotIsAnErrorWithItsMessages) {
+  const fs::path fake = tmp_->Write(
+      "fake_gnuplot.sh",
+      "#!/bin/sh\necho 'line 7: undefined variable: oops' >&2\nexit 1\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const fs::path dir = tmp_->path() / "failing";
+  fs::remove_all(dir);
+  fs::copy(Dir("decay"), dir);
+  const CliRun r = Cli("report '" + dir.string() + "'",
+                       "HYDROFIT_GNUPLOT='" + fake.string() + "'");
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("exited with status 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("line 7: undefined variable: oops"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+}
+
+TEST_F(ReportCli, BadInput) {
+  const fs::path empty = tmp_->path() / "empty";
+  fs::create_directories(empty);
+  CliRun r = Cli("report '" + empty.string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no hydrofit outputs found; expected timeseries.csv"),
+            std::string::npos)
+      << r.err;
+  r = Cli("report /nonexistent/dir");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/nonexistent/dir: no such directory"),
+            std::string::npos)
+      << r.err;
+  const fs::path broken = tmp_->path() / "broken";
+  tmp_->Write("broken/decay.json", "{\n  \"a\": [1, 2,\n}\n");
+  r = Cli("report '" + broken.string() + "' --no-plots");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(broken.string() +
+                       "/decay.json: line 3, column 1: unexpected '}'"),
+            std::string::npos)
+      << r.err;
+  r = Cli("report '" + empty.string() + "' --bogus");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("unknown option '--bogus'"), std::string::npos);
+  r = Cli("report --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("usage: hydrofit report DIR"), std::string::npos);
+  r = Cli("--help");
+  EXPECT_NE(r.out.find("report DIR"), std::string::npos) << "listed in help";
+}
+
+// The report renders in a real browser without network access.
+TEST_F(ReportCli, RendersInHeadlessChromium) {
+  std::string browser;
+  for (const char* name : {"chromium", "chromium-browser"}) {
+    if (!report::FindGnuplot(name).empty()) browser = name;  // on PATH
+  }
+  if (browser.empty()) {
+    GTEST_SKIP() << "chromium (or chromium-browser) is not on PATH: the "
+                    "headless render of report.html is not checked";
+  }
+  const fs::path dir = tmp_->path() / "chromium";
+  fs::remove_all(dir);
+  fs::copy(Dir("decay"), dir);
+  ASSERT_EQ(Cli("report '" + dir.string() + "'").status, 0);
+  const fs::path shot = dir / "shot.png";
+  const std::string cmd =
+      browser + " --headless --disable-gpu --no-sandbox --screenshot='" +
+      shot.string() + "' --window-size=1000,1400 'file://" +
+      (dir / "report.html").string() + "' > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  EXPECT_TRUE(IsPng(shot));
+  EXPECT_GT(fs::file_size(shot), 10000u);
+}
+
+}  // namespace
+}  // namespace hydrofit
