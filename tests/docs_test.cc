@@ -248,6 +248,7 @@ TEST(Docs, ExampleCaseFilesReadAndBuild) {
 
 TEST(Docs, CommandsRunWithExitStatusZero) {
   static const std::regex kOut(R"(--out(=|\s+)(\S+))");
+  static const std::regex kUnderOut(R"((^|[\s=])out/)");
   TempDir tmp;
   int n = 0;
   for (const Block& b : AllBlocks()) {
@@ -260,8 +261,12 @@ TEST(Docs, CommandsRunWithExitStatusZero) {
       SCOPED_TRACE(where + ": " + line);
       ++n;
       std::string args = line.substr(std::string("hydrofit").size());
+      // out/... -> TMP/out/... everywhere in the line (shared by all lines)
+      args = std::regex_replace(args, kUnderOut,
+                                "$1" + (tmp.path() / "out").string() + "/");
       std::smatch m;
-      if (std::regex_search(args, m, kOut)) {
+      if (std::regex_search(args, m, kOut) &&
+          m[2].str().rfind(tmp.path().string(), 0) != 0) {
         const fs::path out = tmp.path() / ("out" + std::to_string(n));
         args = m.prefix().str() + "--out " + Quote(out.string()) +
                m.suffix().str();
