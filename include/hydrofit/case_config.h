@@ -253,6 +253,28 @@ struct PotentialConfig {
 };
 
 /// The whole case.
+/// motion:  A prescribed motion (forced-oscillation tests): the degrees of
+/// freedom named in `dofs` follow a record's columns instead of the
+/// equations of motion; the rest move freely (or are restrained). The loads
+/// by kind are then the hydrodynamic loads of that motion, and the
+/// "restraint" kind is what the actuator exerts.
+struct MotionConfig {
+  std::string record;                ///< record: the file (stored absolute)
+  std::string time_column = "time";  ///< time_column
+  /// dofs: {surge: COLUMN, ..., yaw: COLUMN}: displacement of the CG from
+  /// its rest position [m] (g) and Euler angles [rad] (a [deg] column is
+  /// converted). Velocities and accelerations are those of a cubic spline
+  /// through the samples (not-a-knot ends). Empty: no prescribed motion.
+  std::array<std::string, 6> dofs;
+  int line = 0;  ///< line of the motion key (for messages)
+  bool Any() const {
+    for (const std::string& d : dofs) {
+      if (!d.empty()) return true;
+    }
+    return false;
+  }
+};
+
 struct CaseConfig {
   std::string source_file;   ///< the YAML file it came from (for messages)
   std::string name;          ///< name
@@ -266,6 +288,7 @@ struct CaseConfig {
   RestoringConfig restoring;   ///< key: restoring
   PotentialConfig potential;   ///< key: potential (method potential)
   SimulationConfig simulation;
+  MotionConfig motion;         ///< key: motion (optional)
 };
 
 }  // namespace hydrofit

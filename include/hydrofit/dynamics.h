@@ -130,7 +130,7 @@ class Dynamics {
   Vector6<T> RadiationVelocity(const State<T>& y) const;
 
  private:
-  Vector6<T> RestrainedAccelerations(const Matrix6<T>& lhs,
+  Vector6<T> RestrainedAccelerations(double t, const Matrix6<T>& lhs,
                                      const Vector6<T>& rhs,
                                      const Vector3<T>& angles,
                                      const Vector3<T>& omega_b,

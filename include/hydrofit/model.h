@@ -104,6 +104,18 @@ struct NaturalPeriods {
   Matrix6d stiffness = Matrix6d::Zero();  ///< [N/m, N/rad, N m/rad]
 };
 
+/// A prescribed degree of freedom's history: the cubic spline (not-a-knot)
+/// through samples (t_i, x_i), with its first and second derivatives.
+struct PrescribedSpline {
+  std::vector<double> t;   ///< knots [s], increasing
+  std::vector<double> x;   ///< values [m or rad]
+  std::vector<double> m;   ///< second derivatives at the knots
+  /// Builds the spline (at least 4 samples, increasing times).
+  void Fit(std::vector<double> times, std::vector<double> values);
+  /// Value, rate and acceleration at `time` (inside [t.front(), t.back()]).
+  void Evaluate(double time, double* value, double* rate, double* accel) const;
+};
+
 struct Model {
   CaseConfig config;                ///< the case as read (defaults filled)
   SeaProperties sea;
@@ -131,6 +143,11 @@ struct Model {
   /// Degrees of freedom held at their initial value (surge..yaw; rotations as
   /// Euler angles), from platform.restrained; none by default.
   std::array<bool, 6> restrained = {false, false, false, false, false, false};
+  /// The subset of `restrained` that follows motion.dofs (forced motion):
+  /// displacement of the CG from cog_g [m] in g, Euler angles [rad], against
+  /// time [s] (the record's time = the simulation's).
+  std::array<bool, 6> prescribed = {false, false, false, false, false, false};
+  std::array<PrescribedSpline, 6> motion;
   bool AnyRestrained() const {
     for (bool r : restrained) {
       if (r) return true;

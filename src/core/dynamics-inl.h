@@ -148,13 +148,21 @@ State<T> Dynamics<T>::InitialState() const {
   State<T> y = State<T>::Zero();
   const Vector6<T>& d = params_.initial_displacement;
   const Vector6<T>& v = params_.initial_velocity;
-  for (int i = 0; i < 3; ++i) {
-    y(kPos + i) = T(model_.cog_g(i)) + d(i);
-    y(kVel + i) = v(i);
-    y(kAngle + i) = d(3 + i);
+  Vector6<T> disp = d, vel = v;
+  for (int i = 0; i < 6; ++i) {  // prescribed: the record at t = 0
+    if (!model_.prescribed[i]) continue;
+    double value, rate, accel;
+    model_.motion[i].Evaluate(0.0, &value, &rate, &accel);
+    disp(i) = T(value);
+    vel(i) = T(rate);
   }
-  const Vector3<T> angles = d.template tail<3>();
-  const Vector3<T> rates = v.template tail<3>();
+  for (int i = 0; i < 3; ++i) {
+    y(kPos + i) = T(model_.cog_g(i)) + disp(i);
+    y(kVel + i) = vel(i);
+    y(kAngle + i) = disp(3 + i);
+  }
+  const Vector3<T> angles = disp.template tail<3>();
+  const Vector3<T> rates = vel.template tail<3>();
   y.template segment<3>(kOmega) = BodyRates<T>(angles, rates);
   return y;
 }
@@ -507,7 +515,7 @@ Vector6<T> Dynamics<T>::ExternalLoads(double t, const State<T>& y) {
 // so that its rate stays zero. C^T lambda is the restraint's generalised
 // force (force in g, moment in b), returned in *restraint.
 template <typename T>
-Vector6<T> Dynamics<T>::RestrainedAccelerations(const Matrix6<T>& lhs,
+Vector6<T> Dynamics<T>::RestrainedAccelerations(double t, const Matrix6<T>& lhs,
                                                 const Vector6<T>& rhs,
                                                 const Vector3<T>& angles,
                                                 const Vector3<T>& omega_b,
@@ -547,6 +555,11 @@ Vector6<T> Dynamics<T>::RestrainedAccelerations(const Matrix6<T>& lhs,
       c(4) = sr / cp;
       c(5) = cr / cp;
       c_rhs = -(rates(0) * rates(1) + tp * rates(1) * a) / cp;
+    }
+    if (model_.prescribed[i]) {  // the record's acceleration instead of 0
+      double value, rate, accel;
+      model_.motion[i].Evaluate(t, &value, &rate, &accel);
+      c_rhs += accel;
     }
     for (int j = 0; j < 6; ++j) {
       k(row, j) = c(j);
@@ -605,22 +618,28 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
   if (!model_.AnyRestrained()) {
     acc = lhs.partialPivLu().solve(rhs);
   } else {
-    acc = RestrainedAccelerations(lhs, rhs, angles, omega_b, &restraint_b);
+    acc = RestrainedAccelerations(t, lhs, rhs, angles, omega_b, &restraint_b);
   }
 
   ydot->template segment<3>(kPos) = v;
   ydot->template segment<3>(kVel) = acc.template head<3>();
   ydot->template segment<3>(kAngle) = EulerRates<T>(angles, omega_b);
   ydot->template segment<3>(kOmega) = acc.template tail<3>();
-  // held exactly (the constrained solve leaves round-off)
-  for (int i = 0; i < 3; ++i) {
-    if (model_.restrained[i]) {
-      (*ydot)(kPos + i) = T(0.0);
-      (*ydot)(kVel + i) = T(0.0);
+  // held exactly, or following the record (the constrained solve leaves
+  // round-off)
+  for (int i = 0; i < 6; ++i) {
+    if (!model_.restrained[i]) continue;
+    double value = 0.0, rate = 0.0, accel = 0.0;
+    if (model_.prescribed[i]) model_.motion[i].Evaluate(t, &value, &rate, &accel);
+    if (i < 3) {
+      (*ydot)(kPos + i) = T(rate);
+      (*ydot)(kVel + i) = T(accel);
+    } else {
+      (*ydot)(kAngle + i - 3) = T(rate);
     }
-    if (model_.restrained[3 + i]) (*ydot)(kAngle + i) = T(0.0);
   }
-  if (model_.restrained[3] && model_.restrained[4] && model_.restrained[5]) {
+  if (model_.restrained[3] && model_.restrained[4] && model_.restrained[5] &&
+      !model_.prescribed[3] && !model_.prescribed[4] && !model_.prescribed[5]) {
     ydot->template segment<3>(kOmega).setZero();  // omega stays zero
   }
 

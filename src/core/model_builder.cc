@@ -39,13 +39,15 @@ std::string Num(double x) {
 const std::vector<double>& RecordColumn(const CaseConfig& c,
                                         const RecordTable& t,
                                         const std::string& name,
-                                        const std::string& key) {
+                                        const std::string& key,
+                                        int line = -1) {
   for (size_t i = 0; i < t.names.size(); ++i) {
     if (t.names[i] == name) return t.columns[i];
   }
   std::string names;
   for (const std::string& n : t.names) names += (names.empty() ? "" : ", ") + n;
-  Fail(c, c.waves.line, "waves." + key,
+  Fail(c, line >= 0 ? line : c.waves.line,
+       key.rfind("motion.", 0) == 0 ? key : "waves." + key,
        "no column '" + name + "' in " + t.source + "; expected one of " +
            names);
 }
@@ -131,6 +133,49 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
     model->measured_check_rms_error = ref > 0.0 ? std::sqrt(err / ref) : 0.0;
   }
   return out;
+}
+
+// motion: the prescribed degrees of freedom's splines.
+void BuildMotion(const CaseConfig& c, Model* model) {
+  static const char* kDofs[6] = {"surge", "sway", "heave",
+                                 "roll",  "pitch", "yaw"};
+  const MotionConfig& mc = c.motion;
+  const RecordTable table = ReadRecord(mc.record);
+  const std::vector<double>& time = RecordColumn(
+      c, table, mc.time_column, "motion.time_column", mc.line);
+  for (int i = 0; i < 6; ++i) {
+    if (mc.dofs[i].empty()) continue;
+    const std::string key = std::string("motion.dofs.") + kDofs[i];
+    if (c.platform.restrained[i]) {
+      Fail(c, mc.line, key,
+           std::string("prescribed, and also listed in platform.restrained; "
+                       "expected one of the two for ") + kDofs[i]);
+    }
+    const std::vector<double>& x =
+        RecordColumn(c, table, mc.dofs[i], key, mc.line);
+    try {
+      model->motion[i].Fit(time, x);
+    } catch (const std::invalid_argument& e) {
+      Fail(c, mc.line, key, mc.record + " column '" + mc.dofs[i] + "': " +
+                                e.what());
+    }
+    model->prescribed[i] = true;
+    model->restrained[i] = true;
+    if (time.front() > 0.0 || time.back() < c.simulation.duration) {
+      Fail(c, mc.line, "motion.record",
+           "the record " + mc.record + " covers t = " + Num(time.front()) +
+               " .. " + Num(time.back()) + " s; expected it to cover the "
+               "simulation, 0 .. " + Num(c.simulation.duration) + " s");
+    }
+    if (c.simulation.initial_displacement(i) != 0.0 ||
+        c.simulation.initial_velocity(i) != 0.0) {
+      Fail(c, mc.line, key,
+           std::string("prescribed, so its initial displacement and velocity "
+                       "come from the record; expected no ") +
+               "simulation.initial_displacement / initial_velocity entry for " +
+               kDofs[i]);
+    }
+  }
 }
 
 std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
@@ -249,6 +294,7 @@ Model BuildModel(const CaseConfig& c) {
   m.mass = c.platform.mass;
   m.cog_g = c.platform.cog;
   m.restrained = c.platform.restrained;
+  if (c.motion.Any()) BuildMotion(c, &m);
   if (c.platform.inertia) {
     m.inertia_b = *c.platform.inertia;
   } else if (c.platform.radii_of_gyration) {

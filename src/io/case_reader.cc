@@ -1687,11 +1687,42 @@ SimulationConfig ReadSimulation(const Node& n) {
   return s;
 }
 
+MotionConfig ReadMotion(const Node& n) {
+  MapReader m(n, "motion", {"record", "time_column", "dofs"});
+  MotionConfig c;
+  c.line = n.key_line;
+  const Node& rec = m.Need("record", "path");
+  const std::string raw = ReadString(
+      rec, m.Sub("record"), "the path of a motion record file", false);
+  fs::path file(raw);
+  if (file.is_relative()) file = fs::path(rec.file).parent_path() / file;
+  c.record = fs::absolute(file).lexically_normal().string();
+  if (const Node* v = m.Find("time_column")) {
+    c.time_column = ReadString(*v, m.Sub("time_column"),
+                               "the name of the record's time column", false);
+  }
+  static const std::vector<std::string> kDofs = {"surge", "sway",  "heave",
+                                                 "roll",  "pitch", "yaw"};
+  MapReader d(m.Need("dofs"), m.Sub("dofs"), kDofs);
+  for (int i = 0; i < 6; ++i) {
+    if (const Node* v = d.Find(kDofs[i])) {
+      c.dofs[i] = ReadString(*v, d.Sub(kDofs[i]),
+                             "the name of the record column it follows", false);
+    }
+  }
+  if (!c.Any()) {
+    Fail(m.Need("dofs"), m.Sub("dofs"),
+         "no degree of freedom given; expected a map of at least one of " +
+             Join(kDofs) + " to a column of the record");
+  }
+  return c;
+}
+
 CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   MapReader m(root, "",
               {"name", "method", "base", "environment", "platform", "members",
                "tendons", "waves", "current", "restoring", "potential",
-               "simulation"});
+               "simulation", "motion"});
   CaseConfig c;
   c.source_file = source_name;
   m.String("name", "a case name", true, &c.name);
@@ -1778,6 +1809,7 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
     m.Need("potential", "a map with at least the database path");
   }
   c.simulation = ReadSimulation(m.Need("simulation"));
+  if (const Node* v = m.Find("motion")) c.motion = ReadMotion(*v);
   {
     static const char* kVelocityKeys[6] = {"surge", "sway", "heave",
                                            "roll_deg", "pitch_deg", "yaw_deg"};

@@ -349,6 +349,21 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     out << YAML::EndMap;
   }
 
+  if (c.motion.Any()) {
+    static const char* kDofs[6] = {"surge", "sway", "heave",
+                                   "roll",  "pitch", "yaw"};
+    out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "record" << YAML::Value << c.motion.record;
+    out << YAML::Key << "time_column" << YAML::Value << c.motion.time_column;
+    out << YAML::Key << "dofs" << YAML::Value << YAML::BeginMap;
+    for (int i = 0; i < 6; ++i) {
+      if (!c.motion.dofs[i].empty()) {
+        out << YAML::Key << kDofs[i] << YAML::Value << c.motion.dofs[i];
+      }
+    }
+    out << YAML::EndMap << YAML::EndMap;
+  }
+
   const SimulationConfig& s = c.simulation;
   out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "duration" << YAML::Value << Number(s.duration);

@@ -1,0 +1,229 @@
+// Prescribed (forced) motion (the case's motion section): the degrees of
+// freedom follow a record, the loads by kind are the hydrodynamic loads of
+// that motion. Checked against the closed forms of a submerged cylinder
+// forced in still water, the spline's derivatives, and the key errors.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hydrofit/case_io.h"
+#include "hydrofit/dynamics.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/model.h"
+#include "test_util.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::kPi;
+constexpr double kRho = 1025.0;
+
+TEST(PrescribedSpline, ReproducesACubicAndASineSDerivatives) {
+  // not-a-knot: a cubic is reproduced exactly (value, rate, acceleration);
+  // a sine sampled 100 times a period has its acceleration within
+  // (w h)^2 / 12 ~ 3e-4 relative.
+  std::vector<double> t, cubic, sine;
+  for (int i = 0; i <= 50; ++i) {
+    const double ti = 0.1 * i + 0.003 * (i % 3);  // uneven steps
+    t.push_back(ti);
+    cubic.push_back(1.0 - 2.0 * ti + 0.5 * ti * ti + 0.25 * ti * ti * ti);
+  }
+  PrescribedSpline s;
+  s.Fit(t, cubic);
+  for (double ti : {0.0, 0.77, 2.5, 4.99}) {
+    double v, r, a;
+    s.Evaluate(ti, &v, &r, &a);
+    EXPECT_NEAR(v, 1.0 - 2.0 * ti + 0.5 * ti * ti + 0.25 * ti * ti * ti, 1e-10);
+    EXPECT_NEAR(r, -2.0 + ti + 0.75 * ti * ti, 1e-9);
+    EXPECT_NEAR(a, 1.0 + 1.5 * ti, 1e-8);
+  }
+  const double w = 2.0 * kPi;
+  t.clear();
+  for (int i = 0; i <= 300; ++i) {
+    t.push_back(0.01 * i);
+    sine.push_back(std::sin(w * t.back()));
+  }
+  s.Fit(t, sine);
+  double worst = 0.0;
+  for (double ti = 0.0; ti <= 3.0; ti += 0.0037) {
+    double v, r, a;
+    s.Evaluate(ti, &v, &r, &a);
+    worst = std::max(worst, std::abs(a + w * w * std::sin(w * ti)) / (w * w));
+  }
+  EXPECT_LT(worst, 5e-4);
+}
+
+class ForcedCylinder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hydrofit_forced_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ofstream out(dir_ / "motion.csv");
+    out << "time [s],x [mm],phi [deg]\n";
+    out.precision(15);
+    for (int i = 0; i <= 1600; ++i) {
+      const double t = 0.01 * i;
+      out << t << "," << 1e3 * kX * std::sin(kW * t) << ","
+          << kPhi * std::sin(kW * t) * 180.0 / kPi << "\n";
+    }
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A horizontal cylinder, axis along y (D = 1 m, L = 10 m), centre 5 m
+  // below the SWL in 50 m of water, neutrally buoyant; C_a = 1, C_d = 1.2.
+  CaseConfig Cylinder() const {
+    CaseConfig c;
+    c.source_file = (dir_ / "case.yaml").string();
+    c.environment.water_depth = 50.0;
+    MemberConfig m;
+    m.name = "cylinder";
+    m.end_a = Eigen::Vector3d(0.0, -5.0, -5.0);
+    m.end_b = Eigen::Vector3d(0.0, 5.0, -5.0);
+    m.diameter = 1.0;
+    m.cd = {1.2, 1.2};
+    m.ca = {1.0, 1.0};
+    m.elements = 20;
+    c.members.push_back(m);
+    c.platform.mass = kRho * 0.25 * kPi * 10.0;
+    c.platform.cog = Eigen::Vector3d(0.0, 0.0, -5.0);
+    c.platform.radii_of_gyration = Eigen::Vector3d(2.0, 0.3, 2.0);
+    c.motion.record = (dir_ / "motion.csv").string();
+    c.simulation.duration = 12.0;
+    c.simulation.time_step = 0.01;
+    c.simulation.output_step = 0.05;
+    return c;
+  }
+
+  static constexpr double kX = 0.5;    // m
+  static constexpr double kPhi = 0.1;  // rad
+  static constexpr double kW = 2.0 * kPi / 4.0;
+  fs::path dir_;
+};
+
+TEST_F(ForcedCylinder, SurgeGivesTheClosedFormAddedMassAndDragForces) {
+  // x = X sin(w t) (X = 0.5 m, T = 4 s, KC = 2 pi X / D = 3.1) in still
+  // water, the other DOFs held: the inertia load is -rho C_a (pi D^2 / 4) L
+  // x'', the drag -0.5 rho C_d D L |x'| x' (the members see -x' as their
+  // relative velocity). Within 1e-3 of the amplitudes: the spline's
+  // acceleration error ((w h)^2 / 12 with h = 0.01 s, 2e-5) and the drag
+  // smoothing (1e-6 m/s) are far below. The actuator's load is m x'' minus
+  // the hydrodynamic loads; surge follows the record to RK4's accuracy.
+  CaseConfig c = Cylinder();
+  c.motion.dofs[0] = "x";
+  c.platform.restrained = {false, true, true, true, true, true};
+  const Model model = BuildModel(c);
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, p);
+  const double area = 0.25 * kPi, length = 10.0;
+  const double inertia_amp = kRho * area * length * kX * kW * kW;
+  const double drag_amp = 0.5 * kRho * 1.2 * length * kX * kX * kW * kW;
+  double worst_inertia = 0.0, worst_drag = 0.0, worst_x = 0.0, worst_rig = 0.0;
+  int n = 0;
+  sim.Run([&](const StepRecord<double>& r) {
+    const double t = r.time;
+    const double v = kX * kW * std::cos(kW * t);
+    const double a = -kX * kW * kW * std::sin(kW * t);
+    const double inertia = -kRho * area * length * a;
+    const double drag = -0.5 * kRho * 1.2 * length * std::abs(v) * v;
+    worst_inertia = std::max(
+        worst_inertia, std::abs(r.details.loads[kInertia](0) - inertia));
+    worst_drag =
+        std::max(worst_drag, std::abs(r.details.loads[kDrag](0) - drag));
+    worst_x = std::max(worst_x, std::abs(r.state(kPos) - kX * std::sin(kW * t)));
+    const double rig = model.mass * a - r.details.loads[kInertia](0) -
+                       r.details.loads[kDrag](0);
+    worst_rig = std::max(worst_rig, std::abs(r.details.loads[kRestraint](0) - rig));
+    ++n;
+  });
+  std::printf("inertia error %.3g of %.4g N, drag error %.3g of %.4g N, "
+              "surge error %.3g m, rig error %.3g N\n", worst_inertia,
+              inertia_amp, worst_drag, drag_amp, worst_x, worst_rig);
+  EXPECT_EQ(n, 241);
+  EXPECT_LT(worst_inertia, 1e-3 * inertia_amp);
+  EXPECT_LT(worst_drag, 1e-3 * drag_amp);
+  EXPECT_LT(worst_x, 1e-6);
+  EXPECT_LT(worst_rig, 1e-3 * inertia_amp);
+}
+
+TEST_F(ForcedCylinder, RollFollowsTheRecordInDegrees) {
+  // phi = 0.1 sin(w t) from a [deg] column, the rest held: the roll angle
+  // and its rate follow the record (RK4 and the spline, 1e-6 rad and 1e-4
+  // rad/s).
+  CaseConfig c = Cylinder();
+  c.motion.dofs[3] = "phi";
+  c.platform.restrained = {true, true, true, false, true, true};
+  const Model model = BuildModel(c);
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, p);
+  double worst_angle = 0.0, worst_rate = 0.0;
+  sim.Run([&](const StepRecord<double>& r) {
+    const double t = r.time;
+    worst_angle = std::max(worst_angle,
+                           std::abs(r.state(kAngle) - kPhi * std::sin(kW * t)));
+    const Eigen::Vector3d rates = EulerRates<double>(
+        r.state.segment<3>(kAngle), r.state.segment<3>(kOmega));
+    worst_rate = std::max(worst_rate,
+                          std::abs(rates(0) - kPhi * kW * std::cos(kW * t)));
+  });
+  EXPECT_LT(worst_angle, 1e-6);
+  EXPECT_LT(worst_rate, 1e-4);
+}
+
+TEST_F(ForcedCylinder, CaseKeysAndErrors) {
+  const std::string yaml =
+      "environment: {water_depth: 50}\n"
+      "platform: {mass: 8050, cog: [0, 0, -5], radii_of_gyration: [2, 0.3, 2],"
+      " restrained: [sway, heave, roll, pitch, yaw]}\n"
+      "members:\n"
+      "  - {name: c, end_a: [0, -5, -5], end_b: [0, 5, -5], diameter: 1.0}\n"
+      "simulation: {duration: DURATION, time_step: 0.01}\n"
+      "motion:\n"
+      "  record: motion.csv\n"
+      "  dofs: {surge: COLUMN}\n";
+  auto with = [&](std::string d, std::string col) {
+    std::string s = yaml;
+    s.replace(s.find("DURATION"), 8, d);
+    s.replace(s.find("COLUMN"), 6, col);
+    return s;
+  };
+  const std::string file = (dir_ / "case.yaml").string();
+  const CaseConfig ok = ParseCase(with("10", "x"), file);
+  EXPECT_EQ(ok.motion.dofs[0], "x");
+  EXPECT_EQ(ok.motion.record, (dir_ / "motion.csv").string());
+  const CaseConfig back = ParseCase(WriteCaseYaml(ok), file);
+  EXPECT_EQ(back.motion.dofs, ok.motion.dofs);
+  EXPECT_NO_THROW(BuildModel(ok));
+  auto error = [&](const std::string& text) {
+    try {
+      BuildModel(ParseCase(text, file));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string e = error(with("10", "y"));
+  EXPECT_NE(e.find("motion.dofs.surge: no column 'y' in "), std::string::npos) << e;
+  EXPECT_NE(e.find("expected one of time, x, phi"), std::string::npos) << e;
+  e = error(with("20", "x"));
+  EXPECT_NE(e.find("motion.record: the record " + (dir_ / "motion.csv").string() +
+                   " covers t = 0 .. 16 s; expected it to cover the "
+                   "simulation, 0 .. 20 s"), std::string::npos) << e;
+  std::string both = with("10", "x");
+  both.replace(both.find("[sway,"), 6, "[surge, sway,");
+  e = error(both);
+  EXPECT_NE(e.find("motion.dofs.surge: prescribed, and also listed in "
+                   "platform.restrained"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace hydrofit
