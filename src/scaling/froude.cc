@@ -88,6 +88,13 @@ CaseConfig ScaleCase(const CaseConfig& in, const FroudeScale& s) {
   auto k = [&](const Dimension& d) { return FroudeFactor(d, s); };
   const double length = k(kLength), time = k(kTime);
   CaseConfig c = in;  // names, method, flags, counts, coefficients kept
+  if (in.motion.Any()) {
+    throw InputError(
+        in.source_file + ": motion: a prescribed motion is a record (" +
+        in.motion.record + "); expected a case without one: scale the record "
+        "with hydrofit scale RECORD and the case without its motion section, "
+        "then add the section back naming the scaled record");
+  }
   if (in.waves.type == WaveType::kMeasured) {
     // the sea is a record file: its times and elevations must be scaled with
     // it, which a case cannot do for a file it only names
