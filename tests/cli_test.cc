@@ -28,8 +28,8 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
+Result RunCli(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -141,6 +141,27 @@ TEST_F(CliTest, SimulateWritesAllOutputs) {
                            " --out " + out2.string() + " --quiet");
   ASSERT_EQ(r2.status, 0) << r2.output;
   EXPECT_EQ(ReadFile(out2 / "timeseries.csv"), csv);
+}
+
+TEST_F(CliTest, ReportOptionWritesTheReportAndNeverFailsTheRun) {
+  // --report: the run's outputs, then report.html beside them; without
+  // gnuplot the report has no figures, a message says why, the run still
+  // exits 0. (The report itself is tested in report_test.)
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  Result r = RunCli("simulate " + c.string() + " --out " + out.string() +
+                    " --quiet --report");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_NE(r.output.find("report:"), std::string::npos) << r.output;
+  const fs::path bare = dir_ / "bare";
+  r = RunCli("simulate " + c.string() + " --out " + bare.string() +
+             " --quiet --report", "HYDROFIT_GNUPLOT=/nonexistent ");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(bare / "report.html"));
+  EXPECT_FALSE(fs::exists(bare / "plots" / "motions.png"));
+  EXPECT_NE(r.output.find("plots skipped"), std::string::npos) << r.output;
 }
 
 TEST_F(CliTest, BadInputNamesFileKeyAndValueAndWritesNothing) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/report_after.h"
 #include "hydrofit/decay_job.h"
 
 namespace {
@@ -41,6 +42,8 @@ const char kDecayHelp[] =
     "  --full-cycles       decrements peak to peak and trough to trough\n"
     "                      (default: successive extrema, half cycles)\n"
     "  --time-column NAME  the time column (default time)\n"
+    "  --report            also write DIR/report.html and DIR/plots/*.png\n"
+    "                      (as 'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "outputs (docs/decay.md):\n"
     "  DIR/decay_cycles.csv  per cycle: time, amplitude, periods, log\n"
@@ -64,6 +67,7 @@ bool Number(const std::string& flag, const std::string& text, double* x) {
 
 int Decay(const std::vector<std::string>& args) {
   std::string record, out_dir;
+  bool report = false;
   hydrofit::DecayJobOptions o;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -99,6 +103,8 @@ int Decay(const std::vector<std::string>& args) {
       }
     } else if (a == "--full-cycles") {
       o.basis = hydrofit::DecrementBasis::kFullCycle;
+    } else if (a == "--report") {
+      report = true;
     } else if (a == "--from" || a == "--to" || a == "--equilibrium") {
       if (!value(&v) || !Number(a, v, &x)) return 1;
       if (a == "--from") o.t_start = x;
@@ -167,6 +173,7 @@ int Decay(const std::vector<std::string>& args) {
   std::printf("  cycles:   %s\n  summary:  %s\n", r.cycles_csv.c_str(),
               r.summary_json.c_str());
   if (!r.fit_seed.empty()) std::printf("  fit seed: %s\n", r.fit_seed.c_str());
+  if (report) hydrofit::cli::ReportAfter("decay", out_dir);
   return 0;
 }
 

@@ -17,6 +17,7 @@
 #include "hydrofit/irf.h"
 #include "hydrofit/simulate.h"
 #include "cli/command_registry.h"
+#include "cli/report_after.h"
 
 namespace {
 
@@ -53,7 +54,7 @@ const char kMainHelpTail[] =
     "other failures. Documentation: docs/ (docs/cli.md, docs/case_reference.md).\n";
 
 const char kSimulateHelp[] =
-    "usage: hydrofit simulate CASE.yaml --out DIR [--quiet]\n"
+    "usage: hydrofit simulate CASE.yaml --out DIR [--quiet] [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
     "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
@@ -67,6 +68,8 @@ const char kSimulateHelp[] =
     "  --out DIR      output directory (created if missing; files in it are\n"
     "                 replaced only when the run succeeds)\n"
     "  --quiet        no progress lines on stderr\n"
+    "  --report       also write DIR/report.html and DIR/plots/*.png (as\n"
+    "                 'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "outputs (docs/outputs.md explains every column):\n"
     "  DIR/timeseries.csv     one row per output step; header 'name [unit]',\n"
@@ -108,6 +111,8 @@ const char kIrfHelp[] =
     "  --cutoff-factor F    B extended to zero at F x the last frequency (1.5)\n"
     "  --point X,Y,Z        move the coefficients to this point from the\n"
     "                       database reference point [m] (e.g. the CG)\n"
+    "  --report             also write DIR/report.html and DIR/plots/*.png\n"
+    "                       (as 'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "outputs (docs/outputs.md):\n"
     "  DIR/kernel.csv          tau [s], L_ij for every pair the database gives\n"
@@ -132,6 +137,7 @@ bool ParseNumberArg(const std::string& flag, const std::string& text,
 
 int Irf(const std::vector<std::string>& args) {
   hydrofit::IrfOptions o;
+  bool report = false;
   o.wamit.require_excitation = false;     // the kernel needs only .1
   o.wamit.require_hydrostatics = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -197,6 +203,8 @@ int Irf(const std::vector<std::string>& args) {
         return 1;
       }
       o.point = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    } else if (a == "--report") {
+      report = true;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "hydrofit irf: unknown option '%s'; see 'hydrofit "
                    "irf --help'\n", a.c_str());
@@ -225,11 +233,12 @@ int Irf(const std::vector<std::string>& args) {
               "%s\n",
               r.kernel_path.c_str(), r.reconstruction_path.c_str(),
               r.summary_path.c_str());
+  if (report) hydrofit::cli::ReportAfter("irf", o.out_dir);
   return 0;
 }
 
 const char kFitHelp[] =
-    "usage: hydrofit fit FIT.yaml --out DIR [--quiet]\n"
+    "usage: hydrofit fit FIT.yaml --out DIR [--quiet] [--report]\n"
     "\n"
     "Fits the parameters of FIT.yaml (docs/fit_reference.md: records, each\n"
     "with the case that reproduces it and the channels compared; parameters\n"
@@ -239,6 +248,8 @@ const char kFitHelp[] =
     "\n"
     "  --out DIR     output directory (created if missing)\n"
     "  --quiet       no progress lines on stderr\n"
+    "  --report      also write DIR/report.html and DIR/plots/*.png (as\n"
+    "                'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "Ctrl-C stops after the current iteration and still writes the best\n"
     "estimate so far (fit.json says interrupted: true); a second Ctrl-C\n"
@@ -280,7 +291,7 @@ extern "C" void OnInterrupt(int) {
 
 int Fit(const std::vector<std::string>& args) {
   std::string fit_path, out_dir;
-  bool quiet = false;
+  bool quiet = false, report = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -292,6 +303,8 @@ int Fit(const std::vector<std::string>& args) {
       out_dir = a.substr(6);
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--report") {
+      report = true;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "hydrofit fit: unknown option '%s' (or a missing "
                    "value); see 'hydrofit fit --help'\n", a.c_str());
@@ -327,6 +340,7 @@ int Fit(const std::vector<std::string>& args) {
   std::printf("  results:  %s\n", r.fit_json.c_str());
   for (const std::string& f : r.fitted_cases) std::printf("  case:     %s\n", f.c_str());
   for (const std::string& f : r.comparisons) std::printf("  compared: %s\n", f.c_str());
+  if (report) hydrofit::cli::ReportAfter("fit", out_dir);
   return 0;
 }
 
@@ -389,7 +403,7 @@ int Record(const std::vector<std::string>& args) {
 
 int Simulate(const std::vector<std::string>& args) {
   std::string case_path, out_dir;
-  bool quiet = false;
+  bool quiet = false, report = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -405,6 +419,8 @@ int Simulate(const std::vector<std::string>& args) {
       out_dir = a.substr(6);
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--report") {
+      report = true;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr,
                    "hydrofit simulate: unknown option '%s'; see 'hydrofit "
@@ -436,6 +452,7 @@ int Simulate(const std::vector<std::string>& args) {
   std::printf("  time series: %s\n  summary:     %s\n  resolved:    %s\n",
               r.timeseries_path.c_str(), r.summary_path.c_str(),
               r.resolved_path.c_str());
+  if (report) hydrofit::cli::ReportAfter("simulate", out_dir);
   return 0;
 }
 

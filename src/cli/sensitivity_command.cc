@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/report_after.h"
 #include "hydrofit/sensitivity_job.h"
 
 namespace {
@@ -35,6 +36,8 @@ const char kSensitivityHelp[] =
     "  --no-sweep           derivatives only (one double run and one Jet\n"
     "                       run per 8 parameters); no DIR/sweeps.csv\n"
     "  --quiet              no progress lines on stderr\n"
+    "  --report             also write DIR/report.html and DIR/plots/*.png\n"
+    "                       (as 'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "outputs (docs/sensitivity.md explains every column and key; SI, rad):\n"
     "  DIR/sensitivity.json parameters (nominal, unit, sweep), statistics\n"
@@ -46,6 +49,7 @@ const char kSensitivityHelp[] =
 
 int Sensitivity(const std::vector<std::string>& args) {
   std::string case_path, params, out_dir;
+  bool report = false;
   hydrofit::SensitivityJobOptions o;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -73,6 +77,8 @@ int Sensitivity(const std::vector<std::string>& args) {
       o.sweep = false;
     } else if (a == "--quiet") {
       o.progress = false;
+    } else if (a == "--report") {
+      report = true;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr,
                    "hydrofit sensitivity: unknown option '%s'; see "
@@ -131,6 +137,7 @@ int Sensitivity(const std::vector<std::string>& args) {
   std::printf("  results: %s\n           %s\n", j.json.c_str(), j.csv.c_str());
   if (!j.sweeps_csv.empty())
     std::printf("           %s\n", j.sweeps_csv.c_str());
+  if (report) hydrofit::cli::ReportAfter("sensitivity", out_dir);
   return 0;
 }
 

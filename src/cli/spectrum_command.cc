@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/report_after.h"
 #include "hydrofit/signal.h"
 #include "hydrofit/spectrum_job.h"
 
@@ -52,6 +53,8 @@ const char kSpectrumHelp[] =
     "  --resample         resample linearly onto the mean step if the\n"
     "                     sampling is not uniform (otherwise an error)\n"
     "  --quiet            no progress line on stderr\n"
+    "  --report           also write DIR/report.html and DIR/plots/*.png (as\n"
+    "                     'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
     "outputs (docs/spectrum.md explains every column and key):\n"
     "  DIR/spectrum.csv   omega [rad/s], frequency [Hz], S_<name> per channel\n"
@@ -87,6 +90,7 @@ std::vector<std::string> SplitList(const std::string& list) {
 
 int Spectrum(const std::vector<std::string>& args) {
   std::string record, out_dir;
+  bool report = false;
   hydrofit::SpectrumJobOptions o;
   bool quiet = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -182,6 +186,8 @@ int Spectrum(const std::vector<std::string>& args) {
       o.resample = true;
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--report") {
+      report = true;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr,
                    "hydrofit spectrum: unknown option '%s'; see "
@@ -223,6 +229,7 @@ int Spectrum(const std::vector<std::string>& args) {
   std::printf("  spectrum: %s\n  summary:  %s\n", r.spectrum_csv.c_str(),
               r.spectrum_json.c_str());
   if (!r.rao_csv.empty()) std::printf("  rao:      %s\n", r.rao_csv.c_str());
+  if (report) hydrofit::cli::ReportAfter("spectrum", out_dir);
   return 0;
 }
 
