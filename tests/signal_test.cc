@@ -558,3 +558,43 @@ TEST(SignalErrorsTest, MessagesNameTheProblem) {
 }  // namespace
 }  // namespace signal
 }  // namespace hydrofit
+
+namespace hydrofit {
+namespace signal {
+namespace {
+
+TEST(LowPassTest, KeepsTheSlowSineWithoutDelayAndRemovesTheFastOne) {
+  // 0.5 Hz (amplitude 1) + 8 Hz (0.3) + a linear trend, 20 s at 100 Hz,
+  // cut-off 2 Hz: the output is the slow sine plus the trend, with no phase
+  // shift, within 1e-3 everywhere but the first and last 2 s (4 / cutoff:
+  // the reflection pins the end samples, and the last one carries -0.145 of
+  // the fast sine, which rings out over those seconds); at the ends within
+  // that 0.145.
+  const double dt = 0.01, pi = 3.14159265358979323846;
+  std::vector<double> x, slow;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * dt;
+    slow.push_back(std::sin(2.0 * pi * 0.5 * t) + 0.05 * t);
+    x.push_back(slow.back() + 0.3 * std::sin(2.0 * pi * 8.0 * t));
+  }
+  const std::vector<double> y = LowPassZeroPhase(x, dt, 2.0);
+  ASSERT_EQ(y.size(), x.size());
+  double interior = 0.0, ends = 0.0;
+  for (size_t i = 0; i < y.size(); ++i) {
+    const double e = std::abs(y[i] - slow[i]);
+    if (i >= 200 && i + 200 < y.size()) {
+      interior = std::max(interior, e);
+    } else {
+      ends = std::max(ends, e);
+    }
+  }
+  std::printf("low-pass error: interior %.3g, ends %.3g\n", interior, ends);
+  EXPECT_LT(interior, 1e-3);
+  EXPECT_LT(ends, 0.15);
+  // above Nyquist: unchanged
+  EXPECT_EQ(LowPassZeroPhase(x, dt, 60.0), x);
+}
+
+}  // namespace
+}  // namespace signal
+}  // namespace hydrofit

@@ -245,6 +245,19 @@ struct SignalStatistics {
 SignalStatistics ComputeStatistics(const std::vector<double>& time,
                                    const std::vector<double>& x);
 
+/// Zero-phase low-pass filter of a uniformly sampled signal (step dt [s]):
+/// the line through its end samples is removed (and added back after), the
+/// rest extended at both ends by its odd reflection (so that the periodic
+/// FFT sees neither a jump nor a kink), transformed, multiplied by a real gain
+/// (1 up to cutoff_hz, a half-cosine roll-off to 0 at 1.5 cutoff_hz, 0
+/// above) and transformed back. Real gain: no phase shift, no delay. A
+/// linear trend passes unchanged. The reflection pins the end samples, so
+/// fast content there spreads over the first and last few 1 / cutoff_hz
+/// seconds: filter the whole record and fit a window inside it. cutoff_hz > 0; a cut-off above
+/// the Nyquist frequency returns the signal unchanged.
+std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double dt,
+                                     double cutoff_hz);
+
 }  // namespace signal
 }  // namespace hydrofit
 
