@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/decay_job.h"
@@ -128,15 +129,7 @@ int Decay(const std::vector<std::string>& args) {
       }
       if (a == "--added-mass") o.added_mass = x;
       if (a == "--min-amplitude") o.min_amplitude = x;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "hydrofit decay: unknown option '%s'; see "
-                   "'hydrofit decay --help'\n", a.c_str());
-      return 1;
-    } else if (record.empty()) {
-      record = a;
-    } else {
-      std::fprintf(stderr, "hydrofit decay: unexpected argument '%s' (the "
-                   "record is '%s')\n", a.c_str(), record.c_str());
+    } else if (!hydrofit::cli::TakePositional("decay", a, "record", &record)) {
       return 1;
     }
   }

@@ -16,6 +16,7 @@
 #include "hydrofit/fit_job.h"
 #include "hydrofit/irf.h"
 #include "hydrofit/simulate.h"
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 
@@ -205,15 +206,8 @@ int Irf(const std::vector<std::string>& args) {
       o.point = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
     } else if (a == "--report") {
       report = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "hydrofit irf: unknown option '%s'; see 'hydrofit "
-                   "irf --help'\n", a.c_str());
-      return 1;
-    } else if (o.database.empty()) {
-      o.database = a;
-    } else {
-      std::fprintf(stderr, "hydrofit irf: unexpected argument '%s' (the "
-                   "database is '%s')\n", a.c_str(), o.database.c_str());
+    } else if (!hydrofit::cli::TakePositional("irf", a, "database",
+                                              &o.database)) {
       return 1;
     }
   }
@@ -305,14 +299,7 @@ int Fit(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "hydrofit fit: unknown option '%s' (or a missing "
-                   "value); see 'hydrofit fit --help'\n", a.c_str());
-      return 1;
-    } else if (fit_path.empty()) {
-      fit_path = a;
-    } else {
-      std::fprintf(stderr, "hydrofit fit: unexpected argument '%s'\n", a.c_str());
+    } else if (!hydrofit::cli::TakePositional("fit", a, "fit file", &fit_path)) {
       return 1;
     }
   }
@@ -380,14 +367,7 @@ int Record(const std::vector<std::string>& args) {
         return 1;
       }
       o.seed = static_cast<std::uint64_t>(seed);
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "hydrofit record: unknown option '%s' (or missing "
-                   "value); see 'hydrofit record --help'\n", a.c_str());
-      return 1;
-    } else if (case_path.empty()) {
-      case_path = a;
-    } else {
-      std::fprintf(stderr, "hydrofit record: unexpected argument '%s'\n", a.c_str());
+    } else if (!hydrofit::cli::TakePositional("record", a, "case file", &case_path)) {
       return 1;
     }
   }
@@ -421,19 +401,7 @@ int Simulate(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr,
-                   "hydrofit simulate: unknown option '%s'; see 'hydrofit "
-                   "simulate --help'\n",
-                   a.c_str());
-      return 1;
-    } else if (case_path.empty()) {
-      case_path = a;
-    } else {
-      std::fprintf(stderr,
-                   "hydrofit simulate: unexpected argument '%s' (the case "
-                   "file is '%s')\n",
-                   a.c_str(), case_path.c_str());
+    } else if (!hydrofit::cli::TakePositional("simulate", a, "case file", &case_path)) {
       return 1;
     }
   }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "hydrofit/report.h"
 
@@ -25,10 +26,11 @@ const char kReportHelp[] =
     "  fit       fit.json, comparison_<record>.csv, fitted_case*.yaml\n"
     "  spectrum  spectrum.csv, spectrum.json, rao.csv\n"
     "  decay     decay.json, decay_cycles.csv (and the record, if found)\n"
+    "  sensitivity  sensitivity.json (and sensitivity.csv, sweeps.csv)\n"
     "\n"
     "arguments:\n"
     "  DIR              an output directory of hydrofit simulate, irf, fit,\n"
-    "                   spectrum or decay\n"
+    "                   spectrum, decay or sensitivity\n"
     "  --out FILE.html  the report (default DIR/report.html); the figures go\n"
     "                   into the folder plots/ beside it\n"
     "  --no-plots       tables only: no figures, gnuplot not run\n"
@@ -92,19 +94,7 @@ int Report(const std::vector<std::string>& args) {
       o.width_px = w;
     } else if (a == "--no-plots") {
       o.plots = false;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr,
-                   "hydrofit report: unknown option '%s'; see "
-                   "'hydrofit report --help'\n",
-                   a.c_str());
-      return 1;
-    } else if (dir.empty()) {
-      dir = a;
-    } else {
-      std::fprintf(stderr,
-                   "hydrofit report: unexpected argument '%s' (the "
-                   "directory is '%s')\n",
-                   a.c_str(), dir.c_str());
+    } else if (!hydrofit::cli::TakePositional("report", a, "directory", &dir)) {
       return 1;
     }
   }
@@ -146,7 +136,7 @@ int Report(const std::vector<std::string>& args) {
 const hydrofit::cli::Registrar kReport{
     {"report", "report DIR [--out FILE.html] [--no-plots]",
      "plots (DIR/plots/*.png, gnuplot) and a self-\ncontained DIR/report.html "
-     "for the outputs\nof simulate, irf, fit, spectrum or decay",
+     "for the outputs\nof simulate, irf, fit, spectrum, decay or sensitivity",
      Report}};
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "hydrofit/froude.h"
 
@@ -82,19 +83,7 @@ int Scale(const std::vector<std::string>& args) {
       if (!ParsePositive(a, args[++i], &scale.rho_model)) return 1;
     } else if (a == "--rho-full" && has_value) {
       if (!ParsePositive(a, args[++i], &scale.rho_full)) return 1;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr,
-                   "hydrofit scale: unknown option '%s' (or a missing "
-                   "value); see 'hydrofit scale --help'\n",
-                   a.c_str());
-      return 1;
-    } else if (input.empty()) {
-      input = a;
-    } else {
-      std::fprintf(stderr,
-                   "hydrofit scale: unexpected argument '%s' (the input is "
-                   "'%s')\n",
-                   a.c_str(), input.c_str());
+    } else if (!hydrofit::cli::TakePositional("scale", a, "input", &input)) {
       return 1;
     }
   }

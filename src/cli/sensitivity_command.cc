@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/sensitivity_job.h"
@@ -79,19 +80,7 @@ int Sensitivity(const std::vector<std::string>& args) {
       o.progress = false;
     } else if (a == "--report") {
       report = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr,
-                   "hydrofit sensitivity: unknown option '%s'; see "
-                   "'hydrofit sensitivity --help'\n",
-                   a.c_str());
-      return 1;
-    } else if (case_path.empty()) {
-      case_path = a;
-    } else {
-      std::fprintf(stderr,
-                   "hydrofit sensitivity: unexpected argument '%s' (the case "
-                   "is '%s')\n",
-                   a.c_str(), case_path.c_str());
+    } else if (!hydrofit::cli::TakePositional("sensitivity", a, "case file", &case_path)) {
       return 1;
     }
   }

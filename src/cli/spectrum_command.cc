@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/signal.h"
@@ -188,19 +189,7 @@ int Spectrum(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr,
-                   "hydrofit spectrum: unknown option '%s'; see "
-                   "'hydrofit spectrum --help'\n",
-                   a.c_str());
-      return 1;
-    } else if (record.empty()) {
-      record = a;
-    } else {
-      std::fprintf(stderr,
-                   "hydrofit spectrum: unexpected argument '%s' (the "
-                   "record is '%s')\n",
-                   a.c_str(), record.c_str());
+    } else if (!hydrofit::cli::TakePositional("spectrum", a, "record", &record)) {
       return 1;
     }
   }

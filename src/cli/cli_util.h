@@ -1,0 +1,23 @@
+// Small pieces every command's argument loop shares.
+
+#ifndef HYDROFIT_CLI_CLI_UTIL_H_
+#define HYDROFIT_CLI_CLI_UTIL_H_
+
+#include <string>
+
+namespace hydrofit {
+namespace cli {
+
+/// The common end of an argument loop: `arg` is not one of the command's
+/// options, so it is either an unknown option (an error), the command's one
+/// positional argument (stored in *positional) or a second one (an error).
+/// Prints the error on stderr ("hydrofit COMMAND: unknown option 'X' (or a
+/// missing value); see 'hydrofit COMMAND --help'", or "... unexpected
+/// argument 'X' (the NOUN is 'Y')") and returns false for the errors.
+bool TakePositional(const char* command, const std::string& arg,
+                    const char* noun, std::string* positional);
+
+}  // namespace cli
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_CLI_CLI_UTIL_H_
