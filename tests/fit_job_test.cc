@@ -4,6 +4,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hydrofit/report.h"
 #include "test_util.h"
 
 namespace hydrofit {
@@ -49,6 +52,84 @@ double JsonValue(const std::string& js, const std::string& key, size_t from = 0)
   return std::stod(js.substr(p + key.size() + 4));
 }
 
+TEST(FitJob, ChannelMapUndoesASignAnOffsetAndUnits) {
+  // The shipped record rewritten as a lab might log it: surge in mm with
+  // the opposite sign and a zero 250 mm off (its mean over the first 4 s,
+  // before the ramped waves move the platform, taken out by offset.calm).
+  // With scale -1 and that offset the measured column of
+  // comparison_regular.csv is the original record's surge, less its own
+  // mean over those 4 s (to 1e-6 m: the digits of the two CSV files).
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_map";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
+  std::ifstream in(example + "/record.csv");
+  std::ofstream rec(dir / "lab.csv");
+  std::string line;
+  std::vector<double> t, surge;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("time", 0) == 0) {
+      rec << "time [s],surge_lab [mm]\n";
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string a, b;
+    std::getline(ss, a, ',');
+    std::getline(ss, b, ',');
+    t.push_back(std::stod(a));
+    surge.push_back(std::stod(b));
+    rec.precision(12);
+    rec << t.back() << "," << -1e3 * (surge.back() + 0.25) << "\n";
+  }
+  rec.close();
+  double calm = 0.0;
+  int n_calm = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] <= 4.0) {
+      calm += surge[i];
+      ++n_calm;
+    }
+  }
+  calm /= n_calm;
+  {
+    std::ofstream c(dir / "short.yaml");
+    c << "base: " << example << "/truth.yaml\nsimulation:\n  duration: 30.0\n";
+    std::ofstream f(dir / "fit.yaml");
+    f << "records:\n  - name: regular\n    case: short.yaml\n"
+         "    file: lab.csv\n    window: [20.0, 30.0]\n    channels:\n"
+         "      - column: surge_lab\n        quantity: surge\n"
+         "        scale: -1\n        offset: {calm: [0.0, 4.0]}\n"
+         "parameters:\n  - kind: drag\n    group: columns\n    start: 1.0\n"
+         "solver:\n  max_iterations: 1\n";
+  }
+  const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
+                          (dir / "out").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream cmp(dir / "out" / "comparison_regular.csv");
+  std::getline(cmp, line);  // header
+  int rows = 0;
+  double worst = 0.0;
+  while (std::getline(cmp, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string a, b;
+    std::getline(ss, a, ',');
+    std::getline(ss, b, ',');
+    const double time = std::stod(a), measured = std::stod(b);
+    const size_t k = static_cast<size_t>(
+        std::find_if(t.begin(), t.end(),
+                     [&](double x) { return std::abs(x - time) < 1e-9; }) -
+        t.begin());
+    ASSERT_LT(k, t.size()) << time;
+    worst = std::max(worst, std::abs(measured - (surge[k] - calm)));
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_LT(worst, 1e-6);
+  fs::remove_all(dir);
+}
+
 TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   // One parameter, 161 samples x 3 channels: C_d comes back within 3
   // standard errors and 2 % of 1.0 (the noise is 5 % of each channel's
@@ -68,6 +149,42 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   EXPECT_LT(std::abs(value - 1.0), 3.0 * se) << value << " +- " << se;
   EXPECT_LT(std::abs(value - 1.0), 0.02);
   EXPECT_LT(JsonValue(js, "cost_after"), JsonValue(js, "cost_before"));
+  // the solver's history: iterations + 1 entries from the start, the first
+  // cost cost_before and the last cost_after (both printed with %.10g)
+  const report::JsonValue fit =
+      report::ParseJson(js, (out / "fit.json").string());
+  const report::JsonValue* history = fit.Find("iterations_history");
+  ASSERT_NE(history, nullptr);
+  ASSERT_TRUE(history->is_array());
+  const std::vector<report::JsonValue>& h = history->items();
+  ASSERT_EQ(h.size(), static_cast<size_t>(fit.NumberAt("iterations")) + 1);
+  ASSERT_GE(h.size(), 2u);
+  EXPECT_EQ(h.front().NumberAt("cost"), fit.NumberAt("cost_before"));
+  EXPECT_EQ(h.back().NumberAt("cost"), fit.NumberAt("cost_after"));
+  double best = h.front().NumberAt("cost");
+  for (size_t k = 0; k < h.size(); ++k) {
+    EXPECT_EQ(h[k].NumberAt("iteration"), static_cast<double>(k));
+    const double cost = h[k].NumberAt("cost");
+    EXPECT_LE(cost, best) << "the cost kept never rises, iteration " << k;
+    best = std::min(best, cost);
+    for (const char* key : {"cost_change", "gradient_max_norm", "step_norm",
+                            "trust_region_radius"}) {
+      EXPECT_FALSE(std::isnan(h[k].NumberAt(key))) << key << " at " << k;
+    }
+    ASSERT_NE(h[k].Find("step_is_successful"), nullptr);
+  }
+  EXPECT_TRUE(h.front().Find("step_is_successful")->bool_value());
+  EXPECT_LT(h.back().NumberAt("gradient_max_norm"),
+            h.front().NumberAt("gradient_max_norm"));
+  // ... drawn by hydrofit report as the convergence figure
+  if (!report::FindGnuplot("").empty()) {
+    const Result rep = RunCli("report " + out.string());
+    EXPECT_EQ(rep.status, 0) << rep.output;
+    EXPECT_TRUE(fs::is_regular_file(out / "plots" / "fit_convergence.png"))
+        << rep.output;
+    EXPECT_NE(ReadFile(out / "report.html").find("iterations_history)"),
+              std::string::npos);
+  }
   EXPECT_GT(JsonValue(js, "r2", js.find("\"column\": \"surge\"")), 0.9);
   // the comparison and the fitted case, which runs as a forward case with
   // the fitted value substituted

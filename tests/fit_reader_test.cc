@@ -267,6 +267,44 @@ TEST(FitReader, TendonTensionPatternAndWeightNumber) {
   EXPECT_EQ(c.records[0].channels[0].weight, 1e-6);
 }
 
+TEST(FitReader, ChannelMapScaleOffsetAndLowPass) {
+  auto read = [&](const std::string& extra) {
+    const std::string text = "records:\n  - name: run\n    case: " + kCase +
+                             "\n    file: " + kRecord +
+                             "\n    channels:\n"
+                             "      - column: surge\n" + extra +
+                             "parameters:\n  - kind: tau_max\n    start: 20\n";
+    return ReadFitConfig(WriteFit(text)).records[0].channels[0];
+  };
+  const FitChannelConfig plain = read("");
+  EXPECT_EQ(plain.scale, 1.0);
+  EXPECT_EQ(plain.offset, 0.0);
+  EXPECT_FALSE(plain.offset_calm.has_value());
+  EXPECT_FALSE(plain.lowpass_hz.has_value());
+  const FitChannelConfig a =
+      read("        scale: -1\n        offset: 0.02\n        lowpass_hz: 5\n");
+  EXPECT_EQ(a.scale, -1.0);
+  EXPECT_EQ(a.offset, 0.02);
+  EXPECT_EQ(*a.lowpass_hz, 5.0);
+  const FitChannelConfig b = read("        offset: {calm: [0, 4.5]}\n");
+  ASSERT_TRUE(b.offset_calm.has_value());
+  EXPECT_EQ(b.offset_calm->second, 4.5);
+  auto fails = [&](const std::string& extra, const std::string& part) {
+    try {
+      read(extra);
+    } catch (const InputError& e) {
+      return std::string(e.what()).find(part) != std::string::npos
+                 ? std::string()
+                 : std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(fails("        scale: 0\n", "channels[0].scale: zero would compare "
+                  "nothing; got 0"), "");
+  EXPECT_EQ(fails("        lowpass_hz: -2\n", "channels[0].lowpass_hz"), "");
+  EXPECT_EQ(fails("        offset: {calme: [0, 1]}\n", "channels[0].offset"), "");
+}
+
 // ---------------------------------------------------------------------------
 // Mistakes.
 
@@ -708,7 +746,8 @@ TEST(FitReaderErrors, ChannelUnknownKey) {
       WithRecord("", "      - column: surge\n        wieght: 2\n");
   EXPECT_TRUE(FailsWith(f.Text(), "wieght",
                         {"records[0].channels[0]: unknown key 'wieght'; "
-                         "allowed keys: column, quantity, weight; did you mean "
+                         "allowed keys: column, quantity, weight, scale, offset, "
+                         "lowpass_hz; did you mean "
                          "'weight'?"}));
 }
 

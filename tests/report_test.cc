@@ -1,7 +1,8 @@
 // Tests of the report module (include/hydrofit/report.h): the JSON and CSV
 // readers, base64, the gnuplot renderer, and `hydrofit report` end to end on
 // the outputs of simulate, irf, fit (a small hand-made fit.json and
-// comparison), spectrum and decay: plots exist and are PNG, report.html
+// comparison), spectrum, decay and sensitivity (the shipped example): plots
+// exist and are PNG, report.html
 // embeds each of them once and holds the tables; --no-plots, a missing and a
 // failing gnuplot; a headless-Chromium render when Chromium is installed.
 
@@ -355,7 +356,12 @@ class ReportCli : public ::testing::Test {
             (root / "data/issc_tlp/fit_example/record.csv").string() +
             "' --rao-input heave --segment 40 --quiet --out '" + d + "/spec'"),
         Cli("decay '" + (root / "data/decay_example/record.csv").string() +
-            "' --channel heave --mass 402516.56 --out '" + d + "/decay'")};
+            "' --channel heave --mass 402516.56 --out '" + d + "/decay'"),
+        Cli("sensitivity '" +
+            (root / "data/issc_tlp/sensitivity_example/case.yaml").string() +
+            "' --params '" +
+            (root / "data/issc_tlp/sensitivity_example/params.yaml").string() +
+            "' --out '" + d + "/sens'")};
     // fit: a hand-made fit.json and comparison in the documented format (a
     // real fit takes about a minute), two parameters for the heat map
     tmp_->Write("fit/fit.json", R"({
@@ -364,6 +370,21 @@ class ReportCli : public ::testing::Test {
   "cost_before": 300.5, "cost_after": 1.25, "residuals": 60,
   "parameters_count": 2, "residual_variance": 0.01, "jacobian_rank": 2,
   "derivatives": "automatic",
+  "iterations_history": [
+    {"iteration": 0, "cost": 300.5, "cost_change": 0, "gradient_max_norm": 800,
+     "step_norm": 0, "trust_region_radius": 10000, "step_is_successful": true},
+    {"iteration": 1, "cost": 40.25, "cost_change": 260.25,
+     "gradient_max_norm": 90, "step_norm": 0.4, "trust_region_radius": 30000,
+     "step_is_successful": true},
+    {"iteration": 2, "cost": 40.25, "cost_change": -3.5,
+     "gradient_max_norm": 90, "step_norm": 0.2, "trust_region_radius": 15000,
+     "step_is_successful": false},
+    {"iteration": 3, "cost": 2.5, "cost_change": 37.75,
+     "gradient_max_norm": 4, "step_norm": 0.1, "trust_region_radius": 45000,
+     "step_is_successful": true},
+    {"iteration": 4, "cost": 1.25, "cost_change": 1.25,
+     "gradient_max_norm": 0.01, "step_norm": 0.001,
+     "trust_region_radius": 135000, "step_is_successful": true}],
   "parameters": [
     {"name": "cd.columns", "unit": "-", "start": 0.5, "value": 0.987654,
      "std_error": 0.002, "ci95": [0.98373, 0.99157], "lower": 0, "upper": 3},
@@ -499,14 +520,22 @@ TEST_F(ReportCli, Irf) {
 TEST_F(ReportCli, FitHandMade) {
   REQUIRE_GNUPLOT();
   const std::string html =
-      ReportOf("fit", {"fit_comparison_regular.png", "fit_correlation.png"});
+      ReportOf("fit", {"fit_convergence.png", "fit_comparison_regular.png",
+                       "fit_correlation.png"});
   EXPECT_NE(html.find("<td>cd.columns</td>"), std::string::npos);
   EXPECT_NE(html.find("<td class=\"n\">0.987654</td>"), std::string::npos);
   EXPECT_NE(html.find("0.98373 .. 0.99157"), std::string::npos);
   EXPECT_NE(html.find("<td class=\"n\">-0.625</td>"), std::string::npos);
   EXPECT_NE(html.find("a test warning &lt;with&gt; markup &amp; more"),
             std::string::npos);
-  EXPECT_NE(html.find("not per iteration"), std::string::npos);
+  // the convergence table of iterations_history, the rejected step marked
+  EXPECT_NE(html.find("Iterations (5 rows; fit.json, iterations_history)"),
+            std::string::npos);
+  EXPECT_EQ(Count(html, "  rejected\n"), 1u);
+  EXPECT_EQ(Count(html, "  accepted\n"), 4u);
+  EXPECT_EQ(html.find("has no iterations_history"), std::string::npos);
+  EXPECT_LT(html.find("plots/fit_convergence.png"),
+            html.find("plots/fit_comparison_regular.png"));
   EXPECT_NE(html.find("# fitted by a test"), std::string::npos);
   EXPECT_NE(html.find("nowhere/fit.yaml (not found from here"),
             std::string::npos);
@@ -529,6 +558,76 @@ TEST_F(ReportCli, Decay) {
   EXPECT_NE(html.find("<td>B2</td>"), std::string::npos);
   EXPECT_NE(html.find("kind: quadratic_damping"), std::string::npos)
       << "fit_seed.yaml is embedded";
+}
+
+// A fit.json of an older hydrofit, without iterations_history: a note in
+// place of the convergence figure.
+TEST_F(ReportCli, FitWithoutIterationsHistory) {
+  const fs::path dir = tmp_->path() / "fit_old";
+  fs::remove_all(dir);
+  fs::copy(Dir("fit"), dir);
+  std::string js = ReadFile(dir / "fit.json");
+  const size_t a = js.find("  \"iterations_history\"");
+  const size_t b = js.find("  \"parameters\": [");
+  ASSERT_TRUE(a != std::string::npos && b != std::string::npos && a < b);
+  js.erase(a, b - a);
+  tmp_->Write("fit_old/fit.json", js);
+  const CliRun r = Cli("report '" + dir.string() + "' --no-plots");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("0 figures (2 not drawn)"), std::string::npos) << r.out;
+  const std::string html = ReadFile(dir / "report.html");
+  EXPECT_NE(html.find("this fit.json has no iterations_history"),
+            std::string::npos);
+  EXPECT_EQ(html.find("fit_convergence.png"), std::string::npos);
+}
+
+// The shipped sensitivity example (hydrofit sensitivity, run in the suite's
+// set-up): tornado charts, sweeps, the tables and the inputs.
+TEST_F(ReportCli, Sensitivity) {
+  REQUIRE_GNUPLOT();
+  size_t figures = 0;
+  const std::string html = ReportOf(
+      "sens", {"sensitivity_tornado.png", "sensitivity_sweeps.png"}, &figures);
+  EXPECT_EQ(figures, 2u);
+  const JsonValue j =
+      report::ReadJsonFile((Dir("sens") / "sensitivity.json").string());
+  EXPECT_NE(html.find("<title>hydrofit report: sensitivity " +
+                      report::HtmlEscape(j.StringAt("name"))),
+            std::string::npos);
+  // one row per (statistic, parameter) with the derivative, elasticity and
+  // rank of sensitivity.json
+  const JsonValue* stats = j.Find("statistics");
+  ASSERT_NE(stats, nullptr);
+  ASSERT_EQ(stats->items().size(), 5u);
+  size_t rows = 0;
+  for (const JsonValue& st : stats->items()) {
+    for (const JsonValue& e : st.Find("sensitivities")->items()) {
+      const std::string row =
+          "<td>" + st.StringAt("name") + "</td><td>" +
+          e.StringAt("parameter") + "</td><td class=\"n\">" +
+          e.Find("derivative")->ToText() + "</td>";
+      EXPECT_NE(html.find(row), std::string::npos) << row;
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 15u);
+  EXPECT_NE(html.find("Derivatives, elasticities and ranks"),
+            std::string::npos);
+  EXPECT_NE(html.find("Tornado charts"), std::string::npos);
+  EXPECT_NE(html.find("kind: current_speed"), std::string::npos)
+      << "params.yaml is embedded";
+  EXPECT_NE(html.find("&quot;jet_passes&quot;"), std::string::npos)
+      << "sensitivity.json is embedded";
+  EXPECT_EQ(html.find("(not found from here"), std::string::npos);
+  // the tornado has one panel per statistic, two to a row: 3 rows of 250 px
+  // plus 60 px
+  const std::string png =
+      ReadFile(tmp_->path() / "report_sens" / "plots" /
+               "sensitivity_tornado.png");
+  ASSERT_GT(png.size(), 24u);
+  const auto byte = [&](int k) { return static_cast<unsigned char>(png[k]); };
+  EXPECT_EQ((byte(20) << 24) | (byte(21) << 16) | (byte(22) << 8) | byte(23),
+            810);
 }
 
 TEST_F(ReportCli, SeveralOutputsInOneDirectoryAndOutAndTitle) {
@@ -580,12 +679,12 @@ TEST_F(ReportCli, NoPlotsAndMissingGnuplot) {
     } else {
       EXPECT_EQ(r.err, "");
     }
-    EXPECT_NE(r.out.find("0 figures (2 not drawn)"), std::string::npos)
+    EXPECT_NE(r.out.find("0 figures (3 not drawn)"), std::string::npos)
         << r.out;
     const std::string html = ReadFile(dir / "report.html");
     EXPECT_EQ(Count(html, "data:image/png"), 0u);
-    EXPECT_EQ(Count(html, "<div class=\"missing\">"), 2u);
-    EXPECT_EQ(Count(html, "(not drawn)"), 2u);
+    EXPECT_EQ(Count(html, "<div class=\"missing\">"), 3u);
+    EXPECT_EQ(Count(html, "(not drawn)"), 3u);
     EXPECT_NE(html.find("<td>cd.columns</td>"), std::string::npos);
     EXPECT_FALSE(fs::exists(dir / "plots"));
     if (missing) {

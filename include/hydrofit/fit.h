@@ -135,6 +135,25 @@ struct FitResult {
   std::vector<std::string> warnings;  ///< in words
   bool interrupted = false;           ///< stopped by FitOptions::stop
   double residual_variance = 0.0;     ///< s^2 = 2 cost / (m - n)
+
+  /// One entry of Ceres' Solver::Summary::iterations, as the solver saw it.
+  struct Iteration {
+    int iteration = 0;  ///< 0 is the evaluation at the start values
+    /// The solver's cost 0.5 sum r^2 at the accepted point of this
+    /// iteration: weighted residuals after the robust loss (each entering as
+    /// sign(r) sqrt(rho(r^2))), priors included.
+    double cost = 0.0;
+    double cost_change = 0.0;  ///< the decrease of the cost by this step
+    /// Max norm of the gradient, and the norm of the step, in the solver's
+    /// scaled variables (each parameter divided by its scale).
+    double gradient_max_norm = 0.0;
+    double step_norm = 0.0;
+    double trust_region_radius = 0.0;  ///< in the scaled variables
+    bool step_is_successful = false;   ///< false: the step was rejected
+  };
+  /// Per iteration, from the start (iterations + 1 entries): history[0].cost
+  /// is initial_cost and history.back().cost is final_cost.
+  std::vector<Iteration> history;
 };
 
 /// Sets the parameters' values (SI) into p for record `record`.

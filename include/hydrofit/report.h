@@ -2,11 +2,11 @@
 // output directory of any hydrofit command (docs/report.md).
 //
 // The report is post-processing only: it reads the files that simulate, irf,
-// fit, spectrum and decay wrote into DIR, draws PNG figures with gnuplot
-// (found at run time; optional) and writes DIR/report.html with the figures
-// embedded as data URIs, tables of parameters and statistics and the inputs
-// as text. A missing gnuplot is not an error: the report is then written with
-// its tables and a note in place of the figures.
+// fit, spectrum, decay and sensitivity wrote into DIR, draws PNG figures with
+// gnuplot (found at run time; optional) and writes DIR/report.html with the
+// figures embedded as data URIs, tables of parameters and statistics and the
+// inputs as text. A missing gnuplot is not an error: the report is then
+// written with its tables and a note in place of the figures.
 //
 // The building blocks below (a small JSON reader, a tolerant CSV reader, the
 // figure description and its gnuplot renderer) are public so that they can be
@@ -48,7 +48,7 @@ struct ReportResult {
   std::string report_path;  ///< the report.html written
   std::string plots_dir;    ///< the folder of the PNG files
   /// The outputs recognised in DIR, in report order: "simulate", "irf",
-  /// "fit", "spectrum", "decay".
+  /// "fit", "spectrum", "decay", "sensitivity".
   std::vector<std::string> sections;
   /// The PNG files written, in report order (one per embedded figure).
   std::vector<std::string> figures;
@@ -170,6 +170,9 @@ struct Series {
   /// "lines", "points", "linespoints", "dashed" (a dashed line) or "bars"
   /// (horizontal bars from 0; x is the bar value, y its position).
   std::string style = "lines";
+  /// Index into the palette of eight colours; -1 takes the series' index in
+  /// its panel (so that a curve and its dashed companion can share one).
+  int colour = -1;
 };
 
 /// One set of axes.

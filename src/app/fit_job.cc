@@ -1,6 +1,7 @@
 // The fit and record jobs.
 
 #include "hydrofit/fit_job.h"
+#include "hydrofit/signal.h"
 
 #include <chrono>
 #include <cmath>
@@ -117,6 +118,51 @@ struct LoadedRecord {
 
 }  // namespace
 
+namespace {
+
+// The channel map of a record's column x (SI): scale (lowpass(x) - offset),
+// the offset a number or the mean over a calm window (fit_config.h).
+std::vector<double> MapChannel(const FitConfig& fc, const std::string& key,
+                               const FitChannelConfig& ch,
+                               const std::vector<double>& time,
+                               std::vector<double> x) {
+  const std::string where = key + ".channels ('" + ch.column + "')";
+  if (ch.lowpass_hz) {
+    double dt = 0.0;
+    try {
+      dt = signal::UniformTimeStep(time, 1e-2, fc.source_file + ": " + where);
+    } catch (const InputError& e) {
+      Fail(fc, ch.line, where + ".lowpass_hz",
+           std::string("needs a uniformly sampled record: ") + e.what());
+    }
+    x = signal::LowPassZeroPhase(x, dt, *ch.lowpass_hz);
+  }
+  double offset = ch.offset;
+  if (ch.offset_calm) {
+    double sum = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < time.size(); ++i) {
+      if (time[i] >= ch.offset_calm->first - 1e-9 &&
+          time[i] <= ch.offset_calm->second + 1e-9) {
+        sum += x[i];
+        ++n;
+      }
+    }
+    if (n == 0) {
+      Fail(fc, ch.line, where + ".offset.calm",
+           "no sample of the record in [" + Num(ch.offset_calm->first) + ", " +
+               Num(ch.offset_calm->second) + "] s; expected a window inside "
+               "the record (" + Num(time.front()) + " to " + Num(time.back()) +
+               " s)");
+    }
+    offset = sum / n;
+  }
+  for (double& v : x) v = ch.scale * (v - offset);
+  return x;
+}
+
+}  // namespace
+
 FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                        const FitJobOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -189,10 +235,12 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       }
       RecordChannel rch;
       rch.quantity = q.spec;
+      const std::vector<double> mapped =
+          MapChannel(fc, key, ch, t_all, table.columns[col]);
       for (size_t i = 0; i < t_all.size(); ++i) {
         if (t_all[i] >= w0 - 1e-9 && t_all[i] <= w1 + 1e-9) {
           rch.time.push_back(t_all[i]);
-          rch.value.push_back(table.columns[col][i]);
+          rch.value.push_back(mapped[i]);
         }
       }
       if (rch.time.size() < 3) {
@@ -331,6 +379,21 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << "  \"jacobian_rank\": " << f.rank << ",\n";
   js << "  \"derivatives\": \"" << (fo.numeric_derivatives ? "numeric" : "automatic")
      << "\",\n";
+  // Ceres' iteration summaries: the solver's cost (robustified, priors
+  // included) per iteration, 0 being the start
+  js << "  \"iterations_history\": [";
+  for (size_t k = 0; k < f.history.size(); ++k) {
+    const FitResult::Iteration& h = f.history[k];
+    js << (k ? "," : "") << "\n    {\"iteration\": " << h.iteration
+       << ", \"cost\": " << JsonNumber(h.cost)
+       << ", \"cost_change\": " << JsonNumber(h.cost_change)
+       << ", \"gradient_max_norm\": " << JsonNumber(h.gradient_max_norm)
+       << ", \"step_norm\": " << JsonNumber(h.step_norm)
+       << ", \"trust_region_radius\": " << JsonNumber(h.trust_region_radius)
+       << ", \"step_is_successful\": "
+       << (h.step_is_successful ? "true" : "false") << "}";
+  }
+  js << (f.history.empty() ? "" : "\n  ") << "],\n";
   js << "  \"parameters\": [";
   for (size_t i = 0; i < params.size(); ++i) {
     js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(f.names[i])

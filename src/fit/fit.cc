@@ -539,6 +539,17 @@ FitResult Fit(const std::vector<FitRecord>& records,
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
+  for (const ceres::IterationSummary& it : summary.iterations) {
+    FitResult::Iteration h;
+    h.iteration = it.iteration;
+    h.cost = it.cost;
+    h.cost_change = it.cost_change;
+    h.gradient_max_norm = it.gradient_max_norm;
+    h.step_norm = it.step_norm;
+    h.trust_region_radius = it.trust_region_radius;
+    h.step_is_successful = it.step_is_successful;
+    out.history.push_back(h);
+  }
   out.residuals = m;
   out.interrupted = progress.stopped();
 

@@ -696,7 +696,8 @@ std::string ReadExistingFile(const Value& v, const std::string& path,
 }
 
 FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
-  MapReader m(n, path, {"column", "quantity", "weight"});
+  MapReader m(n, path, {"column", "quantity", "weight", "scale", "offset",
+                        "lowpass_hz"});
   FitChannelConfig c;
   c.line = n.line;
   const Value& column =
@@ -742,6 +743,33 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
           *w, p, {"a weight", "1/SI unit of the quantity", Bound::kPositive});
       c.weight_auto = false;
     }
+  }
+  if (const Value* v = m.Find("scale")) {
+    c.scale = ReadNumber(*v, m.Sub("scale"),
+                         {"a factor (-1 flips the sign)", "", Bound::kAny});
+    if (c.scale == 0.0) {
+      Fail(*v, m.Sub("scale"),
+           "zero would compare nothing; got " + Describe(*v) +
+               ", expected a nonzero factor (-1 flips the sign)");
+    }
+  }
+  if (const Value* v = m.Find("offset")) {
+    const std::string p = m.Sub("offset");
+    if (v->kind == Kind::kMap) {
+      MapReader o(*v, p, {"calm"});
+      const Value& calm = o.Need("calm", "[t0, t1] [s]");
+      c.offset_calm = ReadInterval(calm, o.Sub("calm"), "[t0, t1]",
+                                   {"a time", "s", Bound::kNonNegative});
+    } else {
+      c.offset = ReadNumber(
+          *v, p,
+          {"an offset in the column's SI unit, or {calm: [t0, t1]}", "",
+           Bound::kAny});
+    }
+  }
+  if (const Value* v = m.Find("lowpass_hz")) {
+    c.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
+                              {"a low-pass cut-off", "Hz", Bound::kPositive});
   }
   return c;
 }

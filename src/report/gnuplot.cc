@@ -180,7 +180,8 @@ void PanelScript(const Panel& p, const std::string& stem,
         (fs::path(work_dir) / (stem + "_s" + std::to_string(k) + ".dat"))
             .string();
     WriteSeries(s, file);
-    clauses.push_back(PlotClause(s, file, static_cast<int>(k)));
+    clauses.push_back(
+        PlotClause(s, file, s.colour >= 0 ? s.colour : static_cast<int>(k)));
     bars = bars || s.style == "bars";
   }
   if (bars) gp << "set arrow from 0, graph 0 to 0, graph 1 nohead lw 1\n";

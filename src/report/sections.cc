@@ -1,7 +1,7 @@
 // The sections of the report, one function per producing command, and the
-// job that runs them. To add a section (say for `hydrofit sensitivity`):
-// write a function `void XSection(const Inputs&, ReportPage*)` below that
-// reads its files, adds tables and figures, and add a row to kSections.
+// job that runs them. To add a section: write a function
+// `void XSection(const Inputs&, ReportPage*)` below that reads its files,
+// adds tables and figures, and add a row to kSections.
 
 #include <algorithm>
 #include <cerrno>
@@ -560,6 +560,83 @@ void IrfSection(const Inputs& in, ReportPage* page) {
 // ---------------------------------------------------------------------------
 // hydrofit fit: fit.json, comparison_<record>.csv, fitted_case*.yaml
 
+// The solver's cost, gradient and step per iteration (fit.json,
+// iterations_history), as a figure and a folded table.
+void FitConvergence(const JsonValue& fit, ReportPage* page) {
+  const JsonValue* history = fit.Find("iterations_history");
+  if (history == nullptr || !history->is_array() ||
+      history->items().empty()) {
+    page->Note(
+        "Convergence: this fit.json has no iterations_history (written by "
+        "an older hydrofit fit), only the cost at the start and at the "
+        "solution, so there is no convergence plot.");
+    return;
+  }
+  // non-positive values have no place on a log axis: NaN leaves them out
+  const auto positive = [](double x) { return x > 0.0 ? x : kNaN; };
+  std::vector<double> it, cost, grad, step, rejected_it, rejected_cost;
+  std::ostringstream text;
+  char line[200];
+  std::snprintf(line, sizeof(line), "%5s %16s %12s %12s %12s %12s  %s\n",
+                "iter", "cost", "cost change", "|gradient|", "|step|",
+                "tr radius", "step");
+  text << line;
+  for (const JsonValue& h : history->items()) {
+    const double k = h.NumberAt("iteration");
+    const JsonValue* ok = h.Find("step_is_successful");
+    const bool accepted = ok == nullptr || ok->bool_value();
+    it.push_back(k);
+    cost.push_back(positive(h.NumberAt("cost")));
+    grad.push_back(positive(h.NumberAt("gradient_max_norm")));
+    step.push_back(positive(h.NumberAt("step_norm")));
+    if (!accepted) {
+      rejected_it.push_back(k);
+      rejected_cost.push_back(cost.back());
+    }
+    std::snprintf(line, sizeof(line), "%5s %16s %12s %12s %12s %12s  %s\n",
+                  Fmt(k).c_str(), TextAt(h, "cost").c_str(),
+                  Fmt(h.NumberAt("cost_change")).c_str(),
+                  Fmt(h.NumberAt("gradient_max_norm")).c_str(),
+                  Fmt(h.NumberAt("step_norm")).c_str(),
+                  Fmt(h.NumberAt("trust_region_radius")).c_str(),
+                  accepted ? "accepted" : "rejected");
+    text << line;
+  }
+  Figure f;
+  f.file = "fit_convergence.png";
+  f.caption =
+      "Convergence: the solver's cost 0.5 sum r^2 per iteration on a log "
+      "axis (weighted residuals after the loss, priors included; iteration "
+      "0 is the start), rejected steps marked; and the max norm of the "
+      "gradient and the norm of the step, in the solver's scaled variables "
+      "(fit.json, iterations_history).";
+  f.columns = 2;
+  Panel c;
+  c.title = "cost";
+  c.x_label = "iteration";
+  c.y_label = "cost [-]";
+  c.log_y = true;
+  c.series.push_back(Line("cost", it, cost, "linespoints"));
+  if (!rejected_it.empty()) {
+    c.series.push_back(
+        Line("rejected step", rejected_it, rejected_cost, "points"));
+  }
+  Panel g;
+  g.title = "gradient and step";
+  g.x_label = "iteration";
+  g.y_label = "norm (scaled variables)";
+  g.log_y = true;
+  g.series.push_back(Line("max |gradient|", it, grad, "linespoints"));
+  g.series.push_back(Line("|step|", it, step, "linespoints"));
+  f.panels = {c, g};
+  f.height_px = 400;
+  page->Subheading("Convergence");
+  page->AddFigure(f);
+  page->Preformatted("Iterations (" + std::to_string(it.size()) +
+                         " rows; fit.json, iterations_history)",
+                     text.str());
+}
+
 void FitSection(const Inputs& in, ReportPage* page) {
   page->Section("fit", "Fit (hydrofit fit)");
   JsonValue fit;
@@ -581,11 +658,7 @@ void FitSection(const Inputs& in, ReportPage* page) {
                  {"Jacobian rank", TextAt(fit, "jacobian_rank")},
                  {"derivatives", TextAt(fit, "derivatives")},
                  {"wall time [s]", TextAt(fit, "wall_time_s")}});
-    page->Note(
-        "Convergence: fit.json holds the cost at the start and at the "
-        "solution only, not per iteration, so there is no convergence "
-        "plot (the cost per iteration is printed on stderr by "
-        "hydrofit fit).");
+    FitConvergence(fit, page);
     const JsonValue* params = fit.Find("parameters");
     std::vector<std::string> names;
     if (params != nullptr && params->is_array()) {
@@ -1066,6 +1139,266 @@ void DecaySection(const Inputs& in, ReportPage* page) {
 }
 
 // ---------------------------------------------------------------------------
+// hydrofit sensitivity: sensitivity.json (sensitivity.csv and sweeps.csv
+// hold the same numbers in tables)
+
+// The numbers of a JSON array, NaN for null or other items.
+std::vector<double> Numbers(const JsonValue* v) {
+  std::vector<double> out;
+  if (v == nullptr || !v->is_array()) return out;
+  for (const JsonValue& item : v->items()) {
+    out.push_back(item.is_number() ? item.number() : kNaN);
+  }
+  return out;
+}
+
+void SensitivitySection(const Inputs& in, ReportPage* page) {
+  page->Section("sensitivity", "Sensitivity (hydrofit sensitivity)");
+  if (!in.Has("sensitivity.json")) {
+    page->Note("sensitivity.json is missing from " + in.dir.string() +
+               ": the section reads its derivatives, elasticities and "
+               "sweeps from that file, so it shows nothing else.");
+    return;
+  }
+  const JsonValue j = ReadJsonFile(in.Path("sensitivity.json"));
+  page->Table(
+      "Study (sensitivity.json)", {"item", "value"},
+      {{"name", j.StringAt("name", "-")},
+       {"case file", j.StringAt("case_file", "-")},
+       {"parameters file", j.StringAt("params_file", "-")},
+       {"derivatives", j.StringAt("derivatives", "-")},
+       {"Jet runs, double runs",
+        TextAt(j, "jet_passes") + ", " + TextAt(j, "double_runs")},
+       {"Jet / double mismatch", TextAt(j, "jet_double_mismatch")},
+       {"simulated duration [s], output step [s]",
+        TextAt(j, "simulated_duration_s") + ", " + TextAt(j, "output_step_s")},
+       {"swept", TextAt(j, "swept")},
+       {"wall time [s]", TextAt(j, "wall_time_s")}});
+
+  // the parameters: name -> nominal value and sweep factors
+  struct Param {
+    std::string name, unit;
+    double nominal = kNaN;
+    std::vector<double> factors;
+  };
+  std::vector<Param> params;
+  const JsonValue* jp = j.Find("parameters");
+  if (jp != nullptr && jp->is_array()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const JsonValue& p : jp->items()) {
+      Param q;
+      q.name = p.StringAt("name", "?");
+      q.unit = p.StringAt("unit", "-");
+      q.nominal = p.NumberAt("nominal");
+      const JsonValue* sw = p.Find("sweep");
+      std::string sweep = "-";
+      if (sw != nullptr && sw->is_object()) {
+        q.factors = Numbers(sw->Find("factors"));
+        const std::vector<double> v = Numbers(sw->Find("values"));
+        if (!v.empty()) {
+          sweep = Fmt(v.front()) + " .. " + Fmt(v.back()) + " (" +
+                  std::to_string(v.size()) + " points)";
+        }
+      }
+      rows.push_back({q.name, p.StringAt("kind", "-"), q.unit, Fmt(q.nominal),
+                      p.StringAt("nominal_from", "-"), sweep});
+      params.push_back(q);
+    }
+    page->Subheading("Parameters");
+    page->Table("Parameters at the nominal point, and their sweeps (SI)",
+                {"parameter", "kind", "unit", "nominal", "nominal from",
+                 "sweep"},
+                rows);
+  }
+  const auto param = [&](const std::string& name) -> const Param* {
+    for (const Param& p : params) {
+      if (p.name == name) return &p;
+    }
+    return nullptr;
+  };
+
+  const JsonValue* js = j.Find("statistics");
+  if (js == nullptr || !js->is_array() || js->items().empty()) {
+    page->Note("sensitivity.json has no statistics.");
+  } else {
+    std::vector<std::vector<std::string>> stat_rows, rows;
+    Figure tornado;
+    tornado.file = "sensitivity_tornado.png";
+    tornado.caption =
+        "Elasticities (p / S) dS/dp of each statistic, one panel per "
+        "statistic, the most influential parameter (rank 1) on top; orange "
+        "bars raise the statistic, blue bars lower it; an undefined "
+        "elasticity has no bar (sensitivity.json).";
+    Figure sweeps;
+    sweeps.file = "sensitivity_sweeps.png";
+    sweeps.caption =
+        "Sweeps: each statistic against the factor p / p0 on one parameter "
+        "at a time (points and line), with the tangent S0 + dS/dp p0 "
+        "(f - 1) of the derivative at the nominal point (dashed, same "
+        "colour) (sensitivity.json).";
+    std::vector<std::string> left_out;
+    for (const JsonValue& st : js->items()) {
+      const std::string name = st.StringAt("name", "?");
+      const std::string unit = st.StringAt("unit", "");
+      const double nominal = st.NumberAt("nominal");
+      const JsonValue* window = st.Find("window");
+      std::string ranking;
+      for (const std::string& r : Strings(st.Find("ranking"))) {
+        ranking += (ranking.empty() ? "" : ", ") + r;
+      }
+      stat_rows.push_back({name, st.StringAt("channel", "-"),
+                           st.StringAt("statistic", "-"), unit,
+                           Fmt(VectorEntry(window, 0)) + " .. " +
+                               Fmt(VectorEntry(window, 1)),
+                           TextAt(st, "samples"), Fmt(nominal), ranking});
+      const JsonValue* sens = st.Find("sensitivities");
+      if (sens == nullptr || !sens->is_array()) continue;
+
+      // tornado: bars ordered by rank, rank 1 at the top (largest y)
+      std::vector<const JsonValue*> ranked;
+      for (const JsonValue& e : sens->items()) ranked.push_back(&e);
+      std::stable_sort(ranked.begin(), ranked.end(),
+                       [](const JsonValue* a, const JsonValue* b) {
+                         return a->NumberAt("rank") < b->NumberAt("rank");
+                       });
+      Panel t;
+      t.title = WithUnit(name, unit);
+      t.x_label = "elasticity [-]";
+      t.key = "off";
+      Series up = Line("raises S", {}, {}, "bars");
+      Series down = Line("lowers S", {}, {}, "bars");
+      up.colour = 1;
+      down.colour = 0;
+      const size_t n = ranked.size();
+      t.y_tick_labels.resize(n);
+      for (size_t k = 0; k < n; ++k) {
+        const JsonValue& e = *ranked[k];
+        const double el = e.NumberAt("elasticity");
+        const double y = static_cast<double>(n - 1 - k);
+        t.y_tick_labels[n - 1 - k] = e.StringAt("parameter", "?") +
+                                     (std::isfinite(el) ? "" : " (undefined)");
+        up.x.push_back(el >= 0.0 ? el : kNaN);
+        up.y.push_back(y);
+        down.x.push_back(el < 0.0 ? el : kNaN);
+        down.y.push_back(y);
+      }
+      t.series = {up, down};
+      tornado.panels.push_back(t);
+
+      // sweeps and tangents
+      // loads in kN or MN
+      const Scaled sc = ScaleFor(unit, std::abs(nominal));
+      Panel w;
+      w.title = name;
+      w.x_label = "factor p / p0 [-]";
+      w.y_label = WithUnit(st.StringAt("statistic", "S"), sc.unit);
+      w.key = "outside right top";
+      int colour = 0;
+      for (const JsonValue& e : sens->items()) {
+        const std::string pname = e.StringAt("parameter", "?");
+        const JsonValue* sw = e.Find("sweep");
+        const double d = e.NumberAt("derivative");
+        rows.push_back(
+            {name, pname, TextAt(e, "derivative"),
+             e.StringAt("derivative_unit", "-"),
+             TextAt(e, "elasticity"), TextAt(e, "rank"),
+             sw != nullptr && sw->is_object()
+                 ? Fmt(sw->NumberAt("min")) + " .. " + Fmt(sw->NumberAt("max"))
+                 : "-",
+             sw != nullptr && sw->is_object() ? TextAt(*sw, "local_slope")
+                                              : "-",
+             sw != nullptr && sw->is_object() ? TextAt(*sw, "nonlinearity")
+                                              : "-",
+             sw != nullptr && sw->is_object()
+                 ? sw->StringAt("assessment", "-")
+                 : "-"});
+        const Param* p = param(pname);
+        if (sw == nullptr || !sw->is_object() || p == nullptr) continue;
+        const std::vector<double> values = Numbers(sw->Find("statistic"));
+        bool factors_ok = !p->factors.empty() &&
+                          p->factors.size() == values.size();
+        for (double f : p->factors) factors_ok = factors_ok && std::isfinite(f);
+        if (!factors_ok) {
+          left_out.push_back(name + " / " + pname);
+          continue;
+        }
+        Series curve =
+            Line(pname, p->factors, Times(values, sc.factor), "linespoints");
+        curve.colour = colour;
+        w.series.push_back(curve);
+        const double lo = *std::min_element(p->factors.begin(),
+                                            p->factors.end());
+        const double hi = *std::max_element(p->factors.begin(),
+                                            p->factors.end());
+        if (std::isfinite(d) && std::isfinite(nominal) &&
+            std::isfinite(p->nominal)) {
+          Series tangent = Line(
+              "", {lo, hi},
+              Times({nominal + d * p->nominal * (lo - 1.0),
+                     nominal + d * p->nominal * (hi - 1.0)},
+                    sc.factor),
+              "dashed");
+          tangent.colour = colour;
+          w.series.push_back(tangent);
+        }
+        ++colour;
+      }
+      if (!w.series.empty()) sweeps.panels.push_back(w);
+    }
+    page->Subheading("Statistics");
+    page->Table("Statistics at the nominal point, and the parameters most "
+                "influential first",
+                {"statistic", "channel", "kind", "unit", "window [s]",
+                 "samples", "nominal", "ranking"},
+                stat_rows);
+    page->Subheading("Derivatives, elasticities and ranks");
+    page->Table(
+        "Per statistic and parameter: the derivative dS/dp (automatic "
+        "differentiation at the nominal point), the elasticity (p / S) "
+        "dS/dp, the rank (1 = most influential), and over the sweep the "
+        "range of S, the local slope, the nonlinearity and its assessment",
+        {"statistic", "parameter", "dS/dp", "unit", "elasticity", "rank",
+         "sweep min .. max", "local slope", "nonlinearity", "assessment"},
+        rows);
+    tornado.columns = tornado.panels.size() > 1 ? 2 : 1;
+    page->Subheading("Tornado charts");
+    page->AddFigure(tornado);
+    if (!sweeps.panels.empty()) {
+      sweeps.columns = 2;
+      page->Subheading("Sweeps");
+      page->AddFigure(sweeps);
+    } else {
+      page->Paragraph("No sweeps in sensitivity.json (--no-sweep), so no "
+                      "sweep curves.");
+    }
+    if (!left_out.empty()) {
+      std::string list;
+      for (const std::string& s : left_out) {
+        list += (list.empty() ? "" : "; ") + s;
+      }
+      page->Note("sweeps left out of the figure (no factor p / p0: the "
+                 "nominal value is 0): " + list);
+    }
+  }
+  page->Subheading("Warnings");
+  page->List(Strings(j.Find("warnings")), "No warnings.");
+
+  page->Subheading("Inputs");
+  // the paths as given to hydrofit sensitivity: shown when found from here
+  for (const char* key : {"case_file", "params_file"}) {
+    const std::string path = j.StringAt(key);
+    if (!path.empty() && fs::is_regular_file(path)) {
+      page->Preformatted(path, ReadText(path));
+    } else if (!path.empty()) {
+      page->Paragraph("The " + std::string(key) + " was " + path +
+                      " (not found from here, so not shown).");
+    }
+  }
+  page->Preformatted("sensitivity.json",
+                     ReadText(in.Path("sensitivity.json")));
+}
+
+// ---------------------------------------------------------------------------
 
 struct SectionKind {
   const char* id;
@@ -1075,8 +1408,7 @@ struct SectionKind {
   void (*build)(const Inputs&, ReportPage*);
 };
 
-// The sections, in report order. A section for `hydrofit sensitivity`
-// (sensitivity.json, sensitivity.csv) would be added here.
+// The sections, in report order.
 const std::vector<SectionKind>& Sections() {
   static const std::vector<SectionKind> kSections = {
       {"simulate", {"summary.json", "timeseries.csv"}, "", SimulateSection},
@@ -1087,6 +1419,10 @@ const std::vector<SectionKind>& Sections() {
        "",
        SpectrumSection},
       {"decay", {"decay.json", "decay_cycles.csv"}, "", DecaySection},
+      {"sensitivity",
+       {"sensitivity.json", "sensitivity.csv", "sweeps.csv"},
+       "",
+       SensitivitySection},
   };
   return kSections;
 }
@@ -1107,6 +1443,11 @@ std::string DefaultTitle(const Inputs& in,
       const std::string name =
           ReadJsonFile(in.Path("summary.json")).StringAt("case_name");
       if (!name.empty()) return "hydrofit report: " + name;
+    }
+    if (in.Has("sensitivity.json") && !in.Has("fit.json")) {
+      const std::string name =
+          ReadJsonFile(in.Path("sensitivity.json")).StringAt("name");
+      if (!name.empty()) return "hydrofit report: sensitivity " + name;
     }
     if (in.Has("fit.json")) {
       const JsonValue f = ReadJsonFile(in.Path("fit.json"));
@@ -1135,7 +1476,7 @@ ReportResult RunReportJob(const std::string& dir,
         dir + ": " +
         (fs::exists(dir) ? "not a directory" : "no such directory") +
         "; expected the output directory of a hydrofit command "
-        "(simulate, irf, fit, spectrum or decay)");
+        "(simulate, irf, fit, spectrum, decay or sensitivity)");
   }
   if (options.width_px < 300 || options.width_px > 4000) {
     throw InputError("--width: got " + std::to_string(options.width_px) +
@@ -1161,7 +1502,8 @@ ReportResult RunReportJob(const std::string& dir,
         "summary.json (hydrofit simulate), kernel.csv, "
         "reconstruction.csv or irf.json (irf), fit.json or "
         "comparison_<record>.csv (fit), spectrum.csv, spectrum.json or "
-        "rao.csv (spectrum), decay.json or decay_cycles.csv (decay)");
+        "rao.csv (spectrum), decay.json or decay_cycles.csv (decay), "
+        "sensitivity.json, sensitivity.csv or sweeps.csv (sensitivity)");
   }
   result.notes = page.notes();
 
