@@ -297,12 +297,9 @@ double JsonValue(const std::string& text, const std::string& key,
 }
 
 int RunCli(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) output->append(buf, n);
-  return WEXITSTATUS(pclose(pipe));
+  const testing::CliResult r = testing::RunCli(args);
+  *output += r.output;
+  return r.status;
 }
 
 TEST_F(DecayFiles, JobAndCommandOnASimulatedHeaveDecay) {

@@ -32,6 +32,7 @@
 
 #include "hydrofit/case_io.h"
 #include "hydrofit/model.h"
+#include "test_util.h"
 
 namespace hydrofit {
 namespace {
@@ -48,12 +49,7 @@ struct Block {
   std::vector<int> line_numbers;  // 1-based page line of each entry of lines
 };
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::ReadFile;
 
 std::vector<fs::path> Pages() {
   std::vector<fs::path> pages;

@@ -320,12 +320,7 @@ CliRun Cli(const std::string& args, const std::string& env = "") {
           slurp(base.string() + ".out"), slurp(base.string() + ".err")};
 }
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::ReadFile;
 
 size_t Count(const std::string& text, const std::string& what) {
   size_t n = 0;

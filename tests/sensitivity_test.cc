@@ -554,27 +554,9 @@ TEST_F(SensitivityFiles, JobChecksChannelsWindowsAndNominalValues) {
 
 // --- the command ------------------------------------------------------------
 
-struct CliResult {
-  int status;
-  std::string output;
-};
+using testing::CliResult;
+using testing::RunCli;
 
-CliResult RunCli(const std::string& args) {
-  const std::string cmd = std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) out.append(buf, n);
-  return {WEXITSTATUS(pclose(pipe)), out};
-}
-
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -593,7 +575,7 @@ TEST_F(SensitivityFiles, CommandRunsTheShippedExample) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("sensitivity: sweep"), std::string::npos)
       << "progress on stderr: " << r.output;
-  const std::vector<std::string> csv = Lines(ReadText(out / "sensitivity.csv"));
+  const std::vector<std::string> csv = Lines(testing::ReadFile(out / "sensitivity.csv"));
   ASSERT_GE(csv.size(), 2u);
   EXPECT_EQ(csv[0],
             "statistic,channel,kind,window_start [s],window_end [s],unit,"
@@ -601,7 +583,7 @@ TEST_F(SensitivityFiles, CommandRunsTheShippedExample) {
             "derivative,derivative_unit,elasticity [-],rank,sweep_low,"
             "sweep_high,sweep_min,sweep_max,local_slope,nonlinearity [-],"
             "assessment");
-  const std::string json = ReadText(out / "sensitivity.json");
+  const std::string json = testing::ReadFile(out / "sensitivity.json");
   for (const char* key :
        {"\"parameters\"", "\"statistics\"", "\"nominal\"", "\"derivative\"",
         "\"elasticity\"", "\"ranking\"", "\"nonlinearity\"", "\"warnings\"",
@@ -625,7 +607,7 @@ TEST_F(SensitivityFiles, CommandRunsTheShippedExample) {
     }
   }
   EXPECT_TRUE(found);
-  const std::vector<std::string> sweeps = Lines(ReadText(out / "sweeps.csv"));
+  const std::vector<std::string> sweeps = Lines(testing::ReadFile(out / "sweeps.csv"));
   ASSERT_GE(sweeps.size(), 2u);
   EXPECT_EQ(sweeps[0],
             "statistic,unit,parameter,parameter_unit,point,factor [-],"
@@ -640,7 +622,7 @@ TEST_F(SensitivityFiles, CommandRunsTheShippedExample) {
   EXPECT_FALSE(fs::exists(quick / "sweeps.csv"));
   EXPECT_TRUE(fs::exists(quick / "sensitivity.json"));
   // the same derivatives as with sweeps (the same Jet run)
-  EXPECT_EQ(Lines(ReadText(quick / "sensitivity.csv"))[1].substr(0, 80),
+  EXPECT_EQ(Lines(testing::ReadFile(quick / "sensitivity.csv"))[1].substr(0, 80),
             csv[1].substr(0, 80));
 
   // bad input: exit status 1 and the message

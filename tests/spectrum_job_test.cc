@@ -28,12 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::kPi;
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::ReadFile;
 
 std::string FirstLine(const std::string& text) {
   return text.substr(0, text.find('\n'));
@@ -61,21 +56,8 @@ std::vector<std::vector<double>> CsvRows(const std::string& text) {
   return rows;
 }
 
-struct CliResult {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-CliResult RunCli(const std::string& args) {
-  const std::string cmd = std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using testing::CliResult;
+using testing::RunCli;
 
 // A record with a wave elevation eta [m] (12 cosines of amplitude 0.5 at
 // omega_j = (13 + 4 j) 2 pi / 200 s, 0.41 to 1.79 rad/s), a pitch [deg] =

@@ -3,7 +3,13 @@
 #ifndef HYDROFIT_TESTS_TEST_UTIL_H_
 #define HYDROFIT_TESTS_TEST_UTIL_H_
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +22,34 @@ constexpr double kPi = 3.14159265358979323846;
 
 inline std::string SourcePath(const std::string& relative) {
   return std::string(HYDROFIT_SOURCE_DIR) + "/" + relative;
+}
+
+/// A file's whole text ("" if it cannot be read).
+inline std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// What a run of the command line gave.
+struct CliResult {
+  int status;          ///< exit status (-1 when killed by a signal)
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs the built hydrofit with `args` (a shell word list), with `env`
+/// ("NAME=value " assignments) before it.
+inline CliResult RunCli(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      env + std::string(HYDROFIT_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 /// A vertical circular cylinder of diameter d from z = z_bottom to z_top at
