@@ -495,7 +495,7 @@ Model BuildModel(const CaseConfig& c) {
     }
   }
   for (int i = 0; i < 6; ++i) {
-    if (m.natural_periods.stiffness(i, i) < 0.0) {
+    if (m.natural_periods.stiffness(i, i) < 0.0 && !m.restrained[i]) {
       m.warnings.push_back(
           std::string("the ") + kDof[i] + " stiffness at rest is negative (" +
           Num(m.natural_periods.stiffness(i, i)) +
