@@ -48,6 +48,13 @@ enum LoadKind {
 };
 const char* LoadKindName(int kind);
 
+struct Model;
+/// The load kinds a model's time series carries (and a fit may compare):
+/// fk, inertia, drag, tendon, damping, stiffness, constant; radiation and
+/// diffraction with the potential method; restraint with restrained or
+/// prescribed DOFs. (Gravity is the constant -m g and is not written.)
+std::vector<int> OutputLoadKinds(const Model& model);
+
 /// What one evaluation of the right-hand side found, beyond the derivative.
 template <typename T>
 struct Details {

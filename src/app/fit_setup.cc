@@ -27,16 +27,6 @@ std::string Num(double x) {
 
 }  // namespace
 
-std::vector<int> FittableLoadKinds(const Model& model) {
-  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
-                            kDamping,      kStiffness, kConstant};
-  if (model.potential.enabled) {
-    kinds.push_back(kRadiation);
-    kinds.push_back(kDiffraction);
-  }
-  if (model.AnyRestrained()) kinds.push_back(kRestraint);
-  return kinds;
-}
 
 bool ParseQuantity(const std::string& name, const Model& model,
                    QuantityInfo* q) {
@@ -57,7 +47,7 @@ bool ParseQuantity(const std::string& name, const Model& model,
       return true;
     }
   }
-  for (int kind : FittableLoadKinds(model)) {
+  for (int kind : OutputLoadKinds(model)) {
     static const char* kComponent[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
     for (int c = 0; c < 6; ++c) {
       if (name == std::string(LoadKindName(kind)) + "_" + kComponent[c]) {
@@ -90,7 +80,7 @@ std::string KnownQuantities(const Model& model) {
   for (const TendonModel& t : model.tendons) {
     s += ", tendon_" + t.name + "_tension";
   }
-  for (int kind : FittableLoadKinds(model)) {
+  for (int kind : OutputLoadKinds(model)) {
     s += std::string(", ") + LoadKindName(kind) + "_fx ... _mz";
   }
   return s;

@@ -26,13 +26,8 @@ struct QuantityInfo {
   double display = 1.0;
 };
 
-/// The load kinds a channel may name, as the time series writes them:
-/// radiation and diffraction with the potential method, the restraint with
-/// platform.restrained.
-std::vector<int> FittableLoadKinds(const Model& model);
-
 /// surge..yaw, surge_vel..heave_vel, tendon_<name>_tension (a tendon of the
-/// model), KIND_fx..KIND_mz (a kind of FittableLoadKinds). False when the
+/// model), KIND_fx..KIND_mz (a kind of OutputLoadKinds, dynamics.h). False when the
 /// name is none of them.
 bool ParseQuantity(const std::string& name, const Model& model,
                    QuantityInfo* q);

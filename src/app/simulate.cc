@@ -26,18 +26,6 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char* kLoadSuffix[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-// Load kinds written to the time series (gravity is the constant -m g);
-// radiation and diffraction with the potential method only.
-std::vector<int> OutputKinds(const Model& model) {
-  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
-                            kDamping,      kStiffness, kConstant};
-  if (model.potential.enabled) {
-    kinds.push_back(kRadiation);
-    kinds.push_back(kDiffraction);
-  }
-  if (model.AnyRestrained()) kinds.push_back(kRestraint);
-  return kinds;
-}
 
 void JsonMatrix(std::ostream& js, const Matrix6d& a) {
   js << "[";
@@ -77,7 +65,7 @@ std::vector<Channel> TimeSeriesChannels(const Model& model) {
     ch.push_back({"tendon_" + t.name + "_tension", "N"});
     ch.push_back({"tendon_" + t.name + "_slack", "-"});
   }
-  for (int kind : OutputKinds(model)) {
+  for (int kind : OutputLoadKinds(model)) {
     for (int i = 0; i < 6; ++i) {
       ch.push_back({std::string(LoadKindName(kind)) + "_" + kLoadSuffix[i],
                     i < 3 ? "N" : "N m"});
@@ -112,7 +100,7 @@ void ChannelValues(const Model& model, const StepRecord<double>& r,
     v.push_back(d.tendon_tension[i]);
     v.push_back(d.tendon_slack[i] ? 1.0 : 0.0);
   }
-  for (int kind : OutputKinds(model)) {
+  for (int kind : OutputLoadKinds(model)) {
     for (int i = 0; i < 6; ++i) v.push_back(d.loads[kind](i));
   }
   for (int i = 0; i < 6; ++i) v.push_back(d.added_mass(i, i));

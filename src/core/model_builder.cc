@@ -262,6 +262,17 @@ const char* LoadKindName(int kind) {
   return kNames[kind];
 }
 
+std::vector<int> OutputLoadKinds(const Model& model) {
+  std::vector<int> kinds = {kFroudeKrylov, kInertia,   kDrag,    kTendon,
+                            kDamping,      kStiffness, kConstant};
+  if (model.potential.enabled) {
+    kinds.push_back(kRadiation);
+    kinds.push_back(kDiffraction);
+  }
+  if (model.AnyRestrained()) kinds.push_back(kRestraint);
+  return kinds;
+}
+
 Vector6d StaticImbalance(const Model& model) {
   const Model calm = CalmWaterCopy(model);
   Parameters<double> p = Parameters<double>::FromModel(calm);
