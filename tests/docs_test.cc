@@ -9,9 +9,12 @@
 //    in the repository root;
 //  - every docs/examples/*.yaml reads and builds;
 //  - every line of a ```sh block that starts with `hydrofit ` runs from the
-//    repository root, with `hydrofit` replaced by the built CLI and any
-//    `--out DIR` (or `--out=DIR`) redirected into a temporary directory,
-//    and exits with status 0;
+//    repository root, with `hydrofit` replaced by the built CLI, every
+//    argument under `out/` mapped into one temporary directory per page
+//    (each page is a test of its own; a line may read what an earlier line
+//    of its page wrote there), any other `--out DIR` (or `--out=DIR`)
+//    redirected into a temporary directory of its own, and exits with
+//    status 0;
 //  - every relative link of docs/*.md points to an existing file.
 // The docs are read when the tests run, not when they are built.
 
@@ -19,6 +22,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -242,12 +246,37 @@ TEST(Docs, ExampleCaseFilesReadAndBuild) {
   EXPECT_GT(checked, 0);
 }
 
-TEST(Docs, CommandsRunWithExitStatusZero) {
+// The commands of one page: each page is a test of its own, so that ctest
+// runs pages in parallel; paths under out/ are shared by the page's lines.
+int CommandCount(const fs::path& page) {
+  int n = 0;
+  for (const Block& b : FencedBlocks(page)) {
+    if (b.lang != "sh") continue;
+    for (const std::string& line : b.lines) {
+      if (line.rfind("hydrofit ", 0) == 0) ++n;
+    }
+  }
+  return n;
+}
+
+std::vector<std::string> PagesWithCommands() {
+  std::vector<std::string> names;
+  for (const fs::path& page : Pages()) {
+    if (CommandCount(page) > 0) names.push_back(page.filename().string());
+  }
+  return names;
+}
+
+TEST(Docs, SomePagesHaveCommands) { EXPECT_GT(PagesWithCommands().size(), 3u); }
+
+class DocsCommands : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DocsCommands, RunWithExitStatusZero) {
   static const std::regex kOut(R"(--out(=|\s+)(\S+))");
   static const std::regex kUnderOut(R"((^|[\s=])out/)");
   TempDir tmp;
   int n = 0;
-  for (const Block& b : AllBlocks()) {
+  for (const Block& b : FencedBlocks(kRoot / "docs" / GetParam())) {
     if (b.lang != "sh") continue;
     for (size_t i = 0; i < b.lines.size(); ++i) {
       const std::string& line = b.lines[i];
@@ -283,6 +312,16 @@ TEST(Docs, CommandsRunWithExitStatusZero) {
   std::printf("ran %d commands\n", n);
   EXPECT_GT(n, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Pages, DocsCommands, ::testing::ValuesIn(PagesWithCommands()),
+    [](const ::testing::TestParamInfo<std::string>& info) {
+      std::string name = info.param.substr(0, info.param.size() - 3);
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
 
 TEST(Docs, RelativeLinksExist) {
   // [text](target) with a target that is not a URL or an anchor
