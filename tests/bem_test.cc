@@ -172,14 +172,11 @@ TEST(ReadWamit, HamsCylinderBothLimitsAndManyHeadings) {
   ExpectRel(db.excitation[35][29](4).imag(), -4.573768e-2 * kRho * kG);
 }
 
-TEST(ReadWamit, NtnuSectionFromSharedData) {
-  // not shipped: read from the shared reference data beside the repository
-  const std::string dir =
-      std::string(HYDROFIT_SOURCE_DIR) + "/../shared/data/ntnu_2d_section/bem";
-  if (!fs::exists(dir + "/ntnu_section.1")) {
-    GTEST_SKIP() << "shared reference data not found at " << dir
-                 << " (expected the project's shared/ beside the repository)";
-  }
+TEST(ReadWamit, NtnuSection) {
+  // shipped with the flume example (data/ntnu_2d_section/upstream/bem)
+  const std::string dir = std::string(HYDROFIT_SOURCE_DIR) +
+                          "/data/ntnu_2d_section/upstream/bem";
+  ASSERT_TRUE(fs::exists(dir + "/ntnu_section.1")) << dir;
   WamitOptions o;
   o.rho = 1000.0;  // its README: fresh water
   const HydroDatabase db = ReadWamit(dir + "/ntnu_section", o);
