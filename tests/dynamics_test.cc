@@ -27,10 +27,7 @@ constexpr double kG = 9.80665;
 // mass = rho V, CG 3 m below the SWL (below the centre of buoyancy at
 // -2.5 m, so upright is stable).
 CaseConfig FloatingCylinder() {
-  CaseConfig c = testing::VerticalCylinderCase(10.0, -5.0, 5.0, 100.0, 20);
-  c.platform.mass = kRho * 0.25 * kPi * 100.0 * 5.0;
-  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -3.0);
-  c.platform.radii_of_gyration = Eigen::Vector3d(3.0, 3.0, 3.5);
+  CaseConfig c = testing::FloatingCylinderCase();
   return c;
 }
 

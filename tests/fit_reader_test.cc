@@ -16,6 +16,7 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
+#include "test_util.h"
 
 namespace hydrofit {
 namespace {
@@ -44,27 +45,8 @@ class WorkingDirectory {
   fs::path old_;
 };
 
-// A directory of this test process for the files the tests write, removed
-// when the tests end.
-fs::path ScratchDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() /
-                       ("hydrofit_fit_reader_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
 
-class RemoveScratchDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(ScratchDir(), ec);
-  }
-};
-::testing::Environment* const kRemoveScratchDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveScratchDir);
+fs::path ScratchDir() { return testing::ScratchDir("fit_reader"); }
 
 // Writes `text` to a file named after the running test; returns its path.
 std::string WriteFit(const std::string& text, const std::string& suffix = "") {

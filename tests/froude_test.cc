@@ -30,6 +30,7 @@
 #include "hydrofit/froude.h"
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
+#include "test_util.h"
 
 namespace hydrofit {
 namespace {
@@ -53,25 +54,7 @@ const FroudeScale kToModel = Scale(ScaleDirection::kToModel);
 
 std::string Root() { return HYDROFIT_SOURCE_DIR; }
 
-fs::path ScratchDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() /
-                       ("hydrofit_froude_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-class RemoveScratchDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(ScratchDir(), ec);
-  }
-};
-::testing::Environment* const kRemoveScratchDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveScratchDir);
+fs::path ScratchDir() { return testing::ScratchDir("froude"); }
 
 // Relative agreement; the factors are products of a few correctly rounded
 // pow() results, so 1e-14 is a few ulps of margin.

@@ -24,6 +24,7 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
+#include "test_util.h"
 
 namespace hydrofit {
 namespace {
@@ -41,27 +42,8 @@ std::string RecordsPath(const std::string& name) {
   return std::string(HYDROFIT_SOURCE_DIR) + "/tests/data/records/" + name;
 }
 
-// A directory of this test process for the files the tests write, removed
-// when the tests end.
-fs::path ScratchDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() /
-                       ("hydrofit_record_reader_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
 
-class RemoveScratchDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(ScratchDir(), ec);
-  }
-};
-::testing::Environment* const kRemoveScratchDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveScratchDir);
+fs::path ScratchDir() { return testing::ScratchDir("record_reader"); }
 
 // Writes `text` to a file named after the running test with the extension
 // `ext`; returns its path.

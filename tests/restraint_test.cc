@@ -30,10 +30,7 @@ constexpr double kRho = 1025.0;
 // its wall (C_a = 1) and a surge spring: surge and pitch are coupled through
 // the added mass and the spring acting off the CG.
 CaseConfig SpringCylinder() {
-  CaseConfig c = testing::VerticalCylinderCase(10.0, -5.0, 5.0, 100.0, 20);
-  c.platform.mass = kRho * 0.25 * kPi * 100.0 * 5.0;
-  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -3.0);
-  c.platform.radii_of_gyration = Eigen::Vector3d(3.0, 3.0, 3.5);
+  CaseConfig c = testing::FloatingCylinderCase();
   c.members[0].ca = {1.0, 1.0};
   c.restoring.stiffness(0, 0) = 2e5;
   c.simulation.duration = 100.0;

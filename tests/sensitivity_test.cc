@@ -41,10 +41,7 @@ constexpr double kRho = 1025.0;
 // The floating cylinder of dynamics_test (D = 10 m, draft 5 m, in
 // equilibrium; C_d = C_a = 1) with a surge spring K = 3e5 N/m.
 CaseConfig SpringCylinder() {
-  CaseConfig c = testing::VerticalCylinderCase(10.0, -5.0, 5.0, 100.0, 20);
-  c.platform.mass = kRho * 0.25 * kPi * 100.0 * 5.0;
-  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -3.0);
-  c.platform.radii_of_gyration = Eigen::Vector3d(3.0, 3.0, 3.5);
+  CaseConfig c = testing::FloatingCylinderCase();
   c.members[0].cd = {1.0, 1.0};
   c.members[0].ca = {1.0, 1.0};
   c.members[0].end_ca = 0.8;

@@ -11,7 +11,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include "hydrofit/case_config.h"
 
@@ -22,6 +25,25 @@ constexpr double kPi = 3.14159265358979323846;
 
 inline std::string SourcePath(const std::string& relative) {
   return std::string(HYDROFIT_SOURCE_DIR) + "/" + relative;
+}
+
+/// A directory of this test process for the files a test file writes
+/// (temp/hydrofit_NAME_PID), created on first use and removed at exit.
+inline std::filesystem::path ScratchDir(const std::string& name) {
+  struct Dir {
+    std::filesystem::path path;
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir = [&] {
+    Dir d{std::filesystem::temp_directory_path() /
+          ("hydrofit_" + name + "_" + std::to_string(::getpid()))};
+    std::filesystem::create_directories(d.path);
+    return d;
+  }();
+  return dir.path;
 }
 
 /// A file's whole text ("" if it cannot be read).
@@ -76,6 +98,19 @@ inline CaseConfig VerticalCylinderCase(double d, double z_bottom, double z_top,
   c.members.push_back(m);
   c.simulation.duration = 10.0;
   c.simulation.time_step = 0.01;
+  return c;
+}
+
+/// The freely floating vertical cylinder of the dynamics tests: D = 10 m,
+/// draft 5 m, in 100 m of water, in equilibrium (mass = rho V with rho =
+/// 1025 kg/m^3), CG 3 m below the SWL (0.5 m below the centre of buoyancy,
+/// so upright is stable), radii of gyration (3, 3, 3.5) m; 20 elements,
+/// C_d = C_a = 0 (set them as the test needs).
+inline CaseConfig FloatingCylinderCase() {
+  CaseConfig c = VerticalCylinderCase(10.0, -5.0, 5.0, 100.0, 20);
+  c.platform.mass = 1025.0 * 0.25 * kPi * 100.0 * 5.0;
+  c.platform.cog = Eigen::Vector3d(0.0, 0.0, -3.0);
+  c.platform.radii_of_gyration = Eigen::Vector3d(3.0, 3.0, 3.5);
   return c;
 }
 
