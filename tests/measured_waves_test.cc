@@ -26,6 +26,18 @@ using testing::kPi;
 constexpr double kDepth = 1.0;  // a flume
 constexpr double kG = 9.80665;
 
+// The elevation of components by the direct sum (the tests' own oracle,
+// independent of LinearWaveField): sum a cos(k x_beta - omega t + eps).
+double ComponentsElevation(const std::vector<WaveComponent>& components,
+                           const Eigen::Vector2d& xy, double t) {
+  double eta = 0.0;
+  for (const WaveComponent& c : components) {
+    const double s = xy.x() * std::cos(c.heading) + xy.y() * std::sin(c.heading);
+    eta += c.amplitude * std::cos(c.k * s - c.omega * t + c.phase);
+  }
+  return eta;
+}
+
 // Four components of a flume sea (periods 0.9-1.5 s, amplitudes 4-12 mm)
 // travelling along +x, at frequencies that are not on the FFT grid of the
 // record's window.

@@ -154,11 +154,6 @@ std::vector<WaveComponent> DecomposeElevation(
     const MeasuredElevationOptions& options, double depth, double gravity,
     MeasuredElevationInfo* info);
 
-/// sum a cos(k (x cos(beta) + y sin(beta)) - omega t + eps) at (x, y) [m],
-/// time t [s]: the elevation of components, without ramp (for checks).
-double ComponentsElevation(const std::vector<WaveComponent>& components,
-                           const Eigen::Vector2d& xy, double t);
-
 /// Kinematics of the undisturbed incident wave at one point, in g.
 struct WaveKinematics {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< u [m/s]

@@ -122,11 +122,14 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
                                     1.2 * distance / cg / info.time_step))
                               : 0;
     model->measured_check_excluded = skip * info.time_step;
+    const LinearWaveField field(out, model->sea, Stretching::kNone, 0.0);
+    const std::vector<Eigen::Vector2d> at = {w.check_probe};
+    std::vector<SurfaceSample> surface;
     double err = 0.0, ref = 0.0;
     for (int i = m + skip; i < n - m - skip; ++i) {
       const double rec = (*check)[first + i] - mean;
-      const double d =
-          ComponentsElevation(out, w.check_probe, t[i] - t.front()) - rec;
+      field.Elevation(t[i] - t.front(), at, false, &surface);
+      const double d = surface[0].height - rec;
       err += d * d;
       ref += rec * rec;
     }

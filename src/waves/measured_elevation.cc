@@ -18,16 +18,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-double ComponentsElevation(const std::vector<WaveComponent>& components,
-                           const Eigen::Vector2d& xy, double t) {
-  double eta = 0.0;
-  for (const WaveComponent& c : components) {
-    const double s = xy.x() * std::cos(c.heading) + xy.y() * std::sin(c.heading);
-    eta += c.amplitude * std::cos(c.k * s - c.omega * t + c.phase);
-  }
-  return eta;
-}
-
 std::vector<WaveComponent> DecomposeElevation(
     const std::vector<double>& time, const std::vector<double>& eta,
     const MeasuredElevationOptions& o, double depth, double gravity,
@@ -137,16 +127,21 @@ std::vector<WaveComponent> DecomposeElevation(
   double var = 0.0, err = 0.0, ref = 0.0;
   for (int i = 0; i < n; ++i) var += (eta[i] - mean) * (eta[i] - mean) / n;
   in.variance_record = var;
-  int used = 0;
+  // the reconstruction by the sea the model will use (no ramp)
+  SeaProperties sea;
+  sea.depth = depth;
+  sea.gravity = gravity;
+  const LinearWaveField field(out, sea, Stretching::kNone, 0.0);
+  const std::vector<Eigen::Vector2d> at = {o.probe};
+  std::vector<SurfaceSample> surface;
   for (int i = m; i < n - m; ++i) {
     const double rec = eta[i] - mean;
-    const double e = ComponentsElevation(out, o.probe, i * dt) - rec;
+    field.Elevation(i * dt, at, false, &surface);
+    const double e = surface[0].height - rec;
     err += e * e;
     ref += rec * rec;
-    ++used;
   }
   in.probe_rms_error = ref > 0.0 ? std::sqrt(err / ref) : 0.0;
-  (void)used;
   if (info != nullptr) *info = in;
   return out;
 }
