@@ -259,18 +259,18 @@ TEST(FitReader, ChannelMapScaleOffsetAndLowPass) {
     return ReadFitConfig(WriteFit(text)).records[0].channels[0];
   };
   const FitChannelConfig plain = read("");
-  EXPECT_EQ(plain.scale, 1.0);
-  EXPECT_EQ(plain.offset, 0.0);
-  EXPECT_FALSE(plain.offset_calm.has_value());
-  EXPECT_FALSE(plain.lowpass_hz.has_value());
+  EXPECT_EQ(plain.map.scale, 1.0);
+  EXPECT_EQ(plain.map.offset, 0.0);
+  EXPECT_FALSE(plain.map.offset_calm.has_value());
+  EXPECT_FALSE(plain.map.lowpass_hz.has_value());
   const FitChannelConfig a =
       read("        scale: -1\n        offset: 0.02\n        lowpass_hz: 5\n");
-  EXPECT_EQ(a.scale, -1.0);
-  EXPECT_EQ(a.offset, 0.02);
-  EXPECT_EQ(*a.lowpass_hz, 5.0);
+  EXPECT_EQ(a.map.scale, -1.0);
+  EXPECT_EQ(a.map.offset, 0.02);
+  EXPECT_EQ(*a.map.lowpass_hz, 5.0);
   const FitChannelConfig b = read("        offset: {calm: [0, 4.5]}\n");
-  ASSERT_TRUE(b.offset_calm.has_value());
-  EXPECT_EQ(b.offset_calm->second, 4.5);
+  ASSERT_TRUE(b.map.offset_calm.has_value());
+  EXPECT_EQ(b.map.offset_calm->second, 4.5);
   auto fails = [&](const std::string& extra, const std::string& part) {
     try {
       read(extra);

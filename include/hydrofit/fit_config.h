@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "hydrofit/signal.h"
+
 namespace hydrofit {
 
 /// A record file: a time column and named channels, values converted to SI.
@@ -89,17 +91,10 @@ struct FitChannelConfig {
   double weight = 1.0;
   bool weight_auto = true;
   /// The channel map from the record's column x (SI, after its header unit)
-  /// to the model quantity: quantity = scale (lowpass(x) - offset).
-  /// scale [-]: a factor, -1 flips a sign convention. Default 1.
-  double scale = 1.0;
-  /// offset [SI unit of the column]: a number, or {calm: [t0, t1]}
-  /// (offset_calm): the column's mean over [t0, t1] [s] of the record, e.g.
-  /// the calm water before the waves arrive. Default 0.
-  double offset = 0.0;
-  std::optional<std::pair<double, double>> offset_calm;
-  /// lowpass_hz [Hz]: zero-phase low-pass cut-off applied to the whole
-  /// column before the window (signal::LowPassZeroPhase). Default none.
-  std::optional<double> lowpass_hz;
+  /// to the model quantity: quantity = scale (lowpass(x) - offset), from the
+  /// keys scale, offset (a number or {calm: [t0, t1]}) and lowpass_hz
+  /// (signal.h, ChannelMap). Default: the identity.
+  signal::ChannelMap map;
   int line = 0;
 };
 

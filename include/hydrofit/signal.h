@@ -28,7 +28,9 @@
 
 #include <complex>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hydrofit {
@@ -257,6 +259,34 @@ SignalStatistics ComputeStatistics(const std::vector<double>& time,
 /// the Nyquist frequency returns the signal unchanged.
 std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double dt,
                                      double cutoff_hz);
+
+/// The map from a record's column x (SI, after its header unit) to a model
+/// quantity: q = scale (lowpass(x) - offset). Fit channels, measured-wave
+/// columns and motion columns use it alike.
+struct ChannelMap {
+  /// scale [-]: a factor; -1 flips a sign convention. Not 0.
+  double scale = 1.0;
+  /// offset [SI unit of the column]: a number, or (offset_calm) the column's
+  /// mean over the record times [t0, t1] [s] (after the low-pass), e.g. the
+  /// calm water before the waves arrive.
+  double offset = 0.0;
+  std::optional<std::pair<double, double>> offset_calm;
+  /// lowpass_hz [Hz]: zero-phase low-pass cut-off (LowPassZeroPhase) applied
+  /// to the whole column; needs uniform sampling. None by default.
+  std::optional<double> lowpass_hz;
+  bool IsIdentity() const {
+    return scale == 1.0 && offset == 0.0 && !offset_calm && !lowpass_hz;
+  }
+};
+
+/// Applies `map` to the column x sampled at `time` [s] (strictly ascending).
+/// Throws InputError whose message starts with `what` (file, key) and names
+/// the key at fault: ".lowpass_hz" on uneven sampling, ".offset.calm" for a
+/// calm window without samples.
+std::vector<double> ApplyChannelMap(const ChannelMap& map,
+                                    const std::vector<double>& time,
+                                    std::vector<double> x,
+                                    const std::string& what);
 
 }  // namespace signal
 }  // namespace hydrofit

@@ -121,44 +121,16 @@ struct LoadedRecord {
 namespace {
 
 // The channel map of a record's column x (SI): scale (lowpass(x) - offset),
-// the offset a number or the mean over a calm window (fit_config.h).
+// the offset a number or the mean over a calm window (signal.h, ChannelMap).
 std::vector<double> MapChannel(const FitConfig& fc, const std::string& key,
                                const FitChannelConfig& ch,
                                const std::vector<double>& time,
                                std::vector<double> x) {
-  const std::string where = key + ".channels ('" + ch.column + "')";
-  if (ch.lowpass_hz) {
-    double dt = 0.0;
-    try {
-      dt = signal::UniformTimeStep(time, 1e-2, fc.source_file + ": " + where);
-    } catch (const InputError& e) {
-      Fail(fc, ch.line, where + ".lowpass_hz",
-           std::string("needs a uniformly sampled record: ") + e.what());
-    }
-    x = signal::LowPassZeroPhase(x, dt, *ch.lowpass_hz);
-  }
-  double offset = ch.offset;
-  if (ch.offset_calm) {
-    double sum = 0.0;
-    int n = 0;
-    for (size_t i = 0; i < time.size(); ++i) {
-      if (time[i] >= ch.offset_calm->first - 1e-9 &&
-          time[i] <= ch.offset_calm->second + 1e-9) {
-        sum += x[i];
-        ++n;
-      }
-    }
-    if (n == 0) {
-      Fail(fc, ch.line, where + ".offset.calm",
-           "no sample of the record in [" + Num(ch.offset_calm->first) + ", " +
-               Num(ch.offset_calm->second) + "] s; expected a window inside "
-               "the record (" + Num(time.front()) + " to " + Num(time.back()) +
-               " s)");
-    }
-    offset = sum / n;
-  }
-  for (double& v : x) v = ch.scale * (v - offset);
-  return x;
+  std::string what = fc.source_file;
+  if (ch.line > 0) what += ":" + std::to_string(ch.line);
+  return signal::ApplyChannelMap(ch.map, time, std::move(x),
+                                 what + ": " + key + ".channels ('" +
+                                     ch.column + "')");
 }
 
 }  // namespace

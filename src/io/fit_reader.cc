@@ -745,9 +745,9 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
     }
   }
   if (const Value* v = m.Find("scale")) {
-    c.scale = ReadNumber(*v, m.Sub("scale"),
+    c.map.scale = ReadNumber(*v, m.Sub("scale"),
                          {"a factor (-1 flips the sign)", "", Bound::kAny});
-    if (c.scale == 0.0) {
+    if (c.map.scale == 0.0) {
       Fail(*v, m.Sub("scale"),
            "zero would compare nothing; got " + Describe(*v) +
                ", expected a nonzero factor (-1 flips the sign)");
@@ -758,17 +758,17 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
     if (v->kind == Kind::kMap) {
       MapReader o(*v, p, {"calm"});
       const Value& calm = o.Need("calm", "[t0, t1] [s]");
-      c.offset_calm = ReadInterval(calm, o.Sub("calm"), "[t0, t1]",
+      c.map.offset_calm = ReadInterval(calm, o.Sub("calm"), "[t0, t1]",
                                    {"a time", "s", Bound::kNonNegative});
     } else {
-      c.offset = ReadNumber(
+      c.map.offset = ReadNumber(
           *v, p,
           {"an offset in the column's SI unit, or {calm: [t0, t1]}", "",
            Bound::kAny});
     }
   }
   if (const Value* v = m.Find("lowpass_hz")) {
-    c.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
+    c.map.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
                               {"a low-pass cut-off", "Hz", Bound::kPositive});
   }
   return c;
