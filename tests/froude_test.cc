@@ -129,7 +129,40 @@ TEST(Froude, BadScaleNamesTheOption) {
 // A model-scale case (1:50, fresh water) in which every numeric key has a
 // value that is not 0 (0 would hide a missing factor); `waves` is the waves
 // block.
-std::string ModelCaseText(const std::string& waves, bool potential) {
+// A potential.constant block in which every number is nonzero (the full
+// 6x6 matrices, all six excitation entries); `when` is its frequency or
+// period line.
+std::string ConstantBlock(const std::string& when) {
+  std::string text = "method: potential\npotential:\n  constant:\n    " +
+                     when + "\n    heading_deg: 20\n";
+  for (const char* key : {"added_mass", "damping"}) {
+    text += std::string("    ") + key + ":\n";
+    for (int i = 0; i < 6; ++i) {
+      text += "      - [";
+      for (int j = 0; j < 6; ++j) {
+        const double x = (i == j ? 50.0 : 1.0) * (1 + i + 6 * j) *
+                         (key[0] == 'a' ? 1.0 : 3.0);
+        text += (j ? ", " : "") + std::to_string(x);
+      }
+      text += "]\n";
+    }
+  }
+  text += "    excitation:\n";
+  const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    text += std::string("      ") + dofs[i] + ": {magnitude: " +
+            std::to_string(100.0 * (i + 1)) + ", phase_deg: " +
+            std::to_string(-30.0 + 11.0 * i) + "}\n";
+  }
+  text += "    excitation_kind: scattering\n"
+          "  reference_point: [0.01, 0.02, -0.03]\n"
+          "  radiation: body_frame\n"
+          "  added_mass_scale: [1.1, 1.2, 1.3, 1.4, 1.5, 1.6]\n";
+  return text;
+}
+
+std::string ModelCaseText(const std::string& waves, bool potential,
+                          const std::string& constant = "") {
   std::string text = R"(name: every field
 environment:
   water_depth: 6.0
@@ -208,6 +241,7 @@ simulation:
             "  kernel_extent: 9.0\n  cutoff_factor: 2.0\n"
             "  added_mass_scale: [1.1, 1.2, 1.3, 1.4, 1.5, 1.6]\n";
   }
+  if (!constant.empty()) text += ConstantBlock(constant);
   return text;
 }
 
@@ -272,6 +306,29 @@ bool ExpectedFactor(const std::string& key, double* factor) {
     *factor = load / per;
     return true;
   }
+  // potential.constant: A maps acceleration j (m/s^2, factor 1; rad/s^2,
+  // 1 / lambda) to load i, B velocity j (m/s, sqrt(lambda); rad/s,
+  // 1 / sqrt(lambda)); the excitation is a load per metre of amplitude
+  static const std::regex kConstantMatrix(
+      R"(potential\.constant\.(added_mass|damping)\[(\d)\]\[(\d)\])");
+  if (std::regex_match(key, m, kConstantMatrix)) {
+    const bool moment = std::stoi(m[2]) >= 3, angle = std::stoi(m[3]) >= 3;
+    const double load = moment ? l * l * l * l * kF : l * l * l * kF;
+    const double per = m[1] == "added_mass" ? (angle ? 1.0 / l : 1.0)
+                                            : (angle ? 1.0 / sl : sl);
+    *factor = load / per;
+    return true;
+  }
+  static const std::regex kExcitation(
+      R"(potential\.constant\.excitation\.(surge|sway|heave|roll|pitch|yaw)\.(magnitude|phase_deg))");
+  if (std::regex_match(key, m, kExcitation)) {
+    const std::string dof = m[1];
+    const bool moment = dof == "roll" || dof == "pitch" || dof == "yaw";
+    *factor = m[2] == "phase_deg" ? 1.0
+              : moment            ? l * l * l * kF
+                                  : l * l * kF;
+    return true;
+  }
   static const std::regex kConstant(R"(restoring\.constant_force\[(\d)\])");
   if (std::regex_match(key, m, kConstant)) {
     *factor = std::stoi(m[1]) >= 3 ? l * l * l * l * kF : l * l * l * kF;
@@ -304,6 +361,9 @@ bool ExpectedFactor(const std::string& key, double* factor) {
       {std::regex(R"(current\.(direction_deg|exponent))"), 1.0},
       {std::regex(R"(potential\.(reference_point\[\d\]|ulen))"), l},
       {std::regex(R"(potential\.(tau_max|kernel_extent))"), sl},
+      {std::regex(R"(potential\.constant\.frequency)"), 1.0 / sl},
+      {std::regex(R"(potential\.constant\.period)"), sl},
+      {std::regex(R"(potential\.constant\.heading_deg)"), 1.0},
       {std::regex(R"(potential\.(taper_fraction|cutoff_factor|added_mass_scale\[\d\]))"),
        1.0},
       {std::regex(R"(simulation\.(duration|time_step|output_step|ramp_time))"),
@@ -331,17 +391,22 @@ struct CaseVariant {
   const char* name;
   const char* waves;
   bool potential;
+  const char* constant;  // potential.constant's frequency or period line
 };
-const CaseVariant kVariants[] = {{"regular", kRegular, false},
-                                 {"components", kComponents, false},
-                                 {"irregular", kIrregular, false},
-                                 {"potential", kRegular, true}};
+const CaseVariant kVariants[] = {
+    {"regular", kRegular, false, ""},
+    {"components", kComponents, false, ""},
+    {"irregular", kIrregular, false, ""},
+    {"potential", kRegular, true, ""},
+    {"constant (frequency)", kRegular, false, "frequency: 5.2"},
+    {"constant (period)", kRegular, false, "period: 1.2"}};
 
 TEST(FroudeCase, EveryNumberScaledByItsDimension) {
   for (const CaseVariant& v : kVariants) {
     SCOPED_TRACE(v.name);
     const CaseConfig model =
-        ParseCase(ModelCaseText(v.waves, v.potential), "model.yaml");
+        ParseCase(ModelCaseText(v.waves, v.potential, v.constant),
+                  "model.yaml");
     const CaseConfig full = ScaleCase(model, kToFull);
     const auto before = LeavesOf(model), after = LeavesOf(full);
     ASSERT_EQ(before.size(), after.size());
@@ -380,7 +445,8 @@ TEST(FroudeCase, RoundTripToMachinePrecision) {
   for (const CaseVariant& v : kVariants) {
     SCOPED_TRACE(v.name);
     const CaseConfig model =
-        ParseCase(ModelCaseText(v.waves, v.potential), "model.yaml");
+        ParseCase(ModelCaseText(v.waves, v.potential, v.constant),
+                  "model.yaml");
     for (double lambda : {50.0, 7.3, 0.37}) {
       const CaseConfig back = ScaleCase(
           ScaleCase(model, Scale(ScaleDirection::kToFull, lambda)),
@@ -536,6 +602,60 @@ TEST(FroudeCase, PotentialCaseWithItsScaledDatabase) {
   ExpectRel(af(0, 4), l * l * l * l * kF * am(0, 4), 1e-9, "A_inf surge-pitch");
   std::printf("natural periods full %.4f s, model %.4f s (x sqrt(50) = %.4f)\n",
               pf.coupled[0], pm.coupled[0], sl * pm.coupled[0]);
+}
+
+TEST(FroudeCase, ConstantCoefficientsCaseResponseScales) {
+  // The shipped model-scale example with constant coefficients (the NTNU
+  // section, fresh water) scaled to full scale (1:50, 1025 kg/m^3) by
+  // RunScale: no database is written, the scaled case reads back with its
+  // block scaled, and its simulation is the model's scaled sample by sample
+  // (sway, heave x lambda, roll x 1, at t x sqrt(lambda)): Froude similarity
+  // is exact here (no drag), so only rounding differs: 1e-8 of the peak, as
+  // for the Morison case above.
+  const std::string in =
+      Root() + "/data/constant_coefficients/ntnu_section_regular.yaml";
+  const std::string out = (ScratchDir() / "constant_full.yaml").string();
+  const ScaleResult r = RunScale(in, out, kToFull);
+  EXPECT_TRUE(r.database.empty());
+  EXPECT_FALSE(fs::exists(ScratchDir() / "constant_full.bem.1"));
+  const CaseConfig model = ReadCase(in), full = ReadCase(out);
+  ASSERT_TRUE(full.potential.constant);
+  const double l = kLambda, sl = std::sqrt(kLambda);
+  ExpectRel(full.potential.constant->period,
+            sl * model.potential.constant->period, 1e-14, "period");
+  ExpectRel(full.potential.constant->added_mass(3, 3),
+            l * l * l * l * l * kF * model.potential.constant->added_mass(3, 3),
+            1e-14, "A44");
+  ExpectRel(full.potential.constant->excitation_magnitude(1),
+            l * l * kF * model.potential.constant->excitation_magnitude(1),
+            1e-14, "X2");
+  auto simulate = [](const CaseConfig& c) {
+    const Model m = BuildModel(c);
+    const Parameters<double> p = Parameters<double>::FromModel(m);
+    Simulator<double> sim(m, p);
+    std::vector<std::array<double, 4>> rows;
+    sim.Run([&](const StepRecord<double>& rec) {
+      rows.push_back({rec.time, rec.state(kPos + 1) - m.cog_g(1),
+                      rec.state(kPos + 2) - m.cog_g(2), rec.state(kAngle)});
+    });
+    return rows;
+  };
+  const auto f = simulate(full), m = simulate(model);
+  ASSERT_EQ(f.size(), m.size());
+  ASSERT_GT(f.size(), 100u);
+  const double factor[4] = {sl, l, l, 1.0};
+  const char* names[4] = {"time", "sway", "heave", "roll"};
+  for (int k = 0; k < 4; ++k) {
+    double peak = 0.0, worst = 0.0;
+    for (const auto& row : f) peak = std::max(peak, std::abs(row[k]));
+    for (size_t i = 0; i < f.size(); ++i) {
+      worst = std::max(worst, std::abs(f[i][k] - factor[k] * m[i][k]));
+    }
+    std::printf("constant coefficients, %-5s peak %.4g, worst |full - factor "
+                "x model| %.3g (%.2e of the peak)\n",
+                names[k], peak, worst, worst / peak);
+    EXPECT_LE(worst, 1e-8 * peak) << names[k];
+  }
 }
 
 // ---------------------------------------------------------------------------

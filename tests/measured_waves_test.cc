@@ -235,6 +235,97 @@ TEST_F(MeasuredWavesCase, TheModelsSeaIsTheRecordAtTheProbeAndChecksTheOther) {
   EXPECT_EQ((*back.waves.window)[1], 30.0);
 }
 
+TEST_F(MeasuredWavesCase, ChannelMapAndUnevenSamplingOfTheRecord) {
+  // (1) A probe logged with the opposite sign and a 50 mm zero offset, after
+  // 5 s of calm water: scale -1 and offset {calm: [0, 4.5]} give back the
+  // elevation, so the model's sea at the probe is the sea of FlumeSea
+  // within 1 % RMS (the decomposition's own accuracy on this window, as in
+  // the test above; without the sign it would be off by 200 %).
+  // (2) A record with jittered times (steps 7-13 ms): resampled linearly at
+  // the mean step, with a warning; linear interpolation errs by about
+  // (w h)^2 / 8 < 1e-3 of the amplitude here, so the 1 % bound holds too.
+  const std::vector<WaveComponent> sea = FlumeSea();
+  {
+    std::ofstream out(dir_ / "flipped.csv");
+    out << "Time [s],WP_F [m]\n";
+    out.precision(12);
+    for (int i = 0; i < 3500; ++i) {
+      const double t = 0.01 * i;
+      const double eta =
+          t < 5.0 ? 0.0 : ComponentsElevation(sea, {-5.0, 0.0}, t - 5.0);
+      out << t << "," << 0.05 - eta << "\n";
+    }
+    std::ofstream jitter(dir_ / "jitter.csv");
+    jitter << "Time [s],WP_A [m]\n";
+    jitter.precision(12);
+    for (int i = 0; i < 3000; ++i) {
+      const double t = 0.01 * i + (i > 0 && i < 2999 ? 0.003 * std::sin(1.7 * i) : 0.0);
+      jitter << t << "," << ComponentsElevation(sea, {-5.0, 0.0}, t) << "\n";
+    }
+  }
+  auto probe_error = [&](const Model& model) {
+    std::vector<SurfaceSample> s;
+    double err = 0.0, ref = 0.0;
+    for (int i = 300; i < 2700; ++i) {
+      const double t = 0.01 * i;
+      model.waves->Elevation(t, {Eigen::Vector2d(-5.0, 0.0)}, false, &s);
+      const double rec = ComponentsElevation(sea, {-5.0, 0.0}, t);
+      err += (s[0].height - rec) * (s[0].height - rec);
+      ref += rec * rec;
+    }
+    return std::sqrt(err / ref);
+  };
+  auto waves_with = [&](const std::string& file, const std::string& keys) {
+    std::string text = Case(keys);
+    text.replace(text.find("probes.csv"), 10, file);
+    return ParseCase(text, (dir_ / "case.yaml").string());
+  };
+  const CaseConfig flipped = waves_with(
+      "flipped.csv",
+      "  column: WP_F\n  time_column: Time\n  probe: [-5.0, 0.0]\n"
+      "  window: [5.0, 35.0]\n  scale: -1\n  offset: {calm: [0, 4.5]}\n");
+  EXPECT_EQ(flipped.waves.map.scale, -1.0);
+  const Model model = BuildModel(flipped);
+  const double flipped_error = probe_error(model);
+  EXPECT_LT(flipped_error, 0.01);
+  // the calm mean was taken out: the window's mean is what the sea has
+  EXPECT_NEAR(model.measured_info.mean_removed, 0.0, 2e-3);
+  const CaseConfig back =
+      ParseCase(WriteCaseYaml(flipped), (dir_ / "back.yaml").string());
+  EXPECT_EQ(back.waves.map.scale, -1.0);
+  EXPECT_EQ(back.waves.map.offset_calm, flipped.waves.map.offset_calm);
+
+  const CaseConfig jittered = waves_with(
+      "jitter.csv", "  column: WP_A\n  time_column: Time\n  probe: [-5.0, 0.0]\n");
+  const Model uneven = BuildModel(jittered);
+  bool warned = false;
+  for (const std::string& w : uneven.warnings) {
+    warned = warned || w.find("unevenly sampled") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+  const double uneven_error = probe_error(uneven);
+  std::printf("probe RMS error: flipped + offset %.4f, jittered %.4f\n",
+              flipped_error, uneven_error);
+  EXPECT_LT(uneven_error, 0.01);
+
+  auto error = [&](const std::string& keys) {
+    try {
+      BuildModel(waves_with("flipped.csv", keys));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string e = error("  column: WP_F\n  time_column: Time\n  scale: 0\n");
+  EXPECT_NE(e.find("waves.scale: zero would erase the column; got 0"),
+            std::string::npos) << e;
+  e = error("  column: WP_F\n  time_column: Time\n  offset: {calm: [50, 60]}\n");
+  EXPECT_NE(e.find("waves.offset.calm: no sample of the record in [50, 60] s"),
+            std::string::npos) << e;
+  e = error("  column: WP_F\n  time_column: Time\n  offset: {calm: [4, 1]}\n");
+  EXPECT_NE(e.find("waves.offset.calm: empty window"), std::string::npos) << e;
+}
+
 TEST_F(MeasuredWavesCase, ErrorsNameTheKeyTheValueAndWhatWasExpected) {
   auto error = [&](const std::string& extra, const std::string& duration) {
     try {

@@ -61,6 +61,59 @@ TEST(PrescribedSpline, ReproducesACubicAndASineSDerivatives) {
   EXPECT_LT(worst, 5e-4);
 }
 
+TEST(PrescribedSpline, HermiteInterpolantsReproduceTheirPolynomials) {
+  // With rates given, the cubic Hermite reproduces a cubic; with rates and
+  // accelerations, the quintic Hermite reproduces a quintic (value, rate,
+  // acceleration), on uneven steps: both are exact for polynomials of their
+  // degree, so only round-off remains (1e-9 of values of order 10-100). At
+  // the knots the rate and acceleration are the given ones.
+  auto quintic = [](double t, int d) {
+    const double c[6] = {0.3, -1.0, 0.5, 0.2, -0.05, 0.004};
+    double out = 0.0;
+    for (int k = d; k < 6; ++k) {
+      double f = 1.0;
+      for (int j = 0; j < d; ++j) f *= (k - j);
+      out += c[k] * f * std::pow(t, k - d);
+    }
+    return out;
+  };
+  auto cubic = [](double t, int d) {
+    return d == 0 ? 1.0 - 2.0 * t + 0.5 * t * t + 0.25 * t * t * t
+                  : (d == 1 ? -2.0 + t + 0.75 * t * t : 1.0 + 1.5 * t);
+  };
+  std::vector<double> t, x5, v5, a5, x3, v3;
+  for (int i = 0; i <= 25; ++i) {
+    const double ti = 0.2 * i + 0.03 * (i % 3);
+    t.push_back(ti);
+    x5.push_back(quintic(ti, 0));
+    v5.push_back(quintic(ti, 1));
+    a5.push_back(quintic(ti, 2));
+    x3.push_back(cubic(ti, 0));
+    v3.push_back(cubic(ti, 1));
+  }
+  PrescribedSpline q, c;
+  q.FitHermite(t, x5, v5, a5);
+  c.FitHermite(t, x3, v3, {});
+  for (double ti : {0.0, 0.2, 0.77, 2.5, 3.333, 4.99, t.back()}) {
+    double v, r, a;
+    q.Evaluate(ti, &v, &r, &a);
+    EXPECT_NEAR(v, quintic(ti, 0), 1e-9) << ti;
+    EXPECT_NEAR(r, quintic(ti, 1), 1e-9) << ti;
+    EXPECT_NEAR(a, quintic(ti, 2), 1e-9) << ti;
+    c.Evaluate(ti, &v, &r, &a);
+    EXPECT_NEAR(v, cubic(ti, 0), 1e-10) << ti;
+    EXPECT_NEAR(r, cubic(ti, 1), 1e-10) << ti;
+    EXPECT_NEAR(a, cubic(ti, 2), 1e-9) << ti;
+  }
+  // the spline's rates at the knots (the accelerations-only case) are its
+  // own rates
+  PrescribedSpline s;
+  s.Fit(t, x3);
+  const std::vector<double> rates = s.RatesAtKnots();
+  for (size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(rates[i], v3[i], 1e-9);
+  EXPECT_THROW(q.FitHermite(t, x5, {1.0, 2.0}, {}), std::invalid_argument);
+}
+
 class ForcedCylinder : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -75,6 +128,17 @@ class ForcedCylinder : public ::testing::Test {
       const double t = 0.01 * i;
       out << t << "," << 1e3 * kX * std::sin(kW * t) << ","
           << kPhi * std::sin(kW * t) * 180.0 / kPi << "\n";
+    }
+    // every 0.25 s only, sign-flipped and 20 mm off: displacement,
+    // velocity and acceleration of the same motion
+    std::ofstream coarse(dir_ / "coarse.csv");
+    coarse << "time [s],xf [m],vf [m/s],af [m/s^2]\n";
+    coarse.precision(15);
+    for (int i = 0; i <= 64; ++i) {
+      const double t = 0.25 * i;
+      coarse << t << "," << -(kX * std::sin(kW * t)) + 0.02 << ","
+             << -(kX * kW * std::cos(kW * t)) << ","
+             << kX * kW * kW * std::sin(kW * t) << "\n";
     }
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -155,6 +219,58 @@ TEST_F(ForcedCylinder, SurgeGivesTheClosedFormAddedMassAndDragForces) {
   EXPECT_LT(worst_rig, 1e-3 * inertia_amp);
 }
 
+TEST_F(ForcedCylinder, GivenVelocityAndAccelerationColumnsAreUsed) {
+  // The same surge motion sampled every 0.25 s (16 samples a period),
+  // sign-flipped and 20 mm off, mapped back by scale -1 and offset 0.02 m.
+  // From the displacements alone the spline's acceleration is off by
+  // (w h)^2 / 12 = 1.3 % inside and more at the not-a-knot ends (measured
+  // 3.7 %); with the velocity and acceleration columns the quintic
+  // Hermite's interpolation error is of order (w h)^6 / 1e4 ~ 1e-7 between
+  // samples, so what remains is RK4's (measured 1e-5): the inertia load
+  // matches the closed form within 2e-4 of its amplitude, and the drag
+  // (from the velocity) within 2e-4 of its own. The spline-only run is
+  // checked to be worse than 5e-3, so the test tells the two apart.
+  auto run = [&](bool given) {
+    CaseConfig c = Cylinder();
+    c.motion.record = (dir_ / "coarse.csv").string();
+    c.motion.dofs[0] = "xf";
+    c.motion.maps[0].scale = -1.0;
+    c.motion.maps[0].offset = 0.02;
+    if (given) {
+      c.motion.velocities[0] = "vf";
+      c.motion.accelerations[0] = "af";
+    }
+    c.platform.restrained = {false, true, true, true, true, true};
+    const Model model = BuildModel(c);
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Simulator<double> sim(model, p);
+    const double area = 0.25 * kPi, length = 10.0;
+    double worst_inertia = 0.0, worst_drag = 0.0;
+    sim.Run([&](const StepRecord<double>& r) {
+      const double t = r.time;
+      const double v = kX * kW * std::cos(kW * t);
+      const double a = -kX * kW * kW * std::sin(kW * t);
+      worst_inertia =
+          std::max(worst_inertia, std::abs(r.details.loads[kInertia](0) +
+                                           kRho * area * length * a));
+      worst_drag = std::max(
+          worst_drag, std::abs(r.details.loads[kDrag](0) +
+                               0.5 * kRho * 1.2 * length * std::abs(v) * v));
+    });
+    return std::make_pair(worst_inertia / (kRho * area * length * kX * kW * kW),
+                          worst_drag / (0.5 * kRho * 1.2 * length * kX * kX *
+                                        kW * kW));
+  };
+  const auto given = run(true);
+  const auto spline = run(false);
+  std::printf("relative errors: given columns inertia %.3g drag %.3g; "
+              "spline inertia %.3g drag %.3g\n",
+              given.first, given.second, spline.first, spline.second);
+  EXPECT_LT(given.first, 2e-4);
+  EXPECT_LT(given.second, 2e-4);
+  EXPECT_GT(spline.first, 5e-3);
+}
+
 TEST_F(ForcedCylinder, RollFollowsTheRecordInDegrees) {
   // phi = 0.1 sin(w t) from a [deg] column, the rest held: the roll angle
   // and its rate follow the record (RK4 and the spline, 1e-6 rad and 1e-4
@@ -211,7 +327,40 @@ TEST_F(ForcedCylinder, CaseKeysAndErrors) {
     }
     return std::string("no error");
   };
-  std::string e = error(with("10", "y"));
+  // the map form: columns of the rate and acceleration, scale, offset
+  const CaseConfig mapped = ParseCase(
+      with("10", "{column: x, velocity: v, acceleration: a, scale: -1, "
+                 "offset: {calm: [0, 0.5]}, lowpass_hz: 3}"),
+      file);
+  EXPECT_EQ(mapped.motion.dofs[0], "x");
+  EXPECT_EQ(mapped.motion.velocities[0], "v");
+  EXPECT_EQ(mapped.motion.accelerations[0], "a");
+  EXPECT_EQ(mapped.motion.maps[0].scale, -1.0);
+  ASSERT_TRUE(mapped.motion.maps[0].offset_calm.has_value());
+  EXPECT_EQ(mapped.motion.maps[0].offset_calm->second, 0.5);
+  EXPECT_EQ(*mapped.motion.maps[0].lowpass_hz, 3.0);
+  const CaseConfig mapped_back = ParseCase(WriteCaseYaml(mapped), file);
+  EXPECT_EQ(mapped_back.motion.velocities, mapped.motion.velocities);
+  EXPECT_EQ(mapped_back.motion.accelerations, mapped.motion.accelerations);
+  EXPECT_EQ(mapped_back.motion.maps[0].scale, -1.0);
+  EXPECT_EQ(mapped_back.motion.maps[0].offset_calm, mapped.motion.maps[0].offset_calm);
+  EXPECT_EQ(mapped_back.motion.maps[0].lowpass_hz, mapped.motion.maps[0].lowpass_hz);
+  std::string e = error(with("10", "{column: x, velocity: vx}"));
+  EXPECT_NE(e.find("motion.dofs.surge.velocity: no column 'vx' in "),
+            std::string::npos) << e;
+  e = error(with("10", "{column: x, speed: v}"));
+  EXPECT_NE(e.find("motion.dofs.surge: unknown key 'speed'; allowed keys: "
+                   "column, velocity, acceleration"), std::string::npos) << e;
+  e = error(with("10", "{velocity: v}"));
+  EXPECT_NE(e.find("motion.dofs.surge: missing required key 'column'"),
+            std::string::npos) << e;
+  e = error(with("10", "{column: x, scale: 0}"));
+  EXPECT_NE(e.find("motion.dofs.surge.scale: zero would erase the column"),
+            std::string::npos) << e;
+  e = error(with("10", "{column: x, offset: {calm: [20, 30]}}"));
+  EXPECT_NE(e.find("motion.dofs.surge ('x').offset.calm: no sample of the "
+                   "record in [20, 30] s"), std::string::npos) << e;
+  e = error(with("10", "y"));
   EXPECT_NE(e.find("motion.dofs.surge: no column 'y' in "), std::string::npos) << e;
   EXPECT_NE(e.find("expected one of time, x, phi"), std::string::npos) << e;
   e = error(with("20", "x"));

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "hydrofit/signal.h"
 #include "hydrofit/waves.h"
 
 namespace hydrofit {
@@ -157,6 +158,10 @@ struct WavesConfig {
   /// the sea propagated to its position (reported, not used).
   std::string check_column;
   Eigen::Vector2d check_probe = Eigen::Vector2d::Zero();
+  /// scale, offset, lowpass_hz: the channel map of column and check_column
+  /// (signal.h, ChannelMap): elevation = scale (lowpass(x) - offset); an
+  /// offset {calm: [t0, t1]} is the mean of each column over that window.
+  signal::ChannelMap map;
   int line = 0;  ///< line of the waves key (for messages)
 };
 
@@ -220,12 +225,74 @@ enum class ExcitationSource {
   kTotalMinusFk,  ///< total_minus_fk: .3 minus the members' linear FK
 };
 
+/// What the excitation of potential.constant is.
+enum class ConstantExcitationKind {
+  kTotal,       ///< total: the whole first-order excitation (FK + scattering)
+  kScattering,  ///< scattering: the scattering (diffraction) part only
+};
+/// The case file's names of ConstantExcitationKind ("total", "scattering").
+inline std::string ConstantExcitationKindName(ConstantExcitationKind k) {
+  return k == ConstantExcitationKind::kScattering ? "scattering" : "total";
+}
+inline bool ParseConstantExcitationKind(const std::string& name,
+                                        ConstantExcitationKind* k) {
+  if (name == "total") {
+    *k = ConstantExcitationKind::kTotal;
+  } else if (name == "scattering") {
+    *k = ConstantExcitationKind::kScattering;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+/// potential.constant:  constant (one-frequency) hydrodynamic coefficients
+/// instead of a database, for regular-wave tests where no BEM exists. All
+/// about potential.reference_point, BEM-style axes parallel to g.
+struct ConstantCoefficientsConfig {
+  /// Exactly one of frequency [rad/s] or period [s] > 0: where A, B and the
+  /// excitation hold. Both kept as given (the other 0) so the resolved case
+  /// reads back bit for bit.
+  double frequency = 0.0;  ///< frequency [rad/s]
+  double period = 0.0;     ///< period [s]
+  /// heading_deg: the wave heading the excitation holds for; default (unset)
+  /// the sea's waves.heading_deg. Every wave component must come from it.
+  std::optional<double> heading_rad;
+  /// added_mass [kg, kg m, kg m^2], damping [kg/s, kg m/s, kg m^2/s]: 6x6
+  /// on (surge .. yaw) accelerations / velocities; required. Read as a list
+  /// of 6 rows or as a symmetric map {heave: .., sway_roll: ..}.
+  Matrix6d added_mass = Matrix6d::Zero();
+  Matrix6d damping = Matrix6d::Zero();
+  /// excitation: {DOF: {magnitude, phase_deg}}: per unit wave amplitude
+  /// [N/m, N m/m], WAMIT's convention (F = a |X| cos(w t + phase) for the
+  /// elevation a cos(w t) at the reference point: the force leads the
+  /// elevation by the phase). Missing DOFs are 0; excitation_given: the key
+  /// was there (it is required for a sea with waves).
+  Vector6d excitation_magnitude = Vector6d::Zero();
+  Vector6d excitation_phase_rad = Vector6d::Zero();
+  bool excitation_given = false;
+  /// excitation_kind: total (default; the members' linear Froude-Krylov
+  /// force is subtracted) or scattering.
+  ConstantExcitationKind excitation_kind = ConstantExcitationKind::kTotal;
+  /// The angular frequency the coefficients hold at [rad/s].
+  double Omega() const {
+    return frequency > 0.0 ? frequency
+                           : 2.0 * 3.14159265358979323846 / period;
+  }
+};
+
 /// potential:  (method potential only)
 struct PotentialConfig {
   /// database [path]: WAMIT-format files without extension (.1 .3 .hst,
   /// .3sc optional), relative to the case file that names it; stored
   /// absolute (so a resolved case written elsewhere still finds it).
+  /// Empty when `constant` is given (exactly one of the two).
   std::string database;
+  /// constant: constant coefficients instead of a database; the keys that
+  /// configure a database's kernel and excitation (frequency_column, ulen,
+  /// tau_max, taper_fraction, kernel_extent, cutoff_factor, excitation,
+  /// added_mass_infinite) are then not allowed and keep their defaults.
+  std::optional<ConstantCoefficientsConfig> constant;
   /// reference_point [m]: the database's reference point in platform
   /// coordinates (the BEM frame is taken parallel to g).
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
@@ -263,9 +330,23 @@ struct MotionConfig {
   std::string time_column = "time";  ///< time_column
   /// dofs: {surge: COLUMN, ..., yaw: COLUMN}: displacement of the CG from
   /// its rest position [m] (g) and Euler angles [rad] (a [deg] column is
-  /// converted). Velocities and accelerations are those of a cubic spline
-  /// through the samples (not-a-knot ends). Empty: no prescribed motion.
+  /// converted). Empty: no prescribed motion. Each entry may instead be a
+  /// map {column, velocity, acceleration, scale, offset, lowpass_hz}.
   std::array<std::string, 6> dofs;
+  /// velocity / acceleration: optional columns of the DOF's rate [m/s,
+  /// rad/s] and acceleration [m/s^2, rad/s^2]. With neither, both come from
+  /// the not-a-knot cubic spline through the displacements; with the
+  /// velocity, from the cubic Hermite interpolant of (x, v) (or, with the
+  /// acceleration too, the quintic Hermite of (x, v, a)); with the
+  /// acceleration only, the spline's rates at the samples and the quintic
+  /// Hermite. Either way value, rate and acceleration are those of one
+  /// interpolant, so they are consistent (PrescribedSpline).
+  std::array<std::string, 6> velocities;
+  std::array<std::string, 6> accelerations;
+  /// scale, offset, lowpass_hz per DOF: the channel map of its column
+  /// (signal.h); velocity and acceleration columns get the scale and the
+  /// low-pass, not the offset.
+  std::array<signal::ChannelMap, 6> maps;
   int line = 0;  ///< line of the motion key (for messages)
   bool Any() const {
     for (const std::string& d : dofs) {

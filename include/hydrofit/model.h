@@ -65,18 +65,28 @@ struct DivergenceLimits {
 /// derivative of the static loads (central differences of 1 mm / 1e-5 rad).
 /// The potential-theory part of a model (method potential, THEORY.md sect. 5):
 /// radiation kernel, infinite-frequency added mass and the diffraction force,
-/// all about the CG, built once from the hydrodynamic database.
+/// all about the CG, built once from the hydrodynamic database (or from the
+/// constant coefficients of potential.constant: A in place of A_inf, a
+/// constant damping B and no memory).
 struct PotentialModel {
   bool enabled = false;
   RadiationFormulation radiation = RadiationFormulation::kSmallRotations;
-  std::string database;        ///< base path of the database read
+  std::string database;  ///< base path of the database read ("": constant)
+  /// potential.constant: the radiation force is -A a - B V with A in
+  /// added_mass_infinite and B below (a delta kernel); the kernel is one zero
+  /// sample, so there is no memory and tau_max is 0.
+  bool constant_coefficients = false;
+  double constant_omega = 0.0;  ///< where the constant ones hold [rad/s]
+  /// Constant radiation damping about the CG on the radiation velocity V
+  /// (g, or b with body_frame) [kg/s, kg m/s, kg m^2/s]; zero with a database.
+  Matrix6d radiation_damping = Matrix6d::Zero();
   double tau_max = 30.0;       ///< the case's memory truncation [s]
   double taper_fraction = 0.2;
   /// Kernel L(m kernel_dt), m = 0..M, about the CG, g axes, sampled at half
   /// the time step (RK4's stages fall on that grid) [kg/s^2 ...].
   double kernel_dt = 0.0;
   std::vector<Matrix6d> kernel;
-  /// A_inf used, about the CG [kg, kg m, kg m^2].
+  /// A_inf used (potential.constant: its A), about the CG [kg, kg m, kg m^2].
   Matrix6d added_mass_infinite = Matrix6d::Zero();
   Matrix6d added_mass_infinite_ogilvie = Matrix6d::Zero();
   bool has_database_added_mass_infinite = false;
@@ -104,14 +114,26 @@ struct NaturalPeriods {
   Matrix6d stiffness = Matrix6d::Zero();  ///< [N/m, N/rad, N m/rad]
 };
 
-/// A prescribed degree of freedom's history: the cubic spline (not-a-knot)
-/// through samples (t_i, x_i), with its first and second derivatives.
+/// A prescribed degree of freedom's history through samples (t_i, x_i), with
+/// its first and second derivatives, all of one interpolant: the cubic
+/// spline (not-a-knot) through x; or, with rates v_i given, the cubic
+/// Hermite interpolant of (x, v), with accelerations a_i too the quintic
+/// Hermite of (x, v, a) (each piece matches x, v, a at both its knots).
 struct PrescribedSpline {
   std::vector<double> t;   ///< knots [s], increasing
   std::vector<double> x;   ///< values [m or rad]
-  std::vector<double> m;   ///< second derivatives at the knots
+  std::vector<double> m;   ///< second derivatives at the knots (the spline)
+  std::vector<double> v;   ///< given rates at the knots (Hermite), or empty
+  std::vector<double> a;   ///< given accelerations (quintic), or empty
   /// Builds the spline (at least 4 samples, increasing times).
   void Fit(std::vector<double> times, std::vector<double> values);
+  /// Builds the Hermite interpolant: rates given (one per sample), and
+  /// accelerations given or empty. With accelerations but no rates, pass the
+  /// spline's rates (Fit, then RatesAtKnots).
+  void FitHermite(std::vector<double> times, std::vector<double> values,
+                  std::vector<double> rates, std::vector<double> accels);
+  /// The rates of the current interpolant at its knots.
+  std::vector<double> RatesAtKnots() const;
   /// Value, rate and acceleration at `time` (inside [t.front(), t.back()]).
   void Evaluate(double time, double* value, double* rate, double* accel) const;
 };

@@ -191,6 +191,16 @@ std::optional<ParameterProblem> CheckParameterOnModel(
     return ParameterProblem{".kind", kind + " needs the potential method; " +
                                          the_case + " uses morison"};
   }
+  if (p.kind == FitParameterKind::kTauMax &&
+      m.potential.constant_coefficients) {
+    return ParameterProblem{
+        ".kind", "tau_max truncates the radiation kernel, but " + the_case +
+                     " uses potential.constant (constant coefficients: a "
+                     "constant damping, no kernel and no memory); expected "
+                     "another parameter (linear_damping adds damping, "
+                     "added_mass_scale scales the constant A) or a case "
+                     "with potential.database"};
+  }
   if (p.kind == FitParameterKind::kTauMax) {
     const double extent =
         m.potential.kernel_dt * (m.potential.kernel.size() - 1);

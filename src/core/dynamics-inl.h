@@ -398,7 +398,8 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   d->loads[kConstant] = m.constant_force.cast<T>();
 
   // potential method: infinite-frequency added mass (to the left-hand side),
-  // radiation memory and the diffraction force
+  // radiation memory and the diffraction force (potential.constant: the
+  // constant A in place of A_inf, -B V in place of the memory)
   radiation_added_mass_g_.setZero();
   if (potential) {
     const PotentialModel& pm = m.potential;
@@ -412,6 +413,9 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     }
     const Vector6<T> v_now = RadiationVelocity(y);
     Vector6<T> f_rad = -MemoryForce(v_now);
+    // constant coefficients: the damping is a delta kernel, -B V now (B is
+    // data, multiplied straight into the scalar)
+    if (pm.constant_coefficients) f_rad -= pm.radiation_damping * v_now;
     if (pm.radiation == RadiationFormulation::kBodyFrame) {
       // in b: a_b = (R^T dv/dt - omega_b x v_b, domega_b/dt); the known
       // part of -A_inf a_b stays here, forces and moments rotate to g

@@ -13,6 +13,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
+#include "hydrofit/signal.h"
 
 namespace hydrofit {
 
@@ -28,11 +29,16 @@ std::string Num(double x) {
   return os.str();
 }
 
-[[noreturn]] void Fail(const CaseConfig& c, int line, const std::string& key,
-                       const std::string& message) {
+// "file:line" of a case key, for messages.
+std::string Where(const CaseConfig& c, int line) {
   std::string where = c.source_file.empty() ? "<case>" : c.source_file;
   if (line > 0) where += ":" + std::to_string(line);
-  throw InputError(where + ": " + key + ": " + message);
+  return where;
+}
+
+[[noreturn]] void Fail(const CaseConfig& c, int line, const std::string& key,
+                       const std::string& message) {
+  throw InputError(Where(c, line) + ": " + key + ": " + message);
 }
 
 // A column of a record file, by name (waves.<key> names it in messages).
@@ -59,11 +65,16 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
   const WavesConfig& w = c.waves;
   const RecordTable table = ReadRecord(w.record);
   const std::vector<double>& time = RecordColumn(c, table, w.time_column, "time_column");
-  const std::vector<double>& eta = RecordColumn(c, table, w.column, "column");
-  const std::vector<double>* check =
-      w.check_column.empty()
-          ? nullptr
-          : &RecordColumn(c, table, w.check_column, "check_column");
+  // the channel map (signal.h) over the whole record, for each column
+  const std::string what = Where(c, c.waves.line) + ": waves";
+  const std::vector<double> eta = signal::ApplyChannelMap(
+      w.map, time, RecordColumn(c, table, w.column, "column"), what);
+  std::vector<double> check_all;
+  if (!w.check_column.empty()) {
+    check_all = signal::ApplyChannelMap(
+        w.map, time, RecordColumn(c, table, w.check_column, "check_column"),
+        what);
+  }
   size_t first = 0, last = time.size();
   if (w.window) {
     while (first < time.size() && time[first] < (*w.window)[0]) ++first;
@@ -77,6 +88,43 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
   }
   std::vector<double> t(time.begin() + first, time.begin() + last);
   std::vector<double> e(eta.begin() + first, eta.begin() + last);
+  std::vector<double> chk;
+  if (!check_all.empty()) {
+    chk.assign(check_all.begin() + first, check_all.begin() + last);
+  }
+  // uneven sampling (a camera's or logger's jitter): the FFT needs a uniform
+  // grid, so the window is resampled linearly at its mean step
+  bool uneven = false;
+  try {
+    signal::UniformTimeStep(t, 1e-2, w.record);
+  } catch (const InputError&) {
+    uneven = true;
+  }
+  if (uneven) {
+    double step_min = t[1] - t[0], step_max = step_min;
+    for (size_t i = 1; i < t.size(); ++i) {
+      step_min = std::min(step_min, t[i] - t[i - 1]);
+      step_max = std::max(step_max, t[i] - t[i - 1]);
+    }
+    if (!(step_min > 0.0)) {
+      Fail(c, c.waves.line, "waves.time_column",
+           "the times of " + w.record + " column '" + w.time_column +
+               "' do not increase in the window; expected strictly "
+               "increasing times");
+    }
+    std::vector<std::vector<double>> columns = {e};
+    if (!chk.empty()) columns.push_back(chk);
+    const signal::UniformRecord u =
+        signal::ResampleLinear(t, columns, 0.0, w.record);
+    t = u.time;
+    e = u.channels[0];
+    if (!chk.empty()) chk = u.channels[1];
+    model->warnings.push_back(
+        "waves: the record " + w.record + " is unevenly sampled in the "
+        "window (steps " + Num(step_min) + " to " + Num(step_max) +
+        " s); it was resampled linearly at the mean step " + Num(u.dt) +
+        " s before the FFT");
+  }
   MeasuredElevationOptions o;
   o.probe = w.probe;
   o.heading = w.heading_rad;
@@ -100,11 +148,11 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
         " % over the untapered window (above 1 %): raise waves.omega_max "
         "(now " + Num(info.omega_max) + " rad/s)");
   }
-  if (check != nullptr) {
+  if (!chk.empty()) {
     const int n = static_cast<int>(t.size());
     const int m = static_cast<int>(std::floor(w.taper_fraction * n));
     double mean = 0.0;
-    for (int i = 0; i < n; ++i) mean += (*check)[first + i] / n;
+    for (int i = 0; i < n; ++i) mean += chk[i] / n;
     // the periodic extension of the window wraps around for the time a wave
     // needs from one probe to the other: leave out 1.2 times that, at the
     // group velocity of the frequency below which 99 % of the variance lies
@@ -127,7 +175,7 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
     std::vector<SurfaceSample> surface;
     double err = 0.0, ref = 0.0;
     for (int i = m + skip; i < n - m - skip; ++i) {
-      const double rec = (*check)[first + i] - mean;
+      const double rec = chk[i] - mean;
       field.Elevation(t[i] - t.front(), at, false, &surface);
       const double d = surface[0].height - rec;
       err += d * d;
@@ -154,10 +202,40 @@ void BuildMotion(const CaseConfig& c, Model* model) {
            std::string("prescribed, and also listed in platform.restrained; "
                        "expected one of the two for ") + kDofs[i]);
     }
-    const std::vector<double>& x =
-        RecordColumn(c, table, mc.dofs[i], key, mc.line);
+    // the channel map: the displacement with all of it, the rate and the
+    // acceleration with its scale and low-pass (an offset is a position's)
+    const std::string what =
+        Where(c, mc.line) + ": " + key + " ('" + mc.dofs[i] + "')";
+    const std::vector<double> x = signal::ApplyChannelMap(
+        mc.maps[i], time, RecordColumn(c, table, mc.dofs[i], key, mc.line),
+        what);
+    signal::ChannelMap derivative_map = mc.maps[i];
+    derivative_map.offset = 0.0;
+    derivative_map.offset_calm.reset();
+    std::vector<double> rate, accel;
+    if (!mc.velocities[i].empty()) {
+      rate = signal::ApplyChannelMap(
+          derivative_map, time,
+          RecordColumn(c, table, mc.velocities[i], key + ".velocity", mc.line),
+          what);
+    }
+    if (!mc.accelerations[i].empty()) {
+      accel = signal::ApplyChannelMap(
+          derivative_map, time,
+          RecordColumn(c, table, mc.accelerations[i], key + ".acceleration",
+                       mc.line),
+          what);
+    }
     try {
-      model->motion[i].Fit(time, x);
+      if (rate.empty() && accel.empty()) {
+        model->motion[i].Fit(time, x);
+      } else {
+        if (rate.empty()) {  // the spline's rates, the given accelerations
+          model->motion[i].Fit(time, x);
+          rate = model->motion[i].RatesAtKnots();
+        }
+        model->motion[i].FitHermite(time, x, std::move(rate), std::move(accel));
+      }
     } catch (const std::invalid_argument& e) {
       Fail(c, mc.line, key, mc.record + " column '" + mc.dofs[i] + "': " +
                                 e.what());

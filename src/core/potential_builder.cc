@@ -1,7 +1,11 @@
 // BuildPotentialModel: the potential-theory part of a model (THEORY.md
 // sect. 5) from the case's hydrodynamic database: radiation kernel and
 // infinite-frequency added mass about the CG, and the diffraction force
-// precomputed on the half-step time grid (the sea is data).
+// precomputed on the half-step time grid (the sea is data). With
+// potential.constant the "database" is one frequency and one heading made
+// from the case's constant coefficients: A replaces A_inf, B is a constant
+// damping (no kernel), and the excitation goes through the same transfer to
+// the CG, Froude-Krylov subtraction and diffraction sum as a database's.
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +94,41 @@ Vector6cd InterpolateFrequency(const std::vector<double>& omega,
   return (1.0 - f) * h[i] + f * h[i + 1];
 }
 
+// Degrees of an angle, for messages.
+double Deg(double rad) { return rad * 180.0 / kPi; }
+
+// potential.constant as a database of one frequency and one heading, in the
+// reader's layout: about the reference point, WAMIT's excitation convention
+// (X = |X| e^{i phase}, F = Re{a X e^{i w t}}). With excitation_kind
+// scattering the given excitation is also the .3sc part (the "total" then
+// holds the same numbers and is not used).
+HydroDatabase ConstantDatabase(const ConstantCoefficientsConfig& cc,
+                               double heading) {
+  HydroDatabase db;
+  db.source = "potential.constant";
+  db.omega = {cc.Omega()};
+  db.added_mass = {cc.added_mass};
+  db.damping = {cc.damping};
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      db.pair_present[i][j] =
+          cc.added_mass(i, j) != 0.0 || cc.damping(i, j) != 0.0;
+      if (db.pair_present[i][j]) db.mode_present[i] = db.mode_present[j] = true;
+    }
+  }
+  db.headings = {heading};
+  Vector6cd x;
+  for (int j = 0; j < 6; ++j) {
+    x(j) = std::polar(cc.excitation_magnitude(j), cc.excitation_phase_rad(j));
+    db.excitation_modes[j] = cc.excitation_magnitude(j) != 0.0;
+  }
+  db.excitation = {{x}};
+  if (cc.excitation_kind == ConstantExcitationKind::kScattering) {
+    db.excitation_scattering = db.excitation;
+  }
+  return db;
+}
+
 }  // namespace
 
 double KernelTaper(double tau, double tau_max, double taper_fraction) {
@@ -110,6 +149,10 @@ void BuildPotentialModel(Model* model) {
   pm.database = pc.database;
   pm.tau_max = pc.tau_max;
   pm.taper_fraction = pc.taper_fraction;
+  const bool constant = pc.constant.has_value();
+  // the heading the constant excitation holds for
+  const double constant_heading =
+      constant ? pc.constant->heading_rad.value_or(c.waves.heading_rad) : 0.0;
 
   WamitOptions options;
   options.rho = m.sea.density;
@@ -123,46 +166,72 @@ void BuildPotentialModel(Model* model) {
   const auto* field = dynamic_cast<const LinearWaveField*>(m.waves.get());
   options.require_excitation = field != nullptr && !field->components().empty();
   HydroDatabase db;
-  try {
-    db = ReadWamit(pc.database, options);
-  } catch (const InputError& e) {
-    throw InputError(std::string(e.what()) + " (the database of " +
-                     (c.source_file.empty() ? "<case>" : c.source_file) +
-                     ", potential.database)");
+  if (constant) {
+    db = ConstantDatabase(*pc.constant,
+                          std::remainder(constant_heading, 2.0 * kPi));
+  } else {
+    try {
+      db = ReadWamit(pc.database, options);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + " (the database of " +
+                       (c.source_file.empty() ? "<case>" : c.source_file) +
+                       ", potential.database)");
+    }
   }
   // coefficients about the CG; the BEM frame is parallel to g
   const Eigen::Vector3d r_cg = m.cog_g - pc.reference_point;
   const HydroDatabase at_cg = TransferToPoint(db, r_cg);
 
-  // radiation kernel on the half-step grid
-  KernelOptions ko;
-  ko.dt = 0.5 * m.time_step;
-  ko.tau_extent = pc.kernel_extent > 0.0 ? pc.kernel_extent : 2.0 * pc.tau_max;
-  ko.cutoff_factor = pc.cutoff_factor;
-  const RadiationKernel kernel = ComputeRadiationKernel(at_cg, ko);
-  pm.kernel_dt = ko.dt;
-  pm.kernel = kernel.kernel;
-  pm.added_mass_infinite_ogilvie = kernel.added_mass_infinite;
-  if (kernel.added_mass_infinite_database) {
-    pm.has_database_added_mass_infinite = true;
-    pm.added_mass_infinite_database = *kernel.added_mass_infinite_database;
-  }
-  if (pc.use_database_added_mass_infinite) {
-    if (!pm.has_database_added_mass_infinite) {
-      Fail(c, "potential.added_mass_infinite",
-           "'database' but the database " + pc.database +
-               " has no infinite-frequency rows; expected ogilvie, or a "
-               "database with the limit (WAMIT period 0 rows)");
-    }
-    pm.added_mass_infinite = pm.added_mass_infinite_database;
+  if (constant) {
+    // -A a - B V: A in place of A_inf (so added_mass_scale acts on it), B a
+    // delta kernel applied by the dynamics; the kernel is one zero sample
+    // (no memory, tau_max 0)
+    pm.constant_coefficients = true;
+    pm.constant_omega = at_cg.omega[0];
+    pm.tau_max = 0.0;
+    pm.kernel_dt = 0.5 * m.time_step;
+    pm.kernel.assign(1, Matrix6d::Zero());
+    pm.added_mass_infinite = at_cg.added_mass[0];
+    pm.radiation_damping = at_cg.damping[0];
+    pm.notes.push_back(
+        "constant coefficients (potential.constant) at " +
+        Num(pm.constant_omega) + " rad/s (T = " +
+        Num(2.0 * kPi / pm.constant_omega) + " s), heading " +
+        Num(Deg(constant_heading)) +
+        " deg: radiation -A a - B V about the CG, no memory; "
+        "added_mass_infinite_used is A, moved to the CG");
   } else {
-    pm.added_mass_infinite = pm.added_mass_infinite_ogilvie;
-  }
-  pm.notes.push_back("kernel: " + kernel.metadata.integration + "; " +
-                     kernel.metadata.tail + "; " +
-                     kernel.metadata.low_frequency);
-  for (const std::string& w : kernel.metadata.warnings) {
-    m.warnings.push_back("radiation kernel of " + pc.database + ": " + w);
+    // radiation kernel on the half-step grid
+    KernelOptions ko;
+    ko.dt = 0.5 * m.time_step;
+    ko.tau_extent =
+        pc.kernel_extent > 0.0 ? pc.kernel_extent : 2.0 * pc.tau_max;
+    ko.cutoff_factor = pc.cutoff_factor;
+    const RadiationKernel kernel = ComputeRadiationKernel(at_cg, ko);
+    pm.kernel_dt = ko.dt;
+    pm.kernel = kernel.kernel;
+    pm.added_mass_infinite_ogilvie = kernel.added_mass_infinite;
+    if (kernel.added_mass_infinite_database) {
+      pm.has_database_added_mass_infinite = true;
+      pm.added_mass_infinite_database = *kernel.added_mass_infinite_database;
+    }
+    if (pc.use_database_added_mass_infinite) {
+      if (!pm.has_database_added_mass_infinite) {
+        Fail(c, "potential.added_mass_infinite",
+             "'database' but the database " + pc.database +
+                 " has no infinite-frequency rows; expected ogilvie, or a "
+                 "database with the limit (WAMIT period 0 rows)");
+      }
+      pm.added_mass_infinite = pm.added_mass_infinite_database;
+    } else {
+      pm.added_mass_infinite = pm.added_mass_infinite_ogilvie;
+    }
+    pm.notes.push_back("kernel: " + kernel.metadata.integration + "; " +
+                       kernel.metadata.tail + "; " +
+                       kernel.metadata.low_frequency);
+    for (const std::string& w : kernel.metadata.warnings) {
+      m.warnings.push_back("radiation kernel of " + pc.database + ": " + w);
+    }
   }
 
   // the sea's components
@@ -180,8 +249,18 @@ void BuildPotentialModel(Model* model) {
              " has no excitation (.3) file; expected one for a sea with "
              "waves");
   }
+  if (constant && !components.empty() && !pc.constant->excitation_given) {
+    Fail(c, "potential.constant.excitation",
+         "missing, and the sea has " + std::to_string(components.size()) +
+             " wave component(s); expected the excitation per unit wave "
+             "amplitude by degree of freedom, e.g. {heave: {magnitude: "
+             "2.4e5, phase_deg: 0}} [N/m, N m/m] ({} for none)");
+  }
   bool use_scattering = false;
-  if (pc.excitation == ExcitationSource::kScattering) {
+  if (constant) {
+    use_scattering = pc.constant->excitation_kind ==
+                     ConstantExcitationKind::kScattering;
+  } else if (pc.excitation == ExcitationSource::kScattering) {
     if (!at_cg.excitation_scattering) {
       Fail(c, "potential.excitation",
            "'scattering' but " + pc.database +
@@ -228,11 +307,24 @@ void BuildPotentialModel(Model* model) {
         }
       }
     }
-    pm.excitation_used =
-        use_scattering
-            ? "scattering: the database's .3sc"
-            : "total_minus_fk: the database's total excitation (.3) minus "
-              "the members' linear Froude-Krylov force at the mean position";
+    if (constant) {
+      pm.excitation_used =
+          use_scattering
+              ? "scattering: potential.constant.excitation (excitation_kind "
+                "scattering), the same for every wave component"
+              : "total_minus_fk: potential.constant.excitation "
+                "(excitation_kind total) minus the members' linear Froude-Krylov force at the "
+                "mean position at " +
+                    Num(pm.constant_omega) +
+                    " rad/s; that scattering part is the same for every wave "
+                    "component";
+    } else {
+      pm.excitation_used =
+          use_scattering
+              ? "scattering: the database's .3sc"
+              : "total_minus_fk: the database's total excitation (.3) minus "
+                "the members' linear Froude-Krylov force at the mean position";
+    }
   } else {
     pm.excitation_used = "none (calm water)";
   }
@@ -250,6 +342,20 @@ void BuildPotentialModel(Model* model) {
         beta += shift;
         break;
       }
+    }
+    if (constant && (beta < lo - 1e-9 || beta > hi + 1e-9)) {
+      const bool own = pc.constant->heading_rad.has_value();
+      Fail(c, "waves.heading_deg",
+           "a wave heading of " + Num(Deg(wc.heading)) +
+               " deg differs from the heading the constant excitation holds "
+               "for, " +
+               Num(Deg(constant_heading)) + " deg (" +
+               (own ? std::string("potential.constant.heading_deg")
+                    : std::string("the sea's waves.heading_deg, as "
+                                  "potential.constant.heading_deg is not "
+                                  "given")) +
+               "); expected every wave component from that heading (constant "
+               "coefficients hold for one heading)");
     }
     if (beta < lo - 1e-9 || beta > hi + 1e-9) {
       Fail(c, "waves.heading_deg",
@@ -282,6 +388,32 @@ void BuildPotentialModel(Model* model) {
     h *= std::exp(Complex(0.0, wc.k * (xr.x() * std::cos(wc.heading) +
                                        xr.y() * std::sin(wc.heading))));
     h_comp[n] = h;
+  }
+  if (constant && !components.empty()) {
+    // constant coefficients are right near their frequency only: warn when
+    // more than kFarShare of the sea's variance lies farther than kBand
+    // (relative) from it
+    constexpr double kBand = 0.1, kFarShare = 0.1;
+    double total = 0.0, far = 0.0;
+    for (const WaveComponent& wc : components) {
+      const double v = 0.5 * wc.amplitude * wc.amplitude;
+      total += v;
+      if (std::abs(wc.omega - pm.constant_omega) > kBand * pm.constant_omega) {
+        far += v;
+      }
+    }
+    if (total > 0.0 && far > kFarShare * total) {
+      m.warnings.push_back(
+          "potential.constant: " +
+          Num(std::round(1000.0 * far / total) / 10.0) +
+          " % of the sea's variance lies more than 10 % away from the "
+          "coefficients' frequency " +
+          Num(pm.constant_omega) + " rad/s (T = " +
+          Num(2.0 * kPi / pm.constant_omega) +
+          " s); constant added mass, damping and excitation hold near that "
+          "frequency only (a database, potential.database, covers a band)");
+    }
+    outside = 0;  // one frequency: every component is "outside" it
   }
   if (outside > 0) {
     m.warnings.push_back(

@@ -1189,7 +1189,8 @@ const std::vector<std::string>& WaveKeysFor(WaveType type) {
         "omega_max", "seed"}},
       {WaveType::kMeasured,
        {"record", "column", "time_column", "probe", "window",
-        "taper_fraction", "omega_max", "check_column", "check_probe"}},
+        "taper_fraction", "omega_max", "check_column", "check_probe", "scale",
+        "offset", "lowpass_hz"}},
   };
   return keys.at(type);
 }
@@ -1211,6 +1212,43 @@ WaveComponentConfig ReadComponent(const Node& n, const std::string& path) {
   double heading;
   if (m.Angle("heading_deg", "a heading", &heading)) c.heading_rad = heading;
   return c;
+}
+
+// scale, offset (a number or {calm: [t0, t1]}) and lowpass_hz of m: a
+// record column's channel map (signal.h), with the fit files' syntax.
+void ReadChannelMap(const MapReader& m, signal::ChannelMap* map) {
+  if (const Node* v = m.Find("scale")) {
+    map->scale = ReadNumber(*v, m.Sub("scale"),
+                            {"a factor (-1 flips the sign)", "", Bound::kAny});
+    if (map->scale == 0.0) {
+      Fail(*v, m.Sub("scale"),
+           "zero would erase the column; got " + Describe(*v) +
+               ", expected a nonzero factor (-1 flips the sign)");
+    }
+  }
+  if (const Node* v = m.Find("offset")) {
+    if (v->kind == Kind::kMap) {
+      MapReader o(*v, m.Sub("offset"), {"calm"});
+      const Node& calm = o.Need("calm", "s");
+      const Eigen::VectorXd t = ReadVector(calm, o.Sub("calm"), 2, "t0, t1", "s");
+      if (!(t(1) > t(0))) {
+        Fail(calm, o.Sub("calm"),
+             "empty window; got " + Describe(calm) +
+                 ", expected [t0, t1] with t1 > t0 [s]");
+      }
+      map->offset_calm = std::make_pair(t(0), t(1));
+    } else {
+      map->offset = ReadNumber(
+          *v, m.Sub("offset"),
+          {"an offset in the column's SI unit, or {calm: [t0, t1]}", "",
+           Bound::kAny});
+    }
+  }
+  double cutoff = 0.0;
+  if (m.Number("lowpass_hz", {"a low-pass cut-off", "Hz", Bound::kPositive},
+               &cutoff)) {
+    map->lowpass_hz = cutoff;
+  }
 }
 
 WavesConfig ReadWaves(const Node& n) {
@@ -1430,6 +1468,7 @@ WavesConfig ReadWaves(const Node& n) {
         w.check_probe =
             ReadVector(*check_probe, m.Sub("check_probe"), 2, "x, y", "m");
       }
+      ReadChannelMap(m, &w.map);
       break;
     }
   }
@@ -1467,15 +1506,196 @@ CurrentConfig ReadCurrent(const Node& n) {
   return c;
 }
 
+// The degrees of freedom by name, in matrix order.
+const char* const kConstantDofs[6] = {"surge", "sway", "heave",
+                                      "roll",  "pitch", "yaw"};
+
+// A 6x6 matrix of potential.constant: a list of 6 rows, or a map of named
+// entries (a diagonal entry by its DOF, an off-diagonal one as 'a_b' with a
+// before b in DOF order, which sets (a, b) and (b, a)); entries not named are
+// 0. `units` lists the entries' units for messages; `damping`: the diagonal
+// must not be negative.
+Matrix6d ReadConstantMatrix(const Node& n, const std::string& path,
+                            const char* noun, const char* units,
+                            bool damping) {
+  const std::string expected =
+      std::string("a 6x6 matrix (a list of 6 rows, each a list of 6 numbers) "
+                  "or a map of named entries such as {heave: .., roll: .., "
+                  "sway_roll: ..}, ") +
+      noun + " [" + units + "]";
+  std::vector<std::string> names;
+  int name_row[21], name_col[21];
+  for (int i = 0; i < 6; ++i) {
+    for (int j = i; j < 6; ++j) {
+      name_row[names.size()] = i;
+      name_col[names.size()] = j;
+      names.push_back(i == j ? std::string(kConstantDofs[i])
+                             : std::string(kConstantDofs[i]) + "_" +
+                                   kConstantDofs[j]);
+    }
+  }
+  Matrix6d out = Matrix6d::Zero();
+  std::array<const Node*, 6> diagonal{};
+  std::array<std::string, 6> diagonal_path;
+  if (n.kind == Kind::kList) {
+    if (n.items.size() != 6) {
+      Fail(n, path,
+           "wrong type; got " + Describe(n) + ", expected " + expected);
+    }
+    out = ReadMatrix(n, path, 6, 6, units);
+    for (int i = 0; i < 6; ++i) {
+      diagonal[i] = n.items[i]->items[i].get();
+      diagonal_path[i] = Index(Index(path, i), i);
+    }
+  } else if (n.kind == Kind::kMap) {
+    for (const Entry& e : n.entries) {
+      const auto it = std::find(names.begin(), names.end(), e.key);
+      if (it == names.end()) {
+        for (int i = 0; i < 6; ++i) {
+          for (int j = i + 1; j < 6; ++j) {
+            if (e.key ==
+                std::string(kConstantDofs[j]) + "_" + kConstantDofs[i]) {
+              Fail(e.value->file, e.key_line, path,
+                   "the pair '" + e.key + "' is named in the order " +
+                       "surge, sway, heave, roll, pitch, yaw; expected '" +
+                       kConstantDofs[i] + "_" + kConstantDofs[j] +
+                       "' (the map form is symmetric: one entry sets both)");
+            }
+          }
+        }
+        Fail(e.value->file, e.key_line, path,
+             "unknown key '" + e.key +
+                 "'; expected a degree of freedom (surge, sway, heave, roll, "
+                 "pitch, yaw) or two joined by '_' in that order (sway_roll)" +
+                 DidYouMean(e.key, names));
+      }
+      const size_t k = it - names.begin();
+      const std::string entry_path = Child(path, e.key);
+      const double x = ReadNumber(*e.value, entry_path, {noun, units});
+      out(name_row[k], name_col[k]) = x;
+      out(name_col[k], name_row[k]) = x;
+      if (name_row[k] == name_col[k]) {
+        diagonal[name_row[k]] = e.value.get();
+        diagonal_path[name_row[k]] = entry_path;
+      }
+    }
+  } else {
+    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
+  }
+  for (int i = 0; i < 6 && damping; ++i) {
+    if (out(i, i) < 0.0) {
+      Fail(*diagonal[i], diagonal_path[i],
+           "a diagonal entry must not be negative (it would feed energy "
+           "in); got " +
+               Describe(*diagonal[i]) + ", expected a damping >= 0");
+    }
+  }
+  return out;
+}
+
+// potential.constant.excitation: {DOF: {magnitude, phase_deg}}.
+void ReadConstantExcitation(const Node& n, const std::string& path,
+                            ConstantCoefficientsConfig* cc) {
+  MapReader m(n, path, {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  for (int i = 0; i < 6; ++i) {
+    const Node* v = m.Find(kConstantDofs[i]);
+    if (v == nullptr) continue;
+    MapReader e(*v, m.Sub(kConstantDofs[i]), {"magnitude", "phase_deg"});
+    cc->excitation_magnitude(i) =
+        e.NeedNumber("magnitude", {"a force per unit wave amplitude",
+                                   i < 3 ? "N/m" : "N m/m",
+                                   Bound::kNonNegative});
+    cc->excitation_phase_rad(i) = DegreesToRadians(e.NeedNumber(
+        "phase_deg",
+        {"the phase by which the force leads the elevation at "
+         "potential.reference_point",
+         "deg"}));
+  }
+  cc->excitation_given = true;
+}
+
+// potential.constant: one frequency's coefficients instead of a database.
+ConstantCoefficientsConfig ReadConstant(const Node& n,
+                                        const std::string& path) {
+  MapReader m(n, path,
+              {"frequency", "period", "heading_deg", "added_mass", "damping",
+               "excitation", "excitation_kind"});
+  ConstantCoefficientsConfig cc;
+  if (m.Has("frequency") && m.Has("period")) {
+    m.FailAtKey(m.Later("frequency", "period"),
+                "give exactly one of frequency or period; got both, expected "
+                "frequency [rad/s] or period [s] where the coefficients hold");
+  }
+  if (!m.Has("frequency") && !m.Has("period")) {
+    Fail(n, path,
+         "missing required key 'frequency' [rad/s] or 'period' [s] (give "
+         "exactly one: where the coefficients hold)");
+  }
+  m.Number("frequency", {"a frequency", "rad/s", Bound::kPositive},
+           &cc.frequency);
+  m.Number("period", {"a period", "s", Bound::kPositive}, &cc.period);
+  double heading = 0.0;
+  if (m.Angle("heading_deg", "a wave heading", &heading)) {
+    cc.heading_rad = heading;
+  }
+  cc.added_mass =
+      ReadConstantMatrix(m.Need("added_mass", "kg, kg m, kg m^2"),
+                         m.Sub("added_mass"), "an added mass",
+                         "kg, kg m, kg m^2 by entry", false);
+  cc.damping =
+      ReadConstantMatrix(m.Need("damping", "kg/s, kg m/s, kg m^2/s"),
+                         m.Sub("damping"), "a radiation damping",
+                         "kg/s, kg m/s, kg m^2/s by entry", true);
+  if (const Node* v = m.Find("excitation")) {
+    ReadConstantExcitation(*v, m.Sub("excitation"), &cc);
+  }
+  const EnumSpec<ConstantExcitationKind> kind_spec{
+      "excitation kind",
+      {ConstantExcitationKind::kTotal, ConstantExcitationKind::kScattering},
+      &ConstantExcitationKindName,
+      &ParseConstantExcitationKind};
+  m.Enum("excitation_kind", kind_spec, &cc.excitation_kind);
+  return cc;
+}
+
 PotentialConfig ReadPotential(const Node& n) {
   MapReader m(n, "potential",
-              {"database", "reference_point", "frequency_column", "ulen",
-               "tau_max", "taper_fraction", "kernel_extent", "cutoff_factor",
-               "radiation", "excitation", "added_mass_infinite",
-               "added_mass_scale"});
+              {"database", "constant", "reference_point", "frequency_column",
+               "ulen", "tau_max", "taper_fraction", "kernel_extent",
+               "cutoff_factor", "radiation", "excitation",
+               "added_mass_infinite", "added_mass_scale"});
   PotentialConfig p;
   p.line = n.key_line;
-  {
+  if (m.Has("database") && m.Has("constant")) {
+    m.FailAtKey(m.Later("database", "constant"),
+                "give exactly one of database or constant; got both, expected "
+                "a database path or a constant block (coefficients at one "
+                "frequency)");
+  }
+  if (!m.Has("database") && !m.Has("constant")) {
+    Fail(n, "potential",
+         "missing required key 'database' [path] or 'constant' [map] (give "
+         "exactly one: a WAMIT-format database, or constant coefficients at "
+         "one frequency)");
+  }
+  if (const Node* block = m.Find("constant")) {
+    // the keys of a database's kernel and excitation do not apply
+    for (const char* key :
+         {"frequency_column", "ulen", "tau_max", "taper_fraction",
+          "kernel_extent", "cutoff_factor", "excitation",
+          "added_mass_infinite"}) {
+      if (const Node* k = m.Find(key)) {
+        m.FailAtKey(key, "applies only to potential.database; got " +
+                             Describe(*k) +
+                             ", expected no " + key +
+                             " with potential.constant (constant coefficients "
+                             "have no kernel and no database excitation; "
+                             "constant.excitation_kind says what the "
+                             "excitation is)");
+      }
+    }
+    p.constant = ReadConstant(*block, m.Sub("constant"));
+  } else {
     const Node& v = m.Need("database", "path");
     const std::string raw =
         ReadString(v, m.Sub("database"), "a database path", false);
@@ -1705,10 +1925,32 @@ MotionConfig ReadMotion(const Node& n) {
                                                  "roll",  "pitch", "yaw"};
   MapReader d(m.Need("dofs"), m.Sub("dofs"), kDofs);
   for (int i = 0; i < 6; ++i) {
-    if (const Node* v = d.Find(kDofs[i])) {
+    const Node* v = d.Find(kDofs[i]);
+    if (v == nullptr) continue;
+    if (v->kind != Kind::kMap) {
       c.dofs[i] = ReadString(*v, d.Sub(kDofs[i]),
-                             "the name of the record column it follows", false);
+                             "the name of the record column it follows, or a "
+                             "map {column, velocity, acceleration, scale, "
+                             "offset, lowpass_hz}",
+                             false);
+      continue;
     }
+    MapReader e(*v, d.Sub(kDofs[i]),
+                {"column", "velocity", "acceleration", "scale", "offset",
+                 "lowpass_hz"});
+    c.dofs[i] = ReadString(e.Need("column"), e.Sub("column"),
+                           "the name of the record column it follows", false);
+    if (const Node* w = e.Find("velocity")) {
+      c.velocities[i] = ReadString(*w, e.Sub("velocity"),
+                                   "the name of the record's velocity column",
+                                   false);
+    }
+    if (const Node* w = e.Find("acceleration")) {
+      c.accelerations[i] =
+          ReadString(*w, e.Sub("acceleration"),
+                     "the name of the record's acceleration column", false);
+    }
+    ReadChannelMap(e, &c.maps[i]);
   }
   if (!c.Any()) {
     Fail(m.Need("dofs"), m.Sub("dofs"),
@@ -1806,7 +2048,7 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
     }
     c.potential = ReadPotential(*v);
   } else if (c.method == Method::kPotential) {
-    m.Need("potential", "a map with at least the database path");
+    m.Need("potential", "a map with a database path or a constant block");
   }
   c.simulation = ReadSimulation(m.Need("simulation"));
   if (const Node* v = m.Find("motion")) c.motion = ReadMotion(*v);

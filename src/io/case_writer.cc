@@ -153,6 +153,22 @@ void WriteTendon(YAML::Emitter& out, const TendonConfig& t) {
   out << YAML::EndMap;
 }
 
+// The keys of a channel map that differ from the identity (signal.h).
+void WriteChannelMap(YAML::Emitter& out, const signal::ChannelMap& map) {
+  if (map.scale != 1.0) out << YAML::Key << "scale" << YAML::Value << Number(map.scale);
+  if (map.offset_calm) {
+    out << YAML::Key << "offset" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "calm" << YAML::Value << YAML::BeginSeq
+        << Number(map.offset_calm->first) << Number(map.offset_calm->second)
+        << YAML::EndSeq << YAML::EndMap;
+  } else if (map.offset != 0.0) {
+    out << YAML::Key << "offset" << YAML::Value << Number(map.offset);
+  }
+  if (map.lowpass_hz) {
+    out << YAML::Key << "lowpass_hz" << YAML::Value << Number(*map.lowpass_hz);
+  }
+}
+
 void WriteWaves(YAML::Emitter& out, const WavesConfig& w) {
   out << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << WaveTypeName(w.type);
@@ -219,6 +235,7 @@ void WriteWaves(YAML::Emitter& out, const WavesConfig& w) {
             << YAML::BeginSeq << Number(w.check_probe.x())
             << Number(w.check_probe.y()) << YAML::EndSeq;
       }
+      WriteChannelMap(out, w.map);
       break;
   }
   out << YAML::EndMap;
@@ -232,6 +249,49 @@ void WriteDofs(YAML::Emitter& out, const Vector6d& x) {
   out << YAML::Key << "roll_deg" << YAML::Value << Angle(x(3));
   out << YAML::Key << "pitch_deg" << YAML::Value << Angle(x(4));
   out << YAML::Key << "yaw_deg" << YAML::Value << Angle(x(5));
+  out << YAML::EndMap;
+}
+
+// The potential section of a case with constant coefficients: only the keys
+// that apply to them (the reader refuses the database's).
+void WriteConstantPotential(YAML::Emitter& out, const PotentialConfig& pc) {
+  static const char* kDofs[6] = {"surge", "sway", "heave",
+                                 "roll",  "pitch", "yaw"};
+  const ConstantCoefficientsConfig& cc = *pc.constant;
+  out << YAML::Key << "potential" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "constant" << YAML::Value << YAML::BeginMap;
+  if (cc.frequency > 0.0) {
+    out << YAML::Key << "frequency" << YAML::Value << Number(cc.frequency);
+  } else {
+    out << YAML::Key << "period" << YAML::Value << Number(cc.period);
+  }
+  if (cc.heading_rad) {
+    out << YAML::Key << "heading_deg" << YAML::Value << Angle(*cc.heading_rad);
+  }
+  out << YAML::Key << "added_mass" << YAML::Value;
+  MatrixRows(out, cc.added_mass, false);
+  out << YAML::Key << "damping" << YAML::Value;
+  MatrixRows(out, cc.damping, false);
+  if (cc.excitation_given) {
+    out << YAML::Key << "excitation" << YAML::Value << YAML::BeginMap;
+    for (int i = 0; i < 6; ++i) {
+      out << YAML::Key << kDofs[i] << YAML::Value << YAML::Flow
+          << YAML::BeginMap << YAML::Key << "magnitude" << YAML::Value
+          << Number(cc.excitation_magnitude(i)) << YAML::Key << "phase_deg"
+          << YAML::Value << Angle(cc.excitation_phase_rad(i))
+          << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::Key << "excitation_kind" << YAML::Value
+      << ConstantExcitationKindName(cc.excitation_kind);
+  out << YAML::EndMap;
+  out << YAML::Key << "reference_point" << YAML::Value;
+  FlowNumbers(out, pc.reference_point);
+  out << YAML::Key << "radiation" << YAML::Value
+      << io_internal::RadiationFormulationName(pc.radiation);
+  out << YAML::Key << "added_mass_scale" << YAML::Value;
+  FlowNumbers(out, pc.added_mass_scale);
   out << YAML::EndMap;
 }
 
@@ -321,7 +381,9 @@ std::string WriteCaseYaml(const CaseConfig& c) {
   FlowNumbers(out, r.constant_force);
   out << YAML::EndMap;
 
-  if (c.method == Method::kPotential) {
+  if (c.method == Method::kPotential && c.potential.constant) {
+    WriteConstantPotential(out, c.potential);
+  } else if (c.method == Method::kPotential) {
     const PotentialConfig& pc = c.potential;
     out << YAML::Key << "potential" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "database" << YAML::Value << pc.database;
@@ -357,9 +419,24 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     out << YAML::Key << "time_column" << YAML::Value << c.motion.time_column;
     out << YAML::Key << "dofs" << YAML::Value << YAML::BeginMap;
     for (int i = 0; i < 6; ++i) {
-      if (!c.motion.dofs[i].empty()) {
-        out << YAML::Key << kDofs[i] << YAML::Value << c.motion.dofs[i];
+      if (c.motion.dofs[i].empty()) continue;
+      out << YAML::Key << kDofs[i] << YAML::Value;
+      if (c.motion.velocities[i].empty() && c.motion.accelerations[i].empty() &&
+          c.motion.maps[i].IsIdentity()) {
+        out << c.motion.dofs[i];
+        continue;
       }
+      out << YAML::BeginMap;
+      out << YAML::Key << "column" << YAML::Value << c.motion.dofs[i];
+      if (!c.motion.velocities[i].empty()) {
+        out << YAML::Key << "velocity" << YAML::Value << c.motion.velocities[i];
+      }
+      if (!c.motion.accelerations[i].empty()) {
+        out << YAML::Key << "acceleration" << YAML::Value
+            << c.motion.accelerations[i];
+      }
+      WriteChannelMap(out, c.motion.maps[i]);
+      out << YAML::EndMap;
     }
     out << YAML::EndMap << YAML::EndMap;
   }

@@ -50,6 +50,10 @@ std::string Describe(const FroudeScale& s) {
 Dimension Load(int i) { return i < 3 ? kForce : kMoment; }
 Dimension Displacement(int j) { return j < 3 ? kLength : kAngle; }
 Dimension Rate(int j) { return j < 3 ? kVelocity : kAngularVelocity; }
+// m/s^2 or rad/s^2 (the latter is not among froude.h's named dimensions).
+Dimension Acceleration(int j) {
+  return j < 3 ? kAcceleration : Dimension{0, 0, -2};
+}
 
 Dimension Over(const Dimension& a, const Dimension& b) {
   return {a.mass - b.mass, a.length - b.length, a.time - b.time};
@@ -184,12 +188,31 @@ CaseConfig ScaleCase(const CaseConfig& in, const FroudeScale& s) {
   // potential: the database path is kept here (its periods are scaled by
   // WriteScaledDatabase, which RunScale calls); frequency_is_period,
   // taper_fraction, cutoff_factor, radiation, excitation, the A_inf choice,
-  // added_mass_scale and line are dimensionless or flags.
+  // added_mass_scale and line are dimensionless or flags. A constant block
+  // has no database: ulen, tau_max and kernel_extent keep their defaults
+  // (the reader refuses them beside it, the writer leaves them out).
   PotentialConfig& p = c.potential;
   p.reference_point *= length;
-  p.ulen *= length;
-  p.tau_max *= time;
-  p.kernel_extent *= time;  // 0 (default 2 tau_max) stays 0
+  if (!p.constant) {
+    p.ulen *= length;
+    p.tau_max *= time;
+    p.kernel_extent *= time;  // 0 (default 2 tau_max) stays 0
+  } else {
+    // constant: heading, phases and the excitation kind kept; entry (i, j)
+    // of A maps acceleration j to load i, of B velocity j to load i; the
+    // excitation is a load per metre of wave amplitude (N/m ~ rho lambda^2,
+    // N m/m ~ rho lambda^3)
+    ConstantCoefficientsConfig& cc = *p.constant;
+    cc.frequency *= k(kFrequency);  // 0 (period given) stays 0
+    cc.period *= time;              // 0 (frequency given) stays 0
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        cc.added_mass(i, j) *= k(Over(Load(i), Acceleration(j)));
+        cc.damping(i, j) *= k(Over(Load(i), Rate(j)));
+      }
+      cc.excitation_magnitude(i) *= k(Over(Load(i), kLength));
+    }
+  }
 
   // simulation: max_angle kept
   SimulationConfig& sim = c.simulation;
@@ -320,7 +343,7 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
     result.kind = "case";
     const CaseConfig in = ReadCase(input);
     CaseConfig scaled = ScaleCase(in, s);
-    if (in.method == Method::kPotential) {
+    if (in.method == Method::kPotential && !in.potential.constant) {
       // The scaled database beside the output, named after it; the case
       // names it relative to its own directory.
       const fs::path base = out_path.parent_path() /
