@@ -2,10 +2,11 @@
 # The NTNU flume worked example (docs/flume.md): the 2D section of
 # data/ntnu_2d_section/ free in sway, heave and roll; its heave and roll
 # added mass and damping fitted to run 3061_1 (sea from probe WP_1), then
-# run 3101_3 predicted with the fitted values and compared channel by channel.
+# run 3101_3 predicted with the fitted values and compared channel by channel
+# (hydrofit compare).
 # Run from anywhere; writes under out/flume/. HYDROFIT=... overrides the binary
 # (default build/hydrofit). Needs awk, xz and python3 (standard library only,
-# to read fit.json).
+# to print summary.json and fit.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 HF=${HYDROFIT:-build/hydrofit}
@@ -72,63 +73,13 @@ for r in f["records"]:
             ch["column"], ch["rmse"], ch["unit"], ch["nrmse"], ch["r2"]))
 EOF
 
-echo "== 5. the prediction case for run 3101_3 with the fitted values"
-python3 - $OUT/fit/fit.json "$(pwd)/$D/section_3101_3.yaml" $OUT/predict_3101_3.yaml <<'EOF'
-import json, sys
-f = json.load(open(sys.argv[1])); v = {p["name"]: p["value"] for p in f["parameters"]}
-lin = [[0.0] * 6 for _ in range(6)]; quad = [[0.0] * 6 for _ in range(6)]
-lin[1][1] = 8.7                      # the base's sway rig damping (section.yaml), not fitted
-lin[2][2] = v["linear_damping.heave.heave"]; lin[3][3] = v["linear_damping.roll.roll"]
-quad[3][3] = v["quadratic_damping.roll.roll"]
-scale = [1.0, 1.0, v["added_mass_scale.heave"], v["added_mass_scale.roll"], 1.0, 1.0]
-m = lambda a: "\n".join("    - [" + ", ".join("%.10g" % x for x in row) + "]" for row in a)
-open(sys.argv[3], "w").write(
-    "# written by scripts/flume_example.sh: run 3101_3 with the values fitted to 3061_1\n"
-    "base: %s\nname: NTNU 2D section, run 3101_3, predicted with the 3061_1 fit\n"
-    "restoring:\n  linear_damping:\n%s\n  quadratic_damping:\n%s\n"
-    "potential:\n  added_mass_scale: [%s]\n" % (sys.argv[2], m(lin), m(quad),
-    ", ".join("%.10g" % x for x in scale)))
-EOF
-sed 's/^/  /' $OUT/predict_3101_3.yaml
-"$HF" simulate $OUT/predict_3101_3.yaml --out $OUT/predict_3101_3 --quiet 2>/dev/null
-echo "  time series: $OUT/predict_3101_3/timeseries.csv"
-
-echo "== 6. prediction error, run 3101_3, 22-29 s"
-# The comparison is made by hydrofit fit with one free parameter only, the
-# record's time_shift (a re-alignment of the camera clock, started at 0):
-# its _before columns are the prediction as simulated (no shift), its _after
-# columns the prediction re-aligned in time. Nothing of the model is refitted.
-sed "s|CASE|$(pwd)/$OUT/predict_3101_3.yaml|; s|RECORD|$(pwd)/$D/upstream/data/3101_3.csv.xz|" \
-  > $OUT/realign_3101_3.yaml <<'EOF'
-# written by scripts/flume_example.sh: the prediction of run 3101_3 against its
-# record; only the camera clock (time_shift) is free
-name: NTNU 2D section, run 3101_3, prediction vs record (camera clock re-aligned)
-records:
-  - name: r3101_3
-    case: CASE
-    file: RECORD
-    time_column: Time
-    window: [22.0, 29.0]
-    channels:
-      - {column: Heave, quantity: heave}
-      - {column: Roll, quantity: roll}
-      - {column: Sway, quantity: sway}
-parameters:
-  - kind: time_shift
-    records: [r3101_3]
-    start: 0.0
-    lower: -0.45
-    upper: 0.45
-EOF
-"$HF" fit $OUT/realign_3101_3.yaml --out $OUT/realign_3101_3 2>/dev/null | sed 's/^/  /'
-# per channel, from the comparison: NRMSE = RMSE / (max - min of the measured)
-# and R2, as fit.json defines them
-awk -F, 'NR == 1 {for (i = 2; i <= NF; i++) {split($i, a, " "); name[i] = a[1]}; next}
-  {n++; for (c = 2; c + 2 <= NF; c += 3) {m = $c; if (n == 1 || m > mx[c]) mx[c] = m
-     if (n == 1 || m < mn[c]) mn[c] = m; s[c] += m; q[c] += m * m
-     eb[c] += ($(c + 1) - m)^2; ea[c] += ($(c + 2) - m)^2}}
-  END {for (c = 2; c + 2 <= NF; c += 3) {v = q[c] - s[c]^2 / n; sub(/_measured/, "", name[c])
-     printf "  prediction %-6s as simulated: NRMSE %.3f R2 %.3f | camera clock re-aligned: NRMSE %.3f R2 %.3f\n",
-       name[c], sqrt(eb[c] / n) / (mx[c] - mn[c]), 1 - eb[c] / v, sqrt(ea[c] / n) / (mx[c] - mn[c]), 1 - ea[c] / v}}' \
-  $OUT/realign_3101_3/comparison_r3101_3.csv
-echo "done: $OUT (fit/, predict_3101_3/, realign_3101_3/)"
+echo "== 5. prediction of run 3101_3 with the values fitted to 3061_1, against its record"
+# hydrofit compare: one simulation of predict_3101_3.yaml's case with the
+# parameters of fit.json by name (its time_shift of run 3061_1 is not used),
+# errors per channel over 22-29 s, and the camera lag of best R^2 within
+# +-0.6 s (more than half the wave period 0.897 s, so every clock offset is
+# seen modulo the period), reported, not applied.
+"$HF" compare $D/predict_3101_3.yaml --values $OUT/fit/fit.json --max-lag 0.6 \
+  --out $OUT/predict_3101_3 2>$OUT/compare_stderr.txt | sed 's/^/  /'
+grep -v '^compare:' $OUT/compare_stderr.txt | sed 's/^/  /' || true
+echo "done: $OUT (fit/, predict_3101_3/)"

@@ -62,10 +62,19 @@ struct QuantitySpec {
   /// surge, sway, heave [m]; roll, pitch, yaw [rad]; surge_vel ... heave_vel
   /// [m/s]; tendon_tension [N] (with `tendon`); load [N, N m] (with
   /// `load_kind` and `component`: the output column KIND_fx ... KIND_mz).
+  /// surge_acc, sway_acc, heave_acc [m/s^2]: the CG's acceleration in g.
+  /// accelerometer [m/s^2]: what a sensor fixed on the body reads along its
+  /// axis: axis_b . (R^T a_p + gravity (R^T - I) (0, 0, g)), a_p the point's
+  /// acceleration in g (R^T a_p = R^T a_CG + domega_b x r_b + omega_b x
+  /// (omega_b x r_b)); with `gravity` the specific force less its value at
+  /// rest (a sensor zeroed before the test sees the tilted gravity too).
   std::string name;
   int tendon = -1;
   int load_kind = -1;  ///< a LoadKind (dynamics.h), for name "load"
   int component = -1;  ///< 0..5: fx, fy, fz (g) [N], mx, my, mz (g, CG) [N m]
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  ///< from the CG, b [m]
+  Eigen::Vector3d axis_b = Eigen::Vector3d::UnitZ();  ///< unit, b
+  bool gravity = true;
 };
 
 /// One measured channel, SI, with its weight.

@@ -157,14 +157,23 @@ struct FitConfig {
   std::string source_file;
   std::string name;
   std::vector<FitRecordConfig> records;       ///< records, at least one
-  std::vector<FitParameterConfig> parameters;  ///< parameters, at least one
+  /// parameters: at least one (none allowed by FitReadOptions for compare)
+  std::vector<FitParameterConfig> parameters;
   FitSolverConfig solver;
+};
+
+/// What a fit file is read for.
+struct FitReadOptions {
+  /// `hydrofit compare` (nothing is fitted): `parameters` may be missing or
+  /// an empty list. `hydrofit fit` (false) needs at least one parameter.
+  bool allow_no_parameters = false;
 };
 
 /// Reads and checks a fit file; record and case paths are resolved relative
 /// to it (stored as given-resolved paths). Throws InputError naming the file,
 /// line, key path, value and expectation.
-FitConfig ReadFitConfig(const std::string& path);
+FitConfig ReadFitConfig(const std::string& path,
+                        const FitReadOptions& options = FitReadOptions());
 
 }  // namespace hydrofit
 

@@ -1,4 +1,7 @@
-// The fit and record jobs.
+// The fit and record jobs, and what the fit and compare jobs share
+// (app/fit_records.h): loading a fit file's records and parameters, one
+// simulation of a record, the case with values, channel errors, the
+// comparison CSV.
 
 #include "hydrofit/fit_job.h"
 #include "hydrofit/signal.h"
@@ -13,22 +16,33 @@
 #include <random>
 #include <sstream>
 
+#include <glog/logging.h>
+
 #include "hydrofit/case_io.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
+#include "app/fit_records.h"
 #include "app/fit_setup.h"
 
 namespace hydrofit {
 
 namespace {
 
+using app_internal::CaseWithValues;
+using app_internal::ChannelErrors;
 using app_internal::CheckParameterOnModel;
+using app_internal::CompareChannel;
+using app_internal::ComparisonCsv;
 using app_internal::KnownQuantities;
+using app_internal::LoadedFit;
+using app_internal::LoadedRecord;
+using app_internal::LoadFit;
 using app_internal::MakeFitParameter;
 using app_internal::ParameterUnit;
 using app_internal::ParseQuantity;
 using app_internal::QuantityInfo;
+using app_internal::SimulateRecord;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -45,59 +59,6 @@ std::string Num(double x) {
                    ": " + key + ": " + what);
 }
 
-// The case with the fitted values of the parameters that apply to record r.
-CaseConfig FittedCase(CaseConfig c, const std::vector<FitParameter>& params,
-                      const std::vector<double>& values, int r) {
-  for (size_t k = 0; k < params.size(); ++k) {
-    const FitParameter& p = params[k];
-    if (!p.records.empty() &&
-        std::find(p.records.begin(), p.records.end(), r) == p.records.end()) {
-      continue;
-    }
-    const double v = values[k];
-    switch (p.kind) {
-      case FitParameterKind::kDrag:
-      case FitParameterKind::kAddedMass:
-        for (MemberConfig& m : c.members) {
-          if (m.group != p.group) continue;
-          auto& co = p.kind == FitParameterKind::kDrag ? m.cd : m.ca;
-          if (p.direction < 0 || p.direction == 0) co[0] = v;
-          if (p.direction < 0 || p.direction == 1) co[1] = v;
-        }
-        break;
-      case FitParameterKind::kLinearDamping:
-        c.restoring.linear_damping(p.row, p.col) = v;
-        break;
-      case FitParameterKind::kQuadraticDamping:
-        c.restoring.quadratic_damping(p.row, p.col) = v;
-        break;
-      case FitParameterKind::kCurrentSpeed:
-        c.current.speed = v;
-        break;
-      case FitParameterKind::kCurrentDirection:
-        c.current.direction_rad = v;
-        break;
-      case FitParameterKind::kTauMax:
-        c.potential.tau_max = v;
-        if (c.potential.kernel_extent > 0.0 && c.potential.kernel_extent < v) {
-          c.potential.kernel_extent = v;
-        }
-        break;
-      case FitParameterKind::kAddedMassScale:
-        for (int i = 0; i < 6; ++i) {
-          if (p.row < 0 || p.row == i) c.potential.added_mass_scale(i) = v;
-        }
-        break;
-      case FitParameterKind::kInitialDisplacement:
-        c.simulation.initial_displacement(p.row) = v;
-        break;
-      case FitParameterKind::kTimeShift:
-        break;  // a property of the record, not of the case
-    }
-  }
-  return c;
-}
-
 void JsonMatrix(std::ostream& js, const Eigen::MatrixXd& a) {
   js << "[";
   for (int i = 0; i < a.rows(); ++i) {
@@ -107,18 +68,6 @@ void JsonMatrix(std::ostream& js, const Eigen::MatrixXd& a) {
   }
   js << "]";
 }
-
-struct LoadedRecord {
-  std::string name;
-  CaseConfig case_config;
-  std::unique_ptr<Model> model;
-  std::vector<QuantityInfo> quantities;
-  std::vector<std::string> columns;
-};
-
-}  // namespace
-
-namespace {
 
 // The channel map of a record's column x (SI): scale (lowpass(x) - offset),
 // the offset a number or the mean over a calm window (signal.h, ChannelMap).
@@ -135,15 +84,18 @@ std::vector<double> MapChannel(const FitConfig& fc, const std::string& key,
 
 }  // namespace
 
-FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
-                       const FitJobOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start_time = Clock::now();
-  const FitConfig fc = ReadFitConfig(fit_path);
+namespace app_internal {
+
+LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
+  LoadedFit out;
+  out.config = config;
+  const FitConfig& fc = out.config;
 
   // records with their models and measured channels
-  std::vector<LoadedRecord> loaded(fc.records.size());
-  std::vector<FitRecord> records(fc.records.size());
+  std::vector<LoadedRecord>& loaded = out.loaded;
+  std::vector<FitRecord>& records = out.records;
+  loaded.resize(fc.records.size());
+  records.resize(fc.records.size());
   for (size_t r = 0; r < fc.records.size(); ++r) {
     const FitRecordConfig& rc = fc.records[r];
     const std::string key = "records[" + std::to_string(r) + "] ('" + rc.name + "')";
@@ -221,7 +173,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                  " samples of '" + ch.column + "' in the window; expected at "
                  "least 3");
       }
-      if (ch.weight_auto) {
+      if (!options.fit) {
+        rch.weight = 1.0;  // compare uses no weights
+      } else if (ch.weight_auto) {
         double mean = 0.0, var = 0.0;
         for (double v : rch.value) mean += v / rch.value.size();
         for (double v : rch.value) var += (v - mean) * (v - mean) / rch.value.size();
@@ -237,7 +191,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       } else {
         rch.weight = ch.weight;
       }
-      if (fr.kind == FitResidualKind::kSpectrum) {
+      if (options.fit && fr.kind == FitResidualKind::kSpectrum) {
         const double dt = (rch.time.back() - rch.time.front()) / (rch.time.size() - 1);
         for (size_t i = 1; i < rch.time.size(); ++i) {
           if (std::abs(rch.time[i] - rch.time[i - 1] - dt) > 1e-6 * dt) {
@@ -261,7 +215,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
           }
         }
       }
-      if (fr.kind == FitResidualKind::kSpectrum) {
+      if (options.fit && fr.kind == FitResidualKind::kSpectrum) {
         FitRecord probe;
         probe.kind = fr.kind;
         probe.bands = fr.bands;
@@ -287,7 +241,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   }
 
   // parameters
-  std::vector<FitParameter> params;
+  std::vector<FitParameter>& params = out.parameters;
   for (size_t i = 0; i < fc.parameters.size(); ++i) {
     const FitParameterConfig& pc = fc.parameters[i];
     FitParameter p = MakeFitParameter(pc);
@@ -312,6 +266,146 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     }
     params.push_back(p);
   }
+  return out;
+}
+
+CaseConfig CaseWithValues(CaseConfig c,
+                          const std::vector<FitParameter>& params,
+                          const std::vector<double>& values, int r) {
+  for (size_t k = 0; k < params.size(); ++k) {
+    const FitParameter& p = params[k];
+    if (!p.records.empty() &&
+        std::find(p.records.begin(), p.records.end(), r) == p.records.end()) {
+      continue;
+    }
+    const double v = values[k];
+    switch (p.kind) {
+      case FitParameterKind::kDrag:
+      case FitParameterKind::kAddedMass:
+        for (MemberConfig& m : c.members) {
+          if (m.group != p.group) continue;
+          auto& co = p.kind == FitParameterKind::kDrag ? m.cd : m.ca;
+          if (p.direction < 0 || p.direction == 0) co[0] = v;
+          if (p.direction < 0 || p.direction == 1) co[1] = v;
+        }
+        break;
+      case FitParameterKind::kLinearDamping:
+        c.restoring.linear_damping(p.row, p.col) = v;
+        break;
+      case FitParameterKind::kQuadraticDamping:
+        c.restoring.quadratic_damping(p.row, p.col) = v;
+        break;
+      case FitParameterKind::kCurrentSpeed:
+        c.current.speed = v;
+        break;
+      case FitParameterKind::kCurrentDirection:
+        c.current.direction_rad = v;
+        break;
+      case FitParameterKind::kTauMax:
+        c.potential.tau_max = v;
+        if (c.potential.kernel_extent > 0.0 && c.potential.kernel_extent < v) {
+          c.potential.kernel_extent = v;
+        }
+        break;
+      case FitParameterKind::kAddedMassScale:
+        for (int i = 0; i < 6; ++i) {
+          if (p.row < 0 || p.row == i) c.potential.added_mass_scale(i) = v;
+        }
+        break;
+      case FitParameterKind::kInitialDisplacement:
+        c.simulation.initial_displacement(p.row) = v;
+        break;
+      case FitParameterKind::kTimeShift:
+        break;  // a property of the record, not of the case
+    }
+  }
+  return c;
+}
+
+void SimulateRecord(const LoadedFit& fit, int r,
+                    const std::vector<double>& values,
+                    const std::vector<RecordChannel>& channels,
+                    std::vector<std::vector<double>>* simulated) {
+  const Model& model = *fit.records[r].model;
+  Parameters<double> p = Parameters<double>::FromModel(model);
+  ApplyFitParameters(model, fit.parameters, values, r, &p);
+  SimulateChannels(model, p, channels, simulated,
+                   RecordTimeShift(fit.parameters, values, r));
+}
+
+ChannelErrors CompareChannel(const std::vector<double>& measured,
+                             const std::vector<double>& simulated) {
+  CHECK_EQ(measured.size(), simulated.size());
+  CHECK(!measured.empty());
+  ChannelErrors e;
+  const double n = static_cast<double>(measured.size());
+  e.samples = static_cast<int>(measured.size());
+  double mean_m = 0.0, mean_s = 0.0, lo = measured[0], hi = measured[0];
+  for (size_t i = 0; i < measured.size(); ++i) {
+    mean_m += measured[i] / n;
+    mean_s += simulated[i] / n;
+    lo = std::min(lo, measured[i]);
+    hi = std::max(hi, measured[i]);
+  }
+  double ss_res = 0.0, ss_m = 0.0, ss_s = 0.0, ss_ms = 0.0, sum_err = 0.0;
+  for (size_t i = 0; i < measured.size(); ++i) {
+    const double err = simulated[i] - measured[i];
+    const double dm = measured[i] - mean_m, ds = simulated[i] - mean_s;
+    ss_res += err * err;
+    sum_err += err;
+    ss_m += dm * dm;
+    ss_s += ds * ds;
+    ss_ms += dm * ds;
+  }
+  e.rmse = std::sqrt(ss_res / n);
+  e.nrmse = hi > lo ? e.rmse / (hi - lo) : 0.0;
+  e.r2 = ss_m > 0 ? 1.0 - ss_res / ss_m : 0.0;
+  e.correlation = ss_m > 0 && ss_s > 0 ? ss_ms / std::sqrt(ss_m * ss_s) : NAN;
+  e.std_ratio = ss_m > 0 ? std::sqrt(ss_s / ss_m) : NAN;
+  e.mean_error = sum_err / n;
+  return e;
+}
+
+std::string ComparisonCsv(const FitRecord& record, const LoadedRecord& loaded,
+                          const std::vector<ComparisonSeries>& series) {
+  std::ostringstream csv;
+  csv << std::setprecision(9) << "time [s]";
+  for (size_t c = 0; c < record.channels.size(); ++c) {
+    const std::string& u = loaded.quantities[c].unit;
+    csv << "," << loaded.columns[c] << "_measured [" << u << "]";
+    for (const ComparisonSeries& s : series) {
+      csv << "," << loaded.columns[c] << s.suffix << " [" << u << "]";
+    }
+  }
+  csv << "\n";
+  // the channels of a record share its time column and window
+  const RecordChannel& first = record.channels[0];
+  for (size_t i = 0; i < first.time.size(); ++i) {
+    csv << first.time[i];
+    for (size_t c = 0; c < record.channels.size(); ++c) {
+      const double d = loaded.quantities[c].display;
+      const bool has = i < record.channels[c].time.size();
+      csv << "," << (has ? record.channels[c].value[i] * d : NAN);
+      for (const ComparisonSeries& s : series) {
+        csv << "," << (has ? (*s.values)[c][i] * d : NAN);
+      }
+    }
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+}  // namespace app_internal
+
+FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
+                       const FitJobOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start_time = Clock::now();
+  const LoadedFit problem = LoadFit(ReadFitConfig(fit_path));
+  const FitConfig& fc = problem.config;
+  const std::vector<LoadedRecord>& loaded = problem.loaded;
+  const std::vector<FitRecord>& records = problem.records;
+  const std::vector<FitParameter>& params = problem.parameters;
 
   // solve
   FitOptions fo;
@@ -394,18 +488,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     const LoadedRecord& lr = loaded[r];
     // before and after
     std::vector<std::vector<double>> before, after;
-    {
-      Parameters<double> p = Parameters<double>::FromModel(*fr.model);
-      ApplyFitParameters(*fr.model, params, start_values, static_cast<int>(r), &p);
-      SimulateChannels(*fr.model, p, fr.channels, &before,
-                       RecordTimeShift(params, start_values, static_cast<int>(r)));
-    }
-    {
-      Parameters<double> p = Parameters<double>::FromModel(*fr.model);
-      ApplyFitParameters(*fr.model, params, f.value, static_cast<int>(r), &p);
-      SimulateChannels(*fr.model, p, fr.channels, &after,
-                       RecordTimeShift(params, f.value, static_cast<int>(r)));
-    }
+    SimulateRecord(problem, static_cast<int>(r), start_values, fr.channels,
+                   &before);
+    SimulateRecord(problem, static_cast<int>(r), f.value, fr.channels, &after);
     js << (r ? "," : "") << "\n    {\"name\": \"" << JsonEscape(fr.name)
        << "\", \"residual\": \""
        << (fr.kind == FitResidualKind::kSpectrum
@@ -413,53 +498,26 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                : (fr.kind == FitResidualKind::kStatistics ? "statistics"
                                                           : "time_series"))
        << "\", \"channels\": [";
-    std::ostringstream csv;
-    csv << std::setprecision(9) << "time [s]";
     for (size_t c = 0; c < fr.channels.size(); ++c) {
-      const std::string& u = lr.quantities[c].unit;
-      csv << "," << lr.columns[c] << "_measured [" << u << "],"
-          << lr.columns[c] << "_before [" << u << "]," << lr.columns[c]
-          << "_after [" << u << "]";
       // NRMSE (by the measured range) and R^2 of the time series, after
       const RecordChannel& ch = fr.channels[c];
-      double mean = 0.0, ss_tot = 0.0, ss_res = 0.0, lo = ch.value[0],
-             hi = ch.value[0];
-      for (double v : ch.value) mean += v / ch.value.size();
-      for (size_t i = 0; i < ch.value.size(); ++i) {
-        ss_tot += (ch.value[i] - mean) * (ch.value[i] - mean);
-        ss_res += (after[c][i] - ch.value[i]) * (after[c][i] - ch.value[i]);
-        lo = std::min(lo, ch.value[i]);
-        hi = std::max(hi, ch.value[i]);
-      }
-      const double rmse = std::sqrt(ss_res / ch.value.size());
+      const ChannelErrors e = CompareChannel(ch.value, after[c]);
       js << (c ? ", " : "") << "{\"column\": \"" << JsonEscape(lr.columns[c])
          << "\", \"weight\": " << JsonNumber(ch.weight)
          << ", \"samples\": " << ch.value.size()
-         << ", \"rmse\": " << JsonNumber(rmse * lr.quantities[c].display)
+         << ", \"rmse\": " << JsonNumber(e.rmse * lr.quantities[c].display)
          << ", \"unit\": \"" << lr.quantities[c].unit
-         << "\", \"nrmse\": " << JsonNumber(hi > lo ? rmse / (hi - lo) : 0.0)
-         << ", \"r2\": " << JsonNumber(ss_tot > 0 ? 1.0 - ss_res / ss_tot : 0.0)
-         << "}";
+         << "\", \"nrmse\": " << JsonNumber(e.nrmse)
+         << ", \"r2\": " << JsonNumber(e.r2) << "}";
     }
     js << "]}";
-    csv << "\n";
-    const RecordChannel& first = fr.channels[0];
-    for (size_t i = 0; i < first.time.size(); ++i) {
-      csv << first.time[i];
-      for (size_t c = 0; c < fr.channels.size(); ++c) {
-        const double d = loaded[r].quantities[c].display;
-        const bool has = i < fr.channels[c].time.size();
-        csv << "," << (has ? fr.channels[c].value[i] * d : NAN) << ","
-            << (has ? before[c][i] * d : NAN) << ","
-            << (has ? after[c][i] * d : NAN);
-      }
-      csv << "\n";
-    }
+    const std::string csv =
+        ComparisonCsv(fr, lr, {{"_before", &before}, {"_after", &after}});
     const std::string cmp = (dir / ("comparison_" + fr.name + ".csv")).string();
-    WriteFileAtomically(cmp, csv.str());
+    WriteFileAtomically(cmp, csv);
     out.comparisons.push_back(cmp);
     // the fitted case, runnable by hydrofit simulate
-    CaseConfig fitted = FittedCase(lr.case_config, params, f.value, static_cast<int>(r));
+    CaseConfig fitted = CaseWithValues(lr.case_config, params, f.value, static_cast<int>(r));
     std::string yaml = "# fitted by hydrofit fit " + fit_path + " (record " +
                        fr.name + ")\n" + WriteCaseYaml(fitted);
     const std::string path = (dir / ("fitted_case_" + fr.name + ".yaml")).string();

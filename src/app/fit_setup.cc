@@ -46,6 +46,10 @@ bool ParseQuantity(const std::string& name, const Model& model,
       set(name, -1, "m/s", 1.0);
       return true;
     }
+    if (i < 3 && name == std::string(kDof[i]) + "_acc") {
+      set(name, -1, "m/s^2", 1.0);
+      return true;
+    }
   }
   for (int kind : OutputLoadKinds(model)) {
     static const char* kComponent[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
@@ -76,7 +80,8 @@ bool ParseQuantity(const std::string& name, const Model& model,
 
 std::string KnownQuantities(const Model& model) {
   std::string s =
-      "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel";
+      "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel, "
+      "surge_acc, sway_acc, heave_acc";
   for (const TendonModel& t : model.tendons) {
     s += ", tendon_" + t.name + "_tension";
   }

@@ -26,7 +26,8 @@ struct QuantityInfo {
   double display = 1.0;
 };
 
-/// surge..yaw, surge_vel..heave_vel, tendon_<name>_tension (a tendon of the
+/// surge..yaw, surge_vel..heave_vel, surge_acc..heave_acc,
+/// tendon_<name>_tension (a tendon of the
 /// model), KIND_fx..KIND_mz (a kind of OutputLoadKinds, dynamics.h). False when the
 /// name is none of them.
 bool ParseQuantity(const std::string& name, const Model& model,

@@ -215,7 +215,15 @@ SimulateResult RunSimulate(const std::string& case_path,
     for (int i = 0; i < 6; ++i) {
       js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
     }
-    js << "],\n    \"added_mass_infinite_used\": ";
+    js << "],\n    \"coefficients\": \""
+       << (pm.constant_coefficients ? "constant" : "database") << "\"";
+    if (pm.constant_coefficients) {
+      js << ",\n    \"constant_frequency_rad_s\": "
+         << JsonNumber(pm.constant_omega)
+         << ",\n    \"radiation_damping\": ";
+      JsonMatrix(js, pm.radiation_damping);
+    }
+    js << ",\n    \"added_mass_infinite_used\": ";
     Matrix6d scaled = pm.added_mass_infinite;
     const Vector6d& s = model.config.potential.added_mass_scale;
     for (int i = 0; i < 6; ++i) {

@@ -42,6 +42,23 @@ T QuantityValue(const Model& model, const StepRecord<T>& r,
       return r.state(kVel + i);
     }
   }
+  for (int i = 0; i < 3; ++i) {
+    if (q.name == std::string(kNames[i]) + "_acc") return r.details.acceleration(i);
+  }
+  if (q.name == "accelerometer") {
+    const Matrix3<T> rot_t =
+        RotationMatrix<T>(r.state.template segment<3>(kAngle)).transpose();
+    const Vector3<T> omega_b = r.state.template segment<3>(kOmega);
+    const Vector3<T> alpha_b = r.details.acceleration.template tail<3>();
+    const Vector3<T> rb = q.point_b.cast<T>();
+    Vector3<T> a_b = rot_t * Vector3<T>(r.details.acceleration.template head<3>()) +
+                     alpha_b.cross(rb) + omega_b.cross(omega_b.cross(rb));
+    if (q.gravity) {
+      const Vector3<T> up(T(0.0), T(0.0), T(model.sea.gravity));
+      a_b += rot_t * up - up;
+    }
+    return q.axis_b.cast<T>().dot(a_b);
+  }
   if (q.name == "tendon_tension") {
     CHECK_GE(q.tendon, 0);
     CHECK_LT(q.tendon, static_cast<int>(r.details.tendon_tension.size()));

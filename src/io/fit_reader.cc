@@ -1179,7 +1179,8 @@ FitSolverConfig ReadSolver(const Value& n) {
   return s;
 }
 
-FitConfig ReadRoot(const Value& root, const std::string& source) {
+FitConfig ReadRoot(const Value& root, const std::string& source,
+                   const FitReadOptions& options) {
   MapReader m(root, "", {"name", "records", "parameters", "solver"});
   FitConfig c;
   c.source_file = source;
@@ -1209,9 +1210,17 @@ FitConfig ReadRoot(const Value& root, const std::string& source) {
   }
   {
     const char* of_what = "parameters {kind, start, ...}";
+    // hydrofit fit needs something to fit; hydrofit compare runs the cases
+    // as they are when there is no parameter (missing key or [])
+    static const std::vector<ValuePtr> kNone;
+    const Value* list = options.allow_no_parameters ? m.Find("parameters")
+                                                    : nullptr;
     const std::vector<ValuePtr>& items =
-        ReadList(m.Need("parameters", std::string("a list of ") + of_what),
-                 "parameters", of_what, 1);
+        options.allow_no_parameters
+            ? (list == nullptr ? kNone
+                               : ReadList(*list, "parameters", of_what, 0))
+            : ReadList(m.Need("parameters", std::string("a list of ") + of_what),
+                       "parameters", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("parameters", i);
       FitParameterConfig p = ReadParameter(*items[i], path, c.records);
@@ -1414,13 +1423,14 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
 
 }  // namespace
 
-FitConfig ReadFitConfig(const std::string& path) {
+FitConfig ReadFitConfig(const std::string& path,
+                        const FitReadOptions& options) {
   std::string text, error;
   if (!ReadTextFile(path, &text, &error)) {
     throw InputError("cannot open fit file '" + path + "': " + error);
   }
   const ValuePtr root = LoadDocument(text, path);
-  return ReadRoot(*root, path);
+  return ReadRoot(*root, path, options);
 }
 
 const std::vector<std::string>& SensitivityStatisticNames() {

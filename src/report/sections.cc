@@ -637,6 +637,76 @@ void FitConvergence(const JsonValue& fit, ReportPage* page) {
                      text.str());
 }
 
+// The comparison_<record>.csv files of fit and compare as one figure per
+// record: per channel the measured points and each simulated column of the
+// channel (<channel>_before, _after of fit; _simulated, _at_lag of compare).
+void ComparisonFigures(const Inputs& in,
+                       const std::vector<std::string>& records,
+                       const std::string& png_prefix, const std::string& what,
+                       ReportPage* page) {
+  struct Simulated {
+    const char* suffix;
+    const char* label;
+    const char* style;
+  };
+  static const Simulated kSimulated[] = {
+      {"_before", "start values", "dashed"},
+      {"_after", "fitted", "lines"},
+      {"_simulated", "simulated", "lines"},
+      {"_at_lag", "simulated at the best lag", "dashed"}};
+  bool first = true;
+  for (const std::string& record : records) {
+    const std::string file = "comparison_" + record + ".csv";
+    if (!in.Has(file)) {
+      page->Note(file + " is missing from " + in.dir.string() + ".");
+      continue;
+    }
+    const CsvTable c = ReadCsvTable(in.Path(file));
+    const std::vector<double>& t = c.Column("time");
+    Figure f;
+    f.file = png_prefix + SafeName(record) + ".png";
+    f.caption = "Record '" + record + "': " + what + ", per channel (" +
+                file + ").";
+    for (size_t j = 0; j < c.names.size(); ++j) {
+      const std::string& n = c.names[j];
+      const std::string suffix = "_measured";
+      if (n.size() <= suffix.size() ||
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        continue;
+      }
+      const std::string channel = n.substr(0, n.size() - suffix.size());
+      std::vector<std::pair<const Simulated*, int>> sims;
+      double m = MaxAbs(c.columns[j]);
+      for (const Simulated& s : kSimulated) {
+        const int k = c.Find(channel + s.suffix);
+        if (k < 0) continue;
+        sims.push_back({&s, k});
+        m = std::max(m, MaxAbs(c.columns[k]));
+      }
+      const Scaled s = ScaleFor(c.units[j], m);
+      Panel p;
+      p.title = channel;
+      p.key = "outside right top";
+      p.x_label = "time [s]";
+      p.y_label = WithUnit(channel, s.unit);
+      p.series.push_back(
+          Line("measured", t, Times(c.columns[j], s.factor), "points"));
+      for (const auto& [sim, k] : sims) {
+        p.series.push_back(
+            Line(sim->label, t, Times(c.columns[k], s.factor), sim->style));
+      }
+      f.panels.push_back(p);
+    }
+    if (f.panels.empty()) {
+      page->Note(file + " has no <channel>_measured columns to plot.");
+      continue;
+    }
+    if (first) page->Subheading("Measured and simulated");
+    first = false;
+    page->AddFigure(f);
+  }
+}
+
 void FitSection(const Inputs& in, ReportPage* page) {
   page->Section("fit", "Fit (hydrofit fit)");
   JsonValue fit;
@@ -751,60 +821,10 @@ void FitSection(const Inputs& in, ReportPage* page) {
     }
   }
 
-  bool first = true;
-  for (const std::string& record : records) {
-    const std::string file = "comparison_" + record + ".csv";
-    if (!in.Has(file)) {
-      page->Note(file + " is missing from " + in.dir.string() + ".");
-      continue;
-    }
-    const CsvTable c = ReadCsvTable(in.Path(file));
-    const std::vector<double>& t = c.Column("time");
-    Figure f;
-    f.file = "fit_comparison_" + SafeName(record) + ".png";
-    f.caption = "Record '" + record +
-                "': measured (points), simulated with the start values "
-                "(dashed) and with the fitted values (line), per channel (" +
-                file + ").";
-    for (size_t j = 0; j < c.names.size(); ++j) {
-      const std::string& n = c.names[j];
-      const std::string suffix = "_measured";
-      if (n.size() <= suffix.size() ||
-          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) {
-        continue;
-      }
-      const std::string channel = n.substr(0, n.size() - suffix.size());
-      const int before = c.Find(channel + "_before");
-      const int after = c.Find(channel + "_after");
-      double m = MaxAbs(c.columns[j]);
-      if (before >= 0) m = std::max(m, MaxAbs(c.columns[before]));
-      if (after >= 0) m = std::max(m, MaxAbs(c.columns[after]));
-      const Scaled s = ScaleFor(c.units[j], m);
-      Panel p;
-      p.title = channel;
-      p.key = "outside right top";
-      p.x_label = "time [s]";
-      p.y_label = WithUnit(channel, s.unit);
-      p.series.push_back(
-          Line("measured", t, Times(c.columns[j], s.factor), "points"));
-      if (before >= 0) {
-        p.series.push_back(Line("start values", t,
-                                Times(c.columns[before], s.factor), "dashed"));
-      }
-      if (after >= 0) {
-        p.series.push_back(
-            Line("fitted", t, Times(c.columns[after], s.factor)));
-      }
-      f.panels.push_back(p);
-    }
-    if (f.panels.empty()) {
-      page->Note(file + " has no <channel>_measured columns to plot.");
-      continue;
-    }
-    if (first) page->Subheading("Measured and simulated");
-    first = false;
-    page->AddFigure(f);
-  }
+  ComparisonFigures(in, records, "fit_comparison_",
+                    "measured (points), simulated with the start values "
+                    "(dashed) and with the fitted values (line)",
+                    page);
 
   page->Subheading("Inputs");
   if (has_json) {
@@ -822,6 +842,105 @@ void FitSection(const Inputs& in, ReportPage* page) {
     page->Preformatted(name, ReadText(in.Path(name)));
   }
   if (has_json) page->Preformatted("fit.json", ReadText(in.Path("fit.json")));
+}
+
+// ---------------------------------------------------------------------------
+// hydrofit compare: compare.json, comparison_<record>.csv, case_<record>.yaml
+
+void CompareSection(const Inputs& in, ReportPage* page) {
+  page->Section("compare", "Comparison with records (hydrofit compare)");
+  const JsonValue cmp = ReadJsonFile(in.Path("compare.json"));
+  page->Table("Comparison (compare.json)", {"item", "value"},
+              {{"fit file", cmp.StringAt("fit_file", "-")},
+               {"name", cmp.StringAt("name", "-")},
+               {"values file", cmp.StringAt("values_file", "none: start values")},
+               {"lag search bound [s]", TextAt(cmp, "max_lag_s")},
+               {"wall time [s]", TextAt(cmp, "wall_time_s")}});
+  const JsonValue* params = cmp.Find("parameters");
+  if (params != nullptr && params->is_array() && !params->items().empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const JsonValue& p : params->items()) {
+      rows.push_back({p.StringAt("name", "-"), p.StringAt("unit", "-"),
+                      TextAt(p, "value"), TextAt(p, "start"),
+                      p.StringAt("source", "-")});
+    }
+    page->Table("Parameter values used, in SI, angles in rad (source: "
+                "values = --values, start = the fit file's start)",
+                {"parameter", "unit", "value", "start", "source"}, rows);
+  }
+  const std::vector<std::string> missing = Strings(cmp.Find("not_in_values"));
+  const std::vector<std::string> extra = Strings(cmp.Find("not_in_fit_file"));
+  if (!missing.empty()) {
+    page->Paragraph("Not in the values file (start value used):");
+    page->List(missing, "");
+  }
+  if (!extra.empty()) {
+    page->Paragraph("In the values file but not in the fit file (not used):");
+    page->List(extra, "");
+  }
+  std::vector<std::string> records;
+  const JsonValue* recs = cmp.Find("records");
+  if (recs != nullptr && recs->is_array()) {
+    std::vector<std::vector<std::string>> rows, lag_rows;
+    for (const JsonValue& r : recs->items()) {
+      records.push_back(r.StringAt("name", "?"));
+      const JsonValue* lag = r.Find("lag");
+      const bool has_lag = lag != nullptr && lag->is_object();
+      const JsonValue* chans = r.Find("channels");
+      if (chans == nullptr || !chans->is_array()) continue;
+      const JsonValue* lag_chans = has_lag ? lag->Find("channels") : nullptr;
+      for (size_t k = 0; k < chans->items().size(); ++k) {
+        const JsonValue& c = chans->items()[k];
+        const std::string unit = " " + c.StringAt("unit", "");
+        rows.push_back({r.StringAt("name", "-"), c.StringAt("column", "-"),
+                        c.StringAt("quantity", "-"), TextAt(c, "samples"),
+                        TextAt(c, "rmse") + unit, TextAt(c, "nrmse"),
+                        TextAt(c, "r2"), TextAt(c, "correlation"),
+                        TextAt(c, "std_ratio"),
+                        TextAt(c, "mean_error") + unit});
+        if (lag_chans != nullptr && lag_chans->is_array() &&
+            k < lag_chans->items().size()) {
+          const JsonValue& l = lag_chans->items()[k];
+          lag_rows.push_back(
+              {r.StringAt("name", "-"), c.StringAt("column", "-"),
+               TextAt(*lag, "best_lag_s"),
+               lag->Find("at_bound") != nullptr &&
+                       lag->Find("at_bound")->bool_value()
+                   ? "yes"
+                   : "no",
+               TextAt(l, "rmse") + unit, TextAt(l, "nrmse"), TextAt(l, "r2")});
+        }
+      }
+    }
+    page->Subheading("Errors");
+    page->Table(
+        "Per record and channel, simulated - measured over the window: "
+        "rmse, nrmse (rmse over the measured range), r^2, the correlation "
+        "coefficient, std simulated / std measured, mean error",
+        {"record", "channel", "quantity", "samples", "rmse", "nrmse", "r^2",
+         "correlation", "std ratio", "mean error"},
+        rows);
+    if (!lag_rows.empty()) {
+      page->Table(
+          "At the best lag (the simulation at t + lag, the lag of the best "
+          "mean r^2 of the record's channels; reported, not applied)",
+          {"record", "channel", "best lag [s]", "at the bound", "rmse",
+           "nrmse", "r^2"},
+          lag_rows);
+    }
+  }
+  page->Subheading("Warnings");
+  page->List(Strings(cmp.Find("warnings")), "No warnings.");
+  ComparisonFigures(in, records, "compare_comparison_",
+                    "measured (points), simulated with the values used "
+                    "(line) and, after a lag search, at the best lag "
+                    "(dashed)",
+                    page);
+  page->Subheading("Inputs");
+  for (const std::string& name : in.Glob("case_", ".yaml")) {
+    page->Preformatted(name, ReadText(in.Path(name)));
+  }
+  page->Preformatted("compare.json", ReadText(in.Path("compare.json")));
 }
 
 // ---------------------------------------------------------------------------
@@ -1414,6 +1533,7 @@ const std::vector<SectionKind>& Sections() {
       {"simulate", {"summary.json", "timeseries.csv"}, "", SimulateSection},
       {"irf", {"irf.json", "kernel.csv", "reconstruction.csv"}, "", IrfSection},
       {"fit", {"fit.json"}, "comparison_", FitSection},
+      {"compare", {"compare.json"}, "", CompareSection},
       {"spectrum",
        {"spectrum.json", "spectrum.csv", "rao.csv"},
        "",
@@ -1455,6 +1575,12 @@ std::string DefaultTitle(const Inputs& in,
       return "hydrofit report: fit " +
              (name.empty() ? f.StringAt("fit_file", "") : name);
     }
+    if (in.Has("compare.json")) {
+      const JsonValue f = ReadJsonFile(in.Path("compare.json"));
+      const std::string name = f.StringAt("name");
+      return "hydrofit report: compare " +
+             (name.empty() ? f.StringAt("fit_file", "") : name);
+    }
   } catch (const InputError&) {
     // the section reports the error; the title falls back to the directory
   }
@@ -1476,7 +1602,7 @@ ReportResult RunReportJob(const std::string& dir,
         dir + ": " +
         (fs::exists(dir) ? "not a directory" : "no such directory") +
         "; expected the output directory of a hydrofit command "
-        "(simulate, irf, fit, spectrum, decay or sensitivity)");
+        "(simulate, irf, fit, compare, spectrum, decay or sensitivity)");
   }
   if (options.width_px < 300 || options.width_px > 4000) {
     throw InputError("--width: got " + std::to_string(options.width_px) +
@@ -1491,6 +1617,11 @@ ReportResult RunReportJob(const std::string& dir,
     if (*s.comparison_prefix != '\0') {
       present = present || !in.Glob(s.comparison_prefix, ".csv").empty();
     }
+    // the comparison files of hydrofit compare belong to its section
+    if (std::strcmp(s.id, "fit") == 0 && !in.Has("fit.json") &&
+        in.Has("compare.json")) {
+      present = false;
+    }
     if (!present) continue;
     result.sections.push_back(s.id);
     s.build(in, &page);
@@ -1501,7 +1632,7 @@ ReportResult RunReportJob(const std::string& dir,
         ": no hydrofit outputs found; expected timeseries.csv or "
         "summary.json (hydrofit simulate), kernel.csv, "
         "reconstruction.csv or irf.json (irf), fit.json or "
-        "comparison_<record>.csv (fit), spectrum.csv, spectrum.json or "
+        "comparison_<record>.csv (fit), compare.json (compare), spectrum.csv, spectrum.json or "
         "rao.csv (spectrum), decay.json or decay_cycles.csv (decay), "
         "sensitivity.json, sensitivity.csv or sweeps.csv (sensitivity)");
   }
