@@ -3,7 +3,7 @@
 # data/ntnu_2d_section/ free in sway, heave and roll; its heave and roll
 # added mass and damping fitted to run 3061_1 (sea from probe WP_1), then
 # run 3101_3 predicted with the fitted values and compared channel by channel
-# (hydrofit compare).
+# (hydrofit compare). The fitted channels are the heave accelerometers.
 # Run from anywhere; writes under out/flume/. HYDROFIT=... overrides the binary
 # (default build/hydrofit). Needs awk, xz and python3 (standard library only,
 # to print summary.json and fit.json).
@@ -23,19 +23,19 @@ awk -F, 'NR == 1 {next} $1 == 0 {l2 = $2; l3 = $6; l4 = $10}
   $OUT/irf/kernel.csv
 
 echo "== 2. camera lag: lag of the camera's Heave behind the heave accelerometers"
-# Heave(t) against -(ACC_Heave_SB + ACC_HEAVE_PS)/2 (t - d) over 26-40 s; for a
-# regular wave d is only known modulo the wave period.
-for run in 3061_1:1.158 3101_3:0.897; do
-  f=${run%%:*}; T=${run##*:}
-  xz -dc $D/upstream/data/$f.csv.xz | awk -F, -v f=$f -v T=$T '
+# Heave(t) against -(ACC_Heave_SB + ACC_HEAVE_PS)/2 (t - d) (a displacement
+# is in antiphase with its acceleration) over the onset of the motion,
+# 18-27 s, where the growing amplitude tells the cycles apart, for lags d
+# within +-2.5 s (more than two wave periods either way).
+for f in 3061_1 3101_3; do
+  xz -dc $D/upstream/data/$f.csv.xz | awk -F, -v f=$f '
     NR > 1 {i = NR - 2; t[i] = $1; h[i] = $9; a[i] = -($14 + $15) / 2; n = i}
     END {best = -2
-      for (L = -200; L <= 200; L += 1) {s = 0; sh = 0; sa = 0
-        for (i = 0; i <= n; i++) {if (t[i] < 26 || t[i] > 40) continue; j = i + L
+      for (L = -500; L <= 500; L += 2) {s = 0; sh = 0; sa = 0
+        for (i = 0; i <= n; i++) {if (t[i] < 18 || t[i] > 27) continue; j = i + L
           if (j < 0 || j > n) continue; s += h[i] * a[j]; sh += h[i]^2; sa += a[j]^2}
         r = s / sqrt(sh * sa); if (r > best) {best = r; bl = L}}
-      d = -bl * 0.005; while (d < 0) d += T
-      printf "  %s: camera lag d = %.3f s (or %.3f s; modulo T = %.3f s), correlation %.3f\n", f, d, d - T, T, best}'
+      printf "  %s: the camera lags the accelerometers by %.2f s (correlation %.3f)\n", f, -bl * 0.005, best}'
 done
 
 echo "== 3. run 3061_1 with the start values"
@@ -51,7 +51,7 @@ print("  sea: %d components to %.2f rad/s; RMS error at WP_1 %.1f %%, at the che
     w["components"], w["omega_max_rad_s"], 100 * w["probe_rms_error"], 100 * w["check_probe_rms_error"]))
 EOF
 
-echo "== 4. the fit to run 3061_1 (a few minutes)"
+echo "== 4. the fit to run 3061_1 (about 10 minutes)"
 "$HF" fit $D/fit_3061_1.yaml --out $OUT/fit 2>$OUT/fit_stderr.txt | sed 's/^/  /'
 python3 - $OUT/fit/fit.json <<'EOF'
 import json, sys
@@ -75,11 +75,16 @@ EOF
 
 echo "== 5. prediction of run 3101_3 with the values fitted to 3061_1, against its record"
 # hydrofit compare: one simulation of predict_3101_3.yaml's case with the
-# parameters of fit.json by name (its time_shift of run 3061_1 is not used),
-# errors per channel over 22-29 s, and the camera lag of best R^2 within
-# +-0.6 s (more than half the wave period 0.897 s, so every clock offset is
-# seen modulo the period), reported, not applied.
+# parameters of fit.json by name, errors per channel over 22-29 s for its
+# two records (the accelerometers; the camera's Heave, Roll, Sway), and per
+# record the lag of best R^2 within +-0.6 s (more than half the wave period
+# 0.897 s, so every clock offset is seen modulo the period), reported, not
+# applied.
 "$HF" compare $D/predict_3101_3.yaml --values $OUT/fit/fit.json --max-lag 0.6 \
   --out $OUT/predict_3101_3 2>$OUT/compare_stderr.txt | sed 's/^/  /'
 grep -v '^compare:' $OUT/compare_stderr.txt | sed 's/^/  /' || true
-echo "done: $OUT (fit/, predict_3101_3/)"
+
+echo "== 6. the same prediction with the unfitted start values (BEM, rig damping)"
+"$HF" compare $D/predict_3101_3.yaml --max-lag 0.6 \
+  --out $OUT/predict_3101_3_start 2>/dev/null | sed 's/^/  /'
+echo "done: $OUT (fit/, predict_3101_3/, predict_3101_3_start/)"

@@ -729,7 +729,7 @@ TEST(FitReaderErrors, ChannelUnknownKey) {
   EXPECT_TRUE(FailsWith(f.Text(), "wieght",
                         {"records[0].channels[0]: unknown key 'wieght'; "
                          "allowed keys: column, quantity, weight, scale, offset, "
-                         "lowpass_hz; did you mean "
+                         "lowpass_hz, position, axis, gravity; did you mean "
                          "'weight'?"}));
 }
 
@@ -740,8 +740,38 @@ TEST(FitReaderErrors, UnknownQuantity) {
                         {"records[0].channels[0].quantity: unknown quantity; "
                          "got 'heav', expected a model quantity: surge, sway, "
                          "heave, roll, pitch, yaw, surge_vel, sway_vel, "
-                         "heave_vel, tendon_<name>_tension, or a load "
+                         "heave_vel, surge_acc, sway_acc, heave_acc, "
+                         "accelerometer, tendon_<name>_tension, or a load "
                          "KIND_fx ... KIND_mz; did you mean 'heave'?"}));
+  // an accelerometer: its position, axis and gravity, only for it
+  {
+    const FitConfig a = ReadFitConfig(WriteFit(
+        WithRecord("", "      - column: x\n        quantity: accelerometer\n"
+                       "        position: [0, 0.13, -0.09]\n"
+                       "        axis: [0, 0, -2]\n        gravity: false\n")
+            .Text()));
+    const FitChannelConfig& ch = a.records[0].channels[0];
+    ASSERT_TRUE(ch.position.has_value());
+    EXPECT_EQ((*ch.position)(1), 0.13);
+    EXPECT_EQ(ch.axis, Eigen::Vector3d(0, 0, -1));  // normalised
+    EXPECT_FALSE(ch.gravity);
+  }
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: x\n        quantity: accelerometer\n").Text(),
+      "- column: x",
+      {"records[0].channels[0]: missing required key 'position'"}));
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: x\n        quantity: accelerometer\n"
+                     "        position: [0, 0, 0]\n        axis: [0, 0, 0]\n")
+          .Text(),
+      "axis: [0, 0, 0]",
+      {"records[0].channels[0].axis: a zero vector has no direction"}));
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: x\n        quantity: heave\n"
+                     "        position: [0, 0, 0]\n").Text(),
+      "position: [0, 0, 0]",
+      {"records[0].channels[0].position: applies only to quantity "
+       "accelerometer"}));
   // a load column: the kind and the component must both exist
   EXPECT_TRUE(FailsWith(
       WithRecord("", "      - column: x\n        quantity: drag_fw\n").Text(),

@@ -161,6 +161,22 @@ TEST(MeasuredWaves, ReconstructionAtTheProbeAndPropagationToTheBody) {
               0.02 * 2.49e-4 / 2.0);
 }
 
+// The RMS difference between the model's sea at the probe (-5, 0) and the
+// sea of FlumeSea there over 3-27 s, relative to the latter's RMS.
+double ProbeRmsError(const Model& model) {
+  const std::vector<WaveComponent> sea = FlumeSea();
+  std::vector<SurfaceSample> s;
+  double err = 0.0, ref = 0.0;
+  for (int i = 300; i < 2700; ++i) {
+    const double t = 0.01 * i;
+    model.waves->Elevation(t, {Eigen::Vector2d(-5.0, 0.0)}, false, &s);
+    const double rec = ComponentsElevation(sea, {-5.0, 0.0}, t);
+    err += (s[0].height - rec) * (s[0].height - rec);
+    ref += rec * rec;
+  }
+  return std::sqrt(err / ref);
+}
+
 class MeasuredWavesCase : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -214,17 +230,7 @@ TEST_F(MeasuredWavesCase, TheModelsSeaIsTheRecordAtTheProbeAndChecksTheOther) {
   EXPECT_LT(model.measured_info.probe_rms_error, 0.01);
   EXPECT_GE(model.measured_check_rms_error, 0.0);
   EXPECT_LT(model.measured_check_rms_error, 0.01);
-  const std::vector<WaveComponent> sea = FlumeSea();
-  std::vector<SurfaceSample> s;
-  double err = 0.0, ref = 0.0;
-  for (int i = 300; i < 2700; ++i) {
-    const double t = 0.01 * i;
-    model.waves->Elevation(t, {Eigen::Vector2d(-5.0, 0.0)}, false, &s);
-    const double rec = ComponentsElevation(sea, {-5.0, 0.0}, t);
-    err += (s[0].height - rec) * (s[0].height - rec);
-    ref += rec * rec;
-  }
-  EXPECT_LT(std::sqrt(err / ref), 0.01);
+  EXPECT_LT(ProbeRmsError(model), 0.01);
   // written and read back
   const CaseConfig back =
       ParseCase(WriteCaseYaml(c), (dir_ / "back.yaml").string());
@@ -263,18 +269,6 @@ TEST_F(MeasuredWavesCase, ChannelMapAndUnevenSamplingOfTheRecord) {
       jitter << t << "," << ComponentsElevation(sea, {-5.0, 0.0}, t) << "\n";
     }
   }
-  auto probe_error = [&](const Model& model) {
-    std::vector<SurfaceSample> s;
-    double err = 0.0, ref = 0.0;
-    for (int i = 300; i < 2700; ++i) {
-      const double t = 0.01 * i;
-      model.waves->Elevation(t, {Eigen::Vector2d(-5.0, 0.0)}, false, &s);
-      const double rec = ComponentsElevation(sea, {-5.0, 0.0}, t);
-      err += (s[0].height - rec) * (s[0].height - rec);
-      ref += rec * rec;
-    }
-    return std::sqrt(err / ref);
-  };
   auto waves_with = [&](const std::string& file, const std::string& keys) {
     std::string text = Case(keys);
     text.replace(text.find("probes.csv"), 10, file);
@@ -286,7 +280,7 @@ TEST_F(MeasuredWavesCase, ChannelMapAndUnevenSamplingOfTheRecord) {
       "  window: [5.0, 35.0]\n  scale: -1\n  offset: {calm: [0, 4.5]}\n");
   EXPECT_EQ(flipped.waves.map.scale, -1.0);
   const Model model = BuildModel(flipped);
-  const double flipped_error = probe_error(model);
+  const double flipped_error = ProbeRmsError(model);
   EXPECT_LT(flipped_error, 0.01);
   // the calm mean was taken out: the window's mean is what the sea has
   EXPECT_NEAR(model.measured_info.mean_removed, 0.0, 2e-3);
@@ -303,7 +297,7 @@ TEST_F(MeasuredWavesCase, ChannelMapAndUnevenSamplingOfTheRecord) {
     warned = warned || w.find("unevenly sampled") != std::string::npos;
   }
   EXPECT_TRUE(warned);
-  const double uneven_error = probe_error(uneven);
+  const double uneven_error = ProbeRmsError(uneven);
   std::printf("probe RMS error: flipped + offset %.4f, jittered %.4f\n",
               flipped_error, uneven_error);
   EXPECT_LT(uneven_error, 0.01);

@@ -1,7 +1,11 @@
 # Fit of the section's heave and roll added mass (A_inf scales) and damping
-# (linear heave and roll, quadratic roll) to the camera-measured motions of
-# run 3061_1, with the sea of probe WP_1 (section_3061_1.yaml), and a time
-# shift of the camera record (the data set's known timing error).
+# (linear heave and roll, quadratic roll) to run 3061_1, with the sea of
+# probe WP_1 (section_3061_1.yaml). The fitted channels are the two heave
+# accelerometers on the hull's inner sides, 0.12995 m either side of the
+# centreline: they share the data-acquisition clock of the probes, while
+# the camera motions (Heave, Roll, Sway) lag by about two seconds, drift
+# in rate and read about 10 % low (docs/flume.md). Their mean is the heave
+# acceleration, their difference the roll acceleration.
 name: NTNU 2D section, run 3061_1, heave and roll hydrodynamics
 records:
   - name: r3061_1
@@ -13,12 +17,21 @@ records:
     # wavemaker reflections reach the model by about 35 s.
     window: [22.0, 31.0]
     channels:
-      - column: Heave
-        quantity: heave
-      - column: Roll            # [rad] in the file
-        quantity: roll
-      - column: Sway
-        quantity: sway
+      # vertical in the body frame, zeroed on the calm water before the
+      # wavemaker starts (about 14 s). Which side each is on and its sign
+      # were read from the record: with the unfitted model, SB at y < 0
+      # reading upwards gives R^2 0.987 (PS 0.79); SB at y > 0 reading
+      # downwards gives R^2 -0.45 (PS -37).
+      - column: ACC_Heave_SB
+        quantity: accelerometer
+        position: [0.0, -0.12995, -0.094]  # m: starboard side, at the CG's height
+        axis: [0, 0, 1]
+        offset: {calm: [0.0, 10.0]}
+      - column: ACC_HEAVE_PS
+        quantity: accelerometer
+        position: [0.0, 0.12995, -0.094]   # m: port side
+        axis: [0, 0, 1]
+        offset: {calm: [0.0, 10.0]}
 parameters:
   - kind: added_mass_scale
     dof: heave
@@ -39,13 +52,9 @@ parameters:
   - kind: quadratic_damping
     dofs: [roll, roll]
     start: 0.2                  # N m s^2
-  - kind: time_shift
-    records: [r3061_1]
-    # s: hydrofit compares the record at t with the simulation at t + shift
-    # (src/fit/fit.cc), so a camera record that lags the motion by d has
-    # shift -d. Start: the camera's lag behind the accelerometers, 0.82 s
-    # (cross-correlation of Heave with the heave accelerometers,
-    # flume_example.sh; ambiguous modulo the wave period 1.158 s).
-    start: -0.82
-    lower: -1.3
-    upper: -0.3
+solver:
+  # the linear roll damping goes to its bound 0 (the roll damping of this
+  # run is quadratic), which the bounded Levenberg-Marquardt approaches in
+  # ever smaller steps: 50 iterations end 1e-6 short of it, with the cost
+  # settled to 7 digits
+  max_iterations: 80

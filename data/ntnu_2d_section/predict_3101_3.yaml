@@ -1,14 +1,30 @@
 # The prediction of run 3101_3 (T = 0.897 s) against its record, for
-# `hydrofit compare` (docs/compare.md, docs/flume.md): the camera motions
-# Heave, Roll and Sway over 22-29 s (the response starts at about 22 s; from
-# about 28 s WP_1, the sea of section_3101_3.yaml, also holds the model's
-# reflection), with the parameters of fit_3061_1.yaml except its time_shift
-# (a property of run 3061_1's camera clock, not of this run). Their starts
-# are the unfitted values; `hydrofit compare ... --values out/flume/fit/fit.json`
-# replaces them by name with the values fitted to run 3061_1.
+# `hydrofit compare` (docs/compare.md, docs/flume.md), over 22-29 s (the
+# response starts at about 22 s; from about 28 s WP_1, the sea of
+# section_3101_3.yaml, also holds the model's reflection), with the
+# parameters of fit_3061_1.yaml. Their starts are the unfitted values;
+# `hydrofit compare ... --values out/flume/fit/fit.json` replaces them by
+# name with the values fitted to run 3061_1. Two records of the same run:
+# the heave accelerometers (the channels of the fit, on the probes' clock),
+# and the camera motions, whose clock and gain are uncertain (docs/flume.md),
+# so that the lag search of compare treats each on its own.
 name: NTNU 2D section, run 3101_3 predicted with the 3061_1 coefficients
 records:
   - name: r3101_3
+    case: section_3101_3.yaml
+    file: upstream/data/3101_3.csv.xz
+    time_column: Time
+    window: [22.0, 29.0]
+    channels:
+      - column: ACC_Heave_SB
+        quantity: accelerometer
+        position: [0.0, -0.12995, -0.094]  # m (fit_3061_1.yaml says why)
+        offset: {calm: [0.0, 10.0]}
+      - column: ACC_HEAVE_PS
+        quantity: accelerometer
+        position: [0.0, 0.12995, -0.094]
+        offset: {calm: [0.0, 10.0]}
+  - name: r3101_3_camera
     case: section_3101_3.yaml
     file: upstream/data/3101_3.csv.xz
     time_column: Time

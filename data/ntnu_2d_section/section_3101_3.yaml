@@ -1,8 +1,8 @@
 # Run 3101_3 (scenario B, wave period index 10: T = 0.897 s, H1 = 0.024 m):
 # the section of section.yaml in the measured sea of probe WP_1 (4.00 m
 # up-wave of the model, y = -4.0), with the base's (unfitted) coefficients.
-# flume_example.sh writes the prediction case, this one with the values fitted
-# to run 3061_1. The window starts at t = 0 in calm water (the wavemaker starts
+# predict_3101_3.yaml runs it with the values fitted to run 3061_1
+# (hydrofit compare --values). The window starts at t = 0 in calm water (the wavemaker starts
 # at about 12 s), so simulation time = record time. It ends at 29 s: from
 # about 28 s WP_1 also sees the waves reflected by the model.
 base: section.yaml

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "hydrofit/signal.h"
 
 namespace hydrofit {
@@ -95,6 +97,15 @@ struct FitChannelConfig {
   /// keys scale, offset (a number or {calm: [t0, t1]}) and lowpass_hz
   /// (signal.h, ChannelMap). Default: the identity.
   signal::ChannelMap map;
+  /// quantity accelerometer: a sensor fixed on the body. position [m]: where
+  /// it is, in case coordinates at rest (required); axis [-]: its sensing
+  /// direction in the body frame (= case axes at rest), normalised, default
+  /// [0, 0, 1]; gravity: true (default) when it senses the tilted gravity
+  /// (any accelerometer does; the reading is zeroed at rest), false for an
+  /// IMU's gravity-compensated output (fit.h, QuantitySpec).
+  std::optional<Eigen::Vector3d> position;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  bool gravity = true;
   int line = 0;
 };
 

@@ -152,7 +152,15 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
       const int col = column(ch.column, ch.line, "channels");
       QuantityInfo q;
       const std::string quantity = ch.quantity.empty() ? ch.column : ch.quantity;
-      if (!ParseQuantity(quantity, model, &q)) {
+      if (quantity == "accelerometer") {
+        // fit_reader requires its position; the body axes are the case's
+        // at rest, so the offset from the CG is the same in b
+        q.spec.name = quantity;
+        q.spec.point_b = *ch.position - model.cog_g;
+        q.spec.axis_b = ch.axis;
+        q.spec.gravity = ch.gravity;
+        q.unit = "m/s^2";
+      } else if (!ParseQuantity(quantity, model, &q)) {
         Fail(fc, ch.line, key + ".channels",
              "unknown quantity '" + quantity + "'; expected one of " +
                  KnownQuantities(model));

@@ -630,8 +630,10 @@ const std::vector<std::string>& DofNames() {
 
 const std::vector<std::string>& ModelQuantities() {
   static const std::vector<std::string> names = {
-      "surge", "sway",      "heave",    "roll",     "pitch",
-      "yaw",   "surge_vel", "sway_vel", "heave_vel"};
+      "surge",     "sway",     "heave",     "roll",
+      "pitch",     "yaw",      "surge_vel", "sway_vel",
+      "heave_vel", "surge_acc", "sway_acc", "heave_acc",
+      "accelerometer"};
   return names;
 }
 
@@ -697,7 +699,7 @@ std::string ReadExistingFile(const Value& v, const std::string& path,
 
 FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
   MapReader m(n, path, {"column", "quantity", "weight", "scale", "offset",
-                        "lowpass_hz"});
+                        "lowpass_hz", "position", "axis", "gravity"});
   FitChannelConfig c;
   c.line = n.line;
   const Value& column =
@@ -770,6 +772,44 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
   if (const Value* v = m.Find("lowpass_hz")) {
     c.map.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
                               {"a low-pass cut-off", "Hz", Bound::kPositive});
+  }
+  // an accelerometer's place, direction and gravity; only for that quantity
+  const bool accelerometer = c.quantity == "accelerometer";
+  for (const char* key : {"position", "axis", "gravity"}) {
+    const Value* v = m.Find(key);
+    if (v != nullptr && !accelerometer) {
+      Fail(*v, m.Sub(key),
+           "applies only to quantity accelerometer; got " + Describe(*v) +
+               " for quantity '" + c.quantity + "', expected no " + key);
+    }
+  }
+  if (accelerometer) {
+    auto vector3 = [&](const Value& v, const std::string& p, const char* unit) {
+      const std::vector<ValuePtr>& items = ReadList(v, p, "3 numbers [x, y, z]", 3);
+      if (items.size() != 3) {
+        Fail(v, p, "wrong length; got " + Describe(v) +
+                       ", expected a list of 3 numbers [x, y, z]" +
+                       (unit[0] != '\0' ? std::string(" [") + unit + "]" : ""));
+      }
+      Eigen::Vector3d out;
+      for (int i = 0; i < 3; ++i) {
+        out(i) = ReadNumber(*items[i], Index(p, i), {"a coordinate", unit, Bound::kAny});
+      }
+      return out;
+    };
+    const Value& pos = m.Need("position", "[x, y, z] [m] of the sensor in case coordinates at rest");
+    c.position = vector3(pos, m.Sub("position"), "m");
+    if (const Value* v = m.Find("axis")) {
+      const Eigen::Vector3d a = vector3(*v, m.Sub("axis"), "");
+      if (!(a.norm() > 0.0)) {
+        Fail(*v, m.Sub("axis"),
+             "a zero vector has no direction; got " + Describe(*v) +
+                 ", expected the sensing direction in the body frame, e.g. "
+                 "[0, 0, 1]");
+      }
+      c.axis = a.normalized();
+    }
+    if (const Value* v = m.Find("gravity")) c.gravity = ReadBool(*v, m.Sub("gravity"));
   }
   return c;
 }
