@@ -4,10 +4,14 @@
 // through the kinematics).
 
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "hydrofit/case_io.h"
+#include "hydrofit/compare_job.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/fit.h"
 #include "hydrofit/model.h"
@@ -104,6 +108,69 @@ TEST(FitQuantities, AccelerationsMatchSecondDifferencesOfTheMotion) {
     EXPECT_LT(worst[k], 1e-3 * range[k]) << k;
   }
   EXPECT_LT(worst_gravity, 1e-9);
+}
+
+TEST(FitQuantities, AnAccelerometerChannelOfAFitFileIsPlacedFromItsPosition) {
+  // Through the fit file: an accelerometer record made from the model's own
+  // reading at a point 2, 1, 1 m off the CG (given in case coordinates at
+  // rest, so CG + offset), sign-flipped (scale -1) and 0.5 m/s^2 off
+  // (offset), is compared by hydrofit compare with R^2 = 1 to the output's
+  // round-off (12 significant digits written: 1 - R^2 < 1e-9); the same
+  // channel placed at the CG instead is not (R^2 < 0.99), so the position
+  // is used.
+  const std::filesystem::path dir = testing::ScratchDir("fit_quantities");
+  CaseConfig c = testing::FloatingCylinderCase();
+  c.waves.type = WaveType::kRegular;
+  c.waves.height = 2.0;
+  c.waves.period = 8.0;
+  c.waves.heading_rad = 30.0 * kPi / 180.0;
+  c.simulation.duration = 20.0;
+  c.simulation.time_step = 0.02;
+  c.simulation.output_step = 0.1;
+  c.simulation.ramp_time = 5.0;
+  c.simulation.initial_displacement(3) = 4.0 * kPi / 180.0;
+  {
+    std::ofstream out(dir / "case.yaml");
+    out << WriteCaseYaml(c);
+  }
+  const Model model = BuildModel(c);
+  RecordChannel ch;
+  ch.quantity.name = "accelerometer";
+  ch.quantity.point_b = Eigen::Vector3d(2.0, 1.0, 1.0);
+  ch.quantity.axis_b = Eigen::Vector3d(0.0, 1.0, 1.0).normalized();
+  for (int i = 0; i <= model.n_steps; i += model.output_every) {
+    ch.time.push_back(i * model.time_step);
+  }
+  std::vector<std::vector<double>> s;
+  SimulateChannels(model, Parameters<double>::FromModel(model), {ch}, &s);
+  {
+    std::ofstream out(dir / "acc.csv");
+    out << "time [s],acc [m/s^2]\n";
+    out.precision(12);
+    for (size_t i = 0; i < ch.time.size(); ++i) {
+      out << ch.time[i] << "," << -(s[0][i]) + 0.5 << "\n";
+    }
+  }
+  const Eigen::Vector3d at = model.cog_g + ch.quantity.point_b;
+  auto r2 = [&](const Eigen::Vector3d& position, const std::string& name) {
+    std::ofstream out(dir / (name + ".yaml"));
+    out << "records:\n  - name: r\n    case: case.yaml\n    file: acc.csv\n"
+        << "    channels:\n      - column: acc\n        quantity: accelerometer\n"
+        << "        position: [" << position.x() << ", " << position.y() << ", "
+        << position.z() << "]\n        axis: [0, 2, 2]\n"
+        << "        scale: -1\n        offset: 0.5\n";
+    out.close();
+    CompareJobOptions o;
+    o.progress = false;
+    const CompareJobResult r =
+        RunCompareJob((dir / (name + ".yaml")).string(), (dir / name).string(), o);
+    return r.records.at(0).channels.at(0).r2;
+  };
+  const double placed = r2(at, "placed");
+  const double at_cg = r2(model.cog_g, "at_cg");
+  std::printf("R^2 at its position %.12f, at the CG %.4f\n", placed, at_cg);
+  EXPECT_GT(placed, 1.0 - 1e-9);
+  EXPECT_LT(at_cg, 0.99);
 }
 
 }  // namespace
