@@ -3,8 +3,8 @@
 # probe WP_1 (section_3061_1.yaml). The fitted channels are the two heave
 # accelerometers on the hull's inner sides, 0.12995 m either side of the
 # centreline: they share the data-acquisition clock of the probes, while
-# the camera motions (Heave, Roll, Sway) lag by about two seconds, drift
-# in rate and read about 10 % low (docs/flume.md). Their mean is the heave
+# the camera motions (Heave, Roll, Sway) lag by about two seconds in this
+# run, and in 3101_3 drift and read about 13 % low (docs/flume.md). Their mean is the heave
 # acceleration, their difference the roll acceleration.
 name: NTNU 2D section, run 3061_1, heave and roll hydrodynamics
 records:
@@ -20,8 +20,8 @@ records:
       # vertical in the body frame, zeroed on the calm water before the
       # wavemaker starts (about 14 s). Which side each is on and its sign
       # were read from the record: with the unfitted model, SB at y < 0
-      # reading upwards gives R^2 0.987 (PS 0.79); SB at y > 0 reading
-      # downwards gives R^2 -0.45 (PS -37).
+      # and both reading upwards give R^2 0.987 (PS 0.79) (hydrofit compare
+      # of this file, docs/flume.md).
       - column: ACC_Heave_SB
         quantity: accelerometer
         position: [0.0, -0.12995, -0.094]  # m: starboard side, at the CG's height
