@@ -625,6 +625,49 @@ TEST(ConstantCoefficientsErrors, InheritedDatabaseAndBuilderMessages) {
       << component;
 }
 
+TEST(ConstantCoefficientsErrors, UnphysicalMatricesAreRefused) {
+  // The body's mass plus A must be positive definite (the cylinder's mass is
+  // 4.03e5 kg: A33 = -5e5 kg leaves -9.7e4 kg in heave); B's symmetric part
+  // about the CG must not have a negative eigenvalue (given at the CG, B22 =
+  // B44 = 1, B24 = 5: eigenvalue 1 - 5 = -4); a non-symmetric A gets a
+  // warning only.
+  const std::string negative_mass = ErrorOf(
+      CaseText("  constant:\n    frequency: 0.9\n"
+               "    added_mass: {heave: -5.0e5}\n    damping: {heave: 1}\n",
+               "waves: {type: none}\n"),
+      true);
+  EXPECT_NE(negative_mass.find(
+                "cc.yaml:13: potential.constant.added_mass: the body's mass "
+                "and inertia plus A (times added_mass_scale) is not positive "
+                "definite about the CG: its lowest eigenvalue is -97482.3 "
+                "(mostly heave)"),
+            std::string::npos)
+      << negative_mass;
+  const std::string active = ErrorOf(
+      CaseText("  reference_point: [0, 0, -3]\n"  // the CG: no transfer
+               "  constant:\n    frequency: 0.9\n    added_mass: {heave: 1}\n"
+               "    damping: {sway: 1, roll: 1, sway_roll: 5}\n",
+               "waves: {type: none}\n"),
+      true);
+  EXPECT_NE(active.find("potential.constant.damping: B about the CG has a "
+                        "negative eigenvalue, -4 (mostly"),
+            std::string::npos)
+      << active;
+  CaseConfig c = ParseCase(
+      CaseText("  constant:\n    frequency: 0.9\n    added_mass: {heave: 1}\n"
+               "    damping: {heave: 1}\n",
+               "waves: {type: none}\n"),
+      "cc.yaml");
+  c.potential.constant->added_mass(2, 3) = 10.0;  // A34 without A43
+  const Model model = BuildModel(c);
+  bool warned = false;
+  for (const std::string& w : model.warnings) {
+    warned = warned || w.find("potential.constant.added_mass is not symmetric") !=
+                           std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+
 TEST(ConstantCoefficientsErrors, WarnsForASeaAwayFromTheFrequency) {
   // an irregular sea (Tp 7 s, 0.9 rad/s the peak) spreads its variance far
   // beyond +-10 % of the coefficients' 0.9 rad/s: a warning with the share;

@@ -12,6 +12,8 @@
 #include <complex>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/hydro_database.h"
@@ -129,6 +131,63 @@ HydroDatabase ConstantDatabase(const ConstantCoefficientsConfig& cc,
   return db;
 }
 
+// Physical checks of potential.constant about the CG: the body's mass plus
+// A (with potential.added_mass_scale) must be positive definite, else the
+// accelerations are undefined or the motion unstable; the symmetric part of
+// B must not have a negative eigenvalue (it would feed energy into the
+// motion). A or B that are not symmetric (a zero-speed BEM's are) get a
+// warning.
+void CheckConstantCoefficients(Model& m, const Matrix6d& a, const Matrix6d& b) {
+  const CaseConfig& c = m.config;
+  Matrix6d scaled = a;
+  const Vector6d& s = c.potential.added_mass_scale;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) scaled(i, j) *= std::sqrt(s(i) * s(j));
+  }
+  Matrix6d mass = Matrix6d::Zero();
+  mass.topLeftCorner<3, 3>() = m.mass * Eigen::Matrix3d::Identity();
+  mass.bottomRightCorner<3, 3>() = m.inertia_b;
+  static const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  auto weakest = [&](const Matrix6d& x, double* value) {
+    Eigen::SelfAdjointEigenSolver<Matrix6d> eig(0.5 * (x + x.transpose()));
+    *value = eig.eigenvalues()(0);
+    const Vector6d v = eig.eigenvectors().col(0);
+    int k = 0;
+    v.cwiseAbs().maxCoeff(&k);
+    return std::string(kDof[k]);
+  };
+  double lowest = 0.0;
+  const std::string mode = weakest(mass + scaled, &lowest);
+  if (!(lowest > 0.0)) {
+    Fail(c, "potential.constant.added_mass",
+         "the body's mass and inertia plus A (times added_mass_scale) is not "
+         "positive definite about the CG: its lowest eigenvalue is " + Num(lowest) +
+             " (mostly " + mode + "); expected an added mass that leaves the "
+             "total mass positive in every direction");
+  }
+  const std::string damped = weakest(b, &lowest);
+  const double largest = b.cwiseAbs().maxCoeff();
+  if (lowest < -1e-9 * largest) {
+    Fail(c, "potential.constant.damping",
+         "B about the CG has a negative eigenvalue, " + Num(lowest) + " (mostly " + damped +
+             "): such a damping feeds energy into the motion; expected a "
+             "positive semidefinite matrix (the off-diagonal entries no "
+             "larger than the diagonal ones allow)");
+  }
+  for (const auto& [x, name] : {std::pair<const Matrix6d&, const char*>(a, "added_mass"),
+                                std::pair<const Matrix6d&, const char*>(b, "damping")}) {
+    const double asym = (x - x.transpose()).cwiseAbs().maxCoeff();
+    const double size = x.cwiseAbs().maxCoeff();
+    if (size > 0.0 && asym > 1e-6 * size) {
+      m.warnings.push_back(std::string("potential.constant.") + name +
+                           " is not symmetric (largest difference " +
+                           Num(asym) + ", " + Num(100.0 * asym / size) +
+                           " % of its largest entry); a zero-speed BEM gives "
+                           "symmetric matrices");
+    }
+  }
+}
+
 }  // namespace
 
 double KernelTaper(double tau, double tau_max, double taper_fraction) {
@@ -193,6 +252,7 @@ void BuildPotentialModel(Model* model) {
     pm.kernel.assign(1, Matrix6d::Zero());
     pm.added_mass_infinite = at_cg.added_mass[0];
     pm.radiation_damping = at_cg.damping[0];
+    CheckConstantCoefficients(m, pm.added_mass_infinite, pm.radiation_damping);
     pm.notes.push_back(
         "constant coefficients (potential.constant) at " +
         Num(pm.constant_omega) + " rad/s (T = " +
