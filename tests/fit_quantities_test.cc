@@ -23,10 +23,26 @@ namespace {
 
 using testing::kPi;
 
+// The floating cylinder in an oblique regular wave (heading 30 deg, H 2 m,
+// T 8 s, dt 0.02 s, a 5 s ramp), started heeled (roll 4 deg, pitch -3 deg)
+// so that it rolls, pitches and heaves at once.
+CaseConfig HeeledCylinderInAnObliqueWave(double duration, double output_step) {
+  CaseConfig c = testing::FloatingCylinderCase();
+  c.waves.type = WaveType::kRegular;
+  c.waves.height = 2.0;
+  c.waves.period = 8.0;
+  c.waves.heading_rad = 30.0 * kPi / 180.0;
+  c.simulation.duration = duration;
+  c.simulation.time_step = 0.02;
+  c.simulation.output_step = output_step;
+  c.simulation.ramp_time = 5.0;
+  c.simulation.initial_displacement(3) = 4.0 * kPi / 180.0;
+  c.simulation.initial_displacement(4) = -3.0 * kPi / 180.0;
+  return c;
+}
+
 TEST(FitQuantities, AccelerationsMatchSecondDifferencesOfTheMotion) {
-  // The floating cylinder in an oblique regular wave (heading 30 deg, H 2 m,
-  // T 8 s), started heeled (roll 4 deg, pitch -3 deg) so that it rolls,
-  // pitches and heaves at once. Every step is output (dt 0.02 s). Second
+  // HeeledCylinderInAnObliqueWave, every step output (dt 0.02 s). Second
   // central differences of a signal of frequency w err by (w dt)^2 / 12 of
   // its acceleration: 1.6e-4 at the wave's w = 0.79 rad/s, and for the
   // cylinder's own roll and pitch (periods near 10 s, slower) less. So the
@@ -35,17 +51,7 @@ TEST(FitQuantities, AccelerationsMatchSecondDifferencesOfTheMotion) {
   // the second difference of its position in g is rotated into b with the
   // angles of the centre step. With gravity (the default), the reading adds
   // axis . (R^T - I) (0, 0, g): checked to 1e-9 against the angles.
-  CaseConfig c = testing::FloatingCylinderCase();
-  c.waves.type = WaveType::kRegular;
-  c.waves.height = 2.0;
-  c.waves.period = 8.0;
-  c.waves.heading_rad = 30.0 * kPi / 180.0;
-  c.simulation.duration = 30.0;
-  c.simulation.time_step = 0.02;
-  c.simulation.output_step = 0.02;
-  c.simulation.ramp_time = 5.0;
-  c.simulation.initial_displacement(3) = 4.0 * kPi / 180.0;
-  c.simulation.initial_displacement(4) = -3.0 * kPi / 180.0;
+  const CaseConfig c = HeeledCylinderInAnObliqueWave(30.0, 0.02);
   const Model model = BuildModel(c);
   const Parameters<double> p = Parameters<double>::FromModel(model);
 
@@ -119,16 +125,7 @@ TEST(FitQuantities, AnAccelerometerChannelOfAFitFileIsPlacedFromItsPosition) {
   // channel placed at the CG instead is not (R^2 < 0.99), so the position
   // is used.
   const std::filesystem::path dir = testing::ScratchDir("fit_quantities");
-  CaseConfig c = testing::FloatingCylinderCase();
-  c.waves.type = WaveType::kRegular;
-  c.waves.height = 2.0;
-  c.waves.period = 8.0;
-  c.waves.heading_rad = 30.0 * kPi / 180.0;
-  c.simulation.duration = 20.0;
-  c.simulation.time_step = 0.02;
-  c.simulation.output_step = 0.1;
-  c.simulation.ramp_time = 5.0;
-  c.simulation.initial_displacement(3) = 4.0 * kPi / 180.0;
+  const CaseConfig c = HeeledCylinderInAnObliqueWave(20.0, 0.1);
   {
     std::ofstream out(dir / "case.yaml");
     out << WriteCaseYaml(c);
