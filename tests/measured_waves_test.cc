@@ -2,8 +2,6 @@
 // decomposition by FFT, reconstruction at the probe, propagation by linear
 // dispersion to another position, and the case keys and their errors.
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -180,9 +178,8 @@ double ProbeRmsError(const Model& model) {
 class MeasuredWavesCase : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hydrofit_measured_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = testing::ScratchDir("measured") /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir_);
     // the record: probe WP_A at x = -5 m and a second probe WP_B at the body
     const std::vector<WaveComponent> sea = FlumeSea();

@@ -3,8 +3,6 @@
 // that motion. Checked against the closed forms of a submerged cylinder
 // forced in still water, the spline's derivatives, and the key errors.
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -117,9 +115,8 @@ TEST(PrescribedSpline, HermiteInterpolantsReproduceTheirPolynomials) {
 class ForcedCylinder : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hydrofit_forced_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = testing::ScratchDir("forced") /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir_);
     std::ofstream out(dir_ / "motion.csv");
     out << "time [s],x [mm],phi [deg]\n";

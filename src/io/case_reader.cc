@@ -1214,6 +1214,15 @@ WaveComponentConfig ReadComponent(const Node& n, const std::string& path) {
   return c;
 }
 
+// A file path given at v, relative to the file that names it (or absolute),
+// stored absolute so that a resolved case written elsewhere still finds it.
+std::string ReadFilePath(const Node& v, const std::string& path,
+                         const char* noun) {
+  fs::path file(ReadString(v, path, noun, false));
+  if (file.is_relative()) file = fs::path(v.file).parent_path() / file;
+  return fs::absolute(file).lexically_normal().string();
+}
+
 // scale, offset (a number or {calm: [t0, t1]}) and lowpass_hz of m: a
 // record column's channel map (signal.h), with the fit files' syntax.
 void ReadChannelMap(const MapReader& m, signal::ChannelMap* map) {
@@ -1415,13 +1424,8 @@ WavesConfig ReadWaves(const Node& n) {
       break;
     }
     case WaveType::kMeasured: {
-      const Node& rec = m.Need("record", "path");
-      const std::string raw = ReadString(
-          rec, m.Sub("record"), "the path of an elevation record file", false);
-      fs::path file(raw);
-      if (file.is_relative()) file = fs::path(rec.file).parent_path() / file;
-      // stored absolute, so the resolved case written elsewhere still finds it
-      w.record = fs::absolute(file).lexically_normal().string();
+      w.record = ReadFilePath(m.Need("record", "path"), m.Sub("record"),
+                              "the path of an elevation record file");
       w.column = ReadString(m.Need("column"), m.Sub("column"),
                             "the name of the record's elevation column", false);
       if (const Node* v = m.Find("time_column")) {
@@ -1696,16 +1700,8 @@ PotentialConfig ReadPotential(const Node& n) {
     }
     p.constant = ReadConstant(*block, m.Sub("constant"));
   } else {
-    const Node& v = m.Need("database", "path");
-    const std::string raw =
-        ReadString(v, m.Sub("database"), "a database path", false);
-    // relative to the file that names it
-    fs::path path(raw);
-    if (path.is_relative()) {
-      path = fs::path(v.file).parent_path() / path;
-    }
-    // stored absolute, so the resolved case written elsewhere still finds it
-    p.database = fs::absolute(path).lexically_normal().string();
+    p.database = ReadFilePath(m.Need("database", "path"), m.Sub("database"),
+                              "a database path");
   }
   if (m.Has("reference_point")) {
     p.reference_point = m.NeedVector3("reference_point", "m");
@@ -1911,12 +1907,8 @@ MotionConfig ReadMotion(const Node& n) {
   MapReader m(n, "motion", {"record", "time_column", "dofs"});
   MotionConfig c;
   c.line = n.key_line;
-  const Node& rec = m.Need("record", "path");
-  const std::string raw = ReadString(
-      rec, m.Sub("record"), "the path of a motion record file", false);
-  fs::path file(raw);
-  if (file.is_relative()) file = fs::path(rec.file).parent_path() / file;
-  c.record = fs::absolute(file).lexically_normal().string();
+  c.record = ReadFilePath(m.Need("record", "path"), m.Sub("record"),
+                          "the path of a motion record file");
   if (const Node* v = m.Find("time_column")) {
     c.time_column = ReadString(*v, m.Sub("time_column"),
                                "the name of the record's time column", false);
