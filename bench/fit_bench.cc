@@ -1,9 +1,14 @@
-// Identification speed (issue 4): one Jacobian evaluation with 8 free
-// parameters (automatic differentiation through the whole simulation, one
-// Jet pass) against one double forward run of the same case, and a whole fit
-// of the shipped example (data/issc_tlp/fit_example/fit_cd.yaml). Run:
-// ./build/bench/fit_bench (docs/benchmarks.md). Compare ratios from one run.
+// Identification speed: the cost of one Jacobian (automatic
+// differentiation through the whole simulation, one Jet pass of the
+// narrowest width with a slot per parameter) in double forward runs of the
+// same case, for 1, 3 and 8 parameters, in the shipped regular-wave example
+// (truth.yaml, 120 s) and in the Bretschneider sea (600 s, the precomputed
+// sea); and whole fits of the shipped examples (fit_cd.yaml, fit_joint.yaml).
+// Counter jacobian_in_double_runs: the Jacobian's wall time over a double
+// run's, both measured inside the benchmark. Run: ./build/bench/fit_bench
+// (docs/benchmarks.md). Compare ratios from one run.
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -26,8 +31,9 @@ struct Setup {
   std::vector<double> values;
 };
 
-Setup MakeSetup() {
-  Setup s{BuildModel(ReadCase(kExample + "truth.yaml")), {}, {}, {}};
+Setup MakeSetup(const std::string& case_path = kExample + "truth.yaml",
+                int n_parameters = 8) {
+  Setup s{BuildModel(ReadCase(case_path)), {}, {}, {}};
   RecordChannel ch;
   ch.quantity.name = "surge";
   for (int i = 0; i <= s.model.n_steps; i += s.model.output_every) {
@@ -45,8 +51,9 @@ Setup MakeSetup() {
       {"current_direction", FitParameterKind::kCurrentDirection},
       {"linear_damping.surge", FitParameterKind::kLinearDamping},
       {"quadratic_damping.surge", FitParameterKind::kQuadraticDamping}};
-  s.params = p;
+  s.params.assign(p.begin(), p.begin() + n_parameters);
   s.values = {1.0, 1.0, 1.0, 1.0, 0.91, 0.1, 1e5, 1e6};
+  s.values.resize(n_parameters);
   for (size_t i = 0; i < s.params.size(); ++i) s.params[i].start = s.values[i];
   s.records = {{"surge", &s.model, {ch}}};
   return s;
@@ -72,20 +79,64 @@ void BM_Jacobian8Parameters(benchmark::State& state) {
   state.counters["parameters"] = s.params.size();
 }
 
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                       start)
+      .count();
+}
+
+// range(0): parameters (the first n of the list); range(1): 0 the regular
+// example, 1 the Bretschneider sea
+void BM_JacobianCost(benchmark::State& state) {
+  const std::string path =
+      state.range(1) == 0
+          ? kExample + "truth.yaml"
+          : std::string(HYDROFIT_SOURCE_DIR) +
+                "/data/issc_tlp/bretschneider_current.yaml";
+  const Setup s = MakeSetup(path, static_cast<int>(state.range(0)));
+  // the sea's lattice filled once, as in a fit, before anything is timed
+  {
+    std::vector<std::vector<double>> sim;
+    SimulateChannels(s.model, Parameters<double>::FromModel(s.model),
+                     s.records[0].channels, &sim);
+  }
+  double forward = 0.0, jacobian = 0.0;
+  for (auto _ : state) {
+    auto start = std::chrono::steady_clock::now();
+    std::vector<std::vector<double>> sim;
+    SimulateChannels(s.model, Parameters<double>::FromModel(s.model),
+                     s.records[0].channels, &sim);
+    forward += Seconds(start);
+    start = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd j = FitJacobian(s.records, s.params, s.values, false);
+    jacobian += Seconds(start);
+    benchmark::DoNotOptimize(j.data());
+  }
+  state.counters["parameters"] = s.params.size();
+  state.counters["double_run_s"] = forward / state.iterations();
+  state.counters["jacobian_in_double_runs"] = jacobian / forward;
+}
+
 void BM_FitShippedExample(benchmark::State& state) {
+  const char* file = state.range(0) == 0 ? "fit_cd.yaml" : "fit_joint.yaml";
   for (auto _ : state) {
     FitJobOptions o;
     o.progress = false;
     const FitJobResult r =
-        RunFitJob(kExample + "fit_cd.yaml", "/tmp/hydrofit_fit_bench", o);
+        RunFitJob(kExample + file, "/tmp/hydrofit_fit_bench", o);
     state.counters["iterations"] = r.fit.iterations;
+    state.counters["parameters"] = r.fit.names.size();
   }
 }
 
 BENCHMARK(BM_ForwardDouble)->Iterations(3)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_Jacobian8Parameters)
     ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_JacobianCost)
+    ->ArgsProduct({{1, 3, 8}, {0, 1}})
+    ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_FitShippedExample)
+    ->Arg(0)->Arg(1)
     ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 }  // namespace

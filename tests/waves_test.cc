@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <memory>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -887,6 +889,141 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
     }
   }
   EXPECT_GT(checked, 4 * 3 * 6 * 4);
+}
+
+// ------------------------------------------------- the precomputed sea
+
+// RMS of the difference over RMS of the reference, accumulated sample by
+// sample.
+struct RelativeRms {
+  double diff2 = 0.0, ref2 = 0.0;
+  template <typename V>
+  void Add(const V& a, const V& ref) {
+    diff2 += (a - ref).squaredNorm();
+    ref2 += ref.squaredNorm();
+  }
+  double value() const { return std::sqrt(diff2 / ref2); }
+};
+
+// The lattice against the direct sum it tabulates, for every stretching, in
+// finite and infinite depth, on a crossing sea of two headings (so both
+// lattices and their sum are exercised), at random points of the box and
+// times. The automatic lattice (resolution 0.35 rad) errs by at most
+// (3/128) 0.35^4 = 3.5e-4 per coordinate on the shortest component and
+// much less on the energetic ones; three coordinates and the acceleration's
+// weighting of the short waves (omega^2) make a few 1e-4 the expected RMS:
+// measured (Release) at most 1.4e-4 for values (tolerance 5e-4). The
+// gradients are those of the interpolant, one order less accurate
+// ((kh)^3 / 12 per coordinate, 3.6e-3 on the shortest): measured at most
+// 1.2e-3 (tolerance 4e-3).
+TEST(PrecomputedWaveFieldTest, MatchesTheDirectSumItTabulates) {
+  for (double depth : {70.0, kInf}) {
+    for (Stretching st : {Stretching::kNone, Stretching::kVertical,
+                          Stretching::kExtrapolation, Stretching::kWheeler}) {
+      auto direct = std::make_shared<LinearWaveField>(CrossingSea(depth),
+                                                      Sea(depth), st, 5.0);
+      const PrecomputedSeaGrid grid = AutomaticSeaGrid(
+          *direct, 0.35, 30.0, Eigen::Vector2d(-10, -10),
+          Eigen::Vector2d(10, 10), -25.0);
+      const PrecomputedWaveField pre(direct, grid);
+      std::mt19937_64 rng(3);
+      std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
+          ut(0, 30);
+      RelativeRms vel, acc, pres, eta, d_vel, d_acc, d_pres, d_eta;
+      std::vector<WaveKinematics> kd, kp;
+      std::vector<SurfaceSample> ed, ep;
+      int compared = 0;
+      for (int it = 0; it < 40; ++it) {
+        const double t = ut(rng);
+        std::vector<Eigen::Vector3d> points;
+        std::vector<Eigen::Vector2d> xy;
+        for (int i = 0; i < 60; ++i) {
+          points.emplace_back(ux(rng), ux(rng), uz(rng));
+          xy.emplace_back(points.back().head<2>());
+        }
+        direct->Kinematics(t, points, true, &kd);
+        pre.Kinematics(t, points, true, &kp);
+        direct->Elevation(t, xy, true, &ed);
+        pre.Elevation(t, xy, true, &ep);
+        for (size_t i = 0; i < points.size(); ++i) {
+          eta.Add(Eigen::Matrix<double, 1, 1>(ep[i].height),
+                  Eigen::Matrix<double, 1, 1>(ed[i].height));
+          d_eta.Add(ep[i].gradient, ed[i].gradient);
+          // a point within 1 cm of the surface may be wet in one and dry
+          // in the other (the surfaces differ by ~1e-4 of the amplitude)
+          if (std::abs(points[i].z() - ed[i].height) < 0.01) continue;
+          vel.Add(kp[i].velocity, kd[i].velocity);
+          acc.Add(kp[i].acceleration, kd[i].acceleration);
+          pres.Add(Eigen::Matrix<double, 1, 1>(kp[i].dynamic_pressure),
+                   Eigen::Matrix<double, 1, 1>(kd[i].dynamic_pressure));
+          d_vel.Add(kp[i].d_velocity, kd[i].d_velocity);
+          d_acc.Add(kp[i].d_acceleration, kd[i].d_acceleration);
+          d_pres.Add(kp[i].d_dynamic_pressure, kd[i].d_dynamic_pressure);
+          if (kd[i].velocity.squaredNorm() > 0.0) ++compared;
+        }
+      }
+      SCOPED_TRACE("depth " + std::to_string(depth) + ", stretching " +
+                   StretchingName(st));
+      EXPECT_GT(compared, 1000);
+      EXPECT_LT(eta.value(), 5e-4);
+      EXPECT_LT(vel.value(), 5e-4);
+      EXPECT_LT(acc.value(), 5e-4);
+      EXPECT_LT(pres.value(), 5e-4);
+      EXPECT_LT(d_eta.value(), 4e-3);
+      EXPECT_LT(d_vel.value(), 4e-3);
+      EXPECT_LT(d_acc.value(), 4e-3);
+      EXPECT_LT(d_pres.value(), 4e-3);
+      // in infinite depth Wheeler's evaluation height is z - eta: under a
+      // crest a point near the box's bottom falls below z_min, and is
+      // summed directly
+      if (st == Stretching::kWheeler && std::isinf(depth)) {
+        EXPECT_LT(pre.stats().fallback_points, 24);  // 1 % of the points
+      } else {
+        EXPECT_EQ(pre.stats().fallback_points, 0);
+      }
+      EXPECT_EQ(pre.stats().headings, 2);
+      std::printf("depth %g %-13s eta %.1e vel %.1e acc %.1e p %.1e | grad "
+                  "eta %.1e vel %.1e acc %.1e p %.1e | %.1f MB\n",
+                  depth, StretchingName(st).c_str(), eta.value(), vel.value(),
+                  acc.value(), pres.value(), d_eta.value(), d_vel.value(),
+                  d_acc.value(), d_pres.value(), pre.stats().memory_mb);
+    }
+  }
+}
+
+// Outside its lattice (beyond the box, below z_min, past t_end) the field
+// answers with the direct sum itself, and counts the points.
+TEST(PrecomputedWaveFieldTest, OutsideTheLatticeIsTheDirectSum) {
+  auto direct = std::make_shared<LinearWaveField>(
+      CrossingSea(70.0), Sea(70.0), Stretching::kWheeler, 0.0);
+  const PrecomputedSeaGrid grid =
+      AutomaticSeaGrid(*direct, 0.35, 20.0, Eigen::Vector2d(-5, -5),
+                       Eigen::Vector2d(5, 5), -10.0);
+  const PrecomputedWaveField pre(direct, grid);
+  const std::vector<Eigen::Vector3d> outside = {
+      {200.0, 0.0, -3.0}, {0.0, 0.0, -40.0}};
+  std::vector<WaveKinematics> kd, kp;
+  direct->Kinematics(7.3, outside, true, &kd);
+  pre.Kinematics(7.3, outside, true, &kp);
+  for (size_t i = 0; i < outside.size(); ++i) {
+    EXPECT_EQ(kp[i].velocity, kd[i].velocity);
+    EXPECT_EQ(kp[i].acceleration, kd[i].acceleration);
+    EXPECT_EQ(kp[i].dynamic_pressure, kd[i].dynamic_pressure);
+    EXPECT_EQ(kp[i].d_velocity, kd[i].d_velocity);
+  }
+  EXPECT_EQ(pre.stats().fallback_points, 2);
+  // past t_end: the whole call
+  const std::vector<Eigen::Vector3d> inside = {{1.0, 1.0, -2.0}};
+  direct->Kinematics(25.0, inside, false, &kd);
+  pre.Kinematics(25.0, inside, false, &kp);
+  EXPECT_EQ(kp[0].velocity, kd[0].velocity);
+  EXPECT_EQ(pre.stats().fallback_points, 3);
+  // inside: interpolated (not bit-equal), and no fallback
+  direct->Kinematics(10.0, inside, false, &kd);
+  pre.Kinematics(10.0, inside, false, &kp);
+  EXPECT_NEAR((kp[0].velocity - kd[0].velocity).norm(), 0.0,
+              1e-3 * kd[0].velocity.norm());
+  EXPECT_EQ(pre.stats().fallback_points, 3);
 }
 
 }  // namespace

@@ -190,6 +190,30 @@ struct RestoringConfig {
 };
 
 /// simulation:
+/// simulation.kinematics.
+enum class KinematicsMethod { kAuto, kPrecomputed, kDirect };
+/// Components from which `auto` precomputes: below, the direct sum costs
+/// less than the lattice's 64-sample interpolation and is exact.
+inline constexpr int kPrecomputeFromComponents = 12;
+inline std::string KinematicsMethodName(KinematicsMethod k) {
+  return k == KinematicsMethod::kDirect
+             ? "direct"
+             : k == KinematicsMethod::kAuto ? "auto" : "precomputed";
+}
+inline bool ParseKinematicsMethod(const std::string& name,
+                                  KinematicsMethod* k) {
+  if (name == "auto") {
+    *k = KinematicsMethod::kAuto;
+  } else if (name == "precomputed") {
+    *k = KinematicsMethod::kPrecomputed;
+  } else if (name == "direct") {
+    *k = KinematicsMethod::kDirect;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 struct SimulationConfig {
   double duration = 0.0;     ///< duration [s], required, > 0
   double time_step = 0.0;    ///< time_step [s], required, > 0
@@ -207,6 +231,15 @@ struct SimulationConfig {
   /// depth), |roll|, |pitch| > max_angle_deg (default 80 deg).
   double max_translation = 0.0;
   double max_angle_rad = 80.0 * 3.14159265358979323846 / 180.0;
+  /// kinematics: how the wave kinematics are evaluated, precomputed (the
+  /// sea tabulated once and interpolated, waves.h PrecomputedWaveField),
+  /// direct (every component summed at every point, the reference), or
+  /// auto: precomputed from kPrecomputeFromComponents components, else
+  /// direct.
+  KinematicsMethod kinematics = KinematicsMethod::kAuto;
+  /// kinematics_resolution [rad]: the precomputed lattice's steps times the
+  /// sea's highest frequency and wave number (dt omega_max, dx k_max).
+  double kinematics_resolution = 0.35;
 };
 
 /// method: morison (THEORY.md sect. 4) or potential (sect. 5).

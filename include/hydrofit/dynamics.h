@@ -111,6 +111,10 @@ class Dynamics {
 
   /// The state at rest displaced by the parameters' initial conditions.
   State<T> InitialState() const;
+  /// That state with the prescribed degrees of freedom (motion.dofs) at
+  /// their record's value and rate at time t [s]: the whole state when no
+  /// degree of freedom is free.
+  State<T> StateOfRecord(double t) const;
 
   /// Force and moment (g) at (t, y) excluding the acceleration-dependent
   /// part, with zero body accelerations assumed: the static loads when the
@@ -208,15 +212,18 @@ template <typename T>
 Matrix3<T> RotationMatrix(const Vector3<T>& angles);
 
 extern template class Dynamics<double>;
-extern template class Dynamics<Jet>;
 extern template class Simulator<double>;
-extern template class Simulator<Jet>;
 extern template Vector3<double> EulerRates(const Vector3<double>&,
                                            const Vector3<double>&);
-extern template Vector3<Jet> EulerRates(const Vector3<Jet>&,
-                                        const Vector3<Jet>&);
 extern template Matrix3<double> RotationMatrix(const Vector3<double>&);
-extern template Matrix3<Jet> RotationMatrix(const Vector3<Jet>&);
+#define HYDROFIT_EXTERN_CORE(N)                                         \
+  extern template class Dynamics<JetN<N>>;                              \
+  extern template class Simulator<JetN<N>>;                             \
+  extern template Vector3<JetN<N>> EulerRates(const Vector3<JetN<N>>&,  \
+                                              const Vector3<JetN<N>>&); \
+  extern template Matrix3<JetN<N>> RotationMatrix(const Vector3<JetN<N>>&);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_EXTERN_CORE)
+#undef HYDROFIT_EXTERN_CORE
 
 }  // namespace hydrofit
 

@@ -128,8 +128,13 @@ struct FitOptions {
   /// computed from the plain (unrobustified) data residuals.
   std::string loss = "none";
   double loss_scale = 1.0;
-  bool progress = false;             ///< per-iteration lines on stderr
+  /// Per-iteration lines on stderr, and within an iteration a line at
+  /// least every 5 s saying which record is being simulated and how far.
+  bool progress = false;
   double function_tolerance = 1e-8;
+  /// Threads over which the records are simulated (Ceres' num_threads:
+  /// each record is one residual block); 0: the machine's cores.
+  int threads = 0;
 };
 
 struct FitResult {
@@ -174,12 +179,14 @@ void ApplyFitParameters(const Model& model,
 
 /// The simulated channel at the record's output samples, interpolated
 /// linearly to each record time. Throws DivergenceError when the simulation
-/// diverges.
+/// diverges. progress, if given, is called with the simulated time every
+/// 100 steps.
 template <typename T>
 void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const std::vector<RecordChannel>& channels,
                       std::vector<std::vector<T>>* simulated,
-                      const T& time_shift = T(0.0));
+                      const T& time_shift = T(0.0),
+                      const std::function<void(double)>* progress = nullptr);
 
 /// Solves the problem from the parameters' start values.
 FitResult Fit(const std::vector<FitRecord>& records,
@@ -196,24 +203,27 @@ extern template void ApplyFitParameters(const Model&,
                                         const std::vector<FitParameter>&,
                                         const std::vector<double>&, int,
                                         Parameters<double>*);
-extern template void ApplyFitParameters(const Model&,
-                                        const std::vector<FitParameter>&,
-                                        const std::vector<Jet>&, int,
-                                        Parameters<Jet>*);
 extern template void SimulateChannels(const Model&, const Parameters<double>&,
                                       const std::vector<RecordChannel>&,
                                       std::vector<std::vector<double>>*,
-                                      const double&);
-extern template void SimulateChannels(const Model&, const Parameters<Jet>&,
-                                      const std::vector<RecordChannel>&,
-                                      std::vector<std::vector<Jet>>*,
-                                      const Jet&);
+                                      const double&,
+                                      const std::function<void(double)>*);
 extern template void RecordResiduals(const FitRecord&,
                                      const std::vector<std::vector<double>>&,
                                      std::vector<double>*);
-extern template void RecordResiduals(const FitRecord&,
-                                     const std::vector<std::vector<Jet>>&,
-                                     std::vector<Jet>*);
+#define HYDROFIT_EXTERN_FIT(N)                                                \
+  extern template void ApplyFitParameters(                                    \
+      const Model&, const std::vector<FitParameter>&,                         \
+      const std::vector<JetN<N>>&, int, Parameters<JetN<N>>*);                \
+  extern template void SimulateChannels(                                      \
+      const Model&, const Parameters<JetN<N>>&,                               \
+      const std::vector<RecordChannel>&, std::vector<std::vector<JetN<N>>>*,  \
+      const JetN<N>&, const std::function<void(double)>*);                    \
+  extern template void RecordResiduals(const FitRecord&,                      \
+                                       const std::vector<std::vector<JetN<N>>>&, \
+                                       std::vector<JetN<N>>*);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_EXTERN_FIT)
+#undef HYDROFIT_EXTERN_FIT
 
 /// The time shift of record `record` among the parameter values.
 template <typename T>

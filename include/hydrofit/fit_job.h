@@ -19,6 +19,7 @@ namespace hydrofit {
 struct FitJobOptions {
   bool progress = true;
   const std::atomic<bool>* stop = nullptr;  ///< Ctrl-C
+  int threads = 0;  ///< records simulated in parallel; 0: all cores
 };
 
 struct FitJobResult {

@@ -141,7 +141,11 @@ struct PrescribedSpline {
 struct Model {
   CaseConfig config;                ///< the case as read (defaults filled)
   SeaProperties sea;
+  /// The sea the core evaluates: linear_waves itself (simulation.kinematics
+  /// direct, or calm water), or a PrecomputedWaveField of it.
   std::shared_ptr<const WaveField> waves;
+  /// The sea's components, summed directly (the reference path).
+  std::shared_ptr<const LinearWaveField> linear_waves;
   bool irregular_sea = false;
   IrregularSeaInfo irregular_info;  ///< valid when irregular_sea
   /// waves type measured: the decomposition's metadata; the record's time of
@@ -212,6 +216,13 @@ struct Model {
 /// above water, a time step too large for the shortest wave period, tendons
 /// that cannot be pretensioned (buoyancy below weight), etc.
 Model BuildModel(const CaseConfig& config);
+
+/// The fast sea of a model: model.linear_waves tabulated over the box its
+/// nodes can reach within the divergence limits, to the end of the run, at
+/// simulation.kinematics_resolution (BuildModel calls it for
+/// simulation.kinematics precomputed).
+std::shared_ptr<const PrecomputedWaveField> MakePrecomputedSea(
+    const Model& model);
 
 /// A copy of the model in calm water: no waves, no current, no diffraction.
 Model CalmWaterCopy(const Model& model);

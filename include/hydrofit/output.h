@@ -62,6 +62,13 @@ std::string JsonEscape(const std::string& s);
 /// A double formatted for JSON (%.10g; non-finite values as null).
 std::string JsonNumber(double x);
 
+struct Model;
+/// How a model's wave kinematics are evaluated, as a JSON object: method
+/// (precomputed, direct), and for precomputed the lattice (dt_s, dx_m, dz_m,
+/// z_min_m, headings, xi_points, z_levels, time_samples), tiles filled of
+/// tiles total, memory_mb, fill_s and fallback_points so far.
+std::string KinematicsJson(const Model& model);
+
 }  // namespace hydrofit
 
 #endif  // HYDROFIT_OUTPUT_H_

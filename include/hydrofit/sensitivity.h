@@ -77,8 +77,11 @@ T ComputeStatistic(StatisticKind kind, const std::vector<T>& x, double dt);
 
 extern template double ComputeStatistic(StatisticKind,
                                         const std::vector<double>&, double);
-extern template Jet ComputeStatistic(StatisticKind, const std::vector<Jet>&,
-                                     double);
+#define HYDROFIT_EXTERN_STATISTIC(N)                                 \
+  extern template JetN<N> ComputeStatistic(                          \
+      StatisticKind, const std::vector<JetN<N>>&, double);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_EXTERN_STATISTIC)
+#undef HYDROFIT_EXTERN_STATISTIC
 
 /// A statistic of a simulated channel over a time window.
 struct ResponseStatistic {
@@ -112,12 +115,20 @@ std::vector<T> EvaluateStatistics(const Model& model,
 extern template std::vector<double> EvaluateStatistics(
     const Model&, const std::vector<FitParameter>&, const std::vector<double>&,
     const std::vector<ResponseStatistic>&, std::vector<double>*);
-extern template std::vector<Jet> EvaluateStatistics(
-    const Model&, const std::vector<FitParameter>&, const std::vector<Jet>&,
-    const std::vector<ResponseStatistic>&, std::vector<double>*);
+#define HYDROFIT_EXTERN_STATISTICS(N)                                     \
+  extern template std::vector<JetN<N>> EvaluateStatistics(                \
+      const Model&, const std::vector<FitParameter>&,                     \
+      const std::vector<JetN<N>>&, const std::vector<ResponseStatistic>&, \
+      std::vector<double>*);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_EXTERN_STATISTICS)
+#undef HYDROFIT_EXTERN_STATISTICS
+
+/// The Jet runs StatisticDerivatives makes for n parameters: one with the
+/// narrowest compiled width >= n, ceil(n / 8) beyond 8.
+int JetPasses(int n_parameters);
 
 /// dS/dp of every statistic (rows) with respect to every parameter
-/// (columns) at `values`, by Jets in ceil(n / kJetSize) passes;
+/// (columns) at `values`, by Jets of the narrowest width >= n (JetPasses runs);
 /// `nominal_from_jets` (optional) gets the statistics' values of the first
 /// pass. Throws DivergenceError.
 Eigen::MatrixXd StatisticDerivatives(

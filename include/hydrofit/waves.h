@@ -206,6 +206,11 @@ class WaveField {
   /// check.
   virtual double MaxOmega() const = 0;
   virtual Stretching stretching() const = 0;
+
+  /// A hint that points (x, y, z) [m] are about to be asked for: a
+  /// precomputed field fills what they need now, on `threads` threads.
+  virtual void Prefetch(const std::vector<Eigen::Vector3d>& points,
+                        int threads) const {}
 };
 
 /// Environment constants the wave field needs.
@@ -240,6 +245,7 @@ class LinearWaveField final : public WaveField {
 
   const std::vector<WaveComponent>& components() const { return components_; }
   const SeaProperties& sea() const { return sea_; }
+  double ramp_time() const { return ramp_time_; }
 
  private:
   std::vector<WaveComponent> components_;
@@ -247,6 +253,89 @@ class LinearWaveField final : public WaveField {
   Stretching stretching_;
   double ramp_time_;
 };
+
+/// Where and how finely PrecomputedWaveField tabulates the sea. The lattice
+/// is, per wave heading, the distance xi = x cos(beta) + y sin(beta) along
+/// the heading, the evaluation height ze (the stretched coordinate of the
+/// chosen stretching; the depth for none and vertical) and time.
+struct PrecomputedSeaGrid {
+  double dt = 0.0;     ///< time spacing [s], > 0
+  double dx = 0.0;     ///< spacing along each heading [m], > 0
+  double dz = 0.0;     ///< spacing of the evaluation height [m], > 0
+  double t_end = 0.0;  ///< times served: [0, t_end] [s]
+  double z_min = 0.0;  ///< lowest evaluation height tabulated [m] (>= -h)
+  /// The horizontal box (x, y) [m] the points are expected in; each heading
+  /// tabulates the xi range the box spans.
+  Eigen::Vector2d box_min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d box_max = Eigen::Vector2d::Zero();
+};
+
+/// What a PrecomputedWaveField holds and did, for the run metadata.
+struct PrecomputedSeaStats {
+  int headings = 0;          ///< distinct wave headings (one lattice each)
+  int xi_points = 0;         ///< lattice points along the headings, summed
+  int z_levels = 0;          ///< evaluation heights per lattice column
+  int time_samples = 0;      ///< per lattice point
+  int tiles_total = 0;       ///< tiles of 8 lattice columns, all headings
+  int tiles_filled = 0;      ///< computed so far (on first use)
+  double memory_mb = 0.0;    ///< held by the filled tiles [MB]
+  double fill_seconds = 0.0; ///< CPU time spent filling tiles [s]
+  /// Points outside the lattice (a body beyond the box, a node below z_min,
+  /// a time past t_end), answered by the direct sum instead.
+  long long fallback_points = 0;
+};
+
+/// The fast path: the same sea as a LinearWaveField, tabulated once on a
+/// lattice in (xi, ze, t) per heading, filled tile by tile (8 lattice
+/// columns of every height and time) on first use and kept for every later
+/// run, and served by cubic (Lagrange) interpolation in the three
+/// coordinates; gradients are those of the interpolant. Stretching is
+/// applied at the query exactly as by LinearWaveField (the lattice holds the
+/// field at the evaluation height, the surface separately). Points outside
+/// the lattice are summed directly (counted in stats()). Thread-safe.
+class PrecomputedWaveField final : public WaveField {
+ public:
+  PrecomputedWaveField(std::shared_ptr<const LinearWaveField> direct,
+                       const PrecomputedSeaGrid& grid);
+  ~PrecomputedWaveField() override;
+
+  void Elevation(double t, const std::vector<Eigen::Vector2d>& points,
+                 bool with_gradient,
+                 std::vector<SurfaceSample>* out) const override;
+  void WettedSurface(double t, const std::vector<Eigen::Vector2d>& points,
+                     bool with_gradient,
+                     std::vector<SurfaceSample>* out) const override;
+  void Kinematics(double t, const std::vector<Eigen::Vector3d>& points,
+                  bool with_gradient,
+                  std::vector<WaveKinematics>* out) const override;
+  double MaxOmega() const override { return direct_->MaxOmega(); }
+  Stretching stretching() const override { return direct_->stretching(); }
+
+  const PrecomputedSeaGrid& grid() const { return grid_; }
+  const LinearWaveField& direct() const { return *direct_; }
+  PrecomputedSeaStats stats() const;
+  /// Fills now, on `threads` threads, the tiles that points (x, y, z) [m]
+  /// and their neighbourhood need, instead of one by one on first use.
+  void Prefetch(const std::vector<Eigen::Vector3d>& points,
+                int threads) const override;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const LinearWaveField> direct_;
+  PrecomputedSeaGrid grid_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The automatic lattice for a sea: dt = resolution / omega_max, dx = dz =
+/// resolution / k_max (the sea's highest frequency and wave number), so
+/// that cubic interpolation errs by at most about (3/128) resolution^4 per
+/// coordinate on the shortest component (resolution 0.35: 3.5e-4); times
+/// [0, t_end]; the box and z_min as given.
+PrecomputedSeaGrid AutomaticSeaGrid(const LinearWaveField& field,
+                                    double resolution, double t_end,
+                                    const Eigen::Vector2d& box_min,
+                                    const Eigen::Vector2d& box_max,
+                                    double z_min);
 
 }  // namespace hydrofit
 

@@ -423,6 +423,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   fo.loss_scale = fc.solver.loss_scale;
   fo.progress = options.progress;
   fo.stop = options.stop;
+  fo.threads = options.threads;
   if (options.progress) {
     int m = 0;
     for (const FitRecord& r : records) m += NumRecordResiduals(r);

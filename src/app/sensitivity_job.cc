@@ -280,12 +280,14 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   if (options.progress) {
     int runs = 0;
     for (const auto& v : sweep_values) runs += static_cast<int>(v.size());
-    std::fprintf(stderr,
-                 "sensitivity: %zu parameters, %zu statistics, %.0f s "
-                 "simulated per run; 1 double run, %zu Jet pass(es), %d "
-                 "sweep runs\n",
-                 out.parameters.size(), out.statistics.size(), duration,
-                 (out.parameters.size() + kJetSize - 1) / kJetSize, runs);
+    std::fprintf(
+        stderr,
+        "sensitivity: %zu parameters, %zu statistics, %.0f s "
+        "simulated per run; 1 double run, %zu Jet pass(es), %d "
+        "sweep runs\n",
+        out.parameters.size(), out.statistics.size(), duration,
+        static_cast<size_t>(JetPasses(static_cast<int>(out.parameters.size()))),
+        runs);
   }
   SensitivityOptions so;
   so.sweep = sweep;

@@ -259,10 +259,8 @@ SimulateResult RunSimulate(const std::string& case_path,
   int n_elements = 0;
   for (const MemberModel& m : model.members) n_elements += m.n_elements;
   js << "  \"elements\": " << n_elements << ",\n";
-  const auto* linear = dynamic_cast<const LinearWaveField*>(model.waves.get());
   js << "  \"waves\": {\"type\": \"" << WaveTypeName(config.waves.type)
-     << "\", \"components\": "
-     << (linear ? linear->components().size() : 0)
+     << "\", \"components\": " << model.linear_waves->components().size()
      << ", \"stretching\": \"" << StretchingName(config.waves.stretching)
      << "\"";
   if (model.irregular_sea) {
@@ -295,6 +293,7 @@ SimulateResult RunSimulate(const std::string& case_path,
     }
   }
   js << "},\n";
+  js << "  \"kinematics\": " << KinematicsJson(model) << ",\n";
   js << "  \"static_imbalance_at_rest\": [";
   for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(imbalance(i));
   js << "],\n";

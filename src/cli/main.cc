@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <algorithm>
 #include <iostream>
@@ -232,7 +233,7 @@ int Irf(const std::vector<std::string>& args) {
 }
 
 const char kFitHelp[] =
-    "usage: hydrofit fit FIT.yaml --out DIR [--quiet] [--report]\n"
+    "usage: hydrofit fit FIT.yaml --out DIR [--threads N] [--quiet] [--report]\n"
     "\n"
     "Fits the parameters of FIT.yaml (docs/fit_reference.md: records, each\n"
     "with the case that reproduces it and the channels compared; parameters\n"
@@ -241,6 +242,7 @@ const char kFitHelp[] =
     "automatic differentiation through the whole simulation.\n"
     "\n"
     "  --out DIR     output directory (created if missing)\n"
+    "  --threads N   simulate the records on N threads (default: all cores)\n"
     "  --quiet       no progress lines on stderr\n"
     "  --report      also write DIR/report.html and DIR/plots/*.png (as\n"
     "                'hydrofit report DIR'; plots need gnuplot)\n"
@@ -286,6 +288,7 @@ extern "C" void OnInterrupt(int) {
 int Fit(const std::vector<std::string>& args) {
   std::string fit_path, out_dir;
   bool quiet = false, report = false;
+  int threads = 0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -299,6 +302,20 @@ int Fit(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
+    } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
+      const std::string v = a == "--threads"
+                                ? (i + 1 < args.size() ? args[++i] : "")
+                                : a.substr(10);
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1024) {
+        std::fprintf(stderr,
+                     "hydrofit fit: --threads: got '%s', expected a whole "
+                     "number of threads from 1 to 1024\n",
+                     v.c_str());
+        return 1;
+      }
+      threads = static_cast<int>(n);
     } else if (!hydrofit::cli::TakePositional("fit", a, "fit file", &fit_path)) {
       return 1;
     }
@@ -312,6 +329,7 @@ int Fit(const std::vector<std::string>& args) {
   hydrofit::FitJobOptions o;
   o.progress = !quiet;
   o.stop = &g_stop;
+  o.threads = threads;
   const hydrofit::FitJobResult r = hydrofit::RunFitJob(fit_path, out_dir, o);
   std::printf("hydrofit fit: %s after %d iterations, cost %.6g -> %.6g%s\n",
               r.fit.termination.substr(0, r.fit.termination.find(':')).c_str(),

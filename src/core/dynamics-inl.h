@@ -1,11 +1,12 @@
 // Template bodies of dynamics.h. Included only by the instantiation files
-// src/core/instantiate_double.cc and src/core/instantiate_jet.cc.
+// src/core/instantiate_double.cc and src/core/instantiate_jet<N>.cc.
 
 #ifndef HYDROFIT_CORE_DYNAMICS_INL_H_
 #define HYDROFIT_CORE_DYNAMICS_INL_H_
 
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -145,14 +146,19 @@ Dynamics<T>::Dynamics(const Model& model, const Parameters<T>& params)
 
 template <typename T>
 State<T> Dynamics<T>::InitialState() const {
+  return StateOfRecord(0.0);
+}
+
+template <typename T>
+State<T> Dynamics<T>::StateOfRecord(double t) const {
   State<T> y = State<T>::Zero();
   const Vector6<T>& d = params_.initial_displacement;
   const Vector6<T>& v = params_.initial_velocity;
   Vector6<T> disp = d, vel = v;
-  for (int i = 0; i < 6; ++i) {  // prescribed: the record at t = 0
+  for (int i = 0; i < 6; ++i) {  // prescribed: the record at t
     if (!model_.prescribed[i]) continue;
     double value, rate, accel;
-    model_.motion[i].Evaluate(0.0, &value, &rate, &accel);
+    model_.motion[i].Evaluate(t, &value, &rate, &accel);
     disp(i) = T(value);
     vel(i) = T(rate);
   }
@@ -752,17 +758,40 @@ void Simulator<T>::Run(
   const double dt = model_.time_step;
   const int n = model_.n_steps;
   State<T> y = dynamics_.InitialState();
+  {
+    // a precomputed sea fills the tiles around the nodes at rest on every
+    // core now, rather than one at a time as the run reaches them
+    std::vector<Eigen::Vector3d> rest;
+    rest.reserve(model_.nodes_b.size());
+    for (const Eigen::Vector3d& p : model_.nodes_b) {
+      rest.push_back(model_.cog_g + p);
+    }
+    model_.waves->Prefetch(rest, static_cast<int>(std::max(
+                                     1u, std::thread::hardware_concurrency())));
+  }
   State<T> k1, k2, k3, k4;
   StepRecord<T> rec;
   std::vector<Eigen::Vector2d> cg_xy = {model_.cog_g.head<2>()};
   std::vector<SurfaceSample> eta;
+  // no free degree of freedom (every one prescribed or held): the state is
+  // the record's, so nothing is integrated and the loads are evaluated at
+  // the output steps only
+  bool free_dof = false;
+  for (bool r : model_.restrained) free_dof |= !r;
   for (int step = 0; step <= n; ++step) {
     const double t = step * dt;
     const bool output = observer && (step % model_.output_every == 0);
     const bool potential = model_.potential.enabled;
+    if (!free_dof) y = dynamics_.StateOfRecord(t);
     if (potential) {
       history_.Push(dynamics_.RadiationVelocity(y));
       dynamics_.SetRadiationStage(&history_, 0.0);
+    }
+    if (!free_dof && !output) {
+      if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {
+        progress(t + dt);
+      }
+      continue;
     }
     dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
     CheckState(t, y, k1);
@@ -781,6 +810,12 @@ void Simulator<T>::Run(
       observer(rec);
     }
     if (step == n) break;
+    if (!free_dof) {
+      if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {
+        progress(t + dt);
+      }
+      continue;
+    }
     if (potential) dynamics_.SetRadiationStage(&history_, 0.5);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k1, &k2, nullptr);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k2, &k3, nullptr);

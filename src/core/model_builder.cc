@@ -327,10 +327,51 @@ std::vector<WaveComponent> BuildWaves(const CaseConfig& c, Model* model) {
 
 }  // namespace
 
+std::shared_ptr<const PrecomputedWaveField> MakePrecomputedSea(
+    const Model& m) {
+  // the box the nodes can reach: their rest positions, moved by up to the
+  // divergence limit on translation plus what the angle limit swings them
+  // through (tiles are filled only where a node goes, so a wide box costs
+  // nothing until it is used)
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  double reach = 0.0, z_low = 0.0;
+  for (const Eigen::Vector3d& p_b : m.nodes_b) {
+    const Eigen::Vector3d p = m.cog_g + p_b;
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+    reach = std::max(reach, p_b.norm());
+    z_low = std::min(z_low, p.z());
+  }
+  lo = lo.cwiseMin(m.cog_g.head<2>());
+  hi = hi.cwiseMax(m.cog_g.head<2>());
+  const double swing =
+      m.limits.max_translation + reach * std::sin(m.limits.max_angle);
+  lo.array() -= swing;
+  hi.array() += swing;
+  // heights: below the lowest node by a tenth of the body's reach, and with
+  // Wheeler stretching by four standard deviations of the elevation (the
+  // evaluation height under a crest); deeper points are summed directly
+  const LinearWaveField& field = *m.linear_waves;
+  double variance = 0.0;
+  for (const WaveComponent& w : field.components()) {
+    variance += 0.5 * w.amplitude * w.amplitude;
+  }
+  double margin = 0.1 * reach + 1.0;
+  if (field.stretching() == Stretching::kWheeler) {
+    margin += 4.0 * std::sqrt(variance);
+  }
+  const double t_end = m.n_steps * m.time_step;
+  PrecomputedSeaGrid grid =
+      AutomaticSeaGrid(field, m.config.simulation.kinematics_resolution, t_end,
+                       lo, hi, z_low - margin);
+  return std::make_shared<PrecomputedWaveField>(m.linear_waves, grid);
+}
+
 Model CalmWaterCopy(const Model& model) {
   Model calm = model;
-  calm.waves = std::make_shared<LinearWaveField>(
+  calm.linear_waves = std::make_shared<LinearWaveField>(
       std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
+  calm.waves = calm.linear_waves;
   calm.config.current.speed = 0.0;
   calm.potential.diffraction.clear();
   return calm;
@@ -377,8 +418,9 @@ Model BuildModel(const CaseConfig& c) {
   // sea
   std::vector<WaveComponent> components = BuildWaves(c, &m);
   m.ramp_time = c.simulation.ramp_time;
-  m.waves = std::make_shared<LinearWaveField>(components, m.sea,
-                                              c.waves.stretching, m.ramp_time);
+  m.linear_waves = std::make_shared<LinearWaveField>(
+      components, m.sea, c.waves.stretching, m.ramp_time);
+  m.waves = m.linear_waves;
   m.current_profile = c.current.profile;
   m.current_exponent = c.current.exponent;
 
@@ -611,6 +653,14 @@ Model BuildModel(const CaseConfig& c) {
           "shifts that mode noticeably; T / 20 = " + Num(t_fast / 20.0) +
           " s is safer");
     }
+  }
+  const int n_components =
+      static_cast<int>(m.linear_waves->components().size());
+  if (n_components > 0 &&
+      (s.kinematics == KinematicsMethod::kPrecomputed ||
+       (s.kinematics == KinematicsMethod::kAuto &&
+        n_components >= kPrecomputeFromComponents))) {
+    m.waves = MakePrecomputedSea(m);
   }
   return m;
 }

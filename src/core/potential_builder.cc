@@ -68,8 +68,9 @@ Vector6cd MembersFroudeKrylov(const Model& model, double omega,
       wc.phase = phases[i];
       comps.push_back(wc);
     }
-    one.waves = std::make_shared<LinearWaveField>(comps, model.sea,
-                                                  Stretching::kNone, 0.0);
+    one.linear_waves = std::make_shared<LinearWaveField>(
+        comps, model.sea, Stretching::kNone, 0.0);
+    one.waves = one.linear_waves;
     Parameters<double> p = Parameters<double>::FromModel(one);
     p.current_speed = 0.0;
     p.initial_displacement.setZero();
@@ -222,8 +223,7 @@ void BuildPotentialModel(Model* model) {
                                  : WamitFrequencyColumn::kAngularFrequency;
   options.require_hydrostatics = false;
   // the excitation file is needed only for a sea with waves
-  const auto* field = dynamic_cast<const LinearWaveField*>(m.waves.get());
-  options.require_excitation = field != nullptr && !field->components().empty();
+  options.require_excitation = !m.linear_waves->components().empty();
   HydroDatabase db;
   if (constant) {
     db = ConstantDatabase(*pc.constant,
@@ -295,9 +295,8 @@ void BuildPotentialModel(Model* model) {
   }
 
   // the sea's components
-  const auto* linear = dynamic_cast<const LinearWaveField*>(m.waves.get());
-  std::vector<WaveComponent> components;
-  if (linear != nullptr) components = linear->components();
+  const std::vector<WaveComponent>& components =
+      m.linear_waves->components();
 
   // scattering transfer functions (our convention, phase at the database
   // reference point): H = conj(X_sc), or conj(X_total) - members' FK

@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <thread>
+#include <chrono>
+#include <functional>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -103,16 +106,43 @@ struct RobustTransform {
   }
 };
 
+// Progress inside a solver iteration: a line on stderr at most every 5 s
+// (the first after 5 s) naming the record being simulated and how far, so
+// that a long iteration does not look hung. Shared by the records' residuals
+// (which may run on several threads).
+class EvaluationTicker {
+ public:
+  EvaluationTicker() : start_(Clock::now()), last_ms_(0) {}
+  void Tick(const std::string& record, const char* what, double t,
+            double duration) {
+    const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              Clock::now() - start_)
+                              .count();
+    long long last = last_ms_.load();
+    if (now - last < 5000) return;
+    if (!last_ms_.compare_exchange_strong(last, now)) return;
+    std::fprintf(stderr, "fit:   ... record '%s' (%s): t = %.0f of %.0f s\n",
+                 record.c_str(), what, t, duration);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start_;
+  std::atomic<long long> last_ms_;
+};
+
 class RecordResidual {
  public:
   RecordResidual(const FitRecord* record, int index,
                  const std::vector<FitParameter>* parameters,
-                 std::vector<double> scales, RobustTransform robust = {})
+                 std::vector<double> scales, RobustTransform robust = {},
+                 EvaluationTicker* ticker = nullptr)
       : record_(record),
         index_(index),
         parameters_(parameters),
         scales_(std::move(scales)),
-        robust_(std::move(robust)) {}
+        robust_(std::move(robust)),
+        ticker_(ticker) {}
 
   int NumResiduals() const { return NumRecordResiduals(*record_); }
 
@@ -126,8 +156,14 @@ class RecordResidual {
     ApplyFitParameters(model, *parameters_, values, index_, &p);
     std::vector<std::vector<T>> sim;
     const T shift = RecordTimeShift(*parameters_, values, index_);
+    const char* what = kIsJet<T> ? "values and derivatives" : "values";
+    const double duration = model.n_steps * model.time_step;
+    const std::function<void(double)> progress = [&](double t) {
+      ticker_->Tick(record_->name, what, t, duration);
+    };
     try {
-      SimulateChannels(model, p, record_->channels, &sim, shift);
+      SimulateChannels(model, p, record_->channels, &sim, shift,
+                       ticker_ != nullptr ? &progress : nullptr);
     } catch (const DivergenceError& e) {
       if (!diverged_logged_.exchange(true)) {
         std::fprintf(stderr,
@@ -153,6 +189,7 @@ class RecordResidual {
   const std::vector<FitParameter>* parameters_;
   std::vector<double> scales_;
   RobustTransform robust_;
+  EvaluationTicker* ticker_;
   mutable std::atomic<bool> diverged_logged_{false};
 };
 
@@ -179,9 +216,10 @@ std::vector<double> Scales(const std::vector<FitParameter>& parameters) {
 ceres::CostFunction* MakeCost(const FitRecord* record, int index,
                               const std::vector<FitParameter>* parameters,
                               const std::vector<double>& scales, bool numeric,
-                              RobustTransform robust = {}) {
-  auto* functor =
-      new RecordResidual(record, index, parameters, scales, std::move(robust));
+                              RobustTransform robust = {},
+                              EvaluationTicker* ticker = nullptr) {
+  auto* functor = new RecordResidual(record, index, parameters, scales,
+                                     std::move(robust), ticker);
   const int m = functor->NumResiduals();
   if (numeric) {
     auto* cost = new ceres::DynamicNumericDiffCostFunction<RecordResidual,
@@ -191,11 +229,19 @@ ceres::CostFunction* MakeCost(const FitRecord* record, int index,
     cost->SetNumResiduals(m);
     return cost;
   }
-  auto* cost =
-      new ceres::DynamicAutoDiffCostFunction<RecordResidual, kJetSize>(functor);
-  for (size_t i = 0; i < parameters->size(); ++i) cost->AddParameterBlock(1);
-  cost->SetNumResiduals(m);
-  return cost;
+  // the stride: the narrowest compiled Jet with a slot per parameter (8, in
+  // several passes, beyond)
+  return WithJetWidth(
+      static_cast<int>(parameters->size()),
+      [&](auto width) -> ceres::CostFunction* {
+        auto* cost = new ceres::DynamicAutoDiffCostFunction<
+            RecordResidual, decltype(width)::value>(functor);
+        for (size_t i = 0; i < parameters->size(); ++i) {
+          cost->AddParameterBlock(1);
+        }
+        cost->SetNumResiduals(m);
+        return cost;
+      });
 }
 
 class ProgressCallback : public ceres::IterationCallback {
@@ -285,16 +331,19 @@ template <typename T>
 void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const std::vector<RecordChannel>& channels,
                       std::vector<std::vector<T>>* simulated,
-                      const T& time_shift) {
+                      const T& time_shift,
+                      const std::function<void(double)>* progress) {
   std::vector<double> times;
   std::vector<std::vector<T>> samples(channels.size());
   Simulator<T> sim(model, p);
-  sim.Run([&](const StepRecord<T>& r) {
-    times.push_back(r.time);
-    for (size_t c = 0; c < channels.size(); ++c) {
-      samples[c].push_back(QuantityValue(model, r, channels[c].quantity));
-    }
-  });
+  sim.Run(
+      [&](const StepRecord<T>& r) {
+        times.push_back(r.time);
+        for (size_t c = 0; c < channels.size(); ++c) {
+          samples[c].push_back(QuantityValue(model, r, channels[c].quantity));
+        }
+      },
+      progress != nullptr ? *progress : std::function<void(double)>());
   simulated->assign(channels.size(), {});
   for (size_t c = 0; c < channels.size(); ++c) {
     std::vector<T>& out = (*simulated)[c];
@@ -317,16 +366,23 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
 template void ApplyFitParameters(const Model&, const std::vector<FitParameter>&,
                                  const std::vector<double>&, int,
                                  Parameters<double>*);
-template void ApplyFitParameters(const Model&, const std::vector<FitParameter>&,
-                                 const std::vector<Jet>&, int,
-                                 Parameters<Jet>*);
 template void SimulateChannels(const Model&, const Parameters<double>&,
                                const std::vector<RecordChannel>&,
                                std::vector<std::vector<double>>*,
-                               const double&);
-template void SimulateChannels(const Model&, const Parameters<Jet>&,
-                               const std::vector<RecordChannel>&,
-                               std::vector<std::vector<Jet>>*, const Jet&);
+                               const double&,
+                               const std::function<void(double)>*);
+#define HYDROFIT_INSTANTIATE_SIMULATE(N)                                      \
+  template void ApplyFitParameters(const Model&,                              \
+                                   const std::vector<FitParameter>&,          \
+                                   const std::vector<JetN<N>>&, int,          \
+                                   Parameters<JetN<N>>*);                     \
+  template void SimulateChannels(const Model&, const Parameters<JetN<N>>&,    \
+                                 const std::vector<RecordChannel>&,           \
+                                 std::vector<std::vector<JetN<N>>>*,          \
+                                 const JetN<N>&,                              \
+                                 const std::function<void(double)>*);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_SIMULATE)
+#undef HYDROFIT_INSTANTIATE_SIMULATE
 
 namespace {
 
@@ -452,9 +508,12 @@ void RecordResiduals(const FitRecord& record,
 template void RecordResiduals(const FitRecord&,
                               const std::vector<std::vector<double>>&,
                               std::vector<double>*);
-template void RecordResiduals(const FitRecord&,
-                              const std::vector<std::vector<Jet>>&,
-                              std::vector<Jet>*);
+#define HYDROFIT_INSTANTIATE_RESIDUALS(N)                                     \
+  template void RecordResiduals(const FitRecord&,                             \
+                                const std::vector<std::vector<JetN<N>>>&,     \
+                                std::vector<JetN<N>>*);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_RESIDUALS)
+#undef HYDROFIT_INSTANTIATE_RESIDUALS
 
 Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
                             const std::vector<FitParameter>& parameters,
@@ -515,11 +574,13 @@ FitResult Fit(const std::vector<FitRecord>& records,
     }
   }
   int m = 0;
+  EvaluationTicker ticker;
   for (size_t r = 0; r < records.size(); ++r) {
     ceres::CostFunction* cost = MakeCost(
         &records[r], static_cast<int>(r), &parameters, scales,
         options.numeric_derivatives,
-        RobustTransform{options.loss, options.loss_scale});
+        RobustTransform{options.loss, options.loss_scale},
+        options.progress ? &ticker : nullptr);
     m += cost->num_residuals();
     problem.AddResidualBlock(cost, nullptr, blocks);
   }
@@ -542,6 +603,11 @@ FitResult Fit(const std::vector<FitRecord>& records,
   ProgressCallback progress(options.progress, options.stop);
   so.callbacks.push_back(&progress);
   so.update_state_every_iteration = true;
+  // the records' simulations in parallel (one residual block each)
+  so.num_threads = options.threads > 0
+                       ? options.threads
+                       : static_cast<int>(std::max(
+                             1u, std::thread::hardware_concurrency()));
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
 

@@ -1826,7 +1826,8 @@ SimulationConfig ReadSimulation(const Node& n) {
   MapReader m(n, "simulation",
               {"duration", "time_step", "output_step", "ramp_time",
                "initial_displacement", "initial_velocity", "probes",
-               "max_translation", "max_angle_deg"});
+               "max_translation", "max_angle_deg", "kinematics",
+               "kinematics_resolution"});
   SimulationConfig s;
   s.duration = m.NeedNumber("duration", {"a duration", "s", Bound::kPositive});
   s.time_step =
@@ -1899,6 +1900,26 @@ SimulationConfig ReadSimulation(const Node& n) {
                "0 < max_angle_deg < 90 [deg]");
     }
     s.max_angle_rad = DegreesToRadians(deg);
+  }
+  const EnumSpec<KinematicsMethod> kinematics_spec{
+      "kinematics method",
+      {KinematicsMethod::kAuto, KinematicsMethod::kPrecomputed,
+       KinematicsMethod::kDirect},
+      &KinematicsMethodName,
+      &ParseKinematicsMethod};
+  m.Enum("kinematics", kinematics_spec, &s.kinematics);
+  if (const Node* v = m.Find("kinematics_resolution")) {
+    const std::string p = m.Sub("kinematics_resolution");
+    const double r = ReadNumber(
+        *v, p, {"a lattice resolution", "rad", Bound::kPositive});
+    if (!(r <= 1.0)) {
+      Fail(*v, p,
+           "out of range; got " + Describe(*v) +
+               ", expected 0 < kinematics_resolution <= 1 [rad] (the "
+               "precomputed sea's steps times its highest frequency and "
+               "wave number; 0.35 by default)");
+    }
+    s.kinematics_resolution = r;
   }
   return s;
 }

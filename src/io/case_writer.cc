@@ -461,6 +461,14 @@ std::string WriteCaseYaml(const CaseConfig& c) {
         << Number(s.max_translation);
   }
   out << YAML::Key << "max_angle_deg" << YAML::Value << Angle(s.max_angle_rad);
+  if (s.kinematics != KinematicsMethod::kAuto) {
+    out << YAML::Key << "kinematics" << YAML::Value
+        << KinematicsMethodName(s.kinematics);
+  }
+  if (s.kinematics_resolution != SimulationConfig().kinematics_resolution) {
+    out << YAML::Key << "kinematics_resolution" << YAML::Value
+        << Number(s.kinematics_resolution);
+  }
   out << YAML::EndMap;
 
   out << YAML::EndMap;

@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "hydrofit/errors.h"
+#include "hydrofit/model.h"
 
 namespace hydrofit {
 
@@ -149,6 +150,29 @@ std::string JsonNumber(double x) {
   const auto result =
       std::to_chars(buf, buf + sizeof(buf), x, std::chars_format::general, 10);
   return std::string(buf, result.ptr);
+}
+
+std::string KinematicsJson(const Model& model) {
+  const auto* pre =
+      dynamic_cast<const PrecomputedWaveField*>(model.waves.get());
+  if (pre == nullptr) return "{\"method\": \"direct\"}";
+  const PrecomputedSeaGrid& g = pre->grid();
+  const PrecomputedSeaStats s = pre->stats();
+  std::string js = "{\"method\": \"precomputed\"";
+  js += ", \"dt_s\": " + JsonNumber(g.dt);
+  js += ", \"dx_m\": " + JsonNumber(g.dx);
+  js += ", \"dz_m\": " + JsonNumber(g.dz);
+  js += ", \"z_min_m\": " + JsonNumber(g.z_min);
+  js += ", \"headings\": " + std::to_string(s.headings);
+  js += ", \"xi_points\": " + std::to_string(s.xi_points);
+  js += ", \"z_levels\": " + std::to_string(s.z_levels);
+  js += ", \"time_samples\": " + std::to_string(s.time_samples);
+  js += ", \"tiles_filled\": " + std::to_string(s.tiles_filled);
+  js += ", \"tiles_total\": " + std::to_string(s.tiles_total);
+  js += ", \"memory_mb\": " + JsonNumber(s.memory_mb);
+  js += ", \"fill_s\": " + JsonNumber(s.fill_seconds);
+  js += ", \"fallback_points\": " + std::to_string(s.fallback_points);
+  return js + "}";
 }
 
 }  // namespace hydrofit

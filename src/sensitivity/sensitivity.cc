@@ -117,9 +117,48 @@ std::vector<T> EvaluateStatistics(const Model& model,
 template std::vector<double> EvaluateStatistics(
     const Model&, const std::vector<FitParameter>&, const std::vector<double>&,
     const std::vector<ResponseStatistic>&, std::vector<double>*);
-template std::vector<Jet> EvaluateStatistics(
-    const Model&, const std::vector<FitParameter>&, const std::vector<Jet>&,
-    const std::vector<ResponseStatistic>&, std::vector<double>*);
+#define HYDROFIT_INSTANTIATE_STATISTICS(N)                                \
+  template std::vector<JetN<N>> EvaluateStatistics(                       \
+      const Model&, const std::vector<FitParameter>&,                     \
+      const std::vector<JetN<N>>&, const std::vector<ResponseStatistic>&, \
+      std::vector<double>*);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_STATISTICS)
+#undef HYDROFIT_INSTANTIATE_STATISTICS
+
+namespace {
+
+// One pass of StatisticDerivatives on JetN<W>: slots for parameters
+// [first, last).
+template <int W>
+void DerivativePass(const Model& model,
+                    const std::vector<FitParameter>& parameters,
+                    const std::vector<double>& values,
+                    const std::vector<ResponseStatistic>& stats, int first,
+                    int last, Eigen::MatrixXd* d,
+                    std::vector<double>* nominal) {
+  using J = JetN<W>;
+  const int n = static_cast<int>(parameters.size());
+  std::vector<J> x(n);
+  for (int k = 0; k < n; ++k) {
+    x[k] = (k >= first && k < last) ? J(values[k], k - first) : J(values[k]);
+  }
+  const std::vector<J> s =
+      EvaluateStatistics(model, parameters, x, stats, nullptr);
+  for (size_t i = 0; i < stats.size(); ++i) {
+    for (int k = first; k < last; ++k) (*d)(i, k) = s[i].v[k - first];
+  }
+  if (nominal != nullptr) {
+    nominal->clear();
+    for (const J& j : s) nominal->push_back(j.a);
+  }
+}
+
+}  // namespace
+
+int JetPasses(int n_parameters) {
+  const int width = JetWidthFor(n_parameters);
+  return (n_parameters + width - 1) / width;
+}
 
 Eigen::MatrixXd StatisticDerivatives(
     const Model& model, const std::vector<FitParameter>& parameters,
@@ -127,32 +166,26 @@ Eigen::MatrixXd StatisticDerivatives(
     const std::vector<ResponseStatistic>& stats,
     std::vector<double>* nominal_from_jets, bool progress) {
   const int n = static_cast<int>(parameters.size());
-  const int passes = (n + kJetSize - 1) / kJetSize;
+  // the narrowest compiled Jet with a slot per parameter (8, in several
+  // passes, beyond)
+  const int width = JetWidthFor(n);
+  const int passes = JetPasses(n);
   Eigen::MatrixXd d(stats.size(), n);
   for (int pass = 0; pass < passes; ++pass) {
-    const int first = pass * kJetSize;
-    const int last = std::min(n, first + kJetSize);
+    const int first = pass * width;
+    const int last = std::min(n, first + width);
     const auto start = std::chrono::steady_clock::now();
     if (progress) {
       std::fprintf(stderr,
                    "sensitivity: derivatives, Jet pass %d of %d (parameters "
-                   "%d to %d)...\n",
-                   pass + 1, passes, first + 1, last);
+                   "%d to %d, %d derivative slots)...\n",
+                   pass + 1, passes, first + 1, last, width);
     }
-    std::vector<Jet> x(n);
-    for (int k = 0; k < n; ++k) {
-      x[k] =
-          (k >= first && k < last) ? Jet(values[k], k - first) : Jet(values[k]);
-    }
-    const std::vector<Jet> s =
-        EvaluateStatistics(model, parameters, x, stats, nullptr);
-    for (size_t i = 0; i < stats.size(); ++i) {
-      for (int k = first; k < last; ++k) d(i, k) = s[i].v[k - first];
-    }
-    if (pass == 0 && nominal_from_jets != nullptr) {
-      nominal_from_jets->clear();
-      for (const Jet& j : s) nominal_from_jets->push_back(j.a);
-    }
+    std::vector<double>* nominal = pass == 0 ? nominal_from_jets : nullptr;
+    WithJetWidth(n, [&](auto w) {
+      DerivativePass<decltype(w)::value>(model, parameters, values, stats,
+                                         first, last, &d, nominal);
+    });
     if (progress) {
       std::fprintf(stderr, "sensitivity: Jet pass %d done in %.1f s\n",
                    pass + 1, Seconds(start));
@@ -292,7 +325,7 @@ SensitivityResult RunSensitivity(
   std::vector<double> from_jets;
   r.derivative = StatisticDerivatives(model, parameters, nominal, stats,
                                       &from_jets, options.progress);
-  r.jet_passes = (np + kJetSize - 1) / kJetSize;
+  r.jet_passes = JetPasses(np);
   for (int s = 0; s < ns; ++s) {
     if (std::isnan(r.nominal[s]) && std::isnan(from_jets[s])) continue;
     const double scale = std::max(std::abs(r.nominal[s]), 1e-300);

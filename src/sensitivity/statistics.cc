@@ -221,6 +221,10 @@ T ComputeStatistic(StatisticKind kind, const std::vector<T>& x, double dt) {
 
 template double ComputeStatistic(StatisticKind, const std::vector<double>&,
                                  double);
-template Jet ComputeStatistic(StatisticKind, const std::vector<Jet>&, double);
+#define HYDROFIT_INSTANTIATE_STATISTIC(N)                             \
+  template JetN<N> ComputeStatistic(StatisticKind,                    \
+                                    const std::vector<JetN<N>>&, double);
+HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_STATISTIC)
+#undef HYDROFIT_INSTANTIATE_STATISTIC
 
 }  // namespace hydrofit

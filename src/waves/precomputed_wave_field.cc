@@ -1,0 +1,746 @@
+// The sea as data: the linear wave field tabulated once per heading on a
+// lattice in (xi, ze, t) and interpolated (waves.h, PrecomputedWaveField).
+//
+// Per heading beta the field depends on x, y only through
+// xi = x cos(beta) + y sin(beta), so a lattice of (xi, ze) columns holds it
+// whole. Stored per lattice point and time (float, before the ramp):
+//   U  = sum a w C(ze) cos(theta)        horizontal velocity along beta
+//   W  = sum a w S(ze) sin(theta)        vertical velocity
+//   Ah = sum a w^2 C(ze) sin(theta)      horizontal acceleration along beta
+//   Az = -sum a w^2 S(ze) cos(theta)     vertical acceleration
+//   P  = sum a P(ze) cos(theta)          dynamic pressure / (rho g)
+// theta = k xi - w t + eps, with C, S, P the depth functions of
+// linear_wave_field.cc; and per xi column the elevation eta = sum a cos and
+// the ze-derivatives of the five at ze = 0 (for extrapolation stretching).
+// A query finds the evaluation height from the (interpolated) surface by
+// the same rules as LinearWaveField::Kinematics, then interpolates each
+// heading's lattice by cubic Lagrange weights in xi, ze and t.
+//
+// Tiles of kTile x kTile lattice points (xi columns x levels, every time)
+// are filled on first use by a time recurrence of each component's phase
+// (renewed exactly every kRenewSteps samples), so a fit's runs share them.
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "hydrofit/waves.h"
+
+namespace hydrofit {
+
+namespace {
+
+constexpr int kTile = 8;  // lattice points per tile side
+constexpr int kRenewSteps = 128;
+constexpr int kTimeGhost = 1;  // samples before t = 0
+constexpr int kQ = 5;          // U, W, Ah, Az, P
+constexpr int kS = 6;          // eta, and the ze-derivatives of the five at 0
+
+// cubic Lagrange weights on nodes -1, 0, 1, 2 at fraction f in [0, 1), and
+// their derivatives with respect to f
+inline void Weights(double f, double w[4], double d[4]) {
+  const double fm = f - 1.0, fp = f + 1.0, f2 = f - 2.0;
+  w[0] = -f * fm * f2 / 6.0;
+  w[1] = fp * fm * f2 / 2.0;
+  w[2] = -fp * f * f2 / 2.0;
+  w[3] = fp * f * fm / 6.0;
+  if (d == nullptr) return;
+  const double ff = f * f;
+  d[0] = -(3.0 * ff - 6.0 * f + 2.0) / 6.0;
+  d[1] = (3.0 * ff - 4.0 * f - 1.0) / 2.0;
+  d[2] = -(3.0 * ff - 2.0 * f - 2.0) / 2.0;
+  d[3] = (3.0 * ff - 1.0) / 6.0;
+}
+
+// where a coordinate falls on a lattice x0 + i h, i in [0, n): the stencil's
+// first node i - 1 and the fraction; false when the stencil leaves it
+// a float factor, with what would be a denormal (a component decayed to
+// nothing at depth) flushed to zero: denormals would slow the fill manyfold
+inline float Factor(double x) {
+  return std::abs(x) < 1e-30 ? 0.0f : static_cast<float>(x);
+}
+
+inline bool Locate(double x, double x0, double h, int n, int* first,
+                   double* f) {
+  const double u = (x - x0) / h;
+  if (!(u >= 1.0 && u < n - 2.0)) return false;  // also rejects NaN
+  const int i = static_cast<int>(u);
+  *first = i - 1;
+  *f = u - i;
+  return true;
+}
+
+}  // namespace
+
+struct PrecomputedWaveField::Impl {
+  // A tile: kTile x kTile lattice points (xi columns x levels), every time,
+  // or (surface tiles) kTile columns at the surface. Filled once under its
+  // mutex; `ready` is the fast check.
+  struct Tile {
+    std::atomic<bool> ready{false};
+    std::mutex mutex;
+    std::vector<float> data;  // vol: [column][level][time][kQ]; surf:
+                              // [column][time][kS]
+  };
+  struct Heading {
+    double cb = 1.0, sb = 0.0;
+    std::vector<WaveComponent> components;
+    double xi0 = 0.0;  // xi of column 0
+    int n_xi = 0;
+    int n_xt = 0;      // tiles along xi
+    // per component and level, the factors of cos(theta) (U, Az, P) and of
+    // sin(theta) (W, Ah): coef_c[(n * n_z + j) * 3 + q], coef_s[... * 2 + q]
+    std::vector<float> coef_c, coef_s;
+    // per component, the surface factors of cos (eta, Uz, Azz, Pz) and of
+    // sin (Wz, Ahz)
+    std::vector<double> surf_c, surf_s;
+    std::vector<std::unique_ptr<Tile>> vol;   // [xt * n_zt + zt]
+    std::vector<std::unique_ptr<Tile>> surf;  // [xt]
+  };
+
+  std::vector<Heading> headings;
+  double z0 = 0.0;  // height of level 0
+  int n_z = 0;      // levels (a multiple of kTile)
+  int n_zt = 0;     // tiles along z
+  int n_t = 0;
+  double ramp_time = 0.0;
+  double rho_g = 0.0;
+  double grid_dt = 0.0, grid_dx = 0.0;
+  mutable std::atomic<int> tiles_filled{0};
+  mutable std::atomic<long long> bytes{0};
+  mutable std::atomic<long long> fill_microseconds{0};
+  mutable std::atomic<long long> fallback_points{0};
+
+  // the time series (kQ per sample) of lattice point (column, level)
+  const float* Series(const Heading& h, int column, int level) const {
+    const int xt = column / kTile, zt = level / kTile;
+    Tile* t = h.vol[static_cast<size_t>(xt) * n_zt + zt].get();
+    if (!t->ready.load(std::memory_order_acquire)) {
+      Fill(h, xt, zt, t);
+    }
+    return t->data.data() +
+           (static_cast<size_t>((column % kTile) * kTile + level % kTile) *
+            n_t) * kQ;
+  }
+  // the surface series (kS per sample) of a column
+  const float* Surface(const Heading& h, int column) const {
+    const int xt = column / kTile;
+    Tile* t = h.surf[xt].get();
+    if (!t->ready.load(std::memory_order_acquire)) {
+      Fill(h, xt, -1, t);
+    }
+    return t->data.data() +
+           static_cast<size_t>(column % kTile) * n_t * kS;
+  }
+  // fills tile (xt, zt), or surface tile xt for zt < 0
+  void Fill(const Heading& h, int xt, int zt, Tile* out) const;
+};
+
+namespace {
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                       start)
+      .count();
+}
+}  // namespace
+
+void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
+                                      Tile* out) const {
+  std::lock_guard<std::mutex> lock(out->mutex);
+  if (out->ready.load(std::memory_order_relaxed)) return;
+  const auto start = std::chrono::steady_clock::now();
+  const bool surface = zt < 0;
+  const int n_c = static_cast<int>(h.components.size());
+  const int j0 = surface ? 0 : zt * kTile;
+  const size_t column_size =
+      surface ? static_cast<size_t>(n_t) * kS
+              : static_cast<size_t>(kTile) * n_t * kQ;
+  std::vector<float> data(column_size * kTile, 0.0f);
+  const double dt = grid_dt;
+  std::vector<double> c(n_c), s(n_c), rc(n_c), rs(n_c);
+  for (int n = 0; n < n_c; ++n) {
+    rc[n] = std::cos(h.components[n].omega * dt);
+    rs[n] = std::sin(h.components[n].omega * dt);
+  }
+  // float sums: each term is below 6e-8 relative, far inside the lattice's
+  // interpolation error, and twice as many fit a vector register
+  float acc_c[3 * kTile], acc_s[2 * kTile];
+  for (int l = 0; l < kTile; ++l) {
+    const int column = xt * kTile + l;
+    if (column >= h.n_xi) break;
+    const double xi = h.xi0 + column * grid_dx;
+    float* col = data.data() + l * column_size;
+    for (int m = 0; m < n_t; ++m) {
+      const double t = (m - kTimeGhost) * dt;
+      if (m % kRenewSteps == 0) {
+        for (int n = 0; n < n_c; ++n) {
+          const WaveComponent& wc = h.components[n];
+          const double theta = wc.k * xi - wc.omega * t + wc.phase;
+          c[n] = std::cos(theta);
+          s[n] = std::sin(theta);
+        }
+      }
+      if (surface) {
+        double sc[4] = {0, 0, 0, 0}, ss[2] = {0, 0};
+        for (int n = 0; n < n_c; ++n) {
+          for (int q = 0; q < 4; ++q) sc[q] += h.surf_c[4 * n + q] * c[n];
+          for (int q = 0; q < 2; ++q) ss[q] += h.surf_s[2 * n + q] * s[n];
+        }
+        float* sf = col + static_cast<size_t>(m) * kS;
+        sf[0] = static_cast<float>(sc[0]);  // eta
+        sf[1] = static_cast<float>(sc[1]);  // Uz
+        sf[2] = static_cast<float>(ss[0]);  // Wz
+        sf[3] = static_cast<float>(ss[1]);  // Ahz
+        sf[4] = static_cast<float>(sc[2]);  // Azz
+        sf[5] = static_cast<float>(sc[3]);  // Pz
+      } else {
+        std::fill(acc_c, acc_c + 3 * kTile, 0.0f);
+        std::fill(acc_s, acc_s + 2 * kTile, 0.0f);
+        for (int n = 0; n < n_c; ++n) {
+          const float cn = static_cast<float>(c[n]);
+          const float sn = static_cast<float>(s[n]);
+          const float* pc =
+              h.coef_c.data() + (static_cast<size_t>(n) * n_z + j0) * 3;
+          const float* ps =
+              h.coef_s.data() + (static_cast<size_t>(n) * n_z + j0) * 2;
+          for (int i = 0; i < 3 * kTile; ++i) acc_c[i] += pc[i] * cn;
+          for (int i = 0; i < 2 * kTile; ++i) acc_s[i] += ps[i] * sn;
+        }
+        for (int j = 0; j < kTile; ++j) {
+          float* v = col + (static_cast<size_t>(j) * n_t + m) * kQ;
+          v[0] = acc_c[3 * j + 0];  // U
+          v[1] = acc_s[2 * j + 0];  // W
+          v[2] = acc_s[2 * j + 1];  // Ah
+          v[3] = acc_c[3 * j + 1];  // Az
+          v[4] = acc_c[3 * j + 2];  // P
+        }
+      }
+      // theta decreases by omega dt per sample
+      for (int n = 0; n < n_c; ++n) {
+        const double cn = c[n] * rc[n] + s[n] * rs[n];
+        s[n] = s[n] * rc[n] - c[n] * rs[n];
+        c[n] = cn;
+      }
+    }
+  }
+  out->data = std::move(data);
+  bytes.fetch_add(static_cast<long long>(out->data.size() * sizeof(float)));
+  tiles_filled.fetch_add(1);
+  fill_microseconds.fetch_add(static_cast<long long>(Seconds(start) * 1e6));
+  out->ready.store(true, std::memory_order_release);
+}
+
+PrecomputedSeaGrid AutomaticSeaGrid(const LinearWaveField& field,
+                                    double resolution, double t_end,
+                                    const Eigen::Vector2d& box_min,
+                                    const Eigen::Vector2d& box_max,
+                                    double z_min) {
+  CHECK_GT(resolution, 0.0);
+  double omega_max = 0.0, k_max = 0.0;
+  for (const WaveComponent& c : field.components()) {
+    omega_max = std::max(omega_max, c.omega);
+    k_max = std::max(k_max, c.k);
+  }
+  PrecomputedSeaGrid g;
+  g.dt = omega_max > 0.0 ? resolution / omega_max : 1.0;
+  g.dx = k_max > 0.0 ? resolution / k_max : 1.0;
+  g.dz = g.dx;
+  g.t_end = t_end;
+  g.box_min = box_min;
+  g.box_max = box_max;
+  g.z_min = std::max(z_min, -field.sea().depth);
+  return g;
+}
+
+PrecomputedWaveField::PrecomputedWaveField(
+    std::shared_ptr<const LinearWaveField> direct,
+    const PrecomputedSeaGrid& grid)
+    : direct_(std::move(direct)), grid_(grid), impl_(new Impl) {
+  CHECK(direct_ != nullptr);
+  CHECK(grid_.dt > 0.0 && grid_.dx > 0.0 && grid_.dz > 0.0)
+      << "PrecomputedWaveField: spacings must be positive";
+  CHECK(std::isfinite(grid_.t_end) && grid_.t_end >= 0.0);
+  CHECK(std::isfinite(grid_.z_min) && grid_.z_min <= 0.0);
+  CHECK((grid_.box_max.array() >= grid_.box_min.array()).all());
+  Impl& im = *impl_;
+  im.grid_dt = grid_.dt;
+  im.grid_dx = grid_.dx;
+  const SeaProperties& sea = direct_->sea();
+  const double h = sea.depth;
+  im.ramp_time = direct_->ramp_time();
+  im.rho_g = sea.density * sea.gravity;
+  // levels z0 + j dz from one below z_min to two above the SWL
+  im.z0 = grid_.z_min - grid_.dz;
+  im.n_zt = (static_cast<int>(std::ceil((2.0 * grid_.dz - im.z0) / grid_.dz)) +
+             2 + kTile - 1) / kTile;
+  im.n_z = im.n_zt * kTile;
+  im.n_t = static_cast<int>(std::ceil(grid_.t_end / grid_.dt)) + kTimeGhost + 4;
+
+  // one lattice per distinct heading (to 1e-12 rad)
+  std::map<long long, int> by_heading;
+  for (const WaveComponent& c : direct_->components()) {
+    const double beta = std::remainder(c.heading, 2.0 * M_PI);
+    const long long key = std::llround(beta * 1e12);
+    auto it = by_heading.find(key);
+    if (it == by_heading.end()) {
+      it = by_heading.emplace(key, static_cast<int>(im.headings.size())).first;
+      im.headings.emplace_back();
+      im.headings.back().cb = std::cos(beta);
+      im.headings.back().sb = std::sin(beta);
+    }
+    im.headings[it->second].components.push_back(c);
+  }
+  for (Impl::Heading& hd : im.headings) {
+    // the xi range of the box's corners, two ghost columns each side
+    double lo = INFINITY, hi = -INFINITY;
+    for (double x : {grid_.box_min.x(), grid_.box_max.x()}) {
+      for (double y : {grid_.box_min.y(), grid_.box_max.y()}) {
+        const double xi = x * hd.cb + y * hd.sb;
+        lo = std::min(lo, xi);
+        hi = std::max(hi, xi);
+      }
+    }
+    hd.xi0 = lo - 2.0 * grid_.dx;
+    hd.n_xi = static_cast<int>(std::ceil((hi - lo) / grid_.dx)) + 5;
+    hd.n_xt = (hd.n_xi + kTile - 1) / kTile;
+    for (int i = 0; i < hd.n_xt; ++i) {
+      hd.surf.push_back(std::make_unique<Impl::Tile>());
+      for (int j = 0; j < im.n_zt; ++j) {
+        hd.vol.push_back(std::make_unique<Impl::Tile>());
+      }
+    }
+    // the factors of each component at each level
+    const int n_c = static_cast<int>(hd.components.size());
+    hd.coef_c.assign(static_cast<size_t>(n_c) * im.n_z * 3, 0.0);
+    hd.coef_s.assign(static_cast<size_t>(n_c) * im.n_z * 2, 0.0);
+    hd.surf_c.assign(static_cast<size_t>(n_c) * 4, 0.0);
+    hd.surf_s.assign(static_cast<size_t>(n_c) * 2, 0.0);
+    for (int n = 0; n < n_c; ++n) {
+      const WaveComponent& c = hd.components[n];
+      const double a = c.amplitude, w = c.omega, aw = a * w, k = c.k;
+      const double two_kh = 2.0 * k * h;
+      const double q = std::exp(-two_kh);
+      const double r_minus = 1.0 / -std::expm1(-two_kh);
+      const double r_plus = 1.0 / (1.0 + q);
+      for (int j = 0; j < im.n_z; ++j) {
+        const double ze = im.z0 + j * grid_.dz;
+        const double e1 = std::exp(std::min(k * ze, 700.0));
+        const double e2 = e1 > 0.0 ? q / e1 : 0.0;
+        const double fc = (e1 + e2) * r_minus;
+        const double fs = (e1 - e2) * r_minus;
+        const double fp = (e1 + e2) * r_plus;
+        float* pc = &hd.coef_c[(static_cast<size_t>(n) * im.n_z + j) * 3];
+        float* ps = &hd.coef_s[(static_cast<size_t>(n) * im.n_z + j) * 2];
+        pc[0] = Factor(aw * fc);       // U
+        pc[1] = Factor(-w * aw * fs);  // Az
+        pc[2] = Factor(a * fp);        // P
+        ps[0] = Factor(aw * fs);       // W
+        ps[1] = Factor(w * aw * fc);   // Ah
+      }
+      // at ze = 0: e1 = 1, e2 = q
+      const double fc0 = (1.0 + q) * r_minus;
+      const double fs0 = (1.0 - q) * r_minus;
+      const double fp_z0 = k * (1.0 - q) * r_plus;
+      hd.surf_c[4 * n + 0] = a;                   // eta
+      hd.surf_c[4 * n + 1] = aw * k * fs0;        // Uz
+      hd.surf_c[4 * n + 2] = -w * aw * k * fc0;   // Azz
+      hd.surf_c[4 * n + 3] = a * fp_z0;           // Pz
+      hd.surf_s[2 * n + 0] = aw * k * fc0;        // Wz
+      hd.surf_s[2 * n + 1] = w * aw * k * fs0;    // Ahz
+    }
+  }
+}
+
+PrecomputedWaveField::~PrecomputedWaveField() = default;
+
+PrecomputedSeaStats PrecomputedWaveField::stats() const {
+  const Impl& im = *impl_;
+  PrecomputedSeaStats s;
+  s.headings = static_cast<int>(im.headings.size());
+  for (const Impl::Heading& h : im.headings) {
+    s.xi_points += h.n_xi;
+    s.tiles_total += static_cast<int>(h.vol.size() + h.surf.size());
+  }
+  s.z_levels = im.n_z;
+  s.time_samples = im.n_t;
+  s.tiles_filled = im.tiles_filled.load();
+  s.memory_mb = im.bytes.load() / 1e6;
+  s.fill_seconds = im.fill_microseconds.load() * 1e-6;
+  s.fallback_points = im.fallback_points.load();
+  return s;
+}
+
+void PrecomputedWaveField::Prefetch(const std::vector<Eigen::Vector3d>& points,
+                                    int threads) const {
+  const Impl& im = *impl_;
+  // the tiles of the points' stencils at their heights
+  std::vector<std::pair<const Impl::Heading*, int>> work;  // zt = -1: surface
+  std::vector<char> seen;
+  for (const Impl::Heading& h : im.headings) {
+    seen.assign(h.vol.size() + h.surf.size(), 0);
+    for (const Eigen::Vector3d& p : points) {
+      const double xi = p.x() * h.cb + p.y() * h.sb;
+      const int c = static_cast<int>(std::floor((xi - h.xi0) / grid_.dx));
+      const int j = static_cast<int>(std::floor((p.z() - im.z0) / grid_.dz));
+      if (c < 1 || j < 1) continue;
+      for (int xt = (c - 1) / kTile; xt <= (c + 2) / kTile; ++xt) {
+        if (xt < 0 || xt >= h.n_xt) continue;
+        const size_t si = h.vol.size() + xt;
+        if (!seen[si]) {
+          seen[si] = 1;
+          work.emplace_back(&h, -1 - xt);
+        }
+        for (int zt = (j - 1) / kTile; zt <= (j + 2) / kTile; ++zt) {
+          if (zt < 0 || zt >= im.n_zt) continue;
+          const size_t vi = static_cast<size_t>(xt) * im.n_zt + zt;
+          if (seen[vi]) continue;
+          seen[vi] = 1;
+          work.emplace_back(&h, static_cast<int>(vi));
+        }
+      }
+    }
+  }
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < work.size(); i = next++) {
+      const Impl::Heading& h = *work[i].first;
+      const int w = work[i].second;
+      if (w < 0) {
+        Impl::Tile* t = h.surf[-1 - w].get();
+        if (!t->ready.load(std::memory_order_acquire)) im.Fill(h, -1 - w, -1, t);
+      } else {
+        Impl::Tile* t = h.vol[w].get();
+        if (!t->ready.load(std::memory_order_acquire)) {
+          im.Fill(h, w / im.n_zt, w % im.n_zt, t);
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n = std::min<int>(std::max(threads, 1), static_cast<int>(work.size()));
+  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+namespace {
+
+// The time stencil of one call.
+struct TimeStencil {
+  int first = 0;  // sample of node -1
+  double w[4] = {0, 0, 0, 0};
+};
+
+}  // namespace
+
+void PrecomputedWaveField::Elevation(
+    double t, const std::vector<Eigen::Vector2d>& points, bool with_gradient,
+    std::vector<SurfaceSample>* out) const {
+  CHECK(out != nullptr);
+  const Impl& im = *impl_;
+  const double ramp = RampFactor(t, im.ramp_time);
+  if (direct_->components().empty() || ramp == 0.0) {
+    out->assign(points.size(), SurfaceSample());
+    return;
+  }
+  TimeStencil ts;
+  double tf;
+  if (!Locate(t, -kTimeGhost * grid_.dt, grid_.dt, im.n_t, &ts.first, &tf)) {
+    im.fallback_points.fetch_add(static_cast<long long>(points.size()));
+    direct_->Elevation(t, points, with_gradient, out);
+    return;
+  }
+  Weights(tf, ts.w, nullptr);
+  out->assign(points.size(), SurfaceSample());
+  std::vector<Eigen::Vector2d> one(1);
+  std::vector<SurfaceSample> one_out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    double eta = 0.0, ex = 0.0, ey = 0.0;
+    bool inside = true;
+    for (const Impl::Heading& h : im.headings) {
+      const double xi = points[i].x() * h.cb + points[i].y() * h.sb;
+      int c0;
+      double f;
+      if (!Locate(xi, h.xi0, grid_.dx, h.n_xi, &c0, &f)) {
+        inside = false;
+        break;
+      }
+      double wx[4], dx[4];
+      Weights(f, wx, dx);
+      double e = 0.0, de = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        const float* s =
+            im.Surface(h, c0 + a) + static_cast<size_t>(ts.first) * kS;
+        double v = 0.0;
+        for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS];
+        e += wx[a] * v;
+        de += dx[a] * v;
+      }
+      de /= grid_.dx;
+      eta += e;
+      ex += de * h.cb;
+      ey += de * h.sb;
+    }
+    if (!inside) {
+      im.fallback_points.fetch_add(1);
+      one[0] = points[i];
+      direct_->Elevation(t, one, with_gradient, &one_out);
+      (*out)[i] = one_out[0];
+      continue;
+    }
+    (*out)[i].height = ramp * eta;
+    if (with_gradient) (*out)[i].gradient = ramp * Eigen::Vector2d(ex, ey);
+  }
+}
+
+void PrecomputedWaveField::WettedSurface(
+    double t, const std::vector<Eigen::Vector2d>& points, bool with_gradient,
+    std::vector<SurfaceSample>* out) const {
+  if (stretching() == Stretching::kNone) {
+    CHECK(out != nullptr);
+    out->assign(points.size(), SurfaceSample());
+    return;
+  }
+  Elevation(t, points, with_gradient, out);
+}
+
+void PrecomputedWaveField::Kinematics(
+    double t, const std::vector<Eigen::Vector3d>& points, bool with_gradient,
+    std::vector<WaveKinematics>* out) const {
+  CHECK(out != nullptr);
+  const Impl& im = *impl_;
+  const double ramp = RampFactor(t, im.ramp_time);
+  if (direct_->components().empty() || ramp == 0.0) {
+    out->assign(points.size(), WaveKinematics());
+    return;
+  }
+  TimeStencil ts;
+  double tf;
+  if (!Locate(t, -kTimeGhost * grid_.dt, grid_.dt, im.n_t, &ts.first, &tf)) {
+    im.fallback_points.fetch_add(static_cast<long long>(points.size()));
+    direct_->Kinematics(t, points, with_gradient, out);
+    return;
+  }
+  Weights(tf, ts.w, nullptr);
+  out->assign(points.size(), WaveKinematics());
+  const double h = direct_->sea().depth;
+  const bool infinite_depth = std::isinf(h);
+  const Stretching stretching = direct_->stretching();
+  const double inv_dx = 1.0 / grid_.dx, inv_dz = 1.0 / grid_.dz;
+  std::vector<Eigen::Vector3d> one(1);
+  std::vector<WaveKinematics> one_out;
+
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& point = points[i];
+    const double z = point.z();
+    auto fallback = [&] {
+      im.fallback_points.fetch_add(1);
+      one[0] = point;
+      direct_->Kinematics(t, one, with_gradient, &one_out);
+      (*out)[i] = one_out[0];
+    };
+
+    // the surface of every heading at this point: eta and d eta / d xi
+    struct Column {
+      int c0 = 0;
+      double wx[4], dx[4];
+    };
+    Column col[8];
+    std::vector<Column> col_heap;
+    Column* cols = col;
+    if (im.headings.size() > 8) {
+      col_heap.resize(im.headings.size());
+      cols = col_heap.data();
+    }
+    double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
+    bool inside = true;
+    for (size_t g = 0; g < im.headings.size() && inside; ++g) {
+      const Impl::Heading& hd = im.headings[g];
+      const double xi = point.x() * hd.cb + point.y() * hd.sb;
+      double f;
+      if (!Locate(xi, hd.xi0, grid_.dx, hd.n_xi, &cols[g].c0, &f)) {
+        inside = false;
+        break;
+      }
+      Weights(f, cols[g].wx, cols[g].dx);
+      double e = 0.0, de = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        const float* s = im.Surface(hd, cols[g].c0 + a) +
+                         static_cast<size_t>(ts.first) * kS;
+        double v = 0.0;
+        for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS];
+        e += cols[g].wx[a] * v;
+        de += cols[g].dx[a] * v;
+      }
+      de *= inv_dx;
+      eta += e;
+      eta_x += de * hd.cb;
+      eta_y += de * hd.sb;
+    }
+    if (!inside) {
+      fallback();
+      continue;
+    }
+    eta *= ramp;
+    eta_x *= ramp;
+    eta_y *= ramp;
+    const double surface = stretching == Stretching::kNone ? 0.0 : eta;
+    if (z > surface) continue;  // above the wetted surface: zeros
+
+    // evaluation height and chain factors, as LinearWaveField::Kinematics
+    const bool below_bed = z < -h;
+    const double zc = below_bed ? -h : z;
+    double ze = zc;
+    double dz = 0.0;
+    double ze_x = 0.0, ze_y = 0.0, ze_z = below_bed ? 0.0 : 1.0;
+    switch (stretching) {
+      case Stretching::kNone:
+        break;
+      case Stretching::kVertical:
+        if (zc > 0.0) {
+          ze = 0.0;
+          ze_z = 0.0;
+        }
+        break;
+      case Stretching::kExtrapolation:
+        if (zc > 0.0) {
+          ze = 0.0;
+          dz = zc;
+        }
+        break;
+      case Stretching::kWheeler:
+        if (infinite_depth) {
+          ze = zc - eta;
+          ze_x = -eta_x;
+          ze_y = -eta_y;
+        } else {
+          const double column = h + eta;
+          if (column <= 0.0) continue;
+          ze = h * (zc - eta) / column;
+          const double dze_deta = -h * (zc + h) / (column * column);
+          ze_x = dze_deta * eta_x;
+          ze_y = dze_deta * eta_y;
+          ze_z *= h / column;
+        }
+        break;
+    }
+    int j0;
+    double fz;
+    if (!Locate(ze, im.z0, grid_.dz, im.n_z, &j0, &fz)) {
+      fallback();
+      continue;
+    }
+    double wz[4], dwz[4];
+    Weights(fz, wz, dwz);
+    const bool taylor = dz != 0.0;
+
+    // per heading: the five at (xi, ze), their xi- and ze-derivatives
+    double vel[3] = {0, 0, 0}, acc[3] = {0, 0, 0}, pres = 0.0;
+    Eigen::Matrix3d du = Eigen::Matrix3d::Zero(), da = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d dp = Eigen::Vector3d::Zero();
+    Eigen::Vector3d u_ze = Eigen::Vector3d::Zero(),
+                    a_ze = Eigen::Vector3d::Zero();
+    double p_ze = 0.0;
+    for (size_t g = 0; g < im.headings.size(); ++g) {
+      const Impl::Heading& hd = im.headings[g];
+      const Column& cl = cols[g];
+      double val[kQ] = {0}, dxi[kQ] = {0}, dze[kQ] = {0};
+      double sz[kQ] = {0}, dsz[kQ] = {0};  // ze-derivatives at 0 (taylor)
+      for (int a = 0; a < 4; ++a) {
+        const int column = cl.c0 + a;
+        // time-interpolated 4 levels x kQ
+        double lev[4][kQ] = {{0}};
+        for (int c = 0; c < 4; ++c) {
+          const float* v = im.Series(hd, column, j0 + c) +
+                           static_cast<size_t>(ts.first) * kQ;
+          for (int b = 0; b < 4; ++b) {
+            const double wt = ts.w[b];
+            for (int q = 0; q < kQ; ++q) lev[c][q] += wt * v[b * kQ + q];
+          }
+        }
+        double col_val[kQ] = {0}, col_dze[kQ] = {0};
+        for (int c = 0; c < 4; ++c) {
+          for (int q = 0; q < kQ; ++q) {
+            col_val[q] += wz[c] * lev[c][q];
+            col_dze[q] += dwz[c] * lev[c][q];
+          }
+        }
+        for (int q = 0; q < kQ; ++q) {
+          val[q] += cl.wx[a] * col_val[q];
+          dxi[q] += cl.dx[a] * col_val[q];
+          dze[q] += cl.wx[a] * col_dze[q];
+        }
+        if (taylor) {
+          const float* s = im.Surface(hd, column) +
+                           static_cast<size_t>(ts.first) * kS;
+          for (int q = 0; q < kQ; ++q) {
+            double v = 0.0;
+            for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS + 1 + q];
+            sz[q] += cl.wx[a] * v;
+            dsz[q] += cl.dx[a] * v;
+          }
+        }
+      }
+      // stored order of the surface derivatives: Uz, Wz, Ahz, Azz, Pz
+      for (int q = 0; q < kQ; ++q) {
+        dxi[q] *= inv_dx;
+        dze[q] *= inv_dz;
+        if (taylor) {
+          // f(0) + dz f'(0); its z-derivative is f'(0)
+          val[q] += dz * sz[q];
+          dxi[q] += dz * dsz[q] * inv_dx;
+          dze[q] = sz[q];
+        }
+      }
+      const double cb = hd.cb, sb = hd.sb;
+      vel[0] += val[0] * cb;
+      vel[1] += val[0] * sb;
+      vel[2] += val[1];
+      acc[0] += val[2] * cb;
+      acc[1] += val[2] * sb;
+      acc[2] += val[3];
+      pres += val[4];
+      if (!with_gradient) continue;
+      // at fixed ze: d/dx = cb d/dxi, d/dy = sb d/dxi
+      du(0, 0) += dxi[0] * cb * cb;
+      du(0, 1) += dxi[0] * cb * sb;
+      du(1, 0) += dxi[0] * sb * cb;
+      du(1, 1) += dxi[0] * sb * sb;
+      du(2, 0) += dxi[1] * cb;
+      du(2, 1) += dxi[1] * sb;
+      da(0, 0) += dxi[2] * cb * cb;
+      da(0, 1) += dxi[2] * cb * sb;
+      da(1, 0) += dxi[2] * sb * cb;
+      da(1, 1) += dxi[2] * sb * sb;
+      da(2, 0) += dxi[3] * cb;
+      da(2, 1) += dxi[3] * sb;
+      dp(0) += dxi[4] * cb;
+      dp(1) += dxi[4] * sb;
+      u_ze += Eigen::Vector3d(dze[0] * cb, dze[0] * sb, dze[1]);
+      a_ze += Eigen::Vector3d(dze[2] * cb, dze[2] * sb, dze[3]);
+      p_ze += dze[4];
+    }
+
+    WaveKinematics& kin = (*out)[i];
+    kin.velocity = ramp * Eigen::Vector3d(vel[0], vel[1], vel[2]);
+    kin.acceleration = ramp * Eigen::Vector3d(acc[0], acc[1], acc[2]);
+    kin.dynamic_pressure = ramp * im.rho_g * pres;
+    if (!with_gradient) continue;
+    const Eigen::Vector3d chain(ze_x, ze_y, ze_z);
+    du += u_ze * chain.transpose();
+    da += a_ze * chain.transpose();
+    dp += p_ze * chain;
+    kin.d_velocity = ramp * du;
+    kin.d_acceleration = ramp * da;
+    kin.d_dynamic_pressure = (ramp * im.rho_g) * dp;
+  }
+}
+
+}  // namespace hydrofit
