@@ -377,5 +377,188 @@ TEST(RadiationKernel, OptionErrors) {
                InputError);
 }
 
+// ------------------------------------------------- state-space realization
+
+// L(m dt) of a damped cosine a e^(-s tau) cos(w tau + phi).
+double DampedCosine(double a, double s, double w, double phi, double tau) {
+  return a * std::exp(-s * tau) * std::cos(w * tau + phi);
+}
+
+TEST(StateSpace, ExactSumOfDampedModesIsRealised) {
+  // L33 = two damped cosines (order 2 each: 4), L15 = L51 one damped
+  // exponential (order 1), L55 one damped cosine (2); the rest zero. The
+  // sampled sequences are exactly of those orders, so the realization must
+  // find them and reproduce the kernel to round-off of the SVD (~1e-12;
+  // bound 1e-10), with a tolerance below what a lower order can reach.
+  const double dt = 0.05;
+  const int n = 801;  // 40 s: the slowest mode has decayed to e^-12
+  std::vector<Matrix6d> k(n, Matrix6d::Zero());
+  for (int m = 0; m < n; ++m) {
+    const double tau = m * dt;
+    k[m](2, 2) = DampedCosine(1.0e4, 0.3, 1.1, 0.0, tau) +
+                 DampedCosine(0.4e4, 0.8, 2.7, 0.3, tau);
+    k[m](0, 4) = k[m](4, 0) = -2.0e3 * std::exp(-0.5 * tau);
+    k[m](4, 4) = DampedCosine(5.0e4, 0.4, 0.9, 0.0, tau);
+    k[m](0, 0) = DampedCosine(2.0e3, 0.35, 0.7, 0.0, tau);
+  }
+  RealizationOptions o;
+  o.tolerance = 1e-9;
+  const KernelRealization r = RealizeKernel(k, dt, o);
+  std::printf(
+      "[ measured ] exact modes: orders L11 %d L33 %d L15 %d L51 %d L55 %d, "
+      "total %d, max error %.2e (Hankel %d x %d stride %d over %d lags)\n",
+      r.orders(0, 0), r.orders(2, 2), r.orders(0, 4), r.orders(4, 0),
+      r.orders(4, 4), r.total_order, r.max_error, r.hankel_rows,
+      r.hankel_cols, r.hankel_stride, r.markov_count);
+  EXPECT_EQ(r.orders(2, 2), 4);
+  EXPECT_EQ(r.orders(0, 4), 1);
+  EXPECT_EQ(r.orders(4, 0), 1);
+  EXPECT_EQ(r.orders(4, 4), 2);
+  EXPECT_EQ(r.orders(0, 0), 2);
+  EXPECT_EQ(r.orders(1, 1), 0);  // zero entries are skipped
+  EXPECT_EQ(r.entries.size(), 5u);
+  EXPECT_EQ(r.total_order, 10);
+  EXPECT_LT(r.max_error, 1e-10);
+  // the Hankel matrix is bounded (200 x 200) and its strided columns reach
+  // the whole kernel (to within one stride per column)
+  EXPECT_LE(r.hankel_rows, 200);
+  EXPECT_LE(r.hankel_cols, 200);
+  EXPECT_GE(r.hankel_rows + (r.hankel_cols - 1) * r.hankel_stride + 1,
+            r.markov_count - r.hankel_cols);
+  for (const RealizedEntry& e : r.entries) {
+    EXPECT_LT(e.spectral_radius, 1.0);
+    EXPECT_FALSE(e.reflected);
+  }
+  // the approximated kernel, directly
+  const std::vector<Matrix6d> approx = RealizedKernel(r, k[0], n);
+  double worst = 0.0;
+  for (int m = 0; m < n; ++m) {
+    worst = std::max(worst, (approx[m] - k[m]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-10 * 5.0e4);
+  // passive (a positive sum of damped cosines has positive damping): no
+  // warning, and B_hat matches the damping of the sampled kernel (which is
+  // cut at 40 s: 1e-3 of the value covers the cut tail, measured 1e-4)
+  EXPECT_TRUE(r.warnings.empty());
+  for (int i : {0, 2, 4}) {
+    EXPECT_GT(r.min_damping[i], 0.0);
+    EXPECT_NEAR(r.min_damping[i], r.min_damping_exact[i],
+                1e-3 * r.min_damping_exact[i]);
+  }
+  // at the default tolerance (1e-3) lower orders suffice or the same
+  const KernelRealization loose = RealizeKernel(k, dt, RealizationOptions());
+  EXPECT_LE(loose.total_order, r.total_order);
+  EXPECT_LE(loose.max_error, 1e-3);
+}
+
+TEST(StateSpace, NegativeDampingIsWarnedNotRefused) {
+  // L22 = -a e^(-tau): the damping it implies is negative at every
+  // frequency; the realization is made and a warning names sway, the
+  // frequency and the value
+  const double dt = 0.05;
+  std::vector<Matrix6d> k(401, Matrix6d::Zero());
+  for (int m = 0; m < 401; ++m) k[m](1, 1) = -100.0 * std::exp(-m * dt);
+  const KernelRealization r = RealizeKernel(k, dt, RealizationOptions());
+  EXPECT_EQ(r.orders(1, 1), 1);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("sway kernel implies negative damping B_hat22"),
+            std::string::npos)
+      << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("rad/s"), std::string::npos);
+  EXPECT_LT(r.min_damping[1], 0.0);
+}
+
+// The tapered kernel (half-cosine over the last 20 % of tau_max) the
+// simulation convolves with.
+std::vector<Matrix6d> Tapered(const RadiationKernel& k, double tau_max) {
+  std::vector<Matrix6d> out(k.kernel.size());
+  for (size_t m = 0; m < k.kernel.size(); ++m) {
+    const double tau = m * k.dt, start = 0.8 * tau_max;
+    const double w =
+        tau <= start ? 1.0
+        : tau >= tau_max
+            ? 0.0
+            : 0.5 * (1.0 + std::cos(kPi * (tau - start) / (tau_max - start)));
+    out[m] = w * k.kernel[m];
+  }
+  return out;
+}
+
+TEST(StateSpace, HemisphereAndTlpKernels) {
+  // The real kernels at the default tolerance 1e-3 and order cap 20: every
+  // entry stable, the orders and errors printed for the record. Neither
+  // reaches 1e-3 everywhere: measured max errors 8.9e-3 (hemisphere, orders
+  // 18-20) and 0.12 (TLP). The TLP's L33 is still 26 % of its peak at
+  // 22-24 s (the beating of its coarsely sampled, sharp B33 peaks) and the
+  // taper takes it to zero by 30 s: no low-order linear system stops that
+  // fast, and the error sits there and past tau_max. Bounds: 1.5e-2 and
+  // 0.2; a warning lists the entries above the tolerance. (What matters,
+  // the force, is tested in potential_test: within 0.3 % and 0.04 %.)
+  struct Case {
+    const char* name;
+    const char* path;
+    double dt, tau_max;
+  };
+  for (const Case& c :
+       {Case{"hemisphere", "data/hemisphere_r1_wamit/sphere", 0.01, 10.0},
+        Case{"TLP h450", "data/issc_tlp/issc_tlp_h450", 0.025, 30.0}}) {
+    const HydroDatabase db = ReadWamit(Source(c.path));
+    KernelOptions ko;
+    ko.dt = c.dt;
+    ko.tau_extent = 2.0 * c.tau_max;
+    const RadiationKernel k = ComputeRadiationKernel(db, ko);
+    const KernelRealization r =
+        RealizeKernel(Tapered(k, c.tau_max), c.dt, RealizationOptions());
+    std::string orders;
+    for (const RealizedEntry& e : r.entries) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), " L%d%d:%d(%.1e)", e.row + 1, e.col + 1,
+                    e.order, e.error);
+      orders += buf;
+    }
+    std::printf(
+        "[ measured ] %s: %zu entries, total order %d, max error %.2e, "
+        "Hankel %d x %d stride %d over %d lags;%s\n",
+        c.name, r.entries.size(), r.total_order, r.max_error, r.hankel_rows,
+        r.hankel_cols, r.hankel_stride, r.markov_count, orders.c_str());
+    for (const std::string& w : r.warnings) {
+      std::printf("[ measured ] %s warning: %s\n", c.name, w.c_str());
+    }
+    EXPECT_LE(r.max_error, std::string(c.name) == "TLP h450" ? 0.2 : 1.5e-2)
+        << c.name;
+    bool listed = false;
+    for (const std::string& w : r.warnings) {
+      listed = listed || w.find("stay above the tolerance 0.001") !=
+                             std::string::npos;
+    }
+    EXPECT_TRUE(listed) << c.name;
+    EXPECT_LE(r.hankel_rows, 200);
+    EXPECT_LE(r.hankel_cols, 200);
+    for (const RealizedEntry& e : r.entries) {
+      EXPECT_LT(e.spectral_radius, 1.0) << c.name;
+    }
+    // heave is realised
+    EXPECT_GT(r.orders(2, 2), 0) << c.name;
+  }
+}
+
+TEST(StateSpace, OptionErrors) {
+  std::vector<Matrix6d> k(10, Matrix6d::Identity());
+  RealizationOptions o;
+  o.tolerance = 0.0;
+  try {
+    RealizeKernel(k, 0.1, o);
+    ADD_FAILURE() << "no error for tolerance 0";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("option tolerance = 0"),
+              std::string::npos)
+        << e.what();
+  }
+  o = RealizationOptions();
+  o.max_order = 0;
+  EXPECT_THROW(RealizeKernel(k, 0.1, o), InputError);
+  EXPECT_THROW(RealizeKernel(k, 0.0, RealizationOptions()), InputError);
+}
+
 }  // namespace
 }  // namespace hydrofit

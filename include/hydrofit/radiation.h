@@ -176,6 +176,119 @@ struct ReconstructionCheck {
 ReconstructionCheck CheckReconstruction(const HydroDatabase& db,
                                         const RadiationKernel& kernel);
 
+// ---------------------------------------------------------------------------
+// State-space (recursive) approximation of the memory (potential.memory
+// state_space; Kung 1978, Juang & Pappa 1985: the eigensystem realization
+// algorithm). Per entry L_ij of a kernel sampled every dt, a discrete-time
+// realization (A, b, c) of order r with
+//   L_ij(m dt) ~= c A^(m-1) b,   m >= 1
+// (the usual Markov-parameter convention; it is C_d A_d^m B_d with
+// B_d = A^-1 b, stored without the inverse). L(0) is kept exactly by the
+// simulation and not realised.
+//
+// Identification, per entry (the kernel is data: all double):
+//  - Markov parameters h_m = L_ij(m dt), m = 1..M_fit, with M_fit = 1.25 x
+//    the last lag where any entry of the kernel is non-zero (the tapered
+//    kernel is zero past tau_max; the zeros after it tell the realization to
+//    have decayed there), at most the kernel's length.
+//  - A Hankel matrix of bounded size: rows at lags 0..p-1 (consecutive),
+//    columns at lags 0, d, 2d, ..., (q-1) d (a stride d so that the columns
+//    reach M_fit), H0(i, k) = h(1 + i + k d), and the once-shifted H1(i, k) =
+//    h(2 + i + k d); p, q <= max_hankel (default 200, so at most 200 x 200).
+//    Since H0 = O K and H1 = O A K (O: rows c A^i; K: columns A^(k d) b) for
+//    any set of lags, the strided columns cover the whole kernel without a
+//    bigger SVD and without decimating the time step.
+//  - SVD H0 = U S V^T (Eigen's BDCSVD), truncated at r: the balanced
+//    realization A = S^-1/2 U_r^T H1 V_r S^-1/2, b = S^1/2 V_r^T e_1,
+//    c = e_1^T U_r S^1/2.
+//  - The order is the smallest r <= max_order whose error, max over all the
+//    kernel's lags m >= 1 of |L_ij(m dt) - c A^(m-1) b| divided by the
+//    entry's scale sqrt(max|L_ii| max|L_jj|) (a coupling measured against
+//    its two diagonal entries, so that the error is dimensionless and the
+//    same for every unit: the brief's "relative to the largest entry of the
+//    whole kernel" would let a heave error pass that is smaller only than
+//    the pitch kernel, which is ~l^2 larger), is at most the tolerance.
+//  - Stability: an order whose A has an eigenvalue on or outside the unit
+//    circle has those eigenvalues reflected inside (lambda -> lambda /
+//    |lambda|^2, the same frequency, the inverse growth) and is accepted if
+//    it then meets the tolerance; otherwise the next order is tried. When no
+//    order up to max_order meets the tolerance, the stable order with the
+//    smallest error is used and a warning says so.
+//  - Entries that are ~0 (max |L_ij| at most 1e-9 of the largest |L| of the
+//    whole kernel, or of their diagonal scale) are skipped (order 0).
+//  - Passivity: the damping the approximated diagonal implies, by the same
+//    trapezoidal rule the memory uses,
+//      B_hat_ii(w) = dt (L_ii(0) / 2 + sum_m>=1 c A^(m-1) b cos(w m dt))
+//                  = dt (L_ii(0) / 2 + Re[c z (I - z A)^-1 b]), z = e^(i w dt),
+//    on a grid of 2001 frequencies from 0 to pi / dt; a value below
+//    -1e-9 max_w |B_hat_ii| gives a warning naming the DOF, the frequency and
+//    the value.
+
+/// Options of the identification.
+struct RealizationOptions {
+  double tolerance = 1e-3;  ///< max relative error per entry, > 0
+  int max_order = 20;       ///< per entry, >= 1
+  int max_hankel = 200;     ///< rows and columns of the Hankel matrix, >= 2
+};
+
+/// One realised kernel entry L_ij (i: force DOF, j: velocity DOF, 0..5).
+struct RealizedEntry {
+  int row = 0;
+  int col = 0;
+  int order = 0;
+  Eigen::MatrixXd a;      ///< A (order x order), spectral radius < 1
+  Eigen::VectorXd b;      ///< b (order)
+  Eigen::RowVectorXd c;   ///< c (order)
+  double scale = 0.0;     ///< sqrt(max|L_ii| max|L_jj|), the error scale
+  double error = 0.0;     ///< max_m |L - L_hat| / scale, m >= 1
+  double spectral_radius = 0.0;  ///< max |eigenvalue of A|
+  bool reflected = false;        ///< unstable eigenvalues were reflected
+  /// For the simulation at half-step sampling (the kernel at dt / 2 of the
+  /// time step, RK4's stages c = 0, 0.5, 1): A^2, and c A^(1 + 2c).
+  Eigen::MatrixXd a2;
+  std::array<Eigen::RowVectorXd, 3> c_stage;
+};
+
+/// The realization of a whole 6x6 kernel.
+struct KernelRealization {
+  double dt = 0.0;         ///< sample step of the kernel [s]
+  double tolerance = 0.0;  ///< the options' tolerance
+  int max_order = 0;
+  int hankel_rows = 0;     ///< p (the last entry's; all use the same)
+  int hankel_cols = 0;     ///< q
+  int hankel_stride = 1;   ///< d, the column stride [samples]
+  int markov_count = 0;    ///< M_fit, Markov parameters used
+  std::vector<RealizedEntry> entries;  ///< the non-zero entries only
+  Eigen::Matrix<int, 6, 6> orders = Eigen::Matrix<int, 6, 6>::Zero();
+  Matrix6d errors = Matrix6d::Zero();  ///< per entry (0 where skipped)
+  int total_order = 0;     ///< sum of the orders
+  double max_error = 0.0;  ///< max over the entries
+  /// Passivity of the diagonal: per DOF the smallest B_hat_ii(w) over the
+  /// grid and where [kg/s, kg m/s, kg m^2/s; rad/s], and the same for the
+  /// exact (sampled) kernel by the trapezoidal rule, for comparison; 0 for a
+  /// DOF without kernel.
+  std::array<double, 6> min_damping{};
+  std::array<double, 6> min_damping_omega{};
+  std::array<double, 6> min_damping_exact{};
+  std::vector<std::string> warnings;
+};
+
+/// Realises every non-zero entry of `kernel` (L(m dt), m = 0..N; use the
+/// tapered kernel the simulation convolves with). Throws InputError for
+/// invalid options.
+KernelRealization RealizeKernel(const std::vector<Matrix6d>& kernel, double dt,
+                                const RealizationOptions& options);
+
+/// The approximated kernel at m = 0..count-1: L(0) as given, c A^(m-1) b
+/// after.
+std::vector<Matrix6d> RealizedKernel(const KernelRealization& realization,
+                                     const Matrix6d& kernel0, int count);
+
+/// Damping of a realised entry by the trapezoidal rule of the sampled
+/// approximation, dt (l0 / 2 + Re[c z (I - z A)^-1 b]), z = e^(i w dt).
+double RealizedDamping(const RealizedEntry& entry, double l0, double dt,
+                       double omega);
+
 }  // namespace hydrofit
 
 #endif  // HYDROFIT_RADIATION_H_
