@@ -3,7 +3,9 @@
 // linearised time-domain response against the frequency-domain RAO; and
 // derivatives with respect to tau_max and the A_inf scale.
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <complex>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "app/fit_setup.h"
 #include "hydrofit/case_io.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
@@ -465,6 +468,340 @@ TEST(Diffraction, HeadingInterpolationBetweenDatabaseHeadings) {
     scale = std::max(scale, mean.norm());
   }
   EXPECT_LT(worst, 1e-9 * scale);
+}
+
+// ------------------------------------------ state-space radiation memory
+
+// The memory integral as MemoryForce computed it before the contiguous
+// history (kept here as the reference): the trapezoidal rule with the taper.
+template <typename T>
+Vector6<T> ReferenceConvolution(const PotentialModel& pm, double dt,
+                                const T& tau_max,
+                                const RadiationHistory<T>& history, double c,
+                                const Vector6<T>& v_now) {
+  using std::cos;
+  Vector6<T> out = Vector6<T>::Zero();
+  const T tau_taper = (1.0 - pm.taper_fraction) * tau_max;
+  auto weight = [&](double tau) -> T {
+    if (tau <= Value(tau_taper)) return T(1.0);
+    if (tau >= Value(tau_max)) return T(0.0);
+    return 0.5 * (1.0 + cos(kPi * (tau - tau_taper) / (tau_max - tau_taper)));
+  };
+  const int c2 = static_cast<int>(std::lround(2.0 * c));
+  const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;
+  out += (0.5 * h0) * (pm.kernel[0] * v_now);
+  const int first = c2 == 0 ? 1 : 0;
+  for (int j = first; j < history.size(); ++j) {
+    const int m = 2 * j + c2;
+    if (m >= static_cast<int>(pm.kernel.size())) break;
+    const double tau = m * pm.kernel_dt;
+    if (tau >= Value(tau_max)) break;
+    const double width = (j == first) ? 0.5 * (h0 + dt) : dt;
+    out += (weight(tau) * width) * (pm.kernel[m] * history[j]);
+  }
+  return out;
+}
+
+// A potential model whose kernel is exactly realisable: L33 two damped
+// cosines (order 4), L15 = L51 a damped exponential (1), sampled at dt / 2,
+// 401 samples (20 s at dt = 0.1 s), L(0) = c b (any value would do: node
+// tau = 0 uses it as it is); the realization built by hand from the same
+// (A, b, c), so the filter reproduces the kernel to round-off.
+PotentialModel ExactRealisablePotential(double dt, double tau_max) {
+  PotentialModel pm;
+  pm.enabled = true;
+  pm.memory = RadiationMemory::kStateSpace;
+  pm.kernel_dt = 0.5 * dt;
+  pm.tau_max = tau_max;
+  pm.taper_fraction = 0.2;
+  const int n = 401;
+  pm.kernel.assign(n, Matrix6d::Zero());
+  auto rotation = [&](double decay, double omega) {
+    const double r = std::exp(-decay * pm.kernel_dt);
+    Eigen::Matrix2d a;
+    a << r * std::cos(omega * pm.kernel_dt), -r * std::sin(omega * pm.kernel_dt),
+        r * std::sin(omega * pm.kernel_dt), r * std::cos(omega * pm.kernel_dt);
+    return a;
+  };
+  RealizedEntry e33;
+  e33.row = e33.col = 2;
+  e33.order = 4;
+  e33.a = Eigen::MatrixXd::Zero(4, 4);
+  e33.a.topLeftCorner(2, 2) = rotation(0.3, 1.1);
+  e33.a.bottomRightCorner(2, 2) = rotation(0.9, 2.6);
+  e33.b = Eigen::Vector4d(1.0, 0.2, 0.5, -0.3);
+  e33.c = Eigen::RowVector4d(1.0e4, 0.3e4, 0.4e4, 0.1e4);
+  RealizedEntry e15;
+  e15.row = 0;
+  e15.col = 4;
+  e15.order = 1;
+  e15.a = Eigen::MatrixXd::Constant(1, 1, std::exp(-0.5 * pm.kernel_dt));
+  e15.b = Eigen::VectorXd::Constant(1, 1.0);
+  e15.c = Eigen::RowVectorXd::Constant(1, -2.0e3);
+  RealizedEntry e51 = e15;
+  e51.row = 4;
+  e51.col = 0;
+  for (RealizedEntry* e : {&e33, &e15, &e51}) {
+    e->a2 = e->a * e->a;
+    Eigen::RowVectorXd ca = e->c * e->a;
+    for (int k = 0; k < 3; ++k) {
+      e->c_stage[k] = ca;
+      ca = ca * e->a;
+    }
+    Eigen::VectorXd w = e->b;
+    pm.kernel[0](e->row, e->col) = e->c.dot(w);
+    for (int m = 1; m < n; ++m) {
+      pm.kernel[m](e->row, e->col) = e->c.dot(w);
+      w = e->a * w;
+    }
+    pm.realization.entries.push_back(*e);
+  }
+  for (int s = 0; s < 3; ++s) {
+    pm.tapered_kernel_head[s] =
+        KernelTaper(s * pm.kernel_dt, tau_max, pm.taper_fraction) *
+        pm.kernel[s];
+  }
+  return pm;
+}
+
+TEST(StateSpaceMemory, EqualsTheConvolutionForAnExactRealization) {
+  // Random velocities pushed step by step into the history and the filter;
+  // at every step the three RK4 stages (c = 0, 0.5, 1) with a random stage
+  // velocity. tau_max = 1000 s keeps the taper at 1 over the kernel, and 150
+  // steps stay inside the kernel (401 samples) and the history, so the two
+  // sums have exactly the same terms: equal to round-off (1e-12 of the
+  // force's scale), for double and for Jet (values and derivatives).
+  const double dt = 0.1;
+  PotentialModel pm = ExactRealisablePotential(dt, 1000.0);
+  std::srand(7);
+  auto rnd = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  RadiationHistory<double> history(pm.kernel.size() / 2 + 2);
+  StateSpaceState<double> ss(pm.realization);
+  RadiationHistory<Jet> history_jet(pm.kernel.size() / 2 + 2);
+  StateSpaceState<Jet> ss_jet(pm.realization);
+  double worst = 0.0, worst_jet = 0.0, scale = 0.0;
+  for (int n = 0; n < 150; ++n) {
+    Vector6d v;
+    for (int i = 0; i < 6; ++i) v(i) = rnd();
+    Vector6<Jet> vj;
+    for (int i = 0; i < 6; ++i) {
+      vj(i) = Jet(v(i));
+      vj(i).v(i) = 1.0;
+      vj(i).v(7) = 0.5 * v(i);
+    }
+    history.Push(v);
+    ss.Push(v);
+    history_jet.Push(vj);
+    ss_jet.Push(vj);
+    for (double c : {0.0, 0.5, 1.0}) {
+      Vector6d stage;
+      for (int i = 0; i < 6; ++i) stage(i) = c == 0.0 ? v(i) : rnd();
+      const Vector6d f_conv =
+          ConvolutionMemory(pm, dt, 1000.0, history, c, stage);
+      const Vector6d f_ss = StateSpaceMemory(pm, dt, ss, c, stage);
+      scale = std::max(scale, f_conv.cwiseAbs().maxCoeff());
+      worst = std::max(worst, (f_conv - f_ss).cwiseAbs().maxCoeff());
+      // the convolution against the reference (the former code)
+      const Vector6d f_ref =
+          ReferenceConvolution(pm, dt, 1000.0, history, c, stage);
+      EXPECT_LT((f_conv - f_ref).cwiseAbs().maxCoeff(),
+                1e-13 * f_ref.cwiseAbs().maxCoeff() + 1e-300);
+      Vector6<Jet> sj;
+      for (int i = 0; i < 6; ++i) sj(i) = c == 0.0 ? vj(i) : Jet(stage(i));
+      const Vector6<Jet> fj_conv =
+          ConvolutionMemory(pm, dt, Jet(1000.0), history_jet, c, sj);
+      const Vector6<Jet> fj_ss = StateSpaceMemory(pm, dt, ss_jet, c, sj);
+      for (int i = 0; i < 6; ++i) {
+        worst_jet = std::max(worst_jet, std::abs(fj_conv(i).a - fj_ss(i).a));
+        worst_jet = std::max(
+            worst_jet, (fj_conv(i).v - fj_ss(i).v).cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  std::printf(
+      "[ measured ] exact realization: max |F_ss - F_conv| %.2e (double), "
+      "%.2e (Jet) of max |F| %.3e\n",
+      worst, worst_jet, scale);
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-12 * scale);
+  EXPECT_LT(worst_jet, 1e-12 * scale);
+}
+
+TEST(StateSpaceMemory, ContiguousHistoryAndTaperedConvolution) {
+  // The contiguous ring buffer: history[j] = the j-th newest, over several
+  // wraps; and the convolution with the taper active (tau_max = 8 s, the
+  // taper from 6.4 s, a Jet tau_max) equal to the former code to round-off.
+  RadiationHistory<double> h(5);
+  for (int n = 0; n < 13; ++n) {
+    h.Push(Vector6d::Constant(n));
+    ASSERT_EQ(h.size(), std::min(n + 1, 5));
+    for (int j = 0; j < h.size(); ++j) {
+      EXPECT_EQ(h[j](0), n - j);
+      EXPECT_EQ(h.data()[j](3), n - j);
+    }
+  }
+  const double dt = 0.1;
+  const PotentialModel pm = ExactRealisablePotential(dt, 8.0);
+  RadiationHistory<Jet> history(pm.kernel.size() / 2 + 2);
+  Jet tau_max(8.0);
+  tau_max.v(0) = 1.0;
+  for (int n = 0; n < 250; ++n) {
+    Vector6<Jet> v;
+    for (int i = 0; i < 6; ++i) {
+      v(i) = Jet(std::sin(0.3 * n + i));
+      v(i).v(1 + i) = std::cos(0.1 * n);
+    }
+    history.Push(v);
+    for (double c : {0.0, 0.5, 1.0}) {
+      const Vector6<Jet> a = ConvolutionMemory(pm, dt, tau_max, history, c, v);
+      const Vector6<Jet> b =
+          ReferenceConvolution(pm, dt, tau_max, history, c, v);
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(a(i).a, b(i).a, 1e-12 * (1.0 + std::abs(b(i).a)));
+        for (int k = 0; k < kJetSize; ++k) {
+          EXPECT_NEAR(a(i).v(k), b(i).v(k), 1e-12 * (1.0 + std::abs(b(i).v(k))));
+        }
+      }
+    }
+  }
+}
+
+// A heave decay in calm water (initial heave displacement, no waves, no
+// current) run with both memory options: the heave radiation load and the
+// heave motion.
+struct DecayComparison {
+  double force_rms_difference = 0.0;   // RMS(F_ss - F_conv) / RMS(F_conv)
+  double motion_rms_difference = 0.0;  // the same for heave
+  int total_order = 0;
+  double max_error = 0.0;
+  int heave_order = 0;
+  double seconds_convolution = 0.0, seconds_state_space = 0.0;
+};
+
+DecayComparison CompareHeaveDecay(CaseConfig c, double heave0) {
+  c.waves = WavesConfig();
+  c.waves.type = WaveType::kNone;
+  c.current.speed = 0.0;
+  c.simulation.ramp_time = 0.0;
+  c.simulation.initial_displacement = Vector6d::Zero();
+  c.simulation.initial_displacement(2) = heave0;
+  std::vector<double> force[2], heave[2];
+  DecayComparison out;
+  for (int k = 0; k < 2; ++k) {
+    c.potential.memory =
+        k == 0 ? RadiationMemory::kConvolution : RadiationMemory::kStateSpace;
+    const Model model = BuildModel(c);
+    if (k == 1) {
+      out.total_order = model.potential.realization.total_order;
+      out.max_error = model.potential.realization.max_error;
+      out.heave_order = model.potential.realization.orders(2, 2);
+    }
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Simulator<double> sim(model, p);
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.Run([&](const StepRecord<double>& r) {
+      force[k].push_back(r.details.loads[kRadiation](2));
+      heave[k].push_back(r.state(kPos + 2) - model.cog_g(2));
+    });
+    const double s = std::chrono::duration<double>(
+                         std::chrono::steady_clock::now() - t0)
+                         .count();
+    (k == 0 ? out.seconds_convolution : out.seconds_state_space) = s;
+  }
+  auto rms_ratio = [](const std::vector<double>& a,
+                      const std::vector<double>& b) {
+    double num = 0.0, den = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      num += (a[i] - b[i]) * (a[i] - b[i]);
+      den += a[i] * a[i];
+    }
+    return std::sqrt(num / den);
+  };
+  EXPECT_EQ(force[0].size(), force[1].size());
+  out.force_rms_difference = rms_ratio(force[0], force[1]);
+  out.motion_rms_difference = rms_ratio(heave[0], heave[1]);
+  return out;
+}
+
+// The floating hemisphere of radius 1 m (the WAMIT run) as a vertical
+// cylinder of the same volume for the members' hydrostatics: the fit_test
+// case, with tau_max 10 s (the kernel has decayed to 1e-3 of L(0) by then).
+CaseConfig HemisphereDecayCase() {
+  CaseConfig d;
+  d.source_file = "hemisphere";
+  d.method = Method::kPotential;
+  d.environment.water_depth = 50.0;
+  d.platform.mass = 1025.0 * 2.0 / 3.0 * kPi;
+  d.platform.cog = Eigen::Vector3d(0.0, 0.0, -0.2);
+  d.platform.radii_of_gyration = Eigen::Vector3d(0.5, 0.5, 0.5);
+  MemberConfig hull;
+  hull.name = "hull";
+  hull.group = "hull";
+  hull.end_a = Eigen::Vector3d(0.0, 0.0, -2.0 / 3.0);
+  hull.end_b = Eigen::Vector3d(0.0, 0.0, 1.0);
+  hull.diameter = 2.0;
+  hull.cd = {0.0, 0.0};
+  hull.elements = 10;
+  hull.end_loads = {true, false};
+  d.members.push_back(hull);
+  d.potential.database = testing::SourcePath("data/hemisphere_r1_wamit/sphere");
+  d.potential.tau_max = 10.0;
+  d.simulation.duration = 15.0;
+  d.simulation.time_step = 0.02;
+  d.simulation.output_step = 0.02;
+  return d;
+}
+
+TEST(StateSpaceMemory, HeaveDecaysMatchTheConvolution) {
+  // The acceptance test: the state-space radiation force within 1 %
+  // (normalised RMS difference over the record) of the convolution's, and
+  // the heave motion too, on the hemisphere (15 s, 0.2 m) and on the ISSC
+  // TLP (60 s, 0.5 m). What the 1 % leaves room for: the realization's
+  // kernel error (printed: per entry at most state_space_tolerance of its
+  // scale, over all lags) acting on the decaying velocity; the filter also
+  // keeps the lags past tau_max that the convolution drops, where the
+  // realised kernel is not exactly zero.
+  struct Case {
+    const char* name;
+    CaseConfig config;
+    double heave0;
+  };
+  CaseConfig tlp = TlpPotential();
+  tlp.simulation.duration = 60.0;
+  for (const Case& c : {Case{"hemisphere", HemisphereDecayCase(), 0.2},
+                        Case{"ISSC TLP", tlp, 0.5}}) {
+    const DecayComparison d = CompareHeaveDecay(c.config, c.heave0);
+    std::printf(
+        "[ measured ] %s heave decay: radiation force RMS difference %.2e, "
+        "heave %.2e; realization total order %d (heave %d), max error "
+        "%.2e; run %.2f s convolution, %.2f s state space\n",
+        c.name, d.force_rms_difference, d.motion_rms_difference,
+        d.total_order, d.heave_order, d.max_error, d.seconds_convolution,
+        d.seconds_state_space);
+    EXPECT_LT(d.force_rms_difference, 1e-2) << c.name;
+    EXPECT_LT(d.motion_rms_difference, 1e-2) << c.name;
+  }
+}
+
+TEST(StateSpaceMemory, FittingTauMaxIsRefused) {
+  // the filter is identified at the case's tau_max: a fit of tau_max needs
+  // the convolution, and says so
+  CaseConfig c = HemisphereDecayCase();
+  c.potential.memory = RadiationMemory::kStateSpace;
+  const Model model = BuildModel(c);
+  FitParameter p{"tau_max", FitParameterKind::kTauMax};
+  p.start = 10.0;
+  p.lower = 5.0;
+  p.upper = 15.0;
+  const auto problem =
+      app_internal::CheckParameterOnModel(p, "tau_max", model, "");
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->what.find("potential.memory: state_space"),
+            std::string::npos)
+      << problem->what;
+  EXPECT_NE(problem->what.find("expected potential.memory: convolution"),
+            std::string::npos)
+      << problem->what;
 }
 
 }  // namespace

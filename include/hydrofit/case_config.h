@@ -218,6 +218,15 @@ enum class RadiationFormulation {
   kBodyFrame,       ///< body_frame: resolved in b, rotated with R (method 2)
 };
 
+/// How the radiation memory integral is evaluated (potential.memory).
+enum class RadiationMemory {
+  /// convolution: the trapezoidal rule over the velocity history (default).
+  kConvolution,
+  /// state_space: a recursive filter identified from the tapered kernel
+  /// (same discretisation; tau_max then cannot be fitted).
+  kStateSpace,
+};
+
 /// Which excitation of the database the diffraction force uses.
 enum class ExcitationSource {
   kAuto,          ///< auto: .3sc if the database has it, else total_minus_fk
@@ -290,8 +299,9 @@ struct PotentialConfig {
   std::string database;
   /// constant: constant coefficients instead of a database; the keys that
   /// configure a database's kernel and excitation (frequency_column, ulen,
-  /// tau_max, taper_fraction, kernel_extent, cutoff_factor, excitation,
-  /// added_mass_infinite) are then not allowed and keep their defaults.
+  /// tau_max, taper_fraction, kernel_extent, cutoff_factor, memory,
+  /// state_space_tolerance, excitation, added_mass_infinite) are then not
+  /// allowed and keep their defaults.
   std::optional<ConstantCoefficientsConfig> constant;
   /// reference_point [m]: the database's reference point in platform
   /// coordinates (the BEM frame is taken parallel to g).
@@ -309,6 +319,13 @@ struct PotentialConfig {
   /// database frequency.
   double cutoff_factor = 1.5;
   RadiationFormulation radiation = RadiationFormulation::kSmallRotations;  ///< radiation
+  /// memory: convolution (default) or state_space (the memory by a
+  /// realization of the tapered kernel at tau_max; docs/physics.md).
+  RadiationMemory memory = RadiationMemory::kConvolution;
+  /// state_space_tolerance [-]: the realization's largest error per kernel
+  /// entry, max over the lags of |L_ij - L_hat_ij| over
+  /// sqrt(max|L_ii| max|L_jj|); > 0 and < 1.
+  double state_space_tolerance = 1e-3;
   ExcitationSource excitation = ExcitationSource::kAuto;  ///< excitation
   /// added_mass_infinite: ogilvie (the paper's: A_inf from the kernel,
   /// averaged over frequency) or database (the database's limit row).

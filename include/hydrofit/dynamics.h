@@ -74,28 +74,84 @@ struct Details {
 /// Velocity history for the radiation memory: V = (v, omega_g) (small
 /// rotations) or (R^T v, omega_b) (body frame) at the step points, newest
 /// first. Velocities before t = 0 are zero (the body was at rest).
+/// A ring buffer of twice the capacity, each value written twice (at head
+/// and head + capacity), so that history[0..size-1] is contiguous (data())
+/// and indexing needs no modulo.
 template <typename T>
 class RadiationHistory {
  public:
-  explicit RadiationHistory(int capacity = 0) : buffer_(capacity) {}
+  explicit RadiationHistory(int capacity = 0)
+      : capacity_(capacity), buffer_(2 * static_cast<size_t>(capacity)) {}
   void Push(const Vector6<T>& v) {
-    if (buffer_.empty()) return;
-    head_ = (head_ + static_cast<int>(buffer_.size()) - 1) %
-            static_cast<int>(buffer_.size());
+    if (capacity_ == 0) return;
+    head_ = head_ == 0 ? capacity_ - 1 : head_ - 1;
     buffer_[head_] = v;
-    if (size_ < static_cast<int>(buffer_.size())) ++size_;
+    buffer_[head_ + capacity_] = v;
+    if (size_ < capacity_) ++size_;
   }
-  /// j = 0: the newest (the last step point).
-  const Vector6<T>& operator[](int j) const {
-    return buffer_[(head_ + j) % static_cast<int>(buffer_.size())];
-  }
+  /// j = 0: the newest (the last step point); j < size().
+  const Vector6<T>& operator[](int j) const { return buffer_[head_ + j]; }
+  /// The points j = 0..size()-1, contiguous.
+  const Vector6<T>* data() const { return buffer_.data() + head_; }
   int size() const { return size_; }
+  int capacity() const { return capacity_; }
 
  private:
+  int capacity_ = 0;
   std::vector<Vector6<T>> buffer_;
   int head_ = 0;
   int size_ = 0;
 };
+
+/// The state of the state-space radiation memory (potential.memory
+/// state_space) of one simulation: per realised kernel entry (i, j) of
+/// PotentialModel::realization (order r, L_ij(m dt/2) ~ c A^(m-1) b) the
+/// filter state
+///   x_n = sum_{k >= 1} A^(2k-2) b V_j(t_n - k dt),   x_(n+1) = A^2 x_n + b V_j(t_n),
+/// updated once per step by Push, and the newest step point's velocity.
+/// Of the scalar T (driven by the velocities); the realization is double.
+template <typename T>
+class StateSpaceState {
+ public:
+  StateSpaceState() = default;
+  /// realization must outlive this object.
+  explicit StateSpaceState(const KernelRealization& realization);
+  /// The velocity of the new step point t_(n+1); the state moves from x_n to
+  /// x_(n+1) with the previous newest velocity V(t_n).
+  void Push(const Vector6<T>& v);
+  /// The newest step point's velocity (zero before the first Push).
+  const Vector6<T>& newest() const { return newest_; }
+  /// x of realised entry e (an index into realization.entries), its order
+  /// long.
+  const T* state(int e) const { return x_.data() + offset_[e]; }
+  const KernelRealization* realization() const { return realization_; }
+
+ private:
+  const KernelRealization* realization_ = nullptr;
+  std::vector<int> offset_;
+  std::vector<T> x_, next_;
+  Vector6<T> newest_ = Vector6<T>::Zero();
+  bool has_newest_ = false;
+};
+
+/// The memory integral int_0^tau_max w(tau) L(tau) V(t - tau) dtau by the
+/// trapezoidal rule on the history's step points at RK4 stage c in
+/// (0, 0.5, 1) time steps after the newest point, with the stage velocity
+/// v_stage at tau = 0 (see dynamics-inl.h); dt is the time step.
+template <typename T>
+Vector6<T> ConvolutionMemory(const PotentialModel& pm, double dt,
+                             const T& tau_max,
+                             const RadiationHistory<T>& history, double c,
+                             const Vector6<T>& v_stage);
+
+/// The same sum by the state-space filter: the nodes tau = 0 and the first
+/// interval (c > 0) with the tapered kernel as it is, the rest
+/// dt sum_ij c A^(1 + 2c) x_ij. Equal to ConvolutionMemory to round-off when
+/// the realization reproduces the tapered kernel exactly.
+template <typename T>
+Vector6<T> StateSpaceMemory(const PotentialModel& pm, double dt,
+                            const StateSpaceState<T>& state, double c,
+                            const Vector6<T>& v_stage);
 
 /// The right-hand side dy/dt = f(t, y). Holds workspaces: not thread-safe;
 /// use one per thread.
@@ -128,10 +184,13 @@ class Dynamics {
 
   /// Potential method: the velocity history the memory integral reads, and
   /// the stage's offset c in (0, 0.5, 1) time steps after the newest history
-  /// point (RK4's stages). Without a history the memory term is zero.
-  void SetRadiationStage(const RadiationHistory<T>* history, double c) {
+  /// point (RK4's stages); with potential.memory state_space the filter state
+  /// instead of the history. Without them the memory term is zero.
+  void SetRadiationStage(const RadiationHistory<T>* history, double c,
+                         const StateSpaceState<T>* state_space = nullptr) {
     history_ = history;
     stage_offset_ = c;
+    state_space_ = state_space;
   }
   /// The velocity the history stores for state y.
   Vector6<T> RadiationVelocity(const State<T>& y) const;
@@ -145,6 +204,7 @@ class Dynamics {
   Vector6<T> MemoryForce(const Vector6<T>& v_now) const;
   const RadiationHistory<T>* history_ = nullptr;
   double stage_offset_ = 0.0;
+  const StateSpaceState<T>* state_space_ = nullptr;
 
 
   const Model& model_;
@@ -197,6 +257,7 @@ class Simulator {
   const Model& model_;
   Dynamics<T> dynamics_;
   RadiationHistory<T> history_;
+  StateSpaceState<T> state_space_;  // potential.memory state_space only
 };
 
 /// Euler-angle rates (roll, pitch, yaw) from the body angular velocity.
@@ -207,6 +268,21 @@ Vector3<T> EulerRates(const Vector3<T>& angles, const Vector3<T>& omega_b);
 template <typename T>
 Matrix3<T> RotationMatrix(const Vector3<T>& angles);
 
+extern template class StateSpaceState<double>;
+extern template class StateSpaceState<Jet>;
+extern template Vector6<double> ConvolutionMemory(
+    const PotentialModel&, double, const double&,
+    const RadiationHistory<double>&, double, const Vector6<double>&);
+extern template Vector6<Jet> ConvolutionMemory(const PotentialModel&, double,
+                                               const Jet&,
+                                               const RadiationHistory<Jet>&,
+                                               double, const Vector6<Jet>&);
+extern template Vector6<double> StateSpaceMemory(
+    const PotentialModel&, double, const StateSpaceState<double>&, double,
+    const Vector6<double>&);
+extern template Vector6<Jet> StateSpaceMemory(const PotentialModel&, double,
+                                              const StateSpaceState<Jet>&,
+                                              double, const Vector6<Jet>&);
 extern template class Dynamics<double>;
 extern template class Dynamics<Jet>;
 extern template class Simulator<double>;

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "hydrofit/case_config.h"
+#include "hydrofit/radiation.h"
 #include "hydrofit/waves.h"
 
 namespace hydrofit {
@@ -86,6 +87,16 @@ struct PotentialModel {
   /// the time step (RK4's stages fall on that grid) [kg/s^2 ...].
   double kernel_dt = 0.0;
   std::vector<Matrix6d> kernel;
+  /// potential.memory: convolution (the trapezoidal rule over the history
+  /// with the taper at the parameter tau_max) or state_space (the recursive
+  /// filter of `realization`).
+  RadiationMemory memory = RadiationMemory::kConvolution;
+  /// state_space: the realization of the tapered kernel w(m kernel_dt)
+  /// kernel[m] at the case's tau_max, sampled at kernel_dt, and that tapered
+  /// kernel's first three samples (m = 0, 1, 2: the trapezoid's node at
+  /// tau = 0 and the stage's first interval use them as they are).
+  KernelRealization realization;
+  std::array<Matrix6d, 3> tapered_kernel_head{};
   /// A_inf used (potential.constant: its A), about the CG [kg, kg m, kg m^2].
   Matrix6d added_mass_infinite = Matrix6d::Zero();
   Matrix6d added_mass_infinite_ogilvie = Matrix6d::Zero();

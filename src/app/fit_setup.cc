@@ -206,6 +206,17 @@ std::optional<ParameterProblem> CheckParameterOnModel(
                      "added_mass_scale scales the constant A) or a case "
                      "with potential.database"};
   }
+  if (p.kind == FitParameterKind::kTauMax &&
+      m.potential.memory == RadiationMemory::kStateSpace) {
+    return ParameterProblem{
+        ".kind", "tau_max truncates the radiation kernel, but " + the_case +
+                     " uses potential.memory: state_space (the filter is "
+                     "identified once from the kernel tapered at the case's "
+                     "tau_max = " + Num(m.potential.tau_max) +
+                     " s, so tau_max cannot change); expected "
+                     "potential.memory: convolution (the default) in the "
+                     "case to fit tau_max, or another parameter"};
+  }
   if (p.kind == FitParameterKind::kTauMax) {
     const double extent =
         m.potential.kernel_dt * (m.potential.kernel.size() - 1);

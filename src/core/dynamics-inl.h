@@ -464,41 +464,157 @@ Vector6<T> Dynamics<T>::RadiationVelocity(const State<T>& y) const {
   return out;
 }
 
+namespace internal {
+
+// *acc += s x, in place (no Jet temporaries).
+template <typename T>
+inline void AddScaled(double s, const T& x, T* acc) {
+  if constexpr (kIsJet<T>) {
+    acc->a += s * x.a;
+    acc->v += s * x.v;
+  } else {
+    *acc += s * x;
+  }
+}
+
+// *out += w (K x), K double data, accumulated in place.
+template <typename T>
+inline void AddKernelProduct(double w, const Matrix6d& k, const Vector6<T>& x,
+                             Vector6<T>* out) {
+  for (int i = 0; i < 6; ++i) {
+    T s = T(0.0);
+    for (int c = 0; c < 6; ++c) AddScaled(k(i, c), x(c), &s);
+    AddScaled(w, s, &(*out)(i));
+  }
+}
+
+}  // namespace internal
+
 // The memory integral int_0^tau_max w(tau) L(tau) V(t - tau) dtau by the
 // trapezoidal rule on the history's step points, the stage at t = t_n + c dt:
 // nodes tau = 0 (the stage velocity), then c dt + j dt (history point j; for
 // c = 0 the history's own points j >= 1). The kernel is sampled every dt / 2,
-// so node tau = c dt + j dt is kernel index 2 j + 2 c.
+// so node tau = c dt + j dt is kernel index 2 j + 2 c. Weights: h0 / 2 at
+// tau = 0 (h0 = dt for c = 0, else c dt, the first interval), (h0 + dt) / 2 at
+// the first history node, dt after.
 template <typename T>
-Vector6<T> Dynamics<T>::MemoryForce(const Vector6<T>& v_now) const {
+Vector6<T> ConvolutionMemory(const PotentialModel& pm, double dt,
+                             const T& tau_max,
+                             const RadiationHistory<T>& history, double c,
+                             const Vector6<T>& v_now) {
   using std::cos;
   Vector6<T> out = Vector6<T>::Zero();
-  const PotentialModel& pm = model_.potential;
-  if (history_ == nullptr || pm.kernel.empty()) return out;
-  const double dt = model_.time_step;
-  const T& tau_max = params_.tau_max;
+  if (pm.kernel.empty()) return out;
   const T tau_taper = (1.0 - pm.taper_fraction) * tau_max;
+  const double tau_taper_value = Value(tau_taper);
+  const double tau_max_value = Value(tau_max);
   const double pi = 3.14159265358979323846;
-  auto weight = [&](double tau) -> T {
-    if (tau <= Value(tau_taper)) return T(1.0);
-    if (tau >= Value(tau_max)) return T(0.0);
-    return 0.5 * (1.0 + cos(pi * (tau - tau_taper) / (tau_max - tau_taper)));
-  };
-  const int c2 = static_cast<int>(std::lround(2.0 * stage_offset_));
+  const int c2 = static_cast<int>(std::lround(2.0 * c));
   const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;  // first interval
   const int kernel_size = static_cast<int>(pm.kernel.size());
   // node 0: tau = 0, the stage velocity
-  out += (0.5 * h0) * (pm.kernel[0] * v_now);
+  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, &out);
   const int first = c2 == 0 ? 1 : 0;
-  for (int j = first; j < history_->size(); ++j) {
+  const Vector6<T>* v = history.data();
+  const int n = history.size();
+  for (int j = first; j < n; ++j) {
     const int m = 2 * j + c2;
     if (m >= kernel_size) break;
     const double tau = m * pm.kernel_dt;
-    if (tau >= Value(tau_max)) break;
+    if (tau >= tau_max_value) break;
     const double width = (j == first) ? 0.5 * (h0 + dt) : dt;
-    out += (weight(tau) * width) * (pm.kernel[m] * (*history_)[j]);
+    if (tau <= tau_taper_value) {
+      // taper weight 1: double data straight into the sum
+      internal::AddKernelProduct(width, pm.kernel[m], v[j], &out);
+    } else {
+      // the taper (a T when tau_max is fitted)
+      const T weight =
+          0.5 * (1.0 + cos(pi * (tau - tau_taper) / (tau_max - tau_taper)));
+      Vector6<T> s = Vector6<T>::Zero();
+      internal::AddKernelProduct(1.0, pm.kernel[m], v[j], &s);
+      const T f = weight * width;
+      for (int i = 0; i < 6; ++i) out(i) += f * s(i);
+    }
   }
   return out;
+}
+
+template <typename T>
+StateSpaceState<T>::StateSpaceState(const KernelRealization& realization)
+    : realization_(&realization) {
+  int total = 0;
+  for (const RealizedEntry& e : realization.entries) {
+    offset_.push_back(total);
+    total += e.order;
+  }
+  x_.assign(total, T(0.0));
+  next_.assign(total, T(0.0));
+}
+
+template <typename T>
+void StateSpaceState<T>::Push(const Vector6<T>& v) {
+  if (realization_ != nullptr && has_newest_) {
+    // x <- A^2 x + b V_j(t_n), V(t_n) the previous newest
+    const std::vector<RealizedEntry>& entries = realization_->entries;
+    for (size_t e = 0; e < entries.size(); ++e) {
+      const RealizedEntry& en = entries[e];
+      const int r = en.order;
+      const T* x = x_.data() + offset_[e];
+      T* y = next_.data() + offset_[e];
+      const T& u = newest_(en.col);
+      for (int a = 0; a < r; ++a) {
+        T acc = T(0.0);
+        internal::AddScaled(en.b(a), u, &acc);
+        for (int k = 0; k < r; ++k) internal::AddScaled(en.a2(a, k), x[k], &acc);
+        y[a] = acc;
+      }
+    }
+    x_.swap(next_);
+  }
+  newest_ = v;
+  has_newest_ = true;
+}
+
+template <typename T>
+Vector6<T> StateSpaceMemory(const PotentialModel& pm, double dt,
+                            const StateSpaceState<T>& state, double c,
+                            const Vector6<T>& v_now) {
+  Vector6<T> out = Vector6<T>::Zero();
+  if (pm.kernel.empty() || state.realization() == nullptr) return out;
+  const int c2 = static_cast<int>(std::lround(2.0 * c));
+  const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;  // first interval
+  // node 0: tau = 0, the stage velocity (as the convolution: L(0) untapered)
+  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, &out);
+  // c > 0: the first interval's node tau = c dt on the newest point, with the
+  // tapered kernel sample itself
+  if (c2 > 0) {
+    internal::AddKernelProduct(0.5 * (h0 + dt), pm.tapered_kernel_head[c2],
+                               state.newest(), &out);
+  }
+  // nodes tau = c dt + k dt, k >= 1: dt c A^(1 + c2) x
+  const std::vector<RealizedEntry>& entries = state.realization()->entries;
+  for (size_t e = 0; e < entries.size(); ++e) {
+    const RealizedEntry& en = entries[e];
+    const Eigen::RowVectorXd& row = en.c_stage[c2];
+    const T* x = state.state(static_cast<int>(e));
+    T s = T(0.0);
+    for (int k = 0; k < en.order; ++k) internal::AddScaled(row(k), x[k], &s);
+    internal::AddScaled(dt, s, &out(en.row));
+  }
+  return out;
+}
+
+template <typename T>
+Vector6<T> Dynamics<T>::MemoryForce(const Vector6<T>& v_now) const {
+  const PotentialModel& pm = model_.potential;
+  if (pm.memory == RadiationMemory::kStateSpace) {
+    if (state_space_ == nullptr) return Vector6<T>::Zero();
+    return StateSpaceMemory(pm, model_.time_step, *state_space_,
+                            stage_offset_, v_now);
+  }
+  if (history_ == nullptr) return Vector6<T>::Zero();
+  return ConvolutionMemory(pm, model_.time_step, params_.tau_max, *history_,
+                           stage_offset_, v_now);
 }
 
 template <typename T>
@@ -665,10 +781,16 @@ template <typename T>
 Simulator<T>::Simulator(const Model& model, const Parameters<T>& params)
     : model_(model),
       dynamics_(model, params),
-      history_(model.potential.enabled
-                   ? static_cast<int>(std::ceil(
-                         model.potential.kernel.size() / 2.0)) + 2
-                   : 0) {}
+      history_(!model.potential.enabled ? 0
+               : model.potential.memory == RadiationMemory::kStateSpace
+                   ? 1
+                   : static_cast<int>(std::ceil(
+                         model.potential.kernel.size() / 2.0)) + 2) {
+  if (model.potential.enabled &&
+      model.potential.memory == RadiationMemory::kStateSpace) {
+    state_space_ = StateSpaceState<T>(model.potential.realization);
+  }
+}
 
 namespace internal {
 inline std::string FormatNumber(double x) {
@@ -760,9 +882,15 @@ void Simulator<T>::Run(
     const double t = step * dt;
     const bool output = observer && (step % model_.output_every == 0);
     const bool potential = model_.potential.enabled;
+    const StateSpaceState<T>* ss =
+        potential && model_.potential.memory == RadiationMemory::kStateSpace
+            ? &state_space_
+            : nullptr;
     if (potential) {
-      history_.Push(dynamics_.RadiationVelocity(y));
-      dynamics_.SetRadiationStage(&history_, 0.0);
+      const Vector6<T> v_rad = dynamics_.RadiationVelocity(y);
+      history_.Push(v_rad);
+      if (ss != nullptr) state_space_.Push(v_rad);
+      dynamics_.SetRadiationStage(&history_, 0.0, ss);
     }
     dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
     CheckState(t, y, k1);
@@ -781,10 +909,10 @@ void Simulator<T>::Run(
       observer(rec);
     }
     if (step == n) break;
-    if (potential) dynamics_.SetRadiationStage(&history_, 0.5);
+    if (potential) dynamics_.SetRadiationStage(&history_, 0.5, ss);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k1, &k2, nullptr);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k2, &k3, nullptr);
-    if (potential) dynamics_.SetRadiationStage(&history_, 1.0);
+    if (potential) dynamics_.SetRadiationStage(&history_, 1.0, ss);
     dynamics_.Evaluate(t + dt, y + dt * k3, &k4, nullptr);
     y += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {

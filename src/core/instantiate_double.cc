@@ -4,6 +4,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<double>;
+template Vector6<double> ConvolutionMemory(const PotentialModel&, double,
+                                       const double&, const RadiationHistory<double>&,
+                                       double, const Vector6<double>&);
+template Vector6<double> StateSpaceMemory(const PotentialModel&, double,
+                                      const StateSpaceState<double>&, double,
+                                      const Vector6<double>&);
 template class Dynamics<double>;
 template class Simulator<double>;
 template Vector3<double> EulerRates(const Vector3<double>&,

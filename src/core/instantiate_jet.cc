@@ -4,6 +4,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<Jet>;
+template Vector6<Jet> ConvolutionMemory(const PotentialModel&, double,
+                                       const Jet&, const RadiationHistory<Jet>&,
+                                       double, const Vector6<Jet>&);
+template Vector6<Jet> StateSpaceMemory(const PotentialModel&, double,
+                                      const StateSpaceState<Jet>&, double,
+                                      const Vector6<Jet>&);
 template class Dynamics<Jet>;
 template class Simulator<Jet>;
 template Vector3<Jet> EulerRates(const Vector3<Jet>&, const Vector3<Jet>&);

@@ -292,6 +292,37 @@ void BuildPotentialModel(Model* model) {
     for (const std::string& w : kernel.metadata.warnings) {
       m.warnings.push_back("radiation kernel of " + pc.database + ": " + w);
     }
+    pm.memory = pc.memory;
+    if (pc.memory == RadiationMemory::kStateSpace) {
+      // the kernel the convolution uses at the case's tau_max, tapered
+      std::vector<Matrix6d> tapered(pm.kernel.size());
+      for (size_t s = 0; s < pm.kernel.size(); ++s) {
+        tapered[s] = KernelTaper(s * pm.kernel_dt, pm.tau_max,
+                                 pm.taper_fraction) *
+                     pm.kernel[s];
+      }
+      for (int s = 0; s < 3; ++s) {
+        pm.tapered_kernel_head[s] = s < static_cast<int>(tapered.size())
+                                        ? tapered[s]
+                                        : Matrix6d::Zero();
+      }
+      RealizationOptions ro;
+      ro.tolerance = pc.state_space_tolerance;
+      pm.realization = RealizeKernel(tapered, pm.kernel_dt, ro);
+      const KernelRealization& r = pm.realization;
+      pm.notes.push_back(
+          "memory: state space (potential.memory), " +
+          std::to_string(r.entries.size()) + " kernel entries realised, "
+          "total order " + std::to_string(r.total_order) +
+          ", max relative error " + Num(r.max_error) + " (tolerance " +
+          Num(r.tolerance) + "), Hankel " + std::to_string(r.hankel_rows) +
+          " x " + std::to_string(r.hankel_cols) + " with column stride " +
+          std::to_string(r.hankel_stride) + " over " +
+          std::to_string(r.markov_count) + " lags");
+      for (const std::string& w : r.warnings) {
+        m.warnings.push_back("radiation memory of " + pc.database + ": " + w);
+      }
+    }
   }
 
   // the sea's components

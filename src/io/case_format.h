@@ -77,6 +77,20 @@ inline bool ParseRadiationFormulation(const std::string& name,
   return true;
 }
 
+inline std::string RadiationMemoryName(RadiationMemory r) {
+  return r == RadiationMemory::kStateSpace ? "state_space" : "convolution";
+}
+inline bool ParseRadiationMemory(const std::string& name, RadiationMemory* r) {
+  if (name == "convolution") {
+    *r = RadiationMemory::kConvolution;
+  } else if (name == "state_space") {
+    *r = RadiationMemory::kStateSpace;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 inline std::string ExcitationSourceName(ExcitationSource e) {
   switch (e) {
     case ExcitationSource::kScattering:

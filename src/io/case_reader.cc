@@ -1666,7 +1666,8 @@ PotentialConfig ReadPotential(const Node& n) {
   MapReader m(n, "potential",
               {"database", "constant", "reference_point", "frequency_column",
                "ulen", "tau_max", "taper_fraction", "kernel_extent",
-               "cutoff_factor", "radiation", "excitation",
+               "cutoff_factor", "radiation", "memory",
+               "state_space_tolerance", "excitation",
                "added_mass_infinite", "added_mass_scale"});
   PotentialConfig p;
   p.line = n.key_line;
@@ -1686,8 +1687,8 @@ PotentialConfig ReadPotential(const Node& n) {
     // the keys of a database's kernel and excitation do not apply
     for (const char* key :
          {"frequency_column", "ulen", "tau_max", "taper_fraction",
-          "kernel_extent", "cutoff_factor", "excitation",
-          "added_mass_infinite"}) {
+          "kernel_extent", "cutoff_factor", "memory",
+          "state_space_tolerance", "excitation", "added_mass_infinite"}) {
       if (const Node* k = m.Find(key)) {
         m.FailAtKey(key, "applies only to potential.database; got " +
                              Describe(*k) +
@@ -1746,6 +1747,22 @@ PotentialConfig ReadPotential(const Node& n) {
       &io_internal::RadiationFormulationName,
       &io_internal::ParseRadiationFormulation};
   m.Enum("radiation", radiation_spec, &p.radiation);
+  const EnumSpec<RadiationMemory> memory_spec{
+      "radiation memory",
+      {RadiationMemory::kConvolution, RadiationMemory::kStateSpace},
+      &io_internal::RadiationMemoryName,
+      &io_internal::ParseRadiationMemory};
+  m.Enum("memory", memory_spec, &p.memory);
+  if (const Node* v = m.Find("state_space_tolerance")) {
+    p.state_space_tolerance = ReadNumber(*v, m.Sub("state_space_tolerance"),
+                                         {"a relative tolerance", ""});
+    if (!(p.state_space_tolerance > 0.0) || !(p.state_space_tolerance < 1.0)) {
+      Fail(*v, m.Sub("state_space_tolerance"),
+           "out of range; got " + Describe(*v) +
+               ", expected a relative error 0 < state_space_tolerance < 1 "
+               "(default 1e-3)");
+    }
+  }
   const EnumSpec<ExcitationSource> excitation_spec{
       "excitation source",
       {ExcitationSource::kAuto, ExcitationSource::kScattering,

@@ -401,6 +401,16 @@ std::string WriteCaseYaml(const CaseConfig& c) {
         << Number(pc.cutoff_factor);
     out << YAML::Key << "radiation" << YAML::Value
         << io_internal::RadiationFormulationName(pc.radiation);
+    // the memory keys only when not the defaults (older cases read back
+    // unchanged)
+    if (pc.memory != PotentialConfig().memory) {
+      out << YAML::Key << "memory" << YAML::Value
+          << io_internal::RadiationMemoryName(pc.memory);
+    }
+    if (pc.state_space_tolerance != PotentialConfig().state_space_tolerance) {
+      out << YAML::Key << "state_space_tolerance" << YAML::Value
+          << Number(pc.state_space_tolerance);
+    }
     out << YAML::Key << "excitation" << YAML::Value
         << io_internal::ExcitationSourceName(pc.excitation);
     out << YAML::Key << "added_mass_infinite" << YAML::Value

@@ -187,8 +187,9 @@ CaseConfig ScaleCase(const CaseConfig& in, const FroudeScale& s) {
 
   // potential: the database path is kept here (its periods are scaled by
   // WriteScaledDatabase, which RunScale calls); frequency_is_period,
-  // taper_fraction, cutoff_factor, radiation, excitation, the A_inf choice,
-  // added_mass_scale and line are dimensionless or flags. A constant block
+  // taper_fraction, cutoff_factor, radiation, memory, state_space_tolerance,
+  // excitation, the A_inf choice, added_mass_scale and line are
+  // dimensionless or flags. A constant block
   // has no database: ulen, tau_max and kernel_extent keep their defaults
   // (the reader refuses them beside it, the writer leaves them out).
   PotentialConfig& p = c.potential;
