@@ -1511,5 +1511,62 @@ TEST(CaseErrors, PotentialSectionOnlyForPotentialMethod) {
                         {"potential: applies only to method potential"}));
 }
 
+TEST(CasePotential, MemoryKeysReadWrittenWhenNotDefaultAndRoundTrip) {
+  CaseText t;
+  t.head = "name: x\nmethod: potential\n";
+  t.extra = "potential:\n  database: tlp\n";
+  const CaseConfig plain = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(plain.potential.memory, RadiationMemory::kConvolution);
+  EXPECT_EQ(plain.potential.state_space_tolerance, 1e-3);
+  // the defaults are not written (older cases read back unchanged)
+  const std::string plain_yaml = WriteCaseYaml(plain);
+  EXPECT_EQ(plain_yaml.find("memory:"), std::string::npos) << plain_yaml;
+  EXPECT_EQ(plain_yaml.find("state_space_tolerance:"), std::string::npos);
+  t.extra =
+      "potential:\n  database: tlp\n  memory: state_space\n"
+      "  state_space_tolerance: 0.004\n";
+  const CaseConfig c = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(c.potential.memory, RadiationMemory::kStateSpace);
+  EXPECT_EQ(c.potential.state_space_tolerance, 0.004);
+  const std::string yaml = WriteCaseYaml(c);
+  EXPECT_NE(yaml.find("  memory: state_space\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("  state_space_tolerance: 0.004\n"), std::string::npos);
+  const CaseConfig back = ParseCase(yaml, kFile);
+  EXPECT_EQ(back.potential.memory, RadiationMemory::kStateSpace);
+  EXPECT_EQ(back.potential.state_space_tolerance, 0.004);
+  EXPECT_EQ(WriteCaseYaml(back), yaml);
+}
+
+TEST(CasePotential, MemoryKeyErrors) {
+  CaseText t;
+  t.head = "name: x\nmethod: potential\n";
+  t.extra = "potential:\n  database: tlp\n  memory: statespace\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "memory: statespace",
+                        {"potential.memory", "unknown radiation memory "
+                         "'statespace'; expected one of convolution, "
+                         "state_space", "did you mean 'state_space'"}));
+  t.extra = "potential:\n  database: tlp\n  state_space_tolerance: 1.5\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "state_space_tolerance",
+                        {"potential.state_space_tolerance", "got 1.5",
+                         "expected a relative error 0 < "
+                         "state_space_tolerance < 1"}));
+  t.extra = "potential:\n  database: tlp\n  state_space_tolerance: fine\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "state_space_tolerance",
+                        {"potential.state_space_tolerance"}));
+  // constant coefficients have no kernel, hence no memory to choose
+  t.extra =
+      "potential:\n  memory: state_space\n  constant:\n    frequency: 1\n"
+      "    added_mass: [[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0, 0], "
+      "[0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], "
+      "[0, 0, 0, 0, 0, 1]]\n"
+      "    damping: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], "
+      "[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], "
+      "[0, 0, 0, 0, 0, 0]]\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "memory: state_space",
+                        {"potential.memory: applies only to "
+                         "potential.database", "expected no memory with "
+                         "potential.constant"}));
+}
+
 }  // namespace
 }  // namespace hydrofit

@@ -308,6 +308,52 @@ TEST_F(CliTest, IrfWritesKernelsAndReconstruction) {
   EXPECT_NEAR(a33, hulme, 0.01 * hulme) << matrix;
 }
 
+TEST_F(CliTest, IrfStateSpaceReportsTheRealization) {
+  // --state-space: the realization of the hemisphere's kernel tapered at
+  // 10 s, in irf.json (orders, errors, passivity), state_space.csv (the
+  // tapered kernel beside its approximation) and the summary line; the
+  // existing outputs keep their names and columns
+  const fs::path out = dir_ / "irf_ss";
+  const Result r = RunCli(
+      "irf " + testing::SourcePath("data/hemisphere_r1_wamit/sphere") +
+      " --out " + out.string() + " --extent 20 --state-space --tau-max 10");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("realization: 9 entries, total order"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("L33:"), std::string::npos) << r.output;
+  const std::string js = ReadFile(out / "irf.json");
+  EXPECT_NE(js.find("\"state_space\": {\"tau_max_s\": 10"), std::string::npos)
+      << js;
+  for (const char* key : {"\"total_order\": ", "\"max_error\": ",
+                          "\"entry\": \"L33\"", "\"passivity\"",
+                          "\"min_damping_omega_rad_s\"",
+                          "\"added_mass_infinite_ogilvie\": "}) {
+    EXPECT_NE(js.find(key), std::string::npos) << key;
+  }
+  const std::string csv = ReadFile(out / "state_space.csv");
+  EXPECT_EQ(csv.rfind("tau [s],L11_tapered [kg/s^2],L11_state_space [kg/s^2],",
+                      0),
+            0u)
+      << csv.substr(0, 120);
+  EXPECT_NE(csv.find("L55_tapered [kg m^2/s^2],L55_state_space [kg m^2/s^2]"),
+            std::string::npos);
+  // 20 s at 0.05 s: 401 rows and the header
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 402);
+  const std::string kernel = ReadFile(out / "kernel.csv");
+  EXPECT_EQ(kernel.rfind("tau [s],L11 [kg/s^2],", 0), 0u);
+  // a tau_max past the kernel is refused
+  const Result bad = RunCli(
+      "irf " + testing::SourcePath("data/hemisphere_r1_wamit/sphere") +
+      " --out " + (dir_ / "irf_bad").string() +
+      " --extent 20 --state-space --tau-max 30");
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find("--tau-max = 30 s; expected 0 < tau_max <= the "
+                            "kernel extent 20 s"),
+            std::string::npos)
+      << bad.output;
+}
+
 TEST_F(CliTest, IrfBadDatabaseAndFlags) {
   Result r = RunCli("irf " + (dir_ / "nothing").string() + " --out " +
                     (dir_ / "o").string());

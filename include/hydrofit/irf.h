@@ -5,6 +5,7 @@
 #ifndef HYDROFIT_IRF_H_
 #define HYDROFIT_IRF_H_
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -22,12 +23,22 @@ struct IrfOptions {
   /// Point to move the coefficients to, from the database reference point,
   /// in the BEM frame [m] (e.g. the CG); zero keeps the reference point.
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  /// --state-space: also realise the kernel tapered at tau_max (as
+  /// potential.memory state_space does, at the kernel's dt) and report it.
+  bool state_space = false;
+  double tau_max = 30.0;        ///< [s], <= the kernel extent
+  double taper_fraction = 0.2;  ///< [-], 0 < f <= 1
+  RealizationOptions realization;
 };
 
 struct IrfResult {
   std::string kernel_path;          ///< DIR/kernel.csv
   std::string reconstruction_path;  ///< DIR/reconstruction.csv
   std::string summary_path;         ///< DIR/irf.json
+  /// With state_space: DIR/state_space.csv (tau, the tapered kernel and its
+  /// approximation per realised entry) and the realization.
+  std::string state_space_path;
+  std::optional<KernelRealization> realization;
   RadiationKernel kernel;
   ReconstructionCheck check;
 };

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "hydrofit/errors.h"
+#include "hydrofit/model.h"
 #include "hydrofit/output.h"
 
 namespace hydrofit {
@@ -30,6 +32,26 @@ IrfResult RunIrf(const IrfOptions& o) {
   IrfResult r;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);
+  std::vector<Matrix6d> tapered;
+  if (o.state_space) {
+    const double extent = r.kernel.tau.back();
+    if (!(o.tau_max > 0.0) || o.tau_max > extent + 1e-9) {
+      throw InputError("hydrofit irf: --tau-max = " + JsonNumber(o.tau_max) +
+                       " s; expected 0 < tau_max <= the kernel extent " +
+                       JsonNumber(extent) + " s (--extent)");
+    }
+    if (!(o.taper_fraction > 0.0) || o.taper_fraction > 1.0) {
+      throw InputError("hydrofit irf: --taper-fraction = " +
+                       JsonNumber(o.taper_fraction) +
+                       "; expected 0 < taper_fraction <= 1");
+    }
+    tapered.resize(r.kernel.kernel.size());
+    for (size_t n = 0; n < tapered.size(); ++n) {
+      tapered[n] = KernelTaper(r.kernel.tau[n], o.tau_max, o.taper_fraction) *
+                   r.kernel.kernel[n];
+    }
+    r.realization = RealizeKernel(tapered, r.kernel.dt, o.realization);
+  }
 
   // the pairs the database gives (after a transfer, those that can be
   // non-zero)
@@ -45,6 +67,31 @@ IrfResult RunIrf(const IrfOptions& o) {
   r.kernel_path = (dir / "kernel.csv").string();
   r.reconstruction_path = (dir / "reconstruction.csv").string();
   r.summary_path = (dir / "irf.json").string();
+  if (r.realization) {
+    r.state_space_path = (dir / "state_space.csv").string();
+    const KernelRealization& ss = *r.realization;
+    const std::vector<Matrix6d> approx = RealizedKernel(
+        ss, tapered[0], static_cast<int>(tapered.size()));
+    std::ostringstream os;
+    os.precision(10);
+    os << "tau [s]";
+    for (const RealizedEntry& e : ss.entries) {
+      const std::string p = PairName(e.row, e.col);
+      const std::string u = LengthPower(e.row, e.col);
+      os << ",L" << p << "_tapered [kg" << u << "/s^2],L" << p
+         << "_state_space [kg" << u << "/s^2]";
+    }
+    os << "\n";
+    for (size_t n = 0; n < tapered.size(); ++n) {
+      os << r.kernel.tau[n];
+      for (const RealizedEntry& e : ss.entries) {
+        os << "," << tapered[n](e.row, e.col) + 0.0 << ","
+           << approx[n](e.row, e.col) + 0.0;
+      }
+      os << "\n";
+    }
+    WriteFileAtomically(r.state_space_path, os.str());
+  }
 
   {
     std::ostringstream os;
@@ -138,10 +185,56 @@ IrfResult RunIrf(const IrfOptions& o) {
     matrix(r.check.added_mass_max_error);
     js << ", \"damping\": ";
     matrix(r.check.damping_max_error);
-    js << "},\n  \"warnings\": [";
-    for (size_t i = 0; i < k.metadata.warnings.size(); ++i) {
-      js << (i ? ", " : "") << "\n    \""
-         << JsonEscape(k.metadata.warnings[i]) << "\"";
+    js << "},\n";
+    if (r.realization) {
+      const KernelRealization& ss = *r.realization;
+      js << "  \"state_space\": {\"tau_max_s\": " << JsonNumber(o.tau_max)
+         << ", \"taper_fraction\": " << JsonNumber(o.taper_fraction)
+         << ", \"dt_s\": " << JsonNumber(ss.dt)
+         << ", \"tolerance\": " << JsonNumber(ss.tolerance)
+         << ", \"max_order\": " << ss.max_order
+         << ", \"total_order\": " << ss.total_order
+         << ", \"max_error\": " << JsonNumber(ss.max_error)
+         << ",\n    \"hankel\": {\"rows\": " << ss.hankel_rows
+         << ", \"columns\": " << ss.hankel_cols
+         << ", \"column_stride\": " << ss.hankel_stride
+         << ", \"lags\": " << ss.markov_count << "},\n    \"entries\": [";
+      for (size_t e = 0; e < ss.entries.size(); ++e) {
+        const RealizedEntry& en = ss.entries[e];
+        js << (e ? ", " : "") << "\n      {\"entry\": \"L"
+           << PairName(en.row, en.col) << "\", \"order\": " << en.order
+           << ", \"error\": " << JsonNumber(en.error)
+           << ", \"spectral_radius\": " << JsonNumber(en.spectral_radius)
+           << ", \"reflected\": " << (en.reflected ? "true" : "false") << "}";
+      }
+      js << "],\n    \"orders\": [";
+      for (int i = 0; i < 6; ++i) {
+        js << (i ? ", " : "") << "[";
+        for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << ss.orders(i, j);
+        js << "]";
+      }
+      js << "],\n    \"passivity\": {\"min_damping\": [";
+      for (int i = 0; i < 6; ++i) {
+        js << (i ? ", " : "") << JsonNumber(ss.min_damping[i]);
+      }
+      js << "], \"min_damping_omega_rad_s\": [";
+      for (int i = 0; i < 6; ++i) {
+        js << (i ? ", " : "") << JsonNumber(ss.min_damping_omega[i]);
+      }
+      js << "], \"min_damping_sampled_kernel\": [";
+      for (int i = 0; i < 6; ++i) {
+        js << (i ? ", " : "") << JsonNumber(ss.min_damping_exact[i]);
+      }
+      js << "]}},\n";
+    }
+    std::vector<std::string> warnings = k.metadata.warnings;
+    if (r.realization) {
+      warnings.insert(warnings.end(), r.realization->warnings.begin(),
+                      r.realization->warnings.end());
+    }
+    js << "  \"warnings\": [";
+    for (size_t i = 0; i < warnings.size(); ++i) {
+      js << (i ? ", " : "") << "\n    \"" << JsonEscape(warnings[i]) << "\"";
     }
     js << "]\n}\n";
     WriteFileAtomically(r.summary_path, js.str());

@@ -207,7 +207,18 @@ SimulateResult RunSimulate(const std::string& case_path,
        << ",\n    \"taper\": \"half-cosine from "
        << JsonNumber((1.0 - pm.taper_fraction) * pm.tau_max) << " s to "
        << JsonNumber(pm.tau_max) << " s\""
-       << ",\n    \"kernel_dt_s\": " << JsonNumber(pm.kernel_dt)
+       << ",\n    \"memory\": \""
+       << (pm.memory == RadiationMemory::kStateSpace ? "state_space"
+                                                      : "convolution")
+       << "\"";
+    if (pm.memory == RadiationMemory::kStateSpace) {
+      const KernelRealization& r = pm.realization;
+      js << ",\n    \"state_space\": {\"tolerance\": "
+         << JsonNumber(r.tolerance) << ", \"total_order\": " << r.total_order
+         << ", \"max_error\": " << JsonNumber(r.max_error)
+         << ", \"entries\": " << r.entries.size() << "}";
+    }
+    js << ",\n    \"kernel_dt_s\": " << JsonNumber(pm.kernel_dt)
        << ",\n    \"kernel_extent_s\": "
        << JsonNumber(pm.kernel_dt * (pm.kernel.size() - 1))
        << ",\n    \"excitation\": \"" << JsonEscape(pm.excitation_used)

@@ -112,6 +112,12 @@ const char kIrfHelp[] =
     "  --cutoff-factor F    B extended to zero at F x the last frequency (1.5)\n"
     "  --point X,Y,Z        move the coefficients to this point from the\n"
     "                       database reference point [m] (e.g. the CG)\n"
+    "  --state-space        also realise the kernel tapered at --tau-max as\n"
+    "                       a state-space filter (potential.memory\n"
+    "                       state_space) at --dt and report it\n"
+    "  --tau-max S          memory truncation of the taper [s] (30)\n"
+    "  --taper-fraction F   taper over the last F x tau_max (0.2)\n"
+    "  --state-space-tolerance E  relative error per entry (1e-3)\n"
     "  --report             also write DIR/report.html and DIR/plots/*.png\n"
     "                       (as 'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
@@ -121,7 +127,11 @@ const char kIrfHelp[] =
     "                          of the kernel, and their error relative to\n"
     "                          max_w |A_ij|, max_w |B_ij|\n"
     "  DIR/irf.json            A_inf (Ogilvie, its spread, the database's),\n"
-    "                          the numerics used, tail shares, warnings\n";
+    "                          the numerics used, tail shares, warnings;\n"
+    "                          with --state-space its orders, errors and\n"
+    "                          passivity check (state_space)\n"
+    "  DIR/state_space.csv     with --state-space: tau, the tapered L_ij and\n"
+    "                          its approximation, per realised entry\n";
 
 bool ParseNumberArg(const std::string& flag, const std::string& text,
                     double* x, const char* command = "irf") {
@@ -172,6 +182,22 @@ int Irf(const std::vector<std::string>& args) {
       if (a == "--dt") o.kernel.dt = x;
       if (a == "--extent") o.kernel.tau_extent = x;
       if (a == "--cutoff-factor") o.kernel.cutoff_factor = x;
+    } else if (a == "--state-space") {
+      o.state_space = true;
+    } else if (a == "--tau-max" || a == "--taper-fraction" ||
+               a == "--state-space-tolerance") {
+      double x;
+      if (!value(&v) || !ParseNumberArg(a, v, &x)) return 1;
+      if (!(x > 0.0) || (a != "--tau-max" && !(x <= 1.0))) {
+        std::fprintf(stderr, "hydrofit irf: %s: got %s, expected %s\n",
+                     a.c_str(), v.c_str(),
+                     a == "--tau-max" ? "a positive number [s]"
+                                      : "a number in (0, 1]");
+        return 1;
+      }
+      if (a == "--tau-max") o.tau_max = x;
+      if (a == "--taper-fraction") o.taper_fraction = x;
+      if (a == "--state-space-tolerance") o.realization.tolerance = x;
     } else if (a == "--frequency-column") {
       if (!value(&v)) return 1;
       if (v == "period") {
@@ -220,6 +246,11 @@ int Irf(const std::vector<std::string>& args) {
   for (const std::string& w : r.kernel.metadata.warnings) {
     std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
   }
+  if (r.realization) {
+    for (const std::string& w : r.realization->warnings) {
+      std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
+    }
+  }
   std::printf("hydrofit irf: %zu lags of %g s, %zu frequencies\n",
               r.kernel.tau.size(), r.kernel.dt,
               r.check.database.omega.size());
@@ -227,6 +258,17 @@ int Irf(const std::vector<std::string>& args) {
               "%s\n",
               r.kernel_path.c_str(), r.reconstruction_path.c_str(),
               r.summary_path.c_str());
+  if (r.realization) {
+    const hydrofit::KernelRealization& ss = *r.realization;
+    std::printf("  state space:    %s\n  realization: %zu entries, total "
+                "order %d, max relative error %.3g (tolerance %g); orders",
+                r.state_space_path.c_str(), ss.entries.size(), ss.total_order,
+                ss.max_error, ss.tolerance);
+    for (const hydrofit::RealizedEntry& e : ss.entries) {
+      std::printf(" L%d%d:%d", e.row + 1, e.col + 1, e.order);
+    }
+    std::printf("\n");
+  }
   if (report) hydrofit::cli::ReportAfter("irf", o.out_dir);
   return 0;
 }
