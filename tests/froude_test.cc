@@ -239,6 +239,7 @@ simulation:
             "/tests/data/bem/tiny\n  reference_point: [0.01, 0.02, -0.03]\n"
             "  ulen: 0.02\n  tau_max: 4.0\n  taper_fraction: 0.3\n"
             "  kernel_extent: 9.0\n  cutoff_factor: 2.0\n"
+            "  state_space_tolerance: 0.002\n"
             "  added_mass_scale: [1.1, 1.2, 1.3, 1.4, 1.5, 1.6]\n";
   }
   if (!constant.empty()) text += ConstantBlock(constant);
@@ -364,7 +365,7 @@ bool ExpectedFactor(const std::string& key, double* factor) {
       {std::regex(R"(potential\.constant\.frequency)"), 1.0 / sl},
       {std::regex(R"(potential\.constant\.period)"), sl},
       {std::regex(R"(potential\.constant\.heading_deg)"), 1.0},
-      {std::regex(R"(potential\.(taper_fraction|cutoff_factor|added_mass_scale\[\d\]))"),
+      {std::regex(R"(potential\.(taper_fraction|cutoff_factor|state_space_tolerance|added_mass_scale\[\d\]))"),
        1.0},
       {std::regex(R"(simulation\.(duration|time_step|output_step|ramp_time))"),
        sl},

@@ -318,7 +318,16 @@ void BuildPotentialModel(Model* model) {
           Num(r.tolerance) + "), Hankel " + std::to_string(r.hankel_rows) +
           " x " + std::to_string(r.hankel_cols) + " with column stride " +
           std::to_string(r.hankel_stride) + " over " +
-          std::to_string(r.markov_count) + " lags");
+          std::to_string(r.markov_count) + " lags; order (error) per entry:" +
+          [&r] {
+            std::string list;
+            for (const RealizedEntry& e : r.entries) {
+              list += " L" + std::to_string(e.row + 1) +
+                      std::to_string(e.col + 1) + " " +
+                      std::to_string(e.order) + " (" + Num(e.error) + ")";
+            }
+            return list;
+          }());
       for (const std::string& w : r.warnings) {
         m.warnings.push_back("radiation memory of " + pc.database + ": " + w);
       }
