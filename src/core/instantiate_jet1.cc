@@ -6,6 +6,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<JetN<1>>;
+template Vector6<JetN<1>> ConvolutionMemory(
+    const PotentialModel&, double, const JetN<1>&,
+    const RadiationHistory<JetN<1>>&, double, const Vector6<JetN<1>>&);
+template Vector6<JetN<1>> StateSpaceMemory(const PotentialModel&, double,
+                                            const StateSpaceState<JetN<1>>&,
+                                            double, const Vector6<JetN<1>>&);
 template class Dynamics<JetN<1>>;
 template class Simulator<JetN<1>>;
 template Vector3<JetN<1>> EulerRates(const Vector3<JetN<1>>&,

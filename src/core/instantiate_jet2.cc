@@ -6,6 +6,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<JetN<2>>;
+template Vector6<JetN<2>> ConvolutionMemory(
+    const PotentialModel&, double, const JetN<2>&,
+    const RadiationHistory<JetN<2>>&, double, const Vector6<JetN<2>>&);
+template Vector6<JetN<2>> StateSpaceMemory(const PotentialModel&, double,
+                                            const StateSpaceState<JetN<2>>&,
+                                            double, const Vector6<JetN<2>>&);
 template class Dynamics<JetN<2>>;
 template class Simulator<JetN<2>>;
 template Vector3<JetN<2>> EulerRates(const Vector3<JetN<2>>&,

@@ -6,6 +6,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<JetN<3>>;
+template Vector6<JetN<3>> ConvolutionMemory(
+    const PotentialModel&, double, const JetN<3>&,
+    const RadiationHistory<JetN<3>>&, double, const Vector6<JetN<3>>&);
+template Vector6<JetN<3>> StateSpaceMemory(const PotentialModel&, double,
+                                            const StateSpaceState<JetN<3>>&,
+                                            double, const Vector6<JetN<3>>&);
 template class Dynamics<JetN<3>>;
 template class Simulator<JetN<3>>;
 template Vector3<JetN<3>> EulerRates(const Vector3<JetN<3>>&,

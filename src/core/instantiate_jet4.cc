@@ -6,6 +6,13 @@
 
 namespace hydrofit {
 
+template class StateSpaceState<JetN<4>>;
+template Vector6<JetN<4>> ConvolutionMemory(
+    const PotentialModel&, double, const JetN<4>&,
+    const RadiationHistory<JetN<4>>&, double, const Vector6<JetN<4>>&);
+template Vector6<JetN<4>> StateSpaceMemory(const PotentialModel&, double,
+                                            const StateSpaceState<JetN<4>>&,
+                                            double, const Vector6<JetN<4>>&);
 template class Dynamics<JetN<4>>;
 template class Simulator<JetN<4>>;
 template Vector3<JetN<4>> EulerRates(const Vector3<JetN<4>>&,
