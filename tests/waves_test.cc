@@ -908,7 +908,7 @@ struct RelativeRms {
 // The lattice against the direct sum it tabulates, for every stretching, in
 // finite and infinite depth, on a crossing sea of two headings (so both
 // lattices and their sum are exercised), at random points of the box and
-// times. The automatic lattice (resolution 0.35 rad) errs by at most
+// times. A lattice of resolution 0.35 rad errs by at most
 // (3/128) 0.35^4 = 3.5e-4 per coordinate on the shortest component and
 // much less on the energetic ones; three coordinates and the acceleration's
 // weighting of the short waves (omega^2) make a few 1e-4 the expected RMS:

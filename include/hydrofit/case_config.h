@@ -238,8 +238,9 @@ struct SimulationConfig {
   /// direct.
   KinematicsMethod kinematics = KinematicsMethod::kAuto;
   /// kinematics_resolution [rad]: the precomputed lattice's steps times the
-  /// sea's highest frequency and wave number (dt omega_max, dx k_max).
-  double kinematics_resolution = 0.35;
+  /// sea's highest frequency and wave number (dt omega_max, dx k_max); 0:
+  /// automatic (AutomaticResolution, waves.h).
+  double kinematics_resolution = 0.0;
 };
 
 /// method: morison (THEORY.md sect. 4) or potential (sect. 5).

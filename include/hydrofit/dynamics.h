@@ -221,6 +221,7 @@ class Dynamics {
   std::vector<T> depth_;  // wetted surface minus z at each node
   struct Query {
     int member = 0;
+    int element = 0;  // global element index (kind 0)
     int kind = 0;  // 0: element, 1: end A, 2: end B
     T s_lo = T(0.0), s_hi = T(0.0);
     Vector3<T> p_g = Vector3<T>::Zero();
@@ -230,6 +231,16 @@ class Dynamics {
   std::vector<WaveKinematics> kinematics_;
   Matrix6<T> radiation_added_mass_g_ = Matrix6<T>::Zero();
   std::vector<std::array<Vector3<T>, 3>> member_axes_;  // axis, e1, e2 in g
+  // Morison added mass in b per unit coefficient (upper triangles): of each
+  // fully wet element along e1, e2; of each member's end faces (2 per
+  // member); and per member the sums of one evaluation (wet elements, ends)
+  std::vector<std::array<std::array<double, 21>, 2>> element_added_mass_b_;
+  std::vector<std::array<double, 21>> end_added_mass_b_;
+  struct WetSums {
+    bool touched = false;
+    std::array<double, 21> e1{}, e2{}, ends{};
+  };
+  std::vector<WetSums> wet_sums_;
 };
 
 /// One output sample.

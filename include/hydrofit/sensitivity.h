@@ -157,6 +157,9 @@ std::vector<double> SweepValues(double low, double high, int points,
 struct SensitivityOptions {
   bool sweep = true;      ///< run the sweeps
   bool progress = false;  ///< lines on stderr
+  /// Threads the sweep points run on (results as a serial run's); 0: the
+  /// machine's cores.
+  int threads = 0;
 };
 
 /// Everything a sensitivity study found. Matrices are [statistic][parameter].

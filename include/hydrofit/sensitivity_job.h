@@ -19,6 +19,7 @@ namespace hydrofit {
 struct SensitivityJobOptions {
   bool sweep = true;  ///< false: no sweeps (--no-sweep), whatever the file says
   bool progress = true;  ///< lines on stderr
+  int threads = 0;       ///< sweep points in parallel; 0: all cores
 };
 
 struct SensitivityJobResult {

@@ -259,6 +259,7 @@ class LinearWaveField final : public WaveField {
 /// the heading, the evaluation height ze (the stretched coordinate of the
 /// chosen stretching; the depth for none and vertical) and time.
 struct PrecomputedSeaGrid {
+  double resolution = 0.0;  ///< the steps times omega_max, k_max [rad]
   double dt = 0.0;     ///< time spacing [s], > 0
   double dx = 0.0;     ///< spacing along each heading [m], > 0
   double dz = 0.0;     ///< spacing of the evaluation height [m], > 0
@@ -326,10 +327,18 @@ class PrecomputedWaveField final : public WaveField {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The automatic lattice for a sea: dt = resolution / omega_max, dx = dz =
-/// resolution / k_max (the sea's highest frequency and wave number), so
-/// that cubic interpolation errs by at most about (3/128) resolution^4 per
-/// coordinate on the shortest component (resolution 0.35: 3.5e-4); times
+/// The resolution (lattice step times the highest frequency or wave number,
+/// [rad]) that gives a sea about the error cubic interpolation makes on a
+/// single component at 0.25 rad, (3/128) 0.25^4 = 9e-5 per coordinate:
+/// 0.25 / W^(1/4), at most 0.6, with W the acceleration-variance weighted
+/// mean of (omega / omega_max)^4 (1 for one component; about 0.1 for a
+/// broad spectrum, whose short components, where the error is, carry little).
+double AutomaticResolution(const LinearWaveField& field);
+
+/// The lattice for a sea: dt = resolution / omega_max, dx = dz =
+/// resolution / k_max (the sea's highest frequency and wave number);
+/// resolution <= 0: AutomaticResolution. Cubic interpolation errs by at most
+/// (3/128) resolution^4 per coordinate on the shortest component. Times
 /// [0, t_end]; the box and z_min as given.
 PrecomputedSeaGrid AutomaticSeaGrid(const LinearWaveField& field,
                                     double resolution, double t_end,

@@ -292,6 +292,7 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   SensitivityOptions so;
   so.sweep = sweep;
   so.progress = options.progress;
+  so.threads = options.threads;
   out.result = RunSensitivity(model, out.parameters, nominal, out.statistics,
                               sweep_values, so);
   SensitivityResult& r = out.result;

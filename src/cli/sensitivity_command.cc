@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace {
 
 const char kSensitivityHelp[] =
     "usage: hydrofit sensitivity CASE.yaml --params PARAMS.yaml --out DIR\n"
-    "                            [--no-sweep] [--quiet]\n"
+    "                            [--no-sweep] [--threads N] [--quiet]\n"
     "\n"
     "Sensitivity of response statistics of a case to its parameters: the\n"
     "local derivative dS/dp of every statistic S (mean, std, max, min,\n"
@@ -35,7 +36,10 @@ const char kSensitivityHelp[] =
     "                       (docs/sensitivity.md)\n"
     "  --out DIR            output directory (created if missing)\n"
     "  --no-sweep           derivatives only (one double run and one Jet\n"
-    "                       run per 8 parameters); no DIR/sweeps.csv\n"
+    "                       run, of one derivative slot per parameter, up\n"
+    "                       to 8 a run); no DIR/sweeps.csv\n"
+    "  --threads N          run the sweep points on N threads (default: all\n"
+    "                       cores; the results are a serial run's)\n"
     "  --quiet              no progress lines on stderr\n"
     "  --report             also write DIR/report.html and DIR/plots/*.png\n"
     "                       (as 'hydrofit report DIR'; plots need gnuplot)\n"
@@ -76,6 +80,23 @@ int Sensitivity(const std::vector<std::string>& args) {
       params = a.substr(9);
     } else if (a == "--no-sweep") {
       o.sweep = false;
+    } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
+      std::string v;
+      if (a == "--threads") {
+        if (!value(&v)) return 1;
+      } else {
+        v = a.substr(10);
+      }
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1024) {
+        std::fprintf(stderr,
+                     "hydrofit sensitivity: --threads: got '%s', expected a "
+                     "whole number of threads from 1 to 1024\n",
+                     v.c_str());
+        return 1;
+      }
+      o.threads = static_cast<int>(n);
     } else if (a == "--quiet") {
       o.progress = false;
     } else if (a == "--report") {

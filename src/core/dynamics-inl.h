@@ -142,6 +142,40 @@ Dynamics<T>::Dynamics(const Model& model, const Parameters<T>& params)
   node_g_.resize(n);
   xy_.resize(n);
   depth_.resize(n);
+  // the Morison added mass in b of a fully wet element per unit C_a (along
+  // e1 and e2) and of each end face per unit end C_a: rho V q q^T with
+  // q = (e, r x e), r from the CG in b, upper triangles
+  const double rho = model_.sea.density;
+  auto unit = [](const Eigen::Vector3d& r, const Eigen::Vector3d& e,
+                 double c, std::array<double, 21>* out) {
+    Eigen::Matrix<double, 6, 1> q;
+    q.head<3>() = e;
+    q.tail<3>() = r.cross(e);
+    int k = 0;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = i; j < 6; ++j) (*out)[k++] = c * q(i) * q(j);
+    }
+  };
+  const size_t n_members = model_.members.size();
+  for (size_t mi = 0; mi < n_members; ++mi) {
+    const MemberModel& mem = model_.members[mi];
+    const double dl = mem.length / mem.n_elements;
+    for (int e = 0; e < mem.n_elements; ++e) {
+      const int j0 = mem.first_node + e;
+      const Eigen::Vector3d r =
+          0.5 * (model_.nodes_b[j0] + model_.nodes_b[j0 + 1]);
+      std::array<std::array<double, 21>, 2> u;
+      unit(r, mem.e1_b, rho * mem.area * dl, &u[0]);
+      unit(r, mem.e2_b, rho * mem.area * dl, &u[1]);
+      element_added_mass_b_.push_back(u);
+    }
+    for (int end = 0; end < 2; ++end) {
+      const int j = mem.first_node + (end == 0 ? 0 : mem.n_elements);
+      unit(model_.nodes_b[j], mem.axis_b, rho * mem.end_volume,
+           &end_added_mass_b_.emplace_back());
+    }
+  }
+  wet_sums_.resize(n_members);
 }
 
 template <typename T>
@@ -228,6 +262,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       Query q;
       q.member = static_cast<int>(mi);
       q.kind = 0;
+      q.element = j0 - static_cast<int>(mi);  // nodes: n_elements + 1 a member
       if (wet0 && wet1) {
         q.s_lo = T(0.0);
         q.s_hi = T(1.0);
@@ -286,8 +321,12 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     member_axes_[mi][1] = rot * m.members[mi].e1_b;
     member_axes_[mi][2] = rot * m.members[mi].e2_b;
   }
-  // the members' added mass, upper triangle (mirrored below)
+  // the members' added mass in b, upper triangle (mirrored below): fully
+  // wet elements and end faces through double sums per member of their unit
+  // matrices, times the member's C_a after the loop; cut elements (whose
+  // wetted length and midpoint carry derivatives) directly
   Matrix6<T> members_added_mass = Matrix6<T>::Zero();
+  for (WetSums& w : wet_sums_) w.touched = false;
 
   for (size_t qi = 0; qi < queries_.size(); ++qi) {
     const Query& q = queries_[qi];
@@ -326,8 +365,29 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         const Vector3<T> a_rel = a_w - centripetal;
         internal::AddForce<T>(
             r, (c1 * e1.dot(a_rel)) * e1 + (c2 * e2.dot(a_rel)) * e2, &f_in);
-        internal::AddRankOneAddedMass<T>(r, e1, c1, &members_added_mass);
-        internal::AddRankOneAddedMass<T>(r, e2, c2, &members_added_mass);
+        if (Value(q.s_lo) == 0.0 && Value(q.s_hi) == 1.0) {
+          WetSums& w = wet_sums_[q.member];
+          if (!w.touched) {
+            w.touched = true;
+            w.e1.fill(0.0);
+            w.e2.fill(0.0);
+            w.ends.fill(0.0);
+          }
+          const auto& u = element_added_mass_b_[q.element];
+          for (int k = 0; k < 21; ++k) {
+            w.e1[k] += u[0][k];
+            w.e2[k] += u[1][k];
+          }
+        } else {
+          const int j0 = q.element + q.member;  // the element's first node
+          const Vector3<T> r_b =
+              m.nodes_b[j0] + (T(0.5) * (q.s_lo + q.s_hi)) *
+                                  (m.nodes_b[j0 + 1] - m.nodes_b[j0]);
+          const Vector3<T> e1_b = mem.e1_b.cast<T>();
+          const Vector3<T> e2_b = mem.e2_b.cast<T>();
+          internal::AddRankOneAddedMass<T>(r_b, e1_b, c1, &members_added_mass);
+          internal::AddRankOneAddedMass<T>(r_b, e2_b, c2, &members_added_mass);
+        }
       }
 
       // drag on the normal relative velocity
@@ -353,7 +413,15 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         const T c_end = (rho * mem.end_volume) * end_ca;
         internal::AddForce<T>(
             r, (c_end * axis.dot(Vector3<T>(a_w - centripetal))) * axis, &f_in);
-        internal::AddRankOneAddedMass<T>(r, axis, c_end, &members_added_mass);
+        WetSums& w = wet_sums_[q.member];
+        if (!w.touched) {
+          w.touched = true;
+          w.e1.fill(0.0);
+          w.e2.fill(0.0);
+          w.ends.fill(0.0);
+        }
+        const auto& u = end_added_mass_b_[2 * q.member + (q.kind - 1)];
+        for (int k = 0; k < 21; ++k) w.ends[k] += u[k];
       }
       const T end_cd = params_.end_cd[q.member];
       if (kIsJet<T> || Value(end_cd) != 0.0) {
@@ -365,8 +433,32 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     }
   }
 
+  for (size_t mi = 0; mi < wet_sums_.size(); ++mi) {
+    const WetSums& w = wet_sums_[mi];
+    if (!w.touched) continue;
+    const T& ca1 = params_.ca[mi][0];
+    const T& ca2 = params_.ca[mi][1];
+    const T& ca_end = params_.end_ca[mi];
+    int k = 0;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = i; j < 6; ++j, ++k) {
+        members_added_mass(i, j) += ca1 * w.e1[k] + ca2 * w.e2[k];
+        if (w.ends[k] != 0.0) members_added_mass(i, j) += ca_end * w.ends[k];
+      }
+    }
+  }
   internal::SymmetrizeUpper(&members_added_mass);
-  *added_mass_g += members_added_mass;
+  // to g: blockdiag(R, R) A_b blockdiag(R, R)^T
+  if (!potential) {
+    for (int bi = 0; bi < 2; ++bi) {
+      for (int bj = 0; bj < 2; ++bj) {
+        const Matrix3<T> block = members_added_mass.template block<3, 3>(
+            3 * bi, 3 * bj);
+        added_mass_g->template block<3, 3>(3 * bi, 3 * bj) +=
+            rot * block * rot.transpose();
+      }
+    }
+  }
 
   // weight
   d->loads[kGravity](2) = T(-m.mass * g);

@@ -1934,7 +1934,7 @@ SimulationConfig ReadSimulation(const Node& n) {
            "out of range; got " + Describe(*v) +
                ", expected 0 < kinematics_resolution <= 1 [rad] (the "
                "precomputed sea's steps times its highest frequency and "
-               "wave number; 0.35 by default)");
+               "wave number; automatic when absent)");
     }
     s.kinematics_resolution = r;
   }

@@ -159,6 +159,7 @@ std::string KinematicsJson(const Model& model) {
   const PrecomputedSeaGrid& g = pre->grid();
   const PrecomputedSeaStats s = pre->stats();
   std::string js = "{\"method\": \"precomputed\"";
+  js += ", \"resolution_rad\": " + JsonNumber(g.resolution);
   js += ", \"dt_s\": " + JsonNumber(g.dt);
   js += ", \"dx_m\": " + JsonNumber(g.dx);
   js += ", \"dz_m\": " + JsonNumber(g.dz);

@@ -5,7 +5,10 @@
 #include "hydrofit/sensitivity.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -397,6 +400,13 @@ SensitivityResult RunSensitivity(
   for (const auto& v : sweep_values) total += static_cast<int>(v.size());
   r.sweeps.resize(np);
   start = std::chrono::steady_clock::now();
+  // every sweep point, run on options.threads threads (each writes its own
+  // slot, so the results are those of a serial run)
+  struct Point {
+    int p = 0;
+    size_t i = 0;
+  };
+  std::vector<Point> points;
   for (int p = 0; p < np; ++p) {
     ParameterSweep& sw = r.sweeps[p];
     if (p >= static_cast<int>(sweep_values.size()) || sweep_values[p].empty()) {
@@ -409,32 +419,68 @@ SensitivityResult RunSensitivity(
       sw.factors.push_back(nominal[p] != 0.0 ? sw.values[i] / nominal[p]
                                              : kNaN);
       if (sw.values[i] == nominal[p]) sw.nominal_index = static_cast<int>(i);
+      points.push_back({p, i});
+    }
+  }
+  std::vector<std::string> errors(points.size());
+  std::atomic<size_t> next{0};
+  std::atomic<int> finished{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (size_t k = next++; k < points.size(); k = next++) {
+      const int p = points[k].p;
+      const size_t i = points[k].i;
+      ParameterSweep& sw = r.sweeps[p];
       std::vector<double> x = nominal;
       x[p] = sw.values[i];
-      if (options.progress) {
-        const double eta =
-            done > 0 ? Seconds(start) / done * (total - done) : one_run * total;
-        std::fprintf(stderr,
-                     "sensitivity: sweep %s %zu of %zu (%s = %.6g), run %d "
-                     "of %d, about %.0f s left\n",
-                     parameters[p].name.c_str(), i + 1, sw.values.size(),
-                     parameters[p].name.c_str(), sw.values[i], done + 1, total,
-                     eta);
-      }
       try {
         const std::vector<double> y =
             EvaluateStatistics(model, parameters, x, stats, nullptr);
         for (int s = 0; s < ns; ++s) sw.statistic[s][i] = y[s];
       } catch (const DivergenceError& e) {
         sw.diverged[i] = true;
-        r.warnings.push_back("sweep of " + parameters[p].name +
-                             ": the run at " + Num(sw.values[i], 6) +
-                             " diverged (" + e.what() +
-                             "); its point is left out");
+        errors[k] = e.what();
       }
-      ++r.double_runs;
-      ++done;
+      const int d = ++finished;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(print);
+        const double left = Seconds(start) / d * (total - d);
+        std::fprintf(stderr,
+                     "sensitivity: sweep %s %zu of %zu (%s = %.6g) done, run "
+                     "%d of %d, about %.0f s left\n",
+                     parameters[p].name.c_str(), i + 1, sw.values.size(),
+                     parameters[p].name.c_str(), sw.values[i], d, total, left);
+      }
     }
+  };
+  const int threads = std::max(
+      1, std::min<int>(options.threads > 0
+                           ? options.threads
+                           : static_cast<int>(std::max(
+                                 1u, std::thread::hardware_concurrency())),
+                       static_cast<int>(points.size())));
+  if (options.progress && threads > 1) {
+    std::fprintf(stderr, "sensitivity: %zu sweep runs on %d threads\n",
+                 points.size(), threads);
+  }
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+  }
+  for (size_t k = 0; k < points.size(); ++k) {
+    ++r.double_runs;
+    ++done;
+    if (errors[k].empty()) continue;
+    const ParameterSweep& sw = r.sweeps[points[k].p];
+    r.warnings.push_back("sweep of " + parameters[points[k].p].name +
+                         ": the run at " + Num(sw.values[points[k].i], 6) +
+                         " diverged (" + errors[k] + "); its point is left out");
+  }
+  for (int p = 0; p < np; ++p) {
+    const ParameterSweep& sw = r.sweeps[p];
+    if (sw.values.empty()) continue;
     for (int s = 0; s < ns; ++s) {
       if (!std::isfinite(r.nominal[s])) {
         r.assessment[s][p] =

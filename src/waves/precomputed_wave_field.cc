@@ -40,6 +40,10 @@ namespace {
 constexpr int kTile = 8;  // lattice points per tile side
 constexpr int kRenewSteps = 128;
 constexpr int kTimeGhost = 1;  // samples before t = 0
+// AutomaticResolution: the resolution for a single component, and the
+// coarsest allowed
+constexpr double kBaseResolution = 0.25;
+constexpr double kMaxResolution = 0.6;
 constexpr int kQ = 5;          // U, W, Ah, Az, P
 constexpr int kS = 6;          // eta, and the ze-derivatives of the five at 0
 
@@ -237,18 +241,41 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   out->ready.store(true, std::memory_order_release);
 }
 
+double AutomaticResolution(const LinearWaveField& field) {
+  // W: the share of the lattice's worst-case error the sea sees, weighting
+  // each component's relative error (omega / omega_max)^4 by its
+  // acceleration variance (a omega^2)^2: 1 for one component, ~0.1 for a
+  // broad spectrum whose short waves carry little
+  double omega_max = 0.0;
+  for (const WaveComponent& c : field.components()) {
+    omega_max = std::max(omega_max, c.omega);
+  }
+  if (!(omega_max > 0.0)) return kBaseResolution;
+  double num = 0.0, den = 0.0;
+  for (const WaveComponent& c : field.components()) {
+    const double x = c.omega / omega_max;
+    const double w = std::pow(c.amplitude * c.omega * c.omega, 2);
+    num += w * x * x * x * x;
+    den += w;
+  }
+  const double share = den > 0.0 ? num / den : 1.0;
+  return std::min(kMaxResolution,
+                  kBaseResolution / std::pow(std::max(share, 1e-6), 0.25));
+}
+
 PrecomputedSeaGrid AutomaticSeaGrid(const LinearWaveField& field,
                                     double resolution, double t_end,
                                     const Eigen::Vector2d& box_min,
                                     const Eigen::Vector2d& box_max,
                                     double z_min) {
-  CHECK_GT(resolution, 0.0);
+  if (!(resolution > 0.0)) resolution = AutomaticResolution(field);
   double omega_max = 0.0, k_max = 0.0;
   for (const WaveComponent& c : field.components()) {
     omega_max = std::max(omega_max, c.omega);
     k_max = std::max(k_max, c.k);
   }
   PrecomputedSeaGrid g;
+  g.resolution = resolution;
   g.dt = omega_max > 0.0 ? resolution / omega_max : 1.0;
   g.dx = k_max > 0.0 ? resolution / k_max : 1.0;
   g.dz = g.dx;
