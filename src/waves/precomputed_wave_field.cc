@@ -81,6 +81,12 @@ inline bool Locate(double x, double x0, double h, int n, int* first,
   return true;
 }
 
+// The time stencil of one call.
+struct TimeStencil {
+  int first = 0;  // sample of node -1
+  double w[4] = {0, 0, 0, 0};
+};
+
 }  // namespace
 
 struct PrecomputedWaveField::Impl {
@@ -90,8 +96,8 @@ struct PrecomputedWaveField::Impl {
   struct Tile {
     std::atomic<bool> ready{false};
     std::mutex mutex;
-    std::vector<float> data;  // vol: [column][level][time][kQ]; surf:
-                              // [column][time][kS]
+    std::unique_ptr<float[]> data;  // vol: [column][level][time][kQ];
+                                    // surf: [column][time][kS]
   };
   struct Heading {
     double cb = 1.0, sb = 0.0;
@@ -107,7 +113,31 @@ struct PrecomputedWaveField::Impl {
     std::vector<double> surf_c, surf_s;
     std::vector<std::unique_ptr<Tile>> vol;   // [xt * n_zt + zt]
     std::vector<std::unique_ptr<Tile>> surf;  // [xt]
+    int vol_base = 0, surf_base = 0;          // their first slice ids
   };
+
+  // A thread's time slices at one time: per tile it used, the tile's
+  // lattice points interpolated to that time (kTile x kTile x kQ floats, or
+  // kTile x kS for a surface tile). All the evaluations of a step at one
+  // time (RK4's two middle stages, and a step's last stage with the next
+  // step's first) share them, so each lattice point is interpolated in time
+  // once per time, not once per query.
+  struct Slices {
+    unsigned long long owner = 0;  // the Impl's uid
+    double t = 0.0;
+    TimeStencil ts;
+    std::vector<int> slot;  // per slice id: index into buffers, or -1
+    std::vector<int> used;  // ids sliced at t
+    std::vector<std::unique_ptr<float[]>> buffers;
+    size_t next = 0;  // buffers in use at t
+  };
+  int n_slice_ids = 0;
+  // unique per field ever made (an address may be reused by a later one)
+  const unsigned long long uid = NextUid();
+  static unsigned long long NextUid() {
+    static std::atomic<unsigned long long> next{1};
+    return next++;
+  }
 
   std::vector<Heading> headings;
   double z0 = 0.0;  // height of level 0
@@ -122,29 +152,83 @@ struct PrecomputedWaveField::Impl {
   mutable std::atomic<long long> fill_microseconds{0};
   mutable std::atomic<long long> fallback_points{0};
 
-  // the time series (kQ per sample) of lattice point (column, level)
-  const float* Series(const Heading& h, int column, int level) const {
-    const int xt = column / kTile, zt = level / kTile;
-    Tile* t = h.vol[static_cast<size_t>(xt) * n_zt + zt].get();
-    if (!t->ready.load(std::memory_order_acquire)) {
-      Fill(h, xt, zt, t);
-    }
-    return t->data.data() +
-           (static_cast<size_t>((column % kTile) * kTile + level % kTile) *
-            n_t) * kQ;
-  }
-  // the surface series (kS per sample) of a column
-  const float* Surface(const Heading& h, int column) const {
-    const int xt = column / kTile;
-    Tile* t = h.surf[xt].get();
-    if (!t->ready.load(std::memory_order_acquire)) {
-      Fill(h, xt, -1, t);
-    }
-    return t->data.data() +
-           static_cast<size_t>(column % kTile) * n_t * kS;
-  }
   // fills tile (xt, zt), or surface tile xt for zt < 0
   void Fill(const Heading& h, int xt, int zt, Tile* out) const;
+
+  // this thread's slices at time t (stencil ts), emptied when t changes
+  Slices& SlicesAt(double t, const TimeStencil& ts) const {
+    thread_local Slices sl;
+    if (sl.owner != uid) {
+      sl.owner = uid;
+      sl.slot.assign(n_slice_ids, -1);
+      sl.used.clear();
+      sl.next = 0;
+      sl.t = t;
+      sl.ts = ts;
+    } else if (sl.t != t) {
+      for (int id : sl.used) sl.slot[id] = -1;
+      sl.used.clear();
+      sl.next = 0;
+      sl.t = t;
+      sl.ts = ts;
+    }
+    return sl;
+  }
+  float* NewSlice(Slices& sl, int id) const {
+    if (sl.next == sl.buffers.size()) {
+      sl.buffers.emplace_back(new float[kTile * kTile * kQ]);
+    }
+    sl.slot[id] = static_cast<int>(sl.next);
+    sl.used.push_back(id);
+    return sl.buffers[sl.next++].get();
+  }
+  // the kQ values of lattice point (column, level) at the slices' time
+  const float* Vol(Slices& sl, const Heading& h, int column, int level) const {
+    const int xt = column / kTile, zt = level / kTile;
+    const int id = h.vol_base + xt * n_zt + zt;
+    const int local = (column % kTile) * kTile + level % kTile;
+    if (sl.slot[id] >= 0) {
+      return sl.buffers[sl.slot[id]].get() + local * kQ;
+    }
+    Tile* t = h.vol[static_cast<size_t>(xt) * n_zt + zt].get();
+    if (!t->ready.load(std::memory_order_acquire)) Fill(h, xt, zt, t);
+    float* out = NewSlice(sl, id);
+    const float w0 = static_cast<float>(sl.ts.w[0]);
+    const float w1 = static_cast<float>(sl.ts.w[1]);
+    const float w2 = static_cast<float>(sl.ts.w[2]);
+    const float w3 = static_cast<float>(sl.ts.w[3]);
+    for (int p = 0; p < kTile * kTile; ++p) {
+      const float* v =
+          t->data.get() + (static_cast<size_t>(p) * n_t + sl.ts.first) * kQ;
+      for (int q = 0; q < kQ; ++q) {
+        out[p * kQ + q] = w0 * v[q] + w1 * v[kQ + q] + w2 * v[2 * kQ + q] +
+                          w3 * v[3 * kQ + q];
+      }
+    }
+    return out + local * kQ;
+  }
+  // the kS surface values of a column at the slices' time
+  const float* Surf(Slices& sl, const Heading& h, int column) const {
+    const int xt = column / kTile;
+    const int id = h.surf_base + xt;
+    const int local = column % kTile;
+    if (sl.slot[id] >= 0) {
+      return sl.buffers[sl.slot[id]].get() + local * kS;
+    }
+    Tile* t = h.surf[xt].get();
+    if (!t->ready.load(std::memory_order_acquire)) Fill(h, xt, -1, t);
+    float* out = NewSlice(sl, id);
+    for (int c = 0; c < kTile; ++c) {
+      const float* v =
+          t->data.get() + (static_cast<size_t>(c) * n_t + sl.ts.first) * kS;
+      for (int q = 0; q < kS; ++q) {
+        double x = 0.0;
+        for (int b = 0; b < 4; ++b) x += sl.ts.w[b] * v[b * kS + q];
+        out[c * kS + q] = static_cast<float>(x);
+      }
+    }
+    return out + local * kS;
+  }
 };
 
 namespace {
@@ -166,7 +250,12 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   const size_t column_size =
       surface ? static_cast<size_t>(n_t) * kS
               : static_cast<size_t>(kTile) * n_t * kQ;
-  std::vector<float> data(column_size * kTile, 0.0f);
+  // every entry is written below (columns past the lattice's end, never
+  // read, are zeroed)
+  std::unique_ptr<float[]> data(new float[column_size * kTile]);
+  const int last_column = std::min(kTile, h.n_xi - xt * kTile);
+  std::fill(data.get() + std::max(last_column, 0) * column_size,
+            data.get() + column_size * kTile, 0.0f);
   const double dt = grid_dt;
   std::vector<double> c(n_c), s(n_c), rc(n_c), rs(n_c);
   for (int n = 0; n < n_c; ++n) {
@@ -180,7 +269,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
     const int column = xt * kTile + l;
     if (column >= h.n_xi) break;
     const double xi = h.xi0 + column * grid_dx;
-    float* col = data.data() + l * column_size;
+    float* col = data.get() + l * column_size;
     for (int m = 0; m < n_t; ++m) {
       const double t = (m - kTimeGhost) * dt;
       if (m % kRenewSteps == 0) {
@@ -235,7 +324,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
     }
   }
   out->data = std::move(data);
-  bytes.fetch_add(static_cast<long long>(out->data.size() * sizeof(float)));
+  bytes.fetch_add(static_cast<long long>(column_size * kTile * sizeof(float)));
   tiles_filled.fetch_add(1);
   fill_microseconds.fetch_add(static_cast<long long>(Seconds(start) * 1e6));
   out->ready.store(true, std::memory_order_release);
@@ -337,6 +426,9 @@ PrecomputedWaveField::PrecomputedWaveField(
     hd.xi0 = lo - 2.0 * grid_.dx;
     hd.n_xi = static_cast<int>(std::ceil((hi - lo) / grid_.dx)) + 5;
     hd.n_xt = (hd.n_xi + kTile - 1) / kTile;
+    hd.vol_base = im.n_slice_ids;
+    hd.surf_base = hd.vol_base + hd.n_xt * im.n_zt;
+    im.n_slice_ids = hd.surf_base + hd.n_xt;
     for (int i = 0; i < hd.n_xt; ++i) {
       hd.surf.push_back(std::make_unique<Impl::Tile>());
       for (int j = 0; j < im.n_zt; ++j) {
@@ -457,15 +549,6 @@ void PrecomputedWaveField::Prefetch(const std::vector<Eigen::Vector3d>& points,
   for (std::thread& t : pool) t.join();
 }
 
-namespace {
-
-// The time stencil of one call.
-struct TimeStencil {
-  int first = 0;  // sample of node -1
-  double w[4] = {0, 0, 0, 0};
-};
-
-}  // namespace
 
 void PrecomputedWaveField::Elevation(
     double t, const std::vector<Eigen::Vector2d>& points, bool with_gradient,
@@ -485,6 +568,7 @@ void PrecomputedWaveField::Elevation(
     return;
   }
   Weights(tf, ts.w, nullptr);
+  Impl::Slices& sl = im.SlicesAt(t, ts);
   out->assign(points.size(), SurfaceSample());
   std::vector<Eigen::Vector2d> one(1);
   std::vector<SurfaceSample> one_out;
@@ -503,10 +587,7 @@ void PrecomputedWaveField::Elevation(
       Weights(f, wx, dx);
       double e = 0.0, de = 0.0;
       for (int a = 0; a < 4; ++a) {
-        const float* s =
-            im.Surface(h, c0 + a) + static_cast<size_t>(ts.first) * kS;
-        double v = 0.0;
-        for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS];
+        const double v = im.Surf(sl, h, c0 + a)[0];
         e += wx[a] * v;
         de += dx[a] * v;
       }
@@ -556,6 +637,7 @@ void PrecomputedWaveField::Kinematics(
     return;
   }
   Weights(tf, ts.w, nullptr);
+  Impl::Slices& sl = im.SlicesAt(t, ts);
   out->assign(points.size(), WaveKinematics());
   const double h = direct_->sea().depth;
   const bool infinite_depth = std::isinf(h);
@@ -599,10 +681,7 @@ void PrecomputedWaveField::Kinematics(
       Weights(f, cols[g].wx, cols[g].dx);
       double e = 0.0, de = 0.0;
       for (int a = 0; a < 4; ++a) {
-        const float* s = im.Surface(hd, cols[g].c0 + a) +
-                         static_cast<size_t>(ts.first) * kS;
-        double v = 0.0;
-        for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS];
+        const double v = im.Surf(sl, hd, cols[g].c0 + a)[0];
         e += cols[g].wx[a] * v;
         de += cols[g].dx[a] * v;
       }
@@ -682,36 +761,32 @@ void PrecomputedWaveField::Kinematics(
       double sz[kQ] = {0}, dsz[kQ] = {0};  // ze-derivatives at 0 (taylor)
       for (int a = 0; a < 4; ++a) {
         const int column = cl.c0 + a;
-        // time-interpolated 4 levels x kQ
-        double lev[4][kQ] = {{0}};
-        for (int c = 0; c < 4; ++c) {
-          const float* v = im.Series(hd, column, j0 + c) +
-                           static_cast<size_t>(ts.first) * kQ;
-          for (int b = 0; b < 4; ++b) {
-            const double wt = ts.w[b];
-            for (int q = 0; q < kQ; ++q) lev[c][q] += wt * v[b * kQ + q];
-          }
-        }
         double col_val[kQ] = {0}, col_dze[kQ] = {0};
-        for (int c = 0; c < 4; ++c) {
-          for (int q = 0; q < kQ; ++q) {
-            col_val[q] += wz[c] * lev[c][q];
-            col_dze[q] += dwz[c] * lev[c][q];
+        if (with_gradient) {
+          for (int c = 0; c < 4; ++c) {
+            const float* v = im.Vol(sl, hd, column, j0 + c);
+            for (int q = 0; q < kQ; ++q) {
+              col_val[q] += wz[c] * v[q];
+              col_dze[q] += dwz[c] * v[q];
+            }
           }
-        }
-        for (int q = 0; q < kQ; ++q) {
-          val[q] += cl.wx[a] * col_val[q];
-          dxi[q] += cl.dx[a] * col_val[q];
-          dze[q] += cl.wx[a] * col_dze[q];
+          for (int q = 0; q < kQ; ++q) {
+            val[q] += cl.wx[a] * col_val[q];
+            dxi[q] += cl.dx[a] * col_val[q];
+            dze[q] += cl.wx[a] * col_dze[q];
+          }
+        } else {
+          for (int c = 0; c < 4; ++c) {
+            const float* v = im.Vol(sl, hd, column, j0 + c);
+            for (int q = 0; q < kQ; ++q) col_val[q] += wz[c] * v[q];
+          }
+          for (int q = 0; q < kQ; ++q) val[q] += cl.wx[a] * col_val[q];
         }
         if (taylor) {
-          const float* s = im.Surface(hd, column) +
-                           static_cast<size_t>(ts.first) * kS;
+          const float* s = im.Surf(sl, hd, column) + 1;
           for (int q = 0; q < kQ; ++q) {
-            double v = 0.0;
-            for (int b = 0; b < 4; ++b) v += ts.w[b] * s[b * kS + 1 + q];
-            sz[q] += cl.wx[a] * v;
-            dsz[q] += cl.dx[a] * v;
+            sz[q] += cl.wx[a] * s[q];
+            dsz[q] += cl.dx[a] * s[q];
           }
         }
       }
