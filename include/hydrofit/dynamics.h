@@ -241,6 +241,17 @@ class Dynamics {
     std::array<double, 21> e1{}, e2{}, ends{};
   };
   std::vector<WetSums> wet_sums_;
+  // a member's sums, zeroed on its first use in an evaluation
+  WetSums& TouchWetSums(int member) {
+    WetSums& w = wet_sums_[member];
+    if (!w.touched) {
+      w.touched = true;
+      w.e1.fill(0.0);
+      w.e2.fill(0.0);
+      w.ends.fill(0.0);
+    }
+    return w;
+  }
 };
 
 /// One output sample.

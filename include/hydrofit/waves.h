@@ -42,6 +42,28 @@ std::string StretchingName(Stretching s);
 /// Parses a stretching name; returns false when the name is unknown.
 bool ParseStretching(const std::string& name, Stretching* s);
 
+/// Where a point's kinematics are evaluated under a stretching (THEORY.md
+/// sect. 3): the evaluation height ze, the Taylor step dz above the SWL
+/// (extrapolation: f(0) + dz f'(0); 0 otherwise) and the chain factors
+/// d ze / d(x, y, z).
+struct EvaluationHeight {
+  double ze = 0.0;
+  double dz = 0.0;
+  double ze_x = 0.0, ze_y = 0.0, ze_z = 1.0;
+};
+
+/// The evaluation height of a point at height z [m] below the wetted
+/// surface, under the surface elevation eta [m] with horizontal gradient
+/// (eta_x, eta_y) [m/m], in depth h [m] (infinite allowed): z as it is for
+/// none (and below the SWL for vertical and extrapolation), 0 above the SWL
+/// for vertical, f(0) + z f'(0) above it for extrapolation, Wheeler's
+/// h (z - eta) / (h + eta) (z - eta in infinite depth); a point below the
+/// bed is evaluated at -h. Returns false where the water column h + eta is
+/// not positive (a trough below the bed: treated as dry). The one rule of
+/// LinearWaveField and PrecomputedWaveField.
+bool StretchedHeight(Stretching stretching, double z, double h, double eta,
+                     double eta_x, double eta_y, EvaluationHeight* out);
+
 /// One linear wave component.
 struct WaveComponent {
   double amplitude = 0.0;  ///< a [m] (half the height)

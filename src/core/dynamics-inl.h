@@ -366,13 +366,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         internal::AddForce<T>(
             r, (c1 * e1.dot(a_rel)) * e1 + (c2 * e2.dot(a_rel)) * e2, &f_in);
         if (Value(q.s_lo) == 0.0 && Value(q.s_hi) == 1.0) {
-          WetSums& w = wet_sums_[q.member];
-          if (!w.touched) {
-            w.touched = true;
-            w.e1.fill(0.0);
-            w.e2.fill(0.0);
-            w.ends.fill(0.0);
-          }
+          WetSums& w = TouchWetSums(q.member);
           const auto& u = element_added_mass_b_[q.element];
           for (int k = 0; k < 21; ++k) {
             w.e1[k] += u[0][k];
@@ -413,13 +407,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         const T c_end = (rho * mem.end_volume) * end_ca;
         internal::AddForce<T>(
             r, (c_end * axis.dot(Vector3<T>(a_w - centripetal))) * axis, &f_in);
-        WetSums& w = wet_sums_[q.member];
-        if (!w.touched) {
-          w.touched = true;
-          w.e1.fill(0.0);
-          w.e2.fill(0.0);
-          w.ends.fill(0.0);
-        }
+        WetSums& w = TouchWetSums(q.member);
         const auto& u = end_added_mass_b_[2 * q.member + (q.kind - 1)];
         for (int k = 0; k < 21; ++k) w.ends[k] += u[k];
       }
@@ -1056,5 +1044,23 @@ void Simulator<T>::Run(
 }
 
 }  // namespace hydrofit
+
+// The explicit instantiations of the core for one Jet width N (used once in
+// each src/core/instantiate_jet<N>.cc).
+#define HYDROFIT_INSTANTIATE_CORE_JET(N)                                      \
+  namespace hydrofit {                                                        \
+  template class StateSpaceState<JetN<N>>;                                    \
+  template Vector6<JetN<N>> ConvolutionMemory(                                \
+      const PotentialModel&, double, const JetN<N>&,                          \
+      const RadiationHistory<JetN<N>>&, double, const Vector6<JetN<N>>&);     \
+  template Vector6<JetN<N>> StateSpaceMemory(                                 \
+      const PotentialModel&, double, const StateSpaceState<JetN<N>>&, double, \
+      const Vector6<JetN<N>>&);                                               \
+  template class Dynamics<JetN<N>>;                                           \
+  template class Simulator<JetN<N>>;                                          \
+  template Vector3<JetN<N>> EulerRates(const Vector3<JetN<N>>&,               \
+                                       const Vector3<JetN<N>>&);              \
+  template Matrix3<JetN<N>> RotationMatrix(const Vector3<JetN<N>>&);          \
+  }
 
 #endif  // HYDROFIT_CORE_DYNAMICS_INL_H_

@@ -4,19 +4,4 @@
 
 #include "core/dynamics-inl.h"
 
-namespace hydrofit {
-
-template class StateSpaceState<JetN<8>>;
-template Vector6<JetN<8>> ConvolutionMemory(
-    const PotentialModel&, double, const JetN<8>&,
-    const RadiationHistory<JetN<8>>&, double, const Vector6<JetN<8>>&);
-template Vector6<JetN<8>> StateSpaceMemory(const PotentialModel&, double,
-                                            const StateSpaceState<JetN<8>>&,
-                                            double, const Vector6<JetN<8>>&);
-template class Dynamics<JetN<8>>;
-template class Simulator<JetN<8>>;
-template Vector3<JetN<8>> EulerRates(const Vector3<JetN<8>>&,
-                                     const Vector3<JetN<8>>&);
-template Matrix3<JetN<8>> RotationMatrix(const Vector3<JetN<8>>&);
-
-}  // namespace hydrofit
+HYDROFIT_INSTANTIATE_CORE_JET(8)

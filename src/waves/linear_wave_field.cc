@@ -400,6 +400,52 @@ bool ParseStretching(const std::string& name, Stretching* s) {
   return true;
 }
 
+bool StretchedHeight(Stretching stretching, double z, double h, double eta,
+                     double eta_x, double eta_y, EvaluationHeight* out) {
+  const bool below_bed = z < -h;
+  const double zc = below_bed ? -h : z;
+  EvaluationHeight& e = *out;
+  e = EvaluationHeight();
+  e.ze = zc;
+  e.ze_z = below_bed ? 0.0 : 1.0;
+  switch (stretching) {
+    case Stretching::kNone:
+      break;
+    case Stretching::kVertical:
+      if (zc > 0.0) {
+        e.ze = 0.0;
+        e.ze_z = 0.0;
+      }
+      break;
+    case Stretching::kExtrapolation:
+      if (zc > 0.0) {
+        // f(0) + z f'(0), whose z-derivative is f'(0)
+        e.ze = 0.0;
+        e.dz = zc;
+      }
+      break;
+    case Stretching::kWheeler:
+      if (std::isinf(h)) {
+        // the limit h -> inf of the mapping: a shift by eta
+        e.ze = zc - eta;
+        e.ze_x = -eta_x;
+        e.ze_y = -eta_y;
+      } else {
+        const double column = h + eta;
+        // a trough below the bed (nonsense sea): treat as dry
+        if (column <= 0.0) return false;
+        // h (z + h) / (h + eta) - h, written so that ze = 0 at z = eta
+        e.ze = h * (zc - eta) / column;
+        const double dze_deta = -h * (zc + h) / (column * column);
+        e.ze_x = dze_deta * eta_x;
+        e.ze_y = dze_deta * eta_y;
+        e.ze_z *= h / column;
+      }
+      break;
+  }
+  return true;
+}
+
 double RampFactor(double t, double ramp_time) {
   if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
   // before the start the sea is calm
@@ -485,7 +531,6 @@ void LinearWaveField::Kinematics(double t,
   if (components_.empty() || ramp == 0.0) return;
 
   const double h = sea_.depth;
-  const bool infinite_depth = std::isinf(h);
   const double rho_g = sea_.density * sea_.gravity;
   const std::vector<Block> blocks = MakeBlocks(components_, h, t);
   std::vector<Vec> cth(blocks.size()), sth(blocks.size());
@@ -511,46 +556,10 @@ void LinearWaveField::Kinematics(double t,
     if (z > surface) continue;
 
     // evaluation height ze, and the chain factors d ze / d(x, y, z)
-    const bool below_bed = z < -h;
-    const double zc = below_bed ? -h : z;
-    double ze = zc;
-    double dz = 0.0;  // taylor step above the SWL
-    double ze_x = 0.0, ze_y = 0.0, ze_z = below_bed ? 0.0 : 1.0;
-    switch (stretching_) {
-      case Stretching::kNone:
-        break;
-      case Stretching::kVertical:
-        if (zc > 0.0) {
-          ze = 0.0;
-          ze_z = 0.0;
-        }
-        break;
-      case Stretching::kExtrapolation:
-        if (zc > 0.0) {
-          // f(0) + z f'(0), whose z-derivative is f'(0)
-          ze = 0.0;
-          dz = zc;
-        }
-        break;
-      case Stretching::kWheeler:
-        if (infinite_depth) {
-          // the limit h -> inf of the mapping: a shift by eta
-          ze = zc - eta;
-          ze_x = -eta_x;
-          ze_y = -eta_y;
-        } else {
-          const double column = h + eta;
-          // a trough below the bed (nonsense sea): treat as dry
-          if (column <= 0.0) continue;
-          // h (z + h) / (h + eta) - h, written so that ze = 0 at z = eta
-          ze = h * (zc - eta) / column;
-          const double dze_deta = -h * (zc + h) / (column * column);
-          ze_x = dze_deta * eta_x;
-          ze_y = dze_deta * eta_y;
-          ze_z *= h / column;
-        }
-        break;
-    }
+    EvaluationHeight eh;
+    if (!StretchedHeight(stretching_, z, h, eta, eta_x, eta_y, &eh)) continue;
+    const double ze = eh.ze, dz = eh.dz;
+    const double ze_x = eh.ze_x, ze_y = eh.ze_y, ze_z = eh.ze_z;
 
     Sums s;
     const bool taylor = dz != 0.0;

@@ -155,6 +155,39 @@ struct PrecomputedWaveField::Impl {
   // fills tile (xt, zt), or surface tile xt for zt < 0
   void Fill(const Heading& h, int xt, int zt, Tile* out) const;
 
+  // the stencil of a heading's lattice columns at one point
+  struct Column {
+    int c0 = 0;  // first column
+    double wx[4], dx[4];
+  };
+  // at (x, y): each heading's column stencil (cols, one per heading) and
+  // the elevation summed over headings with its horizontal gradient, before
+  // the ramp; false outside the lattice
+  bool SurfaceAt(Slices& sl, double x, double y, Column* cols, double* eta,
+                 double* eta_x, double* eta_y) const {
+    *eta = *eta_x = *eta_y = 0.0;
+    for (size_t g = 0; g < headings.size(); ++g) {
+      const Heading& hd = headings[g];
+      const double xi = x * hd.cb + y * hd.sb;
+      double f;
+      if (!Locate(xi, hd.xi0, grid_dx, hd.n_xi, &cols[g].c0, &f)) {
+        return false;
+      }
+      Weights(f, cols[g].wx, cols[g].dx);
+      double e = 0.0, de = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        const double v = Surf(sl, hd, cols[g].c0 + a)[0];
+        e += cols[g].wx[a] * v;
+        de += cols[g].dx[a] * v;
+      }
+      de /= grid_dx;
+      *eta += e;
+      *eta_x += de * hd.cb;
+      *eta_y += de * hd.sb;
+    }
+    return true;
+  }
+
   // this thread's slices at time t (stencil ts), emptied when t changes
   Slices& SlicesAt(double t, const TimeStencil& ts) const {
     thread_local Slices sl;
@@ -572,30 +605,11 @@ void PrecomputedWaveField::Elevation(
   out->assign(points.size(), SurfaceSample());
   std::vector<Eigen::Vector2d> one(1);
   std::vector<SurfaceSample> one_out;
+  std::vector<Impl::Column> cols(im.headings.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    double eta = 0.0, ex = 0.0, ey = 0.0;
-    bool inside = true;
-    for (const Impl::Heading& h : im.headings) {
-      const double xi = points[i].x() * h.cb + points[i].y() * h.sb;
-      int c0;
-      double f;
-      if (!Locate(xi, h.xi0, grid_.dx, h.n_xi, &c0, &f)) {
-        inside = false;
-        break;
-      }
-      double wx[4], dx[4];
-      Weights(f, wx, dx);
-      double e = 0.0, de = 0.0;
-      for (int a = 0; a < 4; ++a) {
-        const double v = im.Surf(sl, h, c0 + a)[0];
-        e += wx[a] * v;
-        de += dx[a] * v;
-      }
-      de /= grid_.dx;
-      eta += e;
-      ex += de * h.cb;
-      ey += de * h.sb;
-    }
+    double eta, ex, ey;
+    const bool inside = im.SurfaceAt(sl, points[i].x(), points[i].y(),
+                                     cols.data(), &eta, &ex, &ey);
     if (!inside) {
       im.fallback_points.fetch_add(1);
       one[0] = points[i];
@@ -640,11 +654,11 @@ void PrecomputedWaveField::Kinematics(
   Impl::Slices& sl = im.SlicesAt(t, ts);
   out->assign(points.size(), WaveKinematics());
   const double h = direct_->sea().depth;
-  const bool infinite_depth = std::isinf(h);
   const Stretching stretching = direct_->stretching();
   const double inv_dx = 1.0 / grid_.dx, inv_dz = 1.0 / grid_.dz;
   std::vector<Eigen::Vector3d> one(1);
   std::vector<WaveKinematics> one_out;
+  std::vector<Impl::Column> cols(im.headings.size());
 
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& point = points[i];
@@ -656,40 +670,10 @@ void PrecomputedWaveField::Kinematics(
       (*out)[i] = one_out[0];
     };
 
-    // the surface of every heading at this point: eta and d eta / d xi
-    struct Column {
-      int c0 = 0;
-      double wx[4], dx[4];
-    };
-    Column col[8];
-    std::vector<Column> col_heap;
-    Column* cols = col;
-    if (im.headings.size() > 8) {
-      col_heap.resize(im.headings.size());
-      cols = col_heap.data();
-    }
-    double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
-    bool inside = true;
-    for (size_t g = 0; g < im.headings.size() && inside; ++g) {
-      const Impl::Heading& hd = im.headings[g];
-      const double xi = point.x() * hd.cb + point.y() * hd.sb;
-      double f;
-      if (!Locate(xi, hd.xi0, grid_.dx, hd.n_xi, &cols[g].c0, &f)) {
-        inside = false;
-        break;
-      }
-      Weights(f, cols[g].wx, cols[g].dx);
-      double e = 0.0, de = 0.0;
-      for (int a = 0; a < 4; ++a) {
-        const double v = im.Surf(sl, hd, cols[g].c0 + a)[0];
-        e += cols[g].wx[a] * v;
-        de += cols[g].dx[a] * v;
-      }
-      de *= inv_dx;
-      eta += e;
-      eta_x += de * hd.cb;
-      eta_y += de * hd.sb;
-    }
+    // the surface of every heading at this point: eta and its gradient
+    double eta, eta_x, eta_y;
+    const bool inside = im.SurfaceAt(sl, point.x(), point.y(), cols.data(),
+                                     &eta, &eta_x, &eta_y);
     if (!inside) {
       fallback();
       continue;
@@ -700,43 +684,11 @@ void PrecomputedWaveField::Kinematics(
     const double surface = stretching == Stretching::kNone ? 0.0 : eta;
     if (z > surface) continue;  // above the wetted surface: zeros
 
-    // evaluation height and chain factors, as LinearWaveField::Kinematics
-    const bool below_bed = z < -h;
-    const double zc = below_bed ? -h : z;
-    double ze = zc;
-    double dz = 0.0;
-    double ze_x = 0.0, ze_y = 0.0, ze_z = below_bed ? 0.0 : 1.0;
-    switch (stretching) {
-      case Stretching::kNone:
-        break;
-      case Stretching::kVertical:
-        if (zc > 0.0) {
-          ze = 0.0;
-          ze_z = 0.0;
-        }
-        break;
-      case Stretching::kExtrapolation:
-        if (zc > 0.0) {
-          ze = 0.0;
-          dz = zc;
-        }
-        break;
-      case Stretching::kWheeler:
-        if (infinite_depth) {
-          ze = zc - eta;
-          ze_x = -eta_x;
-          ze_y = -eta_y;
-        } else {
-          const double column = h + eta;
-          if (column <= 0.0) continue;
-          ze = h * (zc - eta) / column;
-          const double dze_deta = -h * (zc + h) / (column * column);
-          ze_x = dze_deta * eta_x;
-          ze_y = dze_deta * eta_y;
-          ze_z *= h / column;
-        }
-        break;
-    }
+    // evaluation height and chain factors, the rule of the direct sum
+    EvaluationHeight eh;
+    if (!StretchedHeight(stretching, z, h, eta, eta_x, eta_y, &eh)) continue;
+    const double ze = eh.ze, dz = eh.dz;
+    const double ze_x = eh.ze_x, ze_y = eh.ze_y, ze_z = eh.ze_z;
     int j0;
     double fz;
     if (!Locate(ze, im.z0, grid_.dz, im.n_z, &j0, &fz)) {
@@ -756,7 +708,7 @@ void PrecomputedWaveField::Kinematics(
     double p_ze = 0.0;
     for (size_t g = 0; g < im.headings.size(); ++g) {
       const Impl::Heading& hd = im.headings[g];
-      const Column& cl = cols[g];
+      const Impl::Column& cl = cols[g];
       double val[kQ] = {0}, dxi[kQ] = {0}, dze[kQ] = {0};
       double sz[kQ] = {0}, dsz[kQ] = {0};  // ze-derivatives at 0 (taylor)
       for (int a = 0; a < 4; ++a) {
