@@ -369,6 +369,26 @@ TEST_F(CliTest, IrfBadDatabaseAndFlags) {
   EXPECT_NE(r.output.find("DIR/reconstruction.csv"), std::string::npos);
 }
 
+// --threads takes a whole number from 1 to 1024, on fit and sensitivity
+TEST_F(CliTest, ThreadsFlag) {
+  for (const char* bad : {"0", "two", "2000", ""}) {
+    Result r = RunCli("fit f.yaml --out " + (dir_ / "o").string() +
+                      " --threads=" + bad);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_NE(r.output.find("hydrofit fit: --threads: got '" +
+                            std::string(bad) + "', expected a whole number"),
+              std::string::npos)
+        << r.output;
+  }
+  Result r = RunCli("sensitivity c.yaml --params p.yaml --out o --threads -1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("hydrofit sensitivity: --threads: got '-1'"),
+            std::string::npos)
+      << r.output;
+  r = RunCli("fit --help");
+  EXPECT_NE(r.output.find("--threads N"), std::string::npos);
+}
+
 TEST_F(CliTest, PotentialMethodRunWritesRadiationAndDiffraction) {
   // the shipped regular-wave case by the potential method, shortened
   std::string text = "base: " +

@@ -89,6 +89,34 @@ ResponseStatistic Stat(const std::string& channel, StatisticKind kind,
   return s;
 }
 
+// The sweep points run on several threads give a serial run's results, bit
+// for bit (each point is one independent double simulation written to its
+// own place).
+TEST(Sensitivity, ThreadedSweepsEqualSerialOnes) {
+  const Model model = BuildModel(CurrentOffsetCase());
+  const std::vector<FitParameter> params = {
+      Param("current_speed", FitParameterKind::kCurrentSpeed, 0.5),
+      Param("cd.cylinder", FitParameterKind::kDrag, 1.0)};
+  const std::vector<double> nominal = {0.5, 1.0};
+  const std::vector<ResponseStatistic> stats = {
+      Stat("surge", StatisticKind::kMean, 40.0, 60.0),
+      Stat("surge", StatisticKind::kStd, 40.0, 60.0)};
+  const std::vector<std::vector<double>> sweeps = {
+      SweepValues(0.25, 0.75, 5, 0.5), SweepValues(0.5, 1.5, 5, 1.0)};
+  SensitivityOptions serial, threaded;
+  serial.threads = 1;
+  threaded.threads = 3;
+  const SensitivityResult a =
+      RunSensitivity(model, params, nominal, stats, sweeps, serial);
+  const SensitivityResult b =
+      RunSensitivity(model, params, nominal, stats, sweeps, threaded);
+  ASSERT_EQ(a.sweeps.size(), b.sweeps.size());
+  for (size_t p = 0; p < a.sweeps.size(); ++p) {
+    EXPECT_EQ(a.sweeps[p].statistic, b.sweeps[p].statistic) << p;
+  }
+  EXPECT_EQ(a.double_runs, b.double_runs);
+}
+
 TEST(Sensitivity, MeanCurrentOffsetHasTheElasticitiesOfDrag) {
   const Model model = BuildModel(CurrentOffsetCase());
   std::vector<FitParameter> params = {

@@ -14,6 +14,11 @@ namespace cli {
 /// Prints the error on stderr ("hydrofit COMMAND: unknown option 'X' (or a
 /// missing value); see 'hydrofit COMMAND --help'", or "... unexpected
 /// argument 'X' (the NOUN is 'Y')") and returns false for the errors.
+/// Reads a --threads value: a whole number from 1 to 1024; otherwise prints
+/// "hydrofit COMMAND: --threads: got 'V', expected ..." and returns false.
+bool ParseThreads(const char* command, const std::string& value,
+                  int* threads);
+
 bool TakePositional(const char* command, const std::string& arg,
                     const char* noun, std::string* positional);
 

@@ -348,16 +348,7 @@ int Fit(const std::vector<std::string>& args) {
       const std::string v = a == "--threads"
                                 ? (i + 1 < args.size() ? args[++i] : "")
                                 : a.substr(10);
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1024) {
-        std::fprintf(stderr,
-                     "hydrofit fit: --threads: got '%s', expected a whole "
-                     "number of threads from 1 to 1024\n",
-                     v.c_str());
-        return 1;
-      }
-      threads = static_cast<int>(n);
+      if (!hydrofit::cli::ParseThreads("fit", v, &threads)) return 1;
     } else if (!hydrofit::cli::TakePositional("fit", a, "fit file", &fit_path)) {
       return 1;
     }

@@ -87,16 +87,7 @@ int Sensitivity(const std::vector<std::string>& args) {
       } else {
         v = a.substr(10);
       }
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1024) {
-        std::fprintf(stderr,
-                     "hydrofit sensitivity: --threads: got '%s', expected a "
-                     "whole number of threads from 1 to 1024\n",
-                     v.c_str());
-        return 1;
-      }
-      o.threads = static_cast<int>(n);
+      if (!hydrofit::cli::ParseThreads("sensitivity", v, &o.threads)) return 1;
     } else if (a == "--quiet") {
       o.progress = false;
     } else if (a == "--report") {
