@@ -83,8 +83,8 @@ Model WithKinematics(CaseConfig c, KinematicsMethod k) {
 
 // The shipped TLP in the paper's Bretschneider sea with current (150
 // components, Wheeler, a free body surging by metres), 120 s: measured
-// (Release) loads within 1.5e-4 and motions within 4e-4 of the direct sum;
-// the bound is the 1e-3.
+// (Release, automatic resolution 0.37 rad) loads within 8.5e-5 and motions
+// within 1.3e-4 of the direct sum; the bound is the 1e-3.
 TEST(PrecomputedSeaTest, TlpIrregularSeaLoadsWithinOneInAThousand) {
   CaseConfig c =
       ReadCase(SourcePath("data/issc_tlp/bretschneider_current.yaml"));
@@ -158,7 +158,10 @@ std::filesystem::path PeerCases() {
 // an OC4-style semisubmersible, 351 elements) and JS (the same in a JONSWAP
 // sea of 210 components), 30 s each (shortened from 600 s to keep the
 // direct runs cheap; the lattice and the motion are those of the case).
-// Measured (Release): C4 loads within 2e-5, JS within 1.5e-4.
+// Measured (Release, automatic resolution): C4 (one component, 0.25 rad)
+// loads within 1.7e-4, JS (0.38 rad) within 1.2e-4. C4 is the worst case
+// of the lattice (all its energy at omega_max); by default (kinematics:
+// auto) C4 is summed directly.
 TEST(PrecomputedSeaTest, PeerCasesLoadsWithinOneInAThousand) {
   const std::filesystem::path dir = PeerCases();
   if (dir.empty()) GTEST_SKIP() << "../shared/peers/hydrodyn absent";
