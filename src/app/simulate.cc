@@ -2,6 +2,7 @@
 
 #include "hydrofit/simulate.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -137,18 +138,26 @@ SimulateResult RunSimulate(const std::string& case_path,
     os << (i ? "," : "") << channels[i].header();
   }
   os << "\n";
-  os << std::setprecision(9);
 
   std::vector<long> slack_samples(model.tendons.size(), 0);
   std::vector<double> first_slack(model.tendons.size(), -1.0);
   std::vector<double> values;
+  std::string line;
   auto observer = [&](const StepRecord<double>& r) {
     ChannelValues(model, r, &values);
+    // %.9g by to_chars (the C locale's format, many times faster than the
+    // stream's); + 0.0: no "-0"
+    line.clear();
+    char num[40];
     for (size_t i = 0; i < values.size(); ++i) {
-      os << (i ? "," : "") << values[i] + 0.0;  // + 0.0: no "-0"
+      if (i) line += ',';
+      const auto end = std::to_chars(num, num + sizeof(num), values[i] + 0.0,
+                                     std::chars_format::general, 9);
+      line.append(num, end.ptr);
       stats[i].Add(values[i]);
     }
-    os << "\n";
+    line += '\n';
+    os.write(line.data(), static_cast<std::streamsize>(line.size()));
     for (size_t i = 0; i < model.tendons.size(); ++i) {
       if (r.details.tendon_slack[i]) {
         if (slack_samples[i]++ == 0) first_slack[i] = r.time;
