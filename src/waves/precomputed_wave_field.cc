@@ -50,30 +50,29 @@ constexpr int kS = 6;          // eta, and the ze-derivatives of the five at 0
 // cubic Lagrange weights on nodes -1, 0, 1, 2 at fraction f in [0, 1), and
 // their derivatives with respect to f
 inline void Weights(double f, double w[4], double d[4]) {
+  constexpr double kSixth = 1.0 / 6.0;  // multiplications: no divides
   const double fm = f - 1.0, fp = f + 1.0, f2 = f - 2.0;
-  w[0] = -f * fm * f2 / 6.0;
-  w[1] = fp * fm * f2 / 2.0;
-  w[2] = -fp * f * f2 / 2.0;
-  w[3] = fp * f * fm / 6.0;
+  w[0] = -f * fm * f2 * kSixth;
+  w[1] = fp * fm * f2 * 0.5;
+  w[2] = -fp * f * f2 * 0.5;
+  w[3] = fp * f * fm * kSixth;
   if (d == nullptr) return;
   const double ff = f * f;
-  d[0] = -(3.0 * ff - 6.0 * f + 2.0) / 6.0;
-  d[1] = (3.0 * ff - 4.0 * f - 1.0) / 2.0;
-  d[2] = -(3.0 * ff - 2.0 * f - 2.0) / 2.0;
-  d[3] = (3.0 * ff - 1.0) / 6.0;
+  d[0] = -(3.0 * ff - 6.0 * f + 2.0) * kSixth;
+  d[1] = (3.0 * ff - 4.0 * f - 1.0) * 0.5;
+  d[2] = -(3.0 * ff - 2.0 * f - 2.0) * 0.5;
+  d[3] = (3.0 * ff - 1.0) * kSixth;
 }
 
-// where a coordinate falls on a lattice x0 + i h, i in [0, n): the stencil's
-// first node i - 1 and the fraction; false when the stencil leaves it
 // a float factor, with what would be a denormal (a component decayed to
 // nothing at depth) flushed to zero: denormals would slow the fill manyfold
 inline float Factor(double x) {
   return std::abs(x) < 1e-30 ? 0.0f : static_cast<float>(x);
 }
 
-inline bool Locate(double x, double x0, double h, int n, int* first,
+inline bool Locate(double x, double x0, double inv_h, int n, int* first,
                    double* f) {
-  const double u = (x - x0) / h;
+  const double u = (x - x0) * inv_h;
   if (!(u >= 1.0 && u < n - 2.0)) return false;  // also rejects NaN
   const int i = static_cast<int>(u);
   *first = i - 1;
@@ -147,6 +146,7 @@ struct PrecomputedWaveField::Impl {
   double ramp_time = 0.0;
   double rho_g = 0.0;
   double grid_dt = 0.0, grid_dx = 0.0;
+  double inv_dt = 0.0, inv_dx = 0.0;  // 1 / grid_dt, 1 / grid_dx
   mutable std::atomic<int> tiles_filled{0};
   mutable std::atomic<long long> bytes{0};
   mutable std::atomic<long long> fill_microseconds{0};
@@ -170,17 +170,21 @@ struct PrecomputedWaveField::Impl {
       const Heading& hd = headings[g];
       const double xi = x * hd.cb + y * hd.sb;
       double f;
-      if (!Locate(xi, hd.xi0, grid_dx, hd.n_xi, &cols[g].c0, &f)) {
+      if (!Locate(xi, hd.xi0, inv_dx, hd.n_xi, &cols[g].c0, &f)) {
         return false;
       }
       Weights(f, cols[g].wx, cols[g].dx);
       double e = 0.0, de = 0.0;
+      const bool one_tile = cols[g].c0 % kTile <= kTile - 4;
+      const float* first = Surf(sl, hd, cols[g].c0);
       for (int a = 0; a < 4; ++a) {
-        const double v = Surf(sl, hd, cols[g].c0 + a)[0];
+        // consecutive columns of one tile are kS apart in its slice
+        const double v =
+            (one_tile ? first + a * kS : Surf(sl, hd, cols[g].c0 + a))[0];
         e += cols[g].wx[a] * v;
         de += cols[g].dx[a] * v;
       }
-      de /= grid_dx;
+      de *= inv_dx;
       *eta += e;
       *eta_x += de * hd.cb;
       *eta_y += de * hd.sb;
@@ -421,6 +425,8 @@ PrecomputedWaveField::PrecomputedWaveField(
   Impl& im = *impl_;
   im.grid_dt = grid_.dt;
   im.grid_dx = grid_.dx;
+  im.inv_dt = 1.0 / grid_.dt;
+  im.inv_dx = 1.0 / grid_.dx;
   const SeaProperties& sea = direct_->sea();
   const double h = sea.depth;
   im.ramp_time = direct_->ramp_time();
@@ -595,7 +601,7 @@ void PrecomputedWaveField::Elevation(
   }
   TimeStencil ts;
   double tf;
-  if (!Locate(t, -kTimeGhost * grid_.dt, grid_.dt, im.n_t, &ts.first, &tf)) {
+  if (!Locate(t, -kTimeGhost * grid_.dt, im.inv_dt, im.n_t, &ts.first, &tf)) {
     im.fallback_points.fetch_add(static_cast<long long>(points.size()));
     direct_->Elevation(t, points, with_gradient, out);
     return;
@@ -645,7 +651,7 @@ void PrecomputedWaveField::Kinematics(
   }
   TimeStencil ts;
   double tf;
-  if (!Locate(t, -kTimeGhost * grid_.dt, grid_.dt, im.n_t, &ts.first, &tf)) {
+  if (!Locate(t, -kTimeGhost * grid_.dt, im.inv_dt, im.n_t, &ts.first, &tf)) {
     im.fallback_points.fetch_add(static_cast<long long>(points.size()));
     direct_->Kinematics(t, points, with_gradient, out);
     return;
@@ -691,7 +697,7 @@ void PrecomputedWaveField::Kinematics(
     const double ze_x = eh.ze_x, ze_y = eh.ze_y, ze_z = eh.ze_z;
     int j0;
     double fz;
-    if (!Locate(ze, im.z0, grid_.dz, im.n_z, &j0, &fz)) {
+    if (!Locate(ze, im.z0, inv_dz, im.n_z, &j0, &fz)) {
       fallback();
       continue;
     }
@@ -711,12 +717,30 @@ void PrecomputedWaveField::Kinematics(
       const Impl::Column& cl = cols[g];
       double val[kQ] = {0}, dxi[kQ] = {0}, dze[kQ] = {0};
       double sz[kQ] = {0}, dsz[kQ] = {0};  // ze-derivatives at 0 (taylor)
+      const bool one_tile = cl.c0 % kTile <= kTile - 4;
+      const float* first = nullptr;
       for (int a = 0; a < 4; ++a) {
         const int column = cl.c0 + a;
+        // the stencil's 4 levels of this column: one slice lookup when they
+        // lie in one tile (consecutive levels are kQ apart in a slice)
+        const float* lv[4];
+        if (j0 % kTile <= kTile - 4) {
+          // and the 4 columns too, when they lie in one tile (consecutive
+          // columns are kTile kQ apart)
+          if (a > 0 && one_tile) {
+            lv[0] = first + a * kTile * kQ;
+          } else {
+            lv[0] = im.Vol(sl, hd, column, j0);
+            if (a == 0) first = lv[0];
+          }
+          for (int c = 1; c < 4; ++c) lv[c] = lv[0] + c * kQ;
+        } else {
+          for (int c = 0; c < 4; ++c) lv[c] = im.Vol(sl, hd, column, j0 + c);
+        }
         double col_val[kQ] = {0}, col_dze[kQ] = {0};
         if (with_gradient) {
           for (int c = 0; c < 4; ++c) {
-            const float* v = im.Vol(sl, hd, column, j0 + c);
+            const float* v = lv[c];
             for (int q = 0; q < kQ; ++q) {
               col_val[q] += wz[c] * v[q];
               col_dze[q] += dwz[c] * v[q];
@@ -729,7 +753,7 @@ void PrecomputedWaveField::Kinematics(
           }
         } else {
           for (int c = 0; c < 4; ++c) {
-            const float* v = im.Vol(sl, hd, column, j0 + c);
+            const float* v = lv[c];
             for (int q = 0; q < kQ; ++q) col_val[q] += wz[c] * v[q];
           }
           for (int q = 0; q < kQ; ++q) val[q] += cl.wx[a] * col_val[q];
