@@ -299,7 +299,9 @@ struct PrecomputedSeaStats {
   int xi_points = 0;         ///< lattice points along the headings, summed
   int z_levels = 0;          ///< evaluation heights per lattice column
   int time_samples = 0;      ///< per lattice point
-  int tiles_total = 0;       ///< tiles of 8 lattice columns, all headings
+  /// tiles (8 x 8 lattice points, every time; and per 8 columns one of the
+  /// surface) the box could need, all headings
+  int tiles_total = 0;
   int tiles_filled = 0;      ///< computed so far (on first use)
   double memory_mb = 0.0;    ///< held by the filled tiles [MB]
   double fill_seconds = 0.0; ///< CPU time spent filling tiles [s]
@@ -309,13 +311,14 @@ struct PrecomputedSeaStats {
 };
 
 /// The fast path: the same sea as a LinearWaveField, tabulated once on a
-/// lattice in (xi, ze, t) per heading, filled tile by tile (8 lattice
-/// columns of every height and time) on first use and kept for every later
-/// run, and served by cubic (Lagrange) interpolation in the three
-/// coordinates; gradients are those of the interpolant. Stretching is
-/// applied at the query exactly as by LinearWaveField (the lattice holds the
-/// field at the evaluation height, the surface separately). Points outside
-/// the lattice are summed directly (counted in stats()). Thread-safe.
+/// lattice in (xi, ze, t) per heading, filled tile by tile (8 columns x 8
+/// heights, every time) on first use and kept for every later run, and
+/// served by cubic (Lagrange) interpolation in the three coordinates;
+/// gradients are those of the interpolant. Stretching is applied at the
+/// query by the direct sum's rule (StretchedHeight; the lattice holds the
+/// field at the evaluation height, the surface separately). Each thread
+/// interpolates a tile in time once per time asked. Points outside the
+/// lattice are summed directly (counted in stats()). Thread-safe.
 class PrecomputedWaveField final : public WaveField {
  public:
   PrecomputedWaveField(std::shared_ptr<const LinearWaveField> direct,
