@@ -1,13 +1,8 @@
 // The exact sum of linear components: elevation, wetted surface and
 // kinematics with the four stretching options, and their spatial gradients.
 //
-// Depth functions of one component, written without cosh/sinh of k h so they
-// neither overflow in deep water nor lose the shallow-water limit:
-//   C(z) = cosh(k (z + h)) / sinh(k h) = (e1 + e2) / (1 - q)
-//   S(z) = sinh(k (z + h)) / sinh(k h) = (e1 - e2) / (1 - q)
-//   P(z) = cosh(k (z + h)) / cosh(k h) = (e1 + e2) / (1 + q)
-// with e1 = exp(k z), e2 = exp(-k (z + 2 h)) = q / e1, q = exp(-2 k h).
-// Their z-derivatives are k S, k C and k (e1 - e2) / (1 + q).
+// The depth functions of each component are those of depth_functions.h,
+// applied here on SIMD vectors.
 //
 // The sums over components are the inner loop of the simulator, so they run
 // on small SIMD vectors (GCC/Clang vector extensions: SSE2 on any x86-64,
@@ -23,6 +18,7 @@
 #include <cstring>
 
 #include "hydrofit/waves.h"
+#include "waves/depth_functions.h"
 
 #if !defined(__GNUC__)
 #error "linear_wave_field.cc needs the GCC/Clang vector extensions"
@@ -196,11 +192,10 @@ std::vector<Block> MakeBlocks(const std::vector<WaveComponent>& components,
       m.kxx[l] = c.k * cb * cb;
       m.kxy[l] = c.k * cb * sb;
       m.kyy[l] = c.k * sb * sb;
-      // 1 - q by expm1 keeps the shallow-water end accurate
-      const double two_kh = 2.0 * c.k * depth;
-      m.q[l] = std::exp(-two_kh);
-      m.r_minus[l] = 1.0 / -std::expm1(-two_kh);
-      m.r_plus[l] = 1.0 / (1.0 + m.q[l]);
+      const internal::DepthFactors d = internal::DepthFactorsOf(c.k, depth);
+      m.q[l] = d.q;
+      m.r_minus[l] = d.r_minus;
+      m.r_plus[l] = d.r_plus;
       const double tau = c.omega * t - c.phase;
       m.ct[l] = std::cos(tau);
       m.st[l] = std::sin(tau);

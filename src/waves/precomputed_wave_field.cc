@@ -10,8 +10,9 @@
 //   Az = -sum a w^2 S(ze) cos(theta)     vertical acceleration
 //   P  = sum a P(ze) cos(theta)          dynamic pressure / (rho g)
 // theta = k xi - w t + eps, with C, S, P the depth functions of
-// linear_wave_field.cc; and per xi column the elevation eta = sum a cos and
-// the ze-derivatives of the five at ze = 0 (for extrapolation stretching).
+// depth_functions.h (those of the direct sum); and per xi column the
+// elevation eta = sum a cos and the ze-derivatives of the five at ze = 0
+// (for extrapolation stretching).
 // A query finds the evaluation height from the (interpolated) surface by
 // the same rules as LinearWaveField::Kinematics, then interpolates each
 // heading's lattice by cubic Lagrange weights in xi, ze and t.
@@ -32,6 +33,7 @@
 #include <thread>
 
 #include "hydrofit/waves.h"
+#include "waves/depth_functions.h"
 
 namespace hydrofit {
 
@@ -483,29 +485,21 @@ PrecomputedWaveField::PrecomputedWaveField(
     for (int n = 0; n < n_c; ++n) {
       const WaveComponent& c = hd.components[n];
       const double a = c.amplitude, w = c.omega, aw = a * w, k = c.k;
-      const double two_kh = 2.0 * k * h;
-      const double q = std::exp(-two_kh);
-      const double r_minus = 1.0 / -std::expm1(-two_kh);
-      const double r_plus = 1.0 / (1.0 + q);
+      const internal::DepthFactors df = internal::DepthFactorsOf(k, h);
       for (int j = 0; j < im.n_z; ++j) {
-        const double ze = im.z0 + j * grid_.dz;
-        const double e1 = std::exp(std::min(k * ze, 700.0));
-        const double e2 = e1 > 0.0 ? q / e1 : 0.0;
-        const double fc = (e1 + e2) * r_minus;
-        const double fs = (e1 - e2) * r_minus;
-        const double fp = (e1 + e2) * r_plus;
+        const internal::DepthValues d =
+            internal::DepthFunctions(k, im.z0 + j * grid_.dz, df);
         float* pc = &hd.coef_c[(static_cast<size_t>(n) * im.n_z + j) * 3];
         float* ps = &hd.coef_s[(static_cast<size_t>(n) * im.n_z + j) * 2];
-        pc[0] = Factor(aw * fc);       // U
-        pc[1] = Factor(-w * aw * fs);  // Az
-        pc[2] = Factor(a * fp);        // P
-        ps[0] = Factor(aw * fs);       // W
-        ps[1] = Factor(w * aw * fc);   // Ah
+        pc[0] = Factor(aw * d.c);       // U
+        pc[1] = Factor(-w * aw * d.s);  // Az
+        pc[2] = Factor(a * d.p);        // P
+        ps[0] = Factor(aw * d.s);       // W
+        ps[1] = Factor(w * aw * d.c);   // Ah
       }
-      // at ze = 0: e1 = 1, e2 = q
-      const double fc0 = (1.0 + q) * r_minus;
-      const double fs0 = (1.0 - q) * r_minus;
-      const double fp_z0 = k * (1.0 - q) * r_plus;
+      // at ze = 0 (for extrapolation stretching)
+      const internal::DepthValues d0 = internal::DepthFunctions(k, 0.0, df);
+      const double fc0 = d0.c, fs0 = d0.s, fp_z0 = d0.p_z;
       hd.surf_c[4 * n + 0] = a;                   // eta
       hd.surf_c[4 * n + 1] = aw * k * fs0;        // Uz
       hd.surf_c[4 * n + 2] = -w * aw * k * fc0;   // Azz
