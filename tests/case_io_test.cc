@@ -1537,6 +1537,36 @@ TEST(CasePotential, MemoryKeysReadWrittenWhenNotDefaultAndRoundTrip) {
   EXPECT_EQ(WriteCaseYaml(back), yaml);
 }
 
+// simulation.kinematics and kinematics_resolution: read, written back only
+// when not the default, and their errors
+TEST(CaseSimulation, KinematicsKeys) {
+  CaseText t;
+  const CaseConfig plain = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(plain.simulation.kinematics, KinematicsMethod::kAuto);
+  EXPECT_EQ(plain.simulation.kinematics_resolution, 0.0);
+  const std::string plain_yaml = WriteCaseYaml(plain);
+  EXPECT_EQ(plain_yaml.find("kinematics"), std::string::npos) << plain_yaml;
+  t.simulation += "  kinematics: direct\n  kinematics_resolution: 0.4\n";
+  const CaseConfig c = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(c.simulation.kinematics, KinematicsMethod::kDirect);
+  EXPECT_EQ(c.simulation.kinematics_resolution, 0.4);
+  const CaseConfig back = ParseCase(WriteCaseYaml(c), kFile);
+  EXPECT_EQ(back.simulation.kinematics, KinematicsMethod::kDirect);
+  EXPECT_EQ(back.simulation.kinematics_resolution, 0.4);
+
+  CaseText bad;
+  bad.simulation += "  kinematics: precomp\n";
+  EXPECT_TRUE(FailsWith(bad.Text(), "kinematics: precomp",
+                        {"simulation.kinematics", "unknown kinematics method "
+                         "'precomp'; expected one of auto, precomputed, "
+                         "direct"}));
+  bad = CaseText();
+  bad.simulation += "  kinematics_resolution: 2\n";
+  EXPECT_TRUE(FailsWith(bad.Text(), "kinematics_resolution",
+                        {"simulation.kinematics_resolution", "got 2",
+                         "expected 0 < kinematics_resolution <= 1 [rad]"}));
+}
+
 TEST(CasePotential, MemoryKeyErrors) {
   CaseText t;
   t.head = "name: x\nmethod: potential\n";
