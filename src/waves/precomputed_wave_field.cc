@@ -194,6 +194,18 @@ struct PrecomputedWaveField::Impl {
     return true;
   }
 
+  // this thread's slices at time t, or null when t is outside the lattice
+  // (the caller then sums directly)
+  Slices* SlicesFor(double t, double dt) const {
+    TimeStencil ts;
+    double tf;
+    if (!Locate(t, -kTimeGhost * dt, inv_dt, n_t, &ts.first, &tf)) {
+      return nullptr;
+    }
+    Weights(tf, ts.w, nullptr);
+    return &SlicesAt(t, ts);
+  }
+
   // this thread's slices at time t (stencil ts), emptied when t changes
   Slices& SlicesAt(double t, const TimeStencil& ts) const {
     thread_local Slices sl;
@@ -582,7 +594,6 @@ void PrecomputedWaveField::Prefetch(const std::vector<Eigen::Vector3d>& points,
   for (std::thread& t : pool) t.join();
 }
 
-
 void PrecomputedWaveField::Elevation(
     double t, const std::vector<Eigen::Vector2d>& points, bool with_gradient,
     std::vector<SurfaceSample>* out) const {
@@ -593,15 +604,13 @@ void PrecomputedWaveField::Elevation(
     out->assign(points.size(), SurfaceSample());
     return;
   }
-  TimeStencil ts;
-  double tf;
-  if (!Locate(t, -kTimeGhost * grid_.dt, im.inv_dt, im.n_t, &ts.first, &tf)) {
+  Impl::Slices* slices = im.SlicesFor(t, grid_.dt);
+  if (slices == nullptr) {  // past the lattice's end
     im.fallback_points.fetch_add(static_cast<long long>(points.size()));
     direct_->Elevation(t, points, with_gradient, out);
     return;
   }
-  Weights(tf, ts.w, nullptr);
-  Impl::Slices& sl = im.SlicesAt(t, ts);
+  Impl::Slices& sl = *slices;
   out->assign(points.size(), SurfaceSample());
   std::vector<Eigen::Vector2d> one(1);
   std::vector<SurfaceSample> one_out;
@@ -643,15 +652,13 @@ void PrecomputedWaveField::Kinematics(
     out->assign(points.size(), WaveKinematics());
     return;
   }
-  TimeStencil ts;
-  double tf;
-  if (!Locate(t, -kTimeGhost * grid_.dt, im.inv_dt, im.n_t, &ts.first, &tf)) {
+  Impl::Slices* slices = im.SlicesFor(t, grid_.dt);
+  if (slices == nullptr) {  // past the lattice's end
     im.fallback_points.fetch_add(static_cast<long long>(points.size()));
     direct_->Kinematics(t, points, with_gradient, out);
     return;
   }
-  Weights(tf, ts.w, nullptr);
-  Impl::Slices& sl = im.SlicesAt(t, ts);
+  Impl::Slices& sl = *slices;
   out->assign(points.size(), WaveKinematics());
   const double h = direct_->sea().depth;
   const Stretching stretching = direct_->stretching();
