@@ -113,6 +113,62 @@ TEST(Fit, DecayTestRecoversLinearAndQuadraticDamping) {
               r.correlation(0, 1), r.iterations);
 }
 
+TEST(Fit, AParameterPressedOnItsBoundIsHeldThereAndTheOthersSolvedFor) {
+  // The noise-free heave decay fitted with B_quad capped at 2e5 N s^2/m^2,
+  // half its true 4e5: the cost presses B_quad against the cap and B_lin
+  // makes up part of the missing damping. The bound-constrained minimum is
+  // the fit of B_lin alone with B_quad fixed at 2e5; the bounded fit must
+  // reach it: B_quad exactly on its bound (at_bound +1, and a warning), B_lin
+  // equal within 1e-4 (both solves stop at a relative cost change of 1e-8;
+  // near a minimum a parameter's error goes as the square root of the
+  // cost's relative error times its relative spread, about 1e-4 of it here)
+  // and the cost within 1e-7. (Ceres' projected steps alone stop after one
+  // iteration with both on their bounds, B_lin = 0 and the cost 20 times the
+  // minimum's: the unbounded step points out of the box in both, and
+  // projects to zero.)
+  const CaseConfig truth = HeaveDecayTruth();
+  const Model true_model = BuildModel(truth);
+  const RecordChannel record = Synthesise(true_model, {"heave"}, 0.0, 7);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
+  std::vector<FitRecord> records = {{"decay", &model, {record}}};
+  std::vector<FitParameter> params = HeaveDampingParameters();
+  params[0].lower = 0.0;
+  params[1].lower = 0.0;
+  params[1].upper = 2e5;
+  params[1].start = 1e5;
+  FitOptions options;
+  const FitResult bounded = Fit(records, params, options);
+  EXPECT_EQ(bounded.termination.rfind("CONVERGENCE", 0), 0u)
+      << bounded.termination;
+  EXPECT_EQ(bounded.value[1], 2e5);
+  EXPECT_EQ(bounded.at_bound[1], 1);
+  EXPECT_EQ(bounded.at_bound[0], 0);
+  bool warned = false;
+  for (const std::string& w : bounded.warnings) {
+    if (w.find("quadratic_damping.heave = 2e+05 rests on its upper bound") !=
+        std::string::npos) {
+      warned = true;
+    }
+  }
+  EXPECT_TRUE(warned);
+
+  CaseConfig fixed_case = WithoutExtraDamping(truth);
+  fixed_case.restoring.quadratic_damping(2, 2) = 2e5;
+  const Model fixed_model = BuildModel(fixed_case);
+  std::vector<FitRecord> fixed_records = {{"decay", &fixed_model, {record}}};
+  std::vector<FitParameter> one = {params[0]};
+  const FitResult reference = Fit(fixed_records, one, options);
+  EXPECT_NEAR(bounded.value[0], reference.value[0], 1e-4 * reference.value[0]);
+  EXPECT_NEAR(bounded.final_cost, reference.final_cost,
+              1e-7 * reference.final_cost);
+  EXPECT_GT(bounded.value[0], 3e4);  // B_lin made up part of the cap
+  std::printf("bounded fit: B_lin %.6g (alone: %.6g), B_quad %.6g, cost %.8g "
+              "(alone: %.8g), %d iterations (alone: %d)\n",
+              bounded.value[0], reference.value[0], bounded.value[1],
+              bounded.final_cost, reference.final_cost, bounded.iterations,
+              reference.iterations);
+}
+
 TEST(Fit, AutodiffJacobianMatchesCentralDifferences) {
   // d(heave(t_i))/d(B_lin, B_quad, end C_a via the initial displacement ...)
   // by Jets through the whole simulation against Ceres' central differences

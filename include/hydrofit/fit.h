@@ -146,6 +146,9 @@ struct FitResult {
   double initial_cost = 0.0, final_cost = 0.0;
   int residuals = 0;  ///< m (data residuals, priors excluded)
   int rank = 0;       ///< numerical rank of the data Jacobian
+  /// Per parameter: 0 inside its bounds at the solution, -1 on its lower,
+  /// +1 on its upper bound (where the solver held it; see Fit).
+  std::vector<int> at_bound;
   std::vector<std::string> warnings;  ///< in words
   bool interrupted = false;           ///< stopped by FitOptions::stop
   double residual_variance = 0.0;     ///< s^2 = 2 cost / (m - n)
@@ -188,7 +191,13 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const T& time_shift = T(0.0),
                       const std::function<void(double)>* progress = nullptr);
 
-/// Solves the problem from the parameters' start values.
+/// Solves the problem from the parameters' start values: Ceres'
+/// Levenberg-Marquardt with the bounds, in rounds. A parameter resting on a
+/// bound for a few successful iterations is held there while the others are
+/// solved for (the projected steps would crawl towards the same point), and
+/// freed when the cost falls back into the box; the result is the
+/// bound-constrained minimum. A record evaluated twice at the same values is
+/// simulated once.
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options);

@@ -481,7 +481,12 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
        << ", \"lower\": "
        << (params[i].lower > -1e299 ? JsonNumber(params[i].lower) : "null")
        << ", \"upper\": "
-       << (params[i].upper < 1e299 ? JsonNumber(params[i].upper) : "null") << "}";
+       << (params[i].upper < 1e299 ? JsonNumber(params[i].upper) : "null")
+       << ", \"at_bound\": "
+       << (f.at_bound[i] < 0   ? "\"lower\""
+           : f.at_bound[i] > 0 ? "\"upper\""
+                               : "null")
+       << "}";
   }
   js << "\n  ],\n  \"correlation\": ";
   JsonMatrix(js, f.correlation);

@@ -7,7 +7,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <thread>
 #include <chrono>
@@ -213,6 +215,83 @@ std::vector<double> Scales(const std::vector<FitParameter>& parameters) {
   return s;
 }
 
+// The last evaluation of a record, kept by its exact parameter values. Each
+// evaluation is a whole simulation, and Ceres' Levenberg-Marquardt with
+// bounds asks for the same point up to three times: its projected line
+// search (values and, for the cubic interpolation, the Jacobian), the
+// candidate's cost (values), and, the step accepted, the Jacobian; the
+// uncertainty then wants the Jacobian at the solution once more. A repeat is
+// answered from here, bit for bit what the simulation would give.
+class CachingCostFunction final : public ceres::CostFunction {
+ public:
+  explicit CachingCostFunction(ceres::CostFunction* inner) : inner_(inner) {
+    set_num_residuals(inner->num_residuals());
+    *mutable_parameter_block_sizes() = inner->parameter_block_sizes();
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const std::vector<int32_t>& sizes = parameter_block_sizes();
+    const int m = num_residuals();
+    bool want_jacobian = false;
+    if (jacobians != nullptr) {
+      for (size_t i = 0; i < sizes.size(); ++i) {
+        if (jacobians[i] != nullptr) want_jacobian = true;
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<double> x;
+    for (size_t i = 0; i < sizes.size(); ++i) {
+      x.insert(x.end(), parameters[i], parameters[i] + sizes[i]);
+    }
+    const bool hit = valid_ && x == x_ && (!want_jacobian || has_jacobian_);
+    if (!hit) {
+      residuals_.resize(m);
+      std::vector<double*> blocks;
+      if (want_jacobian) {
+        // every block's, so that a later request for any of them is a hit
+        jacobian_.resize(sizes.size());
+        for (size_t i = 0; i < sizes.size(); ++i) {
+          jacobian_[i].resize(static_cast<size_t>(m) * sizes[i]);
+          blocks.push_back(jacobian_[i].data());
+        }
+      }
+      valid_ = false;
+      if (!inner_->Evaluate(parameters, residuals_.data(),
+                            want_jacobian ? blocks.data() : nullptr)) {
+        return false;  // not kept: a failed point is not asked again
+      }
+      x_ = std::move(x);
+      valid_ = true;
+      has_jacobian_ = want_jacobian;
+    }
+    std::copy(residuals_.begin(), residuals_.end(), residuals);
+    if (want_jacobian) {
+      for (size_t i = 0; i < sizes.size(); ++i) {
+        if (jacobians[i] != nullptr) {
+          std::copy(jacobian_[i].begin(), jacobian_[i].end(), jacobians[i]);
+        }
+      }
+    }
+    ++(hit ? hits_ : misses_);
+    return true;
+  }
+
+  int hits() const { return hits_; }
+  int misses() const { return misses_; }
+
+ private:
+  std::unique_ptr<ceres::CostFunction> inner_;
+  mutable std::mutex mutex_;
+  mutable bool valid_ = false;
+  mutable bool has_jacobian_ = false;
+  mutable std::vector<double> x_;
+  mutable std::vector<double> residuals_;
+  mutable std::vector<std::vector<double>> jacobian_;
+  mutable int hits_ = 0;
+  mutable int misses_ = 0;
+};
+
 ceres::CostFunction* MakeCost(const FitRecord* record, int index,
                               const std::vector<FitParameter>* parameters,
                               const std::vector<double>& scales, bool numeric,
@@ -244,29 +323,72 @@ ceres::CostFunction* MakeCost(const FitRecord* record, int index,
       });
 }
 
+// Prints each iteration (numbered across the solver's rounds), honours a
+// stop request, and watches the bounds: a free parameter that has rested on
+// one of its bounds for kHeldAfter successful iterations in a row ends the
+// round, so that the next round holds it there (see Fit).
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(bool print, const std::atomic<bool>* stop)
-      : print_(print), stop_(stop) {}
+  static constexpr int kHeldAfter = 3;
+
+  ProgressCallback(bool print, const std::atomic<bool>* stop,
+                   const std::vector<double>* x,
+                   const std::vector<double>* lower,
+                   const std::vector<double>* upper)
+      : print_(print),
+        stop_(stop),
+        x_(x),
+        lower_(lower),
+        upper_(upper),
+        streak_(x->size(), 0) {}
   bool stopped() const { return stopped_; }
+
+  // Before a round: its first iteration's number, and which parameters the
+  // round holds (they are not watched).
+  void StartRound(int first_iteration, const std::vector<bool>& held) {
+    offset_ = first_iteration;
+    held_ = held;
+    std::fill(streak_.begin(), streak_.end(), 0);
+    to_hold_.clear();
+  }
+  // The parameters that ended the round by resting on a bound.
+  const std::vector<int>& to_hold() const { return to_hold_; }
+
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
     if (stop_ != nullptr && stop_->load()) {
       stopped_ = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
-    if (!print_) return ceres::SOLVER_CONTINUE;
-    std::fprintf(stderr,
-                 "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
-                 "%.3e  %s\n",
-                 s.iteration, s.cost, s.gradient_max_norm, s.step_norm,
-                 s.step_is_successful ? "" : "(step rejected)");
-    return ceres::SOLVER_CONTINUE;
+    if (print_ && (s.iteration > 0 || offset_ == 0)) {
+      std::fprintf(stderr,
+                   "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
+                   "%.3e  %s\n",
+                   s.iteration + offset_, s.cost, s.gradient_max_norm,
+                   s.step_norm, s.step_is_successful ? "" : "(step rejected)");
+    }
+    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
+    for (size_t i = 0; i < x_->size(); ++i) {
+      if (held_[i]) continue;
+      const double v = (*x_)[i];
+      const bool on_bound = v == (*lower_)[i] || v == (*upper_)[i];
+      streak_[i] = on_bound ? streak_[i] + 1 : 0;
+      if (streak_[i] >= kHeldAfter) to_hold_.push_back(static_cast<int>(i));
+    }
+    return to_hold_.empty() ? ceres::SOLVER_CONTINUE
+                            : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
 
  private:
   bool print_;
   const std::atomic<bool>* stop_;
+  const std::vector<double>* x_;
+  const std::vector<double>* lower_;
+  const std::vector<double>* upper_;
+  std::vector<int> streak_;
+  std::vector<bool> held_;
+  std::vector<int> to_hold_;
+  int offset_ = 0;
   bool stopped_ = false;
 };
 
@@ -515,25 +637,21 @@ template void RecordResiduals(const FitRecord&,
 HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_RESIDUALS)
 #undef HYDROFIT_INSTANTIATE_RESIDUALS
 
-Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
-                            const std::vector<FitParameter>& parameters,
-                            const std::vector<double>& values, bool numeric) {
-  const std::vector<double> scales = Scales(parameters);
-  const size_t n = parameters.size();
-  std::vector<double> x(n);
-  for (size_t i = 0; i < n; ++i) x[i] = values[i] / scales[i];
+namespace {
+
+// The records' Jacobian (rows: their residuals in turn; columns: the
+// parameters, per SI unit) from their cost functions at x, in solver units.
+Eigen::MatrixXd JacobianOfCosts(
+    const std::vector<const ceres::CostFunction*>& costs,
+    const std::vector<double>& x, const std::vector<double>& scales) {
+  const size_t n = x.size();
   std::vector<const double*> blocks(n);
   for (size_t i = 0; i < n; ++i) blocks[i] = &x[i];
   int m = 0;
-  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
-  for (size_t r = 0; r < records.size(); ++r) {
-    costs.emplace_back(MakeCost(&records[r], static_cast<int>(r), &parameters,
-                                scales, numeric));
-    m += costs.back()->num_residuals();
-  }
+  for (const ceres::CostFunction* cost : costs) m += cost->num_residuals();
   Eigen::MatrixXd jac(m, n);
   int row = 0;
-  for (const auto& cost : costs) {
+  for (const ceres::CostFunction* cost : costs) {
     const int mr = cost->num_residuals();
     std::vector<double> res(mr);
     std::vector<std::vector<double>> jb(n, std::vector<double>(mr));
@@ -550,6 +668,25 @@ Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
   return jac;
 }
 
+}  // namespace
+
+Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
+                            const std::vector<FitParameter>& parameters,
+                            const std::vector<double>& values, bool numeric) {
+  const std::vector<double> scales = Scales(parameters);
+  const size_t n = parameters.size();
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = values[i] / scales[i];
+  std::vector<std::unique_ptr<ceres::CostFunction>> owned;
+  std::vector<const ceres::CostFunction*> costs;
+  for (size_t r = 0; r < records.size(); ++r) {
+    owned.emplace_back(MakeCost(&records[r], static_cast<int>(r), &parameters,
+                                scales, numeric));
+    costs.push_back(owned.back().get());
+  }
+  return JacobianOfCosts(costs, x, scales);
+}
+
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options) {
@@ -561,26 +698,31 @@ FitResult Fit(const std::vector<FitRecord>& records,
 
   ceres::Problem problem;
   std::vector<double*> blocks(n);
+  // the bounds in solver units (+-inf where none)
+  std::vector<double> lower(n, -std::numeric_limits<double>::infinity());
+  std::vector<double> upper(n, std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < n; ++i) {
     blocks[i] = &x[i];
     problem.AddParameterBlock(blocks[i], 1);
     if (parameters[i].lower > -1e299) {
-      problem.SetParameterLowerBound(blocks[i], 0,
-                                     parameters[i].lower / scales[i]);
+      lower[i] = parameters[i].lower / scales[i];
+      problem.SetParameterLowerBound(blocks[i], 0, lower[i]);
     }
     if (parameters[i].upper < 1e299) {
-      problem.SetParameterUpperBound(blocks[i], 0,
-                                     parameters[i].upper / scales[i]);
+      upper[i] = parameters[i].upper / scales[i];
+      problem.SetParameterUpperBound(blocks[i], 0, upper[i]);
     }
   }
   int m = 0;
   EvaluationTicker ticker;
+  std::vector<const ceres::CostFunction*> record_costs;
   for (size_t r = 0; r < records.size(); ++r) {
-    ceres::CostFunction* cost = MakeCost(
+    auto* cost = new CachingCostFunction(MakeCost(
         &records[r], static_cast<int>(r), &parameters, scales,
         options.numeric_derivatives,
         RobustTransform{options.loss, options.loss_scale},
-        options.progress ? &ticker : nullptr);
+        options.progress ? &ticker : nullptr));
+    record_costs.push_back(cost);
     m += cost->num_residuals();
     problem.AddResidualBlock(cost, nullptr, blocks);
   }
@@ -596,11 +738,15 @@ FitResult Fit(const std::vector<FitRecord>& records,
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
   so.function_tolerance = options.function_tolerance;
+  // The bounded solver's projected line search interpolates the cost alone
+  // (quadratic): its trial points are then plain runs, not runs with
+  // derivatives (the cubic default asks for the gradient at every trial).
+  so.line_search_interpolation_type = ceres::QUADRATIC;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
-  ProgressCallback progress(options.progress, options.stop);
+  ProgressCallback progress(options.progress, options.stop, &x, &lower,
+                            &upper);
   so.callbacks.push_back(&progress);
   so.update_state_every_iteration = true;
   // the records' simulations in parallel (one residual block each)
@@ -608,37 +754,138 @@ FitResult Fit(const std::vector<FitRecord>& records,
                        ? options.threads
                        : static_cast<int>(std::max(
                              1u, std::thread::hardware_concurrency()));
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
 
+  // Rounds of the solver. Ceres projects each step onto the bounds, which
+  // converges only linearly once the cost pushes a parameter against its
+  // bound: each step's other components are computed as if that parameter
+  // could still move (the flume example crawled 45 iterations for 1e-6 of
+  // its cost). So a parameter that rests on a bound for a few successful
+  // iterations ends the round and is held on it in the next, which solves
+  // for the others alone; when a round converges, a held parameter whose
+  // gradient points back into the box is freed and the solve goes on. The
+  // point reached is the bound-constrained minimum (the Karush-Kuhn-Tucker
+  // point) the projected steps approach.
   FitResult out;
+  std::vector<bool> held(n, false);
+  ceres::Solver::Summary summary;
+  int used = 0;
+  bool first_round = true;
+  for (int round = 0; round < 2 * static_cast<int>(n) + 2; ++round) {
+    so.max_num_iterations = std::max(0, options.max_iterations - used);
+    progress.StartRound(used, held);
+    ceres::Solve(so, &problem, &summary);
+    if (first_round) out.initial_cost = summary.initial_cost;
+    for (const ceres::IterationSummary& it : summary.iterations) {
+      if (!first_round && it.iteration == 0) continue;  // the same point
+      FitResult::Iteration h;
+      h.iteration = it.iteration + used;
+      h.cost = it.cost;
+      h.cost_change = it.cost_change;
+      h.gradient_max_norm = it.gradient_max_norm;
+      h.step_norm = it.step_norm;
+      h.trust_region_radius = it.trust_region_radius;
+      h.step_is_successful = it.step_is_successful;
+      out.history.push_back(h);
+    }
+    used += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    first_round = false;
+    if (progress.stopped() || summary.termination_type == ceres::FAILURE ||
+        summary.termination_type == ceres::NO_CONVERGENCE) {
+      break;
+    }
+    if (!progress.to_hold().empty()) {
+      for (int i : progress.to_hold()) {
+        held[i] = true;
+        problem.SetParameterBlockConstant(blocks[i]);
+        if (options.progress) {
+          std::fprintf(stderr,
+                       "fit: holding %s at its %s bound %s, where the cost "
+                       "presses it; solving for the others\n",
+                       parameters[i].name.c_str(),
+                       x[i] == lower[i] ? "lower" : "upper",
+                       Num(x[i] * scales[i]).c_str());
+        }
+      }
+      continue;
+    }
+    // The round converged: where it stopped, every parameter on a bound is
+    // held if the cost falls outward (its gradient points out of the box)
+    // and freed if it falls inward (the projected step can stall there: a
+    // step whose every component points out of the box projects to zero).
+    // A change of the held set means another round. One run with
+    // derivatives, usually the last accepted step's, kept.
+    bool any_on_bound = false;
+    for (size_t i = 0; i < n; ++i) {
+      if (x[i] == lower[i] || x[i] == upper[i]) any_on_bound = true;
+    }
+    if (!any_on_bound) break;
+    for (size_t i = 0; i < n; ++i) {
+      if (held[i]) problem.SetParameterBlockVariable(blocks[i]);
+    }
+    std::vector<double> gradient;
+    double cost = 0.0;
+    if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr,
+                          &gradient, nullptr)) {
+      throw DivergenceError("fit: the simulation failed at the solution", 0.0);
+    }
+    bool changed = false;
+    for (size_t i = 0; i < n; ++i) {
+      const bool on_lower = x[i] == lower[i], on_upper = x[i] == upper[i];
+      bool hold = held[i];
+      if (on_lower && gradient[i] > 0.0) hold = true;
+      if (on_upper && gradient[i] < 0.0) hold = true;
+      if ((on_lower && gradient[i] < 0.0) || (on_upper && gradient[i] > 0.0) ||
+          !(on_lower || on_upper)) {
+        hold = false;
+      }
+      if (hold != held[i]) {
+        changed = true;
+        if (options.progress) {
+          if (hold) {
+            std::fprintf(stderr,
+                         "fit: holding %s at its %s bound %s, where the cost "
+                         "presses it; solving for the others\n",
+                         parameters[i].name.c_str(),
+                         on_lower ? "lower" : "upper",
+                         Num(x[i] * scales[i]).c_str());
+          } else {
+            std::fprintf(stderr,
+                         "fit: freeing %s: the cost now falls away from its "
+                         "bound\n",
+                         parameters[i].name.c_str());
+          }
+        }
+      }
+      held[i] = hold;
+      if (hold) problem.SetParameterBlockConstant(blocks[i]);
+    }
+    if (!changed) break;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (held[i]) problem.SetParameterBlockVariable(blocks[i]);
+  }
+
   for (size_t i = 0; i < n; ++i) {
     out.names.push_back(parameters[i].name);
     out.start.push_back(parameters[i].start);
     out.value.push_back(x[i] * scales[i]);
+    out.at_bound.push_back(x[i] == lower[i] ? -1 : x[i] == upper[i] ? 1 : 0);
   }
   out.termination = ceres::TerminationTypeToString(summary.termination_type) +
                     std::string(": ") + summary.message;
-  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  out.initial_cost = summary.initial_cost;
+  out.iterations = used;
   out.final_cost = summary.final_cost;
-  for (const ceres::IterationSummary& it : summary.iterations) {
-    FitResult::Iteration h;
-    h.iteration = it.iteration;
-    h.cost = it.cost;
-    h.cost_change = it.cost_change;
-    h.gradient_max_norm = it.gradient_max_norm;
-    h.step_norm = it.step_norm;
-    h.trust_region_radius = it.trust_region_radius;
-    h.step_is_successful = it.step_is_successful;
-    out.history.push_back(h);
-  }
   out.residuals = m;
   out.interrupted = progress.stopped();
 
   // uncertainty from the data Jacobian at the solution (in solver units)
-  const Eigen::MatrixXd jac_si = FitJacobian(records, parameters, out.value,
-                                             options.numeric_derivatives);
+  // (without a robust loss, the solver's own residuals: the Jacobian at the
+  // solution is the one its last accepted step evaluated)
+  const Eigen::MatrixXd jac_si =
+      options.loss == "none"
+          ? JacobianOfCosts(record_costs, x, scales)
+          : FitJacobian(records, parameters, out.value,
+                        options.numeric_derivatives);
   Eigen::MatrixXd jac = jac_si;
   for (size_t i = 0; i < n; ++i) jac.col(i) *= scales[i];
   double data_cost = 0.0;
@@ -716,6 +963,14 @@ FitResult Fit(const std::vector<FitRecord>& records,
             "): the records hardly tell them apart; their individual values "
             "are uncertain even where their standard errors look small");
       }
+    }
+    if (out.at_bound[i] != 0) {
+      out.warnings.push_back(
+          parameters[i].name + " = " + Num(out.value[i]) + " rests on its " +
+          (out.at_bound[i] < 0 ? "lower" : "upper") +
+          " bound: the best fit inside the bounds is on the bound (the "
+          "records alone would take it further); its standard error and "
+          "interval are computed as if it were free");
     }
     if (2.0 * 1.96 * out.std_error[i] > std::abs(out.value[i])) {
       out.warnings.push_back(
