@@ -87,6 +87,10 @@ struct PotentialModel {
   /// the time step (RK4's stages fall on that grid) [kg/s^2 ...].
   double kernel_dt = 0.0;
   std::vector<Matrix6d> kernel;
+  /// The (row, column) entries of `kernel` not zero at every lag, row by
+  /// row (a 2D section's sway, heave and roll: 5 of 36); a run with
+  /// derivatives convolves only these (empty: all 36). KernelEntries below.
+  std::vector<std::array<int, 2>> kernel_entries;
   /// potential.memory: convolution (the trapezoidal rule over the history
   /// with the taper at the parameter tau_max) or state_space (the recursive
   /// filter of `realization`).
@@ -221,6 +225,11 @@ struct Model {
   /// Warnings found while building (also written to summary.json).
   std::vector<std::string> warnings;
 };
+
+/// The (row, column) entries, row by row, of a sampled kernel that are not
+/// zero at some lag (PotentialModel::kernel_entries).
+std::vector<std::array<int, 2>> KernelEntries(
+    const std::vector<Matrix6d>& kernel);
 
 /// Builds and validates the model. Throws InputError (naming the case file
 /// and key path) for inconsistencies that need the physics: a member entirely

@@ -566,14 +566,29 @@ inline void AddScaled(double s, const T& x, T* acc) {
 // *out += w (K x), K double data: for double Eigen's (vectorised) product,
 // the same expression as before; for a Jet accumulated in place, row by row,
 // with no Jet temporaries (2.6x faster than the Jet product and its
-// temporaries on the TLP's kernel).
+// temporaries on the TLP's kernel), over the kernel's non-zero entries only
+// when they are given (the skipped terms are exact zeros, so the values are
+// those of the full sum).
 template <typename T>
 inline void AddKernelProduct(double w, const Matrix6d& k, const Vector6<T>& x,
+                             const std::vector<std::array<int, 2>>& entries,
                              Vector6<T>* out) {
   if constexpr (kIsJet<T>) {
-    for (int i = 0; i < 6; ++i) {
+    if (entries.empty()) {
+      for (int i = 0; i < 6; ++i) {
+        T s = T(0.0);
+        for (int c = 0; c < 6; ++c) AddScaled(k(i, c), x(c), &s);
+        AddScaled(w, s, &(*out)(i));
+      }
+      return;
+    }
+    const size_t n = entries.size();
+    for (size_t e = 0; e < n;) {
+      const int i = entries[e][0];
       T s = T(0.0);
-      for (int c = 0; c < 6; ++c) AddScaled(k(i, c), x(c), &s);
+      for (; e < n && entries[e][0] == i; ++e) {
+        AddScaled(k(i, entries[e][1]), x(entries[e][1]), &s);
+      }
       AddScaled(w, s, &(*out)(i));
     }
   } else {
@@ -606,7 +621,8 @@ Vector6<T> ConvolutionMemory(const PotentialModel& pm, double dt,
   const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;  // first interval
   const int kernel_size = static_cast<int>(pm.kernel.size());
   // node 0: tau = 0, the stage velocity
-  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, &out);
+  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, pm.kernel_entries,
+                             &out);
   const int first = c2 == 0 ? 1 : 0;
   const Vector6<T>* v = history.data();
   const int n = history.size();
@@ -618,13 +634,15 @@ Vector6<T> ConvolutionMemory(const PotentialModel& pm, double dt,
     const double width = (j == first) ? 0.5 * (h0 + dt) : dt;
     if (tau <= tau_taper_value) {
       // taper weight 1: double data straight into the sum
-      internal::AddKernelProduct(width, pm.kernel[m], v[j], &out);
+      internal::AddKernelProduct(width, pm.kernel[m], v[j], pm.kernel_entries,
+                                 &out);
     } else {
       // the taper (a T when tau_max is fitted)
       const T weight =
           0.5 * (1.0 + cos(pi * (tau - tau_taper) / (tau_max - tau_taper)));
       Vector6<T> s = Vector6<T>::Zero();
-      internal::AddKernelProduct(1.0, pm.kernel[m], v[j], &s);
+      internal::AddKernelProduct(1.0, pm.kernel[m], v[j], pm.kernel_entries,
+                                 &s);
       const T f = weight * width;
       for (int i = 0; i < 6; ++i) out(i) += f * s(i);
     }
@@ -677,12 +695,13 @@ Vector6<T> StateSpaceMemory(const PotentialModel& pm, double dt,
   const int c2 = static_cast<int>(std::lround(2.0 * c));
   const double h0 = c2 == 0 ? dt : 0.5 * c2 * dt;  // first interval
   // node 0: tau = 0, the stage velocity (as the convolution: L(0) untapered)
-  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, &out);
+  internal::AddKernelProduct(0.5 * h0, pm.kernel[0], v_now, pm.kernel_entries,
+                             &out);
   // c > 0: the first interval's node tau = c dt on the newest point, with the
   // tapered kernel sample itself
   if (c2 > 0) {
     internal::AddKernelProduct(0.5 * (h0 + dt), pm.tapered_kernel_head[c2],
-                               state.newest(), &out);
+                               state.newest(), pm.kernel_entries, &out);
   }
   // nodes tau = c dt + k dt, k >= 1: dt c A^(1 + c2) x
   const std::vector<RealizedEntry>& entries = state.realization()->entries;

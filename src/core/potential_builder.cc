@@ -270,6 +270,7 @@ void BuildPotentialModel(Model* model) {
     const RadiationKernel kernel = ComputeRadiationKernel(at_cg, ko);
     pm.kernel_dt = ko.dt;
     pm.kernel = kernel.kernel;
+    pm.kernel_entries = KernelEntries(pm.kernel);
     pm.added_mass_infinite_ogilvie = kernel.added_mass_infinite;
     if (kernel.added_mass_infinite_database) {
       pm.has_database_added_mass_infinite = true;
@@ -539,6 +540,22 @@ void BuildPotentialModel(Model* model) {
     }
   }
   pm.enabled = true;
+}
+
+std::vector<std::array<int, 2>> KernelEntries(
+    const std::vector<Matrix6d>& kernel) {
+  std::vector<std::array<int, 2>> out;
+  for (int i = 0; i < 6; ++i) {
+    for (int c = 0; c < 6; ++c) {
+      for (const Matrix6d& k : kernel) {
+        if (k(i, c) != 0.0) {
+          out.push_back({i, c});
+          break;
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace hydrofit
