@@ -16,7 +16,7 @@ mkdir -p "$OUT"
 
 echo "== 1. the BEM database's radiation kernels about the CG (z = -0.094 m)"
 "$HF" irf $D/upstream/bem/ntnu_section --out $OUT/irf --rho 1000 \
-  --point 0,0,-0.094 --dt 0.01 --extent 20 2>$OUT/irf/../irf_warnings.txt >/dev/null || true
+  --point 0,0,-0.094 --dt 0.01 --extent 20 2>$OUT/irf_warnings.txt >/dev/null || true
 sed 's/^/  /' $OUT/irf_warnings.txt
 awk -F, 'NR == 1 {next} $1 == 0 {l2 = $2; l3 = $6; l4 = $10}
   $1 == 5 || $1 == 8 || $1 == 10 {printf "  kernel at %2d s, share of L(0): L22 %.4f  L33 %.4f  L44 %.4f\n", $1, $2 / l2, $6 / l3, $10 / l4}' \
@@ -51,7 +51,7 @@ print("  sea: %d components to %.2f rad/s; RMS error at WP_1 %.1f %%, at the che
     w["components"], w["omega_max_rad_s"], 100 * w["probe_rms_error"], 100 * w["check_probe_rms_error"]))
 EOF
 
-echo "== 4. the fit to run 3061_1 (about 2 minutes on 2 cores)"
+echo "== 4. the fit to run 3061_1 (about 15 s on 2 cores)"
 "$HF" fit $D/fit_3061_1.yaml --out $OUT/fit 2>$OUT/fit_stderr.txt | sed 's/^/  /'
 python3 - $OUT/fit/fit.json <<'EOF'
 import json, sys

@@ -54,7 +54,6 @@ parameters:
     start: 0.2                  # N m s^2
 solver:
   # the linear roll damping goes to its bound 0 (the roll damping of this
-  # run is quadratic), which the bounded Levenberg-Marquardt approaches in
-  # ever smaller steps: 50 iterations end 1e-6 short of it, with the cost
-  # settled to 7 digits
+  # run is quadratic); the solver holds it there from iteration 6 and
+  # converges in 10 (docs/fit_reference.md, what the solver does)
   max_iterations: 80

@@ -739,10 +739,16 @@ FitResult Fit(const std::vector<FitRecord>& records,
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.function_tolerance = options.function_tolerance;
-  // The bounded solver's projected line search interpolates the cost alone
-  // (quadratic): its trial points are then plain runs, not runs with
-  // derivatives (the cubic default asks for the gradient at every trial).
+  // The bounded solver's projected line search: by the cost alone
+  // (quadratic interpolation: plain runs, not runs with derivatives as the
+  // cubic default asks), its first trial the candidate's run (kept), and at
+  // most 4 trials. A few backtracks help where the projected step hardly
+  // shrinks with the trust region (fit_joint: 6 iterations with them, 11
+  // without); Ceres' default 20 spends a run per trial in vain when no
+  // point along the step is better (the flume fit's three rejected steps:
+  // 14 s against 9.5 s, the same minimum).
   so.line_search_interpolation_type = ceres::QUADRATIC;
+  so.max_num_line_search_step_size_iterations = 4;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
   ProgressCallback progress(options.progress, options.stop, &x, &lower,
