@@ -31,6 +31,18 @@ target_include_directories(hydrofit
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
   LibLZMA::LibLZMA)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# The core's instantiations: Dynamics::ComputeLoads is one large function
+# full of small Jet and Eigen operations, and GCC's default inlining budgets
+# (the unit's growth above all) leave thousands of them as out-of-line calls
+# on 8-double vectors. Larger budgets there make a Jacobian of 8 parameters
+# 3.5x faster (bench/fit_bench, BM_JacobianCost/8/1: 17.9 s -> 5.2 s, in one
+# run) with the same arithmetic, so the same numbers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  file(GLOB HYDROFIT_CORE_INSTANTIATIONS CONFIGURE_DEPENDS
+    src/core/instantiate_*.cc)
+  set_source_files_properties(${HYDROFIT_CORE_INSTANTIATIONS} PROPERTIES
+    COMPILE_OPTIONS "--param=inline-unit-growth=2000;--param=max-inline-insns-single=2000;--param=large-function-growth=2000;--param=large-function-insns=200000")
+endif()
 target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}")
 
 add_executable(hydrofit_cli ${HYDROFIT_CLI_SOURCES})
