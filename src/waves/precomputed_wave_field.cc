@@ -117,12 +117,14 @@ struct PrecomputedWaveField::Impl {
     int vol_base = 0, surf_base = 0;          // their first slice ids
   };
 
-  // A thread's time slices at one time: per tile it used, the tile's
-  // lattice points interpolated to that time (kTile x kTile x kQ floats, or
-  // kTile x kS for a surface tile). All the evaluations of a step at one
-  // time (RK4's two middle stages, and a step's last stage with the next
-  // step's first) share them, so each lattice point is interpolated in time
-  // once per time, not once per query.
+  // A thread's time slices at one time: per tile it used, the lattice
+  // points it used interpolated to that time (room for kTile x kTile x kQ
+  // floats, or kTile x kS for a surface tile; a point is interpolated on its
+  // first use, so a body that touches a corner of a tile pays for that
+  // corner). All the evaluations of a step at one time (RK4's two middle
+  // stages, and a step's last stage with the next step's first) share them,
+  // so each lattice point is interpolated in time once per time, not once
+  // per query.
   struct Slices {
     unsigned long long owner = 0;  // the Impl's uid
     double t = 0.0;
@@ -130,6 +132,11 @@ struct PrecomputedWaveField::Impl {
     std::vector<int> slot;  // per slice id: index into buffers, or -1
     std::vector<int> used;  // ids sliced at t
     std::vector<std::unique_ptr<float[]>> buffers;
+    // per buffer: its tile, and which of its points (bit p: point p, a
+    // volume tile's column * kTile + level, or a surface tile's column) are
+    // interpolated to t yet; a point is interpolated on its first use
+    std::vector<const Tile*> tiles;
+    std::vector<unsigned long long> done;
     size_t next = 0;  // buffers in use at t
   };
   int n_slice_ids = 0;
@@ -178,7 +185,7 @@ struct PrecomputedWaveField::Impl {
       Weights(f, cols[g].wx, cols[g].dx);
       double e = 0.0, de = 0.0;
       const bool one_tile = cols[g].c0 % kTile <= kTile - 4;
-      const float* first = Surf(sl, hd, cols[g].c0);
+      const float* first = Surf(sl, hd, cols[g].c0, one_tile ? 4 : 1);
       for (int a = 0; a < 4; ++a) {
         // consecutive columns of one tile are kS apart in its slice
         const double v =
@@ -225,57 +232,106 @@ struct PrecomputedWaveField::Impl {
     }
     return sl;
   }
-  float* NewSlice(Slices& sl, int id) const {
+  // the buffer of slice id at the slices' time, made (empty) on first use
+  int SliceSlot(Slices& sl, int id, const Tile* tile) const {
+    if (sl.slot[id] >= 0) return sl.slot[id];
     if (sl.next == sl.buffers.size()) {
       sl.buffers.emplace_back(new float[kTile * kTile * kQ]);
+      sl.tiles.push_back(nullptr);
+      sl.done.push_back(0);
     }
     sl.slot[id] = static_cast<int>(sl.next);
+    sl.tiles[sl.next] = tile;
+    sl.done[sl.next] = 0;
     sl.used.push_back(id);
-    return sl.buffers[sl.next++].get();
+    return static_cast<int>(sl.next++);
   }
-  // the kQ values of lattice point (column, level) at the slices' time
-  const float* Vol(Slices& sl, const Heading& h, int column, int level) const {
-    const int xt = column / kTile, zt = level / kTile;
+  // a volume tile's slice: its slot (the tile filled first if need be)
+  int VolSlot(Slices& sl, const Heading& h, int xt, int zt) const {
     const int id = h.vol_base + xt * n_zt + zt;
-    const int local = (column % kTile) * kTile + level % kTile;
-    if (sl.slot[id] >= 0) {
-      return sl.buffers[sl.slot[id]].get() + local * kQ;
-    }
+    if (sl.slot[id] >= 0) return sl.slot[id];
     Tile* t = h.vol[static_cast<size_t>(xt) * n_zt + zt].get();
     if (!t->ready.load(std::memory_order_acquire)) Fill(h, xt, zt, t);
-    float* out = NewSlice(sl, id);
+    return SliceSlot(sl, id, t);
+  }
+  // interpolates to the slices' time the points of `need` (bits of local
+  // points) of a volume slice that are not done yet
+  void VolPoints(Slices& sl, int slot, unsigned long long need) const {
+    unsigned long long missing = need & ~sl.done[slot];
+    if (missing == 0) return;
+    sl.done[slot] |= missing;
+    const float* data = sl.tiles[slot]->data.get();
+    float* out = sl.buffers[slot].get();
     const float w0 = static_cast<float>(sl.ts.w[0]);
     const float w1 = static_cast<float>(sl.ts.w[1]);
     const float w2 = static_cast<float>(sl.ts.w[2]);
     const float w3 = static_cast<float>(sl.ts.w[3]);
-    for (int p = 0; p < kTile * kTile; ++p) {
-      const float* v =
-          t->data.get() + (static_cast<size_t>(p) * n_t + sl.ts.first) * kQ;
+    while (missing != 0) {
+      const int p = __builtin_ctzll(missing);
+      missing &= missing - 1;
+      const float* v = data + (static_cast<size_t>(p) * n_t + sl.ts.first) * kQ;
       for (int q = 0; q < kQ; ++q) {
         out[p * kQ + q] = w0 * v[q] + w1 * v[kQ + q] + w2 * v[2 * kQ + q] +
                           w3 * v[3 * kQ + q];
       }
     }
-    return out + local * kQ;
   }
-  // the kS surface values of a column at the slices' time
-  const float* Surf(Slices& sl, const Heading& h, int column) const {
+  // the kQ values of lattice point (column, level) at the slices' time
+  const float* Vol(Slices& sl, const Heading& h, int column, int level) const {
+    const int slot = VolSlot(sl, h, column / kTile, level / kTile);
+    const int local = (column % kTile) * kTile + level % kTile;
+    VolPoints(sl, slot, 1ull << local);
+    return sl.buffers[slot].get() + local * kQ;
+  }
+  // the 4 x 4 points from (column, level) when they lie in one tile: the
+  // first's values; point (column + a, level + c) is (a kTile + c) kQ after
+  const float* VolBlock(Slices& sl, const Heading& h, int column,
+                        int level) const {
+    const int slot = VolSlot(sl, h, column / kTile, level / kTile);
+    const int local = (column % kTile) * kTile + level % kTile;
+    const unsigned long long four = 0xFull << local;
+    VolPoints(sl, slot,
+              four | four << kTile | four << (2 * kTile) | four << (3 * kTile));
+    return sl.buffers[slot].get() + local * kQ;
+  }
+  // the 4 levels from (column, level) when they lie in one tile: the
+  // first's values, the next kQ apart
+  const float* VolLevels(Slices& sl, const Heading& h, int column,
+                         int level) const {
+    const int slot = VolSlot(sl, h, column / kTile, level / kTile);
+    const int local = (column % kTile) * kTile + level % kTile;
+    VolPoints(sl, slot, 0xFull << local);
+    return sl.buffers[slot].get() + local * kQ;
+  }
+  // the kS surface values of `count` consecutive columns from `column`, all
+  // in one tile, at the slices' time (the next kS apart)
+  const float* Surf(Slices& sl, const Heading& h, int column,
+                    int count = 1) const {
     const int xt = column / kTile;
     const int id = h.surf_base + xt;
     const int local = column % kTile;
-    if (sl.slot[id] >= 0) {
-      return sl.buffers[sl.slot[id]].get() + local * kS;
+    int slot = sl.slot[id];
+    if (slot < 0) {
+      Tile* t = h.surf[xt].get();
+      if (!t->ready.load(std::memory_order_acquire)) Fill(h, xt, -1, t);
+      slot = SliceSlot(sl, id, t);
     }
-    Tile* t = h.surf[xt].get();
-    if (!t->ready.load(std::memory_order_acquire)) Fill(h, xt, -1, t);
-    float* out = NewSlice(sl, id);
-    for (int c = 0; c < kTile; ++c) {
-      const float* v =
-          t->data.get() + (static_cast<size_t>(c) * n_t + sl.ts.first) * kS;
-      for (int q = 0; q < kS; ++q) {
-        double x = 0.0;
-        for (int b = 0; b < 4; ++b) x += sl.ts.w[b] * v[b * kS + q];
-        out[c * kS + q] = static_cast<float>(x);
+    float* out = sl.buffers[slot].get();
+    unsigned long long missing =
+        (((1ull << count) - 1) << local) & ~sl.done[slot];
+    if (missing != 0) {
+      sl.done[slot] |= missing;
+      const float* data = sl.tiles[slot]->data.get();
+      while (missing != 0) {
+        const int c = __builtin_ctzll(missing);
+        missing &= missing - 1;
+        const float* v =
+            data + (static_cast<size_t>(c) * n_t + sl.ts.first) * kS;
+        for (int q = 0; q < kS; ++q) {
+          double x = 0.0;
+          for (int b = 0; b < 4; ++b) x += sl.ts.w[b] * v[b * kS + q];
+          out[c * kS + q] = static_cast<float>(x);
+        }
       }
     }
     return out + local * kS;
@@ -730,9 +786,10 @@ void PrecomputedWaveField::Kinematics(
           // columns are kTile kQ apart)
           if (a > 0 && one_tile) {
             lv[0] = first + a * kTile * kQ;
+          } else if (a == 0 && one_tile) {
+            lv[0] = first = im.VolBlock(sl, hd, column, j0);
           } else {
-            lv[0] = im.Vol(sl, hd, column, j0);
-            if (a == 0) first = lv[0];
+            lv[0] = im.VolLevels(sl, hd, column, j0);
           }
           for (int c = 1; c < 4; ++c) lv[c] = lv[0] + c * kQ;
         } else {
