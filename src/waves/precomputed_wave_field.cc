@@ -97,8 +97,9 @@ struct PrecomputedWaveField::Impl {
   struct Tile {
     std::atomic<bool> ready{false};
     std::mutex mutex;
-    std::unique_ptr<float[]> data;  // vol: [column][level][time][kQ];
-                                    // surf: [column][time][kS]
+    // time-major, so that one time's points (what a time slice reads) are
+    // contiguous: vol [time][column][level][kQ], surf [time][column][kS]
+    std::unique_ptr<float[]> data;
   };
   struct Heading {
     double cb = 1.0, sb = 0.0;
@@ -266,13 +267,15 @@ struct PrecomputedWaveField::Impl {
     const float w1 = static_cast<float>(sl.ts.w[1]);
     const float w2 = static_cast<float>(sl.ts.w[2]);
     const float w3 = static_cast<float>(sl.ts.w[3]);
+    constexpr int kStride = kTile * kTile * kQ;  // one time's points
+    const float* at = data + static_cast<size_t>(sl.ts.first) * kStride;
     while (missing != 0) {
       const int p = __builtin_ctzll(missing);
       missing &= missing - 1;
-      const float* v = data + (static_cast<size_t>(p) * n_t + sl.ts.first) * kQ;
+      const float* v = at + p * kQ;
       for (int q = 0; q < kQ; ++q) {
-        out[p * kQ + q] = w0 * v[q] + w1 * v[kQ + q] + w2 * v[2 * kQ + q] +
-                          w3 * v[3 * kQ + q];
+        out[p * kQ + q] = w0 * v[q] + w1 * v[kStride + q] +
+                          w2 * v[2 * kStride + q] + w3 * v[3 * kStride + q];
       }
     }
   }
@@ -326,10 +329,10 @@ struct PrecomputedWaveField::Impl {
         const int c = __builtin_ctzll(missing);
         missing &= missing - 1;
         const float* v =
-            data + (static_cast<size_t>(c) * n_t + sl.ts.first) * kS;
+            data + (static_cast<size_t>(sl.ts.first) * kTile + c) * kS;
         for (int q = 0; q < kS; ++q) {
           double x = 0.0;
-          for (int b = 0; b < 4; ++b) x += sl.ts.w[b] * v[b * kS + q];
+          for (int b = 0; b < 4; ++b) x += sl.ts.w[b] * v[b * kTile * kS + q];
           out[c * kS + q] = static_cast<float>(x);
         }
       }
@@ -354,15 +357,15 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   const bool surface = zt < 0;
   const int n_c = static_cast<int>(h.components.size());
   const int j0 = surface ? 0 : zt * kTile;
-  const size_t column_size =
-      surface ? static_cast<size_t>(n_t) * kS
-              : static_cast<size_t>(kTile) * n_t * kQ;
+  // one time's values of the tile (time-major: see Tile)
+  const size_t time_size = surface ? static_cast<size_t>(kTile) * kS
+                                   : static_cast<size_t>(kTile) * kTile * kQ;
+  const size_t total = time_size * n_t;
   // every entry is written below (columns past the lattice's end, never
   // read, are zeroed)
-  std::unique_ptr<float[]> data(new float[column_size * kTile]);
+  std::unique_ptr<float[]> data(new float[total]);
   const int last_column = std::min(kTile, h.n_xi - xt * kTile);
-  std::fill(data.get() + std::max(last_column, 0) * column_size,
-            data.get() + column_size * kTile, 0.0f);
+  if (last_column < kTile) std::fill(data.get(), data.get() + total, 0.0f);
   const double dt = grid_dt;
   std::vector<double> c(n_c), s(n_c), rc(n_c), rs(n_c);
   for (int n = 0; n < n_c; ++n) {
@@ -376,7 +379,10 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
     const int column = xt * kTile + l;
     if (column >= h.n_xi) break;
     const double xi = h.xi0 + column * grid_dx;
-    float* col = data.get() + l * column_size;
+    // column l's values at time m: col + m * time_size
+    float* col = data.get() +
+                 l * (surface ? static_cast<size_t>(kS)
+                              : static_cast<size_t>(kTile) * kQ);
     for (int m = 0; m < n_t; ++m) {
       const double t = (m - kTimeGhost) * dt;
       if (m % kRenewSteps == 0) {
@@ -393,7 +399,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
           for (int q = 0; q < 4; ++q) sc[q] += h.surf_c[4 * n + q] * c[n];
           for (int q = 0; q < 2; ++q) ss[q] += h.surf_s[2 * n + q] * s[n];
         }
-        float* sf = col + static_cast<size_t>(m) * kS;
+        float* sf = col + static_cast<size_t>(m) * time_size;
         sf[0] = static_cast<float>(sc[0]);  // eta
         sf[1] = static_cast<float>(sc[1]);  // Uz
         sf[2] = static_cast<float>(ss[0]);  // Wz
@@ -414,7 +420,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
           for (int i = 0; i < 2 * kTile; ++i) acc_s[i] += ps[i] * sn;
         }
         for (int j = 0; j < kTile; ++j) {
-          float* v = col + (static_cast<size_t>(j) * n_t + m) * kQ;
+          float* v = col + static_cast<size_t>(m) * time_size + j * kQ;
           v[0] = acc_c[3 * j + 0];  // U
           v[1] = acc_s[2 * j + 0];  // W
           v[2] = acc_s[2 * j + 1];  // Ah
@@ -431,7 +437,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
     }
   }
   out->data = std::move(data);
-  bytes.fetch_add(static_cast<long long>(column_size * kTile * sizeof(float)));
+  bytes.fetch_add(static_cast<long long>(total * sizeof(float)));
   tiles_filled.fetch_add(1);
   fill_microseconds.fetch_add(static_cast<long long>(Seconds(start) * 1e6));
   out->ready.store(true, std::memory_order_release);
