@@ -27,6 +27,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -64,6 +65,13 @@ inline void Weights(double f, double w[4], double d[4]) {
   d[1] = (3.0 * ff - 4.0 * f - 1.0) * 0.5;
   d[2] = -(3.0 * ff - 2.0 * f - 2.0) * 0.5;
   d[3] = (3.0 * ff - 1.0) * kSixth;
+}
+
+// four floats in one vector register (GCC's and Clang's vector extension:
+// element-wise arithmetic, a scalar operand broadcast)
+typedef float F4 __attribute__((vector_size(16)));
+inline double Sum(const F4& v) {
+  return static_cast<double>(v[0] + v[1]) + static_cast<double>(v[2] + v[3]);
 }
 
 // a float factor, with what would be a denormal (a component decayed to
@@ -273,21 +281,29 @@ struct PrecomputedWaveField::Impl {
       const int p = __builtin_ctzll(missing);
       missing &= missing - 1;
       const float* v = at + p * kQ;
+      // the slice is level-contiguous: (column, q, level), see Vol
+      float* o = out + (p / kTile) * kQ * kTile + p % kTile;
       for (int q = 0; q < kQ; ++q) {
-        out[p * kQ + q] = w0 * v[q] + w1 * v[kStride + q] +
-                          w2 * v[2 * kStride + q] + w3 * v[3 * kStride + q];
+        o[q * kTile] = w0 * v[q] + w1 * v[kStride + q] +
+                       w2 * v[2 * kStride + q] + w3 * v[3 * kStride + q];
       }
     }
   }
-  // the kQ values of lattice point (column, level) at the slices' time
+  // A volume slice holds its points by (column, quantity, level): the kQ
+  // values of lattice point (column, level) at the slices' time are
+  // Vol(...)[q kTile], q = 0..kQ-1, and the next levels of the same tile
+  // follow each one directly (4 levels of a quantity: 4 adjacent floats).
+  static int SliceIndex(int column, int level) {
+    return (column % kTile) * kQ * kTile + level % kTile;
+  }
   const float* Vol(Slices& sl, const Heading& h, int column, int level) const {
     const int slot = VolSlot(sl, h, column / kTile, level / kTile);
     const int local = (column % kTile) * kTile + level % kTile;
     VolPoints(sl, slot, 1ull << local);
-    return sl.buffers[slot].get() + local * kQ;
+    return sl.buffers[slot].get() + SliceIndex(column, level);
   }
-  // the 4 x 4 points from (column, level) when they lie in one tile: the
-  // first's values; point (column + a, level + c) is (a kTile + c) kQ after
+  // the 4 x 4 points from (column, level) when they lie in one tile: Vol of
+  // the first; column + a is a kQ kTile further
   const float* VolBlock(Slices& sl, const Heading& h, int column,
                         int level) const {
     const int slot = VolSlot(sl, h, column / kTile, level / kTile);
@@ -295,16 +311,16 @@ struct PrecomputedWaveField::Impl {
     const unsigned long long four = 0xFull << local;
     VolPoints(sl, slot,
               four | four << kTile | four << (2 * kTile) | four << (3 * kTile));
-    return sl.buffers[slot].get() + local * kQ;
+    return sl.buffers[slot].get() + SliceIndex(column, level);
   }
-  // the 4 levels from (column, level) when they lie in one tile: the
-  // first's values, the next kQ apart
+  // the 4 levels from (column, level) when they lie in one tile: Vol of the
+  // first
   const float* VolLevels(Slices& sl, const Heading& h, int column,
                          int level) const {
     const int slot = VolSlot(sl, h, column / kTile, level / kTile);
     const int local = (column % kTile) * kTile + level % kTile;
     VolPoints(sl, slot, 0xFull << local);
-    return sl.buffers[slot].get() + local * kQ;
+    return sl.buffers[slot].get() + SliceIndex(column, level);
   }
   // the kS surface values of `count` consecutive columns from `column`, all
   // in one tile, at the slices' time (the next kS apart)
@@ -780,50 +796,62 @@ void PrecomputedWaveField::Kinematics(
       const Impl::Column& cl = cols[g];
       double val[kQ] = {0}, dxi[kQ] = {0}, dze[kQ] = {0};
       double sz[kQ] = {0}, dsz[kQ] = {0};  // ze-derivatives at 0 (taylor)
+      // per stencil column a, its 4 levels of quantity q:
+      // col[a][q * stride[a] + c], c = 0..3; straight from the slice when
+      // they lie in one tile (one lookup for all 4 columns when they do
+      // too), else gathered
       const bool one_tile = cl.c0 % kTile <= kTile - 4;
-      const float* first = nullptr;
+      const bool levels_in_tile = j0 % kTile <= kTile - 4;
+      const float* col[4];
+      int stride[4];
+      float gathered[4][kQ * 4];
       for (int a = 0; a < 4; ++a) {
         const int column = cl.c0 + a;
-        // the stencil's 4 levels of this column: one slice lookup when they
-        // lie in one tile (consecutive levels are kQ apart in a slice)
-        const float* lv[4];
-        if (j0 % kTile <= kTile - 4) {
-          // and the 4 columns too, when they lie in one tile (consecutive
-          // columns are kTile kQ apart)
+        if (levels_in_tile) {
+          stride[a] = kTile;
           if (a > 0 && one_tile) {
-            lv[0] = first + a * kTile * kQ;
+            col[a] = col[0] + a * kQ * kTile;
           } else if (a == 0 && one_tile) {
-            lv[0] = first = im.VolBlock(sl, hd, column, j0);
+            col[a] = im.VolBlock(sl, hd, column, j0);
           } else {
-            lv[0] = im.VolLevels(sl, hd, column, j0);
+            col[a] = im.VolLevels(sl, hd, column, j0);
           }
-          for (int c = 1; c < 4; ++c) lv[c] = lv[0] + c * kQ;
         } else {
-          for (int c = 0; c < 4; ++c) lv[c] = im.Vol(sl, hd, column, j0 + c);
+          stride[a] = 4;
+          for (int c = 0; c < 4; ++c) {
+            const float* v = im.Vol(sl, hd, column, j0 + c);
+            for (int q = 0; q < kQ; ++q) gathered[a][q * 4 + c] = v[q * kTile];
+          }
+          col[a] = gathered[a];
         }
-        double col_val[kQ] = {0}, col_dze[kQ] = {0};
+      }
+      // the tensor-product sums, the 4 levels at a time in a float vector
+      // (float: 16 terms lose about 1e-7, far below the interpolation error)
+      const F4 wz4 = {static_cast<float>(wz[0]), static_cast<float>(wz[1]),
+                      static_cast<float>(wz[2]), static_cast<float>(wz[3])};
+      const F4 dwz4 = {static_cast<float>(dwz[0]), static_cast<float>(dwz[1]),
+                       static_cast<float>(dwz[2]), static_cast<float>(dwz[3])};
+      for (int q = 0; q < kQ; ++q) {
+        F4 acc = {0, 0, 0, 0}, acc_x = {0, 0, 0, 0}, acc_z = {0, 0, 0, 0};
+        for (int a = 0; a < 4; ++a) {
+          F4 levels;
+          std::memcpy(&levels, col[a] + q * stride[a], sizeof(levels));
+          const F4 lw = levels * wz4;
+          acc += static_cast<float>(cl.wx[a]) * lw;
+          if (with_gradient) {
+            acc_x += static_cast<float>(cl.dx[a]) * lw;
+            acc_z += static_cast<float>(cl.wx[a]) * (levels * dwz4);
+          }
+        }
+        val[q] = Sum(acc);
         if (with_gradient) {
-          for (int c = 0; c < 4; ++c) {
-            const float* v = lv[c];
-            for (int q = 0; q < kQ; ++q) {
-              col_val[q] += wz[c] * v[q];
-              col_dze[q] += dwz[c] * v[q];
-            }
-          }
-          for (int q = 0; q < kQ; ++q) {
-            val[q] += cl.wx[a] * col_val[q];
-            dxi[q] += cl.dx[a] * col_val[q];
-            dze[q] += cl.wx[a] * col_dze[q];
-          }
-        } else {
-          for (int c = 0; c < 4; ++c) {
-            const float* v = lv[c];
-            for (int q = 0; q < kQ; ++q) col_val[q] += wz[c] * v[q];
-          }
-          for (int q = 0; q < kQ; ++q) val[q] += cl.wx[a] * col_val[q];
+          dxi[q] = Sum(acc_x);
+          dze[q] = Sum(acc_z);
         }
-        if (taylor) {
-          const float* s = im.Surf(sl, hd, column) + 1;
+      }
+      if (taylor) {
+        for (int a = 0; a < 4; ++a) {
+          const float* s = im.Surf(sl, hd, cl.c0 + a) + 1;
           for (int q = 0; q < kQ; ++q) {
             sz[q] += cl.wx[a] * s[q];
             dsz[q] += cl.dx[a] * s[q];
