@@ -112,6 +112,44 @@ TEST(FitJob, ChannelMapUndoesASignAnOffsetAndUnits) {
   fs::remove_all(dir);
 }
 
+TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
+  // The shipped record (true C_d 1.0) fitted with C_d capped at 0.8: the
+  // solver holds it on the cap (stderr says so), fit.json marks it
+  // at_bound "upper", and a warning says it rests there.
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_bound";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string example =
+      testing::SourcePath("data/issc_tlp/fit_example");
+  {
+    std::ofstream f(dir / "fit.yaml");
+    f << "records:\n  - name: regular\n    case: " << example
+      << "/truth.yaml\n    file: " << example
+      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
+         "      - column: surge\n      - column: pitch\n"
+         "parameters:\n  - kind: drag\n    group: columns\n"
+         "    start: 0.5\n    upper: 0.8\n";
+  }
+  const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
+                          (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("fit: holding cd.columns at its upper bound 0.8"),
+            std::string::npos)
+      << r.output;
+  const std::string js = ReadFile(dir / "out" / "fit.json");
+  const report::JsonValue fit =
+      report::ParseJson(js, (dir / "out" / "fit.json").string());
+  const report::JsonValue& p = fit.Find("parameters")->items()[0];
+  EXPECT_EQ(p.NumberAt("value"), 0.8);
+  ASSERT_NE(p.Find("at_bound"), nullptr);
+  ASSERT_TRUE(p.Find("at_bound")->is_string());
+  EXPECT_EQ(p.Find("at_bound")->string(), "upper");
+  EXPECT_NE(js.find("cd.columns = 0.8 rests on its upper bound"),
+            std::string::npos)
+      << js;
+  fs::remove_all(dir);
+}
+
 TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   // One parameter, 161 samples x 3 channels: C_d comes back within 3
   // standard errors and 2 % of 1.0 (the noise is 5 % of each channel's
@@ -156,6 +194,13 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
     ASSERT_NE(h[k].Find("step_is_successful"), nullptr);
   }
   EXPECT_TRUE(h.front().Find("step_is_successful")->bool_value());
+  // C_d ends inside its bounds [0, 3]: at_bound null
+  const report::JsonValue* params = fit.Find("parameters");
+  ASSERT_NE(params, nullptr);
+  ASSERT_EQ(params->items().size(), 1u);
+  const report::JsonValue* at_bound = params->items()[0].Find("at_bound");
+  ASSERT_NE(at_bound, nullptr);
+  EXPECT_TRUE(at_bound->is_null());
   EXPECT_LT(h.back().NumberAt("gradient_max_norm"),
             h.front().NumberAt("gradient_max_norm"));
   // ... drawn by hydrofit report as the convergence figure
