@@ -22,12 +22,15 @@
 // (renewed exactly every kRenewSteps samples), so a fit's runs share them.
 
 #include <glog/logging.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -65,6 +68,30 @@ inline void Weights(double f, double w[4], double d[4]) {
   d[1] = (3.0 * ff - 4.0 * f - 1.0) * 0.5;
   d[2] = -(3.0 * ff - 2.0 * f - 2.0) * 0.5;
   d[3] = (3.0 * ff - 1.0) * kSixth;
+}
+
+// Tile storage: 2 MB-aligned and, where the kernel allows it on request
+// (transparent_hugepage = madvise), backed by huge pages: a time slice
+// reads a few KB from each of many tiles, and with 4 KB pages every tile
+// read was a TLB miss whose cost depended on where the allocator put it
+// (the same warm TLP run took 1.15 or 1.5 s).
+struct TileFree {
+  void operator()(float* p) const { std::free(p); }
+};
+float* AllocateTile(size_t floats) {
+  constexpr size_t kHuge = size_t{2} << 20;
+  const size_t bytes = floats * sizeof(float);
+  void* p = nullptr;
+  if (bytes < kHuge) {
+    p = std::malloc(bytes);  // a surface tile: small
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<float*>(p);
+  }
+  if (posix_memalign(&p, kHuge, bytes) != 0) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: failure is harmless
+#endif
+  return static_cast<float*>(p);
 }
 
 // four floats in one vector register (GCC's and Clang's vector extension:
@@ -107,7 +134,7 @@ struct PrecomputedWaveField::Impl {
     std::mutex mutex;
     // time-major, so that one time's points (what a time slice reads) are
     // contiguous: vol [time][column][level][kQ], surf [time][column][kS]
-    std::unique_ptr<float[]> data;
+    std::unique_ptr<float[], TileFree> data;
   };
   struct Heading {
     double cb = 1.0, sb = 0.0;
@@ -379,7 +406,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   const size_t total = time_size * n_t;
   // every entry is written below (columns past the lattice's end, never
   // read, are zeroed)
-  std::unique_ptr<float[]> data(new float[total]);
+  std::unique_ptr<float[], TileFree> data(AllocateTile(total));
   const int last_column = std::min(kTile, h.n_xi - xt * kTile);
   if (last_column < kTile) std::fill(data.get(), data.get() + total, 0.0f);
   const double dt = grid_dt;
