@@ -773,6 +773,15 @@ FitResult Fit(const std::vector<FitRecord>& records,
   // point) the projected steps approach.
   FitResult out;
   std::vector<bool> held(n, false);
+  auto say_held = [&](size_t i) {
+    if (!options.progress) return;
+    std::fprintf(stderr,
+                 "fit: holding %s at its %s bound %s, where the cost presses "
+                 "it; solving for the others\n",
+                 parameters[i].name.c_str(),
+                 x[i] == lower[i] ? "lower" : "upper",
+                 Num(x[i] * scales[i]).c_str());
+  };
   ceres::Solver::Summary summary;
   int used = 0;
   bool first_round = true;
@@ -803,14 +812,7 @@ FitResult Fit(const std::vector<FitRecord>& records,
       for (int i : progress.to_hold()) {
         held[i] = true;
         problem.SetParameterBlockConstant(blocks[i]);
-        if (options.progress) {
-          std::fprintf(stderr,
-                       "fit: holding %s at its %s bound %s, where the cost "
-                       "presses it; solving for the others\n",
-                       parameters[i].name.c_str(),
-                       x[i] == lower[i] ? "lower" : "upper",
-                       Num(x[i] * scales[i]).c_str());
-        }
+        say_held(i);
       }
       continue;
     }
@@ -846,20 +848,13 @@ FitResult Fit(const std::vector<FitRecord>& records,
       }
       if (hold != held[i]) {
         changed = true;
-        if (options.progress) {
-          if (hold) {
-            std::fprintf(stderr,
-                         "fit: holding %s at its %s bound %s, where the cost "
-                         "presses it; solving for the others\n",
-                         parameters[i].name.c_str(),
-                         on_lower ? "lower" : "upper",
-                         Num(x[i] * scales[i]).c_str());
-          } else {
-            std::fprintf(stderr,
-                         "fit: freeing %s: the cost now falls away from its "
-                         "bound\n",
-                         parameters[i].name.c_str());
-          }
+        if (hold) {
+          say_held(i);
+        } else if (options.progress) {
+          std::fprintf(stderr,
+                       "fit: freeing %s: the cost now falls away from its "
+                       "bound\n",
+                       parameters[i].name.c_str());
         }
       }
       held[i] = hold;
