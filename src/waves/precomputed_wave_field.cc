@@ -450,8 +450,12 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
         sf[4] = static_cast<float>(sc[2]);  // Azz
         sf[5] = static_cast<float>(sc[3]);  // Pz
       } else {
-        std::fill(acc_c, acc_c + 3 * kTile, 0.0f);
-        std::fill(acc_s, acc_s + 2 * kTile, 0.0f);
+        // in float vectors of 4 (the compiler left part of these loops
+        // scalar): element by element the same products and sums
+        constexpr int kC = 3 * kTile / 4, kSn = 2 * kTile / 4;
+        F4 vc[kC], vs[kSn];
+        for (F4& v : vc) v = F4{0, 0, 0, 0};
+        for (F4& v : vs) v = F4{0, 0, 0, 0};
         for (int n = 0; n < n_c; ++n) {
           const float cn = static_cast<float>(c[n]);
           const float sn = static_cast<float>(s[n]);
@@ -459,9 +463,19 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
               h.coef_c.data() + (static_cast<size_t>(n) * n_z + j0) * 3;
           const float* ps =
               h.coef_s.data() + (static_cast<size_t>(n) * n_z + j0) * 2;
-          for (int i = 0; i < 3 * kTile; ++i) acc_c[i] += pc[i] * cn;
-          for (int i = 0; i < 2 * kTile; ++i) acc_s[i] += ps[i] * sn;
+          for (int k = 0; k < kC; ++k) {
+            F4 p;
+            std::memcpy(&p, pc + 4 * k, sizeof(p));
+            vc[k] += p * cn;
+          }
+          for (int k = 0; k < kSn; ++k) {
+            F4 p;
+            std::memcpy(&p, ps + 4 * k, sizeof(p));
+            vs[k] += p * sn;
+          }
         }
+        std::memcpy(acc_c, vc, sizeof(vc));
+        std::memcpy(acc_s, vs, sizeof(vs));
         for (int j = 0; j < kTile; ++j) {
           float* v = col + static_cast<size_t>(m) * time_size + j * kQ;
           v[0] = acc_c[3 * j + 0];  // U
