@@ -784,14 +784,13 @@ FitResult Fit(const std::vector<FitRecord>& records,
   };
   ceres::Solver::Summary summary;
   int used = 0;
-  bool first_round = true;
   for (int round = 0; round < 2 * static_cast<int>(n) + 2; ++round) {
     so.max_num_iterations = std::max(0, options.max_iterations - used);
     progress.StartRound(used, held);
     ceres::Solve(so, &problem, &summary);
-    if (first_round) out.initial_cost = summary.initial_cost;
+    if (round == 0) out.initial_cost = summary.initial_cost;
     for (const ceres::IterationSummary& it : summary.iterations) {
-      if (!first_round && it.iteration == 0) continue;  // the same point
+      if (round > 0 && it.iteration == 0) continue;  // the same point
       FitResult::Iteration h;
       h.iteration = it.iteration + used;
       h.cost = it.cost;
@@ -803,7 +802,6 @@ FitResult Fit(const std::vector<FitRecord>& records,
       out.history.push_back(h);
     }
     used += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    first_round = false;
     if (progress.stopped() || summary.termination_type == ceres::FAILURE ||
         summary.termination_type == ceres::NO_CONVERGENCE) {
       break;

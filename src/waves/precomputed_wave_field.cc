@@ -323,30 +323,17 @@ struct PrecomputedWaveField::Impl {
   static int SliceIndex(int column, int level) {
     return (column % kTile) * kQ * kTile + level % kTile;
   }
-  const float* Vol(Slices& sl, const Heading& h, int column, int level) const {
+  // The points (column + a, level + c), a < columns, c < levels, all in one
+  // tile, interpolated to the slices' time: returns Vol of the first; column
+  // + a is a kQ kTile further, level + c is c further.
+  const float* Vol(Slices& sl, const Heading& h, int column, int level,
+                   int columns = 1, int levels = 1) const {
     const int slot = VolSlot(sl, h, column / kTile, level / kTile);
     const int local = (column % kTile) * kTile + level % kTile;
-    VolPoints(sl, slot, 1ull << local);
-    return sl.buffers[slot].get() + SliceIndex(column, level);
-  }
-  // the 4 x 4 points from (column, level) when they lie in one tile: Vol of
-  // the first; column + a is a kQ kTile further
-  const float* VolBlock(Slices& sl, const Heading& h, int column,
-                        int level) const {
-    const int slot = VolSlot(sl, h, column / kTile, level / kTile);
-    const int local = (column % kTile) * kTile + level % kTile;
-    const unsigned long long four = 0xFull << local;
-    VolPoints(sl, slot,
-              four | four << kTile | four << (2 * kTile) | four << (3 * kTile));
-    return sl.buffers[slot].get() + SliceIndex(column, level);
-  }
-  // the 4 levels from (column, level) when they lie in one tile: Vol of the
-  // first
-  const float* VolLevels(Slices& sl, const Heading& h, int column,
-                         int level) const {
-    const int slot = VolSlot(sl, h, column / kTile, level / kTile);
-    const int local = (column % kTile) * kTile + level % kTile;
-    VolPoints(sl, slot, 0xFull << local);
+    const unsigned long long run = ((1ull << levels) - 1) << local;
+    unsigned long long need = 0;
+    for (int a = 0; a < columns; ++a) need |= run << (a * kTile);
+    VolPoints(sl, slot, need);
     return sl.buffers[slot].get() + SliceIndex(column, level);
   }
   // the kS surface values of `count` consecutive columns from `column`, all
@@ -853,9 +840,9 @@ void PrecomputedWaveField::Kinematics(
           if (a > 0 && one_tile) {
             col[a] = col[0] + a * kQ * kTile;
           } else if (a == 0 && one_tile) {
-            col[a] = im.VolBlock(sl, hd, column, j0);
+            col[a] = im.Vol(sl, hd, column, j0, 4, 4);
           } else {
-            col[a] = im.VolLevels(sl, hd, column, j0);
+            col[a] = im.Vol(sl, hd, column, j0, 1, 4);
           }
         } else {
           stride[a] = 4;
