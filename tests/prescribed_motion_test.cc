@@ -292,6 +292,138 @@ TEST_F(ForcedCylinder, RollFollowsTheRecordInDegrees) {
   EXPECT_LT(worst_rate, 1e-4);
 }
 
+// A run with no free DOF shares its output steps out in time over threads
+// (Simulator::SetThreads): every record must equal one thread's to the last
+// bit, in the same order, whatever the number of threads (3 on 2 cores
+// too), for Morison loads in a wave summed directly and through the
+// precomputed sea, and for the potential method's two radiation memories
+// (each chunk rebuilds the history the record implies).
+std::vector<StepRecord<double>> RunOn(const Model& model, int threads) {
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, p);
+  if (threads > 0) sim.SetThreads(threads);
+  std::vector<StepRecord<double>> out;
+  sim.Run([&](const StepRecord<double>& r) { out.push_back(r); });
+  return out;
+}
+
+void ExpectSameRecords(const std::vector<StepRecord<double>>& a,
+                       const std::vector<StepRecord<double>>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("record " + std::to_string(i));
+    ASSERT_EQ(a[i].time, b[i].time);
+    ASSERT_EQ(a[i].state, b[i].state);
+    for (int k = 0; k < kNumLoadKinds; ++k) {
+      ASSERT_EQ(a[i].details.loads[k], b[i].details.loads[k]) << "kind " << k;
+    }
+    ASSERT_EQ(a[i].details.added_mass, b[i].details.added_mass);
+    ASSERT_EQ(a[i].details.acceleration, b[i].details.acceleration);
+    ASSERT_EQ(a[i].details.tendon_tension, b[i].details.tendon_tension);
+    ASSERT_EQ(a[i].wave_elevation, b[i].wave_elevation);
+    ASSERT_EQ(a[i].probe_elevation, b[i].probe_elevation);
+  }
+}
+
+TEST_F(ForcedCylinder, OutputStepsOnSeveralThreadsEqualOneThreads) {
+  for (KinematicsMethod k :
+       {KinematicsMethod::kDirect, KinematicsMethod::kPrecomputed}) {
+    SCOPED_TRACE(k == KinematicsMethod::kDirect ? "direct" : "precomputed");
+    CaseConfig c = Cylinder();
+    c.waves.type = WaveType::kRegular;
+    c.waves.height = 2.0;
+    c.waves.period = 6.0;
+    c.motion.dofs[0] = "x";
+    c.motion.dofs[3] = "phi";
+    c.platform.restrained = {false, true, true, false, true, true};
+    c.simulation.kinematics = k;
+    c.simulation.duration = 16.0;
+    c.simulation.probes.push_back(Eigen::Vector2d(3.0, 1.0));
+    const Model model = BuildModel(c);
+    const std::vector<StepRecord<double>> one = RunOn(model, 1);
+    ASSERT_EQ(one.size(), 321u);
+    EXPECT_NE(one[100].details.loads[kDrag](0), 0.0);  // a wave is felt
+    ExpectSameRecords(RunOn(model, 2), one);
+    ExpectSameRecords(RunOn(model, 3), one);
+    ExpectSameRecords(RunOn(model, 0), one);   // all cores
+    ExpectSameRecords(RunOn(model, -1), one);  // SetThreads not called
+  }
+}
+
+TEST_F(ForcedCylinder, PotentialMemoriesOnSeveralThreadsEqualOneThreads) {
+  // the TLP by the potential method forced in surge, heave and pitch (the
+  // others held), with each radiation memory
+  {
+    std::ofstream out(dir_ / "tlp_motion.csv");
+    out << "time [s],x [m],z [m],theta [deg]\n";
+    out.precision(15);
+    for (int i = 0; i <= 400; ++i) {
+      const double t = 0.1 * i;
+      out << t << "," << 2.0 * std::sin(0.5 * t) << ","
+          << 0.3 * std::sin(0.9 * t + 1.0) << "," << 0.5 * std::sin(0.7 * t)
+          << "\n";
+    }
+  }
+  for (RadiationMemory memory :
+       {RadiationMemory::kConvolution, RadiationMemory::kStateSpace}) {
+    SCOPED_TRACE(memory == RadiationMemory::kConvolution ? "convolution"
+                                                         : "state space");
+    CaseConfig c = ReadCase(
+        testing::SourcePath("data/issc_tlp/regular_current_potential.yaml"));
+    c.potential.memory = memory;
+    c.motion = MotionConfig();
+    c.motion.record = (dir_ / "tlp_motion.csv").string();
+    c.motion.dofs[0] = "x";
+    c.motion.dofs[2] = "z";
+    c.motion.dofs[4] = "theta";
+    c.platform.restrained = {false, true, false, true, false, true};
+    c.simulation.duration = 40.0;  // past tau_max = 30 s
+    const Model model = BuildModel(c);
+    const std::vector<StepRecord<double>> one = RunOn(model, 1);
+    ASSERT_GT(one.size(), 100u);
+    EXPECT_NE(one.back().details.loads[kRadiation](0), 0.0);
+    ExpectSameRecords(RunOn(model, 2), one);
+    ExpectSameRecords(RunOn(model, 5), one);
+  }
+}
+
+TEST_F(ForcedCylinder, DivergenceOnAThreadComesAfterTheRecordsBeforeIt) {
+  // surge ramps at 0.1 m/s past a 1 m limit at t = 10 s, in a late chunk:
+  // on any number of threads the observer gets the records up to it, then
+  // the same DivergenceError as on one thread
+  {
+    std::ofstream out(dir_ / "ramp.csv");
+    out << "time [s],x [m]\n";
+    for (int i = 0; i <= 160; ++i) out << 0.1 * i << "," << 0.01 * i << "\n";
+  }
+  CaseConfig c = Cylinder();
+  c.motion.record = (dir_ / "ramp.csv").string();
+  c.motion.dofs[0] = "x";
+  c.platform.restrained = {false, true, true, true, true, true};
+  c.simulation.duration = 16.0;
+  c.simulation.max_translation = 1.0;
+  const Model model = BuildModel(c);
+  auto run = [&](int threads, std::string* message) {
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Simulator<double> sim(model, p);
+    sim.SetThreads(threads);
+    std::vector<double> times;
+    try {
+      sim.Run([&](const StepRecord<double>& r) { times.push_back(r.time); });
+    } catch (const DivergenceError& e) {
+      *message = e.what();
+    }
+    return times;
+  };
+  std::string m1, m3;
+  const std::vector<double> t1 = run(1, &m1), t3 = run(3, &m3);
+  EXPECT_NE(m1.find("surge = 1.0"), std::string::npos) << m1;
+  EXPECT_EQ(m3, m1);
+  EXPECT_EQ(t3, t1);
+  ASSERT_FALSE(t1.empty());
+  EXPECT_NEAR(t1.back(), 10.0, 0.051);
+}
+
 TEST_F(ForcedCylinder, CaseKeysAndErrors) {
   const std::string yaml =
       "environment: {water_depth: 50}\n"

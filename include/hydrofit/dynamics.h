@@ -9,6 +9,7 @@
 #ifndef HYDROFIT_DYNAMICS_H_
 #define HYDROFIT_DYNAMICS_H_
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <string>
@@ -277,10 +278,36 @@ class Simulator {
            const std::function<void(double)>& progress = {},
            int progress_every = 100);
 
+  /// Threads for a run with no free degree of freedom (every one prescribed
+  /// or held): its output steps depend on the record alone, so they are
+  /// shared out in time over `threads` threads (0: all cores), the observer
+  /// still called in time order on the calling thread, the records identical
+  /// to one thread's to the last bit. A run with a free DOF is integrated
+  /// step after step on one thread whatever this says. The same threads
+  /// fill a precomputed sea's tiles before the run. Not called: the output
+  /// steps on one thread, the fill on all cores.
+  void SetThreads(int threads) { threads_ = std::max(threads, 0); }
+
  private:
   void CheckState(double t, const State<T>& y, const State<T>& ydot) const;
+  // the record at output step `step` of a run with no free DOF, evaluated
+  // by dyn (whose radiation history is set to the step)
+  void OutputRecord(Dynamics<T>& dyn, int step, const State<T>& y,
+                    StepRecord<T>* rec) const;
+  // an output record's time, state and wave elevations (its details are
+  // the evaluation's)
+  void SetRecordState(int step, const State<T>& y, StepRecord<T>* rec) const;
+  // Run for no free DOF on more than one thread
+  void RunRecordStates(
+      const std::function<void(const StepRecord<T>&)>& observer,
+      const std::function<void(double)>& progress, int progress_every,
+      int threads);
+  // fills a precomputed sea's tiles along the run before it starts
+  void PrefetchSea(bool free_dof, int threads) const;
 
   const Model& model_;
+  const Parameters<T> params_;
+  int threads_ = -1;  // -1: SetThreads not called
   Dynamics<T> dynamics_;
   RadiationHistory<T> history_;
   StateSpaceState<T> state_space_;  // potential.memory state_space only

@@ -31,6 +31,9 @@ void ChannelValues(const Model& model, const StepRecord<double>& record,
 
 struct SimulateOptions {
   bool progress = true;  ///< progress lines on stderr for runs over ~2 s
+  /// Threads for a run with no free DOF (Simulator::SetThreads); 0: all
+  /// cores.
+  int threads = 0;
 };
 
 struct SimulateResult {

@@ -184,6 +184,7 @@ SimulateResult RunSimulate(const std::string& case_path,
 
   Parameters<double> params = Parameters<double>::FromModel(model);
   Simulator<double> sim(model, params);
+  sim.SetThreads(options.threads);
   try {
     sim.Run(observer, progress, 20);
   } catch (const DivergenceError& e) {

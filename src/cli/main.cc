@@ -56,7 +56,8 @@ const char kMainHelpTail[] =
     "other failures. Documentation: docs/ (docs/cli.md, docs/case_reference.md).\n";
 
 const char kSimulateHelp[] =
-    "usage: hydrofit simulate CASE.yaml --out DIR [--quiet] [--report]\n"
+    "usage: hydrofit simulate CASE.yaml --out DIR [--threads N] [--quiet]\n"
+    "                         [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
     "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
@@ -69,6 +70,10 @@ const char kSimulateHelp[] =
     "  CASE.yaml      the case file; paths inside it are relative to it\n"
     "  --out DIR      output directory (created if missing; files in it are\n"
     "                 replaced only when the run succeeds)\n"
+    "  --threads N    threads (default: all cores) for filling a precomputed\n"
+    "                 sea and, when no DOF is free (all prescribed or held),\n"
+    "                 for the output steps, shared out in time; the results\n"
+    "                 are the same to the last bit for any N\n"
     "  --quiet        no progress lines on stderr\n"
     "  --report       also write DIR/report.html and DIR/plots/*.png (as\n"
     "                 'hydrofit report DIR'; plots need gnuplot)\n"
@@ -435,6 +440,7 @@ int Record(const std::vector<std::string>& args) {
 int Simulate(const std::vector<std::string>& args) {
   std::string case_path, out_dir;
   bool quiet = false, report = false;
+  int threads = 0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -452,6 +458,11 @@ int Simulate(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
+    } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
+      const std::string v = a == "--threads"
+                                ? (i + 1 < args.size() ? args[++i] : "")
+                                : a.substr(10);
+      if (!hydrofit::cli::ParseThreads("simulate", v, &threads)) return 1;
     } else if (!hydrofit::cli::TakePositional("simulate", a, "case file", &case_path)) {
       return 1;
     }
@@ -464,6 +475,7 @@ int Simulate(const std::vector<std::string>& args) {
   }
   hydrofit::SimulateOptions options;
   options.progress = !quiet;
+  options.threads = threads;
   const hydrofit::SimulateResult r =
       hydrofit::RunSimulate(case_path, out_dir, options);
   std::printf("hydrofit simulate: %ld samples in %.2f s wall time\n", r.samples,

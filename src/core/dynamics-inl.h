@@ -4,7 +4,13 @@
 #ifndef HYDROFIT_CORE_DYNAMICS_INL_H_
 #define HYDROFIT_CORE_DYNAMICS_INL_H_
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <climits>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -892,6 +898,7 @@ void Dynamics<T>::Evaluate(double t, const State<T>& y, State<T>* ydot,
 template <typename T>
 Simulator<T>::Simulator(const Model& model, const Parameters<T>& params)
     : model_(model),
+      params_(params),
       dynamics_(model, params),
       history_(!model.potential.enabled ? 0
                : model.potential.memory == RadiationMemory::kStateSpace
@@ -980,32 +987,199 @@ void Simulator<T>::CheckState(double t, const State<T>& y,
 }
 
 template <typename T>
+void Simulator<T>::PrefetchSea(bool free_dof, int threads) const {
+  // A precomputed sea fills on every core now, rather than one tile at a
+  // time as the run reaches them, the tiles around the nodes: at rest for a
+  // free body (whose path is not known yet), along the record's path when
+  // no DOF is free (sampled every second: a tile spans metres).
+  const int every = std::max(
+      1, static_cast<int>(std::lround(1.0 / model_.time_step)));
+  std::vector<Eigen::Vector3d> points;
+  for (int step = 0;; step += every) {
+    Eigen::Vector3d x = model_.cog_g;
+    Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
+    if (!free_dof) {
+      const State<T> y = dynamics_.StateOfRecord(
+          std::min(step, model_.n_steps) * model_.time_step);
+      for (int i = 0; i < 3; ++i) x(i) = Value(y(kPos + i));
+      rot = RotationMatrix<double>(Eigen::Vector3d(
+          Value(y(kAngle)), Value(y(kAngle + 1)), Value(y(kAngle + 2))));
+    }
+    for (const Eigen::Vector3d& p : model_.nodes_b) points.push_back(x + rot * p);
+    if (free_dof || step >= model_.n_steps) break;
+  }
+  model_.waves->Prefetch(points, threads);
+}
+
+template <typename T>
+void Simulator<T>::OutputRecord(Dynamics<T>& dyn, int step, const State<T>& y,
+                                StepRecord<T>* rec) const {
+  const double t = step * model_.time_step;
+  State<T> ydot;
+  dyn.Evaluate(t, y, &ydot, &rec->details);
+  CheckState(t, y, ydot);
+  SetRecordState(step, y, rec);
+}
+
+template <typename T>
+void Simulator<T>::SetRecordState(int step, const State<T>& y,
+                                  StepRecord<T>* rec) const {
+  const double t = step * model_.time_step;
+  rec->time = t;
+  rec->state = y;
+  std::vector<SurfaceSample> eta;
+  model_.waves->Elevation(t, {model_.cog_g.head<2>()}, false, &eta);
+  rec->wave_elevation = eta[0].height;
+  rec->probe_elevation.clear();
+  if (!model_.probes.empty()) {
+    model_.waves->Elevation(t, model_.probes, false, &eta);
+    for (const SurfaceSample& e : eta) rec->probe_elevation.push_back(e.height);
+  }
+}
+
+template <typename T>
+void Simulator<T>::RunRecordStates(
+    const std::function<void(const StepRecord<T>&)>& observer,
+    const std::function<void(double)>& progress, int progress_every,
+    int threads) {
+  // The output steps are cut into chunks of consecutive ones, taken in turn
+  // by every thread (this one too) and evaluated into a buffer per chunk;
+  // this thread passes finished chunks to the observer in time order between
+  // its own. A chunk's radiation history is made by pushing the record's
+  // velocities from as far back as the memory reaches (the convolution's
+  // window; all of it for the state-space memory), so it holds the values
+  // one thread's run would.
+  const int n = model_.n_steps, every = model_.output_every;
+  const int outputs = n / every + 1;
+  const int per_chunk = std::max(16, outputs / (8 * threads));
+  const int n_chunks = (outputs + per_chunk - 1) / per_chunk;
+  struct Chunk {
+    std::vector<StepRecord<T>> records;
+    std::exception_ptr error;  // after records
+    std::atomic<bool> done{false};
+  };
+  std::vector<Chunk> chunks(n_chunks);
+  std::atomic<int> next{0};
+  std::atomic<long> steps_done{0};
+  // the first chunk that failed (INT_MAX: none): the chunks after it are
+  // not evaluated, those before it are finished and passed on
+  std::atomic<int> failed{INT_MAX};
+  auto fail = [&](int c) {
+    int f = failed.load();
+    while (c < f && !failed.compare_exchange_weak(f, c)) {
+    }
+  };
+  const bool potential = model_.potential.enabled;
+  const bool state_space =
+      potential && model_.potential.memory == RadiationMemory::kStateSpace;
+
+  auto evaluate = [&](int c, Dynamics<T>& dyn) {
+    Chunk& ch = chunks[c];
+    const int first = c * per_chunk * every;
+    const int last = std::min(n, ((c + 1) * per_chunk - 1) * every);
+    try {
+      RadiationHistory<T> history(history_.capacity());
+      StateSpaceState<T> ss = state_space_;
+      const int from =
+          !potential ? first
+          : state_space ? 0
+                        : std::max(0, first - history.capacity());
+      StepRecord<T> rec;
+      for (int step = from; step <= last && c < failed.load(); ++step) {
+        const State<T> y = dyn.StateOfRecord(step * model_.time_step);
+        if (potential) {
+          const Vector6<T> v_rad = dyn.RadiationVelocity(y);
+          history.Push(v_rad);
+          if (state_space) ss.Push(v_rad);
+          dyn.SetRadiationStage(&history, 0.0, state_space ? &ss : nullptr);
+        }
+        if (step < first || step % every != 0) continue;
+        OutputRecord(dyn, step, y, &rec);
+        ch.records.push_back(rec);
+        steps_done += every;
+      }
+    } catch (...) {
+      ch.error = std::current_exception();
+      fail(c);
+    }
+    ch.done.store(true, std::memory_order_release);
+  };
+  auto take = [&](Dynamics<T>& dyn) {  // false when none is left
+    const int c = next++;
+    if (c >= n_chunks) return false;
+    if (c < failed.load()) {
+      evaluate(c, dyn);
+    } else {
+      chunks[c].done.store(true, std::memory_order_release);
+    }
+    return true;
+  };
+  std::vector<std::unique_ptr<Dynamics<T>>> helpers;
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads && i < n_chunks; ++i) {
+    helpers.push_back(std::make_unique<Dynamics<T>>(model_, params_));
+    Dynamics<T>* dyn = helpers.back().get();
+    pool.emplace_back([&take, dyn] {
+      while (take(*dyn)) {
+      }
+    });
+  }
+  // this thread: pass on each chunk in order, evaluating chunks itself while
+  // the next to pass on is not ready
+  long reported = 0;
+  auto report = [&] {
+    const long done = steps_done.load();
+    if (progress && progress_every > 0 &&
+        done / progress_every > reported / progress_every) {
+      progress(std::min<long>(done, n) * model_.time_step);
+    }
+    reported = done;
+  };
+  std::exception_ptr error;
+  try {
+    for (int c = 0; c < n_chunks && !error; ++c) {
+      Chunk& ch = chunks[c];
+      while (!ch.done.load(std::memory_order_acquire)) {
+        if (!take(dynamics_)) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        report();
+      }
+      for (const StepRecord<T>& r : ch.records) observer(r);
+      std::vector<StepRecord<T>>().swap(ch.records);
+      error = ch.error;
+    }
+  } catch (...) {  // from the observer
+    error = std::current_exception();
+  }
+  fail(-1);  // the helpers stop
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+template <typename T>
 void Simulator<T>::Run(
     const std::function<void(const StepRecord<T>&)>& observer,
     const std::function<void(double)>& progress, int progress_every) {
   const double dt = model_.time_step;
   const int n = model_.n_steps;
-  State<T> y = dynamics_.InitialState();
-  {
-    // a precomputed sea fills the tiles around the nodes at rest on every
-    // core now, rather than one at a time as the run reaches them
-    std::vector<Eigen::Vector3d> rest;
-    rest.reserve(model_.nodes_b.size());
-    for (const Eigen::Vector3d& p : model_.nodes_b) {
-      rest.push_back(model_.cog_g + p);
-    }
-    model_.waves->Prefetch(rest, static_cast<int>(std::max(
-                                     1u, std::thread::hardware_concurrency())));
-  }
-  State<T> k1, k2, k3, k4;
-  StepRecord<T> rec;
-  std::vector<Eigen::Vector2d> cg_xy = {model_.cog_g.head<2>()};
-  std::vector<SurfaceSample> eta;
   // no free degree of freedom (every one prescribed or held): the state is
   // the record's, so nothing is integrated and the loads are evaluated at
   // the output steps only
   bool free_dof = false;
   for (bool r : model_.restrained) free_dof |= !r;
+  const int cores =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  PrefetchSea(free_dof, threads_ > 0 ? threads_ : cores);
+  const int threads = threads_ > 0 ? threads_ : threads_ == 0 ? cores : 1;
+  if (!free_dof && observer && threads > 1 &&
+      n / model_.output_every + 1 >= 64) {
+    RunRecordStates(observer, progress, progress_every, threads);
+    return;
+  }
+  State<T> y = dynamics_.InitialState();
+  State<T> k1, k2, k3, k4;
+  StepRecord<T> rec;
   for (int step = 0; step <= n; ++step) {
     const double t = step * dt;
     const bool output = observer && (step % model_.output_every == 0);
@@ -1027,29 +1201,22 @@ void Simulator<T>::Run(
       }
       continue;
     }
-    dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
-    CheckState(t, y, k1);
-    if (output) {
-      rec.time = t;
-      rec.state = y;
-      model_.waves->Elevation(t, cg_xy, false, &eta);
-      rec.wave_elevation = eta[0].height;
-      if (!model_.probes.empty()) {
-        model_.waves->Elevation(t, model_.probes, false, &eta);
-        rec.probe_elevation.resize(eta.size());
-        for (size_t i = 0; i < eta.size(); ++i) {
-          rec.probe_elevation[i] = eta[i].height;
-        }
-      }
-      observer(rec);
-    }
-    if (step == n) break;
     if (!free_dof) {
+      OutputRecord(dynamics_, step, y, &rec);
+      observer(rec);
+      if (step == n) break;
       if (progress && progress_every > 0 && (step + 1) % progress_every == 0) {
         progress(t + dt);
       }
       continue;
     }
+    dynamics_.Evaluate(t, y, &k1, output ? &rec.details : nullptr);
+    CheckState(t, y, k1);
+    if (output) {
+      SetRecordState(step, y, &rec);
+      observer(rec);
+    }
+    if (step == n) break;
     if (potential) dynamics_.SetRadiationStage(&history_, 0.5, ss);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k1, &k2, nullptr);
     dynamics_.Evaluate(t + 0.5 * dt, y + (0.5 * dt) * k2, &k3, nullptr);
