@@ -320,12 +320,16 @@ TEST(Sensitivity, StatisticsAgreeWithTheSignalModule) {
   const signal::SpectralMoments m =
       signal::ComputeSpectralMoments(signal::WelchPsd(x, dt, w));
   near(ComputeStatistic(StatisticKind::kPeakPeriod, x, dt), m.tp, 1e-9);
-  // the lightly damped surge transient dominates the window: the peak is
-  // the surge natural frequency sqrt(K / (M + A)) (A = C_a rho V = M),
-  // within the resolution 2 pi / 30 s of the window
+  // the peak is the wave's frequency, within the resolution 2 pi / 30 s of
+  // the window: pitch (period 5.1 s with the waterplane's stiffness) is
+  // near the 6 s wave and drives surge there more than the lightly damped
+  // surge transient at sqrt(K / (M + A)) = 0.61 rad/s (A = C_a rho V = M)
+  // moves it
   const double omega_n = std::sqrt(3e5 / (2.0 * kRho * 0.25 * kPi * 500.0));
-  EXPECT_NEAR(2.0 * kPi / ComputeStatistic(StatisticKind::kPeakPeriod, x, dt),
-              omega_n, 2.0 * kPi / 30.0);
+  const double omega_peak =
+      2.0 * kPi / ComputeStatistic(StatisticKind::kPeakPeriod, x, dt);
+  EXPECT_NEAR(omega_peak, 2.0 * kPi / 6.0, 2.0 * kPi / 30.0);
+  EXPECT_GT(std::abs(omega_peak - omega_n), 2.0 * kPi / 30.0);
   // the refined peak value lies at or above the largest bin
   const signal::PowerSpectrum psd = signal::WelchPsd(x, dt, w);
   double top = 0.0;

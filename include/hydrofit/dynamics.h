@@ -218,15 +218,28 @@ class Dynamics {
   // workspaces
   std::vector<Vector3<T>> node_g_;
   std::vector<Eigen::Vector2d> xy_;
+  // adds to queries_ (kind 3) the members the surface plane cuts otherwise
+  // than across the axis (cuts_)
+  void AddWaterplaneCuts(const Matrix3<T>& rot);
   std::vector<SurfaceSample> surface_;
   std::vector<T> depth_;  // wetted surface minus z at each node
   struct Query {
     int member = 0;
     int element = 0;  // global element index (kind 0)
-    int kind = 0;  // 0: element, 1: end A, 2: end B
+    int kind = 0;  // 0: element, 1: end A, 2: end B, 3: waterplane cut
+    int cut = -1;  // kind 3: index into cuts_
     T s_lo = T(0.0), s_hi = T(0.0);
     Vector3<T> p_g = Vector3<T>::Zero();
   };
+  // A member near the surface: the exact part of its elements below the
+  // local surface plane minus the strip cut's (across the axis where the
+  // axis meets the surface), as a volume [m^3] and a first moment about
+  // its query point [m^4] (waterplane_cut.h)
+  struct WaterplaneCut {
+    T volume = T(0.0);
+    Vector3<T> moment = Vector3<T>::Zero();
+  };
+  std::vector<WaterplaneCut> cuts_;
   std::vector<Query> queries_;
   std::vector<Eigen::Vector3d> query_points_;
   std::vector<WaveKinematics> kinematics_;

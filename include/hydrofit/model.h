@@ -37,6 +37,11 @@ struct MemberModel {
   double length = 0.0;                        ///< [m]
   double area = 0.0;                          ///< section area [m^2]
   std::array<double, 2> drag_width = {0, 0};  ///< drag reference width along e1, e2 [m]
+  /// The section: a circle of radius half_extent[0], or a rectangle of
+  /// half-widths half_extent[0] along e1 and half_extent[1] along e2 [m]
+  /// (for the exact cut at the waterplane).
+  bool circular = true;
+  std::array<double, 2> half_extent = {0, 0};
   double end_volume = 0.0;   ///< (2/3) pi r^3, r = sqrt(area / pi) [m^3]
   std::array<bool, 2> end_loads = {true, true};
   int n_elements = 1;

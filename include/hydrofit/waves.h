@@ -195,6 +195,8 @@ struct WaveKinematics {
 struct SurfaceSample {
   double height = 0.0;                                  ///< [m]
   Eigen::Vector2d gradient = Eigen::Vector2d::Zero();   ///< [m/m], if asked
+  /// Second derivatives d2 eta / dx_i dx_j [1/m], with the gradient.
+  Eigen::Matrix2d curvature = Eigen::Matrix2d::Zero();
 };
 
 /// The interface through which the core sees the sea. All results include the

@@ -18,6 +18,7 @@
 #include <Eigen/LU>
 #include <glog/logging.h>
 
+#include "core/waterplane_cut.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
 
@@ -214,6 +215,104 @@ State<T> Dynamics<T>::StateOfRecord(double t) const {
 }
 
 template <typename T>
+void Dynamics<T>::AddWaterplaneCuts(const Matrix3<T>& rot) {
+  // Per element whose section reaches the surface: the local surface plane
+  // (the nodes' depths along the axis, the mean of their surface slopes
+  // across it), and the exact part of the prism below it against the strip
+  // cut's. A member's elements are summed into one cut with one query for
+  // the wave's acceleration: the elements' differences each bend where the
+  // axis's crossing passes a node, and only their sum is smooth, so they
+  // must share the acceleration they are multiplied by.
+  const Model& m = model_;
+  cuts_.clear();
+  for (size_t mi = 0; mi < m.members.size(); ++mi) {
+    const MemberModel& mem = m.members[mi];
+    const Vector3<T> e1 = rot * mem.e1_b, e2 = rot * mem.e2_b;
+    const double a1 = mem.half_extent[0], a2 = mem.half_extent[1];
+    const double dl = mem.length / mem.n_elements;
+    const double volume_scale = mem.area * dl;
+    const Vector3<T>& p_a = node_g_[mem.first_node];
+    bool any = false;
+    WaterplaneCut sum;  // its moment about end A for now
+    for (int e = 0; e < mem.n_elements; ++e) {
+      const int j0 = mem.first_node + e;
+      const T& d0 = depth_[j0];
+      const T& d1 = depth_[j0 + 1];
+      // the mean of the nodes' surface slopes, carried with the nodes
+      // (their derivatives through the surface's curvature)
+      Eigen::Matrix<T, 2, 1> slope = Eigen::Matrix<T, 2, 1>::Zero();
+      for (int j : {j0, j0 + 1}) {
+        const Vector3<T> dp = internal::Infinitesimal(node_g_[j]);
+        const Eigen::Matrix2d& h = surface_[j].curvature;
+        for (int i = 0; i < 2; ++i) {
+          slope(i) += T(0.5) * internal::Lift<T>(
+                                   surface_[j].gradient(i),
+                                   Eigen::Vector3d(h(i, 0), h(i, 1), 0.0), dp);
+        }
+      }
+      // depth below the plane rises by slope . dx_h - dz per metre moved
+      const T c1 = slope(0) * e1(0) + slope(1) * e1(1) - e1(2);
+      const T c2 = slope(0) * e2(0) + slope(1) * e2(1) - e2(2);
+      const double extent = internal::SectionExtent(
+          Value(c1), Value(c2), mem.circular, a1, a2);
+      if (std::min(Value(d0), Value(d1)) >= extent) continue;  // all wet
+      if (std::max(Value(d0), Value(d1)) <= -extent) continue;  // all dry
+      const internal::PrismCut<T> exact =
+          internal::CutPrism(d0, d1, c1, c2, mem.circular, a1, a2);
+      T len, q_axis;  // the strip cut's
+      internal::WetLine(d0, d1, T(0.0), &len, &q_axis);
+      const T volume = volume_scale * (exact.volume - len);
+      const Vector3<T> axis_dl = node_g_[j0 + 1] - node_g_[j0];
+      // first moment about the element's node 0, then about end A
+      const Vector3<T> moment_0 =
+          volume_scale * ((exact.axial - q_axis) * axis_dl +
+                          exact.lateral1 * e1 + exact.lateral2 * e2);
+      sum.volume += volume;
+      sum.moment += moment_0 + volume * (node_g_[j0] - p_a);
+      any = true;
+    }
+    if (!any) continue;
+    // The query: where the axis meets the surface (its first crossing),
+    // else at the end nearer to it (lowered to the surface plane if dry),
+    // then a quarter of the section's half-width deeper, so that it is
+    // below the surface itself too (a query on the surface would switch
+    // between the wave's value and zero on round-off). It moves
+    // continuously with the body while the axis crosses the surface.
+    const int j_a = mem.first_node, j_b = mem.first_node + mem.n_elements;
+    Vector3<T> p;
+    T depth;
+    bool crossing = false;
+    for (int j = j_a; j < j_b && !crossing; ++j) {
+      const T& d0 = depth_[j];
+      const T& d1 = depth_[j + 1];
+      if ((Value(d0) >= 0.0) != (Value(d1) >= 0.0)) {
+        const T s = d0 / (d0 - d1);
+        p = node_g_[j] + s * (node_g_[j + 1] - node_g_[j]);
+        depth = T(0.0);
+        crossing = true;
+      }
+    }
+    if (!crossing) {
+      const int j =
+          std::abs(Value(depth_[j_a])) <= std::abs(Value(depth_[j_b])) ? j_a
+                                                                       : j_b;
+      p = node_g_[j];
+      depth = depth_[j];
+    }
+    Query q;
+    q.member = static_cast<int>(mi);
+    q.kind = 3;
+    q.cut = static_cast<int>(cuts_.size());
+    q.p_g = p;
+    if (Value(depth) < 0.0) q.p_g(2) += depth;  // down to the plane
+    q.p_g(2) -= 0.25 * std::max(a1, a2);
+    sum.moment -= sum.volume * (q.p_g - p_a);  // about the query
+    cuts_.push_back(sum);
+    queries_.push_back(q);
+  }
+}
+
+template <typename T>
 void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
                                Matrix6<T>* added_mass_g) {
   using std::abs;
@@ -243,7 +342,8 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     node_g_[j] = x + rot * m.nodes_b[j];
     xy_[j] = Eigen::Vector2d(Value(node_g_[j](0)), Value(node_g_[j](1)));
   }
-  m.waves->WettedSurface(t, xy_, with_gradient_, &surface_);
+  // with its slope always: the waterplane cut below needs it
+  m.waves->WettedSurface(t, xy_, true, &surface_);
   for (size_t j = 0; j < n_nodes; ++j) {
     const Vector3<T> dp = internal::Infinitesimal(node_g_[j]);
     const Eigen::Vector3d grad(surface_[j].gradient(0),
@@ -293,6 +393,7 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       queries_.push_back(q);
     }
   }
+  AddWaterplaneCuts(rot);
   for (const Query& q : queries_) {
     query_points_.emplace_back(Value(q.p_g(0)), Value(q.p_g(1)),
                                Value(q.p_g(2)));
@@ -348,6 +449,18 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     const Vector3<T> centripetal = omega_g.cross(omega_g.cross(r));
     const Vector3<T> u_rel = u_w + current_at(q.p_g(2)) - v_body;
 
+    if (q.kind == 3) {
+      // the waterplane cut: hydrostatic and Froude-Krylov pressure on the
+      // exact wet part minus the strip cut's, by the divergence theorem
+      // (p = 0 on the surface plane): rho (du/dt + g e_z) over the volume
+      // difference, with its first moment
+      const WaterplaneCut& cut = cuts_[q.cut];
+      const Vector3<T> a_fk = a_w + g * e_z;
+      internal::AddForce<T>(r, (rho * cut.volume) * a_fk, &f_fk);
+      f_fk.template tail<3>() += rho * cut.moment.cross(a_fk);
+      d->wetted_volume += cut.volume;
+      continue;
+    }
     if (q.kind == 0) {
       const T wet_length = (q.s_hi - q.s_lo) * (mem.length / mem.n_elements);
       const T mass_per_area = rho * mem.area * wet_length;  // rho A dl

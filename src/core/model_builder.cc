@@ -488,9 +488,13 @@ Model BuildModel(const CaseConfig& c) {
     if (mc.section == SectionType::kCircular) {
       mm.area = 0.25 * kPi * mc.diameter * mc.diameter;
       mm.drag_width = {mc.diameter, mc.diameter};
+      mm.circular = true;
+      mm.half_extent = {0.5 * mc.diameter, 0.5 * mc.diameter};
     } else {
       mm.area = mc.width * mc.height;
       mm.drag_width = {mc.height, mc.width};
+      mm.circular = false;
+      mm.half_extent = {0.5 * mc.width, 0.5 * mc.height};
     }
     const double r_eq = std::sqrt(mm.area / kPi);
     mm.end_volume = 2.0 / 3.0 * kPi * r_eq * r_eq * r_eq;

@@ -207,9 +207,10 @@ std::vector<Block> MakeBlocks(const std::vector<WaveComponent>& components,
 // cos(theta), sin(theta) at (x, y) for every component, theta = k.x - tau,
 // by angle addition from cos/sin of k.x; returns the elevation sum (no ramp)
 // and its horizontal gradient.
-double Phases(const std::vector<Block>& blocks, double x, double y, Vec* cth,
-              Vec* sth, double* eta_x, double* eta_y) {
-  Vec eta{}, ex{}, ey{};
+template <bool kCurvature>
+double PhasesT(const std::vector<Block>& blocks, double x, double y, Vec* cth,
+               Vec* sth, double* eta_x, double* eta_y, double* curvature) {
+  Vec eta{}, ex{}, ey{}, exx{}, exy{}, eyy{};
   const size_t n_blocks = blocks.size();
   for (size_t b = 0; b < n_blocks; ++b) {
     const Block& m = blocks[b];
@@ -219,14 +220,30 @@ double Phases(const std::vector<Block>& blocks, double x, double y, Vec* cth,
     const Vec stn = s * m.ct - c * m.st;
     cth[b] = ctn;
     sth[b] = stn;
-    eta += m.a * ctn;
+    const Vec ac = m.a * ctn;
+    eta += ac;
     const Vec as = m.a * stn;
     ex -= as * m.kx;
     ey -= as * m.ky;
+    if (kCurvature) {  // d2/dx_i dx_j of a cos(theta): -a cos(theta) k_i k_j
+      exx -= ac * (m.kx * m.kx);
+      exy -= ac * (m.kx * m.ky);
+      eyy -= ac * (m.ky * m.ky);
+    }
   }
   *eta_x = Sum(ex);
   *eta_y = Sum(ey);
+  if (kCurvature) {
+    curvature[0] = Sum(exx);
+    curvature[1] = Sum(exy);
+    curvature[2] = Sum(eyy);
+  }
   return Sum(eta);
+}
+
+double Phases(const std::vector<Block>& blocks, double x, double y, Vec* cth,
+              Vec* sth, double* eta_x, double* eta_y) {
+  return PhasesT<false>(blocks, x, y, cth, sth, eta_x, eta_y, nullptr);
 }
 
 // sums of one point, before the ramp and rho g
@@ -495,12 +512,20 @@ void LinearWaveField::Elevation(double t,
   const std::vector<Block> blocks = MakeBlocks(components_, sea_.depth, t);
   std::vector<Vec> cth(blocks.size()), sth(blocks.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    double eta_x, eta_y;
-    const double eta = Phases(blocks, points[i].x(), points[i].y(), cth.data(),
-                              sth.data(), &eta_x, &eta_y);
+    double eta_x, eta_y, h[3];
     SurfaceSample& sample = (*out)[i];
-    sample.height = ramp * eta;
-    if (with_gradient) sample.gradient = Eigen::Vector2d(eta_x, eta_y) * ramp;
+    if (with_gradient) {
+      const double eta =
+          PhasesT<true>(blocks, points[i].x(), points[i].y(), cth.data(),
+                        sth.data(), &eta_x, &eta_y, h);
+      sample.height = ramp * eta;
+      sample.gradient = Eigen::Vector2d(eta_x, eta_y) * ramp;
+      sample.curvature << h[0], h[1], h[1], h[2];
+      sample.curvature *= ramp;
+    } else {
+      sample.height = ramp * Phases(blocks, points[i].x(), points[i].y(),
+                                    cth.data(), sth.data(), &eta_x, &eta_y);
+    }
   }
 }
 

@@ -107,6 +107,14 @@ inline float Factor(double x) {
   return std::abs(x) < 1e-30 ? 0.0f : static_cast<float>(x);
 }
 
+// the second derivatives of Weights' weights with respect to f
+inline void SecondWeights(double f, double d2[4]) {
+  d2[0] = -(f - 1.0);
+  d2[1] = (3.0 * f - 2.0);
+  d2[2] = -(3.0 * f - 1.0);
+  d2[3] = f;
+}
+
 inline bool Locate(double x, double x0, double inv_h, int n, int* first,
                    double* f) {
   const double u = (x - x0) * inv_h;
@@ -206,11 +214,14 @@ struct PrecomputedWaveField::Impl {
     double wx[4], dx[4];
   };
   // at (x, y): each heading's column stencil (cols, one per heading) and
-  // the elevation summed over headings with its horizontal gradient, before
-  // the ramp; false outside the lattice
+  // the elevation summed over headings with its horizontal gradient (and,
+  // given curvature, its second derivatives xx, xy, yy), before the ramp;
+  // false outside the lattice
   bool SurfaceAt(Slices& sl, double x, double y, Column* cols, double* eta,
-                 double* eta_x, double* eta_y) const {
+                 double* eta_x, double* eta_y,
+                 double* curvature = nullptr) const {
     *eta = *eta_x = *eta_y = 0.0;
+    if (curvature != nullptr) curvature[0] = curvature[1] = curvature[2] = 0.0;
     for (size_t g = 0; g < headings.size(); ++g) {
       const Heading& hd = headings[g];
       const double xi = x * hd.cb + y * hd.sb;
@@ -219,7 +230,9 @@ struct PrecomputedWaveField::Impl {
         return false;
       }
       Weights(f, cols[g].wx, cols[g].dx);
-      double e = 0.0, de = 0.0;
+      double e = 0.0, de = 0.0, dde = 0.0;
+      double d2[4] = {0, 0, 0, 0};
+      if (curvature != nullptr) SecondWeights(f, d2);
       const bool one_tile = cols[g].c0 % kTile <= kTile - 4;
       const float* first = Surf(sl, hd, cols[g].c0, one_tile ? 4 : 1);
       for (int a = 0; a < 4; ++a) {
@@ -228,11 +241,18 @@ struct PrecomputedWaveField::Impl {
             (one_tile ? first + a * kS : Surf(sl, hd, cols[g].c0 + a))[0];
         e += cols[g].wx[a] * v;
         de += cols[g].dx[a] * v;
+        dde += d2[a] * v;
       }
       de *= inv_dx;
       *eta += e;
       *eta_x += de * hd.cb;
       *eta_y += de * hd.sb;
+      if (curvature != nullptr) {
+        dde *= inv_dx * inv_dx;
+        curvature[0] += dde * hd.cb * hd.cb;
+        curvature[1] += dde * hd.cb * hd.sb;
+        curvature[2] += dde * hd.sb * hd.sb;
+      }
     }
     return true;
   }
@@ -722,9 +742,10 @@ void PrecomputedWaveField::Elevation(
   std::vector<SurfaceSample> one_out;
   std::vector<Impl::Column> cols(im.headings.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    double eta, ex, ey;
-    const bool inside = im.SurfaceAt(sl, points[i].x(), points[i].y(),
-                                     cols.data(), &eta, &ex, &ey);
+    double eta, ex, ey, h[3];
+    const bool inside =
+        im.SurfaceAt(sl, points[i].x(), points[i].y(), cols.data(), &eta, &ex,
+                     &ey, with_gradient ? h : nullptr);
     if (!inside) {
       im.fallback_points.fetch_add(1);
       one[0] = points[i];
@@ -733,7 +754,11 @@ void PrecomputedWaveField::Elevation(
       continue;
     }
     (*out)[i].height = ramp * eta;
-    if (with_gradient) (*out)[i].gradient = ramp * Eigen::Vector2d(ex, ey);
+    if (with_gradient) {
+      (*out)[i].gradient = ramp * Eigen::Vector2d(ex, ey);
+      (*out)[i].curvature << h[0], h[1], h[1], h[2];
+      (*out)[i].curvature *= ramp;
+    }
   }
 }
 
