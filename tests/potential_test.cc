@@ -806,3 +806,55 @@ TEST(StateSpaceMemory, FittingTauMaxIsRefused) {
 
 }  // namespace
 }  // namespace hydrofit
+
+namespace hydrofit {
+namespace {
+
+TEST(NaturalPeriods, PotentialSurgeUsesTheAddedMassAtItsOwnFrequency) {
+  // The ISSC TLP by the potential method: the surge added mass at the
+  // ~100 s period is well above A_inf, so 2 pi sqrt((M + A_inf) / K) is
+  // short of the period the model oscillates at. The fixed point with
+  // A(2 pi / T) of the model's tapered kernel must match a free surge decay
+  // (4 m, still water, no current; the mean period of its up-crossings over
+  // four cycles) within 1 % (drag and the memory's damping lengthen the
+  // damped period by (zeta^2 / 2), below 0.1 %, and the period drifts with
+  // amplitude through the tendons' geometry), and the A_inf one must not.
+  CaseConfig c = TlpPotential();
+  c.waves.type = WaveType::kNone;
+  c.current.speed = 0.0;
+  c.simulation.initial_displacement(0) = 4.0;
+  c.simulation.duration = 450.0;
+  c.simulation.output_step = 0.5;
+  const Model model = BuildModel(c);
+  const NaturalPeriods& np = model.natural_periods;
+  ASSERT_TRUE(np.frequency_dependent);
+  const double t_inf = np.uncoupled(0), t_fd = np.uncoupled_frequency_dependent(0);
+  Parameters<double> p = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, p);
+  std::vector<double> t, x;
+  sim.Run([&](const StepRecord<double>& r) {
+    t.push_back(r.time);
+    x.push_back(r.state(kPos) - model.cog_g(0));
+  });
+  // the level: the mean over the run's last half
+  double level = 0.0;
+  for (size_t i = x.size() / 2; i < x.size(); ++i) level += x[i];
+  level /= (x.size() - x.size() / 2);
+  const double measured = testing::MeanPeriod(t, x, level);
+  std::printf("[ measured ] TLP surge: decay %.2f s, A_inf %.2f s, "
+              "A(2 pi / T) %.2f s; coupled longest %.2f s / %.2f s\n",
+              measured, t_inf, t_fd, np.coupled.front(),
+              np.coupled_frequency_dependent.front());
+  EXPECT_NEAR(t_fd, measured, 0.01 * measured);
+  EXPECT_GT(std::abs(t_inf - measured), 0.025 * measured);
+  // coupled: the longest mode is surge's (sway's equal, by symmetry)
+  ASSERT_FALSE(np.coupled_frequency_dependent.empty());
+  EXPECT_NEAR(np.coupled_frequency_dependent.front(), measured, 0.01 * measured);
+  // at high frequency A(w) tends to A_inf
+  const Matrix6d a_hi = PotentialAddedMass(model.potential, 20.0);
+  EXPECT_NEAR(a_hi(2, 2), model.potential.added_mass_infinite(2, 2),
+              0.02 * model.potential.added_mass_infinite(2, 2));
+}
+
+}  // namespace
+}  // namespace hydrofit

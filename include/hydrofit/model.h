@@ -132,7 +132,23 @@ struct NaturalPeriods {
   std::vector<double> coupled;
   Matrix6d mass = Matrix6d::Zero();       ///< [kg, kg m, kg m^2]
   Matrix6d stiffness = Matrix6d::Zero();  ///< [N/m, N/rad, N m/rad]
+  /// The potential method with a memory kernel: the same periods with the
+  /// added mass at their own frequency, A(2 pi / T) of the kernel the run
+  /// uses (tapered at tau_max), solved as fixed points (0 where there is
+  /// no restoring or no fixed point was found). `uncoupled` and `coupled`
+  /// above use A_inf.
+  bool frequency_dependent = false;
+  Eigen::Matrix<double, 6, 1> uncoupled_frequency_dependent =
+      Eigen::Matrix<double, 6, 1>::Zero();
+  std::vector<double> coupled_frequency_dependent;
 };
+
+/// The potential method's added mass about the CG at frequency omega > 0
+/// from its A_inf and the kernel as the run uses it (tapered at tau_max):
+/// A(w) = A_inf - (1/w) int_0^tau_max w(tau) L(tau) sin(w tau) dtau, by the
+/// trapezoidal rule on the kernel's samples [kg, kg m, kg m^2].
+struct PotentialModel;
+Matrix6d PotentialAddedMass(const PotentialModel& potential, double omega);
 
 /// A prescribed degree of freedom's history through samples (t_i, x_i), with
 /// its first and second derivatives, all of one interpolant: the cubic

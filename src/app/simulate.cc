@@ -327,7 +327,21 @@ SimulateResult RunSimulate(const std::string& case_path,
   for (size_t i = 0; i < periods.coupled.size(); ++i) {
     js << (i ? ", " : "") << JsonNumber(periods.coupled[i]);
   }
-  js << "]},\n";
+  js << "]";
+  if (periods.frequency_dependent) {
+    js << ", \"uncoupled_frequency_dependent\": {";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << "\"" << kDofNames[i] << "\": "
+         << JsonNumber(periods.uncoupled_frequency_dependent(i));
+    }
+    js << "}, \"coupled_frequency_dependent\": [";
+    for (size_t i = 0; i < periods.coupled_frequency_dependent.size(); ++i) {
+      js << (i ? ", " : "")
+         << JsonNumber(periods.coupled_frequency_dependent[i]);
+    }
+    js << "]";
+  }
+  js << "},\n";
   js << "  \"warnings\": [";
   for (size_t i = 0; i < model.warnings.size(); ++i) {
     js << (i ? ", " : "") << "\"" << JsonEscape(model.warnings[i]) << "\"";

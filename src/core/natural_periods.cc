@@ -14,6 +14,10 @@
 
 namespace hydrofit {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
 NaturalPeriods ComputeNaturalPeriods(const Model& model) {
   // calm water, at rest
   const Model calm = CalmWaterCopy(model);
@@ -74,7 +78,98 @@ NaturalPeriods ComputeNaturalPeriods(const Model& model) {
     }
   }
   std::sort(out.coupled.rbegin(), out.coupled.rend());
+
+  // the potential method's memory: the added mass at the period's own
+  // frequency (the periods above take A_inf, the limit at infinite
+  // frequency, and are short of the model's for slow modes)
+  const PotentialModel& pm = model.potential;
+  if (!pm.enabled || pm.constant_coefficients || pm.kernel.size() < 2 ||
+      !(pm.tau_max > 0.0)) {
+    return out;
+  }
+  out.frequency_dependent = true;
+  const Matrix6d a_inf = pm.added_mass_infinite;
+  auto mass_at = [&](double period) {
+    return Matrix6d(out.mass - a_inf +
+                    PotentialAddedMass(pm, 2.0 * kPi / period));
+  };
+  // T = 2 pi sqrt(M(2 pi / T) / K), by relaxed fixed-point iteration from
+  // the A_inf period; 0 when it does not settle
+  auto fixed_point = [&](double start, const auto& period_of) {
+    double t = start;
+    for (int it = 0; it < 200; ++it) {
+      const double next = period_of(t);
+      if (!(next > 0.0) || !std::isfinite(next)) return 0.0;
+      if (std::abs(next - t) <= 1e-9 * t) return next;
+      t = 0.5 * (t + next);
+    }
+    return 0.0;
+  };
+  for (int i : free) {
+    const double k = out.stiffness(i, i);
+    if (!(out.uncoupled(i) > 0.0)) continue;
+    out.uncoupled_frequency_dependent(i) =
+        fixed_point(out.uncoupled(i), [&](double t) {
+          const double m = mass_at(t)(i, i);
+          return m > 0.0 ? 2.0 * kPi * std::sqrt(m / k) : 0.0;
+        });
+  }
+  if (n > 0) {
+    Eigen::MatrixXd k_ff(n, n);
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) k_ff(a, b) = out.stiffness(free[a], free[b]);
+    }
+    // each mode: the eigenvalue of M(w)^-1 K nearest the mode's period
+    for (double start : out.coupled) {
+      const double t = fixed_point(start, [&](double period) {
+        const Matrix6d m = mass_at(period);
+        Eigen::MatrixXd m_ff(n, n);
+        for (int a = 0; a < n; ++a) {
+          for (int b = 0; b < n; ++b) m_ff(a, b) = m(free[a], free[b]);
+        }
+        Eigen::EigenSolver<Eigen::MatrixXd> es(m_ff.inverse() * k_ff);
+        double best = 0.0;
+        for (int i = 0; i < n; ++i) {
+          const std::complex<double> lambda = es.eigenvalues()(i);
+          if (!(lambda.real() > 0.0) ||
+              std::abs(lambda.imag()) >= 1e-6 * std::abs(lambda.real())) {
+            continue;
+          }
+          const double ti = 2.0 * kPi / std::sqrt(lambda.real());
+          if (best == 0.0 || std::abs(ti - period) < std::abs(best - period)) {
+            best = ti;
+          }
+        }
+        return best;
+      });
+      out.coupled_frequency_dependent.push_back(t);
+    }
+  }
   return out;
+}
+
+Matrix6d PotentialAddedMass(const PotentialModel& pm, double omega) {
+  Matrix6d a = pm.added_mass_infinite;
+  if (pm.kernel.size() < 2 || !(omega > 0.0) || !(pm.tau_max > 0.0)) {
+    return a;
+  }
+  const double dt = pm.kernel_dt;
+  const double tau_taper = (1.0 - pm.taper_fraction) * pm.tau_max;
+  Matrix6d integral = Matrix6d::Zero();
+  const int last = std::min(static_cast<int>(pm.kernel.size()) - 1,
+                            static_cast<int>(std::floor(pm.tau_max / dt)));
+  for (int m = 0; m <= last; ++m) {
+    const double tau = m * dt;
+    double w = 1.0;  // the run's taper (ConvolutionMemory)
+    if (tau > tau_taper) {
+      w = 0.5 * (1.0 + std::cos(kPi * (tau - tau_taper) /
+                                (pm.tau_max - tau_taper)));
+    }
+    const double end = (m == 0 || m == last) ? 0.5 : 1.0;
+    integral += (end * w * std::sin(omega * tau)) * pm.kernel[m];
+  }
+  a -= (dt / omega) * integral;
+  return a;
 }
 
 }  // namespace hydrofit

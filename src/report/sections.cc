@@ -320,20 +320,54 @@ void SimulateSection(const Inputs& in, ReportPage* page) {
     }
     const JsonValue* np = summary.At("natural_periods_s");
     if (np != nullptr) {
+      // The uncoupled periods belong to DOFs; the coupled ones to modes,
+      // sorted (longest first), which are not the DOFs in order: two tables.
+      const bool fd = np->Find("uncoupled_frequency_dependent") != nullptr;
       std::vector<std::vector<std::string>> rows;
-      const JsonValue* coupled = np->Find("coupled");
       for (size_t k = 0; k < 6; ++k) {
-        rows.push_back({kDofs[k],
-                        Fmt(np->NumberAt(std::string("uncoupled.") + kDofs[k])),
-                        Fmt(VectorEntry(coupled, k))});
+        std::vector<std::string> row = {
+            kDofs[k],
+            Fmt(np->NumberAt(std::string("uncoupled.") + kDofs[k]))};
+        if (fd) {
+          row.push_back(Fmt(np->NumberAt(
+              std::string("uncoupled_frequency_dependent.") + kDofs[k])));
+        }
+        rows.push_back(row);
       }
+      std::vector<std::string> head = {"DOF", "uncoupled [s]"};
+      if (fd) head.push_back("with A(2 pi / T) [s]");
       page->Subheading("Natural periods");
       page->Table(
-          "Natural periods of the linearisation at rest [s] "
-          "(uncoupled 2 pi sqrt(M_ii / K_ii); coupled from the "
-          "eigenvalues of M^-1 K, longest first; 0 or - where there "
-          "is no restoring)",
-          {"DOF", "uncoupled [s]", "coupled [s]"}, rows);
+          "Natural periods of the linearisation at rest, per degree of "
+          "freedom [s] (uncoupled 2 pi sqrt(M_ii / K_ii); 0 where there is "
+          "no restoring" +
+              std::string(fd ? "; the potential method's with A_inf, and "
+                               "with the added mass at the period's own "
+                               "frequency"
+                             : "") +
+              ")",
+          head, rows);
+      const JsonValue* coupled = np->Find("coupled");
+      const JsonValue* coupled_fd = np->Find("coupled_frequency_dependent");
+      if (coupled != nullptr && coupled->is_array() &&
+          !coupled->items().empty()) {
+        std::vector<std::vector<std::string>> modes;
+        for (size_t k = 0; k < coupled->items().size(); ++k) {
+          std::vector<std::string> row = {std::to_string(k + 1),
+                                          Fmt(VectorEntry(coupled, k))};
+          if (coupled_fd != nullptr) {
+            row.push_back(Fmt(VectorEntry(coupled_fd, k)));
+          }
+          modes.push_back(row);
+        }
+        std::vector<std::string> mode_head = {"mode", "coupled [s]"};
+        if (coupled_fd != nullptr) mode_head.push_back("with A(2 pi / T) [s]");
+        page->Table(
+            "Coupled natural periods [s]: from the eigenvalues of M^-1 K "
+            "over the free degrees of freedom, longest first (modes, not "
+            "degrees of freedom)",
+            mode_head, modes);
+      }
     }
     const JsonValue* tendons = summary.Find("tendons");
     if (tendons != nullptr && tendons->is_array() &&
