@@ -424,6 +424,29 @@ TEST_F(ForcedCylinder, DivergenceOnAThreadComesAfterTheRecordsBeforeIt) {
   EXPECT_NEAR(t1.back(), 10.0, 0.051);
 }
 
+TEST_F(ForcedCylinder, RestIsRestWhateverTheRecordSaysAtTimeZero) {
+  // The record starts at x = 0 moving at X w = 0.79 m/s (and the coarse
+  // one 20 mm off): the static imbalance and the natural periods are those
+  // of the body at rest, the same as without the motion section (the
+  // record's velocity at t = 0 once gave the imbalance a drag force).
+  CaseConfig still = Cylinder();
+  still.motion = MotionConfig();
+  still.platform.restrained = {false, true, true, true, true, true};
+  const Model reference = BuildModel(still);
+  for (const char* file : {"motion.csv", "coarse.csv"}) {
+    SCOPED_TRACE(file);
+    CaseConfig c = Cylinder();
+    c.motion.record = (dir_ / file).string();
+    c.motion.dofs[0] = std::string(file) == "motion.csv" ? "x" : "xf";
+    c.platform.restrained = {false, true, true, true, true, true};
+    const Model model = BuildModel(c);
+    EXPECT_EQ(StaticImbalance(model), StaticImbalance(reference));
+    EXPECT_EQ(model.natural_periods.stiffness,
+              reference.natural_periods.stiffness);
+    EXPECT_EQ(model.natural_periods.mass, reference.natural_periods.mass);
+  }
+}
+
 TEST_F(ForcedCylinder, CaseKeysAndErrors) {
   const std::string yaml =
       "environment: {water_depth: 50}\n"

@@ -401,7 +401,11 @@ Vector6d StaticImbalance(const Model& model) {
   p.initial_displacement.setZero();
   p.initial_velocity.setZero();
   Dynamics<double> dyn(calm, p);
-  return dyn.ExternalLoads(0.0, dyn.InitialState());
+  // at rest: the CG at its rest position, no rotation and no velocity,
+  // whatever a motion record says at t = 0 (InitialState would take it)
+  State<double> rest = State<double>::Zero();
+  rest.segment<3>(kPos) = model.cog_g;
+  return dyn.ExternalLoads(0.0, rest);
 }
 
 Model BuildModel(const CaseConfig& c) {

@@ -26,7 +26,9 @@ NaturalPeriods ComputeNaturalPeriods(const Model& model) {
   p.initial_displacement.setZero();
   p.initial_velocity.setZero();
   Dynamics<double> dyn(calm, p);
-  const State<double> rest = dyn.InitialState();
+  // at rest, whatever a motion record says at t = 0
+  State<double> rest = State<double>::Zero();
+  rest.segment<3>(kPos) = model.cog_g;
 
   NaturalPeriods out;
   State<double> ydot;
