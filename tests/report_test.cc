@@ -258,6 +258,34 @@ TEST(ReportGnuplot, ScriptQuotesLabelsAndSkipsEmptySeries) {
   EXPECT_NE(gp.find("noenhanced"), std::string::npos);
 }
 
+TEST(ReportGnuplot, RoundOffIsDrawnFlatNotAutoscaled) {
+  // A symmetric case's sway is round-off (1e-14 m); a constant carries
+  // round-off too. Both get a fixed y range and a label; a signal does not.
+  TempDir tmp("flat");
+  auto script = [&](std::vector<double> y, double floor) {
+    report::Figure f;
+    f.file = "a.png";
+    report::Panel p;
+    p.noise_floor = floor;
+    std::vector<double> x(y.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
+    p.series.push_back({"", x, y, "lines"});
+    f.panels.push_back(p);
+    return report::WriteGnuplotInputs({f}, tmp.path().string());
+  };
+  const std::string noise = script({1e-14, -3e-14, 2e-14}, 1e-9);
+  EXPECT_NE(noise.find("set yrange [-1:1]"), std::string::npos) << noise;
+  EXPECT_NE(noise.find("round-off"), std::string::npos);
+  const std::string constant = script({3.0, 3.0 + 4e-15, 3.0 - 4e-15}, 0.0);
+  EXPECT_NE(constant.find("constant 3"), std::string::npos) << constant;
+  EXPECT_NE(constant.find("set yrange [2.85:3.15]"), std::string::npos)
+      << constant;
+  const std::string signal = script({1e-14, -3e-14, 2e-14}, 0.0);  // no floor
+  EXPECT_EQ(signal.find("round-off"), std::string::npos) << signal;
+  const std::string wave = script({0.0, 1.0, -1.0}, 1e-9);
+  EXPECT_EQ(wave.find("round-off"), std::string::npos) << wave;
+}
+
 TEST(ReportGnuplot, RendersPanelsBarsAndHeatMap) {
   const std::string gnuplot = report::FindGnuplot("");
   if (gnuplot.empty()) GTEST_SKIP() << "gnuplot not found; install gnuplot-nox";

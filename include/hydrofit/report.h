@@ -185,6 +185,11 @@ struct Panel {
   std::string key = "top right";
   /// Tick labels on the y axis at y = 0, 1, ... ("bars" panels).
   std::vector<std::string> y_tick_labels;
+  /// A linear y axis whose values all lie within noise_floor of zero, or
+  /// vary by less than 1e-9 of their size (round-off on a constant), is
+  /// drawn flat about 0 (or the constant) and labelled so, instead of
+  /// autoscaled as if the round-off were a signal. In the y axis's unit.
+  double noise_floor = 0.0;
 };
 
 /// A matrix drawn as a heat map with its values written in the cells.

@@ -185,6 +185,34 @@ void PanelScript(const Panel& p, const std::string& stem,
     bars = bars || s.style == "bars";
   }
   if (bars) gp << "set arrow from 0, graph 0 to 0, graph 1 nohead lw 1\n";
+  // round-off drawn as round-off: a flat axis about 0 or the constant
+  if (!log_y && p.y_tick_labels.empty() && !bars) {
+    double lo = INFINITY, hi = -INFINITY, size = 0.0;
+    for (const Series& s : p.series) {
+      for (size_t i = 0; i < s.y.size(); ++i) {
+        if (!std::isfinite(s.y[i])) continue;
+        if (i < s.x.size() && log_x && !(s.x[i] > 0.0)) continue;
+        lo = std::min(lo, s.y[i]);
+        hi = std::max(hi, s.y[i]);
+        size = std::max(size, std::abs(s.y[i]));
+      }
+    }
+    if (lo <= hi) {
+      const bool zero = size <= p.noise_floor;
+      const bool constant = !zero && hi - lo <= 1e-9 * size;
+      if (zero || constant) {
+        const double c = zero ? 0.0 : 0.5 * (lo + hi);
+        const double half = zero ? 1.0 : 0.05 * std::abs(c);
+        gp << "set yrange [" << Num(c - half) << ":" << Num(c + half) << "]\n";
+        const std::string what =
+            zero ? "all within " + Num(p.noise_floor) + " of 0 (round-off)"
+                 : "constant " + Num(c) + " (variation " + Num(hi - lo) +
+                       ", round-off)";
+        gp << "set label " << GpString(what)
+           << " at graph 0.5, graph 0.85 center\n";
+      }
+    }
+  }
   if (clauses.empty()) {
     gp << "set xrange [0:1]\nset yrange [0:1]\nunset xtics\nunset ytics\n"
           "set label 'no data' at graph 0.5, 0.5 center\n"

@@ -215,6 +215,9 @@ void SimulateSection(const Inputs& in, ReportPage* page) {
         p.y_label = WithUnit(dof, ts.units[j]);
         p.series.push_back(Line("", t, ts.columns[j]));
       }
+      // a nanometre or a nano-degree of a platform's motion is round-off
+      // (a symmetric case's sway, roll and yaw)
+      p.noise_floor = 1e-9;
       motions.panels.push_back(p);
     }
     page->Subheading("Time series");
