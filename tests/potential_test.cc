@@ -850,6 +850,33 @@ TEST(NaturalPeriods, PotentialSurgeUsesTheAddedMassAtItsOwnFrequency) {
   // coupled: the longest mode is surge's (sway's equal, by symmetry)
   ASSERT_FALSE(np.coupled_frequency_dependent.empty());
   EXPECT_NEAR(np.coupled_frequency_dependent.front(), measured, 0.01 * measured);
+  // the flume section (2-D, sway-heave-roll free): its heave added mass at
+  // the heave period is well below A_inf, and heave (1.30 s with A_inf) and
+  // roll (1.24 s) are close. The fixed point of heave is the BEM's
+  // frequency-domain 1.171 s (data/ntnu_2d_section/upstream/bem/README.md;
+  // the kernel reconstructs A(w) within about 1 %, so 1.5 %), and the
+  // coupled modes, followed by their shapes, stay apart
+  {
+    const Model flume =
+        BuildModel(ReadCase(testing::SourcePath("data/ntnu_2d_section/section.yaml")));
+    const NaturalPeriods& f = flume.natural_periods;
+    ASSERT_TRUE(f.frequency_dependent);
+    std::printf("[ measured ] flume: heave %.4f s (A_inf %.4f s), coupled "
+                "with A(2 pi / T) %.4f %.4f %.4f s\n",
+                f.uncoupled_frequency_dependent(2), f.uncoupled(2),
+                f.coupled_frequency_dependent.at(0),
+                f.coupled_frequency_dependent.at(1),
+                f.coupled_frequency_dependent.at(2));
+    EXPECT_NEAR(f.uncoupled_frequency_dependent(2), 1.171, 0.015 * 1.171);
+    ASSERT_EQ(f.coupled_frequency_dependent.size(), 3u);
+    for (int a = 0; a < 3; ++a) {
+      for (int b = a + 1; b < 3; ++b) {
+        EXPECT_GT(std::abs(f.coupled_frequency_dependent[a] -
+                           f.coupled_frequency_dependent[b]),
+                  0.01 * f.coupled_frequency_dependent[a]);
+      }
+    }
+  }
   // at high frequency A(w) tends to A_inf
   const Matrix6d a_hi = PotentialAddedMass(model.potential, 20.0);
   EXPECT_NEAR(a_hi(2, 2), model.potential.added_mass_infinite(2, 2),

@@ -20,7 +20,7 @@ records:
       # vertical in the body frame, zeroed on the calm water before the
       # wavemaker starts (about 14 s). Which side each is on and its sign
       # were read from the record: with the unfitted model, SB at y < 0
-      # and both reading upwards give R^2 0.987 (PS 0.79) (hydrofit compare
+      # and both reading upwards give R^2 0.986 (PS 0.84) (hydrofit compare
       # of this file, docs/flume.md).
       - column: ACC_Heave_SB
         quantity: accelerometer
@@ -54,6 +54,6 @@ parameters:
     start: 0.2                  # N m s^2
 solver:
   # the linear roll damping goes to its bound 0 (the roll damping of this
-  # run is quadratic); the solver holds it there from iteration 6 and
-  # converges in 10 (docs/fit_reference.md, what the solver does)
+  # run is quadratic); the solver holds it there from iteration 7 and
+  # converges in 11 (docs/fit_reference.md, what the solver does)
   max_iterations: 80

@@ -20,11 +20,12 @@ platform:
   radii_of_gyration: [0.144, 0.17, 0.20]  # m: roll 0.36 B; pitch, yaw held (unused)
   restrained: [surge, pitch, yaw]
 members:
-  # Ten vertical strips of 0.04 m across the beam (members are slender: a
-  # horizontal box would be wetted along its axis only, without a waterplane),
-  # each from the keel to the deck (z = +0.056, D = 0.256 m), 0.586 m along x.
-  # The strips' waterplane gives C33 and, by their spread, 99 % of the box's
-  # waterplane inertia (sum b y_i^2 = 0.00528 against B^3/12 = 0.00533 m^3).
+  # Ten vertical strips of 0.04 m across the beam (chosen when members were
+  # slender: a horizontal box was wetted along its axis only, without a
+  # waterplane), each from the keel to the deck (z = +0.056, D = 0.256 m),
+  # 0.586 m along x. The strips' waterplane gives C33 and the box's waterplane
+  # inertia: by their spread 99 % (sum b y_i^2 = 0.00528 against B^3/12 =
+  # 0.00533 m^3), by their own width the rest (10 b^3/12 = 0.00005 m^3).
   # Bilges (r = 0.0512 m): the two outer strips' keels are raised 14.06 mm so
   # that the area is the BEM hull's 0.078875 m^2 (2 (1 - pi/4) r^2 less than
   # the box's 0.08 m^2).

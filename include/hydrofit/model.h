@@ -135,8 +135,9 @@ struct NaturalPeriods {
   /// The potential method with a memory kernel: the same periods with the
   /// added mass at their own frequency, A(2 pi / T) of the kernel the run
   /// uses (tapered at tau_max), solved as fixed points (0 where there is
-  /// no restoring or no fixed point was found). `uncoupled` and `coupled`
-  /// above use A_inf.
+  /// no restoring or no fixed point was found), the coupled ones in the
+  /// order of `coupled`'s modes (each followed by its shape, so the list
+  /// need not be sorted). `uncoupled` and `coupled` above use A_inf.
   bool frequency_dependent = false;
   Eigen::Matrix<double, 6, 1> uncoupled_frequency_dependent =
       Eigen::Matrix<double, 6, 1>::Zero();

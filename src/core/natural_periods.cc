@@ -121,27 +121,44 @@ NaturalPeriods ComputeNaturalPeriods(const Model& model) {
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) k_ff(a, b) = out.stiffness(free[a], free[b]);
     }
-    // each mode: the eigenvalue of M(w)^-1 K nearest the mode's period
-    for (double start : out.coupled) {
-      const double t = fixed_point(start, [&](double period) {
-        const Matrix6d m = mass_at(period);
-        Eigen::MatrixXd m_ff(n, n);
-        for (int a = 0; a < n; ++a) {
-          for (int b = 0; b < n; ++b) m_ff(a, b) = m(free[a], free[b]);
+    // the real modes of M(w)^-1 K at the mass of a period: (period,
+    // shape) pairs, longest first
+    auto modes_at = [&](const Matrix6d& m) {
+      Eigen::MatrixXd m_ff(n, n);
+      for (int a = 0; a < n; ++a) {
+        for (int b = 0; b < n; ++b) m_ff(a, b) = m(free[a], free[b]);
+      }
+      Eigen::EigenSolver<Eigen::MatrixXd> es(m_ff.inverse() * k_ff);
+      std::vector<std::pair<double, Eigen::VectorXd>> modes;
+      for (int i = 0; i < n; ++i) {
+        const std::complex<double> lambda = es.eigenvalues()(i);
+        if (!(lambda.real() > 0.0) ||
+            std::abs(lambda.imag()) >= 1e-6 * std::abs(lambda.real())) {
+          continue;
         }
-        Eigen::EigenSolver<Eigen::MatrixXd> es(m_ff.inverse() * k_ff);
-        double best = 0.0;
-        for (int i = 0; i < n; ++i) {
-          const std::complex<double> lambda = es.eigenvalues()(i);
-          if (!(lambda.real() > 0.0) ||
-              std::abs(lambda.imag()) >= 1e-6 * std::abs(lambda.real())) {
-            continue;
-          }
-          const double ti = 2.0 * kPi / std::sqrt(lambda.real());
-          if (best == 0.0 || std::abs(ti - period) < std::abs(best - period)) {
-            best = ti;
+        modes.emplace_back(2.0 * kPi / std::sqrt(lambda.real()),
+                           es.eigenvectors().col(i).real().normalized());
+      }
+      std::sort(modes.begin(), modes.end(),
+                [](const auto& x, const auto& y) { return x.first > y.first; });
+      return modes;
+    };
+    // each mode followed by its shape (two modes of close periods, the
+    // flume section's heave and roll, would swap if followed by period)
+    for (const auto& mode : modes_at(out.mass)) {
+      Eigen::VectorXd shape = mode.second;
+      const double t = fixed_point(mode.first, [&](double period) {
+        double best = 0.0, best_match = -1.0;
+        Eigen::VectorXd best_shape = shape;
+        for (const auto& m : modes_at(mass_at(period))) {
+          const double match = std::abs(m.second.dot(shape));
+          if (match > best_match) {
+            best_match = match;
+            best = m.first;
+            best_shape = m.second;
           }
         }
+        shape = best_shape;
         return best;
       });
       out.coupled_frequency_dependent.push_back(t);
