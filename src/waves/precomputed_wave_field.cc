@@ -241,7 +241,7 @@ struct PrecomputedWaveField::Impl {
             (one_tile ? first + a * kS : Surf(sl, hd, cols[g].c0 + a))[0];
         e += cols[g].wx[a] * v;
         de += cols[g].dx[a] * v;
-        dde += d2[a] * v;
+        if (curvature != nullptr) dde += d2[a] * v;
       }
       de *= inv_dx;
       *eta += e;
