@@ -1198,7 +1198,10 @@ void Simulator<T>::RunRecordStates(
           : state_space ? 0
                         : std::max(0, first - history.capacity());
       StepRecord<T> rec;
-      for (int step = from; step <= last && c < failed.load(); ++step) {
+      // without a memory only the output steps are visited
+      const int stride = potential ? 1 : every;
+      for (int step = from; step <= last && c < failed.load();
+           step += stride) {
         const State<T> y = dyn.StateOfRecord(step * model_.time_step);
         if (potential) {
           const Vector6<T> v_rad = dyn.RadiationVelocity(y);

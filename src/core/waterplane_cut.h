@@ -79,11 +79,6 @@ PrismCut<T> CutPrismPieces(const T& d0, const T& d1, const T& c1,
 template <typename T>
 PrismCut<T> CutPrism(const T& d0, const T& d1, const T& c1, const T& c2,
                      bool circular, double a1, double a2) {
-  using std::abs;
-  using std::asin;
-  using std::cos;
-  using std::sin;
-  using std::sqrt;
   PrismCut<T> out;
   const double extent =
       SectionExtent(Value(c1), Value(c2), circular, a1, a2);
