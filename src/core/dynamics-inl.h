@@ -238,6 +238,16 @@ void Dynamics<T>::AddWaterplaneCuts(const Matrix3<T>& rot) {
       const int j0 = mem.first_node + e;
       const T& d0 = depth_[j0];
       const T& d1 = depth_[j0 + 1];
+      // far from the surface (|c| <= |slope| + 1 for unit section axes):
+      // wholly wet or dry, without computing the plane
+      const Eigen::Vector2d slope_value =
+          0.5 * (surface_[j0].gradient + surface_[j0 + 1].gradient);
+      const double reach = (slope_value.norm() + 1.0) *
+                           (mem.circular ? a1 : a1 + a2);
+      if (std::min(Value(d0), Value(d1)) >= reach ||
+          std::max(Value(d0), Value(d1)) <= -reach) {
+        continue;
+      }
       // the mean of the nodes' surface slopes, carried with the nodes
       // (their derivatives through the surface's curvature)
       Eigen::Matrix<T, 2, 1> slope = Eigen::Matrix<T, 2, 1>::Zero();

@@ -173,17 +173,13 @@ Matrix6d PotentialAddedMass(const PotentialModel& pm, double omega) {
     return a;
   }
   const double dt = pm.kernel_dt;
-  const double tau_taper = (1.0 - pm.taper_fraction) * pm.tau_max;
   Matrix6d integral = Matrix6d::Zero();
   const int last = std::min(static_cast<int>(pm.kernel.size()) - 1,
                             static_cast<int>(std::floor(pm.tau_max / dt)));
   for (int m = 0; m <= last; ++m) {
     const double tau = m * dt;
-    double w = 1.0;  // the run's taper (ConvolutionMemory)
-    if (tau > tau_taper) {
-      w = 0.5 * (1.0 + std::cos(kPi * (tau - tau_taper) /
-                                (pm.tau_max - tau_taper)));
-    }
+    // the run's taper (ConvolutionMemory)
+    const double w = KernelTaper(tau, pm.tau_max, pm.taper_fraction);
     const double end = (m == 0 || m == last) ? 0.5 : 1.0;
     integral += (end * w * std::sin(omega * tau)) * pm.kernel[m];
   }
