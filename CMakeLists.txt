@@ -16,6 +16,10 @@ find_package(Ceres REQUIRED)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(LibLZMA REQUIRED)  # .xz-compressed records
+# FFTW (single precision) fills the precomputed sea of commensurate
+# frequencies; Debian ships it with pkg-config files only
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 
 # One library per module folder (src/<module>/*.cc; src/cli is the front
 # end); the core templates are instantiated for double and the Jet type
@@ -30,6 +34,7 @@ target_include_directories(hydrofit
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
   LibLZMA::LibLZMA)
+target_link_libraries(hydrofit PRIVATE PkgConfig::FFTW3F)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The core's instantiations: Dynamics::ComputeLoads is one large function
 # full of small Jet and Eigen operations, and GCC's default inlining budgets

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
-          liblzma-dev gnuplot-nox)
+          liblzma-dev libfftw3-dev pkg-config gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

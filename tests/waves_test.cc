@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <cmath>
 #include <limits>
@@ -989,6 +990,148 @@ TEST(PrecomputedWaveFieldTest, MatchesTheDirectSumItTabulates) {
                   d_acc.value(), d_pres.value(), pre.stats().memory_mb);
     }
   }
+}
+
+// The crossing sea with its frequencies moved to whole multiples of
+// 2 pi / period, as a DFT's bins or HydroDyn's WaveMod 2 sea have them, and
+// given as periods rounded to 10 significant digits (as a case file would
+// carry them: each frequency then is off its multiple by ~1e-11).
+std::vector<WaveComponent> CommensurateSea(double depth, double period) {
+  std::vector<WaveComponent> sea = CrossingSea(depth);
+  const double d_omega = 2.0 * M_PI / period;
+  for (WaveComponent& c : sea) {
+    const double j = std::max(1.0, std::round(c.omega / d_omega));
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.10g", period / j);
+    c.omega = 2.0 * M_PI / std::atof(text);
+    c.k = WaveNumber(c.omega, depth, kG);
+  }
+  return sea;
+}
+
+// Tiles filled by the inverse FFT hold what the recurrence puts there: on a
+// commensurate crossing sea (two headings, bins shared by several
+// components), every stretching, served past one period (the series wraps
+// around), both lattices on the same samples (the FFT's dt, which divides
+// the period). Both sum in float: the recurrence's terms carry ~6e-8
+// relative each and its double phases drift by ~1e-13 per step; the FFT's
+// rounding grows as log2 M: measured RMS differences below 2e-7 of the
+// values (tolerance 1e-5, an order below the lattice's interpolation error
+// against the direct sum) and 7e-6 of the gradients, whose interpolation
+// weights (~1 / dx) amplify the rounding (tolerance 5e-5). The FFT lattice
+// also meets the direct-sum tolerance of the test above.
+TEST(PrecomputedWaveFieldTest, FftFillEqualsTheRecurrence) {
+  const double depth = 70.0, period = 40.0, t_end = 95.0;
+  for (Stretching st : {Stretching::kNone, Stretching::kExtrapolation,
+                        Stretching::kWheeler}) {
+    auto direct = std::make_shared<LinearWaveField>(
+        CommensurateSea(depth, period), Sea(depth), st, 5.0);
+    PrecomputedSeaGrid grid = AutomaticSeaGrid(
+        *direct, 0.35, t_end, Eigen::Vector2d(-10, -10),
+        Eigen::Vector2d(10, 10), -25.0);
+    grid.fill = SeaFill::kFft;
+    const PrecomputedWaveField fft(direct, grid);
+    const PrecomputedSeaStats fs = fft.stats();
+    ASSERT_TRUE(fs.fft_fill);
+    EXPECT_NEAR(fs.fft_period, period, 1e-9);
+    EXPECT_NEAR(fs.fft_samples * fft.grid().dt, period, 1e-9);
+    EXPECT_LE(fft.grid().dt, grid.dt);  // shortened, never lengthened
+    int r = fs.fft_samples;
+    for (int p : {2, 3, 5, 7}) {
+      while (r % p == 0) r /= p;
+    }
+    EXPECT_EQ(r, 1) << fs.fft_samples << " is not 7-smooth";
+    PrecomputedSeaGrid same = fft.grid();
+    same.fill = SeaFill::kRecurrence;
+    const PrecomputedWaveField rec(direct, same);
+    EXPECT_FALSE(rec.stats().fft_fill);
+    EXPECT_EQ(rec.grid().dt, fft.grid().dt);
+
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
+        ut(0, t_end);
+    RelativeRms vel, acc, pres, eta, d_vel, vs_direct;
+    std::vector<WaveKinematics> kf, kr, kd;
+    std::vector<SurfaceSample> ef, er;
+    for (int it = 0; it < 30; ++it) {
+      const double t = ut(rng);
+      std::vector<Eigen::Vector3d> points;
+      std::vector<Eigen::Vector2d> xy;
+      for (int i = 0; i < 40; ++i) {
+        points.emplace_back(ux(rng), ux(rng), uz(rng));
+        xy.emplace_back(points.back().head<2>());
+      }
+      fft.Kinematics(t, points, true, &kf);
+      rec.Kinematics(t, points, true, &kr);
+      direct->Kinematics(t, points, false, &kd);
+      fft.Elevation(t, xy, true, &ef);
+      rec.Elevation(t, xy, true, &er);
+      for (size_t i = 0; i < points.size(); ++i) {
+        eta.Add(Eigen::Matrix<double, 1, 1>(ef[i].height),
+                Eigen::Matrix<double, 1, 1>(er[i].height));
+        if (std::abs(points[i].z() - er[i].height) < 0.01) continue;
+        vel.Add(kf[i].velocity, kr[i].velocity);
+        acc.Add(kf[i].acceleration, kr[i].acceleration);
+        pres.Add(Eigen::Matrix<double, 1, 1>(kf[i].dynamic_pressure),
+                 Eigen::Matrix<double, 1, 1>(kr[i].dynamic_pressure));
+        d_vel.Add(kf[i].d_velocity, kr[i].d_velocity);
+        vs_direct.Add(kf[i].acceleration, kd[i].acceleration);
+      }
+    }
+    SCOPED_TRACE(StretchingName(st));
+    EXPECT_LT(eta.value(), 1e-5);
+    EXPECT_LT(vel.value(), 1e-5);
+    EXPECT_LT(acc.value(), 1e-5);
+    EXPECT_LT(pres.value(), 1e-5);
+    EXPECT_LT(d_vel.value(), 5e-5);
+    EXPECT_LT(vs_direct.value(), 5e-4);
+    EXPECT_EQ(fft.stats().fallback_points, 0);
+    std::printf("%-13s fft vs recurrence: eta %.1e vel %.1e acc %.1e p %.1e "
+                "grad %.1e | vs direct acc %.1e | M %d\n",
+                StretchingName(st).c_str(), eta.value(), vel.value(),
+                acc.value(), pres.value(), d_vel.value(), vs_direct.value(),
+                fs.fft_samples);
+  }
+}
+
+// The FFT needs commensurate frequencies: random frequencies within bins
+// (the spectra's discretisation) keep the recurrence even when the FFT is
+// asked for, and leave dt as given; so does a sea whose frequencies drift
+// off their multiples by more than the tolerance over the run. Automatic
+// choice: the FFT for a broad commensurate sea over several periods, the
+// recurrence for a single component (one product a sample).
+TEST(PrecomputedWaveFieldTest, FftFillOnlyForCommensurateFrequencies) {
+  const double depth = 70.0;
+  auto random = std::make_shared<LinearWaveField>(
+      CrossingSea(depth), Sea(depth), Stretching::kNone, 0.0);
+  PrecomputedSeaGrid grid = AutomaticSeaGrid(
+      *random, 0.35, 60.0, Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5),
+      -10.0);
+  grid.fill = SeaFill::kFft;
+  const PrecomputedWaveField a(random, grid);
+  EXPECT_FALSE(a.stats().fft_fill);
+  EXPECT_EQ(a.grid().dt, grid.dt);
+
+  std::vector<WaveComponent> off = CommensurateSea(depth, 40.0);
+  off[3].omega *= 1.0 + 1e-7;  // 4e-6 rad of drift per second at 0.5 rad/s
+  auto drifting = std::make_shared<LinearWaveField>(off, Sea(depth),
+                                                    Stretching::kNone, 0.0);
+  const PrecomputedWaveField b(drifting, grid);
+  EXPECT_FALSE(b.stats().fft_fill);
+
+  auto commensurate = std::make_shared<LinearWaveField>(
+      CommensurateSea(depth, 40.0), Sea(depth), Stretching::kNone, 0.0);
+  grid.fill = SeaFill::kAuto;
+  grid.t_end = 200.0;
+  const PrecomputedWaveField c(commensurate, grid);
+  EXPECT_TRUE(c.stats().fft_fill);
+  EXPECT_NEAR(c.stats().fft_period, 40.0, 1e-9);
+
+  std::vector<WaveComponent> one = {CommensurateSea(depth, 40.0)[10]};
+  auto single = std::make_shared<LinearWaveField>(one, Sea(depth),
+                                                  Stretching::kNone, 0.0);
+  const PrecomputedWaveField d(single, grid);
+  EXPECT_FALSE(d.stats().fft_fill);
 }
 
 // Outside its lattice (beyond the box, below z_min, past t_end) the field

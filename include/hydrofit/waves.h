@@ -278,6 +278,18 @@ class LinearWaveField final : public WaveField {
   double ramp_time_;
 };
 
+/// How PrecomputedWaveField fills a tile's time series.
+enum class SeaFill {
+  /// the inverse FFT when the frequencies allow it and it is the cheaper
+  kAuto,
+  /// each component's phase advanced sample by sample (any frequencies)
+  kRecurrence,
+  /// an inverse FFT per lattice point over the sea's period; only for
+  /// commensurate frequencies (omega_n = j_n d_omega: measured waves, a
+  /// DFT's bins), else the recurrence
+  kFft,
+};
+
 /// Where and how finely PrecomputedWaveField tabulates the sea. The lattice
 /// is, per wave heading, the distance xi = x cos(beta) + y sin(beta) along
 /// the heading, the evaluation height ze (the stretched coordinate of the
@@ -293,6 +305,10 @@ struct PrecomputedSeaGrid {
   /// tabulates the xi range the box spans.
   Eigen::Vector2d box_min = Eigen::Vector2d::Zero();
   Eigen::Vector2d box_max = Eigen::Vector2d::Zero();
+  /// How tiles are filled. With the FFT, dt is shortened (never lengthened)
+  /// to divide the sea's period 2 pi / d_omega into a whole number of
+  /// samples.
+  SeaFill fill = SeaFill::kAuto;
 };
 
 /// What a PrecomputedWaveField holds and did, for the run metadata.
@@ -310,6 +326,11 @@ struct PrecomputedSeaStats {
   /// Points outside the lattice (a body beyond the box, a node below z_min,
   /// a time past t_end), answered by the direct sum instead.
   long long fallback_points = 0;
+  /// Tiles filled by the inverse FFT (else by the recurrence), its length
+  /// (samples per period) and the sea's period 2 pi / d_omega [s].
+  bool fft_fill = false;
+  int fft_samples = 0;
+  double fft_period = 0.0;
 };
 
 /// The fast path: the same sea as a LinearWaveField, tabulated once on a

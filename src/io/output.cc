@@ -173,6 +173,12 @@ std::string KinematicsJson(const Model& model) {
   js += ", \"memory_mb\": " + JsonNumber(s.memory_mb);
   js += ", \"fill_s\": " + JsonNumber(s.fill_seconds);
   js += ", \"fallback_points\": " + std::to_string(s.fallback_points);
+  js += std::string(", \"fill_method\": \"") +
+        (s.fft_fill ? "fft" : "recurrence") + "\"";
+  if (s.fft_fill) {
+    js += ", \"fft_samples\": " + std::to_string(s.fft_samples);
+    js += ", \"fft_period_s\": " + JsonNumber(s.fft_period);
+  }
   return js + "}";
 }
 

@@ -18,9 +18,14 @@
 // heading's lattice by cubic Lagrange weights in xi, ze and t.
 //
 // Tiles of kTile x kTile lattice points (xi columns x levels, every time)
-// are filled on first use by a time recurrence of each component's phase
-// (renewed exactly every kRenewSteps samples), so a fit's runs share them.
+// are filled on first use, so a fit's runs share them: by a time recurrence
+// of each component's phase (renewed exactly every kRenewSteps samples), or,
+// when the frequencies are commensurate (omega_n = j_n d_omega) and it is
+// the cheaper, by an inverse real FFT (FFTW, single precision) per lattice
+// point and quantity over the sea's period 2 pi / d_omega, the time step
+// shortened to divide it (SeaFill).
 
+#include <fftw3.h>
 #include <glog/logging.h>
 #include <sys/mman.h>
 
@@ -32,6 +37,7 @@
 #include <cstring>
 #include <new>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -131,6 +137,69 @@ struct TimeStencil {
   double w[4] = {0, 0, 0, 0};
 };
 
+// The FFT fill: at most this many samples per period (a buffer of M floats
+// per series of a column), and its cost per series relative to the
+// recurrence's per sample and component, kFftCost M log2 M (both measured
+// per tile on this project's 2-core machine: docs/benchmarks.md)
+constexpr double kMaxFftSamples = 1 << 22;
+constexpr double kFftCost = 4.0;
+// the largest phase drift, over the served times, of a component whose
+// frequency is taken as its whole multiple of d_omega [rad]
+constexpr double kPhaseTolerance = 1e-6;
+
+// FFTW's planner is not thread-safe (its execute functions are)
+std::mutex& FftwPlannerMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// the smallest 2^a 3^b 5^c 7^d >= n (FFTW's fast sizes)
+int NextSmooth(int n) {
+  for (int m = std::max(n, 1);; ++m) {
+    int r = m;
+    for (int p : {2, 3, 5, 7}) {
+      while (r % p == 0) r /= p;
+    }
+    if (r == 1) return m;
+  }
+}
+
+// d_omega > 0 such that every component's frequency is a whole multiple of
+// it within kPhaseTolerance of drift over [0, t_end] (a DFT's bins, measured
+// waves, HydroDyn's WaveMod 2 seas); 0 when the smallest gap between
+// distinct frequencies is not such a spacing (random frequencies in bins)
+double CommonFrequencySpacing(const std::vector<WaveComponent>& components,
+                              double t_end) {
+  std::vector<double> w;
+  for (const WaveComponent& c : components) w.push_back(c.omega);
+  std::sort(w.begin(), w.end());
+  if (!(w.front() > 0.0)) return 0.0;
+  double gap = w.front();  // one frequency: its own spacing
+  for (size_t i = 1; i < w.size(); ++i) {
+    const double d = w[i] - w[i - 1];
+    if (d > 1e-9 * w[i]) gap = std::min(gap, d);
+  }
+  // the spacing fitted to all (least squares over the multiples): a gap
+  // between two rounded frequencies is off by their rounding, and the
+  // largest multiple would carry that many times it
+  double num = 0.0, den = 0.0;
+  for (double omega : w) {
+    const double j = std::round(omega / gap);
+    if (j < 1.0) return 0.0;
+    num += j * omega;
+    den += j * j;
+  }
+  gap = num / den;
+  const double span = std::max(t_end, 1.0);
+  for (double omega : w) {
+    const double j = std::round(omega / gap);
+    if (j < 1.0 || std::abs(omega - j * gap) * span > kPhaseTolerance) {
+      return 0.0;
+    }
+  }
+  return gap;
+}
+
 }  // namespace
 
 struct PrecomputedWaveField::Impl {
@@ -156,6 +225,8 @@ struct PrecomputedWaveField::Impl {
     // per component, the surface factors of cos (eta, Uz, Azz, Pz) and of
     // sin (Wz, Ahz)
     std::vector<double> surf_c, surf_s;
+    // per component, its FFT bin j_n (omega_n = j_n d_omega); FFT fill only
+    std::vector<int> bins;
     std::vector<std::unique_ptr<Tile>> vol;   // [xt * n_zt + zt]
     std::vector<std::unique_ptr<Tile>> surf;  // [xt]
     int vol_base = 0, surf_base = 0;          // their first slice ids
@@ -205,8 +276,25 @@ struct PrecomputedWaveField::Impl {
   mutable std::atomic<long long> fill_microseconds{0};
   mutable std::atomic<long long> fallback_points{0};
 
+  // the FFT fill: samples per period (0: the recurrence fills), the plans
+  // of one column's series (kTile levels x kQ, or kS at the surface)
+  int fft_m = 0;
+  double fft_period = 0.0;
+  fftwf_plan vol_plan = nullptr, surf_plan = nullptr;
+  ~Impl();
+
+  // Kinematics' queries at the slices' time (inside the lattice's times)
+  template <bool kGradient>
+  void KinematicsOn(const LinearWaveField& direct,
+                    const PrecomputedSeaGrid& grid, Slices& sl, double t,
+                    double ramp, const std::vector<Eigen::Vector3d>& points,
+                    std::vector<WaveKinematics>* out) const;
+
   // fills tile (xt, zt), or surface tile xt for zt < 0
   void Fill(const Heading& h, int xt, int zt, Tile* out) const;
+  // the FFT's part of Fill: writes every time of the tile into data
+  void FillByFft(const Heading& h, int xt, int zt, float* data) const;
+  void FillByRecurrence(const Heading& h, int xt, int zt, float* data) const;
 
   // the stencil of a heading's lattice columns at one point
   struct Column {
@@ -214,13 +302,16 @@ struct PrecomputedWaveField::Impl {
     double wx[4], dx[4];
   };
   // at (x, y): each heading's column stencil (cols, one per heading) and
-  // the elevation summed over headings with its horizontal gradient (and,
-  // given curvature, its second derivatives xx, xy, yy), before the ramp;
-  // false outside the lattice
+  // the elevation summed over headings, with its horizontal gradient
+  // unless eta_x is null (then the stencils' derivative weights are not
+  // set either) and, given curvature, its second derivatives xx, xy, yy;
+  // before the ramp; false outside the lattice
   bool SurfaceAt(Slices& sl, double x, double y, Column* cols, double* eta,
                  double* eta_x, double* eta_y,
                  double* curvature = nullptr) const {
-    *eta = *eta_x = *eta_y = 0.0;
+    const bool slope = eta_x != nullptr;
+    *eta = 0.0;
+    if (slope) *eta_x = *eta_y = 0.0;
     if (curvature != nullptr) curvature[0] = curvature[1] = curvature[2] = 0.0;
     for (size_t g = 0; g < headings.size(); ++g) {
       const Heading& hd = headings[g];
@@ -229,7 +320,7 @@ struct PrecomputedWaveField::Impl {
       if (!Locate(xi, hd.xi0, inv_dx, hd.n_xi, &cols[g].c0, &f)) {
         return false;
       }
-      Weights(f, cols[g].wx, cols[g].dx);
+      Weights(f, cols[g].wx, slope ? cols[g].dx : nullptr);
       double e = 0.0, de = 0.0, dde = 0.0;
       double d2[4] = {0, 0, 0, 0};
       if (curvature != nullptr) SecondWeights(f, d2);
@@ -240,13 +331,15 @@ struct PrecomputedWaveField::Impl {
         const double v =
             (one_tile ? first + a * kS : Surf(sl, hd, cols[g].c0 + a))[0];
         e += cols[g].wx[a] * v;
-        de += cols[g].dx[a] * v;
+        if (slope) de += cols[g].dx[a] * v;
         if (curvature != nullptr) dde += d2[a] * v;
       }
-      de *= inv_dx;
       *eta += e;
-      *eta_x += de * hd.cb;
-      *eta_y += de * hd.sb;
+      if (slope) {
+        de *= inv_dx;
+        *eta_x += de * hd.cb;
+        *eta_y += de * hd.sb;
+      }
       if (curvature != nullptr) {
         dde *= inv_dx * inv_dx;
         curvature[0] += dde * hd.cb * hd.cb;
@@ -405,8 +498,6 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   if (out->ready.load(std::memory_order_relaxed)) return;
   const auto start = std::chrono::steady_clock::now();
   const bool surface = zt < 0;
-  const int n_c = static_cast<int>(h.components.size());
-  const int j0 = surface ? 0 : zt * kTile;
   // one time's values of the tile (time-major: see Tile)
   const size_t time_size = surface ? static_cast<size_t>(kTile) * kS
                                    : static_cast<size_t>(kTile) * kTile * kQ;
@@ -416,6 +507,25 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
   std::unique_ptr<float[], TileFree> data(AllocateTile(total));
   const int last_column = std::min(kTile, h.n_xi - xt * kTile);
   if (last_column < kTile) std::fill(data.get(), data.get() + total, 0.0f);
+  if (fft_m > 0) {
+    FillByFft(h, xt, zt, data.get());
+  } else {
+    FillByRecurrence(h, xt, zt, data.get());
+  }
+  out->data = std::move(data);
+  bytes.fetch_add(static_cast<long long>(total * sizeof(float)));
+  tiles_filled.fetch_add(1);
+  fill_microseconds.fetch_add(static_cast<long long>(Seconds(start) * 1e6));
+  out->ready.store(true, std::memory_order_release);
+}
+
+void PrecomputedWaveField::Impl::FillByRecurrence(const Heading& h, int xt,
+                                                  int zt, float* data) const {
+  const bool surface = zt < 0;
+  const int n_c = static_cast<int>(h.components.size());
+  const int j0 = surface ? 0 : zt * kTile;
+  const size_t time_size = surface ? static_cast<size_t>(kTile) * kS
+                                   : static_cast<size_t>(kTile) * kTile * kQ;
   const double dt = grid_dt;
   std::vector<double> c(n_c), s(n_c), rc(n_c), rs(n_c);
   for (int n = 0; n < n_c; ++n) {
@@ -430,7 +540,7 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
     if (column >= h.n_xi) break;
     const double xi = h.xi0 + column * grid_dx;
     // column l's values at time m: col + m * time_size
-    float* col = data.get() +
+    float* col = data +
                  l * (surface ? static_cast<size_t>(kS)
                               : static_cast<size_t>(kTile) * kQ);
     for (int m = 0; m < n_t; ++m) {
@@ -500,11 +610,91 @@ void PrecomputedWaveField::Impl::Fill(const Heading& h, int xt, int zt,
       }
     }
   }
-  out->data = std::move(data);
-  bytes.fetch_add(static_cast<long long>(total * sizeof(float)));
-  tiles_filled.fetch_add(1);
-  fill_microseconds.fetch_add(static_cast<long long>(Seconds(start) * 1e6));
-  out->ready.store(true, std::memory_order_release);
+}
+
+// The FFT fill of one tile, column by column. A cos-type quantity of factor
+// f_n, f_n cos(theta_n) with theta_n = k_n xi + eps_n - j_n d_omega t, is
+// at t = m' T / M the real inverse transform's 2 Re sum Y_j e^{2 pi i j m'/M}
+// with Y_{j_n} = f_n e^{-i phi_n} / 2, phi_n = k_n xi + eps_n; a sin-type
+// one has Y_{j_n} = i f_n e^{-i phi_n} / 2. Components sharing a bin add.
+// Tile sample m is time (m - kTimeGhost) dt, so m' = (m - kTimeGhost) mod M
+// (the sea repeats with its period).
+void PrecomputedWaveField::Impl::FillByFft(const Heading& h, int xt, int zt,
+                                           float* data) const {
+  const bool surface = zt < 0;
+  const int n_c = static_cast<int>(h.components.size());
+  const int j0 = surface ? 0 : zt * kTile;
+  const int n_series = surface ? kS : kTile * kQ;  // per column
+  const size_t time_size = static_cast<size_t>(kTile) * n_series;
+  const int m = fft_m, n_half = fft_m / 2 + 1;
+  struct FftFree {
+    void operator()(void* p) const { fftwf_free(p); }
+  };
+  std::unique_ptr<fftwf_complex[], FftFree> spectrum(
+      fftwf_alloc_complex(static_cast<size_t>(n_series) * n_half));
+  std::unique_ptr<float[], FftFree> series(
+      fftwf_alloc_real(static_cast<size_t>(n_series) * m));
+  if (spectrum == nullptr || series == nullptr) throw std::bad_alloc();
+  for (int l = 0; l < kTile; ++l) {
+    const int column = xt * kTile + l;
+    if (column >= h.n_xi) break;
+    const double xi = h.xi0 + column * grid_dx;
+    std::memset(spectrum.get(), 0,
+                sizeof(fftwf_complex) * static_cast<size_t>(n_series) * n_half);
+    for (int n = 0; n < n_c; ++n) {
+      const WaveComponent& wc = h.components[n];
+      const double phi = wc.k * xi + wc.phase;
+      // half of e^{-i phi}, and of i e^{-i phi}
+      const double er = 0.5 * std::cos(phi), ei = -0.5 * std::sin(phi);
+      const int j = h.bins[n];
+      auto add = [&](int series_index, double f, bool sine) {
+        fftwf_complex& y = spectrum[static_cast<size_t>(series_index) * n_half + j];
+        if (sine) {
+          y[0] += static_cast<float>(-f * ei);
+          y[1] += static_cast<float>(f * er);
+        } else {
+          y[0] += static_cast<float>(f * er);
+          y[1] += static_cast<float>(f * ei);
+        }
+      };
+      if (surface) {
+        // stored: eta, Uz, Wz, Ahz, Azz, Pz (see Fill by recurrence)
+        const double* c = &h.surf_c[4 * n];
+        const double* sn = &h.surf_s[2 * n];
+        add(0, c[0], false);
+        add(1, c[1], false);
+        add(2, sn[0], true);
+        add(3, sn[1], true);
+        add(4, c[2], false);
+        add(5, c[3], false);
+      } else {
+        for (int jj = 0; jj < kTile; ++jj) {
+          const float* pc =
+              &h.coef_c[(static_cast<size_t>(n) * n_z + j0 + jj) * 3];
+          const float* ps =
+              &h.coef_s[(static_cast<size_t>(n) * n_z + j0 + jj) * 2];
+          // stored per point: U, W, Ah, Az, P
+          add(jj * kQ + 0, pc[0], false);
+          add(jj * kQ + 1, ps[0], true);
+          add(jj * kQ + 2, ps[1], true);
+          add(jj * kQ + 3, pc[1], false);
+          add(jj * kQ + 4, pc[2], false);
+        }
+      }
+    }
+    fftwf_execute_dft_c2r(surface ? surf_plan : vol_plan, spectrum.get(),
+                          series.get());
+    float* col = data + static_cast<size_t>(l) * n_series;
+    const float* x = series.get();
+    for (int t = 0; t < n_t; ++t) {
+      int mp = (t - kTimeGhost) % m;
+      if (mp < 0) mp += m;
+      float* v = col + static_cast<size_t>(t) * time_size;
+      for (int q = 0; q < n_series; ++q) {
+        v[q] = x[static_cast<size_t>(q) * m + mp];
+      }
+    }
+  }
 }
 
 double AutomaticResolution(const LinearWaveField& field) {
@@ -563,6 +753,40 @@ PrecomputedWaveField::PrecomputedWaveField(
   CHECK(std::isfinite(grid_.z_min) && grid_.z_min <= 0.0);
   CHECK((grid_.box_max.array() >= grid_.box_min.array()).all());
   Impl& im = *impl_;
+  // the FFT fill when the frequencies are commensurate and it is cheaper:
+  // dt shortened to divide the period into a 7-smooth number of samples
+  if (grid_.fill != SeaFill::kRecurrence && !direct_->components().empty()) {
+    const double d_omega =
+        CommonFrequencySpacing(direct_->components(), grid_.t_end);
+    if (d_omega > 0.0) {
+      const double period = 2.0 * M_PI / d_omega;
+      const double samples = std::ceil(period / grid_.dt * (1.0 - 1e-12));
+      if (samples <= kMaxFftSamples) {
+        const int m = NextSmooth(static_cast<int>(samples));
+        const double dt = period / m;
+        // highest bin below Nyquist
+        const bool resolved = direct_->MaxOmega() * dt < 0.9 * M_PI;
+        std::set<long long> headings;
+        for (const WaveComponent& c : direct_->components()) {
+          headings.insert(
+              std::llround(std::remainder(c.heading, 2.0 * M_PI) * 1e12));
+        }
+        // per series: the recurrence's n_t n_c products against the FFT's
+        // ~ kFftCost M log2 M per heading (measured, see kFftCost)
+        const double n_t = grid_.t_end / dt;
+        const double recurrence_cost =
+            n_t * static_cast<double>(direct_->components().size());
+        const double fft_cost = kFftCost * static_cast<double>(headings.size()) *
+                                m * std::log2(static_cast<double>(m));
+        if (resolved &&
+            (grid_.fill == SeaFill::kFft || fft_cost < recurrence_cost)) {
+          im.fft_m = m;
+          im.fft_period = period;
+          grid_.dt = dt;
+        }
+      }
+    }
+  }
   im.grid_dt = grid_.dt;
   im.grid_dx = grid_.dx;
   im.inv_dt = 1.0 / grid_.dt;
@@ -577,6 +801,30 @@ PrecomputedWaveField::PrecomputedWaveField(
              2 + kTile - 1) / kTile;
   im.n_z = im.n_zt * kTile;
   im.n_t = static_cast<int>(std::ceil(grid_.t_end / grid_.dt)) + kTimeGhost + 4;
+  if (im.fft_m > 0) {
+    // one column's series at a time: kTile levels x kQ (kS at the surface)
+    // spectra of m / 2 + 1 bins in, m samples out, each contiguous
+    std::lock_guard<std::mutex> lock(FftwPlannerMutex());
+    const int m = im.fft_m, n_half = m / 2 + 1;
+    auto plan = [&](int n_series) {
+      fftwf_complex* in =
+          fftwf_alloc_complex(static_cast<size_t>(n_series) * n_half);
+      float* out = fftwf_alloc_real(static_cast<size_t>(n_series) * m);
+      CHECK(in != nullptr && out != nullptr);
+      int n[1] = {m};
+      // FFTW_ESTIMATE leaves the arrays untouched; the plan runs on others
+      // of the same alignment (fftwf_alloc_*)
+      fftwf_plan p = fftwf_plan_many_dft_c2r(1, n, n_series, in, nullptr, 1,
+                                             n_half, out, nullptr, 1, m,
+                                             FFTW_ESTIMATE);
+      fftwf_free(in);
+      fftwf_free(out);
+      CHECK(p != nullptr) << "PrecomputedWaveField: no FFTW plan for " << m;
+      return p;
+    };
+    im.vol_plan = plan(kTile * kQ);
+    im.surf_plan = plan(kS);
+  }
 
   // one lattice per distinct heading (to 1e-12 rad)
   std::map<long long, int> by_heading;
@@ -616,6 +864,12 @@ PrecomputedWaveField::PrecomputedWaveField(
     }
     // the factors of each component at each level
     const int n_c = static_cast<int>(hd.components.size());
+    if (im.fft_m > 0) {
+      const double d_omega = 2.0 * M_PI / im.fft_period;
+      for (const WaveComponent& c : hd.components) {
+        hd.bins.push_back(static_cast<int>(std::llround(c.omega / d_omega)));
+      }
+    }
     hd.coef_c.assign(static_cast<size_t>(n_c) * im.n_z * 3, 0.0);
     hd.coef_s.assign(static_cast<size_t>(n_c) * im.n_z * 2, 0.0);
     hd.surf_c.assign(static_cast<size_t>(n_c) * 4, 0.0);
@@ -650,6 +904,12 @@ PrecomputedWaveField::PrecomputedWaveField(
 
 PrecomputedWaveField::~PrecomputedWaveField() = default;
 
+PrecomputedWaveField::Impl::~Impl() {
+  std::lock_guard<std::mutex> lock(FftwPlannerMutex());
+  if (vol_plan != nullptr) fftwf_destroy_plan(vol_plan);
+  if (surf_plan != nullptr) fftwf_destroy_plan(surf_plan);
+}
+
 PrecomputedSeaStats PrecomputedWaveField::stats() const {
   const Impl& im = *impl_;
   PrecomputedSeaStats s;
@@ -664,6 +924,9 @@ PrecomputedSeaStats PrecomputedWaveField::stats() const {
   s.memory_mb = im.bytes.load() / 1e6;
   s.fill_seconds = im.fill_microseconds.load() * 1e-6;
   s.fallback_points = im.fallback_points.load();
+  s.fft_fill = im.fft_m > 0;
+  s.fft_samples = im.fft_m;
+  s.fft_period = im.fft_period;
   return s;
 }
 
@@ -738,18 +1001,20 @@ void PrecomputedWaveField::Elevation(
   }
   Impl::Slices& sl = *slices;
   out->assign(points.size(), SurfaceSample());
-  std::vector<Eigen::Vector2d> one(1);
-  std::vector<SurfaceSample> one_out;
-  std::vector<Impl::Column> cols(im.headings.size());
+  thread_local std::vector<Impl::Column> cols;
+  cols.resize(im.headings.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    double eta, ex, ey, h[3];
+    double eta, ex = 0.0, ey = 0.0, h[3];
     const bool inside =
-        im.SurfaceAt(sl, points[i].x(), points[i].y(), cols.data(), &eta, &ex,
-                     &ey, with_gradient ? h : nullptr);
+        with_gradient
+            ? im.SurfaceAt(sl, points[i].x(), points[i].y(), cols.data(),
+                           &eta, &ex, &ey, h)
+            : im.SurfaceAt(sl, points[i].x(), points[i].y(), cols.data(),
+                           &eta, nullptr, nullptr);
     if (!inside) {
       im.fallback_points.fetch_add(1);
-      one[0] = points[i];
-      direct_->Elevation(t, one, with_gradient, &one_out);
+      std::vector<SurfaceSample> one_out;
+      direct_->Elevation(t, {points[i]}, with_gradient, &one_out);
       (*out)[i] = one_out[0];
       continue;
     }
@@ -789,29 +1054,47 @@ void PrecomputedWaveField::Kinematics(
     direct_->Kinematics(t, points, with_gradient, out);
     return;
   }
-  Impl::Slices& sl = *slices;
   out->assign(points.size(), WaveKinematics());
-  const double h = direct_->sea().depth;
-  const Stretching stretching = direct_->stretching();
-  const double inv_dx = 1.0 / grid_.dx, inv_dz = 1.0 / grid_.dz;
-  std::vector<Eigen::Vector3d> one(1);
-  std::vector<WaveKinematics> one_out;
-  std::vector<Impl::Column> cols(im.headings.size());
+  // one body per case, so that a double run's queries carry no gradient
+  // work or branches
+  if (with_gradient) {
+    im.KinematicsOn<true>(*direct_, grid_, *slices, t, ramp, points, out);
+  } else {
+    im.KinematicsOn<false>(*direct_, grid_, *slices, t, ramp, points, out);
+  }
+}
+
+template <bool kGradient>
+void PrecomputedWaveField::Impl::KinematicsOn(
+    const LinearWaveField& direct, const PrecomputedSeaGrid& grid, Slices& sl,
+    double t, double ramp, const std::vector<Eigen::Vector3d>& points,
+    std::vector<WaveKinematics>* out) const {
+  const Impl& im = *this;
+  const double h = direct.sea().depth;
+  const Stretching stretching = direct.stretching();
+  const double inv_dx = 1.0 / grid.dx, inv_dz = 1.0 / grid.dz;
+  constexpr bool with_gradient = kGradient;
+  thread_local std::vector<Column> cols;
+  cols.resize(headings.size());
 
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& point = points[i];
     const double z = point.z();
     auto fallback = [&] {
       im.fallback_points.fetch_add(1);
-      one[0] = point;
-      direct_->Kinematics(t, one, with_gradient, &one_out);
+      std::vector<WaveKinematics> one_out;
+      direct.Kinematics(t, {point}, with_gradient, &one_out);
       (*out)[i] = one_out[0];
     };
 
-    // the surface of every heading at this point: eta and its gradient
-    double eta, eta_x, eta_y;
-    const bool inside = im.SurfaceAt(sl, point.x(), point.y(), cols.data(),
-                                     &eta, &eta_x, &eta_y);
+    // the surface of every heading at this point: eta, and its gradient
+    // (for the chain factors of a gradient)
+    double eta, eta_x = 0.0, eta_y = 0.0;
+    const bool inside =
+        kGradient ? im.SurfaceAt(sl, point.x(), point.y(), cols.data(), &eta,
+                                 &eta_x, &eta_y)
+                  : im.SurfaceAt(sl, point.x(), point.y(), cols.data(), &eta,
+                                 nullptr, nullptr);
     if (!inside) {
       fallback();
       continue;
@@ -833,8 +1116,8 @@ void PrecomputedWaveField::Kinematics(
       fallback();
       continue;
     }
-    double wz[4], dwz[4];
-    Weights(fz, wz, dwz);
+    double wz[4], dwz[4] = {0, 0, 0, 0};
+    Weights(fz, wz, kGradient ? dwz : nullptr);
     const bool taylor = dz != 0.0;
 
     // per heading: the five at (xi, ze), their xi- and ze-derivatives
@@ -891,13 +1174,13 @@ void PrecomputedWaveField::Kinematics(
           std::memcpy(&levels, col[a] + q * stride[a], sizeof(levels));
           const F4 lw = levels * wz4;
           acc += static_cast<float>(cl.wx[a]) * lw;
-          if (with_gradient) {
+          if constexpr (kGradient) {
             acc_x += static_cast<float>(cl.dx[a]) * lw;
             acc_z += static_cast<float>(cl.wx[a]) * (levels * dwz4);
           }
         }
         val[q] = Sum(acc);
-        if (with_gradient) {
+        if constexpr (kGradient) {
           dxi[q] = Sum(acc_x);
           dze[q] = Sum(acc_z);
         }
@@ -907,19 +1190,21 @@ void PrecomputedWaveField::Kinematics(
           const float* s = im.Surf(sl, hd, cl.c0 + a) + 1;
           for (int q = 0; q < kQ; ++q) {
             sz[q] += cl.wx[a] * s[q];
-            dsz[q] += cl.dx[a] * s[q];
+            if constexpr (kGradient) dsz[q] += cl.dx[a] * s[q];
           }
         }
       }
       // stored order of the surface derivatives: Uz, Wz, Ahz, Azz, Pz
       for (int q = 0; q < kQ; ++q) {
-        dxi[q] *= inv_dx;
-        dze[q] *= inv_dz;
-        if (taylor) {
-          // f(0) + dz f'(0); its z-derivative is f'(0)
-          val[q] += dz * sz[q];
-          dxi[q] += dz * dsz[q] * inv_dx;
-          dze[q] = sz[q];
+        if (taylor) val[q] += dz * sz[q];  // f(0) + dz f'(0)
+        if constexpr (kGradient) {
+          dxi[q] *= inv_dx;
+          dze[q] *= inv_dz;
+          if (taylor) {
+            // the z-derivative of f(0) + dz f'(0) is f'(0)
+            dxi[q] += dz * dsz[q] * inv_dx;
+            dze[q] = sz[q];
+          }
         }
       }
       const double cb = hd.cb, sb = hd.sb;
