@@ -414,48 +414,7 @@ bool ParseStretching(const std::string& name, Stretching* s) {
 
 bool StretchedHeight(Stretching stretching, double z, double h, double eta,
                      double eta_x, double eta_y, EvaluationHeight* out) {
-  const bool below_bed = z < -h;
-  const double zc = below_bed ? -h : z;
-  EvaluationHeight& e = *out;
-  e = EvaluationHeight();
-  e.ze = zc;
-  e.ze_z = below_bed ? 0.0 : 1.0;
-  switch (stretching) {
-    case Stretching::kNone:
-      break;
-    case Stretching::kVertical:
-      if (zc > 0.0) {
-        e.ze = 0.0;
-        e.ze_z = 0.0;
-      }
-      break;
-    case Stretching::kExtrapolation:
-      if (zc > 0.0) {
-        // f(0) + z f'(0), whose z-derivative is f'(0)
-        e.ze = 0.0;
-        e.dz = zc;
-      }
-      break;
-    case Stretching::kWheeler:
-      if (std::isinf(h)) {
-        // the limit h -> inf of the mapping: a shift by eta
-        e.ze = zc - eta;
-        e.ze_x = -eta_x;
-        e.ze_y = -eta_y;
-      } else {
-        const double column = h + eta;
-        // a trough below the bed (nonsense sea): treat as dry
-        if (column <= 0.0) return false;
-        // h (z + h) / (h + eta) - h, written so that ze = 0 at z = eta
-        e.ze = h * (zc - eta) / column;
-        const double dze_deta = -h * (zc + h) / (column * column);
-        e.ze_x = dze_deta * eta_x;
-        e.ze_y = dze_deta * eta_y;
-        e.ze_z *= h / column;
-      }
-      break;
-  }
-  return true;
+  return internal::StretchedHeightOf(stretching, z, h, eta, eta_x, eta_y, out);
 }
 
 double RampFactor(double t, double ramp_time) {

@@ -210,7 +210,8 @@ struct PrecomputedWaveField::Impl {
     std::atomic<bool> ready{false};
     std::mutex mutex;
     // time-major, so that one time's points (what a time slice reads) are
-    // contiguous: vol [time][column][level][kQ], surf [time][column][kS]
+    // contiguous: vol [time][column][kQ][level] (a column's levels of one
+    // quantity adjacent, as a slice holds them), surf [time][column][kS]
     std::unique_ptr<float[], TileFree> data;
   };
   struct Heading {
@@ -404,11 +405,16 @@ struct PrecomputedWaveField::Impl {
     return SliceSlot(sl, id, t);
   }
   // interpolates to the slices' time the points of `need` (bits of local
-  // points) of a volume slice that are not done yet
+  // points) of a volume slice that are not done yet, by quads (4 levels of
+  // a column: one float vector per quantity and time; a point already done
+  // in a quad is recomputed to the same value)
   void VolPoints(Slices& sl, int slot, unsigned long long need) const {
-    unsigned long long missing = need & ~sl.done[slot];
+    const unsigned long long missing = need & ~sl.done[slot];
     if (missing == 0) return;
-    sl.done[slot] |= missing;
+    // bit 4k set: quad k has a missing point
+    const unsigned long long m1 = missing | (missing >> 1);
+    unsigned long long quads = (m1 | (m1 >> 2)) & 0x1111111111111111ull;
+    sl.done[slot] |= quads * 0xF;  // the quads' points
     const float* data = sl.tiles[slot]->data.get();
     float* out = sl.buffers[slot].get();
     const float w0 = static_cast<float>(sl.ts.w[0]);
@@ -417,15 +423,20 @@ struct PrecomputedWaveField::Impl {
     const float w3 = static_cast<float>(sl.ts.w[3]);
     constexpr int kStride = kTile * kTile * kQ;  // one time's points
     const float* at = data + static_cast<size_t>(sl.ts.first) * kStride;
-    while (missing != 0) {
-      const int p = __builtin_ctzll(missing);
-      missing &= missing - 1;
-      const float* v = at + p * kQ;
-      // the slice is level-contiguous: (column, q, level), see Vol
-      float* o = out + (p / kTile) * kQ * kTile + p % kTile;
+    while (quads != 0) {
+      const int p = __builtin_ctzll(quads);  // the quad's first point
+      quads &= quads - 1;
+      // tile and slice alike: (column, q, level)
+      const int first = (p / kTile) * kQ * kTile + p % kTile;
       for (int q = 0; q < kQ; ++q) {
-        o[q * kTile] = w0 * v[q] + w1 * v[kStride + q] +
-                       w2 * v[2 * kStride + q] + w3 * v[3 * kStride + q];
+        const int i = first + q * kTile;
+        F4 r0, r1, r2, r3;
+        std::memcpy(&r0, at + i, sizeof(F4));
+        std::memcpy(&r1, at + kStride + i, sizeof(F4));
+        std::memcpy(&r2, at + 2 * kStride + i, sizeof(F4));
+        std::memcpy(&r3, at + 3 * kStride + i, sizeof(F4));
+        const F4 r = w0 * r0 + w1 * r1 + w2 * r2 + w3 * r3;
+        std::memcpy(out + i, &r, sizeof(F4));
       }
     }
   }
@@ -593,13 +604,13 @@ void PrecomputedWaveField::Impl::FillByRecurrence(const Heading& h, int xt,
         }
         std::memcpy(acc_c, vc, sizeof(vc));
         std::memcpy(acc_s, vs, sizeof(vs));
+        float* v = col + static_cast<size_t>(m) * time_size;
         for (int j = 0; j < kTile; ++j) {
-          float* v = col + static_cast<size_t>(m) * time_size + j * kQ;
-          v[0] = acc_c[3 * j + 0];  // U
-          v[1] = acc_s[2 * j + 0];  // W
-          v[2] = acc_s[2 * j + 1];  // Ah
-          v[3] = acc_c[3 * j + 1];  // Az
-          v[4] = acc_c[3 * j + 2];  // P
+          v[0 * kTile + j] = acc_c[3 * j + 0];  // U
+          v[1 * kTile + j] = acc_s[2 * j + 0];  // W
+          v[2 * kTile + j] = acc_s[2 * j + 1];  // Ah
+          v[3 * kTile + j] = acc_c[3 * j + 1];  // Az
+          v[4 * kTile + j] = acc_c[3 * j + 2];  // P
         }
       }
       // theta decreases by omega dt per sample
@@ -673,12 +684,12 @@ void PrecomputedWaveField::Impl::FillByFft(const Heading& h, int xt, int zt,
               &h.coef_c[(static_cast<size_t>(n) * n_z + j0 + jj) * 3];
           const float* ps =
               &h.coef_s[(static_cast<size_t>(n) * n_z + j0 + jj) * 2];
-          // stored per point: U, W, Ah, Az, P
-          add(jj * kQ + 0, pc[0], false);
-          add(jj * kQ + 1, ps[0], true);
-          add(jj * kQ + 2, ps[1], true);
-          add(jj * kQ + 3, pc[1], false);
-          add(jj * kQ + 4, pc[2], false);
+          // stored per column as U, W, Ah, Az, P, each over the levels
+          add(0 * kTile + jj, pc[0], false);
+          add(1 * kTile + jj, ps[0], true);
+          add(2 * kTile + jj, ps[1], true);
+          add(3 * kTile + jj, pc[1], false);
+          add(4 * kTile + jj, pc[2], false);
         }
       }
     }
@@ -1107,7 +1118,10 @@ void PrecomputedWaveField::Impl::KinematicsOn(
 
     // evaluation height and chain factors, the rule of the direct sum
     EvaluationHeight eh;
-    if (!StretchedHeight(stretching, z, h, eta, eta_x, eta_y, &eh)) continue;
+    if (!internal::StretchedHeightOf(stretching, z, h, eta, eta_x, eta_y,
+                                     &eh)) {
+      continue;
+    }
     const double ze = eh.ze, dz = eh.dz;
     const double ze_x = eh.ze_x, ze_y = eh.ze_y, ze_z = eh.ze_z;
     int j0;
@@ -1141,6 +1155,8 @@ void PrecomputedWaveField::Impl::KinematicsOn(
       const float* col[4];
       int stride[4];
       float gathered[4][kQ * 4];
+      const float* col_lo = nullptr;  // column 0's split levels, one_tile
+      const float* col_hi = nullptr;
       for (int a = 0; a < 4; ++a) {
         const int column = cl.c0 + a;
         if (levels_in_tile) {
@@ -1153,10 +1169,27 @@ void PrecomputedWaveField::Impl::KinematicsOn(
             col[a] = im.Vol(sl, hd, column, j0, 1, 4);
           }
         } else {
+          // levels j0 .. j0 + n1 - 1 in one tile, the rest in the next up
           stride[a] = 4;
-          for (int c = 0; c < 4; ++c) {
-            const float* v = im.Vol(sl, hd, column, j0 + c);
-            for (int q = 0; q < kQ; ++q) gathered[a][q * 4 + c] = v[q * kTile];
+          const int n1 = kTile - j0 % kTile;
+          const float *lo, *hi;
+          if (a > 0 && one_tile) {
+            lo = col_lo + a * kQ * kTile;
+            hi = col_hi + a * kQ * kTile;
+          } else {
+            const int columns = one_tile ? 4 : 1;
+            lo = im.Vol(sl, hd, column, j0, columns, n1);
+            hi = im.Vol(sl, hd, column, j0 + n1, columns, 4 - n1);
+            col_lo = lo;
+            col_hi = hi;
+          }
+          for (int q = 0; q < kQ; ++q) {
+            for (int c = 0; c < n1; ++c) {
+              gathered[a][q * 4 + c] = lo[q * kTile + c];
+            }
+            for (int c = n1; c < 4; ++c) {
+              gathered[a][q * 4 + c] = hi[q * kTile + c - n1];
+            }
           }
           col[a] = gathered[a];
         }
