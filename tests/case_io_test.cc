@@ -1567,6 +1567,33 @@ TEST(CaseSimulation, KinematicsKeys) {
                          "expected 0 < kinematics_resolution <= 1 [rad]"}));
 }
 
+// potential.diffraction_position: instantaneous by default and then not
+// written; mean read, written and read back; a wrong value names the key,
+// the value and the choices
+TEST(CasePotential, DiffractionPositionKey) {
+  CaseText t;
+  t.head = "name: x\nmethod: potential\n";
+  t.extra = "potential:\n  database: tlp\n";
+  const CaseConfig plain = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(plain.potential.diffraction_position,
+            DiffractionPosition::kInstantaneous);
+  EXPECT_EQ(WriteCaseYaml(plain).find("diffraction_position"),
+            std::string::npos);
+  t.extra = "potential:\n  database: tlp\n  diffraction_position: mean\n";
+  const CaseConfig c = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(c.potential.diffraction_position, DiffractionPosition::kMean);
+  const std::string yaml = WriteCaseYaml(c);
+  EXPECT_NE(yaml.find("  diffraction_position: mean\n"), std::string::npos)
+      << yaml;
+  EXPECT_EQ(ParseCase(yaml, kFile).potential.diffraction_position,
+            DiffractionPosition::kMean);
+  t.extra = "potential:\n  database: tlp\n  diffraction_position: moving\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "diffraction_position: moving",
+                        {"potential.diffraction_position",
+                         "unknown diffraction position 'moving'; expected one "
+                         "of instantaneous, mean"}));
+}
+
 TEST(CasePotential, MemoryKeyErrors) {
   CaseText t;
   t.head = "name: x\nmethod: potential\n";

@@ -470,6 +470,96 @@ TEST(Diffraction, HeadingInterpolationBetweenDatabaseHeadings) {
   EXPECT_LT(worst, 1e-9 * scale);
 }
 
+// The diffraction force follows the body's horizontal position: a body held
+// at offset x0 in a regular wave gets the rest position's force with each
+// component's phase moved by k x0 cos(beta), which for one component is
+// the rest force a time k x0 cos(beta) / omega earlier (the wave reaches
+// it later); with diffraction_position: mean it keeps the rest force. At
+// rest the sum equals the mean-position series on its grid. Identities of
+// the same sums: round-off (1e-10 of the force). A Jet carries the force's
+// derivative with respect to the position: against central differences
+// of 1 cm, within 1e-6 of the largest (their truncation, (k h)^2 / 6 ~ 1e-6
+// of it at k = 0.08 rad/m).
+TEST(Diffraction, FollowsTheBodysHorizontalPosition) {
+  CaseConfig c = TlpPotential();
+  c.simulation.duration = 60.0;
+  c.simulation.ramp_time = 0.0;
+  c.waves.heading_rad = 0.3;
+  const Model model = BuildModel(c);  // instantaneous: the default
+  ASSERT_EQ(model.linear_waves->components().size(), 1u);
+  ASSERT_TRUE(model.potential.diffraction_follows_body);
+  const WaveComponent& wc = model.linear_waves->components()[0];
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Dynamics<double> dyn(model, p);
+  auto force_at = [&](Dynamics<double>& d, double t, double x0, double y0) {
+    State<double> y = d.InitialState();
+    y.segment<3>(kPos) = model.cog_g + Eigen::Vector3d(x0, y0, 0.0);
+    y.segment<3>(kVel).setZero();
+    Details<double> details;
+    Matrix6<double> a_g;
+    d.ComputeLoads(t, y, &details, &a_g);
+    return Vector6d(details.loads[kDiffraction]);
+  };
+  const double x0 = 5.8, y0 = -2.0;
+  const double shift =
+      wc.k * (x0 * std::cos(wc.heading) + y0 * std::sin(wc.heading));
+  double scale = 0.0;
+  for (const Vector6d& f : model.potential.diffraction) {
+    scale = std::max(scale, f.cwiseAbs().maxCoeff());
+  }
+  ASSERT_GT(scale, 0.0);
+  for (double t : {11.3, 20.0, 37.45}) {
+    // at rest: the mean-position series (t on its grid for 20.0)
+    if (t == 20.0) {
+      const int s = static_cast<int>(std::lround(t / model.potential.kernel_dt));
+      EXPECT_LT((force_at(dyn, t, 0.0, 0.0) - model.potential.diffraction[s])
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-10 * scale);
+    }
+    const Vector6d moved = force_at(dyn, t, x0, y0);
+    const Vector6d earlier = force_at(dyn, t - shift / wc.omega, 0.0, 0.0);
+    EXPECT_LT((moved - earlier).cwiseAbs().maxCoeff(), 1e-10 * scale) << t;
+    // the phase moved is not nothing: k . d = 0.38 rad here (at these
+    // times 9 % of the largest force)
+    EXPECT_GT((moved - force_at(dyn, t, 0.0, 0.0)).cwiseAbs().maxCoeff(),
+              0.03 * scale);
+  }
+  // mean position: the body's offset does not matter
+  CaseConfig cm = c;
+  cm.potential.diffraction_position = DiffractionPosition::kMean;
+  const Model mean_model = BuildModel(cm);
+  EXPECT_FALSE(mean_model.potential.diffraction_follows_body);
+  const Parameters<double> mean_p = Parameters<double>::FromModel(mean_model);
+  Dynamics<double> mean_dyn(mean_model, mean_p);
+  EXPECT_EQ(force_at(mean_dyn, 20.0, x0, y0), force_at(mean_dyn, 20.0, 0.0, 0.0));
+  EXPECT_LT((force_at(mean_dyn, 20.0, 0.0, 0.0) - force_at(dyn, 20.0, 0.0, 0.0))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-10 * scale);
+
+  // the derivative with respect to surge and sway through a Jet
+  const Parameters<Jet> pj = Parameters<Jet>::FromModel(model);
+  Dynamics<Jet> jet_dyn(model, pj);
+  State<Jet> yj = jet_dyn.InitialState();
+  yj(kPos) = Jet(model.cog_g(0) + x0, 0);
+  yj(kPos + 1) = Jet(model.cog_g(1) + y0, 1);
+  for (int i = 0; i < 3; ++i) yj(kVel + i) = Jet(0.0);
+  Details<Jet> dj;
+  Matrix6<Jet> aj;
+  const double t = 23.7, h = 0.01;
+  jet_dyn.ComputeLoads(t, yj, &dj, &aj);
+  const Vector6d fx = (force_at(dyn, t, x0 + h, y0) - force_at(dyn, t, x0 - h, y0)) / (2 * h);
+  const Vector6d fy = (force_at(dyn, t, x0, y0 + h) - force_at(dyn, t, x0, y0 - h)) / (2 * h);
+  const double grad_scale = std::max(fx.cwiseAbs().maxCoeff(), fy.cwiseAbs().maxCoeff());
+  ASSERT_GT(grad_scale, 0.0);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(dj.loads[kDiffraction](i).a, force_at(dyn, t, x0, y0)(i), 1e-10 * scale);
+    EXPECT_NEAR(dj.loads[kDiffraction](i).v[0], fx(i), 1e-6 * grad_scale) << i;
+    EXPECT_NEAR(dj.loads[kDiffraction](i).v[1], fy(i), 1e-6 * grad_scale) << i;
+  }
+}
+
 // ------------------------------------------ state-space radiation memory
 
 // The memory integral as MemoryForce computed it before the contiguous

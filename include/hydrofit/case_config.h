@@ -253,6 +253,16 @@ enum class RadiationFormulation {
 };
 
 /// How the radiation memory integral is evaluated (potential.memory).
+/// Where the potential method evaluates the diffraction force.
+enum class DiffractionPosition {
+  /// instantaneous: at the body's horizontal position (each component's
+  /// phase moved by k . dx), where the members' Froude-Krylov is (default).
+  kInstantaneous,
+  /// mean: at the rest position (as before 2026-12-21; HydroDyn's
+  /// ExctnDisp 0 for its whole excitation).
+  kMean,
+};
+
 enum class RadiationMemory {
   /// convolution: the trapezoidal rule over the velocity history (default).
   kConvolution,
@@ -361,6 +371,9 @@ struct PotentialConfig {
   /// sqrt(max|L_ii| max|L_jj|); > 0 and < 1.
   double state_space_tolerance = 1e-3;
   ExcitationSource excitation = ExcitationSource::kAuto;  ///< excitation
+  /// diffraction_position: instantaneous (default) or mean.
+  DiffractionPosition diffraction_position =
+      DiffractionPosition::kInstantaneous;
   /// added_mass_infinite: ogilvie (the paper's: A_inf from the kernel,
   /// averaged over frequency) or database (the database's limit row).
   bool use_database_added_mass_infinite = false;

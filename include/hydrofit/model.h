@@ -114,6 +114,16 @@ struct PotentialModel {
   /// Diffraction (scattering) force and moment about the CG in g, per unit of
   /// nothing: the force itself, ramped, at t = m kernel_dt [N, N m].
   std::vector<Vector6d> diffraction;
+  /// potential.diffraction_position: instantaneous evaluates the force at
+  /// the CG's horizontal displacement d from rest, per component
+  /// f_n = Re{c_n e^{i(k_n (d_x cos b_n + d_y sin b_n) - w_n t + eps_n)}},
+  /// ramped (then `diffraction` serves only the report); mean uses
+  /// `diffraction`. c_n = a_n H_n [N, N m], stored as real and imaginary
+  /// parts, 6 rows per component.
+  bool diffraction_follows_body = false;
+  std::vector<double> diffraction_kx, diffraction_ky, diffraction_omega,
+      diffraction_phase;
+  std::vector<Vector6d> diffraction_re, diffraction_im;
   /// What the diffraction force was made from, in words, and the share the
   /// subtracted members' linear FK had: max over frequency of |X_FK| over max
   /// over frequency of |X_total|, per mode, worst heading (0 when the

@@ -47,6 +47,44 @@ T Lift(double value, const Eigen::Vector3d& gradient, const Vector3<T>& dp) {
   }
 }
 
+// The diffraction force at the CG's displacement d from rest (its
+// horizontal part moves each component's phase by k . d), ramped by ramp:
+// the sum in double with its horizontal gradient, lifted onto d's
+// derivatives for a Jet.
+template <typename T>
+Vector6<T> DiffractionAt(const PotentialModel& pm, double t,
+                         const Vector3<T>& d, double ramp) {
+  const double dx = Value(d(0)), dy = Value(d(1));
+  Vector6d f = Vector6d::Zero(), f_x = Vector6d::Zero(),
+           f_y = Vector6d::Zero();
+  for (size_t n = 0; n < pm.diffraction_re.size(); ++n) {
+    const double theta = pm.diffraction_kx[n] * dx + pm.diffraction_ky[n] * dy -
+                         pm.diffraction_omega[n] * t + pm.diffraction_phase[n];
+    const double c = std::cos(theta), s = std::sin(theta);
+    const Vector6d& re = pm.diffraction_re[n];
+    const Vector6d& im = pm.diffraction_im[n];
+    f += c * re - s * im;
+    if constexpr (kIsJet<T>) {
+      // d/dtheta of Re{(re + i im) e^{i theta}}
+      const Vector6d df = -s * re - c * im;
+      f_x += pm.diffraction_kx[n] * df;
+      f_y += pm.diffraction_ky[n] * df;
+    }
+  }
+  Vector6<T> out;
+  for (int i = 0; i < 6; ++i) {
+    if constexpr (kIsJet<T>) {
+      out(i) = Lift<T>(ramp * f(i), Eigen::Vector3d(ramp * f_x(i),
+                                                    ramp * f_y(i), 0.0),
+                       Infinitesimal(d));
+    } else {
+      out(i) = ramp * f(i);
+    }
+  }
+  return out;
+}
+
+
 template <typename T>
 Vector3<T> Lift(const Eigen::Vector3d& value, const Eigen::Matrix3d& gradient,
                 const Vector3<T>& dp) {
@@ -648,7 +686,12 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     }
     d->loads[kRadiation] = f_rad;
     *added_mass_g += radiation_added_mass_g_;
-    if (!pm.diffraction.empty()) {
+    if (pm.diffraction_follows_body) {
+      if (!pm.diffraction_re.empty()) {
+        d->loads[kDiffraction] = internal::DiffractionAt<T>(
+            pm, t, x - m.cog_g, RampFactor(t, m.ramp_time));
+      }
+    } else if (!pm.diffraction.empty()) {
       const double x = t / pm.kernel_dt;
       const int last = static_cast<int>(pm.diffraction.size()) - 1;
       const int i0 = std::min(std::max(static_cast<int>(std::floor(x)), 0),

@@ -374,6 +374,12 @@ Model CalmWaterCopy(const Model& model) {
   calm.waves = calm.linear_waves;
   calm.config.current.speed = 0.0;
   calm.potential.diffraction.clear();
+  calm.potential.diffraction_kx.clear();
+  calm.potential.diffraction_ky.clear();
+  calm.potential.diffraction_omega.clear();
+  calm.potential.diffraction_phase.clear();
+  calm.potential.diffraction_re.clear();
+  calm.potential.diffraction_im.clear();
   return calm;
 }
 

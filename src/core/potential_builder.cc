@@ -538,6 +538,23 @@ void BuildPotentialModel(Model* model) {
       }
       pm.diffraction[s] = RampFactor(t, m.ramp_time) * f;
     }
+    // following the body: each component's complex amplitude, its phase
+    // moved by k . d at the CG's displacement d (Dynamics)
+    pm.diffraction_follows_body =
+        pc.diffraction_position == DiffractionPosition::kInstantaneous;
+    if (pm.diffraction_follows_body) {
+      for (size_t n = 0; n < components.size(); ++n) {
+        const WaveComponent& wc = components[n];
+        const Vector6cd cn = wc.amplitude * h_comp[n];
+        if (cn.cwiseAbs().maxCoeff() == 0.0) continue;
+        pm.diffraction_kx.push_back(wc.k * std::cos(wc.heading));
+        pm.diffraction_ky.push_back(wc.k * std::sin(wc.heading));
+        pm.diffraction_omega.push_back(wc.omega);
+        pm.diffraction_phase.push_back(wc.phase);
+        pm.diffraction_re.push_back(cn.real());
+        pm.diffraction_im.push_back(cn.imag());
+      }
+    }
   }
   pm.enabled = true;
 }

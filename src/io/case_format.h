@@ -91,6 +91,21 @@ inline bool ParseRadiationMemory(const std::string& name, RadiationMemory* r) {
   return true;
 }
 
+inline std::string DiffractionPositionName(DiffractionPosition d) {
+  return d == DiffractionPosition::kMean ? "mean" : "instantaneous";
+}
+inline bool ParseDiffractionPosition(const std::string& name,
+                                     DiffractionPosition* d) {
+  if (name == "instantaneous") {
+    *d = DiffractionPosition::kInstantaneous;
+  } else if (name == "mean") {
+    *d = DiffractionPosition::kMean;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 inline std::string ExcitationSourceName(ExcitationSource e) {
   switch (e) {
     case ExcitationSource::kScattering:

@@ -1668,7 +1668,8 @@ PotentialConfig ReadPotential(const Node& n) {
                "ulen", "tau_max", "taper_fraction", "kernel_extent",
                "cutoff_factor", "radiation", "memory",
                "state_space_tolerance", "excitation",
-               "added_mass_infinite", "added_mass_scale"});
+               "added_mass_infinite", "added_mass_scale",
+               "diffraction_position"});
   PotentialConfig p;
   p.line = n.key_line;
   if (m.Has("database") && m.Has("constant")) {
@@ -1753,6 +1754,12 @@ PotentialConfig ReadPotential(const Node& n) {
       &io_internal::RadiationMemoryName,
       &io_internal::ParseRadiationMemory};
   m.Enum("memory", memory_spec, &p.memory);
+  const EnumSpec<DiffractionPosition> position_spec{
+      "diffraction position",
+      {DiffractionPosition::kInstantaneous, DiffractionPosition::kMean},
+      &io_internal::DiffractionPositionName,
+      &io_internal::ParseDiffractionPosition};
+  m.Enum("diffraction_position", position_spec, &p.diffraction_position);
   if (const Node* v = m.Find("state_space_tolerance")) {
     p.state_space_tolerance = ReadNumber(*v, m.Sub("state_space_tolerance"),
                                          {"a relative tolerance", ""});

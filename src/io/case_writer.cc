@@ -290,6 +290,10 @@ void WriteConstantPotential(YAML::Emitter& out, const PotentialConfig& pc) {
   FlowNumbers(out, pc.reference_point);
   out << YAML::Key << "radiation" << YAML::Value
       << io_internal::RadiationFormulationName(pc.radiation);
+  if (pc.diffraction_position != PotentialConfig().diffraction_position) {
+    out << YAML::Key << "diffraction_position" << YAML::Value
+        << io_internal::DiffractionPositionName(pc.diffraction_position);
+  }
   out << YAML::Key << "added_mass_scale" << YAML::Value;
   FlowNumbers(out, pc.added_mass_scale);
   out << YAML::EndMap;
@@ -413,6 +417,10 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     }
     out << YAML::Key << "excitation" << YAML::Value
         << io_internal::ExcitationSourceName(pc.excitation);
+    if (pc.diffraction_position != PotentialConfig().diffraction_position) {
+      out << YAML::Key << "diffraction_position" << YAML::Value
+          << io_internal::DiffractionPositionName(pc.diffraction_position);
+    }
     out << YAML::Key << "added_mass_infinite" << YAML::Value
         << io_internal::AddedMassInfiniteName(
                pc.use_database_added_mass_infinite);
