@@ -560,6 +560,36 @@ TEST(Diffraction, FollowsTheBodysHorizontalPosition) {
   }
 }
 
+// KernelDecayAtTauMax on kernels of known shape: L11 = e^{-tau/5} (largest
+// over the window [24, 30] s at its start: e^{-24/5} = 0.82 %), L33 =
+// e^{-tau/20} cos(tau) (largest at the cosine's peak 8 pi = 25.1 s,
+// about e^{-8 pi / 20} = 28 %: the decay moves the peak slightly earlier
+// and the samples lie within (0.1 rad)^2 / 2 of it),
+// L22 = 0 (no damping: NaN); past the
+// kernel's extent all NaN. The notes name only the DOF above 2 %. Exact
+// arithmetic on the samples: 1e-12, and 1e-2 relative for the cosine's peak.
+TEST(KernelDecay, LargestOverTheTaperWindowOverTheFirstLag) {
+  const double dt = 0.1;
+  std::vector<Matrix6d> kernel(601, Matrix6d::Zero());  // 60 s
+  for (size_t s = 0; s < kernel.size(); ++s) {
+    const double tau = s * dt;
+    kernel[s](0, 0) = std::exp(-tau / 5.0);
+    kernel[s](2, 2) = std::exp(-tau / 20.0) * std::cos(tau);
+  }
+  const Vector6d d = KernelDecayAtTauMax(kernel, dt, 30.0, 0.2);
+  EXPECT_NEAR(d(0), std::exp(-24.0 / 5.0), 1e-12);
+  EXPECT_TRUE(std::isnan(d(1)));
+  // |cos| peaks at 8 pi = 25.1 s, the first in the window
+  const double peak = std::exp(-8.0 * kPi / 20.0);
+  EXPECT_NEAR(d(2), peak, 1e-2 * peak);
+  const std::vector<std::string> notes = KernelDecayNotes(d, 30.0, 0.2);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("heave L33"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("[24, 30] s"), std::string::npos) << notes[0];
+  const Vector6d past = KernelDecayAtTauMax(kernel, dt, 61.0, 0.2);
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::isnan(past(i)));
+}
+
 // ------------------------------------------ state-space radiation memory
 
 // The memory integral as MemoryForce computed it before the contiguous

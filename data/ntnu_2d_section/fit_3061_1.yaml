@@ -4,7 +4,7 @@
 # accelerometers on the hull's inner sides, 0.12995 m either side of the
 # centreline: they share the data-acquisition clock of the probes, while
 # the camera motions (Heave, Roll, Sway) lag by about two seconds in this
-# run, and in 3101_3 drift and read about 13 % low (docs/flume.md). Their mean is the heave
+# run, and in 3101_3 drift and read about 14 % low (docs/flume.md). Their mean is the heave
 # acceleration, their difference the roll acceleration.
 name: NTNU 2D section, run 3061_1, heave and roll hydrodynamics
 records:
@@ -20,7 +20,7 @@ records:
       # vertical in the body frame, zeroed on the calm water before the
       # wavemaker starts (about 14 s). Which side each is on and its sign
       # were read from the record: with the unfitted model, SB at y < 0
-      # and both reading upwards give R^2 0.986 (PS 0.84) (hydrofit compare
+      # and both reading upwards give R^2 0.988 (PS 0.82) (hydrofit compare
       # of this file, docs/flume.md).
       - column: ACC_Heave_SB
         quantity: accelerometer
@@ -55,5 +55,5 @@ parameters:
 solver:
   # the linear roll damping goes to its bound 0 (the roll damping of this
   # run is quadratic); the solver holds it there from iteration 7 and
-  # converges in 11 (docs/fit_reference.md, what the solver does)
+  # converges in 14 (docs/fit_reference.md, what the solver does)
   max_iterations: 80

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,6 +42,11 @@ struct IrfResult {
   std::optional<KernelRealization> realization;
   RadiationKernel kernel;
   ReconstructionCheck check;
+  /// KernelDecayAtTauMax at --tau-max and --taper-fraction (NaN past the
+  /// kernel's extent), and a warning per DOF above 2 %.
+  Eigen::Matrix<double, 6, 1> kernel_decay =
+      Eigen::Matrix<double, 6, 1>::Zero();
+  std::vector<std::string> kernel_decay_notes;
 };
 
 /// Reads the database, builds the kernel and the reconstruction, writes the

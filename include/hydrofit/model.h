@@ -11,6 +11,7 @@
 #define HYDROFIT_MODEL_H_
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -131,6 +132,10 @@ struct PotentialModel {
   std::string excitation_used;
   Vector6d froude_krylov_share = Vector6d::Zero();
   std::vector<std::string> notes;  ///< kernel metadata, in words
+  /// KernelDecayAtTauMax of the kernel at the case's tau_max (NaN where it
+  /// does not apply: constant coefficients, a DOF without damping).
+  Vector6d kernel_decay =
+      Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 struct NaturalPeriods {
@@ -287,6 +292,22 @@ void BuildPotentialModel(Model* model);
 /// 0.5 (1 + cos(pi (tau - (1 - f) tau_max) / (f tau_max))) down to 0 at
 /// tau_max, 0 beyond. Smooth in tau_max, so tau_max can be fitted.
 double KernelTaper(double tau, double tau_max, double taper_fraction);
+
+/// How far each diagonal kernel entry has decayed by tau_max: per DOF i, the
+/// largest |L_ii| over the taper's window [(1 - f) tau_max, tau_max] over
+/// L_ii(0) (the kernel sampled at dt, lag m at m dt). What the truncation
+/// cuts off: a few per cent means a kernel still ringing there, whose
+/// truncation can make the memory active. NaN where L_ii(0) is 0 (no
+/// damping in that DOF) or tau_max is past the kernel's extent.
+Vector6d KernelDecayAtTauMax(const std::vector<Matrix6d>& kernel, double dt,
+                             double tau_max, double taper_fraction);
+
+/// A note for each DOF whose KernelDecayAtTauMax exceeds `share` (empty when
+/// none does), naming the DOF, the share, the window and what to do.
+std::vector<std::string> KernelDecayNotes(const Vector6d& decay,
+                                          double tau_max,
+                                          double taper_fraction,
+                                          double share = 0.02);
 
 /// Small-motion natural periods about the rest position in still water.
 NaturalPeriods ComputeNaturalPeriods(const Model& model);

@@ -32,6 +32,11 @@ IrfResult RunIrf(const IrfOptions& o) {
   IrfResult r;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);
+  // how far the kernel has decayed where --tau-max would cut it
+  r.kernel_decay = KernelDecayAtTauMax(r.kernel.kernel, r.kernel.dt,
+                                       o.tau_max, o.taper_fraction);
+  r.kernel_decay_notes =
+      KernelDecayNotes(r.kernel_decay, o.tau_max, o.taper_fraction);
   std::vector<Matrix6d> tapered;
   if (o.state_space) {
     const double extent = r.kernel.tau.back();
@@ -227,7 +232,18 @@ IrfResult RunIrf(const IrfOptions& o) {
       }
       js << "]}},\n";
     }
+    const Vector6d& decay = r.kernel_decay;
+    js << "  \"kernel_decay_at_tau_max\": {\"tau_max_s\": "
+       << JsonNumber(o.tau_max)
+       << ", \"taper_fraction\": " << JsonNumber(o.taper_fraction)
+       << ", \"ratio\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << JsonNumber(decay(i));
+    }
+    js << "]},\n";
     std::vector<std::string> warnings = k.metadata.warnings;
+    warnings.insert(warnings.end(), r.kernel_decay_notes.begin(),
+                    r.kernel_decay_notes.end());
     if (r.realization) {
       warnings.insert(warnings.end(), r.realization->warnings.begin(),
                       r.realization->warnings.end());

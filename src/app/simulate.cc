@@ -232,7 +232,13 @@ SimulateResult RunSimulate(const std::string& case_path,
        << ",\n    \"kernel_extent_s\": "
        << JsonNumber(pm.kernel_dt * (pm.kernel.size() - 1))
        << ",\n    \"excitation\": \"" << JsonEscape(pm.excitation_used)
-       << "\",\n    \"froude_krylov_share\": [";
+       << "\",\n    \"diffraction_position\": \""
+       << (pm.diffraction_follows_body ? "instantaneous" : "mean")
+       << "\",\n    \"kernel_decay_at_tau_max\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << JsonNumber(pm.kernel_decay(i));
+    }
+    js << "],\n    \"froude_krylov_share\": [";
     for (int i = 0; i < 6; ++i) {
       js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
     }

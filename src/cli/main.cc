@@ -121,7 +121,8 @@ const char kIrfHelp[] =
     "  --state-space        also realise the kernel tapered at --tau-max as\n"
     "                       a state-space filter (potential.memory\n"
     "                       state_space) at --dt and report it\n"
-    "  --tau-max S          memory truncation of the taper [s] (30)\n"
+    "  --tau-max S          memory truncation of the taper [s] (30); the kernel's\n"
+    "                       decay there is reported (irf.json) and warned\n"
     "  --taper-fraction F   taper over the last F x tau_max (0.2)\n"
     "  --state-space-tolerance E  relative error per entry (1e-3)\n"
     "  --report             also write DIR/report.html and DIR/plots/*.png\n"
@@ -256,6 +257,9 @@ int Irf(const std::vector<std::string>& args) {
     for (const std::string& w : r.realization->warnings) {
       std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
     }
+  }
+  for (const std::string& w : r.kernel_decay_notes) {
+    std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
   }
   std::printf("hydrofit irf: %zu lags of %g s, %zu frequencies\n",
               r.kernel.tau.size(), r.kernel.dt,

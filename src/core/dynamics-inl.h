@@ -84,7 +84,6 @@ Vector6<T> DiffractionAt(const PotentialModel& pm, double t,
   return out;
 }
 
-
 template <typename T>
 Vector3<T> Lift(const Eigen::Vector3d& value, const Eigen::Matrix3d& gradient,
                 const Vector3<T>& dp) {

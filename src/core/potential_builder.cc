@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <complex>
 #include <sstream>
 
@@ -198,6 +199,51 @@ double KernelTaper(double tau, double tau_max, double taper_fraction) {
   return 0.5 * (1.0 + std::cos(kPi * (tau - start) / (tau_max - start)));
 }
 
+Vector6d KernelDecayAtTauMax(const std::vector<Matrix6d>& kernel, double dt,
+                             double tau_max, double taper_fraction) {
+  Vector6d out = Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (kernel.empty() || !(dt > 0.0) ||
+      tau_max > (kernel.size() - 1) * dt * (1.0 + 1e-12)) {
+    return out;
+  }
+  const double start = (1.0 - taper_fraction) * tau_max;
+  for (int i = 0; i < 6; ++i) {
+    const double l0 = std::abs(kernel[0](i, i));
+    if (!(l0 > 0.0)) continue;
+    double largest = 0.0;
+    for (size_t s = 0; s < kernel.size(); ++s) {
+      const double tau = s * dt;
+      if (tau < start - 1e-12 * tau_max) continue;
+      if (tau > tau_max * (1.0 + 1e-12)) break;
+      largest = std::max(largest, std::abs(kernel[s](i, i)));
+    }
+    out(i) = largest / l0;
+  }
+  return out;
+}
+
+std::vector<std::string> KernelDecayNotes(const Vector6d& decay,
+                                          double tau_max,
+                                          double taper_fraction,
+                                          double share) {
+  static const char* kDofs[6] = {"surge", "sway", "heave",
+                                 "roll",  "pitch", "yaw"};
+  std::vector<std::string> notes;
+  for (int i = 0; i < 6; ++i) {
+    if (!(decay(i) > share)) continue;
+    notes.push_back(
+        std::string("kernel not decayed by tau_max: ") + kDofs[i] + " L" +
+        std::to_string(i + 1) + std::to_string(i + 1) + " still reaches " +
+        Num(std::round(1000.0 * decay(i)) / 10.0) + " % of L" +
+        std::to_string(i + 1) + std::to_string(i + 1) + "(0) over [" +
+        Num((1.0 - taper_fraction) * tau_max) + ", " + Num(tau_max) +
+        "] s, where the taper cuts it; the truncated memory may be active " +
+        "in that DOF (a free decay can grow); raise tau_max if the kernel's " +
+        "extent allows");
+  }
+  return notes;
+}
+
 void BuildPotentialModel(Model* model) {
   Model& m = *model;
   const CaseConfig& c = m.config;
@@ -292,6 +338,12 @@ void BuildPotentialModel(Model* model) {
                        kernel.metadata.low_frequency);
     for (const std::string& w : kernel.metadata.warnings) {
       m.warnings.push_back("radiation kernel of " + pc.database + ": " + w);
+    }
+    pm.kernel_decay = KernelDecayAtTauMax(pm.kernel, pm.kernel_dt, pm.tau_max,
+                                          pm.taper_fraction);
+    for (const std::string& n :
+         KernelDecayNotes(pm.kernel_decay, pm.tau_max, pm.taper_fraction)) {
+      pm.notes.push_back(n);
     }
     pm.memory = pc.memory;
     if (pc.memory == RadiationMemory::kStateSpace) {

@@ -138,9 +138,10 @@ struct TimeStencil {
 };
 
 // The FFT fill: at most this many samples per period (a buffer of M floats
-// per series of a column), and its cost per series relative to the
-// recurrence's per sample and component, kFftCost M log2 M (both measured
-// per tile on this project's 2-core machine: docs/benchmarks.md)
+// per series of a column), and its cost per series, kFftCost M log2 M in
+// units of the recurrence's per sample and component (perf of JS's tiles,
+// M = 3969 and 210 components: the FFT fill's arithmetic about a sixth of
+// the recurrence's, kFftCost ~ 3; 4 leans to the recurrence)
 constexpr double kMaxFftSamples = 1 << 22;
 constexpr double kFftCost = 4.0;
 // the largest phase drift, over the served times, of a component whose
