@@ -150,6 +150,59 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
   fs::remove_all(dir);
 }
 
+// Residual whiteness: the shipped record (white noise on the truth) fitted
+// with C_d free leaves white residuals (fit.json: lag-1 autocorrelation
+// within 4 / sqrt(n) of 0, Ljung-Box p above the 1 % warning level; the
+// record's noise is fixed, so this is one draw, p 0.1-0.7 when written);
+// with C_d held at 0.8 (truth 1.0) the misfit is structure at the wave
+// period, the surge residuals correlate (lag-1 0.34 when written, against
+// the white bound 4 / sqrt(161) = 0.32; Ljung-Box p far below 1e-6) and a
+// warning names the record and channel.
+TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_white";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string example =
+      testing::SourcePath("data/issc_tlp/fit_example");
+  auto fit = [&](const std::string& name, const std::string& bound) {
+    std::ofstream f(dir / (name + ".yaml"));
+    f << "records:\n  - name: regular\n    case: " << example
+      << "/truth.yaml\n    file: " << example
+      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
+         "      - column: surge\n      - column: pitch\n"
+         "parameters:\n  - kind: drag\n    group: columns\n"
+         "    start: 0.5\n" << bound;
+    f.close();
+    const Result r = RunCli("fit " + (dir / (name + ".yaml")).string() +
+                            " --out " + (dir / name).string() + " --quiet");
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string path = (dir / name / "fit.json").string();
+    return std::make_pair(ReadFile(path), r.output);
+  };
+  const auto [free_js, free_out] = fit("free", "");
+  EXPECT_EQ(free_js.find("residuals not white"), std::string::npos) << free_js;
+  const report::JsonValue free_fit = report::ParseJson(free_js, "free");
+  for (const report::JsonValue& ch :
+       free_fit.Find("records")->items()[0].Find("channels")->items()) {
+    const double n = ch.NumberAt("samples");
+    EXPECT_LT(std::abs(ch.NumberAt("residual_lag1_autocorrelation")),
+              4.0 / std::sqrt(n));
+    EXPECT_GE(ch.Find("ljung_box")->NumberAt("p_value"), 0.01);
+    EXPECT_EQ(ch.Find("ljung_box")->NumberAt("lags"), 20);
+  }
+  const auto [held_js, held_out] = fit("held", "    upper: 0.8\n");
+  const report::JsonValue held_fit = report::ParseJson(held_js, "held");
+  const report::JsonValue& surge =
+      held_fit.Find("records")->items()[0].Find("channels")->items()[0];
+  EXPECT_GT(surge.NumberAt("residual_lag1_autocorrelation"), 0.25);
+  EXPECT_LT(surge.Find("ljung_box")->NumberAt("p_value"), 1e-6);
+  EXPECT_NE(held_js.find("record regular, channel surge: residuals not "
+                         "white"),
+            std::string::npos)
+      << held_js;
+  fs::remove_all(dir);
+}
+
 TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   // One parameter, 161 samples x 3 channels: C_d comes back within 3
   // standard errors and 2 % of 1.0 (the noise is 5 % of each channel's

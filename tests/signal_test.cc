@@ -447,6 +447,47 @@ TEST(StatisticsTest, ConstantAndShortSignals) {
   EXPECT_TRUE(std::isnan(m.tz));
 }
 
+// WhitenessOf: by hand on 1..5 (mean 3, c0 = 10, c1 = 4, r1 = 0.4,
+// Q = 5 * 7 * 0.16 / 4 = 1.4, p = P(chi2(1) > 1.4) = erfc(sqrt(0.7)));
+// over 400 white Gaussian series of 500 samples, p < 0.05 for 5 % of them
+// (binomial: 20 +- 4.4, accepted 5-35, 3.5 sigma) and |r1| within
+// 4 / sqrt(500) every time; AR(1) with rho 0.8 (1000 samples): r1 within
+// 3 sigma, sqrt((1 - rho^2) / n) = 0.019, of 0.8, and p below 1e-10.
+TEST(StatisticsTest, WhitenessOfResiduals) {
+  const Whiteness by_hand = WhitenessOf({1, 2, 3, 4, 5}, 1);
+  EXPECT_NEAR(by_hand.lag1_autocorrelation, 0.4, 1e-15);
+  EXPECT_NEAR(by_hand.ljung_box_q, 1.4, 1e-13);
+  EXPECT_NEAR(by_hand.p_value, std::erfc(std::sqrt(0.7)), 1e-12);
+  EXPECT_EQ(by_hand.lags, 1);
+  const Whiteness constant = WhitenessOf({2, 2, 2, 2});
+  EXPECT_EQ(constant.p_value, 1.0);
+  EXPECT_EQ(constant.lags, 0);
+
+  std::mt19937_64 gen(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int rejected = 0;
+  for (int seed = 0; seed < 400; ++seed) {
+    std::vector<double> x(500);
+    for (double& v : x) v = normal(gen);
+    const Whiteness w = WhitenessOf(x);
+    EXPECT_EQ(w.lags, 20);
+    EXPECT_LT(std::abs(w.lag1_autocorrelation), 4.0 / std::sqrt(500.0));
+    rejected += w.p_value < 0.05;
+  }
+  EXPECT_GE(rejected, 5);
+  EXPECT_LE(rejected, 35);
+
+  std::vector<double> ar(1000);
+  double prev = 0.0;
+  for (double& v : ar) {
+    v = 0.8 * prev + std::sqrt(1.0 - 0.64) * normal(gen);
+    prev = v;
+  }
+  const Whiteness w = WhitenessOf(ar);
+  EXPECT_NEAR(w.lag1_autocorrelation, 0.8, 3.0 * std::sqrt(0.36 / 1000.0));
+  EXPECT_LT(w.p_value, 1e-10);
+}
+
 // ------------------------------------------------------------ sampling
 
 TEST(SamplingTest, UniformStepAndResampling) {

@@ -247,6 +247,23 @@ struct SignalStatistics {
 SignalStatistics ComputeStatistics(const std::vector<double>& time,
                                    const std::vector<double>& x);
 
+/// Whiteness of a series (a fit's residuals, in sample order): its sample
+/// autocorrelations r_k = sum (x_i - m)(x_{i+k} - m) / sum (x_i - m)^2,
+/// and the Ljung-Box portmanteau Q = n (n + 2) sum_{k=1..lags} r_k^2 / (n - k)
+/// with its p-value against chi-square(lags) (no degrees of freedom taken
+/// for fitted parameters: a slightly conservative test). White noise: r_1
+/// about 0 (standard deviation 1 / sqrt(n)), p uniform on (0, 1).
+struct Whiteness {
+  int samples = 0;
+  int lags = 0;                   ///< used by Q
+  double lag1_autocorrelation = 0.0;
+  double ljung_box_q = 0.0;
+  double p_value = 1.0;           ///< P(chi2(lags) > Q)
+};
+/// With lags <= 0: min(20, n / 5) lags (at least 1). Needs n >= 3 samples
+/// and a non-constant x (else all zero and p 1).
+Whiteness WhitenessOf(const std::vector<double>& x, int lags = 0);
+
 /// Zero-phase low-pass filter of a uniformly sampled signal (step dt [s]):
 /// the line through its end samples is removed (and added back after), the
 /// rest extended at both ends by its odd reflection (so that the periodic

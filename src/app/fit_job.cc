@@ -45,6 +45,10 @@ using app_internal::QuantityInfo;
 using app_internal::SimulateRecord;
 
 constexpr double kPi = 3.14159265358979323846;
+// residuals whose Ljung-Box p-value is below this are warned about as not
+// white (1 %: a correct model with white noise trips it once in a hundred
+// channels)
+constexpr double kWhitenessLevel = 0.01;
 
 std::string Num(double x) {
   std::ostringstream os;
@@ -490,21 +494,54 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   }
   js << "\n  ],\n  \"correlation\": ";
   JsonMatrix(js, f.correlation);
+
+  // every record at the start values and at the fitted ones, and the
+  // whiteness of each time-series channel's residuals at the fitted ones:
+  // correlated residuals (a model missing structure, or correlated noise)
+  // make the standard errors above too small, and are warned about
+  std::vector<std::vector<std::vector<double>>> before_all(records.size()),
+      after_all(records.size());
+  std::vector<std::vector<signal::Whiteness>> whiteness(records.size());
+  for (size_t r = 0; r < records.size(); ++r) {
+    const FitRecord& fr = records[r];
+    SimulateRecord(problem, static_cast<int>(r), f.start, fr.channels,
+                   &before_all[r]);
+    SimulateRecord(problem, static_cast<int>(r), f.value, fr.channels,
+                   &after_all[r]);
+    if (fr.kind != FitResidualKind::kTimeSeries) continue;
+    for (size_t c = 0; c < fr.channels.size(); ++c) {
+      std::vector<double> residual(fr.channels[c].value.size());
+      for (size_t i = 0; i < residual.size(); ++i) {
+        residual[i] = after_all[r][c][i] - fr.channels[c].value[i];
+      }
+      const signal::Whiteness w = signal::WhitenessOf(residual);
+      whiteness[r].push_back(w);
+      if (w.p_value < kWhitenessLevel) {
+        out.fit.warnings.push_back(
+            "record " + fr.name + ", channel " + loaded[r].columns[c] +
+            ": residuals not white (lag-1 autocorrelation " +
+            JsonNumber(std::round(100.0 * w.lag1_autocorrelation) / 100.0) +
+            ", Ljung-Box Q = " + JsonNumber(std::round(w.ljung_box_q)) +
+            " over " + std::to_string(w.lags) + " lags, p = " +
+            JsonNumber(w.p_value) +
+            "): the model misses structure or the noise is correlated; the "
+            "standard errors assume independent residuals and are then too "
+            "small");
+      }
+    }
+  }
   js << ",\n  \"warnings\": [";
   for (size_t i = 0; i < f.warnings.size(); ++i) {
     js << (i ? "," : "") << "\n    \"" << JsonEscape(f.warnings[i]) << "\"";
   }
   js << "\n  ],\n  \"records\": [";
 
-  std::vector<double> start_values = f.start;
   for (size_t r = 0; r < records.size(); ++r) {
     const FitRecord& fr = records[r];
     const LoadedRecord& lr = loaded[r];
     // before and after
-    std::vector<std::vector<double>> before, after;
-    SimulateRecord(problem, static_cast<int>(r), start_values, fr.channels,
-                   &before);
-    SimulateRecord(problem, static_cast<int>(r), f.value, fr.channels, &after);
+    const std::vector<std::vector<double>>& before = before_all[r];
+    const std::vector<std::vector<double>>& after = after_all[r];
     js << (r ? "," : "") << "\n    {\"name\": \"" << JsonEscape(fr.name)
        << "\", \"residual\": \""
        << (fr.kind == FitResidualKind::kSpectrum
@@ -522,7 +559,16 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
          << ", \"rmse\": " << JsonNumber(e.rmse * lr.quantities[c].display)
          << ", \"unit\": \"" << lr.quantities[c].unit
          << "\", \"nrmse\": " << JsonNumber(e.nrmse)
-         << ", \"r2\": " << JsonNumber(e.r2) << "}";
+         << ", \"r2\": " << JsonNumber(e.r2);
+      if (c < whiteness[r].size()) {
+        const signal::Whiteness& w = whiteness[r][c];
+        js << ", \"residual_lag1_autocorrelation\": "
+           << JsonNumber(w.lag1_autocorrelation)
+           << ", \"ljung_box\": {\"lags\": " << w.lags
+           << ", \"q\": " << JsonNumber(w.ljung_box_q)
+           << ", \"p_value\": " << JsonNumber(w.p_value) << "}";
+      }
+      js << "}";
     }
     js << "]}";
     const std::string csv =

@@ -6,6 +6,8 @@
 #include <functional>
 #include <vector>
 
+#include <unsupported/Eigen/SpecialFunctions>
+
 #include "hydrofit/errors.h"
 #include "hydrofit/signal.h"
 
@@ -74,6 +76,34 @@ SignalStatistics ComputeStatistics(const std::vector<double>& time,
   for (size_t i = 0; i < third; ++i) sum += heights[i];
   s.significant_double_amplitude = sum / static_cast<double>(third);
   return s;
+}
+
+Whiteness WhitenessOf(const std::vector<double>& x, int lags) {
+  Whiteness w;
+  const int n = static_cast<int>(x.size());
+  w.samples = n;
+  if (n < 3) return w;
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= n;
+  double c0 = 0.0;
+  for (double v : x) c0 += (v - mean) * (v - mean);
+  if (!(c0 > 0.0)) return w;
+  if (lags <= 0) lags = std::min(20, n / 5);
+  lags = std::max(1, std::min(lags, n - 1));
+  w.lags = lags;
+  double q = 0.0;
+  for (int k = 1; k <= lags; ++k) {
+    double ck = 0.0;
+    for (int i = 0; i + k < n; ++i) ck += (x[i] - mean) * (x[i + k] - mean);
+    const double r = ck / c0;
+    if (k == 1) w.lag1_autocorrelation = r;
+    q += r * r / (n - k);
+  }
+  w.ljung_box_q = static_cast<double>(n) * (n + 2.0) * q;
+  // P(chi2(lags) > Q) = Q(lags / 2, Q / 2), the regularised upper gamma
+  w.p_value = Eigen::numext::igammac(0.5 * lags, 0.5 * w.ljung_box_q);
+  return w;
 }
 
 }  // namespace signal
