@@ -3,10 +3,12 @@
 // and the warning for parameters the data cannot separate.
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "hydrofit/fit.h"
@@ -78,6 +80,65 @@ std::vector<FitParameter> HeaveDampingParameters() {
   params[1].row = params[1].col = 2;
   params[1].start = 6e5;
   return params;
+}
+
+// HacCovariance against a known answer by Monte Carlo: the straight line
+// y = a + b x_t (x_t = sin(2 pi t / 50), a smooth regressor like a
+// response) with AR(1) noise (rho 0.8), 400 samples, 300 seeds. The
+// classical s^2 (J^T J)^-1 interval misses far too often (measured
+// coverage 47-57 % over generator seeds 1-5); the HAC interval covers the
+// truth in 88-91 % of the draws (nominal 95 %: the rest is Newey-West's
+// known small-sample undercoverage at rho 0.8), so it is accepted in
+// 85-99 % (the binomial spread over 300 draws is 1.7 %, and 85 % lies two
+// of them below the lowest measured). With white noise it equals the
+// classical one within 15 % (its bandwidth then near 0).
+TEST(Fit, HacCovarianceCoversWithCorrelatedResiduals) {
+  const int n = 400, seeds = 300;
+  Eigen::MatrixXd j(n, 2);
+  for (int t = 0; t < n; ++t) {
+    j(t, 0) = 1.0;
+    j(t, 1) = std::sin(2.0 * M_PI * t / 50.0);
+  }
+  const Eigen::MatrixXd jtj_inv = (j.transpose() * j).inverse();
+  std::mt19937_64 gen(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int covered_hac = 0, covered_classical = 0;
+  for (int seed = 0; seed < seeds; ++seed) {
+    Eigen::VectorXd noise(n);
+    double prev = normal(gen);
+    for (int t = 0; t < n; ++t) {
+      prev = 0.8 * prev + 0.6 * normal(gen);
+      noise(t) = prev;
+    }
+    // truth a = 1, b = 2; the least-squares estimate and its residuals
+    const Eigen::VectorXd y = 1.0 + 2.0 * j.col(1).array() + noise.array();
+    const Eigen::Vector2d beta = jtj_inv * (j.transpose() * y);
+    const Eigen::VectorXd e = y - j * beta;
+    const double s2 = e.squaredNorm() / (n - 2);
+    int lags = 0;
+    const Eigen::MatrixXd hac = HacCovariance(j, e, {{0, n}}, &lags);
+    EXPECT_GT(lags, 5);
+    covered_hac += std::abs(beta(1) - 2.0) <= 1.96 * std::sqrt(hac(1, 1));
+    covered_classical +=
+        std::abs(beta(1) - 2.0) <= 1.96 * std::sqrt(s2 * jtj_inv(1, 1));
+  }
+  const double hac_rate = static_cast<double>(covered_hac) / seeds;
+  const double classical_rate = static_cast<double>(covered_classical) / seeds;
+  std::printf("coverage of the slope's 95 %% interval: HAC %.3f, classical "
+              "%.3f\n", hac_rate, classical_rate);
+  EXPECT_GE(hac_rate, 0.85);
+  EXPECT_LE(hac_rate, 0.99);
+  EXPECT_LT(classical_rate, 0.7);
+
+  // white noise: close to the classical covariance
+  Eigen::VectorXd white(n);
+  for (int t = 0; t < n; ++t) white(t) = normal(gen);
+  const Eigen::MatrixXd hac_white = HacCovariance(j, white, {{0, n}});
+  const double s2 = white.squaredNorm() / n;
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(std::sqrt(hac_white(i, i)), std::sqrt(s2 * jtj_inv(i, i)),
+                0.15 * std::sqrt(s2 * jtj_inv(i, i)));
+  }
 }
 
 TEST(Fit, DecayTestRecoversLinearAndQuadraticDamping) {

@@ -18,6 +18,7 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -152,6 +153,12 @@ struct FitResult {
   std::vector<std::string> warnings;  ///< in words
   bool interrupted = false;           ///< stopped by FitOptions::stop
   double residual_variance = 0.0;     ///< s^2 = 2 cost / (m - n)
+  /// Per parameter, the standard error robust to serially correlated
+  /// residuals (HacCovariance over each time-series channel's residuals;
+  /// heteroskedasticity-robust only for spectrum and statistics residuals).
+  std::vector<double> std_error_robust;
+  /// The largest Bartlett bandwidth (lags) HacCovariance used.
+  int robust_lags = 0;
 
   /// One entry of Ceres' Solver::Summary::iterations, as the solver saw it.
   struct Iteration {
@@ -201,6 +208,22 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options);
+
+/// Newey-West covariance of least-squares estimates, robust to serial
+/// correlation (and unequal variance) of the residuals e within each
+/// segment [first, first + size) of the rows (a channel's samples; no
+/// lags across segments): (J^T J)^+ S (J^T J)^+ with
+/// S = sum over segments of G_0 + sum_{l=1..L} (1 - l / (L + 1)) (G_l + G_l^T),
+/// G_l = sum_t g_t g_{t-l}^T, g_t = J_t^T e_t. L per segment by Andrews'
+/// AR(1) plug-in for the Bartlett kernel, L = 1.1447 (a n)^(1/3),
+/// a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2), rho the lag-1 autocorrelation of
+/// the segment's residuals, at most n / 2. The pseudo-inverse keeps the
+/// directions the Jacobian determines (singular values above 1e-8 of the
+/// largest). *lags, if given, gets the largest L.
+Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
+                              const Eigen::VectorXd& residuals,
+                              const std::vector<std::pair<int, int>>& segments,
+                              int* lags = nullptr);
 
 /// The data Jacobian d(residuals)/d(values) (SI) at the given values, by
 /// automatic differentiation (numeric = false) or central differences.

@@ -456,6 +456,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << "  \"parameters_count\": " << params.size() << ",\n";
   js << "  \"residual_variance\": " << JsonNumber(f.residual_variance) << ",\n";
   js << "  \"jacobian_rank\": " << f.rank << ",\n";
+  js << "  \"robust_lags\": " << f.robust_lags << ",\n";
   js << "  \"derivatives\": \"" << (fo.numeric_derivatives ? "numeric" : "automatic")
      << "\",\n";
   // Ceres' iteration summaries: the solver's cost (robustified, priors
@@ -482,6 +483,10 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
        << ", \"std_error\": " << JsonNumber(f.std_error[i])
        << ", \"ci95\": [" << JsonNumber(f.value[i] - 1.96 * f.std_error[i])
        << ", " << JsonNumber(f.value[i] + 1.96 * f.std_error[i]) << "]"
+       << ", \"std_error_robust\": " << JsonNumber(f.std_error_robust[i])
+       << ", \"ci95_robust\": ["
+       << JsonNumber(f.value[i] - 1.96 * f.std_error_robust[i]) << ", "
+       << JsonNumber(f.value[i] + 1.96 * f.std_error_robust[i]) << "]"
        << ", \"lower\": "
        << (params[i].lower > -1e299 ? JsonNumber(params[i].lower) : "null")
        << ", \"upper\": "
@@ -526,7 +531,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
             JsonNumber(w.p_value) +
             "): the model misses structure or the noise is correlated; the "
             "standard errors assume independent residuals and are then too "
-            "small");
+            "small (std_error_robust allows for it)");
       }
     }
   }

@@ -687,6 +687,58 @@ Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
   return JacobianOfCosts(costs, x, scales);
 }
 
+Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
+                              const Eigen::VectorXd& residuals,
+                              const std::vector<std::pair<int, int>>& segments,
+                              int* lags) {
+  const int n = static_cast<int>(jacobian.cols());
+  CHECK_EQ(jacobian.rows(), residuals.size());
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(n, n);
+  int largest = 0;
+  for (const auto& [first, size] : segments) {
+    if (size <= 0) continue;
+    CHECK(first >= 0 && first + size <= jacobian.rows());
+    // scores g_t = J_t^T e_t, one column each
+    const Eigen::MatrixXd g =
+        (jacobian.middleRows(first, size).transpose() *
+         residuals.segment(first, size).asDiagonal())
+            .eval();
+    // the bandwidth from the residuals' lag-1 autocorrelation
+    const Eigen::VectorXd e = residuals.segment(first, size);
+    const double mean = e.mean();
+    double c0 = 0.0, c1 = 0.0;
+    for (int t = 0; t < size; ++t) c0 += (e(t) - mean) * (e(t) - mean);
+    for (int t = 1; t < size; ++t) c1 += (e(t) - mean) * (e(t - 1) - mean);
+    int band = 0;
+    if (c0 > 0.0 && size > 2) {
+      const double rho = std::min(std::max(c1 / c0, -0.999), 0.999);
+      const double a =
+          4.0 * rho * rho / ((1.0 - rho) * (1.0 - rho) * (1.0 + rho) * (1.0 + rho));
+      band = static_cast<int>(std::floor(1.1447 * std::cbrt(a * size)));
+      band = std::min(band, size / 2);
+    }
+    largest = std::max(largest, band);
+    s += g * g.transpose();
+    for (int l = 1; l <= band; ++l) {
+      const double w = 1.0 - static_cast<double>(l) / (band + 1);
+      const Eigen::MatrixXd gl =
+          g.rightCols(size - l) * g.leftCols(size - l).transpose();
+      s += w * (gl + gl.transpose());
+    }
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double tol = 1e-8 * (sv.size() > 0 ? sv(0) : 0.0);
+  Eigen::VectorXd inv_sv2 = Eigen::VectorXd::Zero(sv.size());
+  for (int i = 0; i < sv.size(); ++i) {
+    if (sv(i) > tol) inv_sv2(i) = 1.0 / (sv(i) * sv(i));
+  }
+  const Eigen::MatrixXd pinv =
+      svd.matrixV() * inv_sv2.asDiagonal() * svd.matrixV().transpose();
+  if (lags != nullptr) *lags = largest;
+  return pinv * s * pinv;
+}
+
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options) {
@@ -888,6 +940,11 @@ FitResult Fit(const std::vector<FitRecord>& records,
   Eigen::MatrixXd jac = jac_si;
   for (size_t i = 0; i < n; ++i) jac.col(i) *= scales[i];
   double data_cost = 0.0;
+  // the data residuals at the solution (solver units, the Jacobian's rows)
+  // and their segments: each time-series channel's samples, every other
+  // residual alone
+  std::vector<double> all_residuals;
+  std::vector<std::pair<int, int>> segments;
   {
     // the cost of the data residuals alone (priors excluded)
     std::vector<double> values = out.value;
@@ -901,6 +958,19 @@ FitResult Fit(const std::vector<FitRecord>& records,
       std::vector<double> res;
       RecordResiduals(records[r], sim, &res);
       for (double e : res) data_cost += 0.5 * e * e;
+      const int first = static_cast<int>(all_residuals.size());
+      if (records[r].kind == FitResidualKind::kTimeSeries) {
+        int at = first;
+        for (const RecordChannel& ch : records[r].channels) {
+          segments.emplace_back(at, static_cast<int>(ch.time.size()));
+          at += static_cast<int>(ch.time.size());
+        }
+      } else {
+        for (size_t i = 0; i < res.size(); ++i) {
+          segments.emplace_back(first + static_cast<int>(i), 1);
+        }
+      }
+      all_residuals.insert(all_residuals.end(), res.begin(), res.end());
     }
   }
   const int dof = m - static_cast<int>(n);
@@ -927,6 +997,19 @@ FitResult Fit(const std::vector<FitRecord>& records,
   out.correlation = Eigen::MatrixXd::Identity(n, n);
   for (size_t i = 0; i < n; ++i) {
     out.std_error.push_back(std::sqrt(std::max(cov(i, i), 0.0)));
+  }
+  // the same, robust to serially correlated residuals
+  if (static_cast<Eigen::Index>(all_residuals.size()) == jac.rows()) {
+    const Eigen::MatrixXd hac = HacCovariance(
+        jac, Eigen::Map<const Eigen::VectorXd>(all_residuals.data(),
+                                               all_residuals.size()),
+        segments, &out.robust_lags);
+    for (size_t i = 0; i < n; ++i) {
+      out.std_error_robust.push_back(
+          std::sqrt(std::max(hac(i, i), 0.0)) * scales[i]);
+    }
+  } else {
+    out.std_error_robust.assign(n, std::numeric_limits<double>::quiet_NaN());
   }
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) {
