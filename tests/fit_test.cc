@@ -301,6 +301,37 @@ TEST(Fit, ParametersSeenOnlyAsASumAreReported) {
   EXPECT_TRUE(found) << "warnings: " << ::testing::PrintToString(r.warnings);
   // the sum is what the record determines
   EXPECT_NEAR(r.value[0] + r.value[1], 1.0, 0.05);
+  // and the fit reports it: cd.a + cd.b (coefficients 1 and 1 in SI,
+  // whatever the parameters' scales), its value and a standard error
+  // small against it (1 % noise on a 30 s decay)
+  ASSERT_EQ(r.determined.size(), 1u);
+  const FitResult::Combination& sum = r.determined[0];
+  EXPECT_NEAR(sum.coefficients[0], 1.0, 1e-6);
+  EXPECT_NEAR(sum.coefficients[1], 1.0, 1e-6);
+  EXPECT_NEAR(sum.value, r.value[0] + r.value[1], 1e-9);
+  EXPECT_GT(sum.std_error, 0.0);
+  EXPECT_LT(sum.std_error, 0.05);
+  bool said = false;
+  for (const std::string& w : r.warnings) {
+    said |= w.find("the records determine +1 cd.a +1 cd.b = ") !=
+            std::string::npos;
+  }
+  EXPECT_TRUE(said) << ::testing::PrintToString(r.warnings);
+  // its standard error is that of the sum fitted as one parameter: both
+  // members in one group with one C_d, whose sum 2 C_d has SE 2 SE(C_d)
+  // (the same Jacobian direction; s^2 over m - 1 instead of m - 2 degrees
+  // of freedom, and the solution's last digits: within 1 %)
+  CaseConfig one = c;
+  one.members[1].group = "a";
+  const Model one_model = BuildModel(one);
+  std::vector<FitRecord> one_records = {{"surge decay", &one_model, {ch}}};
+  std::vector<FitParameter> one_param(1);
+  one_param[0] = {"cd.a", FitParameterKind::kDrag, "a"};
+  one_param[0].start = 0.5;
+  const FitResult r1 = Fit(one_records, one_param, FitOptions());
+  EXPECT_EQ(r1.rank, 1);
+  EXPECT_NEAR(sum.value, 2.0 * r1.value[0], 1e-4);
+  EXPECT_NEAR(sum.std_error, 2.0 * r1.std_error[0], 0.01 * sum.std_error);
 }
 
 

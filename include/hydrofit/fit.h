@@ -159,6 +159,16 @@ struct FitResult {
   std::vector<double> std_error_robust;
   /// The largest Bartlett bandwidth (lags) HacCovariance used.
   int robust_lags = 0;
+  /// With a rank-deficient Jacobian: the combinations the records do
+  /// determine, sum_i coefficients[i] value_i (SI), one per determined
+  /// direction of the scaled Jacobian (its right singular vectors above the
+  /// rank cut, mapped to SI and normalised to a largest coefficient of 1),
+  /// with their value and (classical) standard error. Empty at full rank.
+  struct Combination {
+    std::vector<double> coefficients;
+    double value = 0.0, std_error = 0.0;
+  };
+  std::vector<Combination> determined;
 
   /// One entry of Ceres' Solver::Summary::iterations, as the solver saw it.
   struct Iteration {

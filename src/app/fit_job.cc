@@ -499,6 +499,18 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   }
   js << "\n  ],\n  \"correlation\": ";
   JsonMatrix(js, f.correlation);
+  js << ",\n  \"determined_combinations\": [";
+  for (size_t k = 0; k < f.determined.size(); ++k) {
+    const FitResult::Combination& c = f.determined[k];
+    js << (k ? "," : "") << "\n    {\"coefficients\": {";
+    for (size_t i = 0; i < c.coefficients.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << JsonEscape(f.names[i])
+         << "\": " << JsonNumber(c.coefficients[i]);
+    }
+    js << "}, \"value\": " << JsonNumber(c.value)
+       << ", \"std_error\": " << JsonNumber(c.std_error) << "}";
+  }
+  js << (f.determined.empty() ? "" : "\n  ") << "]";
 
   // every record at the start values and at the fitted ones, and the
   // whiteness of each time-series channel's residuals at the fitted ones:

@@ -1018,6 +1018,46 @@ FitResult Fit(const std::vector<FitRecord>& records,
     }
   }
 
+  // what the data do determine when they cannot determine everything: the
+  // combinations along the determined singular directions, in SI
+  if (out.rank < static_cast<int>(n)) {
+    for (int k = 0; k < out.rank; ++k) {
+      FitResult::Combination comb;
+      double largest = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        // v_k . x in scaled units = sum_i (v_ik / scale_i) value_i
+        comb.coefficients.push_back(v(i, k) / scales[i]);
+        largest = std::max(largest, std::abs(comb.coefficients.back()));
+      }
+      // sign: the largest coefficient positive
+      double sign = 1.0;
+      for (size_t i = 0; i < n; ++i) {
+        if (std::abs(comb.coefficients[i]) == largest) {
+          sign = comb.coefficients[i] > 0.0 ? 1.0 : -1.0;
+          break;
+        }
+      }
+      const double norm = sign / largest;
+      for (double& c : comb.coefficients) c *= norm;
+      for (size_t i = 0; i < n; ++i) {
+        comb.value += comb.coefficients[i] * out.value[i];
+      }
+      // var(v_k . x) = s^2 / sigma_k^2 in scaled units, times norm^2
+      comb.std_error = std::sqrt(s2) / sv(k) * std::abs(norm);
+      std::ostringstream os;
+      os << "the records determine";
+      for (size_t i = 0; i < n; ++i) {
+        const double c = comb.coefficients[i];
+        if (std::abs(c) < 0.05) continue;
+        os << " " << (c >= 0 ? "+" : "-") << Num(std::abs(c)) << " "
+           << parameters[i].name;
+      }
+      os << " = " << Num(comb.value) << " +- " << Num(comb.std_error)
+         << " (SI; fit.json determined_combinations)";
+      out.warnings.push_back(os.str());
+      out.determined.push_back(comb);
+    }
+  }
   // what the data cannot determine, in words
   if (out.rank < static_cast<int>(n)) {
     for (int k = out.rank; k < sv.size(); ++k) {
