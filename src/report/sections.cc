@@ -777,15 +777,17 @@ void FitSection(const Inputs& in, ReportPage* page) {
             {p.StringAt("name", "-"), p.StringAt("unit", "-"),
              TextAt(p, "start"), TextAt(p, "value"), TextAt(p, "std_error"),
              Fmt(VectorEntry(ci, 0)) + " .. " + Fmt(VectorEntry(ci, 1)),
-             TextAt(p, "lower"), TextAt(p, "upper")});
+             TextAt(p, "std_error_robust"), TextAt(p, "lower"),
+             TextAt(p, "upper")});
       }
       page->Subheading("Parameters");
       page->Table(
           "Parameters: start, fitted value, standard error and the "
-          "95 % interval value +- 1.96 std_error (bounds ignored), in "
+          "95 % interval value +- 1.96 std_error (bounds ignored), the "
+          "standard error robust to correlated residuals (Newey-West), in "
           "SI, angles in rad",
           {"parameter", "unit", "start", "value", "std error", "95 % interval",
-           "lower", "upper"},
+           "robust std error", "lower", "upper"},
           rows);
     }
     const JsonValue* corr = fit.Find("correlation");
@@ -836,16 +838,19 @@ void FitSection(const Inputs& in, ReportPage* page) {
                           c.StringAt("column", "-"), TextAt(c, "weight"),
                           TextAt(c, "samples"),
                           TextAt(c, "rmse") + " " + c.StringAt("unit", ""),
-                          TextAt(c, "nrmse"), TextAt(c, "r2")});
+                          TextAt(c, "nrmse"), TextAt(c, "r2"),
+                          TextAt(c, "residual_lag1_autocorrelation"),
+                          TextAt(c, "ljung_box.p_value")});
         }
       }
       page->Subheading("Fit quality");
       page->Table(
           "Per record and channel: weight, samples in the window, "
           "rmse of fitted - measured, nrmse (rmse over the measured "
-          "range) and r^2",
+          "range), r^2, and the residuals' lag-1 autocorrelation and "
+          "Ljung-Box p-value (about 0 and above 0.01 for white residuals)",
           {"record", "residual", "channel", "weight", "samples", "rmse",
-           "nrmse", "r^2"},
+           "nrmse", "r^2", "residual lag-1", "Ljung-Box p"},
           rows);
     }
     page->Subheading("Warnings");
