@@ -26,6 +26,9 @@ namespace hydrofit {
 
 namespace {
 
+const char* const kDofNames[6] = {"surge", "sway", "heave",
+                                  "roll",  "pitch", "yaw"};
+
 constexpr double kPi = 3.14159265358979323846;
 using Complex = std::complex<double>;
 
@@ -149,14 +152,13 @@ void CheckConstantCoefficients(Model& m, const Matrix6d& a, const Matrix6d& b) {
   Matrix6d mass = Matrix6d::Zero();
   mass.topLeftCorner<3, 3>() = m.mass * Eigen::Matrix3d::Identity();
   mass.bottomRightCorner<3, 3>() = m.inertia_b;
-  static const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   auto weakest = [&](const Matrix6d& x, double* value) {
     Eigen::SelfAdjointEigenSolver<Matrix6d> eig(0.5 * (x + x.transpose()));
     *value = eig.eigenvalues()(0);
     const Vector6d v = eig.eigenvectors().col(0);
     int k = 0;
     v.cwiseAbs().maxCoeff(&k);
-    return std::string(kDof[k]);
+    return std::string(kDofNames[k]);
   };
   double lowest = 0.0;
   const std::string mode = weakest(mass + scaled, &lowest);
@@ -226,13 +228,11 @@ std::vector<std::string> KernelDecayNotes(const Vector6d& decay,
                                           double tau_max,
                                           double taper_fraction,
                                           double share) {
-  static const char* kDofs[6] = {"surge", "sway", "heave",
-                                 "roll",  "pitch", "yaw"};
   std::vector<std::string> notes;
   for (int i = 0; i < 6; ++i) {
     if (!(decay(i) > share)) continue;
     notes.push_back(
-        std::string("kernel not decayed by tau_max: ") + kDofs[i] + " L" +
+        std::string("kernel not decayed by tau_max: ") + kDofNames[i] + " L" +
         std::to_string(i + 1) + std::to_string(i + 1) + " still reaches " +
         Num(std::round(1000.0 * decay(i)) / 10.0) + " % of L" +
         std::to_string(i + 1) + std::to_string(i + 1) + "(0) over [" +
