@@ -155,9 +155,10 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
 // within 4 / sqrt(n) of 0, Ljung-Box p above the 1 % warning level; the
 // record's noise is fixed, so this is one draw, p 0.1-0.7 when written);
 // with C_d held at 0.8 (truth 1.0) the misfit is structure at the wave
-// period, the surge residuals correlate (lag-1 0.34 when written, against
-// the white bound 4 / sqrt(161) = 0.32; Ljung-Box p far below 1e-6) and a
-// warning names the record and channel.
+// period: both channels' Ljung-Box p fall far below 1e-6 (1e-10 and 1e-127
+// when written), pitch's lag-1 autocorrelation (0.28) is above the 2-sigma
+// white bound 2 / sqrt(161) = 0.16, and a warning names the record and
+// channel.
 TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_white";
   fs::remove_all(dir);
@@ -192,14 +193,19 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
   }
   const auto [held_js, held_out] = fit("held", "    upper: 0.8\n");
   const report::JsonValue held_fit = report::ParseJson(held_js, "held");
-  const report::JsonValue& surge =
-      held_fit.Find("records")->items()[0].Find("channels")->items()[0];
-  EXPECT_GT(surge.NumberAt("residual_lag1_autocorrelation"), 0.25);
-  EXPECT_LT(surge.Find("ljung_box")->NumberAt("p_value"), 1e-6);
-  EXPECT_NE(held_js.find("record regular, channel surge: residuals not "
-                         "white"),
-            std::string::npos)
-      << held_js;
+  const std::vector<report::JsonValue>& held_channels =
+      held_fit.Find("records")->items()[0].Find("channels")->items();
+  for (const report::JsonValue& ch : held_channels) {
+    EXPECT_LT(ch.Find("ljung_box")->NumberAt("p_value"), 1e-6);
+  }
+  EXPECT_GT(held_channels[1].NumberAt("residual_lag1_autocorrelation"),
+            2.0 / std::sqrt(held_channels[1].NumberAt("samples")));
+  for (const char* channel : {"surge", "pitch"}) {
+    EXPECT_NE(held_js.find(std::string("record regular, channel ") + channel +
+                           ": residuals not white"),
+              std::string::npos)
+        << held_js;
+  }
   fs::remove_all(dir);
 }
 
@@ -222,21 +228,33 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   EXPECT_LT(std::abs(value - 1.0), 3.0 * se) << value << " +- " << se;
   EXPECT_LT(std::abs(value - 1.0), 0.02);
   EXPECT_LT(JsonValue(js, "cost_after"), JsonValue(js, "cost_before"));
-  // the solver's history: iterations + 1 entries from the start, the first
-  // cost cost_before and the last cost_after (both printed with %.10g)
+  // the solver's history: iterations + noise_passes entries from the start
+  // (each noise pass starts where the last one ended, under the same
+  // iteration number, its cost with the new weights), the last cost
+  // cost_after (printed with %.10g); within a pass the cost never rises
   const report::JsonValue fit =
       report::ParseJson(js, (out / "fit.json").string());
   const report::JsonValue* history = fit.Find("iterations_history");
   ASSERT_NE(history, nullptr);
   ASSERT_TRUE(history->is_array());
   const std::vector<report::JsonValue>& h = history->items();
-  ASSERT_EQ(h.size(), static_cast<size_t>(fit.NumberAt("iterations")) + 1);
+  const int passes = static_cast<int>(fit.NumberAt("noise_passes"));
+  EXPECT_GE(passes, 2);  // three channels, each with its own noise
+  EXPECT_TRUE(fit.Find("noise_converged")->bool_value());
+  ASSERT_EQ(h.size(), static_cast<size_t>(fit.NumberAt("iterations")) + passes);
   ASSERT_GE(h.size(), 2u);
-  EXPECT_EQ(h.front().NumberAt("cost"), fit.NumberAt("cost_before"));
   EXPECT_EQ(h.back().NumberAt("cost"), fit.NumberAt("cost_after"));
+  EXPECT_EQ(h.back().NumberAt("pass"), passes - 1);
   double best = h.front().NumberAt("cost");
+  int iteration = 0;
   for (size_t k = 0; k < h.size(); ++k) {
-    EXPECT_EQ(h[k].NumberAt("iteration"), static_cast<double>(k));
+    if (k > 0 && h[k].NumberAt("pass") != h[k - 1].NumberAt("pass")) {
+      EXPECT_EQ(h[k].NumberAt("pass"), h[k - 1].NumberAt("pass") + 1);
+      best = h[k].NumberAt("cost");  // new weights
+    } else if (k > 0) {
+      ++iteration;
+    }
+    EXPECT_EQ(h[k].NumberAt("iteration"), static_cast<double>(iteration));
     const double cost = h[k].NumberAt("cost");
     EXPECT_LE(cost, best) << "the cost kept never rises, iteration " << k;
     best = std::min(best, cost);

@@ -82,14 +82,14 @@ TEST(FitReader, FullFileValues) {
   ASSERT_EQ(r0.channels.size(), 3u);
   EXPECT_EQ(r0.channels[0].column, "surge");
   EXPECT_EQ(r0.channels[0].quantity, "surge");
-  EXPECT_TRUE(r0.channels[0].weight_auto);
+  EXPECT_EQ(r0.channels[0].weight_rule, FitChannelConfig::WeightRule::kAuto);
   EXPECT_EQ(r0.channels[0].line, 11);
   EXPECT_EQ(r0.channels[1].quantity, "pitch");
-  EXPECT_FALSE(r0.channels[1].weight_auto);
+  EXPECT_EQ(r0.channels[1].weight_rule, FitChannelConfig::WeightRule::kGiven);
   EXPECT_EQ(r0.channels[1].weight, 2.5);
   EXPECT_EQ(r0.channels[2].column, "tension_1");
   EXPECT_EQ(r0.channels[2].quantity, "tendon_t1_tension");
-  EXPECT_TRUE(r0.channels[2].weight_auto);
+  EXPECT_EQ(r0.channels[2].weight_rule, FitChannelConfig::WeightRule::kAuto);
 
   const FitRecordConfig& r1 = c.records[1];
   EXPECT_EQ(r1.file, kRecord);  // ./tiny_record.csv, normalized
@@ -203,7 +203,7 @@ TEST(FitReader, MinimalFileDefaults) {
   EXPECT_TRUE(r.log_spectrum);
   ASSERT_EQ(r.channels.size(), 1u);
   EXPECT_EQ(r.channels[0].quantity, "surge");
-  EXPECT_TRUE(r.channels[0].weight_auto);
+  EXPECT_EQ(r.channels[0].weight_rule, FitChannelConfig::WeightRule::kAuto);
   ASSERT_EQ(c.parameters.size(), 1u);
   EXPECT_EQ(c.parameters[0].name, "cd.columns");
   EXPECT_EQ(c.parameters[0].lower, 0.0);
@@ -245,7 +245,7 @@ TEST(FitReader, TendonTensionPatternAndWeightNumber) {
   const FitConfig c = ReadFitConfig(WriteFit(text));
   EXPECT_EQ(c.records[0].case_file, kCase);  // absolute paths as they are
   EXPECT_EQ(c.records[0].channels[0].quantity, "tendon_t12_tension");
-  EXPECT_FALSE(c.records[0].channels[0].weight_auto);
+  EXPECT_EQ(c.records[0].channels[0].weight_rule, FitChannelConfig::WeightRule::kGiven);
   EXPECT_EQ(c.records[0].channels[0].weight, 1e-6);
 }
 
@@ -728,7 +728,7 @@ TEST(FitReaderErrors, ChannelUnknownKey) {
       WithRecord("", "      - column: surge\n        wieght: 2\n");
   EXPECT_TRUE(FailsWith(f.Text(), "wieght",
                         {"records[0].channels[0]: unknown key 'wieght'; "
-                         "allowed keys: column, quantity, weight, scale, offset, "
+                         "allowed keys: column, quantity, weight, noise, scale, offset, "
                          "lowpass_hz, position, axis, gravity; did you mean "
                          "'weight'?"}));
 }
@@ -813,7 +813,47 @@ TEST(FitReaderErrors, WeightMisspeltAuto) {
   EXPECT_TRUE(FailsWith(f.Text(), "weight",
                         {"records[0].channels[0].weight: wrong type; got "
                          "'aut', expected a weight > 0",
-                         "or auto", "did you mean 'auto'?"}));
+                         ", auto (1/the channel's noise std", "or signal",
+                         "did you mean 'auto'?"}));
+}
+
+TEST(FitReader, WeightSignalAndNoiseKeys) {
+  const FitText f = WithRecord(
+      "",
+      "      - column: surge\n        weight: signal\n"
+      "      - column: heave\n        noise: {std: 0.002}\n"
+      "      - column: pitch\n        noise: {calm: [0, 5]}\n"
+      "      - column: sway\n        noise: {highpass_hz: 0.8}\n");
+  const FitConfig c = ReadFitConfig(WriteFit(f.Text()));
+  const std::vector<FitChannelConfig>& ch = c.records[0].channels;
+  ASSERT_EQ(ch.size(), 4u);
+  using Rule = FitChannelConfig::WeightRule;
+  EXPECT_EQ(ch[0].weight_rule, Rule::kSignal);
+  EXPECT_EQ(ch[1].weight_rule, Rule::kNoise);
+  EXPECT_EQ(*ch[1].noise_std, 0.002);
+  EXPECT_EQ(ch[2].weight_rule, Rule::kNoise);
+  EXPECT_EQ(ch[2].noise_calm->second, 5.0);
+  EXPECT_EQ(*ch[3].noise_highpass_hz, 0.8);
+}
+
+TEST(FitReaderErrors, NoiseKeyMistakes) {
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: surge\n        weight: 2\n"
+                     "        noise: {std: 0.1}\n").Text(),
+      "noise", {"records[0].channels[0].noise: both weight and noise given",
+                "expected one of them"}));
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: surge\n        noise: 0.1\n").Text(),
+      "noise", {"records[0].channels[0].noise: wrong type; got 0.1, expected "
+                "{std: V}, {calm: [t0, t1]} or {highpass_hz: f}"}));
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: surge\n"
+                     "        noise: {std: 0.1, highpass_hz: 2}\n").Text(),
+      "noise", {"records[0].channels[0].noise:", "expected exactly one of "
+                "std, calm, highpass_hz"}));
+  EXPECT_TRUE(FailsWith(
+      WithRecord("", "      - column: surge\n        noise: {std: -1}\n").Text(),
+      "std", {"records[0].channels[0].noise.std: must be positive"}));
 }
 
 TEST(FitReaderErrors, DuplicateChannelColumn) {

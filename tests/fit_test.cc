@@ -33,9 +33,11 @@ CaseConfig FloatingCylinder() {
 }
 
 // A record of `quantity` from a run with the case's own values, plus
-// Gaussian noise of `noise` times the record's standard deviation.
+// Gaussian noise of `noise` times the record's standard deviation, white or
+// (rho > 0) a stationary AR(1) sequence with neighbouring samples
+// correlated by rho.
 RecordChannel Synthesise(const Model& model, const QuantitySpec& q,
-                         double noise, unsigned seed) {
+                         double noise, unsigned seed, double rho = 0.0) {
   RecordChannel ch;
   ch.quantity = q;
   for (int i = 0; i <= model.n_steps; i += model.output_every) {
@@ -49,7 +51,11 @@ RecordChannel Synthesise(const Model& model, const QuantitySpec& q,
   for (double v : ch.value) var += (v - mean) * (v - mean) / ch.value.size();
   std::mt19937 gen(seed);
   std::normal_distribution<double> normal(0.0, noise * std::sqrt(var));
-  for (double& v : ch.value) v += normal(gen);
+  double e = 0.0;
+  for (size_t i = 0; i < ch.value.size(); ++i) {
+    e = i == 0 ? normal(gen) : rho * e + std::sqrt(1.0 - rho * rho) * normal(gen);
+    ch.value[i] += e;
+  }
   return ch;
 }
 
@@ -371,6 +377,119 @@ TEST(Fit, ConfidenceIntervalsCoverTheTruth) {
   EXPECT_GE(covered[1], 16);
 }
 
+
+// Noise per channel (issue 13): the heave decay recorded as heave with
+// noise of 1 % of its std and as heave velocity with 30 % of its. Weighted
+// by the signal (1 / std of each channel) and with s^2 pooled over both,
+// the noisy velocity sets both channels' error bars; weighted by noise
+// estimated from the residuals, each channel's estimate comes back within
+// 15 % of the noise put in (401 samples: the estimate's own spread is
+// 1 / sqrt(2 n) = 3.5 %, so 15 % is 4 of it, over 80 estimates; the
+// largest miss when written was 10.2 %), the standard errors are
+// several times smaller, and the 95 % intervals still cover the truth: at
+// least 36 of 40 seeds for each parameter (Binomial(40, 0.95): P(X <= 35)
+// = 0.014; intervals too narrow by a factor of 2 would pass with
+// probability below 1e-6).
+TEST(Fit, NoiseWeightsEstimatedPerChannel) {
+  CaseConfig truth = HeaveDecayTruth();
+  truth.simulation.duration = 20.0;
+  truth.simulation.output_step = 0.05;
+  const Model true_model = BuildModel(truth);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
+  const std::vector<FitParameter> params = HeaveDampingParameters();
+  const double expected[2] = {3e4, 4e5};
+  const int seeds = 40;
+  int covered[2] = {0, 0};
+  double se_noise[2] = {0, 0}, se_signal[2] = {0, 0};
+  for (int seed = 0; seed < seeds; ++seed) {
+    RecordChannel heave = Synthesise(true_model, {"heave"}, 0.01, 300 + seed);
+    RecordChannel vel = Synthesise(true_model, {"heave_vel"}, 0.3, 700 + seed);
+    // the true noise std of each: the fraction of the noise-free std
+    double truth_std[2];
+    {
+      const RecordChannel clean[2] = {
+          Synthesise(true_model, {"heave"}, 0.0, 1),
+          Synthesise(true_model, {"heave_vel"}, 0.0, 1)};
+      for (int c = 0; c < 2; ++c) {
+        double mean = 0.0, var = 0.0;
+        for (double v : clean[c].value) mean += v / clean[c].value.size();
+        for (double v : clean[c].value) {
+          var += (v - mean) * (v - mean) / clean[c].value.size();
+        }
+        truth_std[c] = (c == 0 ? 0.01 : 0.3) * std::sqrt(var);
+      }
+    }
+    for (RecordChannel* ch : {&heave, &vel}) {
+      double mean = 0.0, var = 0.0;
+      for (double v : ch->value) mean += v / ch->value.size();
+      for (double v : ch->value) var += (v - mean) * (v - mean) / ch->value.size();
+      ch->weight = 1.0 / std::sqrt(var);
+    }
+    std::vector<FitRecord> records = {{"decay", &model, {heave, vel}}};
+    const FitResult by_signal = Fit(records, params, FitOptions());
+    for (RecordChannel& ch : records[0].channels) ch.estimate_noise = true;
+    const FitResult by_noise = Fit(records, params, FitOptions());
+    EXPECT_TRUE(by_noise.noise_converged);
+    EXPECT_GE(by_noise.noise_passes, 2);
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(by_noise.noise_std[0][c], truth_std[c], 0.15 * truth_std[c])
+          << "channel " << c << ", seed " << seed;
+      EXPECT_NEAR(by_noise.weights[0][c], 1.0 / by_noise.noise_std[0][c],
+                  0.03 / by_noise.noise_std[0][c]);
+    }
+    EXPECT_NEAR(by_noise.residual_variance, 1.0, 0.05);
+    for (int i = 0; i < 2; ++i) {
+      covered[i] += std::abs(by_noise.value[i] - expected[i]) <=
+                    1.96 * by_noise.std_error[i];
+      se_noise[i] += by_noise.std_error[i] / seeds;
+      se_signal[i] += by_signal.std_error[i] / seeds;
+    }
+  }
+  std::printf("noise weights: coverage %d, %d of %d; mean SE %.3g, %.3g "
+              "(signal weights %.3g, %.3g)\n", covered[0], covered[1], seeds,
+              se_noise[0], se_noise[1], se_signal[0], se_signal[1]);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GE(covered[i], 36);
+    EXPECT_LT(2.0 * se_noise[i], se_signal[i]);
+  }
+}
+
+// Intervals that survive correlated noise (issue 13): the heave decay with
+// AR(1) noise (neighbouring samples correlated by 0.8, 5 % of the std),
+// 40 seeds. The classical intervals, which assume independent residuals,
+// are too narrow; the robust (HAC) ones cover the truth in at least 34 of
+// 40 draws for each parameter. Binomial(40, 0.95): P(X <= 33) = 0.0005, so
+// a method with its nominal coverage fails this about once in 2000 seed
+// sets; Newey-West undercovers somewhat at small effective sample sizes
+// (n (1 - rho) / (1 + rho) = 45 here), which the bound allows for.
+TEST(Fit, RobustIntervalsCoverWithCorrelatedNoise) {
+  CaseConfig truth = HeaveDecayTruth();
+  truth.simulation.duration = 40.0;
+  truth.simulation.output_step = 0.1;
+  const Model true_model = BuildModel(truth);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
+  const std::vector<FitParameter> params = HeaveDampingParameters();
+  const double expected[2] = {3e4, 4e5};
+  const int seeds = 40;
+  int robust[2] = {0, 0}, classical[2] = {0, 0};
+  for (int seed = 0; seed < seeds; ++seed) {
+    const RecordChannel record =
+        Synthesise(true_model, {"heave"}, 0.05, 500 + seed, 0.8);
+    std::vector<FitRecord> records = {{"decay", &model, {record}}};
+    const FitResult r = Fit(records, params, FitOptions());
+    for (int i = 0; i < 2; ++i) {
+      const double miss = std::abs(r.value[i] - expected[i]);
+      robust[i] += miss <= 1.96 * r.std_error_robust[i];
+      classical[i] += miss <= 1.96 * r.std_error[i];
+    }
+  }
+  std::printf("AR(1) noise: robust coverage %d, %d; classical %d, %d of %d\n",
+              robust[0], robust[1], classical[0], classical[1], seeds);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GE(robust[i], 34);
+    EXPECT_LE(robust[i], 40);
+  }
+}
 
 // The frame of the recovery test: two surface-piercing columns (group
 // "columns", D = 2 m, draft 8 m, 16 m apart along x) and a submerged brace

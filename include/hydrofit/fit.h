@@ -84,6 +84,9 @@ struct RecordChannel {
   std::vector<double> time;   ///< [s], ascending, inside the simulation
   std::vector<double> value;  ///< SI
   double weight = 1.0;        ///< residual = weight (sim - meas)
+  /// In a time-series record: weight by the channel's noise, estimated from
+  /// the fit's residuals (see Fit). `weight` is then the first pass's.
+  bool estimate_noise = false;
 };
 
 /// How a record is compared.
@@ -133,6 +136,10 @@ struct FitOptions {
   /// least every 5 s saying which record is being simulated and how far.
   bool progress = false;
   double function_tolerance = 1e-8;
+  double gradient_tolerance = 1e-10;   ///< Ceres' gradient_tolerance
+  double parameter_tolerance = 1e-8;   ///< Ceres' parameter_tolerance
+  bool dogleg = false;  ///< Powell's dogleg instead of Levenberg-Marquardt
+  double initial_trust_region_radius = 1e4;  ///< in the scaled variables
   /// Threads over which the records are simulated (Ceres' num_threads:
   /// each record is one residual block); 0: the machine's cores.
   int threads = 0;
@@ -170,6 +177,18 @@ struct FitResult {
   };
   std::vector<Combination> determined;
 
+  /// Per record and channel: the noise std [SI] the residuals at the
+  /// solution imply, sqrt(RSS_c / (n_c (m - n) / m)) (the channel's share
+  /// of the degrees of freedom); NaN outside time-series records.
+  std::vector<std::vector<double>> noise_std;
+  /// Per record and channel: the weight of the final solve.
+  std::vector<std::vector<double>> weights;
+  /// Solves with re-estimated noise weights (1 when no channel estimates
+  /// its noise), and whether the weights settled within
+  /// kNoiseWeightTolerance before the pass limit.
+  int noise_passes = 1;
+  bool noise_converged = true;
+
   /// One entry of Ceres' Solver::Summary::iterations, as the solver saw it.
   struct Iteration {
     int iteration = 0;  ///< 0 is the evaluation at the start values
@@ -184,9 +203,15 @@ struct FitResult {
     double step_norm = 0.0;
     double trust_region_radius = 0.0;  ///< in the scaled variables
     bool step_is_successful = false;   ///< false: the step was rejected
+    /// The noise pass (0 first) whose solve made this iteration; costs of
+    /// different passes use different weights.
+    int pass = 0;
   };
-  /// Per iteration, from the start (iterations + 1 entries): history[0].cost
-  /// is initial_cost and history.back().cost is final_cost.
+  /// Per iteration, from the start (iterations + noise_passes entries: each
+  /// pass begins with the point the last one ended at, costed with its new
+  /// weights, under the same iteration number): history.back().cost is
+  /// final_cost, and with one pass history[0].cost is initial_cost (with
+  /// more, initial_cost is the start's cost with the final weights).
   std::vector<Iteration> history;
 };
 
@@ -208,6 +233,11 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
                       const T& time_shift = T(0.0),
                       const std::function<void(double)>* progress = nullptr);
 
+/// Noise passes (see Fit) stop when no channel's weight moves by more than
+/// this (relative), and after at most kMaxNoisePasses solves.
+constexpr double kNoiseWeightTolerance = 0.02;
+constexpr int kMaxNoisePasses = 6;
+
 /// Solves the problem from the parameters' start values: Ceres'
 /// Levenberg-Marquardt with the bounds, in rounds. A parameter resting on a
 /// bound for a few successful iterations is held there while the others are
@@ -215,6 +245,16 @@ void SimulateChannels(const Model& model, const Parameters<T>& p,
 /// freed when the cost falls back into the box; the result is the
 /// bound-constrained minimum. A record evaluated twice at the same values is
 /// simulated once.
+///
+/// Channels with estimate_noise are weighted by their noise: after a solve,
+/// each such channel's weight becomes 1 / its noise_std at the solution and
+/// the problem is solved again from there, until the weights settle (the
+/// maximum-likelihood estimate with an unknown noise variance per channel,
+/// by iterated reweighting). When every data channel estimates its noise,
+/// there are no priors and no robust loss, weights that change only by a
+/// common factor leave the minimum where it is and are applied without
+/// another solve. The covariance is that of the final weights, so s^2 is
+/// about 1 and each channel's own noise sets its share of the errors.
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options);

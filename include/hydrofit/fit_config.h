@@ -87,11 +87,28 @@ struct FitChannelConfig {
   /// surge, sway, heave [m]; roll, pitch, yaw [rad in SI, deg in files];
   /// surge_vel, sway_vel, heave_vel [m/s]; tendon_<name>_tension [N].
   std::string quantity;
-  /// weight: a number [1/unit of the quantity], or "auto" (weight_auto):
-  /// 1 / std of the measured channel over the window, so that channels in
-  /// different units count alike. Default auto.
-  double weight = 1.0;
-  bool weight_auto = true;
+  /// How the channel's residuals are weighted (residual = weight (sim -
+  /// meas)), from the keys weight and noise:
+  /// - kAuto (weight: auto, the default): 1 / the channel's noise std,
+  ///   estimated from the fit's own residuals and iterated (fit.h,
+  ///   RecordChannel::estimate_noise); in a statistics record, where a few
+  ///   residuals per channel say nothing about noise, as kSignal; in a
+  ///   spectrum record 1 (log band powers are dimensionless);
+  /// - kSignal (weight: signal): 1 / std of the measured channel over the
+  ///   window;
+  /// - kGiven (weight: a number [1/SI unit of the quantity]);
+  /// - kNoise (noise: ...): 1 / the noise std the record itself shows.
+  enum class WeightRule { kAuto, kSignal, kGiven, kNoise };
+  WeightRule weight_rule = WeightRule::kAuto;
+  double weight = 1.0;  ///< kGiven
+  /// kNoise, one of: noise: {std: V} [SI unit of the quantity]; noise:
+  /// {calm: [t0, t1]} [s] (the std of the mapped channel over those record
+  /// times, e.g. before the waves arrive); noise: {highpass_hz: f} [Hz] (the
+  /// std over the window of what a zero-phase low-pass at f removes,
+  /// divided by sqrt(1 - f / f_Nyquist): white noise's share above f).
+  std::optional<double> noise_std;
+  std::optional<std::pair<double, double>> noise_calm;
+  std::optional<double> noise_highpass_hz;
   /// The channel map from the record's column x (SI, after its header unit)
   /// to the model quantity: quantity = scale (lowpass(x) - offset), from the
   /// keys scale, offset (a number or {calm: [t0, t1]}) and lowpass_hz
@@ -162,6 +179,17 @@ struct FitSolverConfig {
   bool numeric_derivatives = false;  ///< derivatives: automatic|numeric
   std::string loss = "none";         ///< loss: none|huber|cauchy
   double loss_scale = 1.0;           ///< loss_scale (in weighted residual units)
+  /// Ceres' convergence tests: function_tolerance (relative cost change),
+  /// gradient_tolerance (max norm of the projected gradient relative to
+  /// its start), parameter_tolerance (relative step), in the solver's
+  /// scaled variables.
+  double function_tolerance = 1e-8;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  /// trust_region: levenberg_marquardt (default) or dogleg.
+  bool dogleg = false;
+  /// initial_trust_region_radius, in the scaled variables (Ceres' 1e4).
+  double initial_trust_region_radius = 1e4;
 };
 
 struct FitConfig {

@@ -9,7 +9,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hydrofit/fit.h"
@@ -36,12 +39,31 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
 
 struct RecordJobOptions {
   std::vector<std::string> channels;  ///< quantity names (see QuantitySpec)
-  double noise = 0.0;      ///< Gaussian noise, times each channel's std
-  std::uint64_t seed = 1;  ///< same seed, same noise
+  /// Gaussian noise of `noise` times each channel's std over the noise
+  /// window (--noise)...
+  double noise = 0.0;
+  /// ...or of a given std in the file's unit of the channel (deg for
+  /// angles): noise_std_all for every channel, noise_std by channel name
+  /// (--noise-std V or NAME=V,...). Either these or `noise`, not both.
+  std::optional<double> noise_std_all;
+  std::map<std::string, double> noise_std;
+  /// The window [s] over which `noise` takes each channel's std (the fit
+  /// window, not the ramp); default the whole record (--noise-window).
+  std::optional<std::pair<double, double>> noise_window;
+  /// AR(1) correlation of neighbouring samples' noise, in [0, 1)
+  /// (--noise-correlation); the std stays the one asked for.
+  double noise_correlation = 0.0;
+  /// Same seed, same noise: each channel draws from its own generator,
+  /// seeded by the seed and the channel's name, so its noise does not
+  /// depend on which other channels are recorded or in what order.
+  std::uint64_t seed = 1;
 };
 
 /// Simulates the case and writes its channels (time [s] first; angles in
-/// deg) with noise to out_file. Returns the number of rows.
+/// deg) with noise to out_file. Returns the number of rows. Throws
+/// InputError for an unknown or repeated channel, a noise std for a channel
+/// not recorded, a noise window outside the record or one in which a
+/// channel is constant.
 long RunRecordJob(const std::string& case_path, const std::string& out_file,
                   const RecordJobOptions& options);
 

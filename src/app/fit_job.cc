@@ -6,6 +6,7 @@
 #include "hydrofit/fit_job.h"
 #include "hydrofit/signal.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -84,6 +85,83 @@ std::vector<double> MapChannel(const FitConfig& fc, const std::string& key,
   return signal::ApplyChannelMap(ch.map, time, std::move(x),
                                  what + ": " + key + ".channels ('" +
                                      ch.column + "')");
+}
+
+// The noise std [SI] a channel's noise key states or the record shows:
+// noise.std as given; noise.calm the std of the mapped channel over those
+// record times; noise.highpass_hz the std over the window [w0, w1] of what
+// a zero-phase low-pass at f takes out of the mapped channel, divided by
+// sqrt(1 - f / f_Nyquist) (white noise's share of variance above f).
+double NoiseStdOf(const FitConfig& fc, const std::string& key,
+                  const FitChannelConfig& ch, const std::vector<double>& t,
+                  const std::vector<double>& mapped, double w0, double w1) {
+  const std::string at = key + ".channels ('" + ch.column + "').noise";
+  if (ch.noise_std) return *ch.noise_std;
+  auto std_over = [&](const std::vector<double>& x, double t0, double t1,
+                      int* count) {
+    double mean = 0.0, var = 0.0;
+    *count = 0;
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < t0 - 1e-9 || t[i] > t1 + 1e-9) continue;
+      mean += x[i];
+      ++*count;
+    }
+    if (*count < 2) return 0.0;
+    mean /= *count;
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < t0 - 1e-9 || t[i] > t1 + 1e-9) continue;
+      var += (x[i] - mean) * (x[i] - mean);
+    }
+    return std::sqrt(var / (*count - 1));
+  };
+  int count = 0;
+  if (ch.noise_calm) {
+    const auto [t0, t1] = *ch.noise_calm;
+    const double sigma = std_over(mapped, t0, t1, &count);
+    if (count < 10) {
+      Fail(fc, ch.line, at + ".calm",
+           "only " + std::to_string(count) + " samples of '" + ch.column +
+               "' in [" + Num(t0) + ", " + Num(t1) + "] s; expected at least "
+               "10 to estimate a noise std");
+    }
+    if (!(sigma > 0.0)) {
+      Fail(fc, ch.line, at + ".calm",
+           "'" + ch.column + "' is constant over [" + Num(t0) + ", " +
+               Num(t1) + "] s, so its noise std is 0; expected a calm window "
+               "with noise, or noise: {std: V}");
+    }
+    return sigma;
+  }
+  const double f = *ch.noise_highpass_hz;
+  const double dt = (t.back() - t.front()) / (t.size() - 1);
+  const double nyquist = 0.5 / dt;
+  if (!(f < 0.8 * nyquist)) {
+    Fail(fc, ch.line, at + ".highpass_hz",
+         "got " + Num(f) + " Hz, expected below 0.8 x the record's Nyquist "
+         "frequency " + Num(nyquist) + " Hz (a band above f is needed to see "
+         "the noise)");
+  }
+  for (size_t i = 1; i < t.size(); ++i) {
+    if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt) {
+      Fail(fc, ch.line, at + ".highpass_hz",
+           "needs a uniformly sampled record; got a step of " +
+               Num(t[i] - t[i - 1]) + " s at t = " + Num(t[i]) +
+               " s against " + Num(dt) + " s (expected noise: {std: V} or "
+               "{calm: [t0, t1]} for this record)");
+    }
+  }
+  const std::vector<double> low = signal::LowPassZeroPhase(mapped, dt, f);
+  std::vector<double> high(mapped.size());
+  for (size_t i = 0; i < high.size(); ++i) high[i] = mapped[i] - low[i];
+  const double sigma = std_over(high, w0, w1, &count) /
+                       std::sqrt(1.0 - f / nyquist);
+  if (!(sigma > 0.0)) {
+    Fail(fc, ch.line, at + ".highpass_hz",
+         "'" + ch.column + "' has no content above " + Num(f) +
+             " Hz in the window, so its noise std is 0; expected a lower "
+             "cut-off, or noise: {std: V}");
+  }
+  return sigma;
 }
 
 }  // namespace
@@ -185,23 +263,49 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
                  " samples of '" + ch.column + "' in the window; expected at "
                  "least 3");
       }
+      using Rule = FitChannelConfig::WeightRule;
       if (!options.fit) {
         rch.weight = 1.0;  // compare uses no weights
-      } else if (ch.weight_auto) {
+        lr.weight_sources.push_back("none");
+      } else if (fr.kind == FitResidualKind::kSpectrum &&
+                 ch.weight_rule == Rule::kAuto) {
+        rch.weight = 1.0;  // log band powers are dimensionless
+        lr.weight_sources.push_back("spectrum");
+      } else if (fr.kind == FitResidualKind::kSpectrum &&
+                 ch.weight_rule == Rule::kNoise) {
+        Fail(fc, ch.line, key + ".channels",
+             "'" + ch.column + "': noise applies to time_series and "
+             "statistics records; a spectrum record compares band powers "
+             "(weight auto there is 1); expected no noise key");
+      } else if (ch.weight_rule == Rule::kAuto ||
+                 ch.weight_rule == Rule::kSignal) {
+        // 1 / std of the measured signal: the weight of kSignal, and the
+        // start of kAuto's noise passes (fit.h, RecordChannel)
         double mean = 0.0, var = 0.0;
         for (double v : rch.value) mean += v / rch.value.size();
         for (double v : rch.value) var += (v - mean) * (v - mean) / rch.value.size();
-        if (fr.kind == FitResidualKind::kSpectrum) {
-          rch.weight = 1.0;  // log band powers are dimensionless
-        } else if (var > 0.0) {
+        if (var > 0.0) {
           rch.weight = 1.0 / std::sqrt(var);
         } else {
           Fail(fc, ch.line, key + ".channels",
-               "'" + ch.column + "' is constant in the window, so weight auto "
-               "(1 / std) is undefined; expected a given weight");
+               "'" + ch.column + "' is constant in the window, so weight " +
+                   (ch.weight_rule == Rule::kAuto ? "auto" : "signal") +
+                   " (which starts from 1 / std) is undefined; expected a "
+                   "given weight or noise");
         }
+        rch.estimate_noise = ch.weight_rule == Rule::kAuto &&
+                             fr.kind == FitResidualKind::kTimeSeries;
+        lr.weight_sources.push_back(
+            rch.estimate_noise ? "residuals" : "signal");
+      } else if (ch.weight_rule == Rule::kNoise) {
+        const double sigma = NoiseStdOf(fc, key, ch, t_all, mapped, w0, w1);
+        rch.weight = 1.0 / sigma;
+        lr.weight_sources.push_back(
+            ch.noise_std ? "noise.std"
+                         : (ch.noise_calm ? "noise.calm" : "noise.highpass_hz"));
       } else {
         rch.weight = ch.weight;
+        lr.weight_sources.push_back("given");
       }
       if (options.fit && fr.kind == FitResidualKind::kSpectrum) {
         const double dt = (rch.time.back() - rch.time.front()) / (rch.time.size() - 1);
@@ -425,6 +529,11 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   fo.numeric_derivatives = fc.solver.numeric_derivatives;
   fo.loss = fc.solver.loss;
   fo.loss_scale = fc.solver.loss_scale;
+  fo.function_tolerance = fc.solver.function_tolerance;
+  fo.gradient_tolerance = fc.solver.gradient_tolerance;
+  fo.parameter_tolerance = fc.solver.parameter_tolerance;
+  fo.dogleg = fc.solver.dogleg;
+  fo.initial_trust_region_radius = fc.solver.initial_trust_region_radius;
   fo.progress = options.progress;
   fo.stop = options.stop;
   fo.threads = options.threads;
@@ -435,12 +544,14 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                  "derivatives\n", params.size(), records.size(), m,
                  fo.numeric_derivatives ? "numeric" : "automatic");
   }
+  // the output directory before the work, so that an unusable --out is
+  // reported before the fit and not after it
+  MakeDirectories(out_dir);
   FitJobResult out;
   out.fit = Fit(records, params, fo);
   const FitResult& f = out.fit;
 
   // outputs
-  MakeDirectories(out_dir);
   const std::filesystem::path dir(out_dir);
   std::ostringstream js;
   js << std::setprecision(10);
@@ -457,8 +568,21 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << "  \"residual_variance\": " << JsonNumber(f.residual_variance) << ",\n";
   js << "  \"jacobian_rank\": " << f.rank << ",\n";
   js << "  \"robust_lags\": " << f.robust_lags << ",\n";
+  js << "  \"noise_passes\": " << f.noise_passes << ",\n";
+  js << "  \"noise_converged\": " << (f.noise_converged ? "true" : "false")
+     << ",\n";
   js << "  \"derivatives\": \"" << (fo.numeric_derivatives ? "numeric" : "automatic")
      << "\",\n";
+  js << "  \"solver\": {\"max_iterations\": " << fo.max_iterations
+     << ", \"loss\": \"" << fo.loss << "\", \"loss_scale\": "
+     << JsonNumber(fo.loss_scale) << ", \"trust_region\": \""
+     << (fo.dogleg ? "dogleg" : "levenberg_marquardt")
+     << "\", \"initial_trust_region_radius\": "
+     << JsonNumber(fo.initial_trust_region_radius)
+     << ", \"function_tolerance\": " << JsonNumber(fo.function_tolerance)
+     << ", \"gradient_tolerance\": " << JsonNumber(fo.gradient_tolerance)
+     << ", \"parameter_tolerance\": " << JsonNumber(fo.parameter_tolerance)
+     << "},\n";
   // Ceres' iteration summaries: the solver's cost (robustified, priors
   // included) per iteration, 0 being the start
   js << "  \"iterations_history\": [";
@@ -471,7 +595,8 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
        << ", \"step_norm\": " << JsonNumber(h.step_norm)
        << ", \"trust_region_radius\": " << JsonNumber(h.trust_region_radius)
        << ", \"step_is_successful\": "
-       << (h.step_is_successful ? "true" : "false") << "}";
+       << (h.step_is_successful ? "true" : "false")
+       << ", \"pass\": " << h.pass << "}";
   }
   js << (f.history.empty() ? "" : "\n  ") << "],\n";
   js << "  \"parameters\": [";
@@ -571,7 +696,10 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       const RecordChannel& ch = fr.channels[c];
       const ChannelErrors e = CompareChannel(ch.value, after[c]);
       js << (c ? ", " : "") << "{\"column\": \"" << JsonEscape(lr.columns[c])
-         << "\", \"weight\": " << JsonNumber(ch.weight)
+         << "\", \"weight\": " << JsonNumber(f.weights[r][c])
+         << ", \"weight_source\": \"" << lr.weight_sources[c] << "\""
+         << ", \"noise_std\": "
+         << JsonNumber(f.noise_std[r][c] * lr.quantities[c].display)
          << ", \"samples\": " << ch.value.size()
          << ", \"rmse\": " << JsonNumber(e.rmse * lr.quantities[c].display)
          << ", \"unit\": \"" << lr.quantities[c].unit
@@ -613,48 +741,133 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   return out;
 }
 
+namespace {
+
+// A 64-bit seed for channel `name` of a record made with `seed`: FNV-1a of
+// the name, mixed with the seed by SplitMix64's finaliser (so that seeds 1
+// and 2 give unrelated streams for every channel).
+std::uint64_t ChannelSeed(std::uint64_t seed, const std::string& name) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : name) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (h | 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
 long RunRecordJob(const std::string& case_path, const std::string& out_file,
                   const RecordJobOptions& options) {
   const CaseConfig c = ReadCase(case_path);
   const Model model = BuildModel(c);
   std::vector<QuantityInfo> qs;
   std::vector<RecordChannel> channels;
-  for (const std::string& name : options.channels) {
+  for (size_t k = 0; k < options.channels.size(); ++k) {
+    const std::string& name = options.channels[k];
     QuantityInfo q;
     if (!ParseQuantity(name, model, &q)) {
       throw InputError("--channels: unknown quantity '" + name +
                        "'; expected one of " + KnownQuantities(model));
+    }
+    for (size_t j = 0; j < k; ++j) {
+      if (options.channels[j] == name) {
+        throw InputError("--channels: '" + name +
+                         "' is listed twice; expected each channel once");
+      }
     }
     qs.push_back(q);
     RecordChannel ch;
     ch.quantity = q.spec;
     channels.push_back(ch);
   }
+  for (const auto& [name, sigma] : options.noise_std) {
+    if (std::find(options.channels.begin(), options.channels.end(), name) ==
+        options.channels.end()) {
+      throw InputError("--noise-std: '" + name + "=" + Num(sigma) +
+                       "' names a channel that is not recorded; expected one "
+                       "of the --channels");
+    }
+  }
   std::vector<double> times;
   for (int i = 0; i <= model.n_steps; i += model.output_every) {
     times.push_back(i * model.time_step);
   }
+  double w0 = times.front(), w1 = times.back();
+  if (options.noise_window) {
+    w0 = options.noise_window->first;
+    w1 = options.noise_window->second;
+    if (!(w1 > w0) || w0 < times.front() - 1e-9 || w1 > times.back() + 1e-9) {
+      throw InputError("--noise-window: [" + Num(w0) + ", " + Num(w1) +
+                       "] s; expected t0 < t1 inside the record (0 to " +
+                       Num(times.back()) + " s of " + case_path + ")");
+    }
+  }
   for (RecordChannel& ch : channels) ch.time = times;
   std::vector<std::vector<double>> sim;
   SimulateChannels(model, Parameters<double>::FromModel(model), channels, &sim);
-  // Gaussian noise by Box-Muller on a 64-bit Mersenne twister (portable)
-  std::mt19937_64 gen(options.seed);
-  auto uniform = [&]() { return ((gen() >> 11) + 0.5) * 0x1.0p-53; };
+  const double rho = options.noise_correlation;
+  const double innovation = std::sqrt(1.0 - rho * rho);
   for (size_t c = 0; c < sim.size(); ++c) {
-    double mean = 0.0, var = 0.0;
-    for (double v : sim[c]) mean += v / sim[c].size();
-    for (double v : sim[c]) var += (v - mean) * (v - mean) / sim[c].size();
-    const double sigma = options.noise * std::sqrt(var);
-    for (double& v : sim[c]) {
+    const std::string& name = options.channels[c];
+    double sigma = 0.0;  // SI
+    if (const auto it = options.noise_std.find(name); it != options.noise_std.end()) {
+      sigma = it->second / qs[c].display;
+    } else if (options.noise_std_all) {
+      sigma = *options.noise_std_all / qs[c].display;
+    } else if (options.noise > 0.0) {
+      double mean = 0.0, var = 0.0;
+      int count = 0;
+      for (size_t i = 0; i < times.size(); ++i) {
+        if (times[i] < w0 - 1e-9 || times[i] > w1 + 1e-9) continue;
+        mean += sim[c][i];
+        ++count;
+      }
+      mean /= std::max(count, 1);
+      for (size_t i = 0; i < times.size(); ++i) {
+        if (times[i] < w0 - 1e-9 || times[i] > w1 + 1e-9) continue;
+        var += (sim[c][i] - mean) * (sim[c][i] - mean);
+      }
+      var /= std::max(count, 1);
+      if (count < 2 || !(var > 0.0)) {
+        throw InputError("--noise: '" + name + "' is constant over [" +
+                         Num(w0) + ", " + Num(w1) +
+                         "] s, so noise relative to its std is 0; expected "
+                         "--noise-std for it or another --noise-window");
+      }
+      sigma = options.noise * std::sqrt(var);
+    }
+    // Gaussian noise by Box-Muller on a 64-bit Mersenne twister
+    // (portable), a stationary AR(1) sequence of std sigma
+    std::mt19937_64 gen(ChannelSeed(options.seed, name));
+    auto uniform = [&]() { return ((gen() >> 11) + 0.5) * 0x1.0p-53; };
+    double e = 0.0;
+    for (size_t i = 0; i < sim[c].size(); ++i) {
       const double z = std::sqrt(-2.0 * std::log(uniform())) *
                        std::cos(2.0 * kPi * uniform());
-      v += sigma * z;
+      e = i == 0 ? sigma * z : rho * e + innovation * sigma * z;
+      sim[c][i] += e;
     }
   }
   std::ostringstream os;
   os << std::setprecision(10);
-  os << "# synthetic record: hydrofit record " << case_path << " (noise "
-     << options.noise << " x std per channel, seed " << options.seed << ")\n";
+  os << "# synthetic record: hydrofit record " << case_path << " (noise ";
+  if (options.noise_std_all || !options.noise_std.empty()) {
+    os << "std";
+    if (options.noise_std_all) os << " " << *options.noise_std_all;
+    for (const auto& [name, sigma] : options.noise_std) {
+      os << " " << name << "=" << sigma;
+    }
+    os << " in the file's units";
+  } else {
+    os << options.noise << " x std per channel";
+    if (options.noise_window) os << " over [" << w0 << ", " << w1 << "] s";
+  }
+  if (rho > 0.0) os << ", AR(1) correlation " << rho;
+  os << ", seed " << options.seed << ")\n";
   os << "time [s]";
   for (size_t c = 0; c < qs.size(); ++c) {
     os << "," << options.channels[c] << " [" << qs[c].unit << "]";

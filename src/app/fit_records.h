@@ -29,6 +29,10 @@ struct LoadedRecord {
   std::unique_ptr<Model> model;         ///< built from case_config
   std::vector<QuantityInfo> quantities;  ///< per channel: spec, display unit
   std::vector<std::string> columns;     ///< per channel: the record column
+  /// per channel, what its weight comes from: residuals (weight auto: the
+  /// noise estimated by the fit), signal, given, noise.std, noise.calm,
+  /// noise.highpass_hz, spectrum (1), none (compare)
+  std::vector<std::string> weight_sources;
 };
 
 /// A fit file turned into the identification layer's types.

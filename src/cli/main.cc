@@ -316,14 +316,29 @@ const char kFitHelp[] =
 
 const char kRecordHelp[] =
     "usage: hydrofit record CASE.yaml --channels A,B,... --out FILE.csv\n"
-    "                       [--noise F] [--seed N]\n"
+    "                       [--noise F | --noise-std V | --noise-std A=V,...]\n"
+    "                       [--noise-window T0,T1] [--noise-correlation RHO]\n"
+    "                       [--seed N]\n"
     "\n"
     "Simulates CASE.yaml and writes the channels as a record file (header\n"
-    "'name [unit]', time first, angles in deg) with Gaussian noise of F times\n"
-    "each channel's standard deviation (default 0), from a seeded generator\n"
-    "(same seed, same noise). Channels: surge, sway, heave, roll, pitch, yaw,\n"
-    "surge_vel, sway_vel, heave_vel, tendon_<name>_tension. Use it to make\n"
-    "reference records and to check what a planned test can identify.\n";
+    "'name [unit]', time first, angles in deg) with Gaussian noise, from a\n"
+    "seeded generator per channel (same seed and channel name, same noise,\n"
+    "whatever the other channels and their order). Channels: surge, sway,\n"
+    "heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel, surge_acc,\n"
+    "sway_acc, heave_acc, tendon_<name>_tension and the case's load columns\n"
+    "KIND_fx ... KIND_mz (an unknown name lists the case's). Use it to make\n"
+    "reference records and to check what a planned test can identify.\n"
+    "\n"
+    "  --noise F              noise std F times each channel's std over the\n"
+    "                         noise window (default 0)\n"
+    "  --noise-std V          noise std V for every channel, or A=V,... per\n"
+    "                         channel (others 0), in the file's units (deg\n"
+    "                         for angles); instead of --noise\n"
+    "  --noise-window T0,T1   the window [s] of --noise's std (the fit window,\n"
+    "                         without the ramp); default the whole record\n"
+    "  --noise-correlation RHO  AR(1) noise: neighbouring samples correlated\n"
+    "                         by RHO in [0, 1) (default 0, white)\n"
+    "  --seed N               the generator's seed (default 1)\n";
 
 std::atomic<bool> g_stop{false};
 // The first Ctrl-C asks the solver to stop after its iteration; a second one
@@ -418,6 +433,65 @@ int Record(const std::vector<std::string>& args) {
         std::fprintf(stderr, "hydrofit record: --noise: expected >= 0\n");
         return 1;
       }
+    } else if (a == "--noise-std" && has_value) {
+      // V, or NAME=V,NAME=V
+      const std::string list = args[++i];
+      size_t start = 0;
+      while (start <= list.size()) {
+        const size_t comma = list.find(',', start);
+        const std::string item = list.substr(
+            start, comma == std::string::npos ? std::string::npos : comma - start);
+        const size_t eq = item.find('=');
+        double v;
+        if (!ParseNumberArg("--noise-std", eq == std::string::npos
+                                               ? item
+                                               : item.substr(eq + 1),
+                            &v, "record")) {
+          return 1;
+        }
+        if (v < 0.0) {
+          std::fprintf(stderr, "hydrofit record: --noise-std: got '%s', "
+                       "expected a std >= 0\n", item.c_str());
+          return 1;
+        }
+        if (eq == std::string::npos) {
+          if (list.find(',') != std::string::npos || list.find('=') != std::string::npos) {
+            std::fprintf(stderr, "hydrofit record: --noise-std: got '%s' in "
+                         "'%s', expected NAME=V for every channel of a list\n",
+                         item.c_str(), list.c_str());
+            return 1;
+          }
+          o.noise_std_all = v;
+        } else {
+          o.noise_std[item.substr(0, eq)] = v;
+        }
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else if (a == "--noise-window" && has_value) {
+      const std::string w = args[++i];
+      const size_t comma = w.find(',');
+      double t0, t1;
+      if (comma == std::string::npos) {
+        std::fprintf(stderr, "hydrofit record: --noise-window: got '%s', "
+                     "expected T0,T1 [s]\n", w.c_str());
+        return 1;
+      }
+      if (!ParseNumberArg("--noise-window", w.substr(0, comma), &t0, "record") ||
+          !ParseNumberArg("--noise-window", w.substr(comma + 1), &t1, "record")) {
+        return 1;
+      }
+      o.noise_window = std::make_pair(t0, t1);
+    } else if (a == "--noise-correlation" && has_value) {
+      if (!ParseNumberArg("--noise-correlation", args[++i],
+                          &o.noise_correlation, "record")) {
+        return 1;
+      }
+      if (!(o.noise_correlation >= 0.0 && o.noise_correlation < 1.0)) {
+        std::fprintf(stderr, "hydrofit record: --noise-correlation: got %g, "
+                     "expected a correlation in [0, 1)\n", o.noise_correlation);
+        return 1;
+      }
     } else if (a == "--seed" && has_value) {
       double seed;
       if (!ParseNumberArg("--seed", args[++i], &seed, "record")) return 1;
@@ -434,6 +508,11 @@ int Record(const std::vector<std::string>& args) {
   if (case_path.empty() || out.empty() || o.channels.empty()) {
     std::fprintf(stderr, "hydrofit record: expected a case file, --channels "
                  "and --out FILE; see 'hydrofit record --help'\n");
+    return 1;
+  }
+  if (o.noise > 0.0 && (o.noise_std_all || !o.noise_std.empty())) {
+    std::fprintf(stderr, "hydrofit record: --noise and --noise-std both "
+                 "given; expected one of them (relative or absolute noise)\n");
     return 1;
   }
   const long rows = hydrofit::RunRecordJob(case_path, out, o);

@@ -739,9 +739,13 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
   return pinv * s * pinv;
 }
 
-FitResult Fit(const std::vector<FitRecord>& records,
-              const std::vector<FitParameter>& parameters,
-              const FitOptions& options) {
+namespace {
+
+// One solve with the records' weights as they are (Fit without the noise
+// passes).
+FitResult FitOnce(const std::vector<FitRecord>& records,
+                  const std::vector<FitParameter>& parameters,
+                  const FitOptions& options) {
   const size_t n = parameters.size();
   CHECK_GT(n, 0u);
   const std::vector<double> scales = Scales(parameters);
@@ -791,6 +795,11 @@ FitResult Fit(const std::vector<FitRecord>& records,
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.function_tolerance = options.function_tolerance;
+  so.gradient_tolerance = options.gradient_tolerance;
+  so.parameter_tolerance = options.parameter_tolerance;
+  so.trust_region_strategy_type =
+      options.dogleg ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+  so.initial_trust_region_radius = options.initial_trust_region_radius;
   // The bounded solver's projected line search: by the cost alone
   // (quadratic interpolation: plain runs, not runs with derivatives as the
   // cubic default asks), its first trial the candidate's run (kept), and at
@@ -959,11 +968,28 @@ FitResult Fit(const std::vector<FitRecord>& records,
       RecordResiduals(records[r], sim, &res);
       for (double e : res) data_cost += 0.5 * e * e;
       const int first = static_cast<int>(all_residuals.size());
+      out.weights.emplace_back();
+      out.noise_std.emplace_back();
+      for (const RecordChannel& ch : records[r].channels) {
+        out.weights.back().push_back(ch.weight);
+        out.noise_std.back().push_back(std::numeric_limits<double>::quiet_NaN());
+      }
       if (records[r].kind == FitResidualKind::kTimeSeries) {
         int at = first;
-        for (const RecordChannel& ch : records[r].channels) {
-          segments.emplace_back(at, static_cast<int>(ch.time.size()));
-          at += static_cast<int>(ch.time.size());
+        for (size_t c = 0; c < records[r].channels.size(); ++c) {
+          const RecordChannel& ch = records[r].channels[c];
+          const int count = static_cast<int>(ch.time.size());
+          segments.emplace_back(at, count);
+          // the channel's share of the degrees of freedom, n_c (m - n) / m
+          double rss = 0.0;
+          for (int i = 0; i < count; ++i) {
+            const double e = res[at - first + i] / ch.weight;
+            rss += e * e;
+          }
+          const double dof_c =
+              count * static_cast<double>(m - static_cast<int>(n)) / m;
+          if (dof_c > 0.0) out.noise_std.back()[c] = std::sqrt(rss / dof_c);
+          at += count;
         }
       } else {
         for (size_t i = 0; i < res.size(); ++i) {
@@ -1105,6 +1131,164 @@ FitResult Fit(const std::vector<FitRecord>& records,
     out.warnings.push_back("the solver stopped at its iteration limit (" +
                            std::to_string(options.max_iterations) +
                            ") before converging");
+  }
+  return out;
+}
+
+// The solver's cost at `values` (SI): 0.5 sum of rho(r^2) over the
+// weighted data residuals (rho the robust loss), plus the priors' 0.5 r^2.
+double SolverCost(const std::vector<FitRecord>& records,
+                  const std::vector<FitParameter>& parameters,
+                  const std::vector<double>& values, const FitOptions& options) {
+  const RobustTransform robust{options.loss, options.loss_scale};
+  double cost = 0.0;
+  for (size_t r = 0; r < records.size(); ++r) {
+    Parameters<double> p = Parameters<double>::FromModel(*records[r].model);
+    ApplyFitParameters(*records[r].model, parameters, values,
+                       static_cast<int>(r), &p);
+    std::vector<std::vector<double>> sim;
+    SimulateChannels(*records[r].model, p, records[r].channels, &sim,
+                     RecordTimeShift(parameters, values, static_cast<int>(r)));
+    std::vector<double> res;
+    RecordResiduals(records[r], sim, &res);
+    for (double e : res) {
+      const double t = robust(e);
+      cost += 0.5 * t * t;
+    }
+  }
+  for (size_t i = 0; i < parameters.size(); ++i) {
+    const FitParameter& p = parameters[i];
+    if (p.prior_mean && p.prior_std) {
+      const double e = (values[i] - *p.prior_mean) / *p.prior_std;
+      cost += 0.5 * e * e;
+    }
+  }
+  return cost;
+}
+
+}  // namespace
+
+FitResult Fit(const std::vector<FitRecord>& records,
+              const std::vector<FitParameter>& parameters,
+              const FitOptions& options) {
+  bool any = false, all = true;
+  for (const FitRecord& r : records) {
+    for (const RecordChannel& ch : r.channels) {
+      any = any || ch.estimate_noise;
+      all = all && ch.estimate_noise;
+    }
+  }
+  if (!any) return FitOnce(records, parameters, options);
+  bool priors = false;
+  for (const FitParameter& p : parameters) {
+    priors = priors || (p.prior_mean && p.prior_std);
+  }
+  // a common factor on every weight moves neither the minimum nor the
+  // covariance s^2 (J^T J)^-1 (s^2 and J^T J scale inversely)
+  const bool scale_free = all && !priors && options.loss == "none";
+
+  std::vector<FitRecord> work = records;
+  std::vector<FitParameter> params = parameters;
+  FitResult out;
+  std::vector<FitResult::Iteration> history;
+  int iterations = 0;
+  double initial_cost = 0.0;
+  for (int pass = 0; pass < kMaxNoisePasses; ++pass) {
+    FitOptions o = options;
+    o.max_iterations = options.max_iterations - iterations;
+    if (pass > 0 && o.max_iterations <= 0) break;  // out: the last pass's
+    out = FitOnce(work, params, o);
+    if (pass == 0) initial_cost = out.initial_cost;
+    // (a later pass's iteration 0 is the previous pass's last point, costed
+    // with the new weights: kept, under the same iteration number)
+    for (FitResult::Iteration h : out.history) {
+      h.iteration += iterations;
+      h.pass = pass;
+      history.push_back(h);
+    }
+    iterations += out.iterations;
+    out.noise_passes = pass + 1;
+    if (out.interrupted || out.termination.rfind("FAILURE", 0) == 0 ||
+        out.termination.rfind("NO_CONVERGENCE", 0) == 0) {
+      break;
+    }
+    // the new weights, and how far they move: relative to their common
+    // factor when that is free, else as they are
+    std::vector<double> ratios;
+    for (size_t r = 0; r < work.size(); ++r) {
+      for (size_t c = 0; c < work[r].channels.size(); ++c) {
+        const RecordChannel& ch = work[r].channels[c];
+        if (!ch.estimate_noise) continue;
+        const double sigma = out.noise_std[r][c];
+        // a noise-free channel: no more than 1e6 of its first weight
+        // (1 / std of the signal), so that round-off sets no weight
+        const double floor = 1e-6 / records[r].channels[c].weight;
+        ratios.push_back(std::isfinite(sigma)
+                             ? 1.0 / std::max(sigma, floor) / ch.weight
+                             : 1.0);
+      }
+    }
+    double common = 1.0;
+    if (scale_free) {
+      double log_sum = 0.0;
+      for (double q : ratios) log_sum += std::log(q);
+      common = std::exp(log_sum / ratios.size());
+    }
+    double moved = 0.0;
+    for (double q : ratios) moved = std::max(moved, std::abs(q / common - 1.0));
+    if (moved <= kNoiseWeightTolerance) {
+      if (scale_free && std::abs(common - 1.0) > kNoiseWeightTolerance) {
+        // apply the common factor without another solve: the costs and s^2
+        // scale by its square, the minimum and the covariance do not move
+        const double c2 = common * common;
+        out.final_cost *= c2;
+        out.residual_variance *= c2;
+        for (FitResult::Iteration& h : history) {
+          if (h.pass == pass) h.cost *= c2;
+        }
+        if (pass == 0) initial_cost *= c2;
+        for (size_t r = 0; r < work.size(); ++r) {
+          for (size_t c = 0; c < work[r].channels.size(); ++c) {
+            out.weights[r][c] *= common;
+            work[r].channels[c].weight *= common;
+          }
+        }
+      }
+      out.noise_converged = true;
+      break;
+    }
+    out.noise_converged = false;
+    if (pass + 1 == kMaxNoisePasses) break;
+    int k = 0;
+    for (size_t r = 0; r < work.size(); ++r) {
+      for (RecordChannel& ch : work[r].channels) {
+        if (ch.estimate_noise) ch.weight *= ratios[k++];
+      }
+    }
+    for (size_t i = 0; i < params.size(); ++i) params[i].start = out.value[i];
+    if (options.progress) {
+      std::fprintf(stderr,
+                   "fit: noise pass %d: channel weights moved by up to %.0f "
+                   "%%; solving again with the noise-based weights\n",
+                   pass + 1, 100.0 * moved);
+    }
+  }
+  out.start.clear();
+  for (const FitParameter& p : parameters) out.start.push_back(p.start);
+  out.history = history;
+  out.iterations = iterations;
+  out.initial_cost = initial_cost;
+  if (out.noise_passes > 1) {
+    // the cost at the start values with the final weights, so that the
+    // costs before and after compare
+    out.initial_cost = SolverCost(work, parameters, out.start, options);
+  }
+  if (!out.noise_converged && !out.interrupted) {
+    out.warnings.push_back(
+        "the noise-based weights did not settle within " +
+        std::to_string(kMaxNoisePasses) +
+        " solves (they still moved by more than 2 %); the standard errors "
+        "use the last pass's weights");
   }
   return out;
 }

@@ -698,8 +698,9 @@ std::string ReadExistingFile(const Value& v, const std::string& path,
 }
 
 FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
-  MapReader m(n, path, {"column", "quantity", "weight", "scale", "offset",
-                        "lowpass_hz", "position", "axis", "gravity"});
+  MapReader m(n, path, {"column", "quantity", "weight", "noise", "scale",
+                        "offset", "lowpass_hz", "position", "axis",
+                        "gravity"});
   FitChannelConfig c;
   c.line = n.line;
   const Value& column =
@@ -729,22 +730,61 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
   if (const Value* w = m.Find("weight")) {
     const std::string p = m.Sub("weight");
     const std::string expected =
-        "a weight > 0 [1/SI unit of the quantity] or auto (1/std of the "
+        "a weight > 0 [1/SI unit of the quantity], auto (1/the channel's "
+        "noise std, estimated from the residuals) or signal (1/std of the "
         "channel)";
     double x = 0.0;
     if (w->kind == Kind::kScalar && w->text == "auto") {
-      c.weight_auto = true;
+      c.weight_rule = FitChannelConfig::WeightRule::kAuto;
+    } else if (w->kind == Kind::kScalar && w->text == "signal") {
+      c.weight_rule = FitChannelConfig::WeightRule::kSignal;
     } else if (w->kind != Kind::kScalar ||
                ParseNumber(w->text, &x) == NumberStatus::kNotNumber) {
       Fail(*w, p,
            "wrong type; got " + Describe(*w) + ", expected " + expected +
-               (w->kind == Kind::kScalar ? DidYouMean(w->text, {"auto"})
-                                         : std::string()));
+               (w->kind == Kind::kScalar
+                    ? DidYouMean(w->text, {"auto", "signal"})
+                    : std::string()));
     } else {
       c.weight = ReadNumber(
           *w, p, {"a weight", "1/SI unit of the quantity", Bound::kPositive});
-      c.weight_auto = false;
+      c.weight_rule = FitChannelConfig::WeightRule::kGiven;
     }
+  }
+  if (const Value* v = m.Find("noise")) {
+    const std::string p = m.Sub("noise");
+    if (m.Find("weight") != nullptr) {
+      Fail(*v, p,
+           "both weight and noise given; got noise " + Describe(*v) +
+               " and weight " + Describe(*m.Find("weight")) +
+               ", expected one of them (the weight is 1 / the noise std)");
+    }
+    if (v->kind != Kind::kMap) {
+      Fail(*v, p,
+           "wrong type; got " + Describe(*v) +
+               ", expected {std: V}, {calm: [t0, t1]} or {highpass_hz: f}");
+    }
+    MapReader o(*v, p, {"std", "calm", "highpass_hz"});
+    int given = 0;
+    for (const char* k : {"std", "calm", "highpass_hz"}) given += o.Find(k) != nullptr;
+    if (given != 1) {
+      Fail(*v, p,
+           "got " + Describe(*v) +
+               ", expected exactly one of std, calm, highpass_hz");
+    }
+    if (const Value* s = o.Find("std")) {
+      c.noise_std = ReadNumber(
+          *s, o.Sub("std"),
+          {"a noise std", "SI unit of the quantity", Bound::kPositive});
+    } else if (const Value* s = o.Find("calm")) {
+      c.noise_calm = ReadInterval(*s, o.Sub("calm"), "[t0, t1]",
+                                  {"a time", "s", Bound::kNonNegative});
+    } else {
+      c.noise_highpass_hz =
+          ReadNumber(*o.Find("highpass_hz"), o.Sub("highpass_hz"),
+                     {"a high-pass cut-off", "Hz", Bound::kPositive});
+    }
+    c.weight_rule = FitChannelConfig::WeightRule::kNoise;
   }
   if (const Value* v = m.Find("scale")) {
     c.map.scale = ReadNumber(*v, m.Sub("scale"),
@@ -1192,7 +1232,10 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
 
 FitSolverConfig ReadSolver(const Value& n) {
   MapReader m(n, "solver",
-              {"max_iterations", "derivatives", "loss", "loss_scale"});
+              {"max_iterations", "derivatives", "loss", "loss_scale",
+               "function_tolerance", "gradient_tolerance",
+               "parameter_tolerance", "trust_region",
+               "initial_trust_region_radius"});
   FitSolverConfig s;
   if (const Value* v = m.Find("max_iterations")) {
     s.max_iterations =
@@ -1216,6 +1259,22 @@ FitSolverConfig ReadSolver(const Value& n) {
   m.Number("loss_scale",
            {"a loss scale (in weighted residual units)", "", Bound::kPositive},
            &s.loss_scale);
+  m.Number("function_tolerance",
+           {"a relative cost change", "", Bound::kPositive},
+           &s.function_tolerance);
+  m.Number("gradient_tolerance",
+           {"a relative gradient norm", "", Bound::kPositive},
+           &s.gradient_tolerance);
+  m.Number("parameter_tolerance",
+           {"a relative step", "", Bound::kPositive}, &s.parameter_tolerance);
+  if (const Value* v = m.Find("trust_region")) {
+    s.dogleg = ReadChoice(*v, m.Sub("trust_region"), "trust_region",
+                          {"levenberg_marquardt", "dogleg"}) == "dogleg";
+  }
+  m.Number("initial_trust_region_radius",
+           {"a trust-region radius (in the solver's scaled variables)", "",
+            Bound::kPositive},
+           &s.initial_trust_region_radius);
   return s;
 }
 

@@ -612,26 +612,38 @@ void FitConvergence(const JsonValue& fit, ReportPage* page) {
   // non-positive values have no place on a log axis: NaN leaves them out
   const auto positive = [](double x) { return x > 0.0 ? x : kNaN; };
   std::vector<double> it, cost, grad, step, rejected_it, rejected_cost;
+  // the cost per noise pass (each pass weights the residuals anew)
+  std::vector<std::vector<double>> pass_it, pass_cost;
   std::ostringstream text;
   char line[200];
-  std::snprintf(line, sizeof(line), "%5s %16s %12s %12s %12s %12s  %s\n",
-                "iter", "cost", "cost change", "|gradient|", "|step|",
+  std::snprintf(line, sizeof(line), "%5s %4s %16s %12s %12s %12s %12s  %s\n",
+                "iter", "pass", "cost", "cost change", "|gradient|", "|step|",
                 "tr radius", "step");
   text << line;
   for (const JsonValue& h : history->items()) {
     const double k = h.NumberAt("iteration");
     const JsonValue* ok = h.Find("step_is_successful");
     const bool accepted = ok == nullptr || ok->bool_value();
+    const JsonValue* pass_value = h.Find("pass");
+    const int pass = pass_value != nullptr && pass_value->is_number()
+                         ? static_cast<int>(pass_value->number())
+                         : 0;
+    if (pass >= static_cast<int>(pass_it.size())) {
+      pass_it.resize(pass + 1);
+      pass_cost.resize(pass + 1);
+    }
     it.push_back(k);
     cost.push_back(positive(h.NumberAt("cost")));
+    pass_it[pass].push_back(k);
+    pass_cost[pass].push_back(cost.back());
     grad.push_back(positive(h.NumberAt("gradient_max_norm")));
     step.push_back(positive(h.NumberAt("step_norm")));
     if (!accepted) {
       rejected_it.push_back(k);
       rejected_cost.push_back(cost.back());
     }
-    std::snprintf(line, sizeof(line), "%5s %16s %12s %12s %12s %12s  %s\n",
-                  Fmt(k).c_str(), TextAt(h, "cost").c_str(),
+    std::snprintf(line, sizeof(line), "%5s %4d %16s %12s %12s %12s %12s  %s\n",
+                  Fmt(k).c_str(), pass, TextAt(h, "cost").c_str(),
                   Fmt(h.NumberAt("cost_change")).c_str(),
                   Fmt(h.NumberAt("gradient_max_norm")).c_str(),
                   Fmt(h.NumberAt("step_norm")).c_str(),
@@ -644,7 +656,9 @@ void FitConvergence(const JsonValue& fit, ReportPage* page) {
   f.caption =
       "Convergence: the solver's cost 0.5 sum r^2 per iteration on a log "
       "axis (weighted residuals after the loss, priors included; iteration "
-      "0 is the start), rejected steps marked; and the max norm of the "
+      "0 is the start; with noise-based weights one line per noise pass, "
+      "each pass costing the residuals with its own weights), rejected "
+      "steps marked; and the max norm of the "
       "gradient and the norm of the step, in the solver's scaled variables "
       "(fit.json, iterations_history).";
   f.columns = 2;
@@ -653,7 +667,14 @@ void FitConvergence(const JsonValue& fit, ReportPage* page) {
   c.x_label = "iteration";
   c.y_label = "cost [-]";
   c.log_y = true;
-  c.series.push_back(Line("cost", it, cost, "linespoints"));
+  if (pass_it.size() <= 1) {
+    c.series.push_back(Line("cost", it, cost, "linespoints"));
+  } else {
+    for (size_t p = 0; p < pass_it.size(); ++p) {
+      c.series.push_back(Line("cost, noise pass " + std::to_string(p + 1),
+                              pass_it[p], pass_cost[p], "linespoints"));
+    }
+  }
   if (!rejected_it.empty()) {
     c.series.push_back(
         Line("rejected step", rejected_it, rejected_cost, "points"));
