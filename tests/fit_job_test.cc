@@ -300,6 +300,111 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   fs::remove_all(out);
 }
 
+// The columns of a record file (comment lines skipped, header dropped).
+std::vector<std::vector<double>> RecordColumns(const std::string& text) {
+  std::vector<std::vector<double>> cols;
+  std::stringstream ss(text);
+  std::string line;
+  bool header = true;
+  while (std::getline(ss, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::stringstream ls(line);
+    std::string cell;
+    for (size_t c = 0; std::getline(ls, cell, ','); ++c) {
+      if (cols.size() <= c) cols.resize(c + 1);
+      cols[c].push_back(std::stod(cell));
+    }
+  }
+  return cols;
+}
+
+// hydrofit record's noise options against what they promise: a channel's
+// noise is the same whatever the other channels and their order (its own
+// generator); --noise-std is absolute and leaves unnamed channels clean;
+// --noise-correlation gives AR(1) noise of the asked std and lag-1
+// correlation; --noise-window takes the std over the window. Tolerances:
+// 241 samples; the std of AR(1) noise with rho 0.8 is estimated within
+// about 10 % (one sigma) from them and its lag-1 correlation within 0.04,
+// so 30 % and 0.15 are 3-4 sigma; white noise's std within 4.6 %, so 20 %.
+TEST(FitJob, RecordNoiseOptions) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_record_noise";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string truth =
+      testing::SourcePath("data/issc_tlp/fit_example/truth.yaml");
+  auto record = [&](const std::string& name, const std::string& flags) {
+    const Result r = RunCli("record " + truth + " " + flags + " --out " +
+                            (dir / name).string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    return RecordColumns(ReadFile(dir / name));
+  };
+  const auto clean = record("clean.csv", "--channels surge,pitch");
+  const auto a = record("a.csv", "--channels surge,pitch --noise-std "
+                        "surge=0.01 --noise-correlation 0.8 --seed 3");
+  const auto b = record("b.csv", "--channels pitch,heave,surge --noise-std "
+                        "surge=0.01 --noise-correlation 0.8 --seed 3");
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 4u);
+  ASSERT_EQ(a[1].size(), clean[1].size());
+  EXPECT_EQ(a[1], b[3]);      // surge: the same noise in another order
+  EXPECT_EQ(a[2], clean[2]);  // pitch: not named, so no noise
+  const size_t n = a[1].size();
+  std::vector<double> e(n);
+  double mean = 0.0;
+  for (size_t i = 0; i < n; ++i) mean += (e[i] = a[1][i] - clean[1][i]) / n;
+  double var = 0.0, cov1 = 0.0;
+  for (size_t i = 0; i < n; ++i) var += (e[i] - mean) * (e[i] - mean) / n;
+  for (size_t i = 1; i < n; ++i) cov1 += (e[i] - mean) * (e[i - 1] - mean) / n;
+  EXPECT_NEAR(std::sqrt(var), 0.01, 0.003);
+  EXPECT_NEAR(cov1 / var, 0.8, 0.15);
+
+  // relative to the std over a window
+  const auto w = record("w.csv", "--channels surge --noise 0.1 "
+                        "--noise-window 40,120 --seed 4");
+  double m = 0.0, v = 0.0, ev = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (clean[0][i] < 40.0 || clean[0][i] > 120.0) continue;
+    m += clean[1][i];
+    ++count;
+  }
+  m /= count;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = w[1][i] - clean[1][i];
+    ev += d * d / n;
+    if (clean[0][i] < 40.0 || clean[0][i] > 120.0) continue;
+    v += (clean[1][i] - m) * (clean[1][i] - m) / count;
+  }
+  EXPECT_NEAR(std::sqrt(ev), 0.1 * std::sqrt(v), 0.02 * std::sqrt(v));
+  EXPECT_NE(ReadFile(dir / "w.csv").find("(noise 0.1 x std per channel over "
+                                         "[40, 120] s, seed 4)"),
+            std::string::npos);
+
+  // mistakes
+  for (const auto& [flags, message] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"--channels surge,surge", "'surge' is listed twice"},
+           {"--channels surge --noise-std heave=1",
+            "--noise-std: 'heave=1' names a channel that is not recorded"},
+           {"--channels surge --noise 0.1 --noise-std 1",
+            "--noise and --noise-std both given"},
+           {"--channels surge --noise-correlation 1",
+            "expected a correlation in [0, 1)"},
+           {"--channels surge --noise 0.1 --noise-window 100,200",
+            "expected t0 < t1 inside the record (0 to 120 s"}}) {
+    const Result r = RunCli("record " + truth + " " + flags + " --out " +
+                            (dir / "bad.csv").string());
+    EXPECT_NE(r.status, 0) << flags;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "bad.csv")) << flags;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(FitJob, RecordCommandIsReproducible) {
   // same seed, same noise: hydrofit record reproduces the shipped record
   const fs::path out = fs::temp_directory_path() / "hydrofit_record_test.csv";
