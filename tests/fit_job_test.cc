@@ -157,8 +157,8 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
 // with C_d held at 0.8 (truth 1.0) the misfit is structure at the wave
 // period: both channels' Ljung-Box p fall far below 1e-6 (1e-10 and 1e-127
 // when written), pitch's lag-1 autocorrelation (0.28) is above the 2-sigma
-// white bound 2 / sqrt(161) = 0.16, and a warning names the record and
-// channel.
+// white bound 2 / sqrt(161) = 0.16, and a warning names the record, the
+// channel and the frequency of the structure.
 TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_white";
   fs::remove_all(dir);
@@ -200,6 +200,21 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
   }
   EXPECT_GT(held_channels[1].NumberAt("residual_lag1_autocorrelation"),
             2.0 / std::sqrt(held_channels[1].NumberAt("samples")));
+  // where: too little drag misses the drag's odd harmonics; pitch's
+  // residual spectrum peaks at the third, 3 / 7 s = 0.43 Hz, within one
+  // Welch bin (8 segments of 80 s / 4.5: 0.057 Hz), well above its median
+  const report::JsonValue* pitch_spectrum =
+      held_channels[1].Find("residual_spectrum");
+  ASSERT_NE(pitch_spectrum, nullptr);
+  ASSERT_TRUE(pitch_spectrum->is_object());
+  EXPECT_NEAR(pitch_spectrum->NumberAt("peak_hz"), 3.0 / 7.0, 0.06);
+  EXPECT_GT(pitch_spectrum->NumberAt("peak_over_median"), 10.0);
+  EXPECT_EQ(pitch_spectrum->Find("frequency_hz")->items().size(),
+            pitch_spectrum->Find("residual")->items().size());
+  EXPECT_NE(held_js.find("channel pitch: residuals not white"), std::string::npos);
+  EXPECT_NE(held_js.find("the model misses structure at 0.457 Hz"),
+            std::string::npos)
+      << held_js;
   for (const char* channel : {"surge", "pitch"}) {
     EXPECT_NE(held_js.find(std::string("record regular, channel ") + channel +
                            ": residuals not white"),

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "hydrofit/fit.h"
+#include "hydrofit/signal.h"
 #include "hydrofit/model.h"
 #include "test_util.h"
 
@@ -536,6 +537,59 @@ CaseConfig RecoveryFrame() {
   c.simulation.time_step = 0.05;
   c.simulation.output_step = 0.2;
   return c;
+}
+
+// Residual diagnostics against a wrong model (issue 13): the frame's surge
+// recorded with Wheeler stretching (the truth, C_d 1.0) plus white noise of
+// 5 % of its std, fitted for the columns' C_d by a model without stretching
+// (members wetted to z = 0 only). The fit absorbs part of the missing
+// splash-zone load into C_d (1.02 when written) and leaves structure at the
+// wave frequency and its harmonics: the Ljung-Box p of the residuals falls
+// below the 1 % the fit job warns at (4e-5 when written). The correct model
+// (Wheeler) fitted to 20 noise seeds trips it at most twice: each seed
+// trips it with probability 0.01 (Binomial(20, 0.01): P(X >= 3) = 1e-3),
+// and the rate measured is printed.
+TEST(Fit, ResidualDiagnosticsFlagAStretchingMismatch) {
+  CaseConfig truth = RecoveryFrame();
+  truth.waves.stretching = Stretching::kWheeler;
+  CaseConfig wrong = truth;
+  wrong.waves.stretching = Stretching::kNone;
+  const Model true_model = BuildModel(truth);
+  const Model wrong_model = BuildModel(wrong);
+  std::vector<FitParameter> params(1);
+  params[0] = {"cd.columns", FitParameterKind::kDrag, "columns"};
+  auto whiteness = [&](const Model& model, const RecordChannel& record,
+                       double start) {
+    params[0].start = start;
+    std::vector<FitRecord> records = {{"frame", &model, {record}}};
+    const FitResult r = Fit(records, params, FitOptions());
+    Parameters<double> p = Parameters<double>::FromModel(model);
+    ApplyFitParameters(model, params, r.value, 0, &p);
+    std::vector<std::vector<double>> sim;
+    SimulateChannels(model, p, {record}, &sim);
+    std::vector<double> e(record.value.size());
+    for (size_t i = 0; i < e.size(); ++i) e[i] = sim[0][i] - record.value[i];
+    return std::make_pair(r.value[0], signal::WhitenessOf(e));
+  };
+  const RecordChannel first = Synthesise(true_model, {"surge"}, 0.05, 900);
+  const auto [cd_wrong, w_wrong] = whiteness(wrong_model, first, 0.7);
+  std::printf("without stretching: C_d %.3f, lag-1 %.2f, Ljung-Box p %.2g\n",
+              cd_wrong, w_wrong.lag1_autocorrelation, w_wrong.p_value);
+  EXPECT_LT(w_wrong.p_value, 0.01);
+  // (started at the truth: where it starts moves no minimum, and it saves
+  // iterations)
+  int alarms = 0;
+  const int seeds = 20;
+  for (int seed = 0; seed < seeds; ++seed) {
+    const RecordChannel record =
+        Synthesise(true_model, {"surge"}, 0.05, 900 + seed);
+    const auto [cd, w] = whiteness(true_model, record, 1.0);
+    EXPECT_NEAR(cd, 1.0, 0.05);
+    alarms += w.p_value < 0.01;
+  }
+  std::printf("Wheeler (the truth): %d false alarms in %d seeds\n", alarms,
+              seeds);
+  EXPECT_LE(alarms, 2);
 }
 
 TEST(Fit, RecoversEveryKindWithinFivePercentAndThreeStandardErrors) {

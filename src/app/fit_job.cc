@@ -51,6 +51,61 @@ constexpr double kPi = 3.14159265358979323846;
 // channels)
 constexpr double kWhitenessLevel = 0.01;
 
+// a residual spectrum's peak at least this many times its median density
+// is named as the frequency where the model misses structure. For white
+// residuals the 8-segment Welch density over its median exceeds 2.6 in
+// about 0.1 % of the frequencies (chi^2 with 16 degrees of freedom over
+// 16); 4 leaves room for the overlap of the segments, which lowers the
+// degrees of freedom.
+constexpr double kPeakOverMedian = 4.0;
+
+// The residuals' spectrum against the measured one, for a uniformly
+// sampled channel of at least 32 samples (else ok false): Welch PSDs (8
+// Hann segments, half overlap), per Hz, and the frequency where the
+// residuals' density peaks, with how far the peak stands above their median
+// density (about 1-3 for white residuals, whose spectrum is flat) and its
+// share of the measured density there.
+struct ResidualSpectrum {
+  bool ok = false;
+  std::vector<double> frequency_hz, residual, measured;  ///< SI^2 / Hz
+  int segments = 0;
+  double peak_hz = 0.0, peak_over_median = 0.0, peak_share = 0.0;
+};
+
+ResidualSpectrum ResidualSpectrumOf(const std::vector<double>& time,
+                                    const std::vector<double>& residual,
+                                    const std::vector<double>& measured) {
+  ResidualSpectrum out;
+  const size_t n = time.size();
+  if (n < 32) return out;
+  const double dt = (time.back() - time.front()) / (n - 1);
+  for (size_t i = 1; i < n; ++i) {
+    if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt) return out;
+  }
+  const signal::PowerSpectrum r = signal::WelchPsd(residual, dt);
+  const signal::PowerSpectrum m = signal::WelchPsd(measured, dt);
+  out.segments = r.info.segments;
+  for (size_t k = 0; k < r.omega.size(); ++k) {
+    out.frequency_hz.push_back(r.omega[k] / (2.0 * kPi));
+    out.residual.push_back(2.0 * kPi * r.density[k]);
+    out.measured.push_back(2.0 * kPi * m.density[k]);
+  }
+  if (out.residual.size() < 3) return out;
+  size_t peak = 1;
+  for (size_t k = 1; k < out.residual.size(); ++k) {
+    if (out.residual[k] > out.residual[peak]) peak = k;
+  }
+  std::vector<double> rest(out.residual.begin() + 1, out.residual.end());
+  std::nth_element(rest.begin(), rest.begin() + rest.size() / 2, rest.end());
+  const double median = rest[rest.size() / 2];
+  out.peak_hz = out.frequency_hz[peak];
+  out.peak_over_median = median > 0.0 ? out.residual[peak] / median : 0.0;
+  out.peak_share =
+      out.measured[peak] > 0.0 ? out.residual[peak] / out.measured[peak] : 0.0;
+  out.ok = true;
+  return out;
+}
+
 std::string Num(double x) {
   std::ostringstream os;
   os.precision(6);
@@ -644,6 +699,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   std::vector<std::vector<std::vector<double>>> before_all(records.size()),
       after_all(records.size());
   std::vector<std::vector<signal::Whiteness>> whiteness(records.size());
+  std::vector<std::vector<ResidualSpectrum>> spectra(records.size());
   for (size_t r = 0; r < records.size(); ++r) {
     const FitRecord& fr = records[r];
     SimulateRecord(problem, static_cast<int>(r), f.start, fr.channels,
@@ -658,17 +714,38 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       }
       const signal::Whiteness w = signal::WhitenessOf(residual);
       whiteness[r].push_back(w);
+      spectra[r].push_back(ResidualSpectrumOf(fr.channels[c].time, residual,
+                                              fr.channels[c].value));
+      const ResidualSpectrum& sp = spectra[r].back();
       if (w.p_value < kWhitenessLevel) {
+        std::string where = "the model misses structure";
+        if (sp.ok) {
+          char peak[200];
+          if (sp.peak_over_median >= kPeakOverMedian) {
+            std::snprintf(peak, sizeof(peak),
+                          " at %.3g Hz (residual spectrum there %.0f x its "
+                          "median, %.0f %% of the measured)",
+                          sp.peak_hz, sp.peak_over_median,
+                          100.0 * sp.peak_share);
+          } else {
+            std::snprintf(peak, sizeof(peak),
+                          " spread over frequencies (no peak in the residual "
+                          "spectrum: its highest, at %.3g Hz, is %.1f x its "
+                          "median)",
+                          sp.peak_hz, sp.peak_over_median);
+          }
+          where += peak;
+        }
         out.fit.warnings.push_back(
             "record " + fr.name + ", channel " + loaded[r].columns[c] +
             ": residuals not white (lag-1 autocorrelation " +
             JsonNumber(std::round(100.0 * w.lag1_autocorrelation) / 100.0) +
             ", Ljung-Box Q = " + JsonNumber(std::round(w.ljung_box_q)) +
             " over " + std::to_string(w.lags) + " lags, p = " +
-            JsonNumber(w.p_value) +
-            "): the model misses structure or the noise is correlated; the "
-            "standard errors assume independent residuals and are then too "
-            "small (std_error_robust allows for it)");
+            JsonNumber(w.p_value) + "): " + where +
+            ", or the noise is correlated; the standard errors assume "
+            "independent residuals and are then too small "
+            "(std_error_robust allows for it)");
       }
     }
   }
@@ -712,6 +789,32 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
            << ", \"ljung_box\": {\"lags\": " << w.lags
            << ", \"q\": " << JsonNumber(w.ljung_box_q)
            << ", \"p_value\": " << JsonNumber(w.p_value) << "}";
+        const ResidualSpectrum& sp = spectra[r][c];
+        js << ", \"residual_spectrum\": ";
+        if (!sp.ok) {
+          js << "null";
+        } else {
+          const double d2 = lr.quantities[c].display * lr.quantities[c].display;
+          auto list = [&](const std::vector<double>& v, double factor) {
+            js << "[";
+            for (size_t k = 0; k < v.size(); ++k) {
+              js << (k ? ", " : "") << JsonNumber(v[k] * factor);
+            }
+            js << "]";
+          };
+          js << "{\"unit\": \"" << lr.quantities[c].unit
+             << "^2/Hz\", \"segments\": " << sp.segments
+             << ", \"peak_hz\": " << JsonNumber(sp.peak_hz)
+             << ", \"peak_over_median\": " << JsonNumber(sp.peak_over_median)
+             << ", \"peak_share_of_measured\": " << JsonNumber(sp.peak_share)
+             << ", \"frequency_hz\": ";
+          list(sp.frequency_hz, 1.0);
+          js << ", \"residual\": ";
+          list(sp.residual, d2);
+          js << ", \"measured\": ";
+          list(sp.measured, d2);
+          js << "}";
+        }
       }
       js << "}";
     }

@@ -103,6 +103,16 @@ double MatrixEntry(const JsonValue* m, size_t i, size_t j) {
   return row.items()[j].number();
 }
 
+// The numbers of a JSON array, NaN for null or other items.
+std::vector<double> Numbers(const JsonValue* v) {
+  std::vector<double> out;
+  if (v == nullptr || !v->is_array()) return out;
+  for (const JsonValue& item : v->items()) {
+    out.push_back(item.is_number() ? item.number() : kNaN);
+  }
+  return out;
+}
+
 double VectorEntry(const JsonValue* v, size_t i) {
   if (v == nullptr || !v->is_array() || i >= v->items().size() ||
       !v->items()[i].is_number()) {
@@ -765,6 +775,50 @@ void ComparisonFigures(const Inputs& in,
   }
 }
 
+// Per record, the residuals' spectrum against the measured one, a panel
+// per time-series channel (fit.json, records[].channels[].residual_spectrum):
+// a flat residual spectrum far below the measured one is what a good fit
+// leaves; a peak is structure the model misses.
+void ResidualSpectrumFigures(const JsonValue& records, ReportPage* page) {
+  for (const JsonValue& r : records.items()) {
+    const JsonValue* chans = r.Find("channels");
+    if (chans == nullptr || !chans->is_array()) continue;
+    Figure f;
+    f.file = "fit_residual_spectrum_" + SafeName(r.StringAt("name", "record")) +
+             ".png";
+    for (const JsonValue& c : chans->items()) {
+      const JsonValue* sp = c.Find("residual_spectrum");
+      if (sp == nullptr || !sp->is_object()) continue;
+      const std::vector<double> hz = Numbers(sp->Find("frequency_hz"));
+      // the zero frequency has no place on a log axis of densities
+      std::vector<double> x(hz.begin() + (hz.empty() ? 0 : 1), hz.end());
+      auto tail = [&](const char* key) {
+        std::vector<double> v = Numbers(sp->Find(key));
+        if (!v.empty()) v.erase(v.begin());
+        for (double& d : v) d = d > 0.0 ? d : kNaN;
+        return v;
+      };
+      Panel p;
+      p.title = c.StringAt("column", "?");
+      p.x_label = "frequency [Hz]";
+      p.y_label = "PSD [" + sp->StringAt("unit", "-") + "]";
+      p.log_y = true;
+      p.series.push_back(Line("measured", x, tail("measured")));
+      p.series.push_back(Line("residual", x, tail("residual"), "linespoints"));
+      f.panels.push_back(p);
+    }
+    if (f.panels.empty()) continue;
+    f.columns = std::min<int>(2, static_cast<int>(f.panels.size()));
+    f.caption =
+        "Record " + r.StringAt("name", "?") +
+        ": power spectral density of the residuals (fitted - measured) "
+        "against that of the measured channel (Welch, 8 Hann segments; "
+        "fit.json, residual_spectrum). White residuals give a flat line; a "
+        "peak is structure the model misses at that frequency.";
+    page->AddFigure(f);
+  }
+}
+
 void FitSection(const Inputs& in, ReportPage* page) {
   page->Section("fit", "Fit (hydrofit fit)");
   JsonValue fit;
@@ -857,6 +911,8 @@ void FitSection(const Inputs& in, ReportPage* page) {
         for (const JsonValue& c : chans->items()) {
           rows.push_back({r.StringAt("name", "-"), r.StringAt("residual", "-"),
                           c.StringAt("column", "-"), TextAt(c, "weight"),
+                          c.StringAt("weight_source", "-"),
+                          TextAt(c, "noise_std") + " " + c.StringAt("unit", ""),
                           TextAt(c, "samples"),
                           TextAt(c, "rmse") + " " + c.StringAt("unit", ""),
                           TextAt(c, "nrmse"), TextAt(c, "r2"),
@@ -866,13 +922,16 @@ void FitSection(const Inputs& in, ReportPage* page) {
       }
       page->Subheading("Fit quality");
       page->Table(
-          "Per record and channel: weight, samples in the window, "
-          "rmse of fitted - measured, nrmse (rmse over the measured "
-          "range), r^2, and the residuals' lag-1 autocorrelation and "
-          "Ljung-Box p-value (about 0 and above 0.01 for white residuals)",
-          {"record", "residual", "channel", "weight", "samples", "rmse",
-           "nrmse", "r^2", "residual lag-1", "Ljung-Box p"},
+          "Per record and channel: weight and what it comes from, the "
+          "noise std the residuals imply, samples in the window, rmse of "
+          "fitted - measured, nrmse (rmse over the measured range), r^2, "
+          "and the residuals' lag-1 autocorrelation and Ljung-Box p-value "
+          "(about 0 and above 0.01 for white residuals)",
+          {"record", "residual", "channel", "weight", "weight from",
+           "noise std", "samples", "rmse", "nrmse", "r^2", "residual lag-1",
+           "Ljung-Box p"},
           rows);
+      ResidualSpectrumFigures(*recs, page);
     }
     page->Subheading("Warnings");
     page->List(Strings(fit.Find("warnings")), "No warnings.");
@@ -1323,16 +1382,6 @@ void DecaySection(const Inputs& in, ReportPage* page) {
 // ---------------------------------------------------------------------------
 // hydrofit sensitivity: sensitivity.json (sensitivity.csv and sweeps.csv
 // hold the same numbers in tables)
-
-// The numbers of a JSON array, NaN for null or other items.
-std::vector<double> Numbers(const JsonValue* v) {
-  std::vector<double> out;
-  if (v == nullptr || !v->is_array()) return out;
-  for (const JsonValue& item : v->items()) {
-    out.push_back(item.is_number() ? item.number() : kNaN);
-  }
-  return out;
-}
 
 void SensitivitySection(const Inputs& in, ReportPage* page) {
   page->Section("sensitivity", "Sensitivity (hydrofit sensitivity)");
