@@ -306,6 +306,18 @@ TEST(Fit, ParametersSeenOnlyAsASumAreReported) {
     }
   }
   EXPECT_TRUE(found) << "warnings: " << ::testing::PrintToString(r.warnings);
+  // neither has a standard error of its own, nor a correlation with the
+  // other (the pseudo-inverse's +1 would be the sign of the determined sum,
+  // where the trade-off is -1): NaN, and no "correlated" warning
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(std::isnan(r.std_error[i])) << r.std_error[i];
+    EXPECT_TRUE(std::isnan(r.std_error_robust[i]));
+    EXPECT_NEAR(r.correlation(i, i), 1.0, 1e-12);
+  }
+  EXPECT_TRUE(std::isnan(r.correlation(0, 1)));
+  for (const std::string& w : r.warnings) {
+    EXPECT_EQ(w.find("are correlated"), std::string::npos) << w;
+  }
   // the sum is what the record determines
   EXPECT_NEAR(r.value[0] + r.value[1], 1.0, 0.05);
   // and the fit reports it: cd.a + cd.b (coefficients 1 and 1 in SI,

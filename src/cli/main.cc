@@ -393,8 +393,14 @@ int Fit(const std::vector<std::string>& args) {
               r.fit.iterations, r.fit.initial_cost, r.fit.final_cost,
               r.fit.interrupted ? " (interrupted: best estimate so far)" : "");
   for (size_t i = 0; i < r.fit.names.size(); ++i) {
-    std::printf("  %-28s %.6g +- %.3g (start %.6g)\n", r.fit.names[i].c_str(),
-                r.fit.value[i], r.fit.std_error[i], r.fit.start[i]);
+    if (std::isnan(r.fit.std_error[i])) {
+      // on an undetermined direction (see the warnings)
+      std::printf("  %-28s %.6g +- undetermined (start %.6g)\n",
+                  r.fit.names[i].c_str(), r.fit.value[i], r.fit.start[i]);
+    } else {
+      std::printf("  %-28s %.6g +- %.3g (start %.6g)\n", r.fit.names[i].c_str(),
+                  r.fit.value[i], r.fit.std_error[i], r.fit.start[i]);
+    }
   }
   for (const std::string& w : r.fit.warnings) {
     std::printf("  warning: %s\n", w.c_str());

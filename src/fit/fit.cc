@@ -1044,6 +1044,26 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
     }
   }
 
+  // A parameter with a component along an undetermined direction has no
+  // standard error (its variance is unbounded) and no correlation with the
+  // others: the pseudo-inverse's values would describe the determined
+  // directions only (with the sign of the determined combination, not of
+  // the trade-off). They become NaN (null in fit.json).
+  if (out.rank < static_cast<int>(n)) {
+    for (size_t i = 0; i < n; ++i) {
+      double null_part = 0.0;
+      for (int k = out.rank; k < v.cols(); ++k) null_part += v(i, k) * v(i, k);
+      if (std::sqrt(null_part) <= 1e-3) continue;
+      out.std_error[i] = std::numeric_limits<double>::quiet_NaN();
+      out.std_error_robust[i] = std::numeric_limits<double>::quiet_NaN();
+      for (size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        out.correlation(i, j) = out.correlation(j, i) =
+            std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
+
   // what the data do determine when they cannot determine everything: the
   // combinations along the determined singular directions, in SI
   if (out.rank < static_cast<int>(n)) {
@@ -1098,7 +1118,8 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
       os << " (in scaled units): the Jacobian is rank deficient ("
          << out.rank << " of " << n
          << "); fix one of these parameters or add a record that separates "
-            "them; their standard errors ignore this direction";
+            "them; their standard errors and correlations are left out "
+            "(null in fit.json)";
       out.warnings.push_back(os.str());
     }
   }
