@@ -1250,6 +1250,42 @@ TEST(FitReaderErrors, UnknownLoss) {
                          "one of none, huber, cauchy; did you mean 'huber'?"}));
 }
 
+TEST(FitReader, SolverTolerancesTrustRegionAndStarts) {
+  const FitText f = WithSolver(
+      "  function_tolerance: 1e-6\n  gradient_tolerance: 1e-12\n"
+      "  parameter_tolerance: 1e-7\n  trust_region: dogleg\n"
+      "  initial_trust_region_radius: 10\n  starts: 8\n  start_seed: 3\n");
+  const FitConfig c = ReadFitConfig(WriteFit(f.Text()));
+  EXPECT_EQ(c.solver.function_tolerance, 1e-6);
+  EXPECT_EQ(c.solver.gradient_tolerance, 1e-12);
+  EXPECT_EQ(c.solver.parameter_tolerance, 1e-7);
+  EXPECT_TRUE(c.solver.dogleg);
+  EXPECT_EQ(c.solver.initial_trust_region_radius, 10.0);
+  EXPECT_EQ(c.solver.starts, 8);
+  EXPECT_EQ(c.solver.start_seed, 3);
+  const FitSolverConfig defaults;
+  const FitConfig d = ReadFitConfig(WriteFit(WithSolver("  loss: none\n").Text()));
+  EXPECT_FALSE(d.solver.dogleg);
+  EXPECT_EQ(d.solver.starts, 1);
+  EXPECT_EQ(d.solver.function_tolerance, defaults.function_tolerance);
+}
+
+TEST(FitReaderErrors, SolverOptionMistakes) {
+  EXPECT_TRUE(FailsWith(
+      WithSolver("  trust_region: lm\n").Text(), "trust_region",
+      {"solver.trust_region: unknown trust_region; got 'lm', expected one of "
+       "levenberg_marquardt, dogleg"}));
+  EXPECT_TRUE(FailsWith(
+      WithSolver("  starts: 0\n").Text(), "starts",
+      {"solver.starts: too small; got 0, expected a number of starts, an "
+       "integer >= 1"}));
+  EXPECT_TRUE(FailsWith(WithSolver("  starts: 5000\n").Text(), "starts",
+                        {"solver.starts: too large; got 5000"}));
+  EXPECT_TRUE(FailsWith(WithSolver("  function_tolerance: 0\n").Text(),
+                        "function_tolerance",
+                        {"solver.function_tolerance: must be positive"}));
+}
+
 TEST(FitReaderErrors, LossScaleWithoutLoss) {
   const FitText f = WithSolver("  loss_scale: 2\n");
   EXPECT_TRUE(FailsWith(f.Text(), "loss_scale",

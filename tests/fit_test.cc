@@ -604,6 +604,86 @@ TEST(Fit, ResidualDiagnosticsFlagAStretchingMismatch) {
   EXPECT_LE(alarms, 2);
 }
 
+// Multi-start against a problem with known local minima: the record's
+// time shift in a regular wave. The cylinder's heave in an 8 s wave is
+// periodic once the ramp has passed, so a shift of one period fits the
+// record nearly as well as the true shift 0, and a solver started near
+// +-8 s stays there. Six starts over [-10, 10] s (the first at 7 s, near
+// the wrong minimum): the distinct minima include the true one, at 0 within
+// 0.02 s (5 % noise on 200 samples: its standard error is about 3 ms), and
+// one a period away, within 0.3 s of +-8 s (the heave's phase is not quite
+// periodic at the window's start); the true one has the lowest cost, is the
+// result, and the warnings say that the start values led elsewhere and how
+// many minima there are.
+TEST(Fit, MultiStartFindsTheLowestOfSeveralMinima) {
+  CaseConfig c = FloatingCylinder();
+  c.waves.type = WaveType::kRegular;
+  c.waves.height = 2.0;
+  c.waves.period = 8.0;
+  c.simulation.ramp_time = 8.0;
+  c.simulation.duration = 50.0;
+  const Model model = BuildModel(c);
+  RecordChannel ch = Synthesise(model, {"heave"}, 0.05, 11);
+  // the window 15-35 s, so that shifts of +-10 s stay inside the run
+  RecordChannel windowed = ch;
+  windowed.time.clear();
+  windowed.value.clear();
+  for (size_t i = 0; i < ch.time.size(); ++i) {
+    if (ch.time[i] >= 15.0 && ch.time[i] < 35.0) {
+      windowed.time.push_back(ch.time[i]);
+      windowed.value.push_back(ch.value[i]);
+    }
+  }
+  std::vector<FitRecord> records = {{"waves", &model, {windowed}}};
+  std::vector<FitParameter> params(1);
+  params[0] = {"time_shift", FitParameterKind::kTimeShift};
+  params[0].start = 7.0;
+  params[0].lower = -10.0;
+  params[0].upper = 10.0;
+  params[0].scale = 1.0;
+  // one start: stuck a period away
+  const FitResult single = Fit(records, params, FitOptions());
+  EXPECT_NEAR(std::abs(single.value[0]), 8.0, 0.3);
+  EXPECT_TRUE(single.start_runs.empty());
+  FitOptions o;
+  o.starts = 6;
+  const FitResult r = Fit(records, params, o);
+  for (const FitResult::Minimum& mm : r.minima) {
+    std::printf("minimum: shift %.4f s, cost %.4g, %d starts\n", mm.value[0],
+                mm.cost, mm.runs);
+  }
+  std::printf("single start: %.4f s; multi-start: %.4f +- %.2g s\n",
+              single.value[0], r.value[0], r.std_error[0]);
+  ASSERT_EQ(r.start_runs.size(), 6u);
+  ASSERT_GE(r.minima.size(), 2u);
+  EXPECT_NEAR(r.value[0], 0.0, 0.02);
+  EXPECT_NEAR(r.minima[0].value[0], 0.0, 0.02);
+  EXPECT_LT(r.minima[0].cost, r.minima[1].cost);
+  bool period_away = false;
+  for (const FitResult::Minimum& mm : r.minima) {
+    period_away |= std::abs(std::abs(mm.value[0]) - 8.0) < 0.3;
+  }
+  EXPECT_TRUE(period_away);
+  int counted = 0;
+  for (const FitResult::Minimum& mm : r.minima) counted += mm.runs;
+  EXPECT_EQ(counted, 6);
+  EXPECT_EQ(r.start_runs[0].start[0], 7.0);
+  EXPECT_EQ(r.start[0], 7.0);
+  // the Latin hypercube: one start in each fifth of [-10, 10]
+  std::vector<int> fifth(5, 0);
+  for (size_t k = 1; k < r.start_runs.size(); ++k) {
+    ++fifth[static_cast<int>((r.start_runs[k].start[0] + 10.0) / 4.0)];
+  }
+  EXPECT_EQ(fifth, std::vector<int>(5, 1));
+  bool said_start = false, said_minima = false;
+  for (const std::string& w : r.warnings) {
+    said_start |= w.find("start values led to a higher minimum") != std::string::npos;
+    said_minima |= w.find("distinct minima") != std::string::npos;
+  }
+  EXPECT_TRUE(said_start) << ::testing::PrintToString(r.warnings);
+  EXPECT_TRUE(said_minima) << ::testing::PrintToString(r.warnings);
+}
+
 TEST(Fit, RecoversEveryKindWithinFivePercentAndThreeStandardErrors) {
   // Recovery with every kind the issue names: C_d of two groups, C_a of
   // one, the current speed, a quadratic damping entry and tau_max. Four

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -140,6 +141,12 @@ struct FitOptions {
   double parameter_tolerance = 1e-8;   ///< Ceres' parameter_tolerance
   bool dogleg = false;  ///< Powell's dogleg instead of Levenberg-Marquardt
   double initial_trust_region_radius = 1e4;  ///< in the scaled variables
+  /// Multi-start: solves from `starts` points, the parameters' own start
+  /// values first and the rest a Latin hypercube over each parameter's
+  /// range (its bounds; a missing bound is taken as start -+ 2 scale,
+  /// scale |start| unless given), from a generator seeded by start_seed.
+  int starts = 1;
+  std::uint64_t start_seed = 1;
   /// Threads over which the records are simulated (Ceres' num_threads:
   /// each record is one residual block); 0: the machine's cores.
   int threads = 0;
@@ -188,6 +195,27 @@ struct FitResult {
   /// kNoiseWeightTolerance before the pass limit.
   int noise_passes = 1;
   bool noise_converged = true;
+
+  /// With FitOptions::starts > 1: every start, where it ended and at what
+  /// cost (all with the weights of the first start's solution, so that
+  /// their costs compare), and the distinct minima they found, lowest cost
+  /// first. Two ends are one minimum when every parameter agrees within
+  /// max(2 standard errors, 1e-3 of its scale). The result above is the
+  /// lowest minimum's (solved again with its own noise passes if it is not
+  /// the first start's).
+  struct StartRun {
+    std::vector<double> start, value;  ///< SI
+    double cost = 0.0;
+    std::string termination;
+    int minimum = 0;  ///< index into minima
+  };
+  struct Minimum {
+    std::vector<double> value;  ///< SI, of its lowest-cost run
+    double cost = 0.0;
+    int runs = 0;  ///< starts that ended in it
+  };
+  std::vector<StartRun> start_runs;
+  std::vector<Minimum> minima;
 
   /// One entry of Ceres' Solver::Summary::iterations, as the solver saw it.
   struct Iteration {

@@ -190,6 +190,11 @@ struct FitSolverConfig {
   bool dogleg = false;
   /// initial_trust_region_radius, in the scaled variables (Ceres' 1e4).
   double initial_trust_region_radius = 1e4;
+  /// starts: solves from this many points (1: the parameters' start values
+  /// only; more: a Latin hypercube over the ranges besides, fit.h
+  /// FitOptions::starts), from a generator seeded by start_seed.
+  int starts = 1;
+  int start_seed = 1;
 };
 
 struct FitConfig {

@@ -589,6 +589,8 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   fo.parameter_tolerance = fc.solver.parameter_tolerance;
   fo.dogleg = fc.solver.dogleg;
   fo.initial_trust_region_radius = fc.solver.initial_trust_region_radius;
+  fo.starts = fc.solver.starts;
+  fo.start_seed = static_cast<std::uint64_t>(fc.solver.start_seed);
   fo.progress = options.progress;
   fo.stop = options.stop;
   fo.threads = options.threads;
@@ -637,7 +639,37 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
      << ", \"function_tolerance\": " << JsonNumber(fo.function_tolerance)
      << ", \"gradient_tolerance\": " << JsonNumber(fo.gradient_tolerance)
      << ", \"parameter_tolerance\": " << JsonNumber(fo.parameter_tolerance)
+     << ", \"starts\": " << fo.starts << ", \"start_seed\": " << fo.start_seed
      << "},\n";
+  // multi-start: every start and the distinct minima
+  js << "  \"multi_start\": ";
+  if (f.start_runs.empty()) {
+    js << "null,\n";
+  } else {
+    auto named = [&](const std::vector<double>& v) {
+      std::string t = "{";
+      for (size_t i = 0; i < v.size(); ++i) {
+        t += (i ? ", \"" : "\"") + JsonEscape(f.names[i]) + "\": " + JsonNumber(v[i]);
+      }
+      return t + "}";
+    };
+    js << "{\n    \"runs\": [";
+    for (size_t k = 0; k < f.start_runs.size(); ++k) {
+      const FitResult::StartRun& run = f.start_runs[k];
+      js << (k ? "," : "") << "\n      {\"start\": " << named(run.start)
+         << ", \"value\": " << named(run.value)
+         << ", \"cost\": " << JsonNumber(run.cost)
+         << ", \"termination\": \"" << JsonEscape(run.termination)
+         << "\", \"minimum\": " << run.minimum << "}";
+    }
+    js << "\n    ],\n    \"minima\": [";
+    for (size_t q = 0; q < f.minima.size(); ++q) {
+      js << (q ? "," : "") << "\n      {\"value\": " << named(f.minima[q].value)
+         << ", \"cost\": " << JsonNumber(f.minima[q].cost)
+         << ", \"runs\": " << f.minima[q].runs << "}";
+    }
+    js << "\n    ]\n  },\n";
+  }
   // Ceres' iteration summaries: the solver's cost (robustified, priors
   // included) per iteration, 0 being the start
   js << "  \"iterations_history\": [";

@@ -402,6 +402,11 @@ int Fit(const std::vector<std::string>& args) {
                   r.fit.value[i], r.fit.std_error[i], r.fit.start[i]);
     }
   }
+  if (!r.fit.start_runs.empty()) {
+    std::printf("  multi-start: %zu starts, %zu distinct minim%s (fit.json "
+                "multi_start)\n", r.fit.start_runs.size(), r.fit.minima.size(),
+                r.fit.minima.size() == 1 ? "um" : "a");
+  }
   for (const std::string& w : r.fit.warnings) {
     std::printf("  warning: %s\n", w.c_str());
   }

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <sstream>
 #include <thread>
 #include <chrono>
@@ -1187,11 +1188,10 @@ double SolverCost(const std::vector<FitRecord>& records,
   return cost;
 }
 
-}  // namespace
-
-FitResult Fit(const std::vector<FitRecord>& records,
-              const std::vector<FitParameter>& parameters,
-              const FitOptions& options) {
+// One solve with the noise passes (see Fit), from the parameters' starts.
+FitResult FitWithNoise(const std::vector<FitRecord>& records,
+                       const std::vector<FitParameter>& parameters,
+                       const FitOptions& options) {
   bool any = false, all = true;
   for (const FitRecord& r : records) {
     for (const RecordChannel& ch : r.channels) {
@@ -1310,6 +1310,183 @@ FitResult Fit(const std::vector<FitRecord>& records,
         std::to_string(kMaxNoisePasses) +
         " solves (they still moved by more than 2 %); the standard errors "
         "use the last pass's weights");
+  }
+  return out;
+}
+
+// "name = value, name = value" for a warning.
+std::string ValuesText(const std::vector<FitParameter>& parameters,
+                       const std::vector<double>& values) {
+  std::string s;
+  for (size_t i = 0; i < parameters.size(); ++i) {
+    s += (i ? ", " : "") + parameters[i].name + " = " + Num(values[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+FitResult Fit(const std::vector<FitRecord>& records,
+              const std::vector<FitParameter>& parameters,
+              const FitOptions& options) {
+  if (options.starts <= 1) return FitWithNoise(records, parameters, options);
+  const size_t n = parameters.size();
+  const int starts = options.starts;
+  if (options.progress) {
+    std::fprintf(stderr, "fit: start 1 of %d, from the parameters' start "
+                 "values\n", starts);
+  }
+  FitResult first = FitWithNoise(records, parameters, options);
+  FitResult::StartRun run0;
+  for (const FitParameter& p : parameters) run0.start.push_back(p.start);
+  run0.value = first.value;
+  run0.cost = first.final_cost;
+  run0.termination = first.termination;
+  std::vector<FitResult::StartRun> runs = {run0};
+  if (first.interrupted) {
+    first.start_runs = runs;
+    return first;
+  }
+  // the other starts with the first solution's weights held, so that their
+  // costs compare with its cost
+  std::vector<FitRecord> fixed = records;
+  for (size_t r = 0; r < fixed.size(); ++r) {
+    for (size_t c = 0; c < fixed[r].channels.size(); ++c) {
+      fixed[r].channels[c].weight = first.weights[r][c];
+      fixed[r].channels[c].estimate_noise = false;
+    }
+  }
+  // a Latin hypercube over the ranges: per parameter, one point in each of
+  // starts - 1 equal slices, the slices shuffled
+  const std::vector<double> scales = Scales(parameters);
+  std::mt19937_64 gen(options.start_seed);
+  auto uniform = [&]() { return ((gen() >> 11) + 0.5) * 0x1.0p-53; };
+  const int m = starts - 1;
+  std::vector<std::vector<double>> points(m, std::vector<double>(n));
+  for (size_t i = 0; i < n; ++i) {
+    const FitParameter& p = parameters[i];
+    const double lo = p.lower > -1e299 ? p.lower : p.start - 2.0 * scales[i];
+    const double hi = p.upper < 1e299 ? p.upper : p.start + 2.0 * scales[i];
+    std::vector<int> slice(m);
+    for (int k = 0; k < m; ++k) slice[k] = k;
+    for (int k = m - 1; k > 0; --k) {
+      std::swap(slice[k], slice[static_cast<int>(uniform() * (k + 1)) % (k + 1)]);
+    }
+    for (int k = 0; k < m; ++k) {
+      points[k][i] = lo + (slice[k] + uniform()) / m * (hi - lo);
+    }
+  }
+  bool interrupted = false;
+  for (int k = 0; k < m && !interrupted; ++k) {
+    std::vector<FitParameter> from = parameters;
+    for (size_t i = 0; i < n; ++i) from[i].start = points[k][i];
+    if (options.progress) {
+      std::fprintf(stderr, "fit: start %d of %d, from %s\n", k + 2, starts,
+                   ValuesText(parameters, points[k]).c_str());
+    }
+    FitResult::StartRun run;
+    run.start = points[k];
+    try {
+      const FitResult r = FitWithNoise(fixed, from, options);
+      run.value = r.value;
+      run.cost = r.final_cost;
+      run.termination = r.termination;
+      interrupted = r.interrupted;
+    } catch (const DivergenceError& e) {
+      // a start where the model blows up is recorded and the others go on
+      run.value = points[k];
+      run.cost = std::numeric_limits<double>::infinity();
+      run.termination = std::string("FAILURE: ") + e.what();
+    }
+    runs.push_back(run);
+  }
+  // the distinct minima, lowest cost first
+  std::vector<int> order(runs.size());
+  for (size_t k = 0; k < runs.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return runs[a].cost < runs[b].cost;
+  });
+  std::vector<FitResult::Minimum> minima;
+  for (int k : order) {
+    if (!std::isfinite(runs[k].cost)) {
+      runs[k].minimum = -1;
+      continue;
+    }
+    int found = -1;
+    for (size_t q = 0; q < minima.size() && found < 0; ++q) {
+      bool same = true;
+      for (size_t i = 0; i < n; ++i) {
+        const double se = first.std_error[i];
+        const double tol = std::max(std::isfinite(se) ? 2.0 * se : 0.0,
+                                    1e-3 * scales[i]);
+        same = same && std::abs(runs[k].value[i] - minima[q].value[i]) <= tol;
+      }
+      if (same) found = static_cast<int>(q);
+    }
+    if (found < 0) {
+      FitResult::Minimum mm;
+      mm.value = runs[k].value;
+      mm.cost = runs[k].cost;
+      minima.push_back(mm);
+      found = static_cast<int>(minima.size()) - 1;
+    }
+    ++minima[found].runs;
+    runs[k].minimum = found;
+  }
+  // the result: the first start's solve, or the lowest minimum's solved
+  // again with its own noise passes
+  FitResult out = first;
+  if (!interrupted && runs[0].minimum != 0 && !minima.empty()) {
+    std::vector<FitParameter> from = parameters;
+    for (size_t i = 0; i < n; ++i) from[i].start = minima[0].value[i];
+    if (options.progress) {
+      std::fprintf(stderr, "fit: solving again from the lowest minimum, %s\n",
+                   ValuesText(parameters, minima[0].value).c_str());
+    }
+    out = FitWithNoise(records, from, options);
+    out.start.clear();
+    for (const FitParameter& p : parameters) out.start.push_back(p.start);
+    // the cost at the parameters' own start values, with the final weights
+    std::vector<FitRecord> final_weights = records;
+    for (size_t r = 0; r < final_weights.size(); ++r) {
+      for (size_t c = 0; c < final_weights[r].channels.size(); ++c) {
+        final_weights[r].channels[c].weight = out.weights[r][c];
+      }
+    }
+    out.initial_cost = SolverCost(final_weights, parameters, out.start, options);
+    out.warnings.push_back(
+        "the parameters' own start values led to a higher minimum (cost " +
+        Num(runs[0].cost) + " at " + ValuesText(parameters, runs[0].value) +
+        ") than start " + std::to_string(order[0] + 1) + " of " +
+        std::to_string(starts) + " (cost " + Num(minima[0].cost) +
+        "); the lower one is reported, solved again from there (its "
+        "iteration history begins at that minimum)");
+  }
+  out.interrupted = out.interrupted || interrupted;
+  out.start_runs = runs;
+  out.minima = minima;
+  if (minima.size() > 1) {
+    std::string list;
+    for (size_t q = 0; q < minima.size() && q < 5; ++q) {
+      list += (q ? "; " : "") + std::string("cost ") + Num(minima[q].cost) +
+              " (" + std::to_string(minima[q].runs) + " start" +
+              (minima[q].runs == 1 ? "" : "s") + ") at " +
+              ValuesText(parameters, minima[q].value);
+    }
+    if (minima.size() > 5) list += "; ...";
+    out.warnings.push_back(
+        std::to_string(runs.size()) + " starts found " +
+        std::to_string(minima.size()) + " distinct minima: " + list +
+        ". The lowest is reported; a higher one is where a fit from a poorer "
+        "start would stop (fit.json multi_start)");
+  }
+  int failed = 0;
+  for (const FitResult::StartRun& r : runs) failed += !std::isfinite(r.cost);
+  if (failed > 0) {
+    out.warnings.push_back(
+        std::to_string(failed) + " of " + std::to_string(runs.size()) +
+        " starts diverged (the simulation blew up there: fit.json "
+        "multi_start.runs)");
   }
   return out;
 }

@@ -1235,7 +1235,7 @@ FitSolverConfig ReadSolver(const Value& n) {
               {"max_iterations", "derivatives", "loss", "loss_scale",
                "function_tolerance", "gradient_tolerance",
                "parameter_tolerance", "trust_region",
-               "initial_trust_region_radius"});
+               "initial_trust_region_radius", "starts", "start_seed"});
   FitSolverConfig s;
   if (const Value* v = m.Find("max_iterations")) {
     s.max_iterations =
@@ -1275,6 +1275,13 @@ FitSolverConfig ReadSolver(const Value& n) {
            {"a trust-region radius (in the solver's scaled variables)", "",
             Bound::kPositive},
            &s.initial_trust_region_radius);
+  if (const Value* v = m.Find("starts")) {
+    s.starts = ReadInteger(*v, m.Sub("starts"), "a number of starts", 1, 1000);
+  }
+  if (const Value* v = m.Find("start_seed")) {
+    s.start_seed = ReadInteger(*v, m.Sub("start_seed"), "a seed", 0,
+                               std::numeric_limits<int>::max());
+  }
   return s;
 }
 
