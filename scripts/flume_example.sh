@@ -51,7 +51,7 @@ print("  sea: %d components to %.2f rad/s; RMS error at WP_1 %.1f %%, at the che
     w["components"], w["omega_max_rad_s"], 100 * w["probe_rms_error"], 100 * w["check_probe_rms_error"]))
 EOF
 
-echo "== 4. the fit to run 3061_1 (about 10 s on 2 cores)"
+echo "== 4. the fit to run 3061_1 (about 25 s on 2 cores)"
 "$HF" fit $D/fit_3061_1.yaml --out $OUT/fit 2>$OUT/fit_stderr.txt | sed 's/^/  /'
 python3 - $OUT/fit/fit.json <<'EOF'
 import json, sys

@@ -315,6 +315,39 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   fs::remove_all(out);
 }
 
+// A channel that does not vary in the window (here at a nonzero constant,
+// whose variance is round-off, about 1e-32 of its square) has no std to
+// start weight auto or signal from: the fit refuses it by name, before any
+// solve, and asks for a given weight or noise.
+TEST(FitJob, ConstantChannelIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_constant";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream rec(dir / "flat.csv");
+    rec << "time [s],surge [m]\n";
+    for (int i = 0; i <= 100; ++i) rec << 0.5 * i << ",1.0\n";
+  }
+  for (const char* weight : {"auto", "signal"}) {
+    std::ofstream f(dir / "fit.yaml");
+    f << "records:\n  - name: flat\n    case: "
+      << testing::SourcePath("data/issc_tlp/fit_example/truth.yaml")
+      << "\n    file: flat.csv\n    channels:\n      - column: surge\n"
+         "        weight: " << weight << "\n"
+         "parameters:\n  - kind: drag\n    group: columns\n    start: 1\n";
+    f.close();
+    const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
+                            (dir / "out").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("'surge' is constant in the window, so weight " +
+                            std::string(weight)),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "fit.json"));
+  }
+  fs::remove_all(dir);
+}
+
 // The columns of a record file (comment lines skipped, header dropped).
 std::vector<std::vector<double>> RecordColumns(const std::string& text) {
   std::vector<std::vector<double>> cols;

@@ -4,7 +4,7 @@
 # accelerometers on the hull's inner sides, 0.12995 m either side of the
 # centreline: they share the data-acquisition clock of the probes, while
 # the camera motions (Heave, Roll, Sway) lag by about two seconds in this
-# run, and in 3101_3 drift and read about 14 % low (docs/flume.md). Their mean is the heave
+# run, and in 3101_3 drift and read about 12 % low (docs/flume.md). Their mean is the heave
 # acceleration, their difference the roll acceleration.
 name: NTNU 2D section, run 3061_1, heave and roll hydrodynamics
 records:
@@ -53,7 +53,8 @@ parameters:
     dofs: [roll, roll]
     start: 0.2                  # N m s^2
 solver:
-  # the linear roll damping goes to its bound 0 (the roll damping of this
-  # run is quadratic); the solver holds it there from iteration 7 and
-  # converges in 14 (docs/fit_reference.md, what the solver does)
+  # the linear roll damping goes to its bound 0; the solver holds it there
+  # (from iteration 7 in the first noise pass) and converges in 46
+  # iterations over 4 noise passes (weight auto: each accelerometer weighted
+  # by its noise; docs/flume.md, docs/fit_reference.md)
   max_iterations: 80

@@ -180,8 +180,8 @@ struct FitSolverConfig {
   std::string loss = "none";         ///< loss: none|huber|cauchy
   double loss_scale = 1.0;           ///< loss_scale (in weighted residual units)
   /// Ceres' convergence tests: function_tolerance (relative cost change),
-  /// gradient_tolerance (max norm of the projected gradient relative to
-  /// its start), parameter_tolerance (relative step), in the solver's
+  /// gradient_tolerance (max norm of the projected gradient, Ceres' test
+  /// as it stands), parameter_tolerance (relative step), in the solver's
   /// scaled variables.
   double function_tolerance = 1e-8;
   double gradient_tolerance = 1e-10;

@@ -339,7 +339,13 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
         double mean = 0.0, var = 0.0;
         for (double v : rch.value) mean += v / rch.value.size();
         for (double v : rch.value) var += (v - mean) * (v - mean) / rch.value.size();
-        if (var > 0.0) {
+        // constant: no spread beyond the round-off of its mean (a channel
+        // at a nonzero constant has a variance of ~1e-32 of its square)
+        const auto [lo, hi] =
+            std::minmax_element(rch.value.begin(), rch.value.end());
+        const bool constant =
+            *hi - *lo <= 1e-12 * std::max(std::abs(*hi), std::abs(*lo));
+        if (var > 0.0 && !constant) {
           rch.weight = 1.0 / std::sqrt(var);
         } else {
           Fail(fc, ch.line, key + ".channels",
