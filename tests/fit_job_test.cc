@@ -181,6 +181,7 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
     return std::make_pair(ReadFile(path), r.output);
   };
   const auto [free_js, free_out] = fit("free", "");
+
   EXPECT_EQ(free_js.find("residuals not white"), std::string::npos) << free_js;
   const report::JsonValue free_fit = report::ParseJson(free_js, "free");
   for (const report::JsonValue& ch :
@@ -220,6 +221,58 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
                            ": residuals not white"),
               std::string::npos)
         << held_js;
+  }
+  fs::remove_all(dir);
+}
+
+// hydrofit fit --profile: the shipped record with C_d free, its profile-
+// likelihood interval in fit.json close to value +- 1.96 SE for this nearly
+// linear one-parameter problem (within 10 % of the half-width), printed;
+// an unknown name is refused before the fit, which then writes nothing.
+TEST(FitJob, ProfileIntervalOnTheCommandLine) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_profile";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string example =
+      testing::SourcePath("data/issc_tlp/fit_example");
+  {
+    std::ofstream f(dir / "free.yaml");
+    f << "records:\n  - name: regular\n    case: " << example
+      << "/truth.yaml\n    file: " << example
+      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
+         "      - column: surge\n      - column: pitch\n"
+         "parameters:\n  - kind: drag\n    group: columns\n"
+         "    start: 0.5\n";
+  }
+  {
+    const Result r = RunCli("fit " + (dir / "free.yaml").string() + " --out " +
+                            (dir / "profiled").string() +
+                            " --quiet --profile cd.columns");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("cd.columns                   profile 95 % "
+                            "interval ["),
+              std::string::npos)
+        << r.output;
+    const report::JsonValue js = report::ParseJson(
+        ReadFile(dir / "profiled" / "fit.json"), "profiled");
+    const report::JsonValue& p = js.Find("parameters")->items()[0];
+    const report::JsonValue* profile = p.Find("profile");
+    ASSERT_NE(profile, nullptr);
+    ASSERT_TRUE(profile->is_object());
+    const double half = 1.96 * p.NumberAt("std_error");
+    const std::vector<report::JsonValue>& ci = profile->Find("ci95")->items();
+    EXPECT_NEAR(ci[0].number(), p.NumberAt("value") - half, 0.1 * half);
+    EXPECT_NEAR(ci[1].number(), p.NumberAt("value") + half, 0.1 * half);
+    EXPECT_FALSE(profile->Find("lower_at_bound")->bool_value());
+    EXPECT_GE(profile->Find("points")->items().size(), 2u);
+    const Result bad = RunCli("fit " + (dir / "free.yaml").string() +
+                              " --out " + (dir / "bad").string() +
+                              " --quiet --profile cd.column");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.output.find("--profile: no parameter 'cd.column' in"),
+              std::string::npos)
+        << bad.output;
+    EXPECT_FALSE(fs::exists(dir / "bad" / "fit.json"));
   }
   fs::remove_all(dir);
 }

@@ -604,6 +604,57 @@ TEST(Fit, ResidualDiagnosticsFlagAStretchingMismatch) {
   EXPECT_LE(alarms, 2);
 }
 
+// Profile-likelihood intervals (issue 13) against known answers. (1) The
+// heave decay's B_lin and B_quad: the cost is close to quadratic in them
+// over their intervals, so the profile interval must equal value +- 1.96
+// SE within 10 % of its half-width on each side (the refinement stops
+// within |D - 3.84| < 0.05, 0.7 % in t; the rest is the cost's curvature).
+// (2) The same decay made without linear damping (truth B_lin = 0) and
+// fitted with B_lin >= 0: the lower end is the bound itself, flagged, and
+// the upper end finite and above the estimate.
+TEST(Fit, ProfileIntervalsMatchWaldWhereQuadraticAndRespectBounds) {
+  CaseConfig truth = HeaveDecayTruth();
+  truth.simulation.duration = 20.0;
+  const Model true_model = BuildModel(truth);
+  const Model model = BuildModel(WithoutExtraDamping(truth));
+  const RecordChannel record = Synthesise(true_model, {"heave"}, 0.05, 41);
+  std::vector<FitRecord> records = {{"decay", &model, {record}}};
+  const std::vector<FitParameter> params = HeaveDampingParameters();
+  const FitResult fit = Fit(records, params, FitOptions());
+  for (int i = 0; i < 2; ++i) {
+    const ProfileInterval p =
+        ProfileParameter(records, params, fit, i, FitOptions());
+    const double half = 1.96 * fit.std_error[i];
+    std::printf("%s: %.6g, Wald [%.6g, %.6g], profile [%.6g, %.6g] (%zu "
+                "points)\n", params[i].name.c_str(), fit.value[i],
+                fit.value[i] - half, fit.value[i] + half, p.lower, p.upper,
+                p.points.size());
+    EXPECT_NEAR(p.lower, fit.value[i] - half, 0.1 * half);
+    EXPECT_NEAR(p.upper, fit.value[i] + half, 0.1 * half);
+    EXPECT_FALSE(p.lower_at_bound || p.upper_at_bound);
+    EXPECT_GT(p.least, -1e-3);  // the fit was at its minimum
+  }
+
+  CaseConfig no_linear = truth;
+  no_linear.restoring.linear_damping.setZero();
+  const Model no_linear_model = BuildModel(no_linear);
+  std::vector<FitRecord> records0 = {
+      {"decay", &model, {Synthesise(no_linear_model, {"heave"}, 0.05, 42)}}};
+  std::vector<FitParameter> bounded = params;
+  bounded[0].lower = 0.0;
+  const FitResult fit0 = Fit(records0, bounded, FitOptions());
+  const ProfileInterval p0 =
+      ProfileParameter(records0, bounded, fit0, 0, FitOptions());
+  std::printf("B_lin with truth 0: %.4g, profile [%.4g, %.4g]%s\n",
+              fit0.value[0], p0.lower, p0.upper,
+              p0.lower_at_bound ? " (lower at its bound)" : "");
+  EXPECT_TRUE(p0.lower_at_bound);
+  EXPECT_EQ(p0.lower, 0.0);
+  EXPECT_FALSE(p0.upper_at_bound);
+  EXPECT_TRUE(std::isfinite(p0.upper));
+  EXPECT_GT(p0.upper, fit0.value[0]);
+}
+
 // Multi-start against a problem with known local minima: the record's
 // time shift in a regular wave. The cylinder's heave in an 8 s wave is
 // periodic once the ramp has passed, so a shift of one period fits the

@@ -287,6 +287,33 @@ FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options);
 
+/// The profile-likelihood 95 % interval of one parameter: the values t for
+/// which D(t) = 2 (C(t) - C_min) / s^2 <= 3.84 (chi^2 with one degree of
+/// freedom), C(t) the least cost with the parameter held at t and the
+/// others solved for (from the nearest point already solved), C_min and
+/// s^2 the fit's, with the fit's final weights held. Each end is bracketed
+/// from value -+ 1.96 std_error outward (doubling) and refined on sqrt(D),
+/// which is linear in t where the cost is quadratic, to |D - 3.84| < 0.05;
+/// an end that reaches a bound before D does stops there (at_bound); an
+/// end that no doubling reaches is infinite (the records do not bound the
+/// parameter on that side). Where
+/// the cost is quadratic the interval is value +- 1.96 std_error; where it
+/// is not, the two differ and the profile is the one to believe.
+struct ProfileInterval {
+  int parameter = 0;  ///< index
+  double lower = 0.0, upper = 0.0;  ///< SI
+  bool lower_at_bound = false, upper_at_bound = false;
+  /// Every point solved, (t, D(t)), in the order solved.
+  std::vector<std::pair<double, double>> points;
+  /// The least D found: below 0 when a profile point found a lower cost
+  /// than the fit (it had not converged, or another minimum lies near).
+  double least = 0.0;
+};
+ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
+                                 const std::vector<FitParameter>& parameters,
+                                 const FitResult& fit, int index,
+                                 const FitOptions& options);
+
 /// Newey-West covariance of least-squares estimates, robust to serial
 /// correlation (and unequal variance) of the residuals e within each
 /// segment [first, first + size) of the rows (a channel's samples; no

@@ -23,10 +23,14 @@ struct FitJobOptions {
   bool progress = true;
   const std::atomic<bool>* stop = nullptr;  ///< Ctrl-C
   int threads = 0;  ///< records simulated in parallel; 0: all cores
+  /// Parameters (by name, or "all") whose profile-likelihood interval is
+  /// computed after the fit (--profile; fit.h, ProfileParameter).
+  std::vector<std::string> profile;
 };
 
 struct FitJobResult {
   FitResult fit;
+  std::vector<ProfileInterval> profiles;  ///< in the order of the parameters
   std::string fit_json;
   std::vector<std::string> fitted_cases;
   std::vector<std::string> comparisons;

@@ -607,12 +607,59 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                  "derivatives\n", params.size(), records.size(), m,
                  fo.numeric_derivatives ? "numeric" : "automatic");
   }
+  // the parameters to profile, checked before the work
+  std::vector<int> to_profile;
+  for (const std::string& name : options.profile) {
+    bool found = false;
+    for (size_t i = 0; i < params.size(); ++i) {
+      if (name == "all" || params[i].name == name) {
+        if (std::find(to_profile.begin(), to_profile.end(),
+                      static_cast<int>(i)) == to_profile.end()) {
+          to_profile.push_back(static_cast<int>(i));
+        }
+        found = true;
+      }
+    }
+    if (!found) {
+      std::string names;
+      for (const FitParameter& p : params) names += (names.empty() ? "" : ", ") + p.name;
+      throw InputError("--profile: no parameter '" + name + "' in " + fit_path +
+                       "; expected one of " + names + " or all");
+    }
+  }
+  std::sort(to_profile.begin(), to_profile.end());
   // the output directory before the work, so that an unusable --out is
   // reported before the fit and not after it
   MakeDirectories(out_dir);
   FitJobResult out;
   out.fit = Fit(records, params, fo);
   const FitResult& f = out.fit;
+  if (!f.interrupted) {
+    for (int i : to_profile) {
+      out.profiles.push_back(ProfileParameter(records, params, f, i, fo));
+      const ProfileInterval& pr = out.profiles.back();
+      const double half = 1.96 * f.std_error[i];
+      const double lo = f.value[i] - half, hi = f.value[i] + half;
+      if (pr.least < -0.05) {
+        out.fit.warnings.push_back(
+            "the profile of " + params[i].name + " found a lower cost than "
+            "the fit (2 delta cost / s^2 = " + Num(pr.least) + "): the fit "
+            "had not converged, or another minimum lies near; try "
+            "solver.starts");
+      }
+      if (std::isfinite(half) &&
+          (std::abs(pr.lower - lo) > 0.25 * half ||
+           std::abs(pr.upper - hi) > 0.25 * half)) {
+        out.fit.warnings.push_back(
+            params[i].name + ": the profile-likelihood 95 % interval [" +
+            Num(pr.lower) + ", " + Num(pr.upper) + "]" +
+            (pr.lower_at_bound || pr.upper_at_bound ? " (cut by a bound)" : "") +
+            " differs from value +- 1.96 std_error [" + Num(lo) + ", " +
+            Num(hi) + "]: the cost is not quadratic there, so believe the "
+            "profile");
+      }
+    }
+  }
 
   // outputs
   const std::filesystem::path dir(out_dir);
@@ -713,7 +760,26 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
        << (f.at_bound[i] < 0   ? "\"lower\""
            : f.at_bound[i] > 0 ? "\"upper\""
                                : "null")
-       << "}";
+       << ", \"profile\": ";
+    const ProfileInterval* pr = nullptr;
+    for (const ProfileInterval& q : out.profiles) {
+      if (q.parameter == static_cast<int>(i)) pr = &q;
+    }
+    if (pr == nullptr) {
+      js << "null";
+    } else {
+      js << "{\"ci95\": [" << JsonNumber(pr->lower) << ", "
+         << JsonNumber(pr->upper) << "], \"lower_at_bound\": "
+         << (pr->lower_at_bound ? "true" : "false")
+         << ", \"upper_at_bound\": " << (pr->upper_at_bound ? "true" : "false")
+         << ", \"points\": [";
+      for (size_t k = 0; k < pr->points.size(); ++k) {
+        js << (k ? ", " : "") << "[" << JsonNumber(pr->points[k].first) << ", "
+           << JsonNumber(pr->points[k].second) << "]";
+      }
+      js << "]}";
+    }
+    js << "}";
   }
   js << "\n  ],\n  \"correlation\": ";
   JsonMatrix(js, f.correlation);

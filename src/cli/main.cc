@@ -284,7 +284,8 @@ int Irf(const std::vector<std::string>& args) {
 }
 
 const char kFitHelp[] =
-    "usage: hydrofit fit FIT.yaml --out DIR [--threads N] [--quiet] [--report]\n"
+    "usage: hydrofit fit FIT.yaml --out DIR [--profile NAME,...|all]\n"
+    "                    [--threads N] [--quiet] [--report]\n"
     "\n"
     "Fits the parameters of FIT.yaml (docs/fit_reference.md: records, each\n"
     "with the case that reproduces it and the channels compared; parameters\n"
@@ -293,6 +294,10 @@ const char kFitHelp[] =
     "automatic differentiation through the whole simulation.\n"
     "\n"
     "  --out DIR     output directory (created if missing)\n"
+    "  --profile P   after the fit, the profile-likelihood 95 % interval of\n"
+    "                each named parameter (or all): the values where the\n"
+    "                cost, the others solved for, rises by 3.84 s^2 / 2;\n"
+    "                it respects the bounds (fit.json parameters[].profile)\n"
     "  --threads N   simulate the records on N threads (default: all cores)\n"
     "  --quiet       no progress lines on stderr\n"
     "  --report      also write DIR/report.html and DIR/plots/*.png (as\n"
@@ -353,6 +358,7 @@ extern "C" void OnInterrupt(int) {
 
 int Fit(const std::vector<std::string>& args) {
   std::string fit_path, out_dir;
+  std::vector<std::string> profile;
   bool quiet = false, report = false;
   int threads = 0;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -368,6 +374,23 @@ int Fit(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report") {
       report = true;
+    } else if (a == "--profile" || a.rfind("--profile=", 0) == 0) {
+      const std::string v = a == "--profile"
+                                ? (i + 1 < args.size() ? args[++i] : "")
+                                : a.substr(10);
+      if (v.empty()) {
+        std::fprintf(stderr, "hydrofit fit: --profile needs parameter names "
+                     "(NAME,... as in fit.json) or all\n");
+        return 1;
+      }
+      size_t start = 0;
+      while (start <= v.size()) {
+        const size_t comma = v.find(',', start);
+        profile.push_back(v.substr(
+            start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
     } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
       const std::string v = a == "--threads"
                                 ? (i + 1 < args.size() ? args[++i] : "")
@@ -387,6 +410,7 @@ int Fit(const std::vector<std::string>& args) {
   o.progress = !quiet;
   o.stop = &g_stop;
   o.threads = threads;
+  o.profile = profile;
   const hydrofit::FitJobResult r = hydrofit::RunFitJob(fit_path, out_dir, o);
   std::printf("hydrofit fit: %s after %d iterations, cost %.6g -> %.6g%s\n",
               r.fit.termination.substr(0, r.fit.termination.find(':')).c_str(),
@@ -401,6 +425,12 @@ int Fit(const std::vector<std::string>& args) {
       std::printf("  %-28s %.6g +- %.3g (start %.6g)\n", r.fit.names[i].c_str(),
                   r.fit.value[i], r.fit.std_error[i], r.fit.start[i]);
     }
+  }
+  for (const hydrofit::ProfileInterval& p : r.profiles) {
+    std::printf("  %-28s profile 95 %% interval [%.6g%s, %.6g%s]\n",
+                r.fit.names[p.parameter].c_str(), p.lower,
+                p.lower_at_bound ? " (bound)" : "", p.upper,
+                p.upper_at_bound ? " (bound)" : "");
   }
   if (!r.fit.start_runs.empty()) {
     std::printf("  multi-start: %zu starts, %zu distinct minim%s (fit.json "

@@ -743,11 +743,14 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
 namespace {
 
 // One solve with the records' weights as they are (Fit without the noise
-// passes).
+// passes). Parameters marked in `fixed` (empty: none) stay at their start
+// values (a profile's held parameter).
 FitResult FitOnce(const std::vector<FitRecord>& records,
                   const std::vector<FitParameter>& parameters,
-                  const FitOptions& options) {
+                  const FitOptions& options,
+                  const std::vector<bool>& fixed = {}) {
   const size_t n = parameters.size();
+  auto is_fixed = [&](size_t i) { return i < fixed.size() && fixed[i]; };
   CHECK_GT(n, 0u);
   const std::vector<double> scales = Scales(parameters);
   std::vector<double> x(n);
@@ -844,6 +847,9 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
                  x[i] == lower[i] ? "lower" : "upper",
                  Num(x[i] * scales[i]).c_str());
   };
+  for (size_t i = 0; i < n; ++i) {
+    if (is_fixed(i)) problem.SetParameterBlockConstant(blocks[i]);
+  }
   ceres::Solver::Summary summary;
   int used = 0;
   for (int round = 0; round < 2 * static_cast<int>(n) + 2; ++round) {
@@ -884,11 +890,14 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
     // derivatives, usually the last accepted step's, kept.
     bool any_on_bound = false;
     for (size_t i = 0; i < n; ++i) {
-      if (x[i] == lower[i] || x[i] == upper[i]) any_on_bound = true;
+      if (!is_fixed(i) && (x[i] == lower[i] || x[i] == upper[i])) {
+        any_on_bound = true;
+      }
     }
     if (!any_on_bound) break;
+    // (every block variable for the gradient, so that it has n entries)
     for (size_t i = 0; i < n; ++i) {
-      if (held[i]) problem.SetParameterBlockVariable(blocks[i]);
+      if (held[i] || is_fixed(i)) problem.SetParameterBlockVariable(blocks[i]);
     }
     std::vector<double> gradient;
     double cost = 0.0;
@@ -896,8 +905,12 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
                           &gradient, nullptr)) {
       throw DivergenceError("fit: the simulation failed at the solution", 0.0);
     }
+    for (size_t i = 0; i < n; ++i) {
+      if (is_fixed(i)) problem.SetParameterBlockConstant(blocks[i]);
+    }
     bool changed = false;
     for (size_t i = 0; i < n; ++i) {
+      if (is_fixed(i)) continue;
       const bool on_lower = x[i] == lower[i], on_upper = x[i] == upper[i];
       bool hold = held[i];
       if (on_lower && gradient[i] > 0.0) hold = true;
@@ -1487,6 +1500,125 @@ FitResult Fit(const std::vector<FitRecord>& records,
         std::to_string(failed) + " of " + std::to_string(runs.size()) +
         " starts diverged (the simulation blew up there: fit.json "
         "multi_start.runs)");
+  }
+  return out;
+}
+
+ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
+                                 const std::vector<FitParameter>& parameters,
+                                 const FitResult& fit, int index,
+                                 const FitOptions& options) {
+  constexpr double kLimit = 3.84;  // chi^2_1, 95 %
+  const size_t n = parameters.size();
+  CHECK(index >= 0 && static_cast<size_t>(index) < n);
+  std::vector<FitRecord> fixed_weights = records;
+  for (size_t r = 0; r < fixed_weights.size(); ++r) {
+    for (size_t c = 0; c < fixed_weights[r].channels.size(); ++c) {
+      fixed_weights[r].channels[c].weight = fit.weights[r][c];
+      fixed_weights[r].channels[c].estimate_noise = false;
+    }
+  }
+  const double s2 = fit.residual_variance > 0.0 ? fit.residual_variance : 1.0;
+  const double c_min = fit.final_cost;
+  const std::vector<double> scales = Scales(parameters);
+  const FitParameter& p = parameters[index];
+  FitOptions o = options;
+  o.progress = false;
+  o.starts = 1;
+  std::vector<bool> fixed(n, false);
+  fixed[index] = true;
+
+  ProfileInterval out;
+  out.parameter = index;
+  // D at t, the others solved from `from` (updated to where they end)
+  auto profile = [&](double t, std::vector<double>* from) {
+    std::vector<FitParameter> held = parameters;
+    for (size_t i = 0; i < n; ++i) held[i].start = (*from)[i];
+    held[index].start = t;
+    double cost;
+    if (n == 1) {
+      cost = SolverCost(fixed_weights, held, {t}, o);
+    } else {
+      const FitResult r = FitOnce(fixed_weights, held, o, fixed);
+      cost = r.final_cost;
+      *from = r.value;
+    }
+    const double d = 2.0 * (cost - c_min) / s2;
+    out.points.emplace_back(t, d);
+    out.least = std::min(out.least, d);
+    if (options.progress) {
+      std::fprintf(stderr, "fit: profile of %s: at %s, 2 delta cost / s^2 = "
+                   "%.3g\n", p.name.c_str(), Num(t).c_str(), d);
+    }
+    return d;
+  };
+  const double value = fit.value[index];
+  const double se = fit.std_error[index];
+  const double first_step =
+      std::isfinite(se) && se > 0.0 ? 1.96 * se : 0.1 * scales[index];
+  for (int side : {-1, 1}) {
+    const double bound = side < 0 ? p.lower : p.upper;
+    const bool has_bound = side < 0 ? bound > -1e299 : bound < 1e299;
+    std::vector<double> from = fit.value;
+    double t_in = value, d_in = 0.0;  // inside the interval
+    double t_out = value, d_out = 0.0;
+    bool bracketed = false, at_bound = false;
+    double step = first_step;
+    for (int k = 0; k < 12 && !bracketed && !at_bound; ++k) {
+      double t = value + side * step;
+      if (has_bound && side * (t - bound) >= 0.0) {
+        t = bound;
+        at_bound = true;
+      }
+      const double d = profile(t, &from);
+      if (d >= kLimit) {
+        bracketed = true;
+        at_bound = false;
+        t_out = t;
+        d_out = d;
+      } else {
+        t_in = t;
+        d_in = d;
+      }
+      step *= 2.0;
+    }
+    // no bracket and no bound: the profile never reaches the limit on this
+    // side within 2^12 steps, the interval is open there
+    double end = bracketed || at_bound
+                     ? t_in
+                     : side * std::numeric_limits<double>::infinity();
+    if (bracketed && std::abs(d_out - kLimit) < 0.05) {
+      end = t_out;  // the bracketing step landed on the limit
+    } else if (bracketed) {
+      // refine on sqrt(D), linear in t for a quadratic cost
+      for (int k = 0; k < 6; ++k) {
+        const double a = std::sqrt(std::max(d_in, 0.0)), b = std::sqrt(d_out);
+        const double f = (std::sqrt(kLimit) - a) / (b - a);
+        const double t = t_in + std::min(std::max(f, 0.05), 0.95) * (t_out - t_in);
+        const double d = profile(t, &from);
+        if (std::abs(d - kLimit) < 0.05) {
+          end = t;
+          break;
+        }
+        if (d < kLimit) {
+          t_in = t;
+          d_in = d;
+        } else {
+          t_out = t;
+          d_out = d;
+        }
+        end = t_in + (std::sqrt(kLimit) - std::sqrt(std::max(d_in, 0.0))) /
+                         (std::sqrt(d_out) - std::sqrt(std::max(d_in, 0.0))) *
+                         (t_out - t_in);
+      }
+    }
+    if (side < 0) {
+      out.lower = end;
+      out.lower_at_bound = at_bound;
+    } else {
+      out.upper = end;
+      out.upper_at_bound = at_bound;
+    }
   }
   return out;
 }

@@ -843,27 +843,88 @@ void FitSection(const Inputs& in, ReportPage* page) {
     FitConvergence(fit, page);
     const JsonValue* params = fit.Find("parameters");
     std::vector<std::string> names;
+    std::vector<Panel> profile_panels;
     if (params != nullptr && params->is_array()) {
       std::vector<std::vector<std::string>> rows;
       for (const JsonValue& p : params->items()) {
         names.push_back(p.StringAt("name", "?"));
         const JsonValue* ci = p.Find("ci95");
+        const JsonValue* profile = p.Find("profile");
+        std::string profile_text = "-";
+        if (profile != nullptr && profile->is_object()) {
+          const JsonValue* pci = profile->Find("ci95");
+          const JsonValue* lb = profile->Find("lower_at_bound");
+          const JsonValue* ub = profile->Find("upper_at_bound");
+          profile_text = Fmt(VectorEntry(pci, 0)) +
+                         (lb != nullptr && lb->bool_value() ? " (bound)" : "") +
+                         " .. " + Fmt(VectorEntry(pci, 1)) +
+                         (ub != nullptr && ub->bool_value() ? " (bound)" : "");
+          // D(t) over the points solved, in the order of t
+          std::vector<std::pair<double, double>> pts;
+          const JsonValue* points = profile->Find("points");
+          if (points != nullptr && points->is_array()) {
+            for (const JsonValue& q : points->items()) {
+              pts.emplace_back(VectorEntry(&q, 0), VectorEntry(&q, 1));
+            }
+          }
+          pts.emplace_back(p.NumberAt("value"), 0.0);
+          std::sort(pts.begin(), pts.end());
+          Panel pp;
+          pp.title = p.StringAt("name", "?");
+          pp.x_label = WithUnit(p.StringAt("name", "?"), p.StringAt("unit", ""));
+          pp.y_label = "2 delta cost / s^2";
+          std::vector<double> x, y;
+          for (const auto& [t, d] : pts) {
+            x.push_back(t);
+            y.push_back(d);
+          }
+          pp.series.push_back(Line("profile", x, y, "points"));
+          // the parabola the standard error stands for, ((t - value) / SE)^2
+          const double se = p.NumberAt("std_error");
+          if (std::isfinite(se) && se > 0.0) {
+            std::vector<double> qx, qy;
+            for (int k = 0; k <= 60; ++k) {
+              const double t = x.front() + (x.back() - x.front()) * k / 60.0;
+              qx.push_back(t);
+              qy.push_back(std::pow((t - p.NumberAt("value")) / se, 2));
+            }
+            pp.series.push_back(Line("((t - value) / std error)^2", qx, qy));
+          }
+          pp.series.push_back(Line("95 % (3.84)", {x.front(), x.back()},
+                                   {3.84, 3.84}, "dashed"));
+          profile_panels.push_back(pp);
+        }
         rows.push_back(
             {p.StringAt("name", "-"), p.StringAt("unit", "-"),
              TextAt(p, "start"), TextAt(p, "value"), TextAt(p, "std_error"),
              Fmt(VectorEntry(ci, 0)) + " .. " + Fmt(VectorEntry(ci, 1)),
-             TextAt(p, "std_error_robust"), TextAt(p, "lower"),
+             TextAt(p, "std_error_robust"), profile_text, TextAt(p, "lower"),
              TextAt(p, "upper")});
       }
       page->Subheading("Parameters");
       page->Table(
           "Parameters: start, fitted value, standard error and the "
           "95 % interval value +- 1.96 std_error (bounds ignored), the "
-          "standard error robust to correlated residuals (Newey-West), in "
-          "SI, angles in rad",
+          "standard error robust to correlated residuals (Newey-West), the "
+          "profile-likelihood 95 % interval where computed (--profile; it "
+          "respects the bounds), in SI, angles in rad",
           {"parameter", "unit", "start", "value", "std error", "95 % interval",
-           "robust std error", "lower", "upper"},
+           "robust std error", "profile 95 % interval", "lower", "upper"},
           rows);
+      if (!profile_panels.empty()) {
+        Figure f;
+        f.file = "fit_profiles.png";
+        f.caption =
+            "Profile likelihood (hydrofit fit --profile): 2 (cost - the "
+            "least cost) / s^2 with the parameter held at each value and the "
+            "others solved for; the 95 % interval is where it stays below "
+            "3.84 (dashed). The line is the parabola the standard error "
+            "assumes; where the points leave it, the profile interval is the "
+            "one to believe (fit.json, parameters[].profile).";
+        f.panels = profile_panels;
+        f.columns = std::min<int>(2, static_cast<int>(profile_panels.size()));
+        page->AddFigure(f);
+      }
     }
     const JsonValue* corr = fit.Find("correlation");
     if (corr != nullptr && corr->is_array() && !names.empty()) {
