@@ -407,7 +407,7 @@ TEST(FitReaderErrors, EmptyFile) {
   EXPECT_TRUE(FailsWith("# nothing\n", "# nothing",
                         {"the fit file is empty",
                          "expected a map of fit keys (name, records, "
-                         "parameters, solver)"}));
+                         "parameters, solver, design)"}));
 }
 
 TEST(FitReaderErrors, SecondDocument) {
@@ -429,7 +429,7 @@ TEST(FitReaderErrors, UnknownTopLevelKey) {
   EXPECT_TRUE(
       FailsWith(f.Text(), "solvr",
                 {"unknown top-level key 'solvr'; allowed keys: name, records, "
-                 "parameters, solver; did you mean 'solver'?"}));
+                 "parameters, solver, design; did you mean 'solver'?"}));
 }
 
 TEST(FitReaderErrors, DuplicateKey) {

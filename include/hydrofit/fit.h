@@ -243,6 +243,10 @@ struct FitResult {
   std::vector<Iteration> history;
 };
 
+/// The magnitude each parameter is divided by for the solver: its scale,
+/// else |start|, else 1.
+std::vector<double> ParameterScales(const std::vector<FitParameter>& parameters);
+
 /// Sets the parameters' values (SI) into p for record `record`.
 template <typename T>
 void ApplyFitParameters(const Model& model,

@@ -197,6 +197,22 @@ struct FitSolverConfig {
   int start_seed = 1;
 };
 
+/// design: what `hydrofit design` assumes of the records before they are
+/// made (the other commands ignore it).
+struct FitDesignConfig {
+  /// noise: the noise std of each channel as a fraction of the channel's
+  /// std over its window, in the response simulated at the parameters'
+  /// start values (a channel's own noise: {std: V} overrides it).
+  double noise = 0.05;
+  /// noise_correlation: AR(1) correlation of neighbouring samples' noise,
+  /// in [0, 1).
+  double noise_correlation = 0.0;
+  /// candidates: records that might be added to the planned ones (the
+  /// fit file's records), in the records' format; `file` optional.
+  std::vector<FitRecordConfig> candidates;
+  int line = 0;
+};
+
 struct FitConfig {
   std::string source_file;
   std::string name;
@@ -204,10 +220,14 @@ struct FitConfig {
   /// parameters: at least one (none allowed by FitReadOptions for compare)
   std::vector<FitParameterConfig> parameters;
   FitSolverConfig solver;
+  std::optional<FitDesignConfig> design;  ///< design
 };
 
 /// What a fit file is read for.
 struct FitReadOptions {
+  /// `hydrofit design` (the records are planned, not yet made): a record's
+  /// `file` may be missing (FitRecordConfig::file empty).
+  bool allow_no_file = false;
   /// `hydrofit compare` (nothing is fitted): `parameters` may be missing or
   /// an empty list. `hydrofit fit` (false) needs at least one parameter.
   bool allow_no_parameters = false;

@@ -142,6 +142,32 @@ std::vector<double> MapChannel(const FitConfig& fc, const std::string& key,
                                      ch.column + "')");
 }
 
+// A planned record (no file yet, hydrofit design): the simulation's output
+// times and a column of zeros per channel, in SI, for LoadFit to window and
+// map like a measured one (the design job fills in the simulated values).
+RecordTable PlannedTable(const FitRecordConfig& rc, const Model& model) {
+  RecordTable t;
+  t.source = "(planned record " + rc.name + ")";
+  t.names.push_back(rc.time_column);
+  t.units.push_back("s");
+  t.si_factor.push_back(1.0);
+  std::vector<double> times;
+  for (int i = 0; i <= model.n_steps; i += model.output_every) {
+    times.push_back(i * model.time_step);
+  }
+  t.columns.push_back(times);
+  for (const FitChannelConfig& ch : rc.channels) {
+    if (std::find(t.names.begin(), t.names.end(), ch.column) != t.names.end()) {
+      continue;
+    }
+    t.names.push_back(ch.column);
+    t.units.push_back("");
+    t.si_factor.push_back(1.0);
+    t.columns.emplace_back(times.size(), 0.0);
+  }
+  return t;
+}
+
 // The noise std [SI] a channel's noise key states or the record shows:
 // noise.std as given; noise.calm the std of the mapped channel over those
 // record times; noise.highpass_hz the std over the window [w0, w1] of what
@@ -241,7 +267,8 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
     lr.case_config = ReadCase(rc.case_file);
     lr.model = std::make_unique<Model>(BuildModel(lr.case_config));
     const Model& model = *lr.model;
-    const RecordTable table = ReadRecordCsv(rc.file);
+    const RecordTable table =
+        rc.file.empty() ? PlannedTable(rc, model) : ReadRecordCsv(rc.file);
     auto column = [&](const std::string& name, int line,
                       const std::string& what) -> int {
       for (size_t i = 0; i < table.names.size(); ++i) {
@@ -906,7 +933,10 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
             }
             js << "]";
           };
-          js << "{\"unit\": \"" << lr.quantities[c].unit
+          // the unit squared per Hz: (m/s^2)^2/Hz for a compound unit
+          const std::string& u = lr.quantities[c].unit;
+          const bool compound = u.find_first_of("/^ ") != std::string::npos;
+          js << "{\"unit\": \"" << (compound ? "(" + u + ")" : u)
              << "^2/Hz\", \"segments\": " << sp.segments
              << ", \"peak_hz\": " << JsonNumber(sp.peak_hz)
              << ", \"peak_over_median\": " << JsonNumber(sp.peak_over_median)

@@ -27,6 +27,17 @@
 
 namespace hydrofit {
 
+std::vector<double> ParameterScales(const std::vector<FitParameter>& parameters) {
+  std::vector<double> s;
+  for (const FitParameter& p : parameters) {
+    double v = p.scale > 0.0 ? p.scale : std::abs(p.start);
+    if (!(v > 0.0)) v = 1.0;
+    s.push_back(v);
+  }
+  return s;
+}
+
+
 namespace {
 
 bool AppliesTo(const FitParameter& p, int record) {
@@ -207,13 +218,7 @@ struct PriorResidual {
 };
 
 std::vector<double> Scales(const std::vector<FitParameter>& parameters) {
-  std::vector<double> s;
-  for (const FitParameter& p : parameters) {
-    double v = p.scale > 0.0 ? p.scale : std::abs(p.start);
-    if (!(v > 0.0)) v = 1.0;
-    s.push_back(v);
-  }
-  return s;
+  return ParameterScales(parameters);
 }
 
 // The last evaluation of a record, kept by its exact parameter values. Each

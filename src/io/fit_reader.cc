@@ -223,7 +223,7 @@ std::string Describe(const Value& v) {
 // ---------------------------------------------------------------------------
 // Loading.
 
-const char kTopLevelKeys[] = "name, records, parameters, solver";
+const char kTopLevelKeys[] = "name, records, parameters, solver, design";
 
 // `key_line`: the line of the key holding `y`, 0 for list items and the top
 // level; `fallback_line` for values without a mark (empty ones).
@@ -859,7 +859,8 @@ const std::vector<std::string>& StatisticNames() {
   return names;
 }
 
-FitRecordConfig ReadRecord(const Value& n, const std::string& path) {
+FitRecordConfig ReadRecord(const Value& n, const std::string& path,
+                           bool allow_no_file) {
   const std::vector<std::string> common = {
       "name", "case", "file", "time_column", "window", "residual", "channels"};
   const std::vector<std::pair<std::string, std::vector<std::string>>> variants =
@@ -889,8 +890,11 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path) {
   r.case_file = ReadExistingFile(
       m.Need("case", "the path of the case file that reproduces the record"),
       m.Sub("case"), "case file");
-  r.file = ReadExistingFile(m.Need("file", "the path of the record file (CSV)"),
-                            m.Sub("file"), "record file");
+  if (!allow_no_file || m.Find("file") != nullptr) {
+    r.file = ReadExistingFile(
+        m.Need("file", "the path of the record file (CSV)"), m.Sub("file"),
+        "record file");
+  }
   if (const Value* v = m.Find("time_column")) {
     r.time_column =
         ReadString(*v, m.Sub("time_column"),
@@ -1285,9 +1289,54 @@ FitSolverConfig ReadSolver(const Value& n) {
   return s;
 }
 
+FitDesignConfig ReadDesign(const Value& n,
+                           const std::vector<FitRecordConfig>& records) {
+  MapReader m(n, "design", {"noise", "noise_correlation", "candidates"});
+  FitDesignConfig d;
+  d.line = n.line;
+  m.Number("noise",
+           {"a noise std as a fraction of each channel's std", "",
+            Bound::kPositive},
+           &d.noise);
+  m.Number("noise_correlation",
+           {"an AR(1) correlation of neighbouring samples", "",
+            Bound::kNonNegative},
+           &d.noise_correlation);
+  if (d.noise_correlation >= 1.0) {
+    m.FailAtKey("noise_correlation",
+                "too large; got " + Describe(*m.Find("noise_correlation")) +
+                    ", expected a correlation in [0, 1)");
+  }
+  if (const Value* v = m.Find("candidates")) {
+    const char* of_what = "candidate records {name, case, channels, ...}";
+    const std::vector<ValuePtr>& items =
+        ReadList(*v, "design.candidates", of_what, 1);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string path = Index("design.candidates", i);
+      FitRecordConfig r = ReadRecord(*items[i], path, true);
+      auto clash = [&](const std::vector<FitRecordConfig>& list,
+                       const std::string& where) {
+        for (size_t j = 0; j < list.size(); ++j) {
+          if (list[j].name != r.name) continue;
+          const Value& name = *items[i]->Find("name");
+          Fail(name, Child(path, "name"),
+               "duplicate record name; got " + Describe(name) +
+                   ", expected a name not used before (" + where + "[" +
+                   std::to_string(j) + "] on line " +
+                   std::to_string(list[j].line) + " has it)");
+        }
+      };
+      clash(records, "records");
+      clash(d.candidates, "design.candidates");
+      d.candidates.push_back(std::move(r));
+    }
+  }
+  return d;
+}
+
 FitConfig ReadRoot(const Value& root, const std::string& source,
                    const FitReadOptions& options) {
-  MapReader m(root, "", {"name", "records", "parameters", "solver"});
+  MapReader m(root, "", {"name", "records", "parameters", "solver", "design"});
   FitConfig c;
   c.source_file = source;
   if (const Value* v = m.Find("name")) {
@@ -1300,7 +1349,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
                  "records", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("records", i);
-      FitRecordConfig r = ReadRecord(*items[i], path);
+      FitRecordConfig r = ReadRecord(*items[i], path, options.allow_no_file);
       for (size_t j = 0; j < c.records.size(); ++j) {
         if (c.records[j].name == r.name) {
           const Value& name = *items[i]->Find("name");
@@ -1351,6 +1400,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
     }
   }
   if (const Value* v = m.Find("solver")) c.solver = ReadSolver(*v);
+  if (const Value* v = m.Find("design")) c.design = ReadDesign(*v, c.records);
   return c;
 }
 

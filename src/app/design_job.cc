@@ -1,0 +1,354 @@
+// The design job (include/hydrofit/design_job.h): the predicted standard
+// errors of a planned set of records and the D-optimal ranking of
+// candidate records, before any of them is made.
+
+#include "hydrofit/design_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "app/fit_records.h"
+#include "app/fit_setup.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/fit.h"
+#include "hydrofit/fit_config.h"
+#include "hydrofit/output.h"
+
+namespace hydrofit {
+
+namespace design_internal {
+
+Eigen::MatrixXd Information(const Eigen::MatrixXd& jacobian,
+                            const std::vector<std::pair<int, int>>& segments,
+                            double rho) {
+  const Eigen::Index n = jacobian.cols();
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(n, n);
+  const double c = 1.0 / std::sqrt(1.0 - rho * rho);
+  for (const auto& [first, size] : segments) {
+    Eigen::MatrixXd w(size, n);
+    for (int t = 0; t < size; ++t) {
+      w.row(t) = t == 0 ? jacobian.row(first).eval()
+                        : ((jacobian.row(first + t) -
+                            rho * jacobian.row(first + t - 1)) *
+                           c)
+                              .eval();
+    }
+    info += w.transpose() * w;
+  }
+  return info;
+}
+
+DesignPrediction Predict(const Eigen::MatrixXd& information,
+                         const std::vector<double>& scales) {
+  const Eigen::Index n = information.rows();
+  DesignPrediction out;
+  out.std_error.assign(n, std::numeric_limits<double>::quiet_NaN());
+  out.correlation = Eigen::MatrixXd::Constant(
+      n, n, std::numeric_limits<double>::quiet_NaN());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(information);
+  const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+  const Eigen::MatrixXd v = eig.eigenvectors();
+  const double largest = n > 0 ? lambda(n - 1) : 0.0;
+  // determined: eigenvalues above 1e-12 of the largest (singular values of
+  // the prewhitened Jacobian above 1e-6 of its largest)
+  Eigen::VectorXd inverse = Eigen::VectorXd::Zero(n);
+  std::vector<bool> determined(n, true);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (largest > 0.0 && lambda(k) > 1e-12 * largest) {
+      ++out.rank;
+      inverse(k) = 1.0 / lambda(k);
+      out.log_det += std::log(lambda(k));
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (std::abs(v(i, k)) > 1e-3) determined[i] = false;
+      }
+    }
+  }
+  const Eigen::MatrixXd cov = v * inverse.asDiagonal() * v.transpose();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (determined[i]) out.std_error[i] = std::sqrt(cov(i, i)) * scales[i];
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (i == j) {
+        out.correlation(i, j) = 1.0;
+      } else if (determined[i] && determined[j]) {
+        out.correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace design_internal
+
+namespace {
+
+using app_internal::LoadedFit;
+using app_internal::LoadFit;
+using app_internal::LoadFitOptions;
+using app_internal::ParameterUnit;
+using app_internal::SimulateRecord;
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os << std::setprecision(4) << x;
+  return os.str();
+}
+
+std::string NamedNumbers(const std::vector<std::string>& names,
+                         const std::vector<double>& values) {
+  std::string s = "{";
+  for (size_t i = 0; i < names.size(); ++i) {
+    s += (i ? ", \"" : "\"") + JsonEscape(names[i]) + "\": " + JsonNumber(values[i]);
+  }
+  return s + "}";
+}
+
+void WritePrediction(std::ostream& js, const DesignResult& d,
+                     const DesignPrediction& p, const std::string& indent) {
+  js << "{\"jacobian_rank\": " << p.rank
+     << ", \"log_det\": " << JsonNumber(p.log_det)
+     << ",\n" << indent << "\"std_error\": " << NamedNumbers(d.parameters, p.std_error)
+     << ",\n" << indent << "\"correlation\": [";
+  for (Eigen::Index i = 0; i < p.correlation.rows(); ++i) {
+    js << (i ? ", [" : "[");
+    for (Eigen::Index j = 0; j < p.correlation.cols(); ++j) {
+      js << (j ? ", " : "") << JsonNumber(p.correlation(i, j));
+    }
+    js << "]";
+  }
+  js << "]}";
+}
+
+}  // namespace
+
+DesignResult RunDesignJob(const std::string& fit_path,
+                          const std::string& out_dir,
+                          const DesignJobOptions& options) {
+  FitReadOptions read;
+  read.allow_no_file = true;
+  FitConfig fc = ReadFitConfig(fit_path, read);
+  if (!fc.design) {
+    throw InputError(fit_path +
+                     ": design: missing; expected a design section {noise, "
+                     "noise_correlation, candidates} saying what noise the "
+                     "planned records will carry (docs/design.md)");
+  }
+  const FitDesignConfig design = *fc.design;
+  const size_t planned = fc.records.size();
+  fc.records.insert(fc.records.end(), design.candidates.begin(),
+                    design.candidates.end());
+  for (const FitRecordConfig& rc : fc.records) {
+    if (rc.residual != ResidualKind::kTimeSeries) {
+      throw InputError(fit_path + ":" + std::to_string(rc.line) + ": record '" +
+                       rc.name + "': residual " +
+                       (rc.residual == ResidualKind::kSpectrum ? "spectrum"
+                                                               : "statistics") +
+                       "; expected time_series records (the design's noise "
+                       "model is one of samples)");
+    }
+  }
+  MakeDirectories(out_dir);
+  LoadFitOptions lo;
+  lo.fit = false;  // no weights from the (absent) measurements
+  LoadedFit lf = LoadFit(fc, lo);
+  const std::vector<FitParameter>& params = lf.parameters;
+  const size_t n = params.size();
+
+  DesignResult out;
+  for (const FitParameter& p : params) {
+    out.parameters.push_back(p.name);
+    out.units.push_back(ParameterUnit(p));
+    out.start.push_back(p.start);
+  }
+  for (size_t r = 0; r < planned; ++r) out.planned.push_back(fc.records[r].name);
+
+  // the responses at the start values, and the weights 1 / noise std
+  for (size_t r = 0; r < lf.records.size(); ++r) {
+    if (options.progress) {
+      std::fprintf(stderr, "design: simulating %s\n", lf.records[r].name.c_str());
+    }
+    std::vector<std::vector<double>> sim;
+    SimulateRecord(lf, static_cast<int>(r), out.start, lf.records[r].channels,
+                   &sim);
+    for (size_t c = 0; c < sim.size(); ++c) {
+      RecordChannel& ch = lf.records[r].channels[c];
+      ch.value = sim[c];
+      const FitChannelConfig& cc = fc.records[r].channels[c];
+      double sigma = 0.0;
+      if (cc.noise_std) {
+        sigma = *cc.noise_std;
+      } else {
+        double mean = 0.0, var = 0.0;
+        for (double v : sim[c]) mean += v / sim[c].size();
+        for (double v : sim[c]) var += (v - mean) * (v - mean) / sim[c].size();
+        sigma = design.noise * std::sqrt(var);
+      }
+      if (!(sigma > 0.0)) {
+        throw InputError(
+            fit_path + ":" + std::to_string(cc.line) + ": record '" +
+            fc.records[r].name + "', channel '" + cc.column +
+            "': the response simulated at the start values is constant in "
+            "the window, so noise as a fraction of its std is 0; expected a "
+            "channel that moves, or noise: {std: V} for it");
+      }
+      ch.weight = 1.0 / sigma;
+    }
+  }
+  if (options.progress) {
+    std::fprintf(stderr, "design: the Jacobian of %zu records at the start "
+                 "values\n", lf.records.size());
+  }
+  Eigen::MatrixXd jac =
+      FitJacobian(lf.records, params, out.start, /*numeric=*/false);
+  const std::vector<double> scales = ParameterScales(params);
+  for (size_t i = 0; i < n; ++i) jac.col(i) *= scales[i];
+  // per record, the information of its channels
+  std::vector<Eigen::MatrixXd> info;
+  int row = 0;
+  for (const FitRecord& fr : lf.records) {
+    std::vector<std::pair<int, int>> segments;
+    int first = 0;
+    for (const RecordChannel& ch : fr.channels) {
+      segments.emplace_back(first, static_cast<int>(ch.time.size()));
+      first += static_cast<int>(ch.time.size());
+    }
+    info.push_back(design_internal::Information(
+        jac.middleRows(row, first), segments, design.noise_correlation));
+    row += first;
+  }
+  Eigen::MatrixXd planned_info = Eigen::MatrixXd::Zero(n, n);
+  for (size_t r = 0; r < planned; ++r) planned_info += info[r];
+  out.prediction = design_internal::Predict(planned_info, scales);
+  for (size_t r = planned; r < info.size(); ++r) {
+    DesignCandidate c;
+    c.name = fc.records[r].name;
+    c.with = design_internal::Predict(planned_info + info[r], scales);
+    c.log_det_gain = c.with.rank == out.prediction.rank
+                         ? c.with.log_det - out.prediction.log_det
+                         : std::numeric_limits<double>::quiet_NaN();
+    out.candidates.push_back(c);
+  }
+  std::stable_sort(out.candidates.begin(), out.candidates.end(),
+                   [](const DesignCandidate& a, const DesignCandidate& b) {
+                     if (a.with.rank != b.with.rank) return a.with.rank > b.with.rank;
+                     return a.with.log_det > b.with.log_det;
+                   });
+
+  // in words
+  const DesignPrediction& p = out.prediction;
+  if (p.rank < static_cast<int>(n)) {
+    // no effect at all (a zero column of the information), or only in
+    // combination with others
+    const double largest = planned_info.diagonal().maxCoeff();
+    std::string none, combined;
+    for (size_t i = 0; i < n; ++i) {
+      if (!std::isnan(p.std_error[i])) continue;
+      std::string& list = planned_info(i, i) <= 1e-12 * largest ? none : combined;
+      list += (list.empty() ? "" : ", ") + params[i].name;
+    }
+    std::string what;
+    if (!none.empty()) what += none + " no effect on the planned channels";
+    if (!combined.empty()) {
+      what += (what.empty() ? "" : "; ") + combined + " only in combination";
+    }
+    out.warnings.push_back(
+        "the planned records cannot determine every parameter (Jacobian rank " +
+        std::to_string(p.rank) + " of " + std::to_string(n) + "): " + what +
+        "; add a record or channel that separates them" +
+        (out.candidates.empty() ? "" : " (see the candidates' ranks)"));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (std::isfinite(p.std_error[i]) &&
+        1.96 * p.std_error[i] > std::abs(out.start[i])) {
+      out.warnings.push_back(
+          params[i].name + ": predicted 95 % interval +-" +
+          Num(1.96 * p.std_error[i]) + " " + out.units[i] +
+          " is wider than its start value " + Num(out.start[i]) +
+          ": the planned records would not determine it well");
+    }
+    for (size_t j = i + 1; j < n; ++j) {
+      if (std::abs(p.correlation(i, j)) > 0.95) {
+        out.warnings.push_back(
+            params[i].name + " and " + params[j].name +
+            " would be correlated (" + Num(p.correlation(i, j)) +
+            "): the planned records would hardly tell them apart");
+      }
+    }
+  }
+
+  // design.json
+  const std::filesystem::path dir(out_dir);
+  std::ostringstream js;
+  js << std::setprecision(10);
+  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
+  js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
+  js << "  \"noise\": " << JsonNumber(design.noise)
+     << ",\n  \"noise_correlation\": " << JsonNumber(design.noise_correlation)
+     << ",\n  \"parameters\": [";
+  for (size_t i = 0; i < n; ++i) {
+    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(params[i].name)
+       << "\", \"unit\": \"" << out.units[i]
+       << "\", \"start\": " << JsonNumber(out.start[i])
+       << ", \"predicted_std_error\": " << JsonNumber(p.std_error[i]) << "}";
+  }
+  js << "\n  ],\n  \"planned\": {\"records\": [";
+  for (size_t r = 0; r < planned; ++r) {
+    js << (r ? ", " : "") << "\"" << JsonEscape(out.planned[r]) << "\"";
+  }
+  js << "],\n    ";
+  std::ostringstream pj;
+  WritePrediction(pj, out, p, "    ");
+  js << pj.str().substr(1, pj.str().size() - 2) << "},\n  \"candidates\": [";
+  for (size_t k = 0; k < out.candidates.size(); ++k) {
+    const DesignCandidate& c = out.candidates[k];
+    js << (k ? "," : "") << "\n    {\"rank\": " << k + 1 << ", \"name\": \""
+       << JsonEscape(c.name) << "\", \"log_det_gain\": "
+       << JsonNumber(c.log_det_gain) << ",\n     \"with\": ";
+    WritePrediction(js, out, c.with, "      ");
+    js << "}";
+  }
+  js << (out.candidates.empty() ? "" : "\n  ") << "],\n  \"warnings\": [";
+  for (size_t i = 0; i < out.warnings.size(); ++i) {
+    js << (i ? "," : "") << "\n    \"" << JsonEscape(out.warnings[i]) << "\"";
+  }
+  js << (out.warnings.empty() ? "" : "\n  ") << "]\n}\n";
+  out.design_json = (dir / "design.json").string();
+  WriteFileAtomically(out.design_json, js.str());
+
+  // design.csv: the planned set, then each candidate added to it
+  std::ostringstream csv;
+  csv << std::setprecision(8);
+  csv << "rank,set,jacobian_rank,log_det_gain [-]";
+  for (size_t i = 0; i < n; ++i) {
+    csv << ",se_" << params[i].name << " [" << out.units[i] << "]";
+  }
+  csv << "\n";
+  auto row_of = [&](const std::string& rank, const std::string& set,
+                    const DesignPrediction& q, double gain) {
+    csv << rank << "," << set << "," << q.rank << ","
+        << (std::isfinite(gain) ? JsonNumber(gain) : "");
+    for (size_t i = 0; i < n; ++i) {
+      csv << "," << (std::isfinite(q.std_error[i]) ? JsonNumber(q.std_error[i]) : "");
+    }
+    csv << "\n";
+  };
+  row_of("0", "planned", p, 0.0);
+  for (size_t k = 0; k < out.candidates.size(); ++k) {
+    row_of(std::to_string(k + 1), "planned + " + out.candidates[k].name,
+           out.candidates[k].with, out.candidates[k].log_det_gain);
+  }
+  out.design_csv = (dir / "design.csv").string();
+  WriteFileAtomically(out.design_csv, csv.str());
+  return out;
+}
+
+}  // namespace hydrofit
