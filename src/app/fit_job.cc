@@ -705,6 +705,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << "  \"residual_variance\": " << JsonNumber(f.residual_variance) << ",\n";
   js << "  \"jacobian_rank\": " << f.rank << ",\n";
   js << "  \"robust_lags\": " << f.robust_lags << ",\n";
+  // which standard error the printed summary and ci95 use (the robust one
+  // is beside it in every parameter)
+  js << "  \"summary_std_error\": \"classical\",\n";
   js << "  \"noise_passes\": " << f.noise_passes << ",\n";
   js << "  \"noise_converged\": " << (f.noise_converged ? "true" : "false")
      << ",\n";
