@@ -747,6 +747,21 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
 
 namespace {
 
+// The weighted residuals of record r at `values` (SI): one double run.
+std::vector<double> ResidualsAt(const std::vector<FitRecord>& records, int r,
+                                const std::vector<FitParameter>& parameters,
+                                const std::vector<double>& values) {
+  const Model& model = *records[r].model;
+  Parameters<double> p = Parameters<double>::FromModel(model);
+  ApplyFitParameters(model, parameters, values, r, &p);
+  std::vector<std::vector<double>> sim;
+  SimulateChannels(model, p, records[r].channels, &sim,
+                   RecordTimeShift(parameters, values, r));
+  std::vector<double> res;
+  RecordResiduals(records[r], sim, &res);
+  return res;
+}
+
 // One solve with the records' weights as they are (Fit without the noise
 // passes). Parameters marked in `fixed` (empty: none) stay at their start
 // values (a profile's held parameter).
@@ -977,14 +992,8 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
     // the cost of the data residuals alone (priors excluded)
     std::vector<double> values = out.value;
     for (size_t r = 0; r < records.size(); ++r) {
-      Parameters<double> p = Parameters<double>::FromModel(*records[r].model);
-      ApplyFitParameters(*records[r].model, parameters, values,
-                         static_cast<int>(r), &p);
-      std::vector<std::vector<double>> sim;
-      SimulateChannels(*records[r].model, p, records[r].channels, &sim,
-                       RecordTimeShift(parameters, values, static_cast<int>(r)));
-      std::vector<double> res;
-      RecordResiduals(records[r], sim, &res);
+      const std::vector<double> res =
+          ResidualsAt(records, static_cast<int>(r), parameters, values);
       for (double e : res) data_cost += 0.5 * e * e;
       const int first = static_cast<int>(all_residuals.size());
       out.weights.emplace_back();
@@ -1183,15 +1192,8 @@ double SolverCost(const std::vector<FitRecord>& records,
   const RobustTransform robust{options.loss, options.loss_scale};
   double cost = 0.0;
   for (size_t r = 0; r < records.size(); ++r) {
-    Parameters<double> p = Parameters<double>::FromModel(*records[r].model);
-    ApplyFitParameters(*records[r].model, parameters, values,
-                       static_cast<int>(r), &p);
-    std::vector<std::vector<double>> sim;
-    SimulateChannels(*records[r].model, p, records[r].channels, &sim,
-                     RecordTimeShift(parameters, values, static_cast<int>(r)));
-    std::vector<double> res;
-    RecordResiduals(records[r], sim, &res);
-    for (double e : res) {
+    for (double e :
+         ResidualsAt(records, static_cast<int>(r), parameters, values)) {
       const double t = robust(e);
       cost += 0.5 * t * t;
     }
