@@ -405,6 +405,10 @@ TEST(Compare, BadInputIsRefusedAndWritesNothing) {
       {"--bogus", {"hydrofit compare: unknown option '--bogus'"}},
       {"--max-lag -1", {"--max-lag: got '-1', expected a lag bound >= 0 [s]"}},
       {"--max-lag", {"--max-lag needs a value"}},
+      // issue 17: 1e9 s overflowed the lag count and crashed
+      {"--max-lag 1e9",
+       {"--max-lag: got 1e+09 s, expected at most the length of record "
+        "regular's window"}},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);

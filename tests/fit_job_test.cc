@@ -503,6 +503,16 @@ TEST(FitJob, RecordNoiseOptions) {
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir / "bad.csv")) << flags;
   }
+  // issue 17: --out the case file itself is refused and the case kept
+  fs::copy_file(truth, dir / "case.yaml");
+  const std::string before = ReadFile(dir / "case.yaml");
+  const Result same = RunCli("record " + (dir / "case.yaml").string() +
+                             " --channels surge --out " +
+                             (dir / "." / "case.yaml").string());
+  EXPECT_NE(same.status, 0);
+  EXPECT_NE(same.output.find("is the case file given"), std::string::npos)
+      << same.output;
+  EXPECT_EQ(ReadFile(dir / "case.yaml"), before);
   fs::remove_all(dir);
 }
 

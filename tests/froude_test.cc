@@ -792,6 +792,16 @@ TEST(FroudeCli, ScalesARecordAndACase) {
   EXPECT_TRUE(fs::exists(ScratchDir() / "cli" / "pot_model.bem.3")) << out;
   EXPECT_EQ(ReadCase(pot).potential.database,
             (ScratchDir() / "cli" / "pot_model.bem").string());
+
+  // issue 17: --out the input itself (here by another spelling of its
+  // path) is refused and the input kept as it was
+  const std::string before = testing::ReadFile(small);
+  const std::string same = (ScratchDir() / "cli" / ".." / "cli" / "model.yaml").string();
+  EXPECT_EQ(RunCli("scale " + small + " --factor 2 --to full --out " + same, &out),
+            1);
+  EXPECT_NE(out.find("--out " + same + " is the INPUT given"), std::string::npos)
+      << out;
+  EXPECT_EQ(testing::ReadFile(small), before);
 }
 
 TEST(FroudeCli, BadArguments) {

@@ -211,6 +211,32 @@ class MeasuredWavesCase : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST_F(MeasuredWavesCase, ACheckProbeTooFarToCompareIsRefused) {
+  // Issue 17: at x = 9.2e18 m the excluded span overflowed an int and
+  // crashed; at 2 km it exceeded the window and reported a perfect match
+  // (check_probe_rms_error 0) from no samples at all. Both are refused,
+  // naming the key and the distance.
+  for (const char* x : {"9.2e18", "2000.0"}) {
+    try {
+      BuildModel(ParseCase(
+          Case(std::string("  column: WP_A\n  time_column: Time\n  probe: "
+                           "[-5.0, 0.0]\n  window: [0.0, 30.0]\n"
+                           "  check_column: WP_B\n  check_probe: [") +
+               x + ", 0.0]\n"),
+          (dir_ / "case.yaml").string()));
+      ADD_FAILURE() << "no InputError for a check probe at x = " << x;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("waves.check_probe: the check "
+                                           "probe is"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("leaves nothing to compare"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST_F(MeasuredWavesCase, TheModelsSeaIsTheRecordAtTheProbeAndChecksTheOther) {
   // Through the case: the record's mm are converted, the model's wave field
   // at the probe equals the record (RMS within 1 % over the untapered

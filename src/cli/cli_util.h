@@ -22,6 +22,13 @@ bool ParseThreads(const char* command, const std::string& value,
 bool TakePositional(const char* command, const std::string& arg,
                     const char* noun, std::string* positional);
 
+/// True (after printing "hydrofit COMMAND: --out OUT is the INPUT_NOUN
+/// given (IN); expected another path, so that the input is not replaced")
+/// when `output` names the same file as `input` (the same path, or the same
+/// file by another path or link).
+bool OutputIsTheInput(const char* command, const std::string& output,
+                      const std::string& input, const char* input_noun);
+
 }  // namespace cli
 }  // namespace hydrofit
 

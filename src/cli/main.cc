@@ -551,6 +551,9 @@ int Record(const std::vector<std::string>& args) {
                  "and --out FILE; see 'hydrofit record --help'\n");
     return 1;
   }
+  if (hydrofit::cli::OutputIsTheInput("record", out, case_path, "case file")) {
+    return 1;
+  }
   if (o.noise > 0.0 && (o.noise_std_all || !o.noise_std.empty())) {
     std::fprintf(stderr, "hydrofit record: --noise and --noise-std both "
                  "given; expected one of them (relative or absolute noise)\n");

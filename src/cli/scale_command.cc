@@ -93,6 +93,9 @@ int Scale(const std::vector<std::string>& args) {
                  "full|model and --out OUTPUT; see 'hydrofit scale --help'\n");
     return 1;
   }
+  if (hydrofit::cli::OutputIsTheInput("scale", output, input, "INPUT")) {
+    return 1;
+  }
   scale.direction = to == "full" ? hydrofit::ScaleDirection::kToFull
                                  : hydrofit::ScaleDirection::kToModel;
   const hydrofit::ScaleResult r = hydrofit::RunScale(input, output, scale);

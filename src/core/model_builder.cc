@@ -22,6 +22,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Number formatting for messages.
+// Sizes derived from input numbers, bounded so that they neither overflow
+// nor exhaust the memory: elements of one member, and time steps of a run.
+constexpr double kMaxElementsPerMember = 10000;
+constexpr double kMaxSteps = 1e9;
+
 std::string Num(double x) {
   std::ostringstream os;
   os.precision(6);
@@ -166,9 +171,20 @@ std::vector<WaveComponent> MeasuredWaves(const CaseConfig& c, Model* model) {
     const double cg =
         k > 0.0 ? 0.5 * om / k * (1.0 + 2.0 * k * h / std::sinh(2.0 * k * h))
                 : 0.0;
-    const int skip = cg > 0.0 ? static_cast<int>(std::ceil(
-                                    1.2 * distance / cg / info.time_step))
-                              : 0;
+    // (in double first: a probe far away would overflow an int)
+    const double skip_samples =
+        cg > 0.0 ? std::ceil(1.2 * distance / cg / info.time_step) : 0.0;
+    if (!(2.0 * skip_samples + 2.0 * m < n)) {
+      Fail(c, c.waves.line, "waves.check_probe",
+           "the check probe is " + Num(distance) +
+               " m from the probe along the heading; the waves need 1.2 x " +
+               Num(distance / cg) + " s to cross it, left out at both ends "
+               "of the " + Num(n * info.time_step) +
+               " s window (with the tapers), which leaves nothing to "
+               "compare; expected a check probe nearer the probe, or a "
+               "longer window");
+    }
+    const int skip = static_cast<int>(skip_samples);
     model->measured_check_excluded = skip * info.time_step;
     const LinearWaveField field(out, model->sea, Stretching::kNone, 0.0);
     const std::vector<Eigen::Vector2d> at = {w.check_probe};
@@ -509,10 +525,22 @@ Model BuildModel(const CaseConfig& c) {
     const double r_eq = std::sqrt(mm.area / kPi);
     mm.end_volume = 2.0 / 3.0 * kPi * r_eq * r_eq * r_eq;
     mm.end_loads = mc.end_loads;
-    mm.n_elements = mc.elements > 0
-                        ? mc.elements
-                        : std::max(1, static_cast<int>(std::ceil(
-                                          mm.length / mc.element_length - 1e-9)));
+    if (mc.elements <= 0) {
+      // in double first: element_length 1e-9 m overflowed an int and
+      // silently made one element
+      const double count = std::ceil(mm.length / mc.element_length - 1e-9);
+      if (!(count <= kMaxElementsPerMember)) {
+        Fail(c, mc.line, key + ".element_length",
+             "got " + Num(mc.element_length) + " m, which cuts the " +
+                 Num(mm.length) + " m member into " + Num(count) +
+                 " elements; expected at most " +
+                 Num(kMaxElementsPerMember) + " (element_length >= " +
+                 Num(mm.length / kMaxElementsPerMember) + " m)");
+      }
+      mm.n_elements = std::max(1, static_cast<int>(count));
+    } else {
+      mm.n_elements = mc.elements;
+    }
     mm.first_node = static_cast<int>(m.nodes_b.size());
     const Eigen::Vector3d a_b = mc.end_a - m.cog_g;
     mm.p_a_b = a_b;
@@ -563,7 +591,15 @@ Model BuildModel(const CaseConfig& c) {
          "duration " + Num(s.duration) + " s, time_step " + Num(s.time_step) +
          " s");
   }
-  m.n_steps = static_cast<int>(std::ceil(s.duration / s.time_step - 1e-9));
+  // in double first: more than 2^31 steps overflowed into a negative count
+  const double steps = std::ceil(s.duration / s.time_step - 1e-9);
+  if (!(steps <= kMaxSteps)) {
+    Fail(c, 0, "simulation.time_step",
+         "duration " + Num(s.duration) + " s at time_step " + Num(s.time_step) +
+             " s is " + Num(steps) + " steps; expected at most " +
+             Num(kMaxSteps) + " (a longer time_step, or a shorter duration)");
+  }
+  m.n_steps = static_cast<int>(steps);
   m.output_every =
       s.output_step > 0.0
           ? std::max(1, static_cast<int>(std::lround(s.output_step / s.time_step)))

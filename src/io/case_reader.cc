@@ -877,6 +877,13 @@ EnvironmentConfig ReadEnvironment(const Node& n) {
   m.Number("gravity",
            {"a gravitational acceleration", "m/s^2", Bound::kPositive},
            &env.gravity);
+  // positive is not enough: 5e-324 overflowed the dispersion relation
+  if (!(env.gravity >= 0.1 && env.gravity <= 100.0)) {
+    m.FailAtKey("gravity",
+                "out of range; got " + Describe(*m.Find("gravity")) +
+                    ", expected a gravitational acceleration between 0.1 "
+                    "and 100 m/s^2 (9.80665 on Earth)");
+  }
   return env;
 }
 

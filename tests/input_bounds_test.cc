@@ -1,0 +1,83 @@
+// Sizes and values derived from input numbers are bounded (issue 17): a
+// number that passes its sign check but would overflow a count, exhaust
+// the memory or break the physics is refused with a message naming the key,
+// the value and the limit, instead of crashing or giving a silent wrong
+// result.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "hydrofit/case_io.h"
+#include "hydrofit/errors.h"
+#include "hydrofit/model.h"
+#include "test_util.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The floating cylinder of docs/examples with one key replaced.
+std::string Cylinder(const std::string& environment,
+                     const std::string& member_extra,
+                     const std::string& simulation) {
+  return "environment:\n  water_depth: 50.0\n" + environment +
+         "platform:\n  mass: 402516.56\n  cog: [0.0, 0.0, -3.0]\n"
+         "  radii_of_gyration: [3.0, 3.0, 3.5]\n"
+         "members:\n  - name: hull\n    end_a: [0.0, 0.0, -5.0]\n"
+         "    end_b: [0.0, 0.0, 5.0]\n    diameter: 10.0\n" +
+         member_extra + "simulation:\n" + simulation;
+}
+
+// The message of the InputError that reading or building the case throws,
+// or "" when none is thrown.
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    BuildModel(ParseCase(yaml, "case.yaml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char kSimulation[] = "  duration: 60.0\n  time_step: 0.05\n";
+
+TEST(InputBounds, GravityThatPassesPositiveButBreaksTheDispersion) {
+  // 5e-324 > 0 passed and then aborted on a CHECK (exit 134)
+  const std::string e =
+      ErrorOf(Cylinder("  gravity: 5e-324\n", "", kSimulation));
+  EXPECT_NE(e.find("environment.gravity: out of range; got 5e-324, expected "
+                   "a gravitational acceleration between 0.1 and 100 m/s^2"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(ErrorOf(Cylinder("  gravity: 1.62\n", "", kSimulation)), "");
+}
+
+TEST(InputBounds, StepsBeyondTheLimitAreRefused) {
+  // 1e10 steps overflowed an int: steps = -2147483648, exit 0, empty output
+  const std::string e =
+      ErrorOf(Cylinder("", "", "  duration: 1e6\n  time_step: 1e-4\n"));
+  EXPECT_NE(e.find("simulation.time_step: duration 1e+06 s at time_step "
+                   "0.0001 s is 1e+10 steps; expected at most 1e+09"),
+            std::string::npos)
+      << e;
+}
+
+TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {
+  // 1e-9 m silently became a single element
+  const std::string e = ErrorOf(
+      Cylinder("", "    element_length: 1e-9\n", kSimulation));
+  EXPECT_NE(e.find("members[0] ('hull').element_length: got 1e-09 m, which "
+                   "cuts the 10 m member into 1e+10 elements; expected at "
+                   "most 10000 (element_length >= 0.001 m)"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(ErrorOf(Cylinder("", "    element_length: 0.01\n", kSimulation)),
+            "");
+}
+
+}  // namespace
+}  // namespace hydrofit
