@@ -401,6 +401,30 @@ TEST(FitJob, ConstantChannelIsRefused) {
   fs::remove_all(dir);
 }
 
+// Issue 17: an --out that cannot be a directory (a file is in the way) is
+// reported before the work: fit and compare fail without having run a
+// single iteration or simulation (no progress line on stderr), so nothing
+// computed is lost.
+TEST(FitJob, AnUnusableOutIsReportedBeforeTheWork) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_late_out";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  { std::ofstream(dir / "file") << "in the way\n"; }
+  const std::string bad = (dir / "file" / "out").string();
+  const std::string fit =
+      testing::SourcePath("data/issc_tlp/fit_example/fit_cd.yaml");
+  for (const std::string& command : {"fit", "compare"}) {
+    const Result r = RunCli(command + " " + fit + " --out " + bad);
+    EXPECT_NE(r.status, 0) << command;
+    EXPECT_NE(r.output.find("cannot create directory '" + bad + "'"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("iteration"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("simulat"), std::string::npos) << r.output;
+  }
+  fs::remove_all(dir);
+}
+
 // The columns of a record file (comment lines skipped, header dropped).
 std::vector<std::vector<double>> RecordColumns(const std::string& text) {
   std::vector<std::vector<double>> cols;

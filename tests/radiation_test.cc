@@ -370,6 +370,18 @@ TEST(RadiationKernel, OptionErrors) {
               std::string::npos)
         << m;
   }
+  // issue 17: an extent of 1e9 s overflowed the lag count ("2 lags")
+  o = KernelOptions();
+  o.tau_extent = 1e9;
+  try {
+    ComputeRadiationKernel(db, o);
+    ADD_FAILURE() << "no error for tau_extent = 1e9";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("option tau_extent / dt = 1e+09 s / "), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("lags; expected at most 100000"), std::string::npos) << m;
+  }
   o = KernelOptions();
   o.cutoff_factor = 1.0;
   EXPECT_THROW(ComputeRadiationKernel(db, o), InputError);

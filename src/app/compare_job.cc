@@ -204,6 +204,22 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
                  problem.records.size() == 1 ? "" : "s");
   }
 
+  // a lag beyond a window's length compares the record with none of the
+  // simulation it overlaps; the bound also keeps the lag count in range
+  // (1e9 s overflowed it)
+  for (const FitRecord& fr : problem.records) {
+    const std::vector<double>& t = fr.channels[0].time;
+    if (options.max_lag > t.back() - t.front()) {
+      throw InputError("--max-lag: got " + Num(options.max_lag) +
+                       " s, expected at most the length of record " +
+                       fr.name + "'s window, " + Num(t.back() - t.front()) +
+                       " s (a larger lag compares nothing)");
+    }
+  }
+  // the output directory before the work, so that an unusable --out is
+  // reported before the simulations and not after them
+  MakeDirectories(out_dir);
+
   // one simulation per record; the outputs are written after all of them
   const fs::path dir(out_dir);
   struct File {
@@ -288,16 +304,6 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
       std::nth_element(steps.begin(), steps.begin() + steps.size() / 2,
                        steps.end());
       double step = std::min(steps[steps.size() / 2], options.max_lag);
-      // a lag beyond the window's length compares the record with none of
-      // the simulation it overlaps; the bound also keeps the lag count in
-      // range (1e9 s overflowed it)
-      const double span = t_rec.back() - t_rec.front();
-      if (options.max_lag > span) {
-        throw InputError("--max-lag: got " + Num(options.max_lag) +
-                         " s, expected at most the length of record " +
-                         fr.name + "'s window, " + Num(span) +
-                         " s (a larger lag compares nothing)");
-      }
       const int n_lags =
           static_cast<int>(std::floor(options.max_lag / step + 1e-9));
       auto series = [&](double lag) {

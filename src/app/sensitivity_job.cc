@@ -293,6 +293,9 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   so.sweep = sweep;
   so.progress = options.progress;
   so.threads = options.threads;
+  // the output directory before the work (an unusable --out is reported
+  // before the runs, not after them)
+  MakeDirectories(out_dir);
   out.result = RunSensitivity(model, out.parameters, nominal, out.statistics,
                               sweep_values, so);
   SensitivityResult& r = out.result;
@@ -300,7 +303,6 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   r.warnings = warnings;
 
   // outputs
-  MakeDirectories(out_dir);
   const std::filesystem::path dir(out_dir);
   const size_t ns = out.statistics.size(), np = out.parameters.size();
 

@@ -48,6 +48,17 @@ void CheckInputs(const HydroDatabase& db, const KernelOptions& o) {
   if (!(o.tau_extent >= o.dt) || !std::isfinite(o.tau_extent)) {
     bad("option tau_extent", o.tau_extent, "an extent >= dt [s]");
   }
+  // the lag count in double first: --extent 1e9 overflowed it ("2 lags"),
+  // and 1e6 / 1e-7 took gigabytes
+  constexpr double kMaxLags = 1e5;
+  if (!(o.tau_extent / o.dt <= kMaxLags)) {
+    throw InputError(where + "option tau_extent / dt = " +
+                     Num(o.tau_extent, "%.6g") + " s / " + Num(o.dt, "%.6g") +
+                     " s = " + Num(o.tau_extent / o.dt, "%.6g") +
+                     " lags; expected at most " + Num(kMaxLags, "%.6g") +
+                     " (a shorter extent or a longer step: irf --extent, "
+                     "--dt; potential.kernel_extent, kernel_dt)");
+  }
   if (!(o.cutoff_factor > 1.0) || !std::isfinite(o.cutoff_factor)) {
     bad("option cutoff_factor", o.cutoff_factor,
         "a factor > 1 (cut-off frequency over the last database frequency)");
