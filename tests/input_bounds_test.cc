@@ -12,6 +12,7 @@
 
 #include "hydrofit/case_io.h"
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_config.h"
 #include "hydrofit/model.h"
 #include "test_util.h"
 
@@ -77,6 +78,70 @@ TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {
       << e;
   EXPECT_EQ(ErrorOf(Cylinder("", "    element_length: 0.01\n", kSimulation)),
             "");
+}
+
+TEST(InputBounds, ComponentCountIsBounded) {
+  // 1e9 components threw std::bad_alloc (exit 3) without naming the key
+  const std::string e = ErrorOf(Cylinder(
+      "", "",
+      std::string(kSimulation)) +
+      "waves:\n  type: irregular\n  spectrum: jonswap\n  hs: 2.0\n"
+      "  tp: 8.0\n  n_components: 1e9\n");
+  EXPECT_NE(e.find("waves.n_components: too large; got 1e9"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("100000"), std::string::npos) << e;
+}
+
+// A YAML alias bomb: seven lines that alias each other stand for 1e7
+// values; expanded into the readers' trees they took seconds and GBs
+// before any key was checked. Both readers stop at a million values,
+// naming the file and the path reached.
+TEST(InputBounds, AliasBombIsStoppedEarly) {
+  const fs::path file = fs::temp_directory_path() / "hydrofit_alias_bomb.yaml";
+  {
+    std::ofstream f(file);
+    f << "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+    const char* names = "abcdefg";
+    for (int k = 1; k < 7; ++k) {
+      f << names[k] << ": &" << names[k] << " [";
+      for (int j = 0; j < 10; ++j) f << (j ? ", " : "") << "*" << names[k - 1];
+      f << "]\n";
+    }
+  }
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) {
+        ReadCase(file.string());
+      } else {
+        ReadFitConfig(file.string());
+      }
+      ADD_FAILURE() << "no InputError from reader " << reader;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(
+                    "more than 1000000 values (aliases expanded over and "
+                    "over?)"),
+                std::string::npos)
+          << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(file.string(), 0), 0u) << e.what();
+    }
+  }
+  fs::remove(file);
+}
+
+// A device read as a case (hydrofit simulate /dev/zero read forever): the
+// readers stop past 64 MiB.
+TEST(InputBounds, ADeviceIsNotReadForever) {
+  if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  try {
+    ReadCase("/dev/zero");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "cannot open case file '/dev/zero': larger than 64 MiB"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -260,8 +260,17 @@ std::string Describe(const Node& n) {
 // `key_line`: the line of the key holding `y`, or 0 for list items and the
 // top level; `fallback_line` for values without a mark.
 NodePtr Convert(const YAML::Node& y, const std::string& file, int fallback_line,
-                int key_line, const std::string& path, int depth = 0) {
+                int key_line, const std::string& path, size_t* count,
+                int depth = 0) {
   auto n = std::make_shared<Node>();
+  // aliases are expanded as the tree is built: a dozen lines that alias
+  // each other can stand for billions of values (took seconds and GBs)
+  if (++*count > io_internal::kMaxYamlValues) {
+    Fail(file, y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line, path,
+         "more than " + std::to_string(io_internal::kMaxYamlValues) +
+             " values (aliases expanded over and over?); expected a case "
+             "file");
+  }
   n->file = file;
   const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
   n->key_line = key_line > 0 ? key_line : mark_line;
@@ -294,7 +303,8 @@ NodePtr Convert(const YAML::Node& y, const std::string& file, int fallback_line,
       size_t i = 0;
       for (const YAML::Node& item : y) {
         n->items.push_back(
-            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1));
+            Convert(item, file, mark_line, 0, Index(path, i++), count,
+                    depth + 1));
       }
       break;
     }
@@ -327,7 +337,7 @@ NodePtr Convert(const YAML::Node& y, const std::string& file, int fallback_line,
         entry.key = name;
         entry.key_line = entry_line;
         entry.value = Convert(value, file, entry_line, entry_line,
-                              Child(path, name), depth + 1);
+                              Child(path, name), count, depth + 1);
         n->entries.push_back(std::move(entry));
       }
       break;
@@ -363,7 +373,8 @@ NodePtr LoadDocument(const std::string& text, const std::string& file) {
          "a second YAML document (after '---'); expected a case file with "
          "one document");
   }
-  NodePtr root = Convert(docs[0], file, 1, 0, "");
+  size_t count = 0;
+  NodePtr root = Convert(docs[0], file, 1, 0, "", &count);
   if (root->kind != Kind::kMap) {
     Fail(*root, "",
          "wrong type at the top level; got " + Describe(*root) +
@@ -1412,8 +1423,9 @@ WavesConfig ReadWaves(const Node& n) {
       }
       if (const Node* v = m.Find("n_components")) {
         w.n_components = static_cast<int>(
-            ReadInteger(*v, m.Sub("n_components"), "a number of components", 1,
-                        std::numeric_limits<int>::max()));
+            ReadInteger(*v, m.Sub("n_components"),
+                        "a number of components (1e9 exhausted the memory)",
+                        1, 100000));
       }
       const Quantity omega_q{"a frequency (0: automatic)", "rad/s",
                              Bound::kNonNegative};

@@ -229,8 +229,16 @@ const char kTopLevelKeys[] = "name, records, parameters, solver, design";
 // level; `fallback_line` for values without a mark (empty ones).
 ValuePtr Convert(const YAML::Node& y, const std::string& file,
                  int fallback_line, int key_line, const std::string& path,
-                 int depth) {
+                 int depth, size_t* count) {
   auto v = std::make_unique<Value>();
+  // aliases are expanded as the tree is built: a dozen lines that alias
+  // each other can stand for billions of values
+  if (++*count > io_internal::kMaxYamlValues) {
+    Fail(file, y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line, path,
+         "more than " + std::to_string(io_internal::kMaxYamlValues) +
+             " values (aliases expanded over and over?); expected a fit "
+             "file");
+  }
   v->file = file;
   const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
   v->line = mark_line;
@@ -260,7 +268,8 @@ ValuePtr Convert(const YAML::Node& y, const std::string& file,
       size_t i = 0;
       for (const YAML::Node& item : y) {
         v->items.push_back(
-            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1));
+            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1,
+                    count));
       }
       break;
     }
@@ -288,7 +297,8 @@ ValuePtr Convert(const YAML::Node& y, const std::string& file,
         m.key = name;
         m.key_line = line;
         m.value =
-            Convert(value, file, line, line, Child(path, name), depth + 1);
+            Convert(value, file, line, line, Child(path, name), depth + 1,
+                    count);
         v->members.push_back(std::move(m));
       }
       break;
@@ -324,7 +334,8 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file,
          "a second YAML document (after '---'); expected a " + noun +
              " with one document");
   }
-  ValuePtr root = Convert(docs[0], file, 1, 0, "", 0);
+  size_t count = 0;
+  ValuePtr root = Convert(docs[0], file, 1, 0, "", 0, &count);
   if (root->kind != Kind::kMap) {
     Fail(*root, "",
          "wrong type at the top level; got " + Describe(*root) +

@@ -623,7 +623,7 @@ const std::vector<RecordUnit>& RecordUnits() { return UnitTable(); }
 
 RecordTable ReadRecord(const std::string& path) {
   std::string text, error;
-  if (!ReadTextFile(path, &text, &error)) {
+  if (!ReadTextFile(path, &text, &error, io_internal::kMaxRecordBytes)) {
     throw InputError("cannot open record file '" + path + "': " + error);
   }
   std::string_view name(path);

@@ -52,7 +52,7 @@ std::string Truncate(const std::string& s, size_t n) {
 }
 
 bool ReadTextFile(const std::string& path, std::string* text,
-                  std::string* error) {
+                  std::string* error, size_t max_bytes) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     *error = std::strerror(EISDIR);
@@ -69,6 +69,14 @@ bool ReadTextFile(const std::string& path, std::string* text,
   size_t n;
   while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
     text->append(buffer, n);
+    if (text->size() > max_bytes) {
+      std::fclose(f);
+      text->clear();
+      *error = "larger than " + std::to_string(max_bytes >> 20) +
+               " MiB; expected a text file of at most that size (a device "
+               "or the wrong file?)";
+      return false;
+    }
   }
   const bool failed = std::ferror(f) != 0;
   const int read_errno = errno;

@@ -24,9 +24,16 @@ size_t EditDistance(const std::string& a, const std::string& b);
 /// At most n characters, with "..." when cut.
 std::string Truncate(const std::string& s, size_t n);
 /// Reads a whole file; false with the OS's reason in *error (a directory
-/// reads as "Is a directory").
+/// reads as "Is a directory"), or, past max_bytes, "larger than N MiB ..."
+/// (a device such as /dev/zero, or the wrong file, would be read forever).
+/// YAML inputs are bounded by kMaxYamlBytes, records by kMaxRecordBytes.
+constexpr size_t kMaxYamlBytes = size_t{64} << 20;
+/// Values (scalars, lists, maps) a YAML input may expand to, aliases
+/// expanded: far above any real case or fit file.
+constexpr size_t kMaxYamlValues = 1000000;
+constexpr size_t kMaxRecordBytes = size_t{2} << 30;
 bool ReadTextFile(const std::string& path, std::string* text,
-                  std::string* error);
+                  std::string* error, size_t max_bytes = kMaxYamlBytes);
 
 }  // namespace io_internal
 }  // namespace hydrofit
