@@ -1423,8 +1423,8 @@ WavesConfig ReadWaves(const Node& n) {
       }
       if (const Node* v = m.Find("n_components")) {
         w.n_components = static_cast<int>(
-            ReadInteger(*v, m.Sub("n_components"),
-                        "a number of components (1e9 exhausted the memory)",
+            // bounded: 1e9 exhausted the memory
+            ReadInteger(*v, m.Sub("n_components"), "a number of components",
                         1, 100000));
       }
       const Quantity omega_q{"a frequency (0: automatic)", "rad/s",
