@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "hydrofit/design_job.h"
@@ -23,39 +25,89 @@ namespace fs = std::filesystem;
 using testing::ReadFile;
 using testing::RunCli;
 
-// AR(1) noise with correlation rho carries, about a regressor sin(w t) of
-// many periods, the information of white noise times
-// (1 - 2 rho cos w + rho^2) / (1 - rho^2) (the AR filter's gain at w over
-// the innovation's share of the variance): less at low frequencies, where
-// neighbouring samples repeat the same error, more near Nyquist. 4000
-// samples: the ends' share (a sample or two) is below 1e-3.
-TEST(Design, Ar1InformationMatchesItsClosedForm) {
+// J^T Sigma J with AR(1) Sigma against closed forms. About a regressor
+// sin(w t) of many periods it is J^T J times the AR(1) spectrum's value at
+// w over its variance, (1 - rho^2) / (1 - 2 rho cos w + rho^2): more at
+// low frequencies, where neighbouring errors repeat, less near Nyquist.
+// 4000 samples: the ends' share is below 5e-3 even at rho 0.8 and the
+// lowest w. Segments do not correlate with each other.
+TEST(Design, Ar1CorrelatedGramMatchesItsClosedForm) {
   const int n = 4000;
   for (double w : {0.05, 0.45, 1.5, 3.0}) {
     Eigen::MatrixXd j(n, 1);
     for (int t = 0; t < n; ++t) j(t, 0) = std::sin(w * t);
-    const double white =
-        design_internal::Information(j, {{0, n}}, 0.0)(0, 0);
+    const double white = design_internal::Gram(j)(0, 0);
     for (double rho : {0.5, 0.8}) {
-      const double ar = design_internal::Information(j, {{0, n}}, rho)(0, 0);
+      const double ar = design_internal::CorrelatedGram(j, {{0, n}}, rho)(0, 0);
       const double expected =
-          (1.0 - 2.0 * rho * std::cos(w) + rho * rho) / (1.0 - rho * rho);
-      EXPECT_NEAR(ar / white, expected, 2e-3 * expected)
+          (1.0 - rho * rho) / (1.0 - 2.0 * rho * std::cos(w) + rho * rho);
+      EXPECT_NEAR(ar / white, expected, 5e-3 * expected)
           << "w " << w << ", rho " << rho;
     }
   }
-  // segments are prewhitened separately: two copies of one segment carry
-  // twice its information
   Eigen::MatrixXd j(200, 2);
   for (int t = 0; t < 100; ++t) {
     j(t, 0) = j(t + 100, 0) = std::sin(0.3 * t);
     j(t, 1) = j(t + 100, 1) = 1.0;
   }
   const Eigen::MatrixXd one =
-      design_internal::Information(j.topRows(100), {{0, 100}}, 0.8);
+      design_internal::CorrelatedGram(j.topRows(100), {{0, 100}}, 0.8);
   const Eigen::MatrixXd two =
-      design_internal::Information(j, {{0, 100}, {100, 100}}, 0.8);
+      design_internal::CorrelatedGram(j, {{0, 100}, {100, 100}}, 0.8);
   EXPECT_LT((two - 2.0 * one).cwiseAbs().maxCoeff(), 1e-12 * one.norm());
+  // rho 0: J^T J itself
+  EXPECT_LT((design_internal::CorrelatedGram(j, {{0, 200}}, 0.0) -
+             design_internal::Gram(j))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12 * one.norm());
+}
+
+// The prediction against Monte Carlo: least squares of y = a + b x_t + c
+// x_t^2 (x_t a slow sine, so the columns are smooth and correlated, as
+// responses are) with AR(1) noise, rho 0.8, 300 samples, 2000 draws. The
+// predicted standard errors A^-1 B A^-1 must match the spread of the
+// estimates within 8 % (the spread of a standard deviation over 2000 draws
+// is 1.6 %); the white-noise formula A^-1 is far below it.
+TEST(Design, PredictedCovarianceMatchesLeastSquaresUnderAr1Noise) {
+  const int n = 300, draws = 2000;
+  const double rho = 0.8;
+  Eigen::MatrixXd j(n, 3);
+  for (int t = 0; t < n; ++t) {
+    const double x = std::sin(2.0 * M_PI * t / 120.0);
+    j(t, 0) = 1.0;
+    j(t, 1) = x;
+    j(t, 2) = x * x;
+  }
+  const DesignPrediction p = design_internal::Predict(
+      design_internal::Gram(j), design_internal::CorrelatedGram(j, {{0, n}}, rho),
+      {1.0, 1.0, 1.0});
+  const DesignPrediction white = design_internal::Predict(
+      design_internal::Gram(j), design_internal::Gram(j), {1.0, 1.0, 1.0});
+  ASSERT_EQ(p.rank, 3);
+  const Eigen::MatrixXd solve = (j.transpose() * j).inverse() * j.transpose();
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(3), sum2 = Eigen::VectorXd::Zero(3);
+  for (int d = 0; d < draws; ++d) {
+    Eigen::VectorXd e(n);
+    double prev = normal(gen);
+    for (int t = 0; t < n; ++t) {
+      prev = t == 0 ? prev : rho * prev + std::sqrt(1.0 - rho * rho) * normal(gen);
+      e(t) = prev;
+    }
+    const Eigen::VectorXd beta = solve * e;  // the truth is 0
+    sum += beta;
+    sum2 += beta.cwiseProduct(beta);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double mean = sum(i) / draws;
+    const double sd = std::sqrt(sum2(i) / draws - mean * mean);
+    std::printf("parameter %d: spread %.4g, predicted %.4g, white formula "
+                "%.4g\n", i, sd, p.std_error[i], white.std_error[i]);
+    EXPECT_NEAR(p.std_error[i], sd, 0.08 * sd);
+    EXPECT_LT(white.std_error[i], 0.6 * sd);
+  }
 }
 
 // The known answer: the design's predicted standard error of the

@@ -3,12 +3,13 @@
 // design.candidates are simulated from their cases at the parameters' start
 // values; with the noise the design section states (a fraction of each
 // channel's std, AR(1)-correlated or white), the information each record
-// carries about the parameters is J^T Sigma^-1 J (J the Jacobian of its
-// channels at the start values by automatic differentiation, Sigma the
-// noise covariance: Prais-Winsten prewhitening of each channel for AR(1)).
-// Its pseudo-inverse over the planned records is the predicted covariance;
-// each candidate is ranked by how much it raises log det of the
-// information (D-optimality) when added to the planned ones.
+// carries: A = J^T J and B = J^T Sigma J (J the Jacobian of its channels
+// at the start values by automatic differentiation, weighted by 1 / the
+// noise std; Sigma the noise's correlation, AR(1) within each channel).
+// The predicted covariance is that of the least-squares estimate hydrofit
+// fit computes, A^+ B A^+ over the planned records (A^+ for white noise);
+// each candidate is ranked by how much it raises log det of the inverse
+// covariance (D-optimality) when added to the planned ones.
 
 #ifndef HYDROFIT_DESIGN_JOB_H_
 #define HYDROFIT_DESIGN_JOB_H_
@@ -27,8 +28,9 @@ struct DesignPrediction {
   std::vector<double> std_error;  ///< SI; NaN along undetermined directions
   Eigen::MatrixXd correlation;    ///< NaN for undetermined parameters
   int rank = 0;
-  /// log det of the scaled information over its determined directions (the
-  /// D-criterion; the log of the product of the nonzero eigenvalues).
+  /// log det of the inverse predicted covariance (scaled variables) over
+  /// the determined directions, the D-criterion: log det of J^T J for white
+  /// noise, 2 log det A - log det B with correlated noise.
   double log_det = 0.0;
 };
 
@@ -64,18 +66,23 @@ DesignResult RunDesignJob(const std::string& fit_path,
 
 namespace design_internal {
 
-/// The information J'^T J' of the rows of `jacobian` (weighted residual
-/// derivatives, white noise of unit variance after the weights) whose noise
-/// is AR(1) with correlation rho within each segment [first, first + size)
-/// of rows: the Prais-Winsten prewhitened rows J'_0 = J_0, J'_t = (J_t - rho
-/// J_{t-1}) / sqrt(1 - rho^2).
-Eigen::MatrixXd Information(const Eigen::MatrixXd& jacobian,
-                            const std::vector<std::pair<int, int>>& segments,
-                            double rho);
+/// J^T J of the rows of `jacobian` (weighted residual derivatives: unit
+/// noise variance after the weights).
+Eigen::MatrixXd Gram(const Eigen::MatrixXd& jacobian);
 
-/// The prediction from an information matrix in scaled variables and the
-/// parameters' scales (SI = scaled x scale).
-DesignPrediction Predict(const Eigen::MatrixXd& information,
+/// J^T Sigma J with Sigma the AR(1) correlation, rho^|s - t| between rows
+/// s and t of one segment [first, first + size) (a channel), 0 across
+/// segments: by the recursion h_t = rho h_{t-1} + J_t, O(rows) work.
+Eigen::MatrixXd CorrelatedGram(const Eigen::MatrixXd& jacobian,
+                               const std::vector<std::pair<int, int>>& segments,
+                               double rho);
+
+/// The prediction for the least-squares estimate hydrofit fit computes
+/// (which weights the samples as independent): covariance A^+ B A^+ with A
+/// = J^T J and B = J^T Sigma J (B = A for white noise), in scaled
+/// variables, mapped back to SI by the parameters' scales.
+DesignPrediction Predict(const Eigen::MatrixXd& gram,
+                         const Eigen::MatrixXd& correlated,
                          const std::vector<double>& scales);
 
 }  // namespace design_internal

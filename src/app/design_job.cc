@@ -25,53 +25,76 @@ namespace hydrofit {
 
 namespace design_internal {
 
-Eigen::MatrixXd Information(const Eigen::MatrixXd& jacobian,
-                            const std::vector<std::pair<int, int>>& segments,
-                            double rho) {
-  const Eigen::Index n = jacobian.cols();
-  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(n, n);
-  const double c = 1.0 / std::sqrt(1.0 - rho * rho);
-  for (const auto& [first, size] : segments) {
-    Eigen::MatrixXd w(size, n);
-    for (int t = 0; t < size; ++t) {
-      w.row(t) = t == 0 ? jacobian.row(first).eval()
-                        : ((jacobian.row(first + t) -
-                            rho * jacobian.row(first + t - 1)) *
-                           c)
-                              .eval();
-    }
-    info += w.transpose() * w;
-  }
-  return info;
+Eigen::MatrixXd Gram(const Eigen::MatrixXd& jacobian) {
+  return jacobian.transpose() * jacobian;
 }
 
-DesignPrediction Predict(const Eigen::MatrixXd& information,
+Eigen::MatrixXd CorrelatedGram(const Eigen::MatrixXd& jacobian,
+                               const std::vector<std::pair<int, int>>& segments,
+                               double rho) {
+  const Eigen::Index n = jacobian.cols();
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& [first, size] : segments) {
+    // h_t = sum_{s <= t} rho^(t - s) J_s, so that sum_{s <= t} rho^(t - s)
+    // J_t^T J_s = J_t^T h_t; B = sum_t (J_t^T h_t + h_t^T J_t) - J_t^T J_t
+    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(n);
+    for (int t = 0; t < size; ++t) {
+      const Eigen::RowVectorXd j = jacobian.row(first + t);
+      h = rho * h + j;
+      const Eigen::MatrixXd jh = j.transpose() * h;
+      b += jh + jh.transpose() - j.transpose() * j;
+    }
+  }
+  return b;
+}
+
+DesignPrediction Predict(const Eigen::MatrixXd& gram,
+                         const Eigen::MatrixXd& correlated,
                          const std::vector<double>& scales) {
-  const Eigen::Index n = information.rows();
+  const Eigen::Index n = gram.rows();
   DesignPrediction out;
   out.std_error.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.correlation = Eigen::MatrixXd::Constant(
       n, n, std::numeric_limits<double>::quiet_NaN());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(information);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
   const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
   const Eigen::MatrixXd v = eig.eigenvectors();
   const double largest = n > 0 ? lambda(n - 1) : 0.0;
   // determined: eigenvalues above 1e-12 of the largest (singular values of
-  // the prewhitened Jacobian above 1e-6 of its largest)
-  Eigen::VectorXd inverse = Eigen::VectorXd::Zero(n);
+  // the weighted Jacobian above 1e-6 of its largest)
+  std::vector<Eigen::Index> kept;
   std::vector<bool> determined(n, true);
   for (Eigen::Index k = 0; k < n; ++k) {
     if (largest > 0.0 && lambda(k) > 1e-12 * largest) {
-      ++out.rank;
-      inverse(k) = 1.0 / lambda(k);
-      out.log_det += std::log(lambda(k));
+      kept.push_back(k);
     } else {
       for (Eigen::Index i = 0; i < n; ++i) {
         if (std::abs(v(i, k)) > 1e-3) determined[i] = false;
       }
     }
   }
-  const Eigen::MatrixXd cov = v * inverse.asDiagonal() * v.transpose();
+  out.rank = static_cast<int>(kept.size());
+  // on the determined directions: cov = A^-1 B A^-1 (the least-squares
+  // estimate's covariance under noise of correlation matrix Sigma, B =
+  // J^T Sigma J; B = A for white noise), and the D-criterion
+  // log det(cov^-1) = 2 log det A - log det B there
+  Eigen::MatrixXd vd(n, out.rank);
+  Eigen::VectorXd inverse(out.rank);
+  for (int q = 0; q < out.rank; ++q) {
+    vd.col(q) = v.col(kept[q]);
+    inverse(q) = 1.0 / lambda(kept[q]);
+    out.log_det += 2.0 * std::log(lambda(kept[q]));
+  }
+  const Eigen::MatrixXd bd = vd.transpose() * correlated * vd;
+  if (out.rank > 0) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eb(bd);
+    for (Eigen::Index q = 0; q < eb.eigenvalues().size(); ++q) {
+      out.log_det -= std::log(std::max(eb.eigenvalues()(q), 1e-300));
+    }
+  }
+  const Eigen::MatrixXd cov_d =
+      inverse.asDiagonal() * bd * inverse.asDiagonal();
+  const Eigen::MatrixXd cov = vd * cov_d * vd.transpose();
   for (Eigen::Index i = 0; i < n; ++i) {
     if (determined[i]) out.std_error[i] = std::sqrt(cov(i, i)) * scales[i];
   }
@@ -190,15 +213,20 @@ DesignResult RunDesignJob(const std::string& fit_path,
         double mean = 0.0, var = 0.0;
         for (double v : sim[c]) mean += v / sim[c].size();
         for (double v : sim[c]) var += (v - mean) * (v - mean) / sim[c].size();
+        // a response below 1e-9 (SI) of max(1, |mean|) is round-off (the
+        // TLP's sway in head seas, 1e-14 m), whose "noise" would pretend to
+        // determine the parameters
+        if (!(std::sqrt(var) > 1e-9 * std::max(1.0, std::abs(mean)))) {
+          throw InputError(
+              fit_path + ":" + std::to_string(cc.line) + ": record '" +
+              fc.records[r].name + "', channel '" + cc.column +
+              "': the response simulated at the start values does not move "
+              "in the window (std " + Num(std::sqrt(var)) +
+              " SI: round-off), so noise as a fraction of its std means "
+              "nothing; expected a channel that moves, or noise: {std: V} "
+              "for it");
+        }
         sigma = design.noise * std::sqrt(var);
-      }
-      if (!(sigma > 0.0)) {
-        throw InputError(
-            fit_path + ":" + std::to_string(cc.line) + ": record '" +
-            fc.records[r].name + "', channel '" + cc.column +
-            "': the response simulated at the start values is constant in "
-            "the window, so noise as a fraction of its std is 0; expected a "
-            "channel that moves, or noise: {std: V} for it");
       }
       ch.weight = 1.0 / sigma;
     }
@@ -211,8 +239,9 @@ DesignResult RunDesignJob(const std::string& fit_path,
       FitJacobian(lf.records, params, out.start, /*numeric=*/false);
   const std::vector<double> scales = ParameterScales(params);
   for (size_t i = 0; i < n; ++i) jac.col(i) *= scales[i];
-  // per record, the information of its channels
-  std::vector<Eigen::MatrixXd> info;
+  // per record, J^T J and J^T Sigma J of its channels (records are
+  // independent, so both add over records)
+  std::vector<Eigen::MatrixXd> gram, correlated;
   int row = 0;
   for (const FitRecord& fr : lf.records) {
     std::vector<std::pair<int, int>> segments;
@@ -221,17 +250,27 @@ DesignResult RunDesignJob(const std::string& fit_path,
       segments.emplace_back(first, static_cast<int>(ch.time.size()));
       first += static_cast<int>(ch.time.size());
     }
-    info.push_back(design_internal::Information(
-        jac.middleRows(row, first), segments, design.noise_correlation));
+    const Eigen::MatrixXd j = jac.middleRows(row, first);
+    gram.push_back(design_internal::Gram(j));
+    correlated.push_back(
+        design.noise_correlation > 0.0
+            ? design_internal::CorrelatedGram(j, segments,
+                                              design.noise_correlation)
+            : gram.back());
     row += first;
   }
   Eigen::MatrixXd planned_info = Eigen::MatrixXd::Zero(n, n);
-  for (size_t r = 0; r < planned; ++r) planned_info += info[r];
-  out.prediction = design_internal::Predict(planned_info, scales);
-  for (size_t r = planned; r < info.size(); ++r) {
+  Eigen::MatrixXd planned_b = Eigen::MatrixXd::Zero(n, n);
+  for (size_t r = 0; r < planned; ++r) {
+    planned_info += gram[r];
+    planned_b += correlated[r];
+  }
+  out.prediction = design_internal::Predict(planned_info, planned_b, scales);
+  for (size_t r = planned; r < gram.size(); ++r) {
     DesignCandidate c;
     c.name = fc.records[r].name;
-    c.with = design_internal::Predict(planned_info + info[r], scales);
+    c.with = design_internal::Predict(planned_info + gram[r],
+                                      planned_b + correlated[r], scales);
     c.log_det_gain = c.with.rank == out.prediction.rank
                          ? c.with.log_det - out.prediction.log_det
                          : std::numeric_limits<double>::quiet_NaN();
