@@ -294,7 +294,8 @@ FitResult Fit(const std::vector<FitRecord>& records,
 /// The profile-likelihood 95 % interval of one parameter: the values t for
 /// which D(t) = 2 (C(t) - C_min) / s^2 <= 3.84 (chi^2 with one degree of
 /// freedom), C(t) the least cost with the parameter held at t and the
-/// others solved for (from the nearest point already solved), C_min and
+/// others solved for (from where the last point solved on that side left
+/// them), C_min and
 /// s^2 the fit's, with the fit's final weights held. Each end is bracketed
 /// from value -+ 1.96 std_error outward (doubling) and refined on sqrt(D),
 /// which is linear in t where the cost is quadratic, to |D - 3.84| < 0.05;

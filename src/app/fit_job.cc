@@ -674,16 +674,21 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
             "had not converged, or another minimum lies near; try "
             "solver.starts");
       }
-      if (std::isfinite(half) &&
-          (std::abs(pr.lower - lo) > 0.25 * half ||
-           std::abs(pr.upper - hi) > 0.25 * half)) {
+      // which ends differ by more than a quarter of the half-width, and
+      // whether a bound explains each
+      const bool lower_off = std::abs(pr.lower - lo) > 0.25 * half;
+      const bool upper_off = std::abs(pr.upper - hi) > 0.25 * half;
+      if (std::isfinite(half) && (lower_off || upper_off)) {
+        const bool by_bound = (!lower_off || pr.lower_at_bound) &&
+                              (!upper_off || pr.upper_at_bound);
         out.fit.warnings.push_back(
             params[i].name + ": the profile-likelihood 95 % interval [" +
-            Num(pr.lower) + ", " + Num(pr.upper) + "]" +
-            (pr.lower_at_bound || pr.upper_at_bound ? " (cut by a bound)" : "") +
-            " differs from value +- 1.96 std_error [" + Num(lo) + ", " +
-            Num(hi) + "]: the cost is not quadratic there, so believe the "
-            "profile");
+            Num(pr.lower) + ", " + Num(pr.upper) + "] differs from value +- "
+            "1.96 std_error [" + Num(lo) + ", " + Num(hi) + "]: " +
+            (by_bound ? "a bound cuts it (the standard error ignores "
+                        "bounds)"
+                      : "the cost is not quadratic there") +
+            ", so believe the profile");
       }
     }
   }

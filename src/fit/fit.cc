@@ -1578,7 +1578,13 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
         at_bound = true;
       }
       const double d = profile(t, &from);
-      if (d >= kLimit) {
+      if (std::abs(d - kLimit) < 0.05) {
+        // the bracketing step landed on the limit
+        bracketed = true;
+        at_bound = false;
+        t_out = t;
+        d_out = d;
+      } else if (d >= kLimit) {
         bracketed = true;
         at_bound = false;
         t_out = t;
