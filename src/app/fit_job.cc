@@ -863,7 +863,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
           if (sp.peak_over_median >= kPeakOverMedian) {
             std::snprintf(peak, sizeof(peak),
                           " at %.3g Hz (residual spectrum there %.0f x its "
-                          "median, %.0f %% of the measured)",
+                          "median, %.2g %% of the measured)",
                           sp.peak_hz, sp.peak_over_median,
                           100.0 * sp.peak_share);
           } else {

@@ -790,10 +790,31 @@ void ResidualSpectrumFigures(const JsonValue& records, ReportPage* page) {
       const JsonValue* sp = c.Find("residual_spectrum");
       if (sp == nullptr || !sp->is_object()) continue;
       const std::vector<double> hz = Numbers(sp->Find("frequency_hz"));
-      // the zero frequency has no place on a log axis of densities
-      std::vector<double> x(hz.begin() + (hz.empty() ? 0 : 1), hz.end());
+      const std::vector<double> measured = Numbers(sp->Find("measured"));
+      // up to twice the frequency below which 99.5 % of the measured power
+      // lies (a record sampled at 200 Hz would squeeze a response below
+      // 3 Hz into a few points), from the first frequency above zero (no
+      // place on a log axis of densities)
+      size_t last = hz.size();
+      if (measured.size() == hz.size() && !hz.empty()) {
+        double total = 0.0, sum = 0.0;
+        for (double d : measured) total += std::isfinite(d) ? d : 0.0;
+        for (size_t k = 0; k < hz.size(); ++k) {
+          sum += std::isfinite(measured[k]) ? measured[k] : 0.0;
+          if (sum >= 0.995 * total) {
+            const double f_max = 2.0 * hz[k];
+            last = k + 1;
+            while (last < hz.size() && hz[last] <= f_max) ++last;
+            break;
+          }
+        }
+      }
+      const size_t first = hz.empty() ? 0 : 1;
+      last = std::max(last, std::min(hz.size(), first + 2));
+      std::vector<double> x(hz.begin() + first, hz.begin() + last);
       auto tail = [&](const char* key) {
         std::vector<double> v = Numbers(sp->Find(key));
+        v.resize(std::min(v.size(), last));
         if (!v.empty()) v.erase(v.begin());
         for (double& d : v) d = d > 0.0 ? d : kNaN;
         return v;
@@ -813,8 +834,10 @@ void ResidualSpectrumFigures(const JsonValue& records, ReportPage* page) {
         "Record " + r.StringAt("name", "?") +
         ": power spectral density of the residuals (fitted - measured) "
         "against that of the measured channel (Welch, 8 Hann segments; "
-        "fit.json, residual_spectrum). White residuals give a flat line; a "
-        "peak is structure the model misses at that frequency.";
+        "fit.json, residual_spectrum), up to twice the frequency below "
+        "which 99.5 % of the measured power lies. White residuals give a "
+        "flat line; a peak is structure the model misses at that "
+        "frequency.";
     page->AddFigure(f);
   }
 }
