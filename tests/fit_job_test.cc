@@ -381,6 +381,28 @@ TEST(FitJob, ConstantChannelIsRefused) {
     rec << "time [s],surge [m]\n";
     for (int i = 0; i <= 100; ++i) rec << 0.5 * i << ",1.0\n";
   }
+  // issue 17: finite values whose squares overflow gave weight 1 / inf = 0,
+  // the record ignored and the start values reported "+- 0", exit 0
+  {
+    std::ofstream rec(dir / "huge.csv");
+    rec << "time [s],surge [m]\n";
+    for (int i = 0; i <= 100; ++i) rec << 0.5 * i << "," << (i % 2 ? 1e308 : -1e308) << "\n";
+  }
+  {
+    std::ofstream f(dir / "huge.yaml");
+    f << "records:\n  - name: huge\n    case: "
+      << testing::SourcePath("data/issc_tlp/fit_example/truth.yaml")
+      << "\n    file: huge.csv\n    channels:\n      - column: surge\n"
+         "parameters:\n  - kind: drag\n    group: columns\n    start: 1\n";
+  }
+  const Result huge = RunCli("fit " + (dir / "huge.yaml").string() + " --out " +
+                             (dir / "out").string() + " --quiet");
+  EXPECT_NE(huge.status, 0);
+  EXPECT_NE(huge.output.find("'surge' has values too large for their spread "
+                             "to be computed"),
+            std::string::npos)
+      << huge.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "fit.json"));
   for (const char* weight : {"auto", "signal"}) {
     std::ofstream f(dir / "fit.yaml");
     f << "records:\n  - name: flat\n    case: "

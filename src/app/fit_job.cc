@@ -370,6 +370,15 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
         // at a nonzero constant has a variance of ~1e-32 of its square)
         const auto [lo, hi] =
             std::minmax_element(rch.value.begin(), rch.value.end());
+        if (!std::isfinite(mean) || !std::isfinite(var)) {
+          // finite values whose squares overflow (1e308): the weight would
+          // be 1 / inf = 0 and the record silently ignored
+          Fail(fc, ch.line, key + ".channels",
+               "'" + ch.column + "' has values too large for their spread to "
+                   "be computed (from " + Num(*lo) + " to " + Num(*hi) +
+                   " SI); expected the values of a physical record (check "
+                   "its units)");
+        }
         const bool constant =
             *hi - *lo <= 1e-12 * std::max(std::abs(*hi), std::abs(*lo));
         if (var > 0.0 && !constant) {
