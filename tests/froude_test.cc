@@ -793,6 +793,28 @@ TEST(FroudeCli, ScalesARecordAndACase) {
   EXPECT_EQ(ReadCase(pot).potential.database,
             (ScratchDir() / "cli" / "pot_model.bem").string());
 
+  // issue 17: a factor that takes a value past a double's range (a mass
+  // times 1e360) wrote inf into the case, exit 0; now it names the key and
+  // writes nothing (a record: the column and row)
+  const std::string inf_case = (ScratchDir() / "cli" / "inf.yaml").string();
+  EXPECT_EQ(RunCli("scale " + in + " --factor 1e120 --to full --rho-model "
+                   "1025 --out " + inf_case, &out),
+            1);
+  EXPECT_NE(out.find("(the scaled case, before writing):10: platform.mass: "
+                     "must be a finite number; got inf"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(inf_case));
+  const std::string inf_record = (ScratchDir() / "cli" / "inf.csv").string();
+  EXPECT_EQ(RunCli("scale " + RecordsPath("indexed.csv") +
+                   " --factor 1e200 --to full --out " + inf_record, &out),
+            1);
+  EXPECT_NE(out.find("row 1: scaled by the factor it is no longer a finite "
+                     "number"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(inf_record));
+
   // issue 17: --out the input itself (here by another spelling of its
   // path) is refused and the input kept as it was
   const std::string before = testing::ReadFile(small);

@@ -352,11 +352,28 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
       result.database = WriteScaledDatabase(in.potential, base.string(), s);
       scaled.potential.database = base.filename().string();
     }
-    WriteFileAtomically(output, "# " + note + "\n" + WriteCaseYaml(scaled));
+    // read back before it is written: a value the factor takes past the
+    // range of a double (inf) is an error naming its key, not a case that
+    // cannot be read
+    const std::string yaml = WriteCaseYaml(scaled);
+    ParseCase(yaml, output + " (the scaled case, before writing)");
+    WriteFileAtomically(output, "# " + note + "\n" + yaml);
   } else {
     result.kind = "record";
     const RecordTable in = ReadRecord(input);
-    WriteRecordCsv(ScaleRecord(in, s), output,
+    const RecordTable scaled = ScaleRecord(in, s);
+    for (size_t c = 0; c < scaled.columns.size(); ++c) {
+      for (size_t i = 0; i < scaled.columns[c].size(); ++i) {
+        if (!std::isfinite(scaled.columns[c][i])) {
+          throw InputError(
+              input + ": column '" + scaled.names[c] + "', row " +
+              std::to_string(i + 1) + ": scaled by the factor it is no "
+              "longer a finite number; expected values the factor keeps "
+              "within the range of a double");
+        }
+      }
+    }
+    WriteRecordCsv(scaled, output,
                    {note, std::string("values in the units of the header; ") +
                               "time [s] scaled by lambda^(1/2)"});
   }
