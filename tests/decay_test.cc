@@ -245,6 +245,16 @@ TEST_F(DecayFiles, Errors) {
             std::string::npos) << e;
   EXPECT_NE(e.find("expected at least 3 cycles"), std::string::npos) << e;
 
+  // issue 17: a finite 1e308 gave p = -nan and start: -nan in
+  // fit_seed.yaml; it is refused by sample
+  Signal huge = s;
+  for (double& x : huge.x) x *= 1e307;
+  e = ErrorOf([&] { AnalyseDecay(huge.t, huge.x, DecayOptions()); });
+  EXPECT_NE(e.find("too large to square; expected the values of a physical "
+                   "record"),
+            std::string::npos)
+      << e;
+
   // A window that is reversed, or outside the record.
   DecayOptions w;
   w.t_start = 50.0;

@@ -322,6 +322,13 @@ DecayResult AnalyseDecay(const std::vector<double>& time,
                        " is not finite; got time " + Num(time[i]) +
                        ", value " + Num(signal[i]) + ", expected numbers");
     }
+    // the fits square the amplitudes: a finite 1e308 gave p = -nan and
+    // start: -nan in fit_seed.yaml
+    if (std::abs(signal[i]) > 1e150) {
+      throw InputError(src + ": sample " + std::to_string(i) + " is " +
+                       Num(signal[i]) + ", too large to square; expected the "
+                       "values of a physical record (check its units)");
+    }
     if (i > 0 && !(time[i] > time[i - 1])) {
       throw InputError(src + ": time does not increase at sample " +
                        std::to_string(i) + "; got " + Num(time[i]) +
