@@ -268,6 +268,21 @@ TEST_F(SpectrumJobTest, ChannelsWindowAndResampling) {
   EXPECT_FALSE(fs::exists(out / "rao.csv"));
   EXPECT_EQ(r.rao_csv, "");
 
+  // issue 17: a finite 1e308 wrote rows of nan; it is refused by column
+  // and time
+  {
+    const fs::path huge = dir_ / "huge.csv";
+    std::ofstream f(huge);
+    f << "time [s],x [m]\n";
+    for (int i = 0; i < 64; ++i) f << i * kDt << "," << (i == 7 ? 1e308 : 0.1 * i) << "\n";
+    f.close();
+    SpectrumJobOptions h;
+    h.progress = false;
+    EXPECT_NE(ErrorOf(huge, h).find("column 'x', t = "), std::string::npos)
+        << ErrorOf(huge, h);
+    EXPECT_NE(ErrorOf(huge, h).find("is too large to square"), std::string::npos);
+  }
+
   // jittered times (+- 10 % of dt) are an error, unless resampled
   std::mt19937_64 gen(3);
   const fs::path uneven = WriteRecord("uneven.csv", [&](int i) {

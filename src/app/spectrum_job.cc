@@ -202,7 +202,17 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
     const std::vector<double>& all = table.columns[cols[c]];
     const double to_unit = 1.0 / table.si_factor[cols[c]];
     x[c].reserve(time.size());
-    for (size_t i = i0; i < i1; ++i) x[c].push_back(all[i] * to_unit);
+    for (size_t i = i0; i < i1; ++i) {
+      x[c].push_back(all[i] * to_unit);
+      // the spectra square the values: a finite 1e308 wrote rows of nan
+      if (std::abs(x[c].back()) > 1e150) {
+        throw InputError(file + ": column '" + table.names[cols[c]] +
+                         "', t = " + Num(t_all[i]) + " s: " +
+                         Num(x[c].back()) + " is too large to square; "
+                         "expected the values of a physical record (check "
+                         "its units)");
+      }
+    }
     units[c] = table.units[cols[c]];
   }
 
