@@ -29,6 +29,9 @@ std::string PairName(int i, int j) {
 IrfResult RunIrf(const IrfOptions& o) {
   HydroDatabase db = ReadWamit(o.database, o.wamit);
   if (o.point.norm() > 0.0) db = TransferToPoint(db, o.point);
+  // the output directory before the work, so that an unusable --out is
+  // reported before the kernel is computed
+  MakeDirectories(o.out_dir);
   IrfResult r;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);
@@ -67,7 +70,6 @@ IrfResult RunIrf(const IrfOptions& o) {
     }
   }
 
-  MakeDirectories(o.out_dir);
   const std::filesystem::path dir(o.out_dir);
   r.kernel_path = (dir / "kernel.csv").string();
   r.reconstruction_path = (dir / "reconstruction.csv").string();

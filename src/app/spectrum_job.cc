@@ -245,6 +245,8 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
                  segment_samples * dt,
                  result.resampled ? ", resampled to a uniform step" : "");
   }
+  // the output directory before the work (the inputs are checked)
+  MakeDirectories(out_dir);
   std::vector<signal::PowerSpectrum> psd(cols.size());
   for (size_t c = 0; c < cols.size(); ++c) {
     const std::string what = file + ": column '" + names[c] + "'";
@@ -268,7 +270,6 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
   }
 
   // the files
-  MakeDirectories(out_dir);
   const signal::WelchInfo& info = psd[0].info;
   const std::vector<double>& omega = psd[0].omega;
   {
