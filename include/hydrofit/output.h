@@ -61,6 +61,10 @@ struct ChannelStats {
 std::string JsonEscape(const std::string& s);
 /// A double formatted for JSON (%.10g; non-finite values as null).
 std::string JsonNumber(double x);
+/// {"name": value, ...} for names and values of the same length (JsonEscape,
+/// JsonNumber).
+std::string JsonObjectOf(const std::vector<std::string>& names,
+                         const std::vector<double>& values);
 
 struct Model;
 /// How a model's wave kinematics are evaluated, as a JSON object: method

@@ -126,20 +126,13 @@ std::string Num(double x) {
   return os.str();
 }
 
-std::string NamedNumbers(const std::vector<std::string>& names,
-                         const std::vector<double>& values) {
-  std::string s = "{";
-  for (size_t i = 0; i < names.size(); ++i) {
-    s += (i ? ", \"" : "\"") + JsonEscape(names[i]) + "\": " + JsonNumber(values[i]);
-  }
-  return s + "}";
-}
-
-void WritePrediction(std::ostream& js, const DesignResult& d,
-                     const DesignPrediction& p, const std::string& indent) {
-  js << "{\"jacobian_rank\": " << p.rank
+// The fields of a prediction (without the braces around them).
+void WritePredictionFields(std::ostream& js, const DesignResult& d,
+                           const DesignPrediction& p,
+                           const std::string& indent) {
+  js << "\"jacobian_rank\": " << p.rank
      << ", \"log_det\": " << JsonNumber(p.log_det)
-     << ",\n" << indent << "\"std_error\": " << NamedNumbers(d.parameters, p.std_error)
+     << ",\n" << indent << "\"std_error\": " << JsonObjectOf(d.parameters, p.std_error)
      << ",\n" << indent << "\"correlation\": [";
   for (Eigen::Index i = 0; i < p.correlation.rows(); ++i) {
     js << (i ? ", [" : "[");
@@ -148,7 +141,7 @@ void WritePrediction(std::ostream& js, const DesignResult& d,
     }
     js << "]";
   }
-  js << "]}";
+  js << "]";
 }
 
 }  // namespace
@@ -210,23 +203,22 @@ DesignResult RunDesignJob(const std::string& fit_path,
       if (cc.noise_std) {
         sigma = *cc.noise_std;
       } else {
-        double mean = 0.0, var = 0.0;
-        for (double v : sim[c]) mean += v / sim[c].size();
-        for (double v : sim[c]) var += (v - mean) * (v - mean) / sim[c].size();
+        ChannelStats stats;
+        for (double v : sim[c]) stats.Add(v);
         // a response below 1e-9 (SI) of max(1, |mean|) is round-off (the
         // TLP's sway in head seas, 1e-14 m), whose "noise" would pretend to
         // determine the parameters
-        if (!(std::sqrt(var) > 1e-9 * std::max(1.0, std::abs(mean)))) {
+        if (!(stats.std() > 1e-9 * std::max(1.0, std::abs(stats.mean())))) {
           throw InputError(
               fit_path + ":" + std::to_string(cc.line) + ": record '" +
               fc.records[r].name + "', channel '" + cc.column +
               "': the response simulated at the start values does not move "
-              "in the window (std " + Num(std::sqrt(var)) +
+              "in the window (std " + Num(stats.std()) +
               " SI: round-off), so noise as a fraction of its std means "
               "nothing; expected a channel that moves, or noise: {std: V} "
               "for it");
         }
-        sigma = design.noise * std::sqrt(var);
+        sigma = design.noise * stats.std();
       }
       ch.weight = 1.0 / sigma;
     }
@@ -344,16 +336,16 @@ DesignResult RunDesignJob(const std::string& fit_path,
     js << (r ? ", " : "") << "\"" << JsonEscape(out.planned[r]) << "\"";
   }
   js << "],\n    ";
-  std::ostringstream pj;
-  WritePrediction(pj, out, p, "    ");
-  js << pj.str().substr(1, pj.str().size() - 2) << "},\n  \"candidates\": [";
+  WritePredictionFields(js, out, p, "    ");
+  js << "},\n  \"candidates\": [";
   for (size_t k = 0; k < out.candidates.size(); ++k) {
     const DesignCandidate& c = out.candidates[k];
     js << (k ? "," : "") << "\n    {\"rank\": " << k + 1 << ", \"name\": \""
        << JsonEscape(c.name) << "\", \"log_det_gain\": "
        << JsonNumber(c.log_det_gain) << ",\n     \"with\": ";
-    WritePrediction(js, out, c.with, "      ");
-    js << "}";
+    js << "{";
+    WritePredictionFields(js, out, c.with, "      ");
+    js << "}}";
   }
   js << (out.candidates.empty() ? "" : "\n  ") << "],\n  \"warnings\": [";
   for (size_t i = 0; i < out.warnings.size(); ++i) {

@@ -178,22 +178,16 @@ double NoiseStdOf(const FitConfig& fc, const std::string& key,
                   const std::vector<double>& mapped, double w0, double w1) {
   const std::string at = key + ".channels ('" + ch.column + "').noise";
   if (ch.noise_std) return *ch.noise_std;
+  // the sample std (n - 1) of x over the times in [t0, t1]
   auto std_over = [&](const std::vector<double>& x, double t0, double t1,
                       int* count) {
-    double mean = 0.0, var = 0.0;
-    *count = 0;
+    ChannelStats stats;
     for (size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < t0 - 1e-9 || t[i] > t1 + 1e-9) continue;
-      mean += x[i];
-      ++*count;
+      if (t[i] >= t0 - 1e-9 && t[i] <= t1 + 1e-9) stats.Add(x[i]);
     }
+    *count = static_cast<int>(stats.count);
     if (*count < 2) return 0.0;
-    mean /= *count;
-    for (size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < t0 - 1e-9 || t[i] > t1 + 1e-9) continue;
-      var += (x[i] - mean) * (x[i] - mean);
-    }
-    return std::sqrt(var / (*count - 1));
+    return stats.std() * std::sqrt(*count / (*count - 1.0));
   };
   int count = 0;
   if (ch.noise_calm) {
@@ -744,11 +738,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     js << "null,\n";
   } else {
     auto named = [&](const std::vector<double>& v) {
-      std::string t = "{";
-      for (size_t i = 0; i < v.size(); ++i) {
-        t += (i ? ", \"" : "\"") + JsonEscape(f.names[i]) + "\": " + JsonNumber(v[i]);
-      }
-      return t + "}";
+      return JsonObjectOf(f.names, v);
     };
     js << "{\n    \"runs\": [";
     for (size_t k = 0; k < f.start_runs.size(); ++k) {
@@ -830,12 +820,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << ",\n  \"determined_combinations\": [";
   for (size_t k = 0; k < f.determined.size(); ++k) {
     const FitResult::Combination& c = f.determined[k];
-    js << (k ? "," : "") << "\n    {\"coefficients\": {";
-    for (size_t i = 0; i < c.coefficients.size(); ++i) {
-      js << (i ? ", " : "") << "\"" << JsonEscape(f.names[i])
-         << "\": " << JsonNumber(c.coefficients[i]);
-    }
-    js << "}, \"value\": " << JsonNumber(c.value)
+    js << (k ? "," : "") << "\n    {\"coefficients\": "
+       << JsonObjectOf(f.names, c.coefficients)
+       << ", \"value\": " << JsonNumber(c.value)
        << ", \"std_error\": " << JsonNumber(c.std_error) << "}";
   }
   js << (f.determined.empty() ? "" : "\n  ") << "]";
@@ -1073,26 +1060,17 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
     } else if (options.noise_std_all) {
       sigma = *options.noise_std_all / qs[c].display;
     } else if (options.noise > 0.0) {
-      double mean = 0.0, var = 0.0;
-      int count = 0;
+      ChannelStats window;
       for (size_t i = 0; i < times.size(); ++i) {
-        if (times[i] < w0 - 1e-9 || times[i] > w1 + 1e-9) continue;
-        mean += sim[c][i];
-        ++count;
+        if (times[i] >= w0 - 1e-9 && times[i] <= w1 + 1e-9) window.Add(sim[c][i]);
       }
-      mean /= std::max(count, 1);
-      for (size_t i = 0; i < times.size(); ++i) {
-        if (times[i] < w0 - 1e-9 || times[i] > w1 + 1e-9) continue;
-        var += (sim[c][i] - mean) * (sim[c][i] - mean);
-      }
-      var /= std::max(count, 1);
-      if (count < 2 || !(var > 0.0)) {
+      if (window.count < 2 || !(window.std() > 0.0)) {
         throw InputError("--noise: '" + name + "' is constant over [" +
                          Num(w0) + ", " + Num(w1) +
                          "] s, so noise relative to its std is 0; expected "
                          "--noise-std for it or another --noise-window");
       }
-      sigma = options.noise * std::sqrt(var);
+      sigma = options.noise * window.std();
     }
     // Gaussian noise by Box-Muller on a 64-bit Mersenne twister
     // (portable), a stationary AR(1) sequence of std sigma

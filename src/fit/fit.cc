@@ -747,6 +747,20 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
 
 namespace {
 
+// The records with the weights of a solution (FitResult::weights) held:
+// no channel estimates its noise any more.
+std::vector<FitRecord> WithWeights(
+    std::vector<FitRecord> records,
+    const std::vector<std::vector<double>>& weights) {
+  for (size_t r = 0; r < records.size(); ++r) {
+    for (size_t c = 0; c < records[r].channels.size(); ++c) {
+      records[r].channels[c].weight = weights[r][c];
+      records[r].channels[c].estimate_noise = false;
+    }
+  }
+  return records;
+}
+
 // The weighted residuals of record r at `values` (SI): one double run.
 std::vector<double> ResidualsAt(const std::vector<FitRecord>& records, int r,
                                 const std::vector<FitParameter>& parameters,
@@ -1369,13 +1383,7 @@ FitResult Fit(const std::vector<FitRecord>& records,
   }
   // the other starts with the first solution's weights held, so that their
   // costs compare with its cost
-  std::vector<FitRecord> fixed = records;
-  for (size_t r = 0; r < fixed.size(); ++r) {
-    for (size_t c = 0; c < fixed[r].channels.size(); ++c) {
-      fixed[r].channels[c].weight = first.weights[r][c];
-      fixed[r].channels[c].estimate_noise = false;
-    }
-  }
+  const std::vector<FitRecord> fixed = WithWeights(records, first.weights);
   // a Latin hypercube over the ranges: per parameter, one point in each of
   // starts - 1 equal slices, the slices shuffled
   const std::vector<double> scales = Scales(parameters);
@@ -1467,13 +1475,8 @@ FitResult Fit(const std::vector<FitRecord>& records,
     out.start.clear();
     for (const FitParameter& p : parameters) out.start.push_back(p.start);
     // the cost at the parameters' own start values, with the final weights
-    std::vector<FitRecord> final_weights = records;
-    for (size_t r = 0; r < final_weights.size(); ++r) {
-      for (size_t c = 0; c < final_weights[r].channels.size(); ++c) {
-        final_weights[r].channels[c].weight = out.weights[r][c];
-      }
-    }
-    out.initial_cost = SolverCost(final_weights, parameters, out.start, options);
+    out.initial_cost = SolverCost(WithWeights(records, out.weights),
+                                  parameters, out.start, options);
     out.warnings.push_back(
         "the parameters' own start values led to a higher minimum (cost " +
         Num(runs[0].cost) + " at " + ValuesText(parameters, runs[0].value) +
@@ -1518,13 +1521,7 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
   constexpr double kLimit = 3.84;  // chi^2_1, 95 %
   const size_t n = parameters.size();
   CHECK(index >= 0 && static_cast<size_t>(index) < n);
-  std::vector<FitRecord> fixed_weights = records;
-  for (size_t r = 0; r < fixed_weights.size(); ++r) {
-    for (size_t c = 0; c < fixed_weights[r].channels.size(); ++c) {
-      fixed_weights[r].channels[c].weight = fit.weights[r][c];
-      fixed_weights[r].channels[c].estimate_noise = false;
-    }
-  }
+  const std::vector<FitRecord> fixed_weights = WithWeights(records, fit.weights);
   const double s2 = fit.residual_variance > 0.0 ? fit.residual_variance : 1.0;
   const double c_min = fit.final_cost;
   const std::vector<double> scales = Scales(parameters);

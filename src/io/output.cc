@@ -152,6 +152,15 @@ std::string JsonNumber(double x) {
   return std::string(buf, result.ptr);
 }
 
+std::string JsonObjectOf(const std::vector<std::string>& names,
+                         const std::vector<double>& values) {
+  std::string s = "{";
+  for (size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    s += (i ? ", \"" : "\"") + JsonEscape(names[i]) + "\": " + JsonNumber(values[i]);
+  }
+  return s + "}";
+}
+
 std::string KinematicsJson(const Model& model) {
   const auto* pre =
       dynamic_cast<const PrecomputedWaveField*>(model.waves.get());
