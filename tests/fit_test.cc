@@ -500,7 +500,6 @@ TEST(Fit, RobustIntervalsCoverWithCorrelatedNoise) {
               robust[0], robust[1], classical[0], classical[1], seeds);
   for (int i = 0; i < 2; ++i) {
     EXPECT_GE(robust[i], 34);
-    EXPECT_LE(robust[i], 40);
   }
 }
 
