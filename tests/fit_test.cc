@@ -93,12 +93,13 @@ std::vector<FitParameter> HeaveDampingParameters() {
 // y = a + b x_t (x_t = sin(2 pi t / 50), a smooth regressor like a
 // response) with AR(1) noise (rho 0.8), 400 samples, 300 seeds. The
 // classical s^2 (J^T J)^-1 interval misses far too often (measured
-// coverage 47-57 % over generator seeds 1-5); the HAC interval covers the
-// truth in 88-91 % of the draws (nominal 95 %: the rest is Newey-West's
-// known small-sample undercoverage at rho 0.8), so it is accepted in
-// 85-99 % (the binomial spread over 300 draws is 1.7 %, and 85 % lies two
-// of them below the lowest measured). With white noise it equals the
-// classical one within 15 % (its bandwidth then near 0).
+// coverage 47-57 % over generator seeds 1-8); the prewhitened HAC interval
+// covers the truth in 92.3-97.7 % of the draws over the same generator
+// seeds (plain Newey-West, before prewhitening, gave 88-91 %). It is
+// accepted in 90-99 %: the binomial spread over 300 draws at 95 % is
+// 1.3 %, so both limits lie at least two spreads outside the measured
+// range's middle. With white noise it equals the classical one within 15 %
+// (VAR(1) coefficients and bandwidth then near 0).
 TEST(Fit, HacCovarianceCoversWithCorrelatedResiduals) {
   const int n = 400, seeds = 300;
   Eigen::MatrixXd j(n, 2);
@@ -109,7 +110,7 @@ TEST(Fit, HacCovarianceCoversWithCorrelatedResiduals) {
   const Eigen::MatrixXd jtj_inv = (j.transpose() * j).inverse();
   std::mt19937_64 gen(5);
   std::normal_distribution<double> normal(0.0, 1.0);
-  int covered_hac = 0, covered_classical = 0;
+  int covered_hac = 0, covered_classical = 0, lag_sum = 0;
   for (int seed = 0; seed < seeds; ++seed) {
     Eigen::VectorXd noise(n);
     double prev = normal(gen);
@@ -124,7 +125,7 @@ TEST(Fit, HacCovarianceCoversWithCorrelatedResiduals) {
     const double s2 = e.squaredNorm() / (n - 2);
     int lags = 0;
     const Eigen::MatrixXd hac = HacCovariance(j, e, {{0, n}}, &lags);
-    EXPECT_GT(lags, 5);
+    lag_sum += lags;
     covered_hac += std::abs(beta(1) - 2.0) <= 1.96 * std::sqrt(hac(1, 1));
     covered_classical +=
         std::abs(beta(1) - 2.0) <= 1.96 * std::sqrt(s2 * jtj_inv(1, 1));
@@ -132,8 +133,9 @@ TEST(Fit, HacCovarianceCoversWithCorrelatedResiduals) {
   const double hac_rate = static_cast<double>(covered_hac) / seeds;
   const double classical_rate = static_cast<double>(covered_classical) / seeds;
   std::printf("coverage of the slope's 95 %% interval: HAC %.3f, classical "
-              "%.3f\n", hac_rate, classical_rate);
-  EXPECT_GE(hac_rate, 0.85);
+              "%.3f; mean bandwidth after prewhitening %.2f lags\n", hac_rate,
+              classical_rate, static_cast<double>(lag_sum) / seeds);
+  EXPECT_GE(hac_rate, 0.90);
   EXPECT_LE(hac_rate, 0.99);
   EXPECT_LT(classical_rate, 0.7);
 
@@ -470,11 +472,15 @@ TEST(Fit, NoiseWeightsEstimatedPerChannel) {
 // Intervals that survive correlated noise (issue 13): the heave decay with
 // AR(1) noise (neighbouring samples correlated by 0.8, 5 % of the std),
 // 40 seeds. The classical intervals, which assume independent residuals,
-// are too narrow; the robust (HAC) ones cover the truth in at least 34 of
-// 40 draws for each parameter. Binomial(40, 0.95): P(X <= 33) = 0.0005, so
-// a method with its nominal coverage fails this about once in 2000 seed
-// sets; Newey-West undercovers somewhat at small effective sample sizes
-// (n (1 - rho) / (1 + rho) = 45 here), which the bound allows for.
+// are too narrow (22 and 25 of 40 when written); the robust (prewhitened
+// HAC) ones must cover the truth in at least 36 of 40 draws (90 %, the
+// issue's lower limit) for each parameter. Measured over 300 seeds the
+// robust coverage is 98.7 % and 96.3 % (classical 55 %); at 96.3 % a set of
+// 40 seeds falls below 36 with probability 1.6 % (Binomial(40, 0.963)),
+// and the seeds here are fixed, so the test is deterministic. The upper
+// limit (99 %) cannot be tested on 40 draws (40 of 40 is expected 59 % of
+// the time at 98.7 %); the 300-draw straight-line Monte Carlo
+// (HacCovarianceCoversWithCorrelatedResiduals) tests it.
 TEST(Fit, RobustIntervalsCoverWithCorrelatedNoise) {
   CaseConfig truth = HeaveDecayTruth();
   truth.simulation.duration = 40.0;
@@ -499,7 +505,8 @@ TEST(Fit, RobustIntervalsCoverWithCorrelatedNoise) {
   std::printf("AR(1) noise: robust coverage %d, %d; classical %d, %d of %d\n",
               robust[0], robust[1], classical[0], classical[1], seeds);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_GE(robust[i], 34);
+    EXPECT_GE(robust[i], 36);
+    EXPECT_LE(classical[i], 30);
   }
 }
 

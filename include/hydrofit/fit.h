@@ -171,7 +171,8 @@ struct FitResult {
   /// residuals (HacCovariance over each time-series channel's residuals;
   /// heteroskedasticity-robust only for spectrum and statistics residuals).
   std::vector<double> std_error_robust;
-  /// The largest Bartlett bandwidth (lags) HacCovariance used.
+  /// The largest Bartlett bandwidth (lags) HacCovariance used on the
+  /// prewhitened scores.
   int robust_lags = 0;
   /// With a rank-deficient Jacobian: the combinations the records do
   /// determine, sum_i coefficients[i] value_i (SI), one per determined
@@ -319,17 +320,23 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
                                  const FitResult& fit, int index,
                                  const FitOptions& options);
 
-/// Newey-West covariance of least-squares estimates, robust to serial
-/// correlation (and unequal variance) of the residuals e within each
-/// segment [first, first + size) of the rows (a channel's samples; no
-/// lags across segments): (J^T J)^+ S (J^T J)^+ with
-/// S = sum over segments of G_0 + sum_{l=1..L} (1 - l / (L + 1)) (G_l + G_l^T),
-/// G_l = sum_t g_t g_{t-l}^T, g_t = J_t^T e_t. L per segment by Andrews'
-/// AR(1) plug-in for the Bartlett kernel, L = 1.1447 (a n)^(1/3),
-/// a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2), rho the lag-1 autocorrelation of
-/// the segment's residuals, at most n / 2. The pseudo-inverse keeps the
-/// directions the Jacobian determines (singular values above 1e-8 of the
-/// largest). *lags, if given, gets the largest L.
+/// Covariance of least-squares estimates robust to serial correlation (and
+/// unequal variance) of the residuals e within each segment
+/// [first, first + size) of the rows (a channel's samples; no lags across
+/// segments): (J^T J)^+ S (J^T J)^+, S summed over segments. Per segment,
+/// the scores g_t = J_t^T e_t are prewhitened by a VAR(1) fitted by least
+/// squares (Andrews and Monahan 1992), g_t = A g_{t-1} + u_t, A's singular
+/// values held at 0.97 or below; the Newey-West (Bartlett) long-run sum of
+/// u, S_u = H_0 + sum_{l=1..L} (1 - l / (L + 1)) (H_l + H_l^T),
+/// H_l = sum_t u_t u_{t-l}^T, is recoloured, S = (I - A)^-1 S_u (I - A)^-T.
+/// L by Andrews' (1991) AR(1) plug-in over the components of u,
+/// L = floor(1.1447 (a n)^(1/3)), at most n / 2. Segments shorter than 3
+/// samples add g g^T. Prewhitening is what makes the intervals cover at
+/// the correlations of oversampled records: plain Newey-West undercovers
+/// there (88-91 % for a nominal 95 % at lag-1 correlation 0.8, 400
+/// samples). The pseudo-inverse keeps the directions the Jacobian
+/// determines (singular values above 1e-8 of the largest). *lags, if
+/// given, gets the largest L.
 Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
                               const Eigen::VectorXd& residuals,
                               const std::vector<std::pair<int, int>>& segments,

@@ -17,6 +17,8 @@
 #include <functional>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
@@ -693,6 +695,52 @@ Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
   return JacobianOfCosts(costs, x, scales);
 }
 
+namespace {
+
+// Bartlett bandwidth by Andrews' (1991) AR(1) plug-in over the columns of
+// u (one column per score component): each column's lag-1 coefficient
+// rho_a (held within +-0.97) and innovation variance s_a^2 give
+// a = sum 4 rho^2 s^4 / ((1 - rho)^6 (1 + rho)^2) / sum s^4 / (1 - rho)^4,
+// L = floor(1.1447 (a n)^(1/3)), at most n / 2. One column reduces to
+// a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2).
+int AndrewsBandwidth(const Eigen::MatrixXd& u) {
+  const int n = static_cast<int>(u.cols());
+  if (n <= 2) return 0;
+  double num = 0.0, den = 0.0;
+  for (int a = 0; a < u.rows(); ++a) {
+    const Eigen::VectorXd x = u.row(a).transpose();
+    const double lag0 = x.head(n - 1).squaredNorm();
+    if (lag0 <= 0.0) continue;
+    const double rho = std::clamp(
+        x.tail(n - 1).dot(x.head(n - 1)) / lag0, -0.97, 0.97);
+    const double s2 = (x.tail(n - 1) - rho * x.head(n - 1)).squaredNorm() /
+                      (n - 1);
+    const double s4 = s2 * s2;
+    num += 4.0 * rho * rho * s4 /
+           (std::pow(1.0 - rho, 6) * (1.0 + rho) * (1.0 + rho));
+    den += s4 / std::pow(1.0 - rho, 4);
+  }
+  if (den <= 0.0) return 0;
+  const int band =
+      static_cast<int>(std::floor(1.1447 * std::cbrt(num / den * n)));
+  return std::min(band, n / 2);
+}
+
+// The Bartlett-weighted long-run sum of the columns of u:
+// G_0 + sum_{l=1..L} (1 - l / (L + 1)) (G_l + G_l^T), G_l = sum_t u_t u_{t-l}^T.
+Eigen::MatrixXd BartlettSum(const Eigen::MatrixXd& u, int band) {
+  const int n = static_cast<int>(u.cols());
+  Eigen::MatrixXd s = u * u.transpose();
+  for (int l = 1; l <= band; ++l) {
+    const double w = 1.0 - static_cast<double>(l) / (band + 1);
+    const Eigen::MatrixXd gl = u.rightCols(n - l) * u.leftCols(n - l).transpose();
+    s += w * (gl + gl.transpose());
+  }
+  return s;
+}
+
+}  // namespace
+
 Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
                               const Eigen::VectorXd& residuals,
                               const std::vector<std::pair<int, int>>& segments,
@@ -709,28 +757,30 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
         (jacobian.middleRows(first, size).transpose() *
          residuals.segment(first, size).asDiagonal())
             .eval();
-    // the bandwidth from the residuals' lag-1 autocorrelation
-    const Eigen::VectorXd e = residuals.segment(first, size);
-    const double mean = e.mean();
-    double c0 = 0.0, c1 = 0.0;
-    for (int t = 0; t < size; ++t) c0 += (e(t) - mean) * (e(t) - mean);
-    for (int t = 1; t < size; ++t) c1 += (e(t) - mean) * (e(t - 1) - mean);
-    int band = 0;
-    if (c0 > 0.0 && size > 2) {
-      const double rho = std::min(std::max(c1 / c0, -0.999), 0.999);
-      const double a =
-          4.0 * rho * rho / ((1.0 - rho) * (1.0 - rho) * (1.0 + rho) * (1.0 + rho));
-      band = static_cast<int>(std::floor(1.1447 * std::cbrt(a * size)));
-      band = std::min(band, size / 2);
+    if (size < 3) {
+      s += g * g.transpose();
+      continue;
     }
+    // prewhitening (Andrews and Monahan 1992): g_t = A g_{t-1} + u_t by
+    // least squares (a pseudo-inverse: a parameter this segment does not
+    // see has a zero score row), A's singular values held at 0.97 or below
+    // so that I - A stays well conditioned
+    const Eigen::MatrixXd g0 = g.leftCols(size - 1), g1 = g.rightCols(size - 1);
+    Eigen::MatrixXd a =
+        (g1 * g0.transpose()) *
+        (g0 * g0.transpose()).completeOrthogonalDecomposition().pseudoInverse();
+    Eigen::JacobiSVD<Eigen::MatrixXd> asvd(
+        a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::VectorXd capped =
+        asvd.singularValues().cwiseMin(0.97).eval();
+    a = asvd.matrixU() * capped.asDiagonal() * asvd.matrixV().transpose();
+    const Eigen::MatrixXd u = g1 - a * g0;
+    const int band = AndrewsBandwidth(u);
     largest = std::max(largest, band);
-    s += g * g.transpose();
-    for (int l = 1; l <= band; ++l) {
-      const double w = 1.0 - static_cast<double>(l) / (band + 1);
-      const Eigen::MatrixXd gl =
-          g.rightCols(size - l) * g.leftCols(size - l).transpose();
-      s += w * (gl + gl.transpose());
-    }
+    // recoloured: (I - A)^-1 S_u (I - A)^-T
+    const Eigen::MatrixXd recolour =
+        (Eigen::MatrixXd::Identity(n, n) - a).inverse();
+    s += recolour * BartlettSum(u, band) * recolour.transpose();
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
