@@ -172,7 +172,7 @@ struct FitResult {
   /// heteroskedasticity-robust only for spectrum and statistics residuals).
   std::vector<double> std_error_robust;
   /// The largest Bartlett bandwidth (lags) HacCovariance used on the
-  /// prewhitened scores.
+  /// prewhitened residuals.
   int robust_lags = 0;
   /// With a rank-deficient Jacobian: the combinations the records do
   /// determine, sum_i coefficients[i] value_i (SI), one per determined
@@ -323,20 +323,22 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
 /// Covariance of least-squares estimates robust to serial correlation (and
 /// unequal variance) of the residuals e within each segment
 /// [first, first + size) of the rows (a channel's samples; no lags across
-/// segments): (J^T J)^+ S (J^T J)^+, S summed over segments. Per segment,
-/// the scores g_t = J_t^T e_t are prewhitened by a VAR(1) fitted by least
-/// squares (Andrews and Monahan 1992), g_t = A g_{t-1} + u_t, A's singular
-/// values held at 0.97 or below; the Newey-West (Bartlett) long-run sum of
-/// u, S_u = H_0 + sum_{l=1..L} (1 - l / (L + 1)) (H_l + H_l^T),
-/// H_l = sum_t u_t u_{t-l}^T, is recoloured, S = (I - A)^-1 S_u (I - A)^-T.
-/// L by Andrews' (1991) AR(1) plug-in over the components of u,
-/// L = floor(1.1447 (a n)^(1/3)), at most n / 2. Segments shorter than 3
-/// samples add g g^T. Prewhitening is what makes the intervals cover at
-/// the correlations of oversampled records: plain Newey-West undercovers
-/// there (88-91 % for a nominal 95 % at lag-1 correlation 0.8, 400
-/// samples). The pseudo-inverse keeps the directions the Jacobian
-/// determines (singular values above 1e-8 of the largest). *lags, if
-/// given, gets the largest L.
+/// segments): (J^T J)^+ S (J^T J)^+, S summed over segments. Per segment
+/// the residuals are prewhitened by an AR(1), v_t = e_t - phi e_{t-1}
+/// (v_1 = e_1; phi their lag-1 coefficient, held within +-0.97), so that
+/// sum_t J_t e_t = sum_t Jf_t v_t exactly, with the filtered Jacobian
+/// Jf_t = J_t + phi Jf_{t+1} (zero past the segment's end). S is the
+/// Newey-West (Bartlett) long-run sum of the scores h_t = Jf_t v_t,
+/// H_0 + sum_{l=1..L} (1 - l / (L + 1)) (H_l + H_l^T),
+/// H_l = sum_t h_t h_{t-l}^T, L by Andrews' (1991) AR(1) plug-in on v,
+/// L = floor(1.1447 (a n)^(1/3)), a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2),
+/// at most n / 2. Segments shorter than 3 samples add sum g_t g_t^T,
+/// g_t = J_t e_t. The prewhitening is what makes the intervals cover at the
+/// correlations of oversampled records: plain Newey-West, with its
+/// bandwidth from e, undercovers there (88-91 % for a nominal 95 % at
+/// lag-1 correlation 0.8, 400 samples; 90-96 % with it). The
+/// pseudo-inverse keeps the directions the Jacobian determines (singular
+/// values above 1e-8 of the largest). *lags, if given, gets the largest L.
 Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
                               const Eigen::VectorXd& residuals,
                               const std::vector<std::pair<int, int>>& segments,

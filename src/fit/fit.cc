@@ -17,8 +17,6 @@
 #include <functional>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
@@ -697,33 +695,19 @@ Eigen::MatrixXd FitJacobian(const std::vector<FitRecord>& records,
 
 namespace {
 
-// Bartlett bandwidth by Andrews' (1991) AR(1) plug-in over the columns of
-// u (one column per score component): each column's lag-1 coefficient
-// rho_a (held within +-0.97) and innovation variance s_a^2 give
-// a = sum 4 rho^2 s^4 / ((1 - rho)^6 (1 + rho)^2) / sum s^4 / (1 - rho)^4,
-// L = floor(1.1447 (a n)^(1/3)), at most n / 2. One column reduces to
-// a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2).
-int AndrewsBandwidth(const Eigen::MatrixXd& u) {
-  const int n = static_cast<int>(u.cols());
-  if (n <= 2) return 0;
-  double num = 0.0, den = 0.0;
-  for (int a = 0; a < u.rows(); ++a) {
-    const Eigen::VectorXd x = u.row(a).transpose();
-    const double lag0 = x.head(n - 1).squaredNorm();
-    if (lag0 <= 0.0) continue;
-    const double rho = std::clamp(
-        x.tail(n - 1).dot(x.head(n - 1)) / lag0, -0.97, 0.97);
-    const double s2 = (x.tail(n - 1) - rho * x.head(n - 1)).squaredNorm() /
-                      (n - 1);
-    const double s4 = s2 * s2;
-    num += 4.0 * rho * rho * s4 /
-           (std::pow(1.0 - rho, 6) * (1.0 + rho) * (1.0 + rho));
-    den += s4 / std::pow(1.0 - rho, 4);
-  }
-  if (den <= 0.0) return 0;
-  const int band =
-      static_cast<int>(std::floor(1.1447 * std::cbrt(num / den * n)));
-  return std::min(band, n / 2);
+// Bartlett bandwidth by Andrews' (1991) AR(1) plug-in for a series x:
+// L = floor(1.1447 (a n)^(1/3)), a = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2),
+// rho its lag-1 coefficient held within +-0.97; at most n / 2.
+int AndrewsBandwidth(const Eigen::VectorXd& x) {
+  const int n = static_cast<int>(x.size());
+  const double lag0 = n > 2 ? x.head(n - 1).squaredNorm() : 0.0;
+  if (lag0 <= 0.0) return 0;
+  const double rho =
+      std::clamp(x.tail(n - 1).dot(x.head(n - 1)) / lag0, -0.97, 0.97);
+  const double a = 4.0 * rho * rho /
+                   ((1.0 - rho) * (1.0 - rho) * (1.0 + rho) * (1.0 + rho));
+  return std::min(static_cast<int>(std::floor(1.1447 * std::cbrt(a * n))),
+                  n / 2);
 }
 
 // The Bartlett-weighted long-run sum of the columns of u:
@@ -752,35 +736,41 @@ Eigen::MatrixXd HacCovariance(const Eigen::MatrixXd& jacobian,
   for (const auto& [first, size] : segments) {
     if (size <= 0) continue;
     CHECK(first >= 0 && first + size <= jacobian.rows());
-    // scores g_t = J_t^T e_t, one column each
-    const Eigen::MatrixXd g =
-        (jacobian.middleRows(first, size).transpose() *
-         residuals.segment(first, size).asDiagonal())
-            .eval();
     if (size < 3) {
+      // scores g_t = J_t^T e_t, one column each
+      const Eigen::MatrixXd g =
+          jacobian.middleRows(first, size).transpose() *
+          residuals.segment(first, size).asDiagonal();
       s += g * g.transpose();
       continue;
     }
-    // prewhitening (Andrews and Monahan 1992): g_t = A g_{t-1} + u_t by
-    // least squares (a pseudo-inverse: a parameter this segment does not
-    // see has a zero score row), A's singular values held at 0.97 or below
-    // so that I - A stays well conditioned
-    const Eigen::MatrixXd g0 = g.leftCols(size - 1), g1 = g.rightCols(size - 1);
-    Eigen::MatrixXd a =
-        (g1 * g0.transpose()) *
-        (g0 * g0.transpose()).completeOrthogonalDecomposition().pseudoInverse();
-    Eigen::JacobiSVD<Eigen::MatrixXd> asvd(
-        a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::VectorXd capped =
-        asvd.singularValues().cwiseMin(0.97).eval();
-    a = asvd.matrixU() * capped.asDiagonal() * asvd.matrixV().transpose();
-    const Eigen::MatrixXd u = g1 - a * g0;
-    const int band = AndrewsBandwidth(u);
+    // prewhitening of the residuals by an AR(1), e_t = phi e_{t-1} + v_t
+    // (v_1 = e_1), phi their lag-1 coefficient held within +-0.97. Then
+    // exactly sum_t J_t e_t = sum_s Jf_s v_s with the filtered Jacobian
+    // Jf_s = J_s + phi Jf_{s+1} (zero past the segment's end): the scores
+    // h_s = Jf_s v_s carry the AR(1) part of the correlation in Jf, whatever
+    // the shape of J, and Newey-West covers only what the AR(1) leaves in
+    // v. (Prewhitening the scores J_t e_t by a VAR(1) instead, as Andrews
+    // and Monahan do, misreads a Jacobian that oscillates within a few
+    // samples, as in a wave record, as correlation: 50 % too large there.)
+    const Eigen::VectorXd e = residuals.segment(first, size);
+    const double lag0 = e.head(size - 1).squaredNorm();
+    const double phi =
+        lag0 > 0.0 ? std::clamp(e.tail(size - 1).dot(e.head(size - 1)) / lag0,
+                                -0.97, 0.97)
+                   : 0.0;
+    Eigen::VectorXd v(size);
+    v(0) = e(0);
+    v.tail(size - 1) = e.tail(size - 1) - phi * e.head(size - 1);
+    Eigen::MatrixXd h(n, size);
+    Eigen::VectorXd filtered = Eigen::VectorXd::Zero(n);
+    for (int t = size - 1; t >= 0; --t) {
+      filtered = jacobian.row(first + t).transpose() + phi * filtered;
+      h.col(t) = filtered * v(t);
+    }
+    const int band = AndrewsBandwidth(v);
     largest = std::max(largest, band);
-    // recoloured: (I - A)^-1 S_u (I - A)^-T
-    const Eigen::MatrixXd recolour =
-        (Eigen::MatrixXd::Identity(n, n) - a).inverse();
-    s += recolour * BartlettSum(u, band) * recolour.transpose();
+    s += BartlettSum(h, band);
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
