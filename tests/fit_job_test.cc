@@ -150,6 +150,50 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
   fs::remove_all(dir);
 }
 
+// A fitted tau_max is checked for passivity at the fitted value (issue 12,
+// item 3): the ISSC TLP by the potential method in calm water, a surge
+// decay from 2 m (no current; 150 s, about 1.5 cycles), recorded by
+// `hydrofit record` at tau_max 30 s (where the memory is active in surge,
+// passivity_test) and fitted for tau_max started at 32 s within
+// [28, 36] s. The record holds the truth, so the fit lands near 30 s, where
+// the memory is active too: the fit's warnings say so, naming the
+// parameter, its fitted value, the record and surge.
+TEST(FitJob, AFittedTauMaxIsCheckedForPassivity) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_passive";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "decay.yaml");
+    f << "base: "
+      << testing::SourcePath("data/issc_tlp/regular_current_potential.yaml")
+      << "\nwaves:\ncurrent:\nsimulation:\n  duration: 150.0\n"
+         "  output_step: 1.0\n  initial_displacement: {surge: 2.0}\n";
+  }
+  const Result rec = RunCli("record " + (dir / "decay.yaml").string() +
+                            " --channels surge --noise 0.01 --seed 3 --out " +
+                            (dir / "record.csv").string());
+  ASSERT_EQ(rec.status, 0) << rec.output;
+  {
+    std::ofstream f(dir / "fit.yaml");
+    f << "records:\n  - name: decay\n    case: decay.yaml\n"
+         "    file: record.csv\n    channels:\n      - column: surge\n"
+         "parameters:\n  - kind: tau_max\n    start: 32.0\n"
+         "    lower: 28.0\n    upper: 36.0\n";
+  }
+  const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
+                          (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string js = ReadFile(dir / "out" / "fit.json");
+  const size_t w = js.find("tau_max fitted to ");
+  ASSERT_NE(w, std::string::npos) << js;
+  const std::string line = js.substr(w, js.find('\n', w) - w);
+  std::printf("%s\n", line.substr(0, 120).c_str());
+  EXPECT_NE(line.find("record decay: radiation memory active"),
+            std::string::npos) << line;
+  EXPECT_NE(line.find("surge B11"), std::string::npos) << line;
+  fs::remove_all(dir);
+}
+
 // Residual whiteness: the shipped record (white noise on the truth) fitted
 // with C_d free leaves white residuals (fit.json: lag-1 autocorrelation
 // within 4 / sqrt(n) of 0, Ljung-Box p above the 1 % warning level; the

@@ -49,6 +49,7 @@
 namespace hydrofit {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
 /// A complex 6-vector: generalised force per unit wave amplitude.
 using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
 

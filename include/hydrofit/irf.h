@@ -47,6 +47,10 @@ struct IrfResult {
   Eigen::Matrix<double, 6, 1> kernel_decay =
       Eigen::Matrix<double, 6, 1>::Zero();
   std::vector<std::string> kernel_decay_notes;
+  /// CheckKernelPassivity at --tau-max and --taper-fraction over the
+  /// database's band and below it, and its warning when active.
+  KernelPassivity passivity;
+  std::vector<std::string> passivity_warnings;
 };
 
 /// Reads the database, builds the kernel and the reconstruction, writes the

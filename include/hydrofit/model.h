@@ -136,6 +136,11 @@ struct PotentialModel {
   /// does not apply: constant coefficients, a DOF without damping).
   Vector6d kernel_decay =
       Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The database's highest frequency [rad/s] (0: constant coefficients).
+  double database_omega_max = 0.0;
+  /// CheckKernelPassivity of the kernel at the case's tau_max over
+  /// [0, database_omega_max] (checked false with constant coefficients).
+  KernelPassivity passivity;
 };
 
 struct NaturalPeriods {

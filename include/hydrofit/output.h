@@ -66,6 +66,15 @@ std::string JsonNumber(double x);
 std::string JsonObjectOf(const std::vector<std::string>& names,
                          const std::vector<double>& values);
 
+struct KernelPassivity;
+/// A KernelPassivity as a JSON object (docs/outputs.md, potential.passivity):
+/// checked, passive (no DOF and no coupling active), tau_max_s,
+/// taper_fraction, band_rad_s, frequencies, per DOF min_damping,
+/// min_damping_omega_rad_s, max_damping and active, min_eigenvalue,
+/// min_eigenvalue_omega_rad_s, coupled_active, and passive_tau_max_s,
+/// passive_taper_fraction, search_extent_s (null when not searched or none).
+std::string PassivityJson(const KernelPassivity& p);
+
 struct Model;
 /// How a model's wave kinematics are evaluated, as a JSON object: method
 /// (precomputed, direct), and for precomputed the lattice (dt_s, dx_m, dz_m,

@@ -54,6 +54,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -289,6 +290,73 @@ std::vector<Matrix6d> RealizedKernel(const KernelRealization& realization,
 double RealizedDamping(const RealizedEntry& entry, double l0, double dt,
                        double omega);
 
+// ---- Passivity of the memory as a run uses it ----
+//
+// The convolution's damping at frequency w is that of the tapered, sampled
+// kernel by the same trapezoidal rule the run uses,
+//   B_eff(w) = dt (L(0) / 2 + sum_{m >= 1} w(m dt) L(m dt) cos(w m dt)),
+// w(tau) the taper at tau_max (KernelTaper). The memory is passive (takes
+// energy out of every motion) when B_eff(w) is positive semi-definite at
+// every w. A kernel truncated where it still rings can make it negative,
+// most often below the database's first frequency, and then a free decay
+// grows. CheckKernelPassivity samples [0, omega_max] (the database's band
+// and below it) every pi / (8 tau_max) rad/s.
+
+/// A DOF is active when its lowest B_eff_ii over the band is below
+/// -kPassivityShare times its largest (the coupled check likewise with the
+/// eigenvalues): a relative level, so that round-off and the last digits of
+/// a database do not count, while a negative lobe of 0.1 % of the damping
+/// peak (enough to grow a lightly damped surge decay) does.
+constexpr double kPassivityShare = 1e-3;
+
+struct KernelPassivity {
+  /// false: no kernel, tau_max 0 or past the kernel's extent, or no band
+  bool checked = false;
+  double tau_max = 0.0;   ///< [s]
+  double taper_fraction = 0.0;
+  double omega_max = 0.0;  ///< the band checked, [0, omega_max] [rad/s]
+  int frequencies = 0;     ///< grid points over the band
+  std::array<bool, 6> has_kernel{};  ///< L_ii(0) != 0
+  /// Per DOF the lowest and the largest B_eff_ii over the band and where the
+  /// lowest is [kg/s, kg m/s, kg m^2/s; rad/s]; NaN for a DOF without kernel.
+  Vector6d min_damping =
+      Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vector6d min_damping_omega =
+      Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vector6d max_damping =
+      Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::array<bool, 6> active{};  ///< per DOF, by kPassivityShare
+  /// The lowest eigenvalue of B_eff(w) over the DOFs with a kernel (mixed
+  /// units: a sign check) and where; coupled_active by kPassivityShare of
+  /// the largest eigenvalue.
+  double min_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+  double min_eigenvalue_omega = std::numeric_limits<double>::quiet_NaN();
+  bool coupled_active = false;
+  /// With an active DOF and the search on: the nearest tau_max above this
+  /// one, on a grid of 60 over the kernel's extent (search_extent), at
+  /// which every diagonal entry is passive (NaN: none), and the shortest of
+  /// the taper fractions 0.3, 0.5, 0.75, 1 above this one that is passive at
+  /// this tau_max (NaN: none).
+  double search_extent = 0.0;  ///< [s]
+  double passive_tau_max_above = std::numeric_limits<double>::quiet_NaN();
+  double passive_taper_fraction = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The passivity of `kernel` (L(m dt), m = 0..N, about the CG) tapered at
+/// tau_max over [0, omega_max]; `search` also looks for the nearest passive
+/// tau_max and taper fraction when a DOF is active.
+KernelPassivity CheckKernelPassivity(const std::vector<Matrix6d>& kernel,
+                                     double dt, double tau_max,
+                                     double taper_fraction, double omega_max,
+                                     bool search = true);
+
+/// A warning in words when the memory is active (empty when passive): each
+/// active DOF with B_eff's lowest value and frequency, the band, and the
+/// nearest passive tau_max or taper (or, with every diagonal passive, the
+/// coupling's negative eigenvalue).
+std::vector<std::string> KernelPassivityWarnings(const KernelPassivity& p);
+
 }  // namespace hydrofit
+
 
 #endif  // HYDROFIT_RADIATION_H_

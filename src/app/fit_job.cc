@@ -664,6 +664,27 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   FitJobResult out;
   out.fit = Fit(records, params, fo);
   const FitResult& f = out.fit;
+  // a fitted tau_max truncates the kernel elsewhere than the case did: is
+  // the memory passive there?
+  for (size_t i = 0; i < params.size() && !f.interrupted; ++i) {
+    if (params[i].kind != FitParameterKind::kTauMax) continue;
+    for (size_t r = 0; r < records.size(); ++r) {
+      const bool applies =
+          params[i].records.empty() ||
+          std::find(params[i].records.begin(), params[i].records.end(),
+                    static_cast<int>(r)) != params[i].records.end();
+      if (!applies) continue;
+      const PotentialModel& pm = records[r].model->potential;
+      const KernelPassivity pass =
+          CheckKernelPassivity(pm.kernel, pm.kernel_dt, f.value[i],
+                               pm.taper_fraction, pm.database_omega_max);
+      for (const std::string& w : KernelPassivityWarnings(pass)) {
+        out.fit.warnings.push_back(params[i].name + " fitted to " +
+                                   Num(f.value[i]) + " s, record " +
+                                   records[r].name + ": " + w);
+      }
+    }
+  }
   if (!f.interrupted) {
     for (int i : to_profile) {
       out.profiles.push_back(ProfileParameter(records, params, f, i, fo));

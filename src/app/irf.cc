@@ -2,6 +2,7 @@
 
 #include "hydrofit/irf.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -40,6 +41,11 @@ IrfResult RunIrf(const IrfOptions& o) {
                                        o.tau_max, o.taper_fraction);
   r.kernel_decay_notes =
       KernelDecayNotes(r.kernel_decay, o.tau_max, o.taper_fraction);
+  // is the memory passive cut there?
+  r.passivity = CheckKernelPassivity(
+      r.kernel.kernel, r.kernel.dt, o.tau_max, o.taper_fraction,
+      db.omega.empty() ? 0.0 : *std::max_element(db.omega.begin(), db.omega.end()));
+  r.passivity_warnings = KernelPassivityWarnings(r.passivity);
   std::vector<Matrix6d> tapered;
   if (o.state_space) {
     const double extent = r.kernel.tau.back();
@@ -243,9 +249,12 @@ IrfResult RunIrf(const IrfOptions& o) {
       js << (i ? ", " : "") << JsonNumber(decay(i));
     }
     js << "]},\n";
+    js << "  \"passivity\": " << PassivityJson(r.passivity) << ",\n";
     std::vector<std::string> warnings = k.metadata.warnings;
     warnings.insert(warnings.end(), r.kernel_decay_notes.begin(),
                     r.kernel_decay_notes.end());
+    warnings.insert(warnings.end(), r.passivity_warnings.begin(),
+                    r.passivity_warnings.end());
     if (r.realization) {
       warnings.insert(warnings.end(), r.realization->warnings.begin(),
                       r.realization->warnings.end());

@@ -238,7 +238,8 @@ SimulateResult RunSimulate(const std::string& case_path,
     for (int i = 0; i < 6; ++i) {
       js << (i ? ", " : "") << JsonNumber(pm.kernel_decay(i));
     }
-    js << "],\n    \"froude_krylov_share\": [";
+    js << "],\n    \"passivity\": " << PassivityJson(pm.passivity)
+       << ",\n    \"froude_krylov_share\": [";
     for (int i = 0; i < 6; ++i) {
       js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
     }

@@ -261,6 +261,9 @@ int Irf(const std::vector<std::string>& args) {
   for (const std::string& w : r.kernel_decay_notes) {
     std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
   }
+  for (const std::string& w : r.passivity_warnings) {
+    std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
+  }
   std::printf("hydrofit irf: %zu lags of %g s, %zu frequencies\n",
               r.kernel.tau.size(), r.kernel.dt,
               r.check.database.omega.size());

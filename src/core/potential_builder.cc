@@ -345,6 +345,17 @@ void BuildPotentialModel(Model* model) {
          KernelDecayNotes(pm.kernel_decay, pm.tau_max, pm.taper_fraction)) {
       pm.notes.push_back(n);
     }
+    // is the memory passive as the run truncates it?
+    pm.database_omega_max =
+        at_cg.omega.empty()
+            ? 0.0
+            : *std::max_element(at_cg.omega.begin(), at_cg.omega.end());
+    pm.passivity = CheckKernelPassivity(pm.kernel, pm.kernel_dt, pm.tau_max,
+                                        pm.taper_fraction,
+                                        pm.database_omega_max);
+    for (const std::string& w : KernelPassivityWarnings(pm.passivity)) {
+      m.warnings.push_back(w);
+    }
     pm.memory = pc.memory;
     if (pc.memory == RadiationMemory::kStateSpace) {
       // the kernel the convolution uses at the case's tau_max, tapered

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -189,6 +190,40 @@ std::string KinematicsJson(const Model& model) {
     js += ", \"fft_period_s\": " + JsonNumber(s.fft_period);
   }
   return js + "}";
+}
+
+std::string PassivityJson(const KernelPassivity& p) {
+  std::ostringstream js;
+  auto vec = [&js](const Vector6d& v) {
+    js << "[";
+    for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(v(i));
+    js << "]";
+  };
+  const bool passive =
+      !p.coupled_active &&
+      std::none_of(p.active.begin(), p.active.end(), [](bool a) { return a; });
+  js << "{\"checked\": " << (p.checked ? "true" : "false")
+     << ", \"passive\": " << (p.checked ? (passive ? "true" : "false") : "null")
+     << ", \"tau_max_s\": " << JsonNumber(p.tau_max)
+     << ", \"taper_fraction\": " << JsonNumber(p.taper_fraction)
+     << ", \"band_rad_s\": [0, " << JsonNumber(p.omega_max) << "]"
+     << ", \"frequencies\": " << p.frequencies << ", \"min_damping\": ";
+  vec(p.min_damping);
+  js << ", \"min_damping_omega_rad_s\": ";
+  vec(p.min_damping_omega);
+  js << ", \"max_damping\": ";
+  vec(p.max_damping);
+  js << ", \"active\": [";
+  for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << (p.active[i] ? "true" : "false");
+  js << "], \"min_eigenvalue\": " << JsonNumber(p.min_eigenvalue)
+     << ", \"min_eigenvalue_omega_rad_s\": "
+     << JsonNumber(p.min_eigenvalue_omega)
+     << ", \"coupled_active\": " << (p.coupled_active ? "true" : "false")
+     << ", \"passive_tau_max_s\": " << JsonNumber(p.passive_tau_max_above)
+     << ", \"passive_taper_fraction\": "
+     << JsonNumber(p.passive_taper_fraction) << ", \"search_extent_s\": "
+     << (p.search_extent > 0.0 ? JsonNumber(p.search_extent) : "null") << "}";
+  return js.str();
 }
 
 }  // namespace hydrofit
