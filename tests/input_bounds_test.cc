@@ -67,6 +67,20 @@ TEST(InputBounds, StepsBeyondTheLimitAreRefused) {
       << e;
 }
 
+TEST(InputBounds, SingleOutputSampleIsRefused) {
+  // output_step > duration left one sample: fit, compare and record read
+  // times[-1] (ASan: heap-buffer-overflow in fit.cc) and exited 0
+  const std::string e = ErrorOf(Cylinder(
+      "", "", "  duration: 1.0\n  time_step: 0.05\n  output_step: 5.0\n"));
+  EXPECT_NE(e.find("simulation.output_step: must not exceed the duration; got "
+                   "5.0, expected an output step <= duration = 1.0 [s]"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(ErrorOf(Cylinder(
+                "", "", "  duration: 1.0\n  time_step: 0.05\n  output_step: 1.0\n")),
+            "");
+}
+
 TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {
   // 1e-9 m silently became a single element
   const std::string e = ErrorOf(

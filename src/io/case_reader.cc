@@ -1910,6 +1910,16 @@ SimulationConfig ReadSimulation(const Node& n) {
                                        "time_step") +
                  "; got " + Describe(*v) + ", expected " + buf);
       }
+      // one output sample (at t = 0) is no time series: fit, compare and
+      // record would have nothing to compare or write
+      if (s.output_step > s.duration * (1.0 + 1e-12)) {
+        Fail(*v, p,
+             "must not exceed the duration; got " + Describe(*v) +
+                 ", expected an output step <= duration = " +
+                 Inline(*m.Find("duration")) +
+                 " [s] (a longer one leaves a single output sample, at t = "
+                 "0)");
+      }
     }
   }
   m.Number("ramp_time", {"a ramp time", "s", Bound::kNonNegative},
