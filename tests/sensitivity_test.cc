@@ -117,6 +117,49 @@ TEST(Sensitivity, ThreadedSweepsEqualSerialOnes) {
   EXPECT_EQ(a.double_runs, b.double_runs);
 }
 
+// Derivatives of a case with prescribed motion (issue 17: the peer case C4,
+// prescribed surge, heave and pitch, gave null derivatives of std(drag_fx)
+// with respect to C_d, with no warning). The cylinder's surge is prescribed,
+// x = sin(2 pi t / 10) m, every other DOF held, in calm water: the relative
+// velocity does not depend on C_d, so the drag force is C_d times a fixed
+// history and std(drag_fx) is proportional to C_d. Its elasticity is then
+// exactly 1 (to round-off: 1e-9), and the derivative is finite, with no
+// warning.
+TEST(Sensitivity, PrescribedMotionDerivativesAreFinite) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_sens_prescribed";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "motion.csv");
+    f << "time,x\n";
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = 0.05 * i;
+      f << t << "," << std::sin(2.0 * kPi * t / 10.0) << "\n";
+    }
+  }
+  CaseConfig c = SpringCylinder();
+  c.platform.restrained = {false, true, true, true, true, true};
+  c.motion.record = (dir / "motion.csv").string();
+  c.motion.dofs[0] = "x";
+  c.simulation.duration = 40.0;
+  const Model model = BuildModel(c);
+  const std::vector<FitParameter> params = {
+      Param("cd.cylinder", FitParameterKind::kDrag, 1.0)};
+  std::vector<ResponseStatistic> stats = {
+      Stat("drag_fx", StatisticKind::kStd, 10.0, 40.0)};
+  stats[0].quantity.name = "load";
+  stats[0].quantity.load_kind = kDrag;
+  stats[0].quantity.component = 0;
+  SensitivityOptions options;
+  const SensitivityResult r =
+      RunSensitivity(model, params, {1.0}, stats, {{}}, options);
+  ASSERT_TRUE(std::isfinite(r.derivative(0, 0)));
+  EXPECT_GT(r.nominal[0], 0.0);
+  EXPECT_NEAR(r.elasticity(0, 0), 1.0, 1e-9);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
+  fs::remove_all(dir);
+}
+
 TEST(Sensitivity, MeanCurrentOffsetHasTheElasticitiesOfDrag) {
   const Model model = BuildModel(CurrentOffsetCase());
   std::vector<FitParameter> params = {

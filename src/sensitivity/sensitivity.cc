@@ -361,6 +361,19 @@ SensitivityResult RunSensitivity(
           "): its elasticities are undefined (null); the ranking uses "
           "|p dS/dp|");
     }
+    // a derivative that came out non-finite is said, not left as a bare
+    // null in the outputs
+    for (int p = 0; p < np && std::isfinite(S); ++p) {
+      if (std::isfinite(r.derivative(s, p))) continue;
+      r.warnings.push_back(
+          "d " + stats[s].name + " / d " + parameters[p].name +
+          " is not finite (" + Num(r.derivative(s, p)) +
+          ") although the statistic is (" + Num(S) +
+          "): the derivative through the simulation is undefined there "
+          "(a term not differentiable at the nominal values, such as a drag "
+          "at exactly zero relative velocity); it and its elasticity are "
+          "null in the outputs; check it with a sweep");
+    }
     std::vector<double> influence(np);
     for (int p = 0; p < np; ++p) {
       r.elasticity(s, p) = (zero || !std::isfinite(S))
