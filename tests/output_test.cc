@@ -65,12 +65,17 @@ TEST(AtomicFile, CommitRenamesIntoPlace) {
     EXPECT_EQ(f.path(), path);
     EXPECT_EQ(f.partial_path(), path + ".partial");
     f.stream() << "t,x\n0,1\n";
-    // Nothing under the final name while writing.
+    // Nothing under the final name while writing: the rows go to a
+    // temporary name of this process, PATH.partial.PID.N
     EXPECT_FALSE(fs::exists(path));
-    EXPECT_TRUE(fs::exists(path + ".partial"));
+    EXPECT_EQ(f.temporary_path().rfind(
+                  path + ".partial." + std::to_string(::getpid()) + ".", 0),
+              0u)
+        << f.temporary_path();
+    EXPECT_TRUE(fs::exists(f.temporary_path()));
     f.Commit();
     EXPECT_TRUE(fs::exists(path));
-    EXPECT_FALSE(fs::exists(path + ".partial"));
+    EXPECT_FALSE(fs::exists(f.temporary_path()));
   }
   EXPECT_EQ(Contents(path), "t,x\n0,1\n");
   EXPECT_FALSE(fs::exists(path + ".partial"));
@@ -121,6 +126,49 @@ TEST(AtomicFile, KeepLeavesThePartialFile) {
   EXPECT_FALSE(fs::exists(path));
   ASSERT_TRUE(fs::exists(path + ".partial"));
   EXPECT_EQ(Contents(path + ".partial"), "t,x\n0,1\n");
+}
+
+// Two writers of one path (issue 17: two runs on one --out shared the
+// fixed name timeseries.csv.partial and one exited 0 with interleaved rows)
+// each write their own temporary file, and the path holds one writer's
+// whole file, the last committed.
+TEST(AtomicFile, TwoWritersOfOnePathDoNotMix) {
+  TempDir dir;
+  const std::string path = dir.File("timeseries.csv");
+  AtomicFile a(path), b(path);
+  EXPECT_NE(a.temporary_path(), b.temporary_path());
+  for (int i = 0; i < 1000; ++i) {
+    a.stream() << "a," << i << "\n";
+    b.stream() << "b," << i << "\n";
+  }
+  a.Commit();
+  b.Commit();
+  const std::string text = Contents(path);
+  EXPECT_EQ(text.find("a,"), std::string::npos);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1000);
+}
+
+// One run at a time per output directory: a second lock on it is refused
+// with a message naming the directory, and the directory is free again
+// once the first is released.
+TEST(DirectoryLock, ASecondRunOnOneDirectoryIsRefused) {
+  TempDir dir;
+  const std::string out = dir.File("run");
+  MakeDirectories(out);
+  {
+    const DirectoryLock first(out);
+    try {
+      const DirectoryLock second(out);
+      ADD_FAILURE() << "a second lock on " << out << " was granted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("--out: the directory '" + out +
+                       "' is in use by another hydrofit run"),
+                std::string::npos)
+          << m;
+    }
+  }
+  EXPECT_NO_THROW(DirectoryLock again(out));
 }
 
 TEST(AtomicFile, KeepThenCommitStillCommits) {

@@ -11,9 +11,12 @@
 
 namespace hydrofit {
 
-/// A file written to `path + ".partial"` and renamed to `path` by Commit().
-/// Destroyed without Commit(), it removes the partial file (unless Keep() was
-/// called, which leaves `path + ".partial"` for diagnosis).
+/// A file written under a temporary name unique to this process and file,
+/// `path + ".partial." + pid + "." + n`, so that two runs writing the same
+/// path never share one, and renamed to `path` by Commit() after its data
+/// reached the disk (fsync of the file, then of its folder after the
+/// rename). Destroyed without Commit(), it removes the temporary file, or
+/// with Keep() renames it to `path + ".partial"` for diagnosis.
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path);
@@ -22,19 +25,40 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return stream_; }
-  /// Flushes, closes and renames into place; throws std::runtime_error naming
-  /// the path on an I/O error.
+  /// Flushes, syncs, closes and renames into place; throws
+  /// std::runtime_error naming the path on an I/O error.
   void Commit();
-  /// Leave the partial file in place when destroyed without Commit().
+  /// Leave the rows written as `path + ".partial"` when destroyed without
+  /// Commit().
   void Keep() { keep_ = true; }
   const std::string& path() const { return path_; }
+  /// The name a kept file gets (and the one error messages use).
   std::string partial_path() const { return path_ + ".partial"; }
+  /// The temporary file actually written.
+  const std::string& temporary_path() const { return temporary_; }
 
  private:
   std::string path_;
+  std::string temporary_;
   std::ofstream stream_;
   bool committed_ = false;
   bool keep_ = false;
+};
+
+/// Holds an output directory for one run: an exclusive lock (flock) on
+/// `DIR/.hydrofit.lock`, created if missing, released when destroyed (or
+/// when the process ends, however it ends). A second run on the same
+/// directory is refused with an InputError naming it, instead of the two
+/// interleaving their files. Take it once per run, after MakeDirectories.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
 };
 
 /// Writes `text` to `path` atomically.

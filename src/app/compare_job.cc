@@ -219,6 +219,8 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   // the output directory before the work, so that an unusable --out is
   // reported before the simulations and not after them
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
 
   // one simulation per record; the outputs are written after all of them
   const fs::path dir(out_dir);

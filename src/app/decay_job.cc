@@ -144,6 +144,8 @@ DecayJobResult RunDecayJob(const std::string& record_path,
   const std::string stiffness_unit = rotation ? "N m/rad" : "N/m";
 
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   const fs::path dir(out_dir);
   out.cycles_csv = (dir / "decay_cycles.csv").string();
   out.summary_json = (dir / "decay.json").string();

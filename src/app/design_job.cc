@@ -173,6 +173,8 @@ DesignResult RunDesignJob(const std::string& fit_path,
     }
   }
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   LoadFitOptions lo;
   lo.fit = false;  // no weights from the (absent) measurements
   LoadedFit lf = LoadFit(fc, lo);

@@ -661,6 +661,8 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   // the output directory before the work, so that an unusable --out is
   // reported before the fit and not after it
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   FitJobResult out;
   out.fit = Fit(records, params, fo);
   const FitResult& f = out.fit;

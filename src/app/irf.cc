@@ -33,6 +33,8 @@ IrfResult RunIrf(const IrfOptions& o) {
   // the output directory before the work, so that an unusable --out is
   // reported before the kernel is computed
   MakeDirectories(o.out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(o.out_dir);
   IrfResult r;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);

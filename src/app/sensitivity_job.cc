@@ -296,6 +296,8 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   // the output directory before the work (an unusable --out is reported
   // before the runs, not after them)
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   out.result = RunSensitivity(model, out.parameters, nominal, out.statistics,
                               sweep_values, so);
   SensitivityResult& r = out.result;

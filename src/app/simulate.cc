@@ -124,6 +124,8 @@ SimulateResult RunSimulate(const std::string& case_path,
     std::fprintf(stderr, "hydrofit simulate: warning: %s\n", w.c_str());
   }
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   const std::filesystem::path dir(out_dir);
   SimulateResult result;
   result.timeseries_path = (dir / "timeseries.csv").string();

@@ -247,6 +247,8 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
   }
   // the output directory before the work (the inputs are checked)
   MakeDirectories(out_dir);
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(out_dir);
   std::vector<signal::PowerSpectrum> psd(cols.size());
   for (size_t c = 0; c < cols.size(); ++c) {
     const std::string what = file + ": column '" + names[c] + "'";

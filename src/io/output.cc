@@ -3,7 +3,12 @@
 
 #include "hydrofit/output.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -20,10 +25,33 @@
 
 namespace hydrofit {
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+namespace {
+
+// A unique suffix per temporary file of this process.
+std::string TemporarySuffix() {
+  static std::atomic<long> counter{0};
+  return ".partial." + std::to_string(static_cast<long>(::getpid())) + "." +
+         std::to_string(++counter);
+}
+
+// fsync of a file or folder by name; false on failure (errno set).
+bool SyncPath(const std::string& path, bool directory) {
+  const int fd = ::open(path.c_str(), directory ? (O_RDONLY | O_DIRECTORY)
+                                                : O_RDONLY);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  const int error = errno;
+  ::close(fd);
+  errno = error;
+  return ok;
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::string& path)
+    : path_(path), temporary_(path + TemporarySuffix()) {
   errno = 0;
-  stream_.open(partial_path(),
-               std::ios::out | std::ios::binary | std::ios::trunc);
+  stream_.open(temporary_, std::ios::out | std::ios::binary | std::ios::trunc);
   if (!stream_.is_open()) {
     const int error = errno;
     throw std::runtime_error(
@@ -35,7 +63,11 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
 AtomicFile::~AtomicFile() {
   if (committed_) return;
   if (stream_.is_open()) stream_.close();
-  if (!keep_) std::remove(partial_path().c_str());
+  if (keep_) {
+    std::rename(temporary_.c_str(), partial_path().c_str());
+  } else {
+    std::remove(temporary_.c_str());
+  }
 }
 
 void AtomicFile::Commit() {
@@ -50,14 +82,55 @@ void AtomicFile::Commit() {
     throw std::runtime_error("error closing output file '" + partial_path() +
                              "'; '" + path_ + "' was not written");
   }
+  // the data on the disk before the name points at it
   errno = 0;
-  if (std::rename(partial_path().c_str(), path_.c_str()) != 0) {
+  if (!SyncPath(temporary_, false)) {
+    const int error = errno;
+    throw std::runtime_error(
+        "cannot sync output file '" + partial_path() + "': " +
+        (error != 0 ? std::strerror(error) : "fsync failed") + "; '" + path_ +
+        "' was not written");
+  }
+  errno = 0;
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const int error = errno;
     throw std::runtime_error(
         "cannot rename '" + partial_path() + "' to '" + path_ +
         "': " + (error != 0 ? std::strerror(error) : "rename failed"));
   }
   committed_ = true;
+  // and the rename itself (best effort: some file systems refuse a
+  // directory fsync, and the file is in place either way)
+  std::string folder = std::filesystem::path(path_).parent_path().string();
+  SyncPath(folder.empty() ? "." : folder, true);
+}
+
+DirectoryLock::DirectoryLock(const std::string& dir) {
+  const std::string path =
+      (std::filesystem::path(dir.empty() ? "." : dir) / ".hydrofit.lock")
+          .string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    const int error = errno;
+    throw InputError("--out: cannot create the lock file '" + path +
+                     "': " + std::strerror(error));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(
+        "--out: the directory '" + (dir.empty() ? std::string(".") : dir) +
+        "' is in use by another hydrofit run (" + path + " is locked" +
+        (error == EWOULDBLOCK ? std::string("") :
+                                std::string(": ") + std::strerror(error)) +
+        "); expected a directory no other run is writing: wait for that run, "
+        "or give another --out");
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

@@ -1840,6 +1840,8 @@ ReportResult RunReportJob(const std::string& dir,
   fs::path report_dir = fs::path(result.report_path).parent_path();
   if (report_dir.empty()) report_dir = ".";
   MakeDirectories(report_dir.string());
+  // one run at a time in this directory (another is refused, not mixed in)
+  const DirectoryLock directory_lock(report_dir.string());
   result.plots_dir = (report_dir / "plots").string();
 
   const std::vector<report::Figure>& figures = page.figures();
@@ -1888,7 +1890,7 @@ ReportResult RunReportJob(const std::string& dir,
   std::sort(names.begin(), names.end());
   for (const std::string& n : names) {
     if (n == fs::path(result.report_path).filename().string() ||
-        n.find(".partial") != std::string::npos) {
+        n.find(".partial") != std::string::npos || n[0] == '.') {
       continue;
     }
     files += (files.empty() ? "" : ", ") + n;
