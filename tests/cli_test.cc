@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -186,10 +187,12 @@ TEST_F(CliTest, DivergenceKeepsOnlyAPartialSeries) {
   EXPECT_TRUE(fs::exists(out / "timeseries.csv.partial"));
 }
 
-// Runs `hydrofit fit FIT --out OUT` with stderr on a pipe, sends SIGINT
-// `interrupts` times (50 ms apart) once the solver's first iteration line
-// has appeared, and returns the wait status.
-int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts) {
+// Runs `hydrofit ARGS...` with stderr on a pipe, sends `signal`
+// `interrupts` times (50 ms apart) once `trigger` has appeared on stderr,
+// and returns the wait status (-1 if the trigger never came); *err gets
+// stderr.
+int Interrupted(const std::vector<std::string>& args, const std::string& trigger,
+                int signal, int interrupts, std::string* err_text = nullptr) {
   int err[2];
   if (pipe(err) != 0) return -1;
   const pid_t pid = fork();
@@ -198,8 +201,10 @@ int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts) {
     close(err[0]);
     close(err[1]);
     if (!freopen("/dev/null", "w", stdout)) _exit(127);
-    execl(HYDROFIT_CLI, HYDROFIT_CLI, "fit", fit.c_str(), "--out", out.c_str(),
-          static_cast<char*>(nullptr));
+    std::vector<char*> argv = {const_cast<char*>(HYDROFIT_CLI)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(HYDROFIT_CLI, argv.data());
     _exit(127);
   }
   close(err[1]);
@@ -209,9 +214,9 @@ int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts) {
   bool sent = false;
   while ((n = read(err[0], buf, sizeof(buf))) > 0) {
     seen.append(buf, n);
-    if (!sent && seen.find("iteration   0") != std::string::npos) {
+    if (!sent && seen.find(trigger) != std::string::npos) {
       for (int i = 0; i < interrupts; ++i) {
-        kill(pid, SIGINT);
+        kill(pid, signal);
         usleep(50000);
       }
       sent = true;
@@ -220,7 +225,16 @@ int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts) {
   close(err[0]);
   int status = 0;
   waitpid(pid, &status, 0);
+  if (err_text != nullptr) *err_text = seen;
   return sent ? status : -1;
+}
+
+// `hydrofit fit FIT --out OUT`, interrupted by `signal` once the solver's
+// first iteration line has appeared.
+int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts,
+                   int signal = SIGINT) {
+  return Interrupted({"fit", fit.string(), "--out", out.string()},
+                     "iteration   0", signal, interrupts);
 }
 
 TEST_F(CliTest, CtrlCKeepsTheBestEstimateAndASecondOneAborts) {
@@ -252,6 +266,52 @@ TEST_F(CliTest, CtrlCKeepsTheBestEstimateAndASecondOneAborts) {
   ASSERT_TRUE(WIFSIGNALED(twice)) << twice;
   EXPECT_EQ(WTERMSIG(twice), SIGINT);
   EXPECT_FALSE(fs::exists(dir_ / "twice" / "fit.json"));
+}
+
+// SIGTERM (a batch scheduler's wall-time limit) is Ctrl-C for fit (issue
+// 17: it lost the whole fit): the best estimate so far is written, exit 0.
+TEST_F(CliTest, SigtermDuringAFitKeepsTheBestEstimate) {
+  const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
+  Write("short.yaml", "base: " + example + "/truth.yaml\n"
+        "simulation:\n  duration: 50.0\n");
+  const fs::path fit = Write("fit.yaml",
+      "records:\n  - name: regular\n    case: short.yaml\n"
+      "    file: " + example + "/record.csv\n    window: [30.0, 50.0]\n"
+      "    channels:\n      - column: surge\n"
+      "parameters:\n  - kind: drag\n    group: columns\n    start: 0.5\n");
+  const int status = FitInterrupted(fit, dir_ / "term", 1, SIGTERM);
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const std::string json = ReadFile(dir_ / "term" / "fit.json");
+  EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
+}
+
+// simulate stops cleanly on SIGTERM or Ctrl-C (issue 17: it had no handler):
+// the run ends at its next output step, nothing is written and no temporary
+// file is left, the message says when, and the exit status is 128 + the
+// signal. The ISSC TLP's regular-wave case lengthened to 20000 s (about a
+// minute), interrupted at its first progress line (after 2 s).
+TEST_F(CliTest, SigtermStopsASimulationAndWritesNothing) {
+  Write("long.yaml", "base: " +
+        testing::SourcePath("data/issc_tlp/regular_current.yaml") +
+        "\nsimulation:\n  duration: 20000.0\n");
+  const fs::path out = dir_ / "sim";
+  std::string err;
+  const int status =
+      Interrupted({"simulate", (dir_ / "long.yaml").string(), "--out",
+                   out.string()},
+                  "simulate: t = ", SIGTERM, 1, &err);
+  ASSERT_TRUE(WIFEXITED(status)) << status << err;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_NE(err.find("hydrofit simulate: interrupted by SIGTERM at t = "),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos)
+        << e.path();
+  }
 }
 
 TEST_F(CliTest, HelpTexts) {

@@ -34,6 +34,18 @@ class DivergenceError : public std::runtime_error {
   double time_;
 };
 
+/// A run stopped by a signal (SIGINT, SIGTERM) before its outputs were
+/// written; signal() is the signal's number (the exit status is 128 + it).
+class InterruptedError : public std::runtime_error {
+ public:
+  InterruptedError(const std::string& message, int signal)
+      : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 }  // namespace hydrofit
 
 #endif  // HYDROFIT_ERRORS_H_

@@ -4,6 +4,7 @@
 #ifndef HYDROFIT_SIMULATE_H_
 #define HYDROFIT_SIMULATE_H_
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct SimulateOptions {
   /// Threads for a run with no free DOF (Simulator::SetThreads); 0: all
   /// cores.
   int threads = 0;
+  /// When set and non-zero (a signal's number, set by its handler), the run
+  /// stops at its next output step and throws InterruptedError; nothing is
+  /// written (the temporary files are removed).
+  const std::atomic<int>* stop = nullptr;
 };
 
 struct SimulateResult {

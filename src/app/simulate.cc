@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -166,6 +167,17 @@ SimulateResult RunSimulate(const std::string& case_path,
       }
     }
     ++result.samples;
+    if (options.stop != nullptr && options.stop->load() != 0) {
+      const int signal = options.stop->load();
+      throw InterruptedError(
+          std::string("interrupted by ") +
+              (signal == SIGTERM ? "SIGTERM" : "SIGINT (Ctrl-C)") +
+              " at t = " + std::to_string(r.time) + " s of " +
+              std::to_string(model.duration) +
+              " s; nothing was written (outputs of an earlier run in the "
+              "directory, if any, were left as they were)",
+          signal);
+    }
   };
 
   auto last_report = start;

@@ -94,7 +94,9 @@ const char kSimulateHelp[] =
     "\n"
     "If the simulation diverges, the message names the time, degree of\n"
     "freedom and value, and the partial time series is left as\n"
-    "DIR/timeseries.csv.partial (exit status 2).\n";
+    "DIR/timeseries.csv.partial (exit status 2). Ctrl-C or SIGTERM stops\n"
+    "the run at its next output step and writes nothing (exit status 130\n"
+    "or 143).\n";
 
 const char kIrfHelp[] =
     "usage: hydrofit irf DATABASE --out DIR [options]\n"
@@ -306,9 +308,9 @@ const char kFitHelp[] =
     "  --report      also write DIR/report.html and DIR/plots/*.png (as\n"
     "                'hydrofit report DIR'; plots need gnuplot)\n"
     "\n"
-    "Ctrl-C stops after the current iteration and still writes the best\n"
-    "estimate so far (fit.json says interrupted: true); a second Ctrl-C\n"
-    "aborts at once and writes nothing.\n"
+    "Ctrl-C or SIGTERM stops after the current iteration and still writes\n"
+    "the best estimate so far (fit.json says interrupted: true); a second\n"
+    "one aborts at once and writes nothing.\n"
     "\n"
     "outputs (docs/outputs.md):\n"
     "  DIR/fit.json                  start, value, standard error, 95 % interval\n"
@@ -349,13 +351,26 @@ const char kRecordHelp[] =
     "  --seed N               the generator's seed (default 1)\n";
 
 std::atomic<bool> g_stop{false};
-// The first Ctrl-C asks the solver to stop after its iteration; a second one
-// kills the process at once by the default action (outputs are written
-// under temporary names and renamed, so none is left looking complete).
-extern "C" void OnInterrupt(int) {
+// The first Ctrl-C or SIGTERM (a batch scheduler's wall-time limit) asks the
+// solver to stop after its iteration; a second one kills the process at once
+// by the default action (outputs are written under temporary names and
+// renamed, so none is left looking complete).
+extern "C" void OnInterrupt(int signal) {
   if (g_stop.exchange(true)) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+
+std::atomic<int> g_signal{0};
+// simulate: the first SIGINT or SIGTERM stops the run at its next output
+// step (InterruptedError: nothing written, exit 128 + the signal); a second
+// one kills the process at once.
+extern "C" void OnStopSignal(int signal) {
+  int none = 0;
+  if (!g_signal.compare_exchange_strong(none, signal)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
   }
 }
 
@@ -409,6 +424,7 @@ int Fit(const std::vector<std::string>& args) {
     return 1;
   }
   std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
   hydrofit::FitJobOptions o;
   o.progress = !quiet;
   o.stop = &g_stop;
@@ -606,6 +622,9 @@ int Simulate(const std::vector<std::string>& args) {
   hydrofit::SimulateOptions options;
   options.progress = !quiet;
   options.threads = threads;
+  options.stop = &g_signal;
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
   const hydrofit::SimulateResult r =
       hydrofit::RunSimulate(case_path, out_dir, options);
   std::printf("hydrofit simulate: %ld samples in %.2f s wall time\n", r.samples,
@@ -688,6 +707,9 @@ int main(int argc, char** argv) {
   } catch (const hydrofit::DivergenceError& e) {
     std::fprintf(stderr, "hydrofit %s: error: %s\n", command.c_str(), e.what());
     return 2;
+  } catch (const hydrofit::InterruptedError& e) {
+    std::fprintf(stderr, "hydrofit %s: %s\n", command.c_str(), e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hydrofit %s: error: %s\n", command.c_str(), e.what());
     return 3;
