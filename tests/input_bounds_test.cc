@@ -11,9 +11,11 @@
 #include <gtest/gtest.h>
 
 #include "hydrofit/case_io.h"
+#include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
 #include "test_util.h"
 
 namespace hydrofit {
@@ -79,6 +81,46 @@ TEST(InputBounds, SingleOutputSampleIsRefused) {
   EXPECT_EQ(ErrorOf(Cylinder(
                 "", "", "  duration: 1.0\n  time_step: 0.05\n  output_step: 1.0\n")),
             "");
+}
+
+TEST(InputBounds, MassThatOverflowsTheWeight) {
+  // 1e308 passed "> 0", overflowed the weight to inf, and the run stopped
+  // with "surge velocity is not finite (0)"
+  const std::string yaml = Cylinder("", "", kSimulation);
+  std::string huge = yaml;
+  huge.replace(huge.find("mass: 402516.56"), 15, "mass: 1e308");
+  const std::string e = ErrorOf(huge);
+  EXPECT_NE(e.find("platform.mass: out of range; got 1e308, expected a mass "
+                   "of at most 1e12 kg"),
+            std::string::npos)
+      << e;
+}
+
+// A body with no restoring in surge, carried off by a current until it
+// passes simulation.max_translation, has drifted: the message says so
+// (issue 17: it was reported as a divergence with advice to halve the time
+// step, which would not help).
+TEST(InputBounds, ADriftIsNotReportedAsABlowUp) {
+  std::string yaml = Cylinder("", "", "  duration: 200.0\n  time_step: 0.05\n"
+                              "  max_translation: 5.0\n");
+  yaml.replace(yaml.find("members:"), 8,
+               "  restrained: [sway, heave, roll, pitch, yaw]\n"
+               "current:\n  speed: 1.0\nmembers:");
+  const Model model = BuildModel(ParseCase(yaml, "case.yaml"));
+  const Parameters<double> params = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, params);
+  try {
+    sim.Run([](const StepRecord<double>&) {});
+    ADD_FAILURE() << "the drift past 5 m was not stopped";
+  } catch (const DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("surge = 5.0"), std::string::npos) << m;
+    EXPECT_NE(m.find("a drift, not a numerical blow-up. surge has no "
+                     "restoring at rest"),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(m.find("time step"), std::string::npos) << m;
+  }
 }
 
 TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {

@@ -1094,13 +1094,27 @@ void Simulator<T>::CheckState(double t, const State<T>& y,
   const double dt = model_.time_step;
   std::string what;
   for (int i = 0; i < 12 && what.empty(); ++i) {
-    if (!std::isfinite(Value(y(i))) || !std::isfinite(Value(ydot(i)))) {
-      static const char* kNames[12] = {
-          "surge",      "sway",      "heave",     "surge velocity",
-          "sway velocity", "heave velocity", "roll", "pitch", "yaw",
-          "roll rate",  "pitch rate", "yaw rate"};
+    static const char* kNames[12] = {
+        "surge",      "sway",      "heave",     "surge velocity",
+        "sway velocity", "heave velocity", "roll", "pitch", "yaw",
+        "roll rate",  "pitch rate", "yaw rate"};
+    // the rate of each state: velocity, acceleration, angular rate,
+    // angular acceleration
+    static const char* kRates[12] = {
+        "surge velocity",     "sway velocity",     "heave velocity",
+        "surge acceleration", "sway acceleration", "heave acceleration",
+        "roll rate",          "pitch rate",        "yaw rate",
+        "roll acceleration",  "pitch acceleration", "yaw acceleration"};
+    if (!std::isfinite(Value(y(i)))) {
       what = std::string(kNames[i]) + " is not finite (" +
              internal::FormatNumber(Value(y(i))) + ")";
+    } else if (!std::isfinite(Value(ydot(i)))) {
+      // the state is finite but its rate is not: a load or an inertia
+      // overflowed, not the integration
+      what = std::string(kRates[i]) + " is not finite (" +
+             internal::FormatNumber(Value(ydot(i))) + ", with " + kNames[i] +
+             " " + internal::FormatNumber(Value(y(i))) +
+             "): a load or the mass matrix overflowed or is singular";
     }
   }
   for (int i = 0; i < 3 && what.empty(); ++i) {
@@ -1110,6 +1124,25 @@ void Simulator<T>::CheckState(double t, const State<T>& y,
              " m exceeds the limit " +
              internal::FormatNumber(lim.max_translation) +
              " m (simulation.max_translation)";
+      // a DOF without restoring that moves at a modest speed has drifted
+      // there (a current, a mean wave force): not a numerical blow-up, and
+      // a smaller time step would not help
+      const double speed = Value(y(kVel + i));
+      const double k = model_.natural_periods.stiffness(i, i);
+      if (!(std::abs(k) > 0.0) && std::abs(speed) < 0.1 * lim.max_speed) {
+        std::ostringstream msg;
+        msg << "simulation stopped at t = " << internal::FormatNumber(t)
+            << " s: " << what << ", moving at "
+            << internal::FormatNumber(speed) << " m/s: a drift, not a "
+            << "numerical blow-up. " << kDof[i] << " has no restoring at "
+            << "rest (stiffness 0: no tendon, mooring or spring acts in "
+            << kDof[i] << "), so a steady force (a current, the mean wave "
+            << "drift) carries the body away. Add restoring "
+            << "(restoring.stiffness, tendons), hold the DOF "
+            << "(platform.restrained), shorten simulation.duration, or "
+            << "raise simulation.max_translation";
+        throw DivergenceError(msg.str(), t);
+      }
     }
   }
   for (int i = 0; i < 2 && what.empty(); ++i) {

@@ -945,6 +945,14 @@ PlatformConfig ReadPlatform(const Node& n) {
   PlatformConfig p;
   m.String("name", "a platform name", true, &p.name);
   p.mass = m.NeedNumber("mass", {"a mass", "kg", Bound::kPositive});
+  // positive is not enough: 1e308 overflowed the weight to inf, and the
+  // run stopped with "surge velocity is not finite (0)"
+  if (!(p.mass <= 1e12)) {
+    m.FailAtKey("mass", "out of range; got " + Describe(*m.Find("mass")) +
+                            ", expected a mass of at most 1e12 kg (a "
+                            "thousand times the largest floating "
+                            "structures)");
+  }
   p.cog = m.NeedVector3("cog", "m");
 
   const Node* radii = m.Find("radii_of_gyration");
