@@ -112,6 +112,39 @@ TEST(FitJob, ChannelMapUndoesASignAnOffsetAndUnits) {
   fs::remove_all(dir);
 }
 
+// A fit whose start values make the simulation diverge says so (issue 17:
+// it printed "diverged at trial parameters; the solver will step back" and
+// then "failed at the solution"): the shipped example started at
+// C_d = 1e7, exit 2, the record, the parameter and its start named.
+TEST(FitJob, AFitThatDivergesAtItsStartSaysSo) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_start";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string example =
+      testing::SourcePath("data/issc_tlp/fit_example");
+  {
+    std::ofstream f(dir / "fit.yaml");
+    f << "records:\n  - name: regular\n    case: " << example
+      << "/truth.yaml\n    file: " << example
+      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
+         "      - column: surge\n"
+         "parameters:\n  - kind: drag\n    group: columns\n"
+         "    start: 1e7\n    upper: 1e8\n";
+  }
+  const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
+                          (dir / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("fit: record 'regular': the simulation diverged at "
+                          "the start values (cd.columns = 1e+07)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("will step back"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("failed at the solution"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "fit.json"));
+  fs::remove_all(dir);
+}
+
 TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
   // The shipped record (true C_d 1.0) fitted with C_d capped at 0.8: the
   // solver holds it on the cap (stderr says so), fit.json marks it

@@ -1403,6 +1403,30 @@ std::string ValuesText(const std::vector<FitParameter>& parameters,
 FitResult Fit(const std::vector<FitRecord>& records,
               const std::vector<FitParameter>& parameters,
               const FitOptions& options) {
+  // the start values must run: a simulation that diverges there is the
+  // fit file's problem, not a trial step the solver can step back from
+  {
+    std::vector<double> starts;
+    std::string named;
+    for (const FitParameter& p : parameters) {
+      starts.push_back(p.start);
+      named += (named.empty() ? "" : ", ") + p.name + " = " + Num(p.start);
+    }
+    for (size_t r = 0; r < records.size(); ++r) {
+      try {
+        ResidualsAt(records, static_cast<int>(r), parameters, starts);
+      } catch (const DivergenceError& e) {
+        throw DivergenceError(
+            "fit: record '" + records[r].name +
+                "': the simulation diverged at the start values (" + named +
+                "): " + e.what() +
+                ". The solver needs start values it can run: choose ones "
+                "nearer the physical values (the case's own), and check the "
+                "case with them by 'hydrofit simulate'",
+            e.time());
+      }
+    }
+  }
   if (options.starts <= 1) return FitWithNoise(records, parameters, options);
   const size_t n = parameters.size();
   const int starts = options.starts;
