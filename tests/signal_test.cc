@@ -97,6 +97,35 @@ std::vector<double> Gaussian(int n, double sigma, std::uint64_t seed) {
 
 // ------------------------------------------------------------ windows
 
+// Dft against the naive sum, for lengths with small factors (kissfft) and
+// with large prime ones (Bluestein: issue 17, a segment of 100003 samples
+// took 727 s, against 1.4 s for 131072): the same transform within 1e-10 of
+// the largest |X_k| (round-off of a length-2m convolution, about 1e-13
+// when written), and InverseDftReal undoes it to 1e-12.
+TEST(Dft, AnyLengthMatchesTheNaiveSum) {
+  std::mt19937_64 gen(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (const int n : {1, 2, 3, 7, 12, 97, 210, 1009, 2003}) {
+    std::vector<double> x(n);
+    for (double& v : x) v = normal(gen);
+    const std::vector<std::complex<double>> fast = signal::Dft(x);
+    ASSERT_EQ(static_cast<int>(fast.size()), n);
+    double largest = 0.0, error = 0.0;
+    for (int k = 0; k < n; ++k) {
+      std::complex<double> sum(0.0, 0.0);
+      for (int j = 0; j < n; ++j) {
+        const long q = (static_cast<long>(j) * k) % n;
+        sum += x[j] * std::polar(1.0, -2.0 * M_PI * q / n);
+      }
+      largest = std::max(largest, std::abs(sum));
+      error = std::max(error, std::abs(sum - fast[k]));
+    }
+    EXPECT_LE(error, 1e-10 * largest) << n;
+    const std::vector<double> back = signal::InverseDftReal(fast);
+    for (int j = 0; j < n; ++j) EXPECT_NEAR(back[j], x[j], 1e-12) << n;
+  }
+}
+
 TEST(SignalWindowTest, NamesAndCoefficients) {
   Window w;
   EXPECT_TRUE(ParseWindow("hann", &w));

@@ -305,6 +305,17 @@ std::vector<double> ApplyChannelMap(const ChannelMap& map,
                                     std::vector<double> x,
                                     const std::string& what);
 
+/// The discrete Fourier transform X_k = sum_j x_j e^{-2 pi i j k / n} of a
+/// real signal, every k = 0..n-1, in O(n log n) for any n (Bluestein's
+/// algorithm where n has a prime factor above 5, which Eigen's FFT would
+/// take in O(n p)).
+std::vector<std::complex<double>> Dft(const std::vector<double>& x);
+
+/// The real part of the inverse transform, x_j = (1/n) sum_k X_k
+/// e^{2 pi i j k / n}, in O(n log n) for any n.
+std::vector<double> InverseDftReal(
+    const std::vector<std::complex<double>>& spectrum);
+
 }  // namespace signal
 }  // namespace hydrofit
 

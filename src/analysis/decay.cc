@@ -123,14 +123,15 @@ bool RefineExtremum(const std::vector<double>& t, const std::vector<double>& y,
                     size_t begin, size_t end, double t_a, double t_b,
                     int sign, double fraction, double noise_std,
                     double* t_ext, double* y_ext) {
-  size_t first = end, last = begin;
-  for (size_t i = begin; i < end; ++i) {
-    if (t[i] > t_a && t[i] < t_b) {
-      if (first == end) first = i;
-      last = i;
-    }
-  }
-  if (first == end) return false;
+  // the samples with t in (t_a, t_b), by bisection of the sorted times (a
+  // scan of the whole window per half cycle made the analysis quadratic in
+  // the number of cycles: 42,000 half cycles took 694 s)
+  const size_t first = static_cast<size_t>(
+      std::upper_bound(t.begin() + begin, t.begin() + end, t_a) - t.begin());
+  const size_t stop = static_cast<size_t>(
+      std::lower_bound(t.begin() + first, t.begin() + end, t_b) - t.begin());
+  if (first >= stop) return false;
+  const size_t last = stop - 1;
   size_t best = first;
   for (size_t i = first; i <= last; ++i) {
     if (sign * y[i] > sign * y[best]) best = i;

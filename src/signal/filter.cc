@@ -4,7 +4,6 @@
 #include <complex>
 #include <vector>
 
-#include <unsupported/Eigen/FFT>
 
 #include "hydrofit/signal.h"
 
@@ -28,9 +27,7 @@ std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double dt,
   for (double v : z) ext.push_back(v);
   for (int k = n - 2; k >= 0; --k) ext.push_back(-z[k]);
   const int m = static_cast<int>(ext.size());
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spec;
-  fft.fwd(spec, ext);
+  std::vector<std::complex<double>> spec = Dft(ext);
   const double df = 1.0 / (m * dt);
   const double f1 = 1.5 * cutoff_hz;
   for (int j = 0; j < m; ++j) {
@@ -44,8 +41,7 @@ std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double dt,
     }
     spec[j] *= gain;
   }
-  std::vector<double> back;
-  fft.inv(back, spec);
+  const std::vector<double> back = InverseDftReal(spec);
   std::vector<double> y(back.begin() + (n - 1), back.begin() + (2 * n - 1));
   for (int k = 0; k < n; ++k) y[k] += a + b * k;
   return y;

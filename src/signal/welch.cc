@@ -1,12 +1,12 @@
 // Welch estimates of auto- and cross-spectral densities, and the H1
-// transfer function with its coherence. The FFT is Eigen's (kissfft).
+// transfer function with its coherence. The FFT is Dft (fft.cc: Eigen's
+// kissfft, or Bluestein's algorithm for lengths with a large prime factor).
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <string>
-#include <unsupported/Eigen/FFT>
 #include <vector>
 
 #include "hydrofit/errors.h"
@@ -116,7 +116,6 @@ Accumulated Accumulate(const std::vector<double>& a,
     acc.s_bb.assign(n_freq, 0.0);
     acc.s_ab.assign(n_freq, 0.0);
   }
-  Eigen::FFT<double> fft;
   std::vector<double> seg(L);
   std::vector<std::complex<double>> fa, fb;
   auto transform = [&](const std::vector<double>& x, size_t start,
@@ -124,7 +123,7 @@ Accumulated Accumulate(const std::vector<double>& a,
     std::copy(x.begin() + start, x.begin() + start + L, seg.begin());
     RemoveTrend(options.detrend, &seg);
     for (int i = 0; i < L; ++i) seg[i] *= w[i];
-    fft.fwd(*out, seg);
+    *out = Dft(seg);
   };
   for (int s = 0; s < info.segments; ++s) {
     const size_t start = static_cast<size_t>(s) * info.step_samples;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <unsupported/Eigen/FFT>
 
+#include "hydrofit/signal.h"
 #include "hydrofit/waves.h"
 
 namespace hydrofit {
@@ -62,9 +62,9 @@ std::vector<WaveComponent> DecomposeElevation(
     if (m > 0 && i >= n - m) w = 0.5 * (1.0 - std::cos(kPi * (n - i - 0.5) / m));
     x[i] = w * (eta[i] - mean);
   }
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spectrum;
-  fft.fwd(spectrum, x);
+  // (any record length in O(n log n): a probe record of a prime number of
+  // samples took kissfft's O(n^2) path)
+  const std::vector<std::complex<double>> spectrum = signal::Dft(x);
 
   // one-sided amplitudes c_j cos(omega_j tau - theta_j), tau from the
   // window's first sample: X_j = (n c_j / 2) exp(-i theta_j)
