@@ -171,6 +171,40 @@ TEST(DirectoryLock, ASecondRunOnOneDirectoryIsRefused) {
   EXPECT_NO_THROW(DirectoryLock again(out));
 }
 
+// A run's files are published as one set (issue 17: a full disk while
+// writing summary.json left a new time series beside the old summary, and
+// nothing told them apart): DIR/complete.json of an earlier run goes when
+// the run starts, the files it commits are listed by Publish, and a run
+// that stops before Publish leaves no complete.json.
+TEST(DirectoryLock, PublishesTheRunsFilesAsOneSet) {
+  TempDir dir;
+  const std::string out = dir.File("run");
+  MakeDirectories(out);
+  WriteFileAtomically(out + "/complete.json", "{\"command\": \"earlier\"}");
+  {
+    DirectoryLock set(out, "simulate");
+    EXPECT_FALSE(fs::exists(out + "/complete.json"));
+    WriteFileAtomically(out + "/timeseries.csv", "t\n0\n");
+    WriteFileAtomically(out + "/summary.json", "{}");
+    WriteFileAtomically(dir.File("elsewhere.txt"), "x");  // not in DIR
+    set.Publish();
+  }
+  const std::string js = Contents(out + "/complete.json");
+  EXPECT_NE(js.find("\"command\": \"simulate\""), std::string::npos) << js;
+  EXPECT_NE(js.find("{\"name\": \"timeseries.csv\", \"bytes\": 4}"),
+            std::string::npos) << js;
+  EXPECT_NE(js.find("{\"name\": \"summary.json\", \"bytes\": 2}"),
+            std::string::npos) << js;
+  EXPECT_EQ(js.find("elsewhere"), std::string::npos) << js;
+  EXPECT_EQ(js.find("\"complete.json\""), std::string::npos) << js;
+  {
+    // a run that fails after writing one file: no complete.json
+    DirectoryLock set(out, "simulate");
+    WriteFileAtomically(out + "/timeseries.csv", "t\n0\n1\n");
+  }
+  EXPECT_FALSE(fs::exists(out + "/complete.json"));
+}
+
 TEST(AtomicFile, KeepThenCommitStillCommits) {
   TempDir dir;
   const std::string path = dir.File("out.csv");

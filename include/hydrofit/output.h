@@ -50,15 +50,32 @@ class AtomicFile {
 /// when the process ends, however it ends). A second run on the same
 /// directory is refused with an InputError naming it, instead of the two
 /// interleaving their files. Take it once per run, after MakeDirectories.
+///
+/// With a `command` (the runs that make a result set: simulate, fit, ...;
+/// not report, which adds to one), the run's files are published as one
+/// set: `DIR/complete.json` of an earlier run is removed at once, every
+/// AtomicFile committed into DIR meanwhile is noted, and Publish() (called
+/// last, on success) writes `DIR/complete.json` listing them. A run that
+/// fails leaves no complete.json, so a mix of new and earlier files is never
+/// marked complete.
 class DirectoryLock {
  public:
-  explicit DirectoryLock(const std::string& dir);
+  explicit DirectoryLock(const std::string& dir,
+                         const std::string& command = "");
   ~DirectoryLock();
   DirectoryLock(const DirectoryLock&) = delete;
   DirectoryLock& operator=(const DirectoryLock&) = delete;
 
+  /// Writes DIR/complete.json (command, hydrofit_version, finished_utc,
+  /// files: name and bytes of each file committed into DIR by this run).
+  void Publish();
+  /// Called by AtomicFile::Commit for each file put in place.
+  static void NoteCommitted(const std::string& path);
+
  private:
   int fd_ = -1;
+  std::string dir_, command_;
+  std::vector<std::string> files_;  // names within dir_, in commit order
 };
 
 /// Writes `text` to `path` atomically.

@@ -220,7 +220,7 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   // reported before the simulations and not after them
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "compare");
 
   // one simulation per record; the outputs are written after all of them
   const fs::path dir(out_dir);
@@ -487,6 +487,7 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   WriteFileAtomically(out.compare_json,
                       head.str() + js.str() + "\n  ],\n  \"wall_time_s\": " +
                           JsonNumber(out.wall_time) + "\n}\n");
+  directory_lock.Publish();  // the set is complete
   return out;
 }
 

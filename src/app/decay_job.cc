@@ -145,7 +145,7 @@ DecayJobResult RunDecayJob(const std::string& record_path,
 
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "decay");
   const fs::path dir(out_dir);
   out.cycles_csv = (dir / "decay_cycles.csv").string();
   out.summary_json = (dir / "decay.json").string();
@@ -314,6 +314,7 @@ DecayJobResult RunDecayJob(const std::string& record_path,
   }
   js << (r.warnings.empty() ? "" : "\n  ") << "]\n}\n";
   WriteFileAtomically(out.summary_json, js.str());
+  directory_lock.Publish();  // the set is complete
   return out;
 }
 

@@ -174,7 +174,7 @@ DesignResult RunDesignJob(const std::string& fit_path,
   }
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "design");
   LoadFitOptions lo;
   lo.fit = false;  // no weights from the (absent) measurements
   LoadedFit lf = LoadFit(fc, lo);
@@ -381,6 +381,7 @@ DesignResult RunDesignJob(const std::string& fit_path,
   }
   out.design_csv = (dir / "design.csv").string();
   WriteFileAtomically(out.design_csv, csv.str());
+  directory_lock.Publish();  // the set is complete
   return out;
 }
 

@@ -662,7 +662,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   // reported before the fit and not after it
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "fit");
   FitJobResult out;
   out.fit = Fit(records, params, fo);
   const FitResult& f = out.fit;
@@ -1002,6 +1002,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << "\n  ],\n  \"wall_time_s\": " << JsonNumber(out.wall_time) << "\n}\n";
   out.fit_json = (dir / "fit.json").string();
   WriteFileAtomically(out.fit_json, js.str());
+  directory_lock.Publish();  // the set is complete
   return out;
 }
 

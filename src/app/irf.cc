@@ -34,7 +34,7 @@ IrfResult RunIrf(const IrfOptions& o) {
   // reported before the kernel is computed
   MakeDirectories(o.out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(o.out_dir);
+  DirectoryLock directory_lock(o.out_dir, "irf");
   IrfResult r;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);
@@ -268,6 +268,7 @@ IrfResult RunIrf(const IrfOptions& o) {
     js << "]\n}\n";
     WriteFileAtomically(r.summary_path, js.str());
   }
+  directory_lock.Publish();  // the set is complete
   return r;
 }
 

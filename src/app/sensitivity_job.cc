@@ -297,7 +297,7 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   // before the runs, not after them)
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "sensitivity");
   out.result = RunSensitivity(model, out.parameters, nominal, out.statistics,
                               sweep_values, so);
   SensitivityResult& r = out.result;
@@ -444,6 +444,7 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   js << "\n  ],\n  \"wall_time_s\": " << JsonNumber(out.wall_time) << "\n}\n";
   out.json = (dir / "sensitivity.json").string();
   WriteFileAtomically(out.json, js.str());
+  directory_lock.Publish();  // the set is complete
   return out;
 }
 

@@ -126,7 +126,7 @@ SimulateResult RunSimulate(const std::string& case_path,
   }
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "simulate");
   const std::filesystem::path dir(out_dir);
   SimulateResult result;
   result.timeseries_path = (dir / "timeseries.csv").string();
@@ -394,6 +394,7 @@ SimulateResult RunSimulate(const std::string& case_path,
 
   WriteFileAtomically(result.resolved_path, WriteCaseYaml(config));
   WriteFileAtomically(result.summary_path, js.str());
+  directory_lock.Publish();  // the set is complete
   return result;
 }
 

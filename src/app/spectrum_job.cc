@@ -248,7 +248,7 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
   // the output directory before the work (the inputs are checked)
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
-  const DirectoryLock directory_lock(out_dir);
+  DirectoryLock directory_lock(out_dir, "spectrum");
   std::vector<signal::PowerSpectrum> psd(cols.size());
   for (size_t c = 0; c < cols.size(); ++c) {
     const std::string what = file + ": column '" + names[c] + "'";
@@ -392,6 +392,7 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
   result.samples = time.size();
   result.dt = dt;
   result.welch = info;
+  directory_lock.Publish();  // the set is complete
   return result;
 }
 

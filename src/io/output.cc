@@ -14,7 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <sstream>
 #include <string>
@@ -99,13 +101,81 @@ void AtomicFile::Commit() {
         "': " + (error != 0 ? std::strerror(error) : "rename failed"));
   }
   committed_ = true;
+  DirectoryLock::NoteCommitted(path_);
   // and the rename itself (best effort: some file systems refuse a
   // directory fsync, and the file is in place either way)
   std::string folder = std::filesystem::path(path_).parent_path().string();
   SyncPath(folder.empty() ? "." : folder, true);
 }
 
-DirectoryLock::DirectoryLock(const std::string& dir) {
+namespace {
+// the locks of the runs that publish a set, for NoteCommitted
+std::mutex g_sets_mutex;
+std::vector<DirectoryLock*>* Sets() {
+  static std::vector<DirectoryLock*> sets;
+  return &sets;
+}
+std::string Canonical(const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::path p =
+      std::filesystem::weakly_canonical(dir.empty() ? "." : dir, ec);
+  return ec ? dir : p.string();
+}
+}  // namespace
+
+void DirectoryLock::NoteCommitted(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string folder = Canonical(p.parent_path().string());
+  std::lock_guard<std::mutex> lock(g_sets_mutex);
+  for (DirectoryLock* d : *Sets()) {
+    if (d->dir_ != folder) continue;
+    const std::string name = p.filename().string();
+    if (std::find(d->files_.begin(), d->files_.end(), name) == d->files_.end()) {
+      d->files_.push_back(name);
+    }
+  }
+}
+
+void DirectoryLock::Publish() {
+  if (command_.empty()) return;
+  std::ostringstream js;
+  js << "{\n  \"command\": \"" << JsonEscape(command_)
+     << "\",\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n"
+     << "  \"finished_utc\": \"";
+  {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char buf[32];
+    std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &utc);
+    js << buf;
+  }
+  js << "\",\n  \"files\": [";
+  std::vector<std::string> files;
+  {
+    std::lock_guard<std::mutex> lock(g_sets_mutex);
+    files = files_;
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(
+        std::filesystem::path(dir_) / files[i], ec);
+    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(files[i])
+       << "\", \"bytes\": " << (ec ? std::string("null") : std::to_string(bytes))
+       << "}";
+  }
+  js << (files.empty() ? "" : "\n  ") << "]\n}\n";
+  const std::string marker =
+      (std::filesystem::path(dir_) / "complete.json").string();
+  // (complete.json itself is not listed: the set is noted before it)
+  const std::string name = "complete.json";
+  WriteFileAtomically(marker, js.str());
+  std::lock_guard<std::mutex> lock(g_sets_mutex);
+  files_.erase(std::remove(files_.begin(), files_.end(), name), files_.end());
+}
+
+DirectoryLock::DirectoryLock(const std::string& dir, const std::string& command)
+    : dir_(Canonical(dir)), command_(command) {
   const std::string path =
       (std::filesystem::path(dir.empty() ? "." : dir) / ".hydrofit.lock")
           .string();
@@ -127,9 +197,20 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
         "); expected a directory no other run is writing: wait for that run, "
         "or give another --out");
   }
+  if (!command_.empty()) {
+    // the earlier run's set is being replaced: not complete any more
+    std::remove((std::filesystem::path(dir_) / "complete.json").c_str());
+    std::lock_guard<std::mutex> lock(g_sets_mutex);
+    Sets()->push_back(this);
+  }
 }
 
 DirectoryLock::~DirectoryLock() {
+  if (!command_.empty()) {
+    std::lock_guard<std::mutex> lock(g_sets_mutex);
+    std::vector<DirectoryLock*>& sets = *Sets();
+    sets.erase(std::remove(sets.begin(), sets.end(), this), sets.end());
+  }
   if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
