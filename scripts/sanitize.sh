@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, with
+# float-cast-overflow (GCC's -fsanitize=undefined leaves it out; the
+# overflowing sizes of issue 17 were exactly that), every report fatal.
+# Builds into build-sanitize/ (-O1, line tables only: the Jet
+# instantiations take long enough as it is) and runs ctest there.
+# Usage: scripts/sanitize.sh [ctest arguments, e.g. -R Fit]
+# Takes well over an hour on 2 cores (the build most of it); not part of
+# the README's test command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize \
+  -DCMAKE_CXX_FLAGS="$FLAGS" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
+  -DHYDROFIT_BUILD_BENCH=OFF
+cmake --build build-sanitize -j "$(nproc)"
+# leaks are not checked here (detect_leaks=0): memory errors and undefined
+# behaviour are
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+cd build-sanitize
+ctest -j "$(nproc)" --timeout 3600 --output-on-failure "$@"
