@@ -112,6 +112,25 @@ TEST(FitJob, ChannelMapUndoesASignAnOffsetAndUnits) {
   fs::remove_all(dir);
 }
 
+// Writes DIR/NAME a fit file on the shipped worked example
+// (data/issc_tlp/fit_example: truth.yaml and record.csv over 40-120 s),
+// with the channels (one "- column: X" line each) and the columns' C_d
+// parameter lines after "group: columns" (start, bounds), and returns its
+// path.
+fs::path ExampleFit(const fs::path& dir, const std::string& name,
+                    const std::vector<std::string>& columns,
+                    const std::string& drag_lines) {
+  const std::string example =
+      testing::SourcePath("data/issc_tlp/fit_example");
+  std::ofstream f(dir / name);
+  f << "records:\n  - name: regular\n    case: " << example
+    << "/truth.yaml\n    file: " << example
+    << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n";
+  for (const std::string& c : columns) f << "      - column: " << c << "\n";
+  f << "parameters:\n  - kind: drag\n    group: columns\n" << drag_lines;
+  return dir / name;
+}
+
 // A fit whose start values make the simulation diverge says so (issue 17:
 // it printed "diverged at trial parameters; the solver will step back" and
 // then "failed at the solution"): the shipped example started at
@@ -120,17 +139,7 @@ TEST(FitJob, AFitThatDivergesAtItsStartSaysSo) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_start";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string example =
-      testing::SourcePath("data/issc_tlp/fit_example");
-  {
-    std::ofstream f(dir / "fit.yaml");
-    f << "records:\n  - name: regular\n    case: " << example
-      << "/truth.yaml\n    file: " << example
-      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
-         "      - column: surge\n"
-         "parameters:\n  - kind: drag\n    group: columns\n"
-         "    start: 1e7\n    upper: 1e8\n";
-  }
+  ExampleFit(dir, "fit.yaml", {"surge"}, "    start: 1e7\n    upper: 1e8\n");
   const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
                           (dir / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
@@ -152,17 +161,8 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_bound";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string example =
-      testing::SourcePath("data/issc_tlp/fit_example");
-  {
-    std::ofstream f(dir / "fit.yaml");
-    f << "records:\n  - name: regular\n    case: " << example
-      << "/truth.yaml\n    file: " << example
-      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
-         "      - column: surge\n      - column: pitch\n"
-         "parameters:\n  - kind: drag\n    group: columns\n"
-         "    start: 0.5\n    upper: 0.8\n";
-  }
+  ExampleFit(dir, "fit.yaml", {"surge", "pitch"},
+             "    start: 0.5\n    upper: 0.8\n");
   const Result r = RunCli("fit " + (dir / "fit.yaml").string() + " --out " +
                           (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -240,17 +240,8 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_white";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string example =
-      testing::SourcePath("data/issc_tlp/fit_example");
   auto fit = [&](const std::string& name, const std::string& bound) {
-    std::ofstream f(dir / (name + ".yaml"));
-    f << "records:\n  - name: regular\n    case: " << example
-      << "/truth.yaml\n    file: " << example
-      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
-         "      - column: surge\n      - column: pitch\n"
-         "parameters:\n  - kind: drag\n    group: columns\n"
-         "    start: 0.5\n" << bound;
-    f.close();
+    ExampleFit(dir, name + ".yaml", {"surge", "pitch"}, "    start: 0.5\n" + bound);
     const Result r = RunCli("fit " + (dir / (name + ".yaml")).string() +
                             " --out " + (dir / name).string() + " --quiet");
     EXPECT_EQ(r.status, 0) << r.output;
@@ -310,17 +301,7 @@ TEST(FitJob, ProfileIntervalOnTheCommandLine) {
   const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_profile";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string example =
-      testing::SourcePath("data/issc_tlp/fit_example");
-  {
-    std::ofstream f(dir / "free.yaml");
-    f << "records:\n  - name: regular\n    case: " << example
-      << "/truth.yaml\n    file: " << example
-      << "/record.csv\n    window: [40.0, 120.0]\n    channels:\n"
-         "      - column: surge\n      - column: pitch\n"
-         "parameters:\n  - kind: drag\n    group: columns\n"
-         "    start: 0.5\n";
-  }
+  ExampleFit(dir, "free.yaml", {"surge", "pitch"}, "    start: 0.5\n");
   {
     const Result r = RunCli("fit " + (dir / "free.yaml").string() + " --out " +
                             (dir / "profiled").string() +
