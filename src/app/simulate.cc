@@ -169,12 +169,14 @@ SimulateResult RunSimulate(const std::string& case_path,
     ++result.samples;
     if (options.stop != nullptr && options.stop->load() != 0) {
       const int signal = options.stop->load();
+      std::ostringstream when;
+      when.precision(6);
+      when << "at t = " << r.time << " s of " << model.duration << " s";
       throw InterruptedError(
           std::string("interrupted by ") +
-              (signal == SIGTERM ? "SIGTERM" : "SIGINT (Ctrl-C)") +
-              " at t = " + std::to_string(r.time) + " s of " +
-              std::to_string(model.duration) +
-              " s; nothing was written (outputs of an earlier run in the "
+              (signal == SIGTERM ? "SIGTERM" : "SIGINT (Ctrl-C)") + " " +
+              when.str() +
+              "; nothing was written (outputs of an earlier run in the "
               "directory, if any, were left as they were)",
           signal);
     }
