@@ -426,7 +426,7 @@ TEST(Compare, BadInputIsRefusedAndWritesNothing) {
                                       (Scratch() / "out_late").string());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("late.yaml:3: records[0] ('regular').window: no "
-                          "overlap between the window [50, 40] s"),
+                          "overlap between the window [50, 60] s"),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(Scratch() / "out_late"));

@@ -288,9 +288,17 @@ LoadedFit LoadFit(const FitConfig& config, const LoadFitOptions& options) {
     const double w0 = std::max(rc.window_start.value_or(t_all.front()), 0.0);
     const double w1 = std::min(rc.window_end.value_or(t_all.back()), sim_end);
     if (!(w1 > w0)) {
+      // the window as given (w0, w1 are already clipped to the simulation)
+      const std::string given =
+          rc.window_start || rc.window_end
+              ? "the window [" +
+                    (rc.window_start ? Num(*rc.window_start) : std::string("start")) +
+                    ", " +
+                    (rc.window_end ? Num(*rc.window_end) : std::string("end")) +
+                    "] s"
+              : std::string("the whole record");
       Fail(fc, rc.line, key + ".window",
-           "no overlap between the window [" + Num(w0) + ", " + Num(w1) +
-               "] s, the record (" + Num(t_all.front()) + " to " +
+           "no overlap between " + given + ", the record (" + Num(t_all.front()) + " to " +
                Num(t_all.back()) + " s) and the simulation (0 to " +
                Num(sim_end) + " s of " + rc.case_file +
                "); expected a window inside both");

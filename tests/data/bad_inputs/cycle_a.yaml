@@ -1,0 +1,1 @@
+base: cycle_b.yaml

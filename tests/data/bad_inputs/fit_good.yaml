@@ -1,0 +1,10 @@
+records:
+  - name: decay
+    case: decay_case.yaml
+    file: good_record.csv
+    channels:
+      - column: heave
+parameters:
+  - kind: linear_damping
+    dofs: [heave, heave]
+    start: 1e4

@@ -1,0 +1,5 @@
+records: []
+parameters:
+  - kind: drag
+    group: default
+    start: 1.0

@@ -1,0 +1,1 @@
+base: no_such_base.yaml

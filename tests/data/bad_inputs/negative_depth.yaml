@@ -1,0 +1,3 @@
+base: cylinder.yaml
+environment:
+  water_depth: -50.0

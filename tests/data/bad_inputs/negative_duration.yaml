@@ -1,0 +1,3 @@
+base: cylinder.yaml
+simulation:
+  duration: -1.0

@@ -1,0 +1,3 @@
+base: cylinder.yaml
+platform:
+  mass: -5.0

@@ -1,0 +1,2 @@
+platform: [1, 2
+members: {

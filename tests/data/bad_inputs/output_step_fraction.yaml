@@ -1,0 +1,3 @@
+base: cylinder.yaml
+simulation:
+  output_step: 0.07

@@ -1,0 +1,3 @@
+base: cylinder.yaml
+platform:
+  restrained: [surge, sideways]

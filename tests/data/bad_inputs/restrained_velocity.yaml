@@ -1,0 +1,5 @@
+base: cylinder.yaml
+platform:
+  restrained: [heave]
+simulation:
+  initial_velocity: {heave: 1.0}

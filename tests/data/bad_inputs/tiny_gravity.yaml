@@ -1,0 +1,3 @@
+base: cylinder.yaml
+environment:
+  gravity: 5e-324

@@ -1,0 +1,3 @@
+base: cylinder.yaml
+platfrom:
+  mass: 1.0

@@ -1,0 +1,4 @@
+base: cylinder.yaml
+waves:
+  type: regular
+  height: 2.0

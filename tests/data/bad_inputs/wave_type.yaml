@@ -1,0 +1,3 @@
+base: cylinder.yaml
+waves:
+  type: tsunami
