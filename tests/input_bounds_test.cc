@@ -123,6 +123,38 @@ TEST(InputBounds, ADriftIsNotReportedAsABlowUp) {
   }
 }
 
+// A prescribed surge record that goes past simulation.max_translation is
+// said to be the record's, not a drift or a blow-up.
+TEST(InputBounds, APrescribedMotionPastTheLimitIsSaidToBeTheRecords) {
+  const fs::path dir = fs::temp_directory_path() / "hydrofit_bounds_motion";
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "motion.csv");
+    f << "time,x\n";
+    for (int i = 0; i <= 200; ++i) f << 0.1 * i << "," << 0.5 * 0.1 * i << "\n";
+  }
+  std::string yaml = Cylinder("", "", "  duration: 20.0\n  time_step: 0.05\n"
+                              "  max_translation: 5.0\n");
+  yaml.replace(yaml.find("members:"), 8,
+               "  restrained: [sway, heave, roll, pitch, yaw]\n"
+               "motion:\n  record: " + (dir / "motion.csv").string() +
+               "\n  dofs: {surge: x}\nmembers:");
+  const Model model = BuildModel(ParseCase(yaml, "case.yaml"));
+  const Parameters<double> params = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, params);
+  try {
+    sim.Run([](const StepRecord<double>&) {});
+    ADD_FAILURE() << "the prescribed surge past 5 m was not stopped";
+  } catch (const DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("surge is prescribed (motion.dofs), so the motion record "
+                     "itself goes past the limit"),
+              std::string::npos)
+        << m;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {
   // 1e-9 m silently became a single element
   const std::string e = ErrorOf(

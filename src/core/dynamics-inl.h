@@ -1129,6 +1129,17 @@ void Simulator<T>::CheckState(double t, const State<T>& y,
       // a smaller time step would not help
       const double speed = Value(y(kVel + i));
       const double k = model_.natural_periods.stiffness(i, i);
+      if (model_.prescribed[i]) {
+        // the motion record itself goes there: neither a drift nor a
+        // blow-up
+        std::ostringstream msg;
+        msg << "simulation stopped at t = " << internal::FormatNumber(t)
+            << " s: " << what << ": " << kDof[i]
+            << " is prescribed (motion.dofs), so the motion record itself "
+            << "goes past the limit; raise simulation.max_translation to "
+            << "run it";
+        throw DivergenceError(msg.str(), t);
+      }
       if (!(std::abs(k) > 0.0) && std::abs(speed) < 0.1 * lim.max_speed) {
         std::ostringstream msg;
         msg << "simulation stopped at t = " << internal::FormatNumber(t)
