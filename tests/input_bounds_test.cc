@@ -46,6 +46,20 @@ std::string ErrorOf(const std::string& yaml) {
   return "";
 }
 
+// The message of the DivergenceError that running the case throws, or ""
+// when the run completes.
+std::string DivergenceOf(const std::string& yaml) {
+  const Model model = BuildModel(ParseCase(yaml, "case.yaml"));
+  const Parameters<double> params = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, params);
+  try {
+    sim.Run([](const StepRecord<double>&) {});
+  } catch (const DivergenceError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 const char kSimulation[] = "  duration: 60.0\n  time_step: 0.05\n";
 
 TEST(InputBounds, GravityThatPassesPositiveButBreaksTheDispersion) {
@@ -106,21 +120,13 @@ TEST(InputBounds, ADriftIsNotReportedAsABlowUp) {
   yaml.replace(yaml.find("members:"), 8,
                "  restrained: [sway, heave, roll, pitch, yaw]\n"
                "current:\n  speed: 1.0\nmembers:");
-  const Model model = BuildModel(ParseCase(yaml, "case.yaml"));
-  const Parameters<double> params = Parameters<double>::FromModel(model);
-  Simulator<double> sim(model, params);
-  try {
-    sim.Run([](const StepRecord<double>&) {});
-    ADD_FAILURE() << "the drift past 5 m was not stopped";
-  } catch (const DivergenceError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("surge = 5.0"), std::string::npos) << m;
-    EXPECT_NE(m.find("a drift, not a numerical blow-up. surge has no "
-                     "restoring at rest"),
-              std::string::npos)
-        << m;
-    EXPECT_EQ(m.find("time step"), std::string::npos) << m;
-  }
+  const std::string m = DivergenceOf(yaml);
+  EXPECT_NE(m.find("surge = 5.0"), std::string::npos) << m;
+  EXPECT_NE(m.find("a drift, not a numerical blow-up. surge has no "
+                   "restoring at rest"),
+            std::string::npos)
+      << m;
+  EXPECT_EQ(m.find("time step"), std::string::npos) << m;
 }
 
 // A prescribed surge record that goes past simulation.max_translation is
@@ -139,19 +145,11 @@ TEST(InputBounds, APrescribedMotionPastTheLimitIsSaidToBeTheRecords) {
                "  restrained: [sway, heave, roll, pitch, yaw]\n"
                "motion:\n  record: " + (dir / "motion.csv").string() +
                "\n  dofs: {surge: x}\nmembers:");
-  const Model model = BuildModel(ParseCase(yaml, "case.yaml"));
-  const Parameters<double> params = Parameters<double>::FromModel(model);
-  Simulator<double> sim(model, params);
-  try {
-    sim.Run([](const StepRecord<double>&) {});
-    ADD_FAILURE() << "the prescribed surge past 5 m was not stopped";
-  } catch (const DivergenceError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("surge is prescribed (motion.dofs), so the motion record "
-                     "itself goes past the limit"),
-              std::string::npos)
-        << m;
-  }
+  const std::string m = DivergenceOf(yaml);
+  EXPECT_NE(m.find("surge is prescribed (motion.dofs), so the motion record "
+                   "itself goes past the limit"),
+            std::string::npos)
+      << m;
   fs::remove_all(dir);
 }
 
