@@ -45,6 +45,21 @@ class CliTest : public ::testing::Test {
     return p;
   }
 
+  // The shipped one-parameter fit shortened to 50 s (the solver's first
+  // iteration takes a few seconds, so an interrupt sent at its first line
+  // lands inside it): DIR/fit.yaml over DIR/short.yaml.
+  fs::path ShortExampleFit() {
+    const std::string example =
+        testing::SourcePath("data/issc_tlp/fit_example");
+    Write("short.yaml", "base: " + example + "/truth.yaml\n"
+          "simulation:\n  duration: 50.0\n");
+    return Write("fit.yaml",
+        "records:\n  - name: regular\n    case: short.yaml\n"
+        "    file: " + example + "/record.csv\n    window: [30.0, 50.0]\n"
+        "    channels:\n      - column: surge\n"
+        "parameters:\n  - kind: drag\n    group: columns\n    start: 0.5\n");
+  }
+
   fs::path dir_;
 };
 
@@ -238,23 +253,7 @@ int FitInterrupted(const fs::path& fit, const fs::path& out, int interrupts,
 }
 
 TEST_F(CliTest, CtrlCKeepsTheBestEstimateAndASecondOneAborts) {
-  // The shipped one-parameter fit, shortened to 50 s: the solver's first
-  // iteration takes a few seconds, so the interrupt lands inside it.
-  const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
-  Write("short.yaml", "base: " + example + "/truth.yaml\n"
-        "simulation:\n  duration: 50.0\n");
-  const fs::path fit = Write("fit.yaml",
-      "records:\n"
-      "  - name: regular\n"
-      "    case: short.yaml\n"
-      "    file: " + example + "/record.csv\n"
-      "    window: [30.0, 50.0]\n"
-      "    channels:\n"
-      "      - column: surge\n"
-      "parameters:\n"
-      "  - kind: drag\n"
-      "    group: columns\n"
-      "    start: 0.5\n");
+  const fs::path fit = ShortExampleFit();
   const int once = FitInterrupted(fit, dir_ / "once", 1);
   ASSERT_TRUE(WIFEXITED(once)) << once;
   EXPECT_EQ(WEXITSTATUS(once), 0);
@@ -271,14 +270,7 @@ TEST_F(CliTest, CtrlCKeepsTheBestEstimateAndASecondOneAborts) {
 // SIGTERM (a batch scheduler's wall-time limit) is Ctrl-C for fit (issue
 // 17: it lost the whole fit): the best estimate so far is written, exit 0.
 TEST_F(CliTest, SigtermDuringAFitKeepsTheBestEstimate) {
-  const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
-  Write("short.yaml", "base: " + example + "/truth.yaml\n"
-        "simulation:\n  duration: 50.0\n");
-  const fs::path fit = Write("fit.yaml",
-      "records:\n  - name: regular\n    case: short.yaml\n"
-      "    file: " + example + "/record.csv\n    window: [30.0, 50.0]\n"
-      "    channels:\n      - column: surge\n"
-      "parameters:\n  - kind: drag\n    group: columns\n    start: 0.5\n");
+  const fs::path fit = ShortExampleFit();
   const int status = FitInterrupted(fit, dir_ / "term", 1, SIGTERM);
   ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 0);
