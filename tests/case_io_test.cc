@@ -1594,6 +1594,44 @@ TEST(CasePotential, DiffractionPositionKey) {
                          "of instantaneous, mean"}));
 }
 
+// potential.hydrostatics: members by default and then not written; database
+// read, written and read back (its excitation auto or total); the
+// excitations that would drop or double the Froude-Krylov force are refused
+// with the key and the value; not allowed with constant coefficients
+TEST(CasePotential, HydrostaticsKey) {
+  CaseText t;
+  t.head = "name: x\nmethod: potential\n";
+  t.extra = "potential:\n  database: tlp\n";
+  const CaseConfig plain = ParseCase(t.Text(), kFile);
+  EXPECT_EQ(plain.potential.hydrostatics, HydrostaticsSource::kMembers);
+  EXPECT_EQ(WriteCaseYaml(plain).find("hydrostatics"), std::string::npos);
+  for (const char* excitation : {"auto", "total"}) {
+    t.extra = std::string("potential:\n  database: tlp\n  hydrostatics: "
+                          "database\n  excitation: ") + excitation + "\n";
+    const CaseConfig c = ParseCase(t.Text(), kFile);
+    EXPECT_EQ(c.potential.hydrostatics, HydrostaticsSource::kDatabase);
+    const std::string yaml = WriteCaseYaml(c);
+    EXPECT_NE(yaml.find("  hydrostatics: database\n"), std::string::npos)
+        << yaml;
+    const CaseConfig back = ParseCase(yaml, kFile);
+    EXPECT_EQ(back.potential.hydrostatics, HydrostaticsSource::kDatabase);
+    EXPECT_EQ(back.potential.excitation, c.potential.excitation);
+  }
+  t.extra = "potential:\n  database: tlp\n  hydrostatics: database\n"
+            "  excitation: total_minus_fk\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "total_minus_fk",
+                        {"potential.excitation", "'total_minus_fk' with "
+                         "hydrostatics: database; expected total or auto"}));
+  t.extra = "potential:\n  database: tlp\n  excitation: total\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "excitation: total",
+                        {"potential.excitation", "'total' with hydrostatics: "
+                         "members (the default)"}));
+  t.extra = "potential:\n  database: tlp\n  hydrostatics: linear\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "hydrostatics: linear",
+                        {"potential.hydrostatics", "unknown hydrostatics "
+                         "source 'linear'; expected one of members, database"}));
+}
+
 TEST(CasePotential, MemoryKeyErrors) {
   CaseText t;
   t.head = "name: x\nmethod: potential\n";

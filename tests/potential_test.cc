@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <complex>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -192,8 +193,11 @@ Complex FitHarmonic(const std::vector<double>& t, const std::vector<double>& x,
 // The linearised check of one period: time-domain steady response of the
 // TLP against (-w^2 (M + A) - i w B + K) xi = H. `a`, `b`: the frequency-
 // domain coefficients at w to use (at the CG).
-void CheckRao(double period, bool from_database) {
+void CheckRao(double period, bool from_database,
+              HydrostaticsSource hydrostatics = HydrostaticsSource::kMembers,
+              double amplitude_tolerance = 0.02, double phase_tolerance_deg = 2.0) {
   CaseConfig c = TlpPotential();
+  c.potential.hydrostatics = hydrostatics;
   for (MemberConfig& m : c.members) m.cd = {0.0, 0.0};
   c.current.speed = 0.0;
   c.waves.stretching = Stretching::kNone;
@@ -284,15 +288,19 @@ void CheckRao(double period, bool from_database) {
     const Complex td = FitHarmonic(t, series[s], w, wn);
     const Complex fd = rao(dofs[s]);
     const double dphase = std::arg(td / fd) * 180.0 / kPi;
-    EXPECT_LT(std::abs(std::abs(td) - std::abs(fd)), 0.02 * std::abs(fd))
+    EXPECT_LT(std::abs(std::abs(td) - std::abs(fd)),
+              amplitude_tolerance * std::abs(fd))
         << "T = " << period << " s, dof " << dofs[s] + 1;
-    EXPECT_LT(std::abs(dphase), 2.0)
+    EXPECT_LT(std::abs(dphase), phase_tolerance_deg)
         << "T = " << period << " s, dof " << dofs[s] + 1;
     std::printf("T = %5.1f s dof %d: |td| %.4e |fd| %.4e (%+.2f %%), phase "
                 "difference %+.2f deg (%s)\n",
                 period, dofs[s] + 1, std::abs(td), std::abs(fd),
                 100.0 * (std::abs(td) / std::abs(fd) - 1.0), dphase,
-                from_database ? "database" : "kernel's A, B");
+                !from_database ? "kernel's A, B"
+                : hydrostatics == HydrostaticsSource::kDatabase
+                    ? "database, its .hst"
+                    : "database");
   }
 }
 
@@ -309,6 +317,19 @@ TEST(Rao, LinearisedTimeDomainMatchesDatabaseRao) {
   // finite wave (steepness 1e-3). The free surge oscillation left by the
   // 300 s ramp is fitted away at the surge natural frequency.
   for (double period : {10.5, 12.0, 15.0, 19.0, 25.0}) CheckRao(period, true);
+}
+
+TEST(Rao, DatabaseHydrostaticsMatchTheDatabaseRao) {
+  // potential.hydrostatics database: the members' pressure is off, the
+  // restoring is the .hst's C (with the tendons and the weight's lever arm
+  // in the model's linearised K) and the excitation the database's total.
+  // The model is then linear in the wave but for the tendons' geometry and
+  // the drag-free members' wetted length: what is left is the kernel's
+  // reconstruction (< 0.5 %), its truncation and RK4, so 1 % and 1 deg
+  // (measured: 0.25 % and 0.1 deg at most).
+  for (double period : {12.0, 19.0}) {
+    CheckRao(period, true, HydrostaticsSource::kDatabase, 0.01, 1.0);
+  }
 }
 
 TEST(Rao, ShortWavesMatchTheKernelsFrequencyDomainEquivalent) {
@@ -870,6 +891,83 @@ CaseConfig HemisphereDecayCase() {
   d.simulation.time_step = 0.02;
   d.simulation.output_step = 0.02;
   return d;
+}
+
+TEST(Hydrostatics, DatabaseRestoringIsTheHstAboutTheCg) {
+  // The hemisphere's WAMIT .hst (R = 1 m, reference point at the waterplane
+  // centre, 0.2 m above the CG) against the members' vertical cylinder of
+  // the same volume (D 2 m, draft 2/3 m). The members' stiffness about the
+  // reference point is the cylinder's closed form, rho g pi R^2 in heave and
+  // rho g (pi R^4 / 4 + V z_B) in roll and pitch (z_B = -1/3 m); with
+  // hydrostatics: database the model's linearised stiffness about the CG
+  // is the .hst's, rho g C33bar in heave and rho g C44bar + W a in roll and
+  // pitch (W the buoyancy at rest, a = 0.2 m the reference point above the
+  // CG: the closed form rho g (I + V z_B) - m g z_G with m g = W). Both are
+  // central differences of loads linear or smooth in the displacement: 1e-6.
+  CaseConfig c = HemisphereDecayCase();
+  const double rho = 1025.0, g = 9.80665, r = 1.0, draft = 2.0 / 3.0;
+  const double volume = kPi * r * r * draft, z_b = -0.5 * draft, a = 0.2;
+  const double w = rho * g * volume;
+  const Model members = BuildModel(c);
+  const PotentialModel& pm = members.potential;
+  ASSERT_TRUE(pm.has_database_hydrostatics);
+  EXPECT_FALSE(pm.linear_hydrostatics);
+  EXPECT_NEAR(pm.hydrostatic_rest_load(2), w, 1e-9 * w);
+  const Matrix6d& km = pm.members_hydrostatic_stiffness;
+  EXPECT_NEAR(km(2, 2), rho * g * kPi * r * r, 1e-6 * km(2, 2));
+  const double c44 = rho * g * (kPi * std::pow(r, 4) / 4.0 + volume * z_b);
+  EXPECT_NEAR(km(3, 3), c44, 1e-6 * c44);
+  EXPECT_NEAR(km(4, 4), c44, 1e-6 * c44);
+  // the .hst as read, dimensional
+  EXPECT_NEAR(pm.database_hydrostatic_stiffness(2, 2), rho * g * 3.128583,
+              1e-6 * rho * g * 3.128583);
+
+  c.potential.hydrostatics = HydrostaticsSource::kDatabase;
+  const Model linear = BuildModel(c);
+  ASSERT_TRUE(linear.potential.linear_hydrostatics);
+  const Matrix6d& k = linear.natural_periods.stiffness;
+  EXPECT_NEAR(k(2, 2), rho * g * 3.128583, 1e-6 * k(2, 2));
+  for (int i : {3, 4}) {
+    const double closed =
+        rho * g * (i == 3 ? 1.357913e-3 : 1.398385e-3) + w * a;
+    EXPECT_NEAR(k(i, i), closed, 1e-6 * closed) << "DOF " << i + 1;
+  }
+  // no surge restoring, and the rest load balances the weight as before
+  EXPECT_NEAR(k(0, 0), 0.0, 1e-6 * k(2, 2));
+  EXPECT_NEAR(linear.potential.hydrostatic_rest_load(2), w, 1e-9 * w);
+  // the members' C44 (0.0873 m^4) against the sphere's (0.0014): the run
+  // warns that its restoring and its buoyancy describe different hulls
+  bool warned = false;
+  for (const std::string& s : linear.warnings) {
+    warned = warned || s.find("differs by more than 5 %") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+
+TEST(Hydrostatics, DatabaseWithoutHstIsRefused) {
+  // the sphere's .1 and .3 without its .hst, in a folder of their own
+  const std::string dir = testing::ScratchDir("potential_no_hst").string();
+  for (const char* ext : {".1", ".3"}) {
+    const std::string text = testing::ReadFile(
+        testing::SourcePath(std::string("data/hemisphere_r1_wamit/sphere") + ext));
+    std::ofstream(dir + "/sphere" + ext) << text;
+  }
+  CaseConfig c = HemisphereDecayCase();
+  c.potential.database = dir + "/sphere";
+  c.potential.hydrostatics = HydrostaticsSource::kDatabase;
+  try {
+    BuildModel(c);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "potential.hydrostatics: 'database' but " + dir +
+                  "/sphere.hst does not exist"),
+              std::string::npos)
+        << e.what();
+  }
+  // hydrostatics members needs no .hst
+  c.potential.hydrostatics = HydrostaticsSource::kMembers;
+  EXPECT_FALSE(BuildModel(c).potential.has_database_hydrostatics);
 }
 
 TEST(StateSpaceMemory, HeaveDecaysMatchTheConvolution) {

@@ -276,6 +276,22 @@ enum class ExcitationSource {
   kAuto,          ///< auto: .3sc if the database has it, else total_minus_fk
   kScattering,    ///< scattering: the database's .3sc
   kTotalMinusFk,  ///< total_minus_fk: .3 minus the members' linear FK
+  /// total: the database's .3 as it is (FK + scattering); only with
+  /// potential.hydrostatics database, where the members' pressure is off.
+  kTotal,
+};
+
+/// Where the potential method's hydrostatics and Froude-Krylov pressure come
+/// from (potential.hydrostatics).
+enum class HydrostaticsSource {
+  /// members: the members' pressure integrated over the instantaneous wetted
+  /// surface (nonlinear buoyancy and Froude-Krylov; default).
+  kMembers,
+  /// database: the members' buoyancy at rest plus the linear restoring
+  /// -C xi of the database's .hst about the reference point, and the
+  /// database's total excitation (.3) in place of members' FK + scattering
+  /// (WEC-Sim's and HydroDyn's linear hydrostatics).
+  kDatabase,
 };
 
 /// What the excitation of potential.constant is.
@@ -371,6 +387,8 @@ struct PotentialConfig {
   /// sqrt(max|L_ii| max|L_jj|); > 0 and < 1.
   double state_space_tolerance = 1e-3;
   ExcitationSource excitation = ExcitationSource::kAuto;  ///< excitation
+  /// hydrostatics: members (default) or database (HydrostaticsSource).
+  HydrostaticsSource hydrostatics = HydrostaticsSource::kMembers;
   /// diffraction_position: instantaneous (default) or mean.
   DiffractionPosition diffraction_position =
       DiffractionPosition::kInstantaneous;

@@ -141,6 +141,24 @@ struct PotentialModel {
   /// CheckKernelPassivity of the kernel at the case's tau_max over
   /// [0, database_omega_max] (checked false with constant coefficients).
   KernelPassivity passivity;
+  /// potential.hydrostatics database: the members' pressure loads are off;
+  /// the "fk" load is then the members' load at rest plus -C xi about the
+  /// reference point (xi: its displacement from rest and the Euler angles),
+  /// moved to the CG, and `diffraction` holds the database's total
+  /// excitation.
+  bool linear_hydrostatics = false;
+  /// The reference point less the CG at rest, in b (= g at rest) [m].
+  Eigen::Vector3d reference_arm = Eigen::Vector3d::Zero();
+  /// The members' hydrostatic load at rest in calm water, force and moment
+  /// about the reference point [N, N m].
+  Vector6d hydrostatic_rest_load = Vector6d::Zero();
+  /// The members' hydrostatic stiffness at rest about the reference point,
+  /// -d(load)/d(xi) by central differences [N/m, N, N m/rad].
+  Matrix6d members_hydrostatic_stiffness = Matrix6d::Zero();
+  /// The database's .hst C about the reference point, dimensional (zero
+  /// without a .hst), and whether one was read.
+  bool has_database_hydrostatics = false;
+  Matrix6d database_hydrostatic_stiffness = Matrix6d::Zero();
 };
 
 struct NaturalPeriods {

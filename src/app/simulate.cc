@@ -250,7 +250,21 @@ SimulateResult RunSimulate(const std::string& case_path,
        << ",\n    \"excitation\": \"" << JsonEscape(pm.excitation_used)
        << "\",\n    \"diffraction_position\": \""
        << (pm.diffraction_follows_body ? "instantaneous" : "mean")
-       << "\",\n    \"kernel_decay_at_tau_max\": [";
+       << "\",\n    \"hydrostatics\": {\"source\": \""
+       << (pm.linear_hydrostatics ? "database" : "members")
+       << "\", \"rest_load_at_reference\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", " : "") << JsonNumber(pm.hydrostatic_rest_load(i));
+    }
+    js << "],\n      \"members_stiffness_at_reference\": ";
+    JsonMatrix(js, pm.members_hydrostatic_stiffness);
+    js << ",\n      \"database_stiffness_at_reference\": ";
+    if (pm.has_database_hydrostatics) {
+      JsonMatrix(js, pm.database_hydrostatic_stiffness);
+    } else {
+      js << "null";
+    }
+    js << "},\n    \"kernel_decay_at_tau_max\": [";
     for (int i = 0; i < 6; ++i) {
       js << (i ? ", " : "") << JsonNumber(pm.kernel_decay(i));
     }

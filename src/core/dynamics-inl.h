@@ -462,6 +462,9 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   };
 
   const bool potential = m.potential.enabled;
+  // potential.hydrostatics database: no members' pressure (the linear
+  // restoring below replaces it)
+  const bool member_pressure = !(potential && m.potential.linear_hydrostatics);
   const Vector3<T> e_z(T(0.0), T(0.0), T(1.0));
   Vector6<T>& f_fk = d->loads[kFroudeKrylov];
   Vector6<T>& f_in = d->loads[kInertia];
@@ -502,10 +505,11 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       // (p = 0 on the surface plane): rho (du/dt + g e_z) over the volume
       // difference, with its first moment
       const WaterplaneCut& cut = cuts_[q.cut];
+      d->wetted_volume += cut.volume;
+      if (!member_pressure) continue;
       const Vector3<T> a_fk = a_w + g * e_z;
       internal::AddForce<T>(r, (rho * cut.volume) * a_fk, &f_fk);
       f_fk.template tail<3>() += rho * cut.moment.cross(a_fk);
-      d->wetted_volume += cut.volume;
       continue;
     }
     if (q.kind == 0) {
@@ -514,9 +518,11 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       d->wetted_volume += mem.area * wet_length;
       // Froude-Krylov + hydrostatic on the lateral surface: the normal part of
       // rho A dl (du/dt + g e_z)
-      Vector3<T> a_fk = a_w + g * e_z;
-      a_fk -= axis.dot(a_fk) * axis;
-      internal::AddForce<T>(r, mass_per_area * a_fk, &f_fk);
+      if (member_pressure) {
+        Vector3<T> a_fk = a_w + g * e_z;
+        a_fk -= axis.dot(a_fk) * axis;
+        internal::AddForce<T>(r, mass_per_area * a_fk, &f_fk);
+      }
 
       // added mass along the section axes, on the relative acceleration; the
       // body-acceleration part is linear in dv/dt, domega/dt and goes to the
@@ -562,11 +568,13 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     } else {
       // a submerged end face: pressure on the area, and the axial
       // coefficients; the outward normal is -axis at end A, +axis at end B
-      const T p_d = internal::Lift<T>(
-          k.dynamic_pressure, k.d_dynamic_pressure, dp);
-      const T pressure = -rho * g * q.p_g(2) + p_d;
-      const double sign = q.kind == 1 ? 1.0 : -1.0;
-      internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
+      if (member_pressure) {
+        const T p_d = internal::Lift<T>(
+            k.dynamic_pressure, k.d_dynamic_pressure, dp);
+        const T pressure = -rho * g * q.p_g(2) + p_d;
+        const double sign = q.kind == 1 ? 1.0 : -1.0;
+        internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
+      }
       const T end_ca = params_.end_ca[q.member];
       // skipped at zero only for double: a Jet keeps the derivative
       if (!potential && (kIsJet<T> || Value(end_ca) != 0.0)) {
@@ -612,6 +620,23 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
             rot * block * rot.transpose();
       }
     }
+  }
+
+  // potential.hydrostatics database: the members' load at rest plus the
+  // .hst's -C xi about the reference point (xi: its displacement from rest
+  // and the Euler angles), the moment moved to the CG over the rotated arm
+  if (!member_pressure) {
+    const PotentialModel& pm = m.potential;
+    const Vector3<T> arm = rot * pm.reference_arm.cast<T>();
+    Vector6<T> xi;
+    xi.template head<3>() = x + arm - (m.cog_g + pm.reference_arm);
+    xi.template tail<3>() = angles;
+    const Vector6<T> f_ref = pm.hydrostatic_rest_load.cast<T>() -
+                             pm.database_hydrostatic_stiffness.cast<T>() * xi;
+    f_fk.template head<3>() = f_ref.template head<3>();
+    f_fk.template tail<3>() =
+        f_ref.template tail<3>() +
+        arm.cross(Vector3<T>(f_ref.template head<3>()));
   }
 
   // weight

@@ -90,6 +90,45 @@ Vector6cd MembersFroudeKrylov(const Model& model, double omega,
   return h;
 }
 
+// The members' hydrostatic pressure load in calm water with the reference
+// point (at `arm` from the CG in b) moved by xi (translation [m], Euler
+// angles [rad]) from rest: force and moment about the reference point.
+// Returns the load at rest and, by central differences, the stiffness
+// -d(load)/d(xi) there.
+void MembersHydrostatics(const Model& model, const Eigen::Vector3d& arm,
+                         Vector6d* rest_load, Matrix6d* stiffness) {
+  Model calm = CalmWaterCopy(model);
+  calm.potential = PotentialModel();
+  Parameters<double> p = Parameters<double>::FromModel(calm);
+  p.current_speed = 0.0;
+  Dynamics<double> dyn(calm, p);
+  auto load_at = [&](const Vector6d& xi) {
+    State<double> y = State<double>::Zero();
+    const Eigen::Vector3d angles = xi.tail<3>();
+    const Eigen::Matrix3d rot = RotationMatrix<double>(angles);
+    y.segment<3>(kPos) = model.cog_g + arm + xi.head<3>() - rot * arm;
+    y.segment<3>(kAngle) = angles;
+    Details<double> d;
+    Matrix6<double> a;
+    dyn.ComputeLoads(0.0, y, &d, &a);
+    const Vector6d& f = d.loads[kFroudeKrylov];
+    Vector6d out;
+    out.head<3>() = f.head<3>();
+    out.tail<3>() = f.tail<3>() - (rot * arm).cross(f.head<3>());
+    return out;
+  };
+  *rest_load = load_at(Vector6d::Zero());
+  for (int j = 0; j < 6; ++j) {
+    // the steps of ComputeNaturalPeriods: well inside the linear range of
+    // a metre-sized body, far above round-off
+    const double step = j < 3 ? 1e-3 : 1e-5;
+    Vector6d plus = Vector6d::Zero(), minus = Vector6d::Zero();
+    plus(j) = step;
+    minus(j) = -step;
+    stiffness->col(j) = -(load_at(plus) - load_at(minus)) / (2.0 * step);
+  }
+}
+
 // Linear interpolation of per-frequency complex vectors; clamped outside.
 Vector6cd InterpolateFrequency(const std::vector<double>& omega,
                                const std::vector<Vector6cd>& h, double w) {
@@ -267,6 +306,13 @@ void BuildPotentialModel(Model* model) {
   options.frequency_column = pc.frequency_is_period
                                  ? WamitFrequencyColumn::kPeriod
                                  : WamitFrequencyColumn::kAngularFrequency;
+  const bool linear_hydrostatics =
+      pc.hydrostatics == HydrostaticsSource::kDatabase;
+  if (linear_hydrostatics && constant) {
+    Fail(c, "potential.hydrostatics",
+         "'database' with potential.constant; expected a database (its .hst "
+         "holds the restoring) or hydrostatics: members");
+  }
   options.require_hydrostatics = false;
   // the excitation file is needed only for a sea with waves
   options.require_excitation = !m.linear_waves->components().empty();
@@ -282,6 +328,13 @@ void BuildPotentialModel(Model* model) {
                        (c.source_file.empty() ? "<case>" : c.source_file) +
                        ", potential.database)");
     }
+  }
+  if (linear_hydrostatics && !db.has_hydrostatic) {
+    Fail(c, "potential.hydrostatics",
+         "'database' but " + pc.database +
+             ".hst does not exist; expected a WAMIT .hst file beside the "
+             "database's .1 (or hydrostatics: members, the members' "
+             "buoyancy)");
   }
   // coefficients about the CG; the BEM frame is parallel to g
   const Eigen::Vector3d r_cg = m.cog_g - pc.reference_point;
@@ -398,6 +451,48 @@ void BuildPotentialModel(Model* model) {
     }
   }
 
+  // hydrostatics: the members' at rest about the reference point, always
+  // (reported beside the database's .hst); with hydrostatics: database the
+  // run uses the members' rest load and the .hst's linear restoring
+  pm.reference_arm = pc.reference_point - m.cog_g;
+  MembersHydrostatics(m, pm.reference_arm, &pm.hydrostatic_rest_load,
+                      &pm.members_hydrostatic_stiffness);
+  pm.has_database_hydrostatics = db.has_hydrostatic;
+  pm.database_hydrostatic_stiffness = db.hydrostatic;
+  pm.linear_hydrostatics = linear_hydrostatics;
+  if (db.has_hydrostatic) {
+    // heave, roll and pitch as a note; a warning when the run uses the .hst
+    // and it disagrees with the geometry whose buoyancy holds it at rest
+    std::string note = "hydrostatic stiffness at the reference point, " +
+                       pc.database + ".hst against the members':";
+    std::string disagree;
+    for (int i = 2; i < 5; ++i) {
+      const double a = db.hydrostatic(i, i);
+      const double b = pm.members_hydrostatic_stiffness(i, i);
+      const double scale = std::max(std::abs(a), std::abs(b));
+      const double diff = scale > 0.0 ? (a - b) / scale : 0.0;
+      const std::string name = "C" + std::to_string(i + 1) +
+                               std::to_string(i + 1);
+      note += " " + name + " " + Num(a) + " and " + Num(b) + " (" +
+              Num(std::round(1000.0 * diff) / 10.0) + " %)";
+      if (std::abs(diff) > 0.05) {
+        disagree += (disagree.empty() ? "" : ", ") + name + " " + Num(a) +
+                    " against " + Num(b) + " (" +
+                    Num(std::round(1000.0 * diff) / 10.0) + " %)";
+      }
+    }
+    pm.notes.push_back(note);
+    if (linear_hydrostatics && !disagree.empty()) {
+      m.warnings.push_back(
+          "potential.hydrostatics database: " + pc.database +
+          ".hst differs by more than 5 % from the members' hydrostatic "
+          "stiffness at rest (" + disagree +
+          "); the run takes its restoring from the .hst and its buoyancy at "
+          "rest from the members, so check that both describe the same hull "
+          "about the same reference point");
+    }
+  }
+
   // the sea's components
   const std::vector<WaveComponent>& components =
       m.linear_waves->components();
@@ -420,7 +515,9 @@ void BuildPotentialModel(Model* model) {
              "2.4e5, phase_deg: 0}} [N/m, N m/m] ({} for none)");
   }
   bool use_scattering = false;
-  if (constant) {
+  if (linear_hydrostatics) {
+    // the members' pressure is off: the excitation is the total (.3)
+  } else if (constant) {
     use_scattering = pc.constant->excitation_kind ==
                      ConstantExcitationKind::kScattering;
   } else if (pc.excitation == ExcitationSource::kScattering) {
@@ -447,6 +544,10 @@ void BuildPotentialModel(Model* model) {
           continue;
         }
         const Vector6cd total = at_cg.excitation[ih][f].conjugate();
+        if (linear_hydrostatics) {
+          h_sc[ih][f] = total;
+          continue;
+        }
         const double k = WaveNumber(at_cg.omega[f], m.sea.depth, m.sea.gravity);
         // members' FK with the phase moved from g's origin to the reference
         const Complex shift = std::exp(
@@ -462,7 +563,8 @@ void BuildPotentialModel(Model* model) {
     }
     // how large the subtracted part was: max over frequency of |FK| against
     // max over frequency of |total|, per mode, worst heading
-    for (size_t ih = 0; ih < n_head && !use_scattering; ++ih) {
+    for (size_t ih = 0; ih < n_head && !use_scattering && !linear_hydrostatics;
+         ++ih) {
       for (int j = 0; j < 6; ++j) {
         if (max_total[ih](j) > 0.0) {
           pm.froude_krylov_share(j) = std::max(
@@ -483,7 +585,11 @@ void BuildPotentialModel(Model* model) {
                     "component";
     } else {
       pm.excitation_used =
-          use_scattering
+          linear_hydrostatics
+              ? "total: the database's total excitation (.3), as "
+                "potential.hydrostatics is database (the members' pressure "
+                "is off)"
+          : use_scattering
               ? "scattering: the database's .3sc"
               : "total_minus_fk: the database's total excitation (.3) minus "
                 "the members' linear Froude-Krylov force at the mean position";

@@ -112,6 +112,8 @@ inline std::string ExcitationSourceName(ExcitationSource e) {
       return "scattering";
     case ExcitationSource::kTotalMinusFk:
       return "total_minus_fk";
+    case ExcitationSource::kTotal:
+      return "total";
     case ExcitationSource::kAuto:
       break;
   }
@@ -125,6 +127,23 @@ inline bool ParseExcitationSource(const std::string& name,
     *e = ExcitationSource::kScattering;
   } else if (name == "total_minus_fk") {
     *e = ExcitationSource::kTotalMinusFk;
+  } else if (name == "total") {
+    *e = ExcitationSource::kTotal;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+inline std::string HydrostaticsSourceName(HydrostaticsSource h) {
+  return h == HydrostaticsSource::kDatabase ? "database" : "members";
+}
+inline bool ParseHydrostaticsSource(const std::string& name,
+                                    HydrostaticsSource* h) {
+  if (name == "members") {
+    *h = HydrostaticsSource::kMembers;
+  } else if (name == "database") {
+    *h = HydrostaticsSource::kDatabase;
   } else {
     return false;
   }

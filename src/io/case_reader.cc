@@ -1696,7 +1696,7 @@ PotentialConfig ReadPotential(const Node& n) {
                "cutoff_factor", "radiation", "memory",
                "state_space_tolerance", "excitation",
                "added_mass_infinite", "added_mass_scale",
-               "diffraction_position"});
+               "diffraction_position", "hydrostatics"});
   PotentialConfig p;
   p.line = n.key_line;
   if (m.Has("database") && m.Has("constant")) {
@@ -1716,7 +1716,8 @@ PotentialConfig ReadPotential(const Node& n) {
     for (const char* key :
          {"frequency_column", "ulen", "tau_max", "taper_fraction",
           "kernel_extent", "cutoff_factor", "memory",
-          "state_space_tolerance", "excitation", "added_mass_infinite"}) {
+          "state_space_tolerance", "excitation", "added_mass_infinite",
+          "hydrostatics"}) {
       if (const Node* k = m.Find(key)) {
         m.FailAtKey(key, "applies only to potential.database; got " +
                              Describe(*k) +
@@ -1800,10 +1801,35 @@ PotentialConfig ReadPotential(const Node& n) {
   const EnumSpec<ExcitationSource> excitation_spec{
       "excitation source",
       {ExcitationSource::kAuto, ExcitationSource::kScattering,
-       ExcitationSource::kTotalMinusFk},
+       ExcitationSource::kTotalMinusFk, ExcitationSource::kTotal},
       &io_internal::ExcitationSourceName,
       &io_internal::ParseExcitationSource};
   m.Enum("excitation", excitation_spec, &p.excitation);
+  const EnumSpec<HydrostaticsSource> hydrostatics_spec{
+      "hydrostatics source",
+      {HydrostaticsSource::kMembers, HydrostaticsSource::kDatabase},
+      &io_internal::HydrostaticsSourceName,
+      &io_internal::ParseHydrostaticsSource};
+  m.Enum("hydrostatics", hydrostatics_spec, &p.hydrostatics);
+  // the excitation must complete what the hydrostatics source leaves out
+  if (p.hydrostatics == HydrostaticsSource::kDatabase &&
+      (p.excitation == ExcitationSource::kScattering ||
+       p.excitation == ExcitationSource::kTotalMinusFk)) {
+    m.FailAtKey("excitation",
+                "'" + io_internal::ExcitationSourceName(p.excitation) +
+                    "' with hydrostatics: database; expected total or auto "
+                    "(the members' Froude-Krylov pressure is off with the "
+                    "database's hydrostatics, so the excitation must be the "
+                    "database's total, .3)");
+  }
+  if (p.hydrostatics == HydrostaticsSource::kMembers &&
+      p.excitation == ExcitationSource::kTotal) {
+    m.FailAtKey("excitation",
+                "'total' with hydrostatics: members (the default); expected "
+                "auto, scattering or total_minus_fk (the members already "
+                "apply the Froude-Krylov pressure, which the total excitation "
+                "holds again), or hydrostatics: database");
+  }
   const EnumSpec<bool> ainf_spec{"infinite-frequency added mass",
                                  {false, true},
                                  &io_internal::AddedMassInfiniteName,

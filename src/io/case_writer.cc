@@ -417,6 +417,10 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     }
     out << YAML::Key << "excitation" << YAML::Value
         << io_internal::ExcitationSourceName(pc.excitation);
+    if (pc.hydrostatics != PotentialConfig().hydrostatics) {
+      out << YAML::Key << "hydrostatics" << YAML::Value
+          << io_internal::HydrostaticsSourceName(pc.hydrostatics);
+    }
     if (pc.diffraction_position != PotentialConfig().diffraction_position) {
       out << YAML::Key << "diffraction_position" << YAML::Value
           << io_internal::DiffractionPositionName(pc.diffraction_position);
