@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -805,6 +807,17 @@ Eigen::Matrix<double, 7, 1> Values(const WaveKinematics& k) {
   return v;
 }
 
+// MacCamyFuchsFactor of every component of a sea for a cylinder of this
+// diameter
+std::vector<std::complex<double>> MacCamyFuchsFactors(
+    const std::vector<WaveComponent>& sea, double diameter) {
+  std::vector<std::complex<double>> f;
+  for (const WaveComponent& c : sea) {
+    f.push_back(MacCamyFuchsFactor(0.5 * c.k * diameter));
+  }
+  return f;
+}
+
 TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
   // central differences with step 1e-4 m: truncation ~ (k step)^2 / 6 <
   // 1e-9 relative for k < 0.7 rad/m, rounding ~ 1e-16 / 1e-4 = 1e-12; the
@@ -817,10 +830,21 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
   const std::vector<WaveComponent> sea = CrossingSea(depth);
   const Scales scale = ScalesOf(sea, depth);
   int checked = 0;
-  for (Stretching stretching :
-       {Stretching::kNone, Stretching::kVertical, Stretching::kExtrapolation,
-        Stretching::kWheeler}) {
-    LinearWaveField field(sea, Sea(depth), stretching, 25.0);
+  // the plain sea, and the sea with the MacCamy-Fuchs factors of a 12 m
+  // cylinder on the horizontal acceleration (its own z-derivative sums)
+  for (int variant = 0; variant < 8; ++variant) {
+    const Stretching stretching =
+        std::array<Stretching, 4>{Stretching::kNone, Stretching::kVertical,
+                                  Stretching::kExtrapolation,
+                                  Stretching::kWheeler}[variant % 4];
+    const bool factored = variant >= 4;
+    const auto plain =
+        std::make_shared<LinearWaveField>(sea, Sea(depth), stretching, 25.0);
+    const std::shared_ptr<const LinearWaveField> chosen =
+        factored ? plain->WithHorizontalAccelerationFactors(
+                       MacCamyFuchsFactors(sea, 12.0))
+                 : plain;
+    const LinearWaveField& field = *chosen;
     int above_swl = 0;
     for (double t : {9.0, 33.3, 71.9}) {  // the first inside the ramp
       for (int j = 0; j < 6; ++j) {
@@ -874,8 +898,9 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
             const double tol =
                 1e-6 * std::max(f.cwiseAbs().maxCoeff(), floor[q]);
             EXPECT_LE((a - f).cwiseAbs().maxCoeff(), tol)
-                << StretchingName(stretching) << " t " << t << " p "
-                << p.transpose() << " quantity " << q << "\nanalytic\n"
+                << StretchingName(stretching) << (factored ? " factored" : "")
+                << " t " << t << " p " << p.transpose() << " quantity " << q
+                << "\nanalytic\n"
                 << a << "\nfd\n"
                 << f;
           }
@@ -889,7 +914,98 @@ TEST(LinearWaveFieldTest, GradientsMatchCentralDifferences) {
       EXPECT_GE(above_swl, 10) << StretchingName(stretching);
     }
   }
-  EXPECT_GT(checked, 4 * 3 * 6 * 4);
+  EXPECT_GT(checked, 2 * 4 * 3 * 6 * 4);
+}
+
+// MacCamy-Fuchs: the factor from tabulated Bessel values at ka = 1
+// (Abramowitz & Stegun table 9.1: J0 0.7651976866, J1 0.4400505857,
+// Y0 0.0882569642, Y1 -0.7812128213), so J1' = J0 - J1 = 0.3251471009 and
+// Y1' = Y0 - Y1 = 0.8694697855: abs(R) = 2 / (pi abs(H1')) and a lead of
+// atan(J1' / Y1'); its limit 1 + i pi x^2 / 4 at small ka; and the issue's
+// Morison excess 1 / abs(R) - 1 of 10 % at ka 0.69 and 46 % at 1.0.
+TEST(MacCamyFuchsTest, FactorAgainstTabulatedBesselFunctions) {
+  const double j1p = 0.3251471009, y1p = 0.8694697855;
+  const std::complex<double> r = MacCamyFuchsFactor(1.0);
+  EXPECT_NEAR(std::abs(r), 2.0 / (kPi * std::hypot(j1p, y1p)), 1e-9);
+  EXPECT_NEAR(std::arg(r), std::atan(j1p / y1p), 1e-9);
+  EXPECT_NEAR(std::arg(r) * 180.0 / kPi, 20.50, 0.01);
+  for (double x : {1e-7, 1e-3, 1e-2}) {
+    const std::complex<double> rx = MacCamyFuchsFactor(x);
+    // Y1' = 2 / (pi x^2) + ln(x / 2) / pi + O(1): the real part is
+    // 1 - (x^2 / 2) (ln(x / 2) + c) + ..., the imaginary part
+    // pi x^2 / 4 (1 + O(x^2 ln x))
+    EXPECT_NEAR(rx.real(), 1.0, x * x * (1.0 - std::log(x)));
+    EXPECT_GE(rx.real(), 1.0);
+    EXPECT_NEAR(rx.imag(), 0.25 * kPi * x * x,
+                5.0 * std::pow(x, 4) * (1.0 - std::log(x)));
+  }
+  EXPECT_NEAR(1.0 / std::abs(MacCamyFuchsFactor(0.69)) - 1.0, 0.10, 0.005);
+  EXPECT_NEAR(1.0 / std::abs(MacCamyFuchsFactor(1.0)) - 1.0, 0.458, 0.005);
+}
+
+// The factors act on the horizontal acceleration only: with linear
+// kinematics (no stretching) a component with factor R has the horizontal
+// acceleration and gradient of the same component with amplitude a abs(R)
+// and phase eps + arg R, and every other quantity of the plain field.
+TEST(LinearWaveFieldTest, HorizontalAccelerationFactorsActOnlyThere) {
+  const double depth = 60.0;
+  const std::vector<WaveComponent> sea = CrossingSea(depth);
+  const std::vector<std::complex<double>> factors =
+      MacCamyFuchsFactors(sea, 20.0);
+  std::vector<WaveComponent> rotated = sea;
+  for (size_t n = 0; n < sea.size(); ++n) {
+    rotated[n].amplitude *= std::abs(factors[n]);
+    rotated[n].phase += std::arg(factors[n]);
+  }
+  for (Stretching st : {Stretching::kNone, Stretching::kWheeler}) {
+    const auto plain =
+        std::make_shared<LinearWaveField>(sea, Sea(depth), st, 5.0);
+    const auto factored = plain->WithHorizontalAccelerationFactors(factors);
+    EXPECT_EQ(factored->horizontal_acceleration_factors().size(), sea.size());
+    const LinearWaveField equivalent(rotated, Sea(depth), st, 5.0);
+    const Scales scale = ScalesOf(sea, depth);
+    for (double t : {3.0, 17.5}) {
+      std::vector<Eigen::Vector3d> points;
+      for (int i = 0; i < 12; ++i) {
+        points.emplace_back(-30.0 + 5.0 * i, 4.0 - i, -1.0 - 3.5 * i);
+      }
+      std::vector<WaveKinematics> kp, kf, ke;
+      plain->Kinematics(t, points, true, &kp);
+      factored->Kinematics(t, points, true, &kf);
+      equivalent.Kinematics(t, points, true, &ke);
+      std::vector<SurfaceSample> sp, sf;
+      std::vector<Eigen::Vector2d> xy;
+      for (const Eigen::Vector3d& p : points) xy.emplace_back(p.head<2>());
+      plain->WettedSurface(t, xy, true, &sp);
+      factored->WettedSurface(t, xy, true, &sf);
+      for (size_t i = 0; i < points.size(); ++i) {
+        EXPECT_EQ(sf[i].height, sp[i].height);
+        EXPECT_EQ(kf[i].velocity, kp[i].velocity);
+        EXPECT_EQ(kf[i].acceleration.z(), kp[i].acceleration.z());
+        EXPECT_EQ(kf[i].dynamic_pressure, kp[i].dynamic_pressure);
+        EXPECT_EQ(kf[i].d_velocity, kp[i].d_velocity);
+        // d az/dz: a sum of its own with factors, -(d ax/dx + d ay/dy)
+        // without; equal to round-off
+        EXPECT_LE((kf[i].d_acceleration.row(2) - kp[i].d_acceleration.row(2))
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  1e-12 * scale.acceleration);
+        if (st != Stretching::kNone) continue;
+        // round-off of sums of 90 terms
+        const double tol = 1e-12 * scale.acceleration;
+        EXPECT_NEAR(kf[i].acceleration.x(), ke[i].acceleration.x(), tol);
+        EXPECT_NEAR(kf[i].acceleration.y(), ke[i].acceleration.y(), tol);
+        EXPECT_LE((kf[i].d_acceleration.topRows<2>() -
+                   ke[i].d_acceleration.topRows<2>())
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  tol);
+        // and the factors do change it (a 20 m cylinder in this sea)
+        EXPECT_GT(std::abs(kf[i].acceleration.x() - kp[i].acceleration.x()),
+                  1e-3 * std::abs(kp[i].acceleration.x()));
+      }
+    }
+  }
 }
 
 // ------------------------------------------------- the precomputed sea
@@ -1100,6 +1216,61 @@ TEST(PrecomputedWaveFieldTest, FftFillEqualsTheRecurrence) {
 // off their multiples by more than the tolerance over the run. Automatic
 // choice: the FFT for a broad commensurate sea over several periods, the
 // recurrence for a single component (one product a sample).
+// A factored sea (MacCamy-Fuchs of a 12 m cylinder) tabulated: the lattice
+// against its direct sum, by the recurrence and by the FFT, with the
+// bounds of MatchesTheDirectSumItTabulates (the factors have abs <= 1 and
+// change the phases only: the interpolation error is the plain sea's).
+TEST(PrecomputedWaveFieldTest, FactoredSeaMatchesItsDirectSum) {
+  const double depth = 70.0, period = 40.0, t_end = 60.0;
+  for (SeaFill fill : {SeaFill::kRecurrence, SeaFill::kFft}) {
+    for (Stretching st : {Stretching::kNone, Stretching::kExtrapolation,
+                          Stretching::kWheeler}) {
+      const std::vector<WaveComponent> sea = CommensurateSea(depth, period);
+      const auto direct =
+          std::make_shared<LinearWaveField>(sea, Sea(depth), st, 5.0)
+              ->WithHorizontalAccelerationFactors(MacCamyFuchsFactors(sea, 12.0));
+      PrecomputedSeaGrid grid = AutomaticSeaGrid(
+          *direct, 0.35, t_end, Eigen::Vector2d(-10, -10),
+          Eigen::Vector2d(10, 10), -25.0);
+      grid.fill = fill;
+      const PrecomputedWaveField pre(direct, grid);
+      EXPECT_EQ(pre.stats().fft_fill, fill == SeaFill::kFft);
+      std::mt19937_64 rng(9);
+      std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
+          ut(0, t_end);
+      RelativeRms acc, d_acc, vel;
+      std::vector<WaveKinematics> kd, kp;
+      std::vector<SurfaceSample> ed;
+      for (int it = 0; it < 20; ++it) {
+        const double t = ut(rng);
+        std::vector<Eigen::Vector3d> points;
+        std::vector<Eigen::Vector2d> xy;
+        for (int i = 0; i < 40; ++i) {
+          points.emplace_back(ux(rng), ux(rng), uz(rng));
+          xy.emplace_back(points.back().head<2>());
+        }
+        direct->Kinematics(t, points, true, &kd);
+        pre.Kinematics(t, points, true, &kp);
+        direct->Elevation(t, xy, false, &ed);
+        for (size_t i = 0; i < points.size(); ++i) {
+          if (std::abs(points[i].z() - ed[i].height) < 0.01) continue;
+          acc.Add(kp[i].acceleration, kd[i].acceleration);
+          vel.Add(kp[i].velocity, kd[i].velocity);
+          d_acc.Add(kp[i].d_acceleration, kd[i].d_acceleration);
+        }
+      }
+      SCOPED_TRACE(StretchingName(st) + (fill == SeaFill::kFft ? " fft" : " recurrence"));
+      EXPECT_LT(acc.value(), 5e-4);
+      EXPECT_LT(vel.value(), 5e-4);
+      EXPECT_LT(d_acc.value(), 4e-3);
+      std::printf("factored %-13s %-10s acc %.1e vel %.1e grad acc %.1e\n",
+                  StretchingName(st).c_str(),
+                  fill == SeaFill::kFft ? "fft" : "recurrence", acc.value(),
+                  vel.value(), d_acc.value());
+    }
+  }
+}
+
 TEST(PrecomputedWaveFieldTest, FftFillOnlyForCommensurateFrequencies) {
   const double depth = 70.0;
   auto random = std::make_shared<LinearWaveField>(

@@ -14,6 +14,7 @@
 #ifndef HYDROFIT_WAVES_H_
 #define HYDROFIT_WAVES_H_
 
+#include <complex>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -271,12 +272,37 @@ class LinearWaveField final : public WaveField {
   const SeaProperties& sea() const { return sea_; }
   double ramp_time() const { return ramp_time_; }
 
+  /// The same sea with each component's horizontal acceleration (and its
+  /// gradient) multiplied by a complex factor R_n, one per component:
+  /// a_h,n = Re{R_n A_n e^{i theta_n}} for the component's own complex
+  /// amplitude A_n. Elevation, wetted surface (so the stretching),
+  /// velocity, vertical acceleration and pressure are unchanged. The
+  /// diffraction-corrected inertia of a large cylinder (MacCamyFuchsFactor).
+  std::shared_ptr<const LinearWaveField> WithHorizontalAccelerationFactors(
+      std::vector<std::complex<double>> factors) const;
+  /// The factors (empty: none).
+  const std::vector<std::complex<double>>& horizontal_acceleration_factors()
+      const {
+    return factors_;
+  }
+
  private:
   std::vector<WaveComponent> components_;
   SeaProperties sea_;
   Stretching stretching_;
   double ramp_time_;
+  std::vector<std::complex<double>> factors_;
 };
+
+/// MacCamy and Fuchs' (1954) diffraction factor of a vertical circular
+/// cylinder of radius a in a wave of number k: the linear horizontal force
+/// per unit length on it over the Morison inertia force with C_m = 2 of the
+/// same undisturbed acceleration at its axis,
+///   R(ka) = 2 i / (pi (ka)^2 H1'(ka)),  H1' = J1' + i Y1',
+/// in the e^{-i omega t} convention (the force is Re{R F_M e^{-i omega t}}).
+/// R -> 1 as ka -> 0; abs(R) = 0.907 at ka 0.69, 0.686 at 1.0; its phase
+/// is a lead of atan(J1'(ka) / Y1'(ka)) (20.5 deg at ka 1). ka >= 0.
+std::complex<double> MacCamyFuchsFactor(double ka);
 
 /// How PrecomputedWaveField fills a tile's time series.
 enum class SeaFill {

@@ -13,6 +13,8 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <complex>
+#include <memory>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -158,10 +160,12 @@ struct Block {
   Vec r_minus;  // 1 / (1 - q)
   Vec r_plus;   // 1 / (1 + q)
   Vec ct, st;   // cos(omega t - eps), sin(omega t - eps)
+  Vec rr, ri;   // the horizontal acceleration's factor R (1, 0 without)
 };
 
 // the components in blocks; the last block is padded with zero amplitudes
 std::vector<Block> MakeBlocks(const std::vector<WaveComponent>& components,
+                              const std::vector<std::complex<double>>& factors,
                               double depth, double t) {
   const size_t n_blocks = (components.size() + kLanes - 1) / kLanes;
   std::vector<Block> blocks(n_blocks);
@@ -176,6 +180,8 @@ std::vector<Block> MakeBlocks(const std::vector<WaveComponent>& components,
         m.kx[l] = m.ky[l] = m.sb[l] = m.kxx[l] = m.kxy[l] = m.kyy[l] = 0.0;
         m.q[l] = m.st[l] = 0.0;
         m.r_minus[l] = m.r_plus[l] = 1.0;
+        m.rr[l] = 1.0;
+        m.ri[l] = 0.0;
         continue;
       }
       const WaveComponent& c = components[n];
@@ -199,6 +205,8 @@ std::vector<Block> MakeBlocks(const std::vector<WaveComponent>& components,
       const double tau = c.omega * t - c.phase;
       m.ct[l] = std::cos(tau);
       m.st[l] = std::sin(tau);
+      m.rr[l] = factors.empty() ? 1.0 : factors[n].real();
+      m.ri[l] = factors.empty() ? 0.0 : factors[n].imag();
     }
   }
   return blocks;
@@ -263,8 +271,10 @@ struct Sums {
 // values f(0) + dz f'(0) (extrapolation above the SWL). Without it the
 // z-derivatives follow from the horizontal ones (the linear field is a
 // potential flow: du/dz = dw/dx, dw/dz = -du/dx - dv/dy, same for du/dt), so
-// only the pressure needs its own.
-template <bool kGradient, bool kTaylor>
+// only the pressure needs its own. kFactor: each component's horizontal
+// acceleration times its factor R (a sin(theta) -> Re R sin(theta) +
+// Im R cos(theta)); its z-derivative then has its own sum too.
+template <bool kGradient, bool kTaylor, bool kFactor>
 void SumComponents(const std::vector<Block>& blocks, const Vec* cth,
                    const Vec* sth, double ze, double dz, Sums* out) {
   Vec u{}, v{}, w{}, ax{}, ay{}, az{}, p{};
@@ -299,7 +309,14 @@ void SumComponents(const std::vector<Block>& blocks, const Vec* cth,
     const Vec vs = m.aw * fs * stn;  // vertical velocity
     const Vec vc = m.aw * fs * ctn;
     const Vec pc = m.a * fp * ctn;
-    const Vec ahs = m.omega * hs;  // horizontal acceleration amplitude
+    // horizontal acceleration amplitude (and, with a factor, the rotated
+    // sine and cosine the factor gives)
+    Vec sf = stn, cf = ctn;
+    if constexpr (kFactor) {
+      sf = stn * m.rr + ctn * m.ri;
+      cf = ctn * m.rr - stn * m.ri;
+    }
+    const Vec ahs = kFactor ? m.omega * m.aw * fc * sf : m.omega * hs;
     u += hc * m.cb;
     v += hc * m.sb;
     w += vs;
@@ -309,7 +326,7 @@ void SumComponents(const std::vector<Block>& blocks, const Vec* cth,
     p += pc;
 
     if constexpr (kGradient) {
-      const Vec ahc = m.omega * hc;
+      const Vec ahc = kFactor ? m.omega * m.aw * fc * cf : m.omega * hc;
       const Vec avs = m.omega * vs;
       const Vec ps = m.a * fp * stn;
       vxx += hs * m.kxx;
@@ -325,9 +342,18 @@ void SumComponents(const std::vector<Block>& blocks, const Vec* cth,
       px -= ps * m.kx;
       py -= ps * m.ky;
       p_z += m.a * fp_z * ctn;
+      if constexpr (kFactor && !kTaylor) {
+        // d/dze of a w^2 C(ze) (...) is a w^2 k S(ze) (...); the vertical
+        // acceleration's, no longer minus the (factored) horizontal
+        // divergence, is -a w^2 k C(ze) cos(theta)
+        const Vec ahs_z = m.omega * m.aw * m.k * fs * sf;
+        ax_z += ahs_z * m.cb;
+        ay_z += ahs_z * m.sb;
+        az_z -= m.omega * m.aw * m.k * fc * ctn;
+      }
       if constexpr (kTaylor) {
         const Vec hc_z = m.aw * fc_z * ctn;
-        const Vec ahs_z = m.omega * m.aw * fc_z * stn;
+        const Vec ahs_z = m.omega * m.aw * fc_z * sf;
         u_z += hc_z * m.cb;
         v_z += hc_z * m.sb;
         w_z += m.aw * fs_z * stn;
@@ -371,9 +397,9 @@ void SumComponents(const std::vector<Block>& blocks, const Vec* cth,
       s.u_z = s.wx;
       s.v_z = s.wy;
       s.w_z = s.vxx + s.vyy;
-      s.ax_z = s.azx;
-      s.ay_z = s.azy;
-      s.az_z = -(s.axx + s.ayy);
+      s.ax_z = kFactor ? Sum(ax_z) : s.azx;
+      s.ay_z = kFactor ? Sum(ay_z) : s.azy;
+      s.az_z = kFactor ? Sum(az_z) : -(s.axx + s.ayy);
     }
   }
   *out = s;
@@ -453,6 +479,31 @@ LinearWaveField::LinearWaveField(std::vector<WaveComponent> components,
   }
 }
 
+std::shared_ptr<const LinearWaveField>
+LinearWaveField::WithHorizontalAccelerationFactors(
+    std::vector<std::complex<double>> factors) const {
+  CHECK_EQ(factors.size(), components_.size())
+      << "LinearWaveField: one factor per component";
+  for (const std::complex<double>& f : factors) {
+    CHECK(std::isfinite(f.real()) && std::isfinite(f.imag()));
+  }
+  auto out = std::make_shared<LinearWaveField>(components_, sea_, stretching_,
+                                               ramp_time_);
+  out->factors_ = std::move(factors);
+  return out;
+}
+
+std::complex<double> MacCamyFuchsFactor(double ka) {
+  CHECK(ka >= 0.0 && std::isfinite(ka)) << "MacCamyFuchsFactor: ka = " << ka;
+  // below, R = 1 + i pi x^2 / 4 to 1e-11 (the real part's next term is
+  // -(x^2 / 2) ln(x / 2))
+  if (ka < 1e-6) return {1.0, 0.25 * M_PI * ka * ka};
+  const double j1p = std::cyl_bessel_j(0.0, ka) - std::cyl_bessel_j(1.0, ka) / ka;
+  const double y1p = std::cyl_neumann(0.0, ka) - std::cyl_neumann(1.0, ka) / ka;
+  return std::complex<double>(0.0, 2.0) /
+         (M_PI * ka * ka * std::complex<double>(j1p, y1p));
+}
+
 double LinearWaveField::MaxOmega() const {
   double w = 0.0;
   for (const WaveComponent& c : components_) w = std::max(w, c.omega);
@@ -468,7 +519,7 @@ void LinearWaveField::Elevation(double t,
   const double ramp = RampFactor(t, ramp_time_);
   if (components_.empty() || ramp == 0.0) return;
 
-  const std::vector<Block> blocks = MakeBlocks(components_, sea_.depth, t);
+  const std::vector<Block> blocks = MakeBlocks(components_, {}, sea_.depth, t);
   std::vector<Vec> cth(blocks.size()), sth(blocks.size());
   for (size_t i = 0; i < points.size(); ++i) {
     double eta_x, eta_y, h[3];
@@ -511,7 +562,7 @@ void LinearWaveField::Kinematics(double t,
 
   const double h = sea_.depth;
   const double rho_g = sea_.density * sea_.gravity;
-  const std::vector<Block> blocks = MakeBlocks(components_, h, t);
+  const std::vector<Block> blocks = MakeBlocks(components_, factors_, h, t);
   std::vector<Vec> cth(blocks.size()), sth(blocks.size());
   double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
 
@@ -542,18 +593,22 @@ void LinearWaveField::Kinematics(double t,
 
     Sums s;
     const bool taylor = dz != 0.0;
-    if (with_gradient) {
-      if (taylor) {
-        SumComponents<true, true>(blocks, cth.data(), sth.data(), ze, dz, &s);
-      } else {
-        SumComponents<true, false>(blocks, cth.data(), sth.data(), ze, dz, &s);
-      }
-    } else {
-      if (taylor) {
-        SumComponents<false, true>(blocks, cth.data(), sth.data(), ze, dz, &s);
-      } else {
-        SumComponents<false, false>(blocks, cth.data(), sth.data(), ze, dz, &s);
-      }
+    const int variant = (with_gradient ? 4 : 0) + (taylor ? 2 : 0) +
+                        (factors_.empty() ? 0 : 1);
+    switch (variant) {
+#define HYDROFIT_SUM_CASE(V, G, T, F)                                    \
+  case V:                                                               \
+    SumComponents<G, T, F>(blocks, cth.data(), sth.data(), ze, dz, &s); \
+    break;
+      HYDROFIT_SUM_CASE(0, false, false, false)
+      HYDROFIT_SUM_CASE(1, false, false, true)
+      HYDROFIT_SUM_CASE(2, false, true, false)
+      HYDROFIT_SUM_CASE(3, false, true, true)
+      HYDROFIT_SUM_CASE(4, true, false, false)
+      HYDROFIT_SUM_CASE(5, true, false, true)
+      HYDROFIT_SUM_CASE(6, true, true, false)
+      HYDROFIT_SUM_CASE(7, true, true, true)
+#undef HYDROFIT_SUM_CASE
     }
 
     WaveKinematics& kin = (*out)[i];

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <complex>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -227,6 +228,13 @@ struct PrecomputedWaveField::Impl {
     // per component, the surface factors of cos (eta, Uz, Azz, Pz) and of
     // sin (Wz, Ahz)
     std::vector<double> surf_c, surf_s;
+    // with the field's horizontal acceleration factors R_n only: the cos
+    // part Im R_n of Ah per component and level (coef_ahc[n * n_z + j]) and
+    // of Ahz (surf_ahc[n]); Re R_n is folded into coef_s and surf_s
+    bool has_factors = false;
+    std::vector<std::complex<double>> factors;  // per component
+    std::vector<float> coef_ahc;
+    std::vector<double> surf_ahc;
     // per component, its FFT bin j_n (omega_n = j_n d_omega); FFT fill only
     std::vector<int> bins;
     std::vector<std::unique_ptr<Tile>> vol;   // [xt * n_zt + zt]
@@ -571,6 +579,9 @@ void PrecomputedWaveField::Impl::FillByRecurrence(const Heading& h, int xt,
           for (int q = 0; q < 4; ++q) sc[q] += h.surf_c[4 * n + q] * c[n];
           for (int q = 0; q < 2; ++q) ss[q] += h.surf_s[2 * n + q] * s[n];
         }
+        if (h.has_factors) {
+          for (int n = 0; n < n_c; ++n) ss[1] += h.surf_ahc[n] * c[n];
+        }
         float* sf = col + static_cast<size_t>(m) * time_size;
         sf[0] = static_cast<float>(sc[0]);  // eta
         sf[1] = static_cast<float>(sc[1]);  // Uz
@@ -605,6 +616,15 @@ void PrecomputedWaveField::Impl::FillByRecurrence(const Heading& h, int xt,
         }
         std::memcpy(acc_c, vc, sizeof(vc));
         std::memcpy(acc_s, vs, sizeof(vs));
+        if (h.has_factors) {
+          // the cos part of the factored Ah, level by level
+          for (int n = 0; n < n_c; ++n) {
+            const float cn = static_cast<float>(c[n]);
+            const float* pa =
+                h.coef_ahc.data() + static_cast<size_t>(n) * n_z + j0;
+            for (int j = 0; j < kTile; ++j) acc_s[2 * j + 1] += pa[j] * cn;
+          }
+        }
         float* v = col + static_cast<size_t>(m) * time_size;
         for (int j = 0; j < kTile; ++j) {
           v[0 * kTile + j] = acc_c[3 * j + 0];  // U
@@ -677,6 +697,7 @@ void PrecomputedWaveField::Impl::FillByFft(const Heading& h, int xt, int zt,
         add(1, c[1], false);
         add(2, sn[0], true);
         add(3, sn[1], true);
+        if (h.has_factors) add(3, h.surf_ahc[n], false);
         add(4, c[2], false);
         add(5, c[3], false);
       } else {
@@ -689,6 +710,10 @@ void PrecomputedWaveField::Impl::FillByFft(const Heading& h, int xt, int zt,
           add(0 * kTile + jj, pc[0], false);
           add(1 * kTile + jj, ps[0], true);
           add(2 * kTile + jj, ps[1], true);
+          if (h.has_factors) {
+            add(2 * kTile + jj,
+                h.coef_ahc[static_cast<size_t>(n) * n_z + j0 + jj], false);
+          }
           add(3 * kTile + jj, pc[1], false);
           add(4 * kTile + jj, pc[2], false);
         }
@@ -840,7 +865,10 @@ PrecomputedWaveField::PrecomputedWaveField(
 
   // one lattice per distinct heading (to 1e-12 rad)
   std::map<long long, int> by_heading;
-  for (const WaveComponent& c : direct_->components()) {
+  const std::vector<std::complex<double>>& factors =
+      direct_->horizontal_acceleration_factors();
+  for (size_t n = 0; n < direct_->components().size(); ++n) {
+    const WaveComponent& c = direct_->components()[n];
     const double beta = std::remainder(c.heading, 2.0 * M_PI);
     const long long key = std::llround(beta * 1e12);
     auto it = by_heading.find(key);
@@ -851,6 +879,10 @@ PrecomputedWaveField::PrecomputedWaveField(
       im.headings.back().sb = std::sin(beta);
     }
     im.headings[it->second].components.push_back(c);
+    if (!factors.empty()) {
+      im.headings[it->second].has_factors = true;
+      im.headings[it->second].factors.push_back(factors[n]);
+    }
   }
   for (Impl::Heading& hd : im.headings) {
     // the xi range of the box's corners, two ghost columns each side
@@ -886,7 +918,14 @@ PrecomputedWaveField::PrecomputedWaveField(
     hd.coef_s.assign(static_cast<size_t>(n_c) * im.n_z * 2, 0.0);
     hd.surf_c.assign(static_cast<size_t>(n_c) * 4, 0.0);
     hd.surf_s.assign(static_cast<size_t>(n_c) * 2, 0.0);
+    if (hd.has_factors) {
+      hd.coef_ahc.assign(static_cast<size_t>(n_c) * im.n_z, 0.0f);
+      hd.surf_ahc.assign(n_c, 0.0);
+    }
     for (int n = 0; n < n_c; ++n) {
+      // Ah = a w^2 C (Re R sin + Im R cos) with a factor R
+      const double f_re = hd.has_factors ? hd.factors[n].real() : 1.0;
+      const double f_im = hd.has_factors ? hd.factors[n].imag() : 0.0;
       const WaveComponent& c = hd.components[n];
       const double a = c.amplitude, w = c.omega, aw = a * w, k = c.k;
       const internal::DepthFactors df = internal::DepthFactorsOf(k, h);
@@ -899,7 +938,11 @@ PrecomputedWaveField::PrecomputedWaveField(
         pc[1] = Factor(-w * aw * d.s);  // Az
         pc[2] = Factor(a * d.p);        // P
         ps[0] = Factor(aw * d.s);       // W
-        ps[1] = Factor(w * aw * d.c);   // Ah
+        ps[1] = Factor(f_re * w * aw * d.c);   // Ah
+        if (hd.has_factors) {
+          hd.coef_ahc[static_cast<size_t>(n) * im.n_z + j] =
+              Factor(f_im * w * aw * d.c);
+        }
       }
       // at ze = 0 (for extrapolation stretching)
       const internal::DepthValues d0 = internal::DepthFunctions(k, 0.0, df);
@@ -909,7 +952,8 @@ PrecomputedWaveField::PrecomputedWaveField(
       hd.surf_c[4 * n + 2] = -w * aw * k * fc0;   // Azz
       hd.surf_c[4 * n + 3] = a * fp_z0;           // Pz
       hd.surf_s[2 * n + 0] = aw * k * fc0;        // Wz
-      hd.surf_s[2 * n + 1] = w * aw * k * fs0;    // Ahz
+      hd.surf_s[2 * n + 1] = f_re * w * aw * k * fs0;  // Ahz
+      if (hd.has_factors) hd.surf_ahc[n] = f_im * w * aw * k * fs0;
     }
   }
 }
