@@ -153,6 +153,7 @@ void ExpectSameCase(const CaseConfig& a, const CaseConfig& b) {
     EXPECT_EQ(x.end_ca, y.end_ca);
     EXPECT_EQ(x.end_cd, y.end_cd);
     EXPECT_EQ(x.end_loads, y.end_loads);
+    EXPECT_EQ(x.mac_camy_fuchs, y.mac_camy_fuchs);
     EXPECT_EQ(x.elements, y.elements);
     EXPECT_EQ(x.element_length, y.element_length);
   }
@@ -782,6 +783,27 @@ TEST(CaseErrors, DuplicateKey) {
   EXPECT_TRUE(FailsWith(
       t.Text(), "water_depth: 200",
       {"environment: duplicate key 'water_depth'", "first given on line 3"}));
+}
+
+// members[].mac_camy_fuchs: false by default and then not written; true
+// read, written and read back; not a boolean names the key and the value
+TEST(CaseMembers, MacCamyFuchsKey) {
+  const std::string member =
+      "members:\n  - name: column\n    end_a: [0, 0, -20]\n"
+      "    end_b: [0, 0, 10]\n    diameter: 10\n";
+  const CaseConfig plain = ParseCase(WithMembers(member).Text(), kFile);
+  EXPECT_FALSE(plain.members[0].mac_camy_fuchs);
+  EXPECT_EQ(WriteCaseYaml(plain).find("mac_camy_fuchs"), std::string::npos);
+  const CaseConfig c = ParseCase(
+      WithMembers(member + "    mac_camy_fuchs: true\n").Text(), kFile);
+  EXPECT_TRUE(c.members[0].mac_camy_fuchs);
+  const std::string yaml = WriteCaseYaml(c);
+  EXPECT_NE(yaml.find("mac_camy_fuchs: true"), std::string::npos) << yaml;
+  EXPECT_TRUE(ParseCase(yaml, kFile).members[0].mac_camy_fuchs);
+  EXPECT_TRUE(FailsWith(
+      WithMembers(member + "    mac_camy_fuchs: maybe\n").Text(),
+      "mac_camy_fuchs",
+      {"members[0].mac_camy_fuchs", "got 'maybe', expected true or false"}));
 }
 
 // Errors: keys.

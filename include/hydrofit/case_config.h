@@ -83,6 +83,12 @@ struct MemberConfig {
   /// coefficients) when submerged. Default true for both: buoyancy is then
   /// exact for a closed member.
   std::array<bool, 2> end_loads = {true, true};
+  /// mac_camy_fuchs: the inertia of a large vertical circular member by
+  /// MacCamy and Fuchs' diffraction theory (the horizontal wave
+  /// acceleration its Froude-Krylov and added-mass terms take, per
+  /// component, times MacCamyFuchsFactor(k D / 2)); Morison method only.
+  /// Default false (HydroDyn's MCF option).
+  bool mac_camy_fuchs = false;
   /// Discretisation: elements (count) or element_length [m] (the count is
   /// then ceil(length / element_length)). Default element_length 1.0 m.
   int elements = 0;              ///< elements; 0 means use element_length

@@ -243,6 +243,11 @@ class Dynamics {
   std::vector<Query> queries_;
   std::vector<Eigen::Vector3d> query_points_;
   std::vector<WaveKinematics> kinematics_;
+  // the MacCamy-Fuchs members' element queries of one diffracted sea:
+  // their indices into queries_, points and kinematics
+  std::vector<size_t> diffracted_index_;
+  std::vector<Eigen::Vector3d> diffracted_points_;
+  std::vector<WaveKinematics> diffracted_kinematics_;
   Matrix6<T> radiation_added_mass_g_ = Matrix6<T>::Zero();
   std::vector<std::array<Vector3<T>, 3>> member_axes_;  // axis, e1, e2 in g
   // Morison added mass in b per unit coefficient (upper triangles): of each

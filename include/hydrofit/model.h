@@ -47,6 +47,19 @@ struct MemberModel {
   std::array<bool, 2> end_loads = {true, true};
   int n_elements = 1;
   int first_node = 0;        ///< index of node 0 (end A) in Model::nodes_b
+  /// mac_camy_fuchs: the index into Model::mac_camy_fuchs_seas of the sea
+  /// whose horizontal acceleration its elements take; -1 without.
+  int mac_camy_fuchs_sea = -1;
+};
+
+/// The sea as a MacCamy-Fuchs member of one diameter sees it: the model's
+/// sea with each component's horizontal acceleration times
+/// MacCamyFuchsFactor(k_n D / 2), served like the model's (direct or
+/// precomputed on the same lattice).
+struct DiffractedSea {
+  double diameter = 0.0;  ///< D [m]
+  std::shared_ptr<const LinearWaveField> direct;
+  std::shared_ptr<const WaveField> field;
 };
 
 /// One tension-leg tendon.
@@ -258,6 +271,8 @@ struct Model {
 
   std::vector<std::string> groups;  ///< member groups, in order of appearance
   std::vector<MemberModel> members;
+  /// One per distinct diameter of the mac_camy_fuchs members.
+  std::vector<DiffractedSea> mac_camy_fuchs_seas;
   std::vector<Eigen::Vector3d> nodes_b;  ///< all element nodes, b [m]
   std::vector<TendonModel> tendons;
   bool pretension_auto = false;

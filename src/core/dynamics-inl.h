@@ -446,6 +446,33 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
                                Value(q.p_g(2)));
   }
   m.waves->Kinematics(t, query_points_, with_gradient_, &kinematics_);
+  // MacCamy-Fuchs members: their elements' horizontal acceleration (and its
+  // gradient) from the sea diffracted by their diameter; velocity, vertical
+  // acceleration and pressure stay the incident wave's
+  for (size_t s = 0; s < m.mac_camy_fuchs_seas.size(); ++s) {
+    diffracted_index_.clear();
+    diffracted_points_.clear();
+    for (size_t qi = 0; qi < queries_.size(); ++qi) {
+      const Query& q = queries_[qi];
+      if (q.kind != 0 ||
+          m.members[q.member].mac_camy_fuchs_sea != static_cast<int>(s)) {
+        continue;
+      }
+      diffracted_index_.push_back(qi);
+      diffracted_points_.push_back(query_points_[qi]);
+    }
+    if (diffracted_index_.empty()) continue;
+    m.mac_camy_fuchs_seas[s].field->Kinematics(
+        t, diffracted_points_, with_gradient_, &diffracted_kinematics_);
+    for (size_t i = 0; i < diffracted_index_.size(); ++i) {
+      WaveKinematics& k = kinematics_[diffracted_index_[i]];
+      const WaveKinematics& dk = diffracted_kinematics_[i];
+      k.acceleration.head<2>() = dk.acceleration.head<2>();
+      if (with_gradient_) {
+        k.d_acceleration.topRows<2>() = dk.d_acceleration.topRows<2>();
+      }
+    }
+  }
 
   // current: the surface speed scaled by the profile, ramped like the waves
   const double ramp = RampFactor(t, m.ramp_time);
@@ -1243,6 +1270,11 @@ void Simulator<T>::PrefetchSea(bool free_dof, int threads) const {
     if (free_dof || step >= model_.n_steps) break;
   }
   model_.waves->Prefetch(points, threads);
+  // the MacCamy-Fuchs members' seas around all the nodes (a tile spans
+  // several members' widths)
+  for (const DiffractedSea& ds : model_.mac_camy_fuchs_seas) {
+    ds.field->Prefetch(points, threads);
+  }
 }
 
 template <typename T>

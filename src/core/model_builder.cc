@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -388,6 +389,10 @@ Model CalmWaterCopy(const Model& model) {
   calm.linear_waves = std::make_shared<LinearWaveField>(
       std::vector<WaveComponent>{}, model.sea, model.waves->stretching(), 0.0);
   calm.waves = calm.linear_waves;
+  for (DiffractedSea& ds : calm.mac_camy_fuchs_seas) {
+    ds.direct = calm.linear_waves;
+    ds.field = calm.linear_waves;
+  }
   calm.config.current.speed = 0.0;
   calm.potential.diffraction.clear();
   calm.potential.diffraction_kx.clear();
@@ -547,6 +552,42 @@ Model BuildModel(const CaseConfig& c) {
     mm.p_b_b = mc.end_b - m.cog_g;
     for (int k = 0; k <= mm.n_elements; ++k) {
       m.nodes_b.push_back(a_b + (static_cast<double>(k) / mm.n_elements) * ab);
+    }
+    if (mc.mac_camy_fuchs) {
+      // a vertical circular cylinder in the Morison method
+      if (c.method != Method::kMorison) {
+        Fail(c, mc.line, key + ".mac_camy_fuchs",
+             "true with method: potential; expected it with method: morison "
+             "only (the potential method's diffraction comes from the "
+             "database)");
+      }
+      if (mc.section != SectionType::kCircular) {
+        Fail(c, mc.line, key + ".mac_camy_fuchs",
+             "true for a rectangular section; expected a circular member "
+             "(MacCamy-Fuchs is the diffraction of a circular cylinder)");
+      }
+      constexpr double kMaxTiltDeg = 1.0;
+      const double tilt = std::acos(std::min(1.0, std::abs(mm.axis_b.z()))) *
+                          180.0 / kPi;
+      if (tilt > kMaxTiltDeg) {
+        Fail(c, mc.line, key + ".mac_camy_fuchs",
+             "true for a member " + Num(tilt) +
+                 " deg from vertical; expected a vertical member (within " +
+                 Num(kMaxTiltDeg) +
+                 " deg: MacCamy-Fuchs is the diffraction of a vertical "
+                 "cylinder)");
+      }
+      int index = -1;
+      for (size_t s = 0; s < m.mac_camy_fuchs_seas.size(); ++s) {
+        if (m.mac_camy_fuchs_seas[s].diameter == mc.diameter) {
+          index = static_cast<int>(s);
+        }
+      }
+      if (index < 0) {
+        index = static_cast<int>(m.mac_camy_fuchs_seas.size());
+        m.mac_camy_fuchs_seas.push_back({mc.diameter, nullptr, nullptr});
+      }
+      mm.mac_camy_fuchs_sea = index;
     }
     m.members.push_back(mm);
   }
@@ -711,6 +752,23 @@ Model BuildModel(const CaseConfig& c) {
        (s.kinematics == KinematicsMethod::kAuto &&
         n_components >= kPrecomputeFromComponents))) {
     m.waves = MakePrecomputedSea(m);
+  }
+  // the MacCamy-Fuchs members' seas: served as the model's (the same
+  // lattice when it is precomputed)
+  const auto* precomputed =
+      dynamic_cast<const PrecomputedWaveField*>(m.waves.get());
+  for (DiffractedSea& ds : m.mac_camy_fuchs_seas) {
+    std::vector<std::complex<double>> factors;
+    for (const WaveComponent& wc : m.linear_waves->components()) {
+      factors.push_back(MacCamyFuchsFactor(0.5 * wc.k * ds.diameter));
+    }
+    ds.direct = m.linear_waves->WithHorizontalAccelerationFactors(
+        std::move(factors));
+    ds.field = precomputed != nullptr
+                   ? std::shared_ptr<const WaveField>(
+                         std::make_shared<PrecomputedWaveField>(
+                             ds.direct, precomputed->grid()))
+                   : std::shared_ptr<const WaveField>(ds.direct);
   }
   return m;
 }

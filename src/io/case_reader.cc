@@ -1046,7 +1046,7 @@ MemberConfig ReadMember(const Node& n, const std::string& path) {
   MapReader m(n, path,
               {"name", "group", "end_a", "end_b", "section", "diameter",
                "width", "height", "up", "cd", "ca", "end_ca", "end_cd",
-               "end_loads", "elements", "element_length"});
+               "end_loads", "elements", "element_length", "mac_camy_fuchs"});
   MemberConfig mc;
   mc.line = n.line;
   mc.name = ReadString(m.Need("name"), m.Sub("name"), "a member name", false);
@@ -1132,6 +1132,12 @@ MemberConfig ReadMember(const Node& n, const std::string& path) {
       mc.end_loads = {b, b};
     } else {
       Fail(*v, p, "wrong type; got " + Describe(*v) + expected);
+    }
+  }
+  if (const Node* v = m.Find("mac_camy_fuchs")) {
+    if (!ParseBool(*v, &mc.mac_camy_fuchs)) {
+      Fail(*v, m.Sub("mac_camy_fuchs"),
+           "wrong type; got " + Describe(*v) + ", expected true or false");
     }
   }
   if (m.Has("elements") && m.Has("element_length")) {

@@ -126,6 +126,9 @@ void WriteMember(YAML::Emitter& out, const MemberConfig& m) {
     out << YAML::Flow << YAML::BeginSeq << Bool(m.end_loads[0])
         << Bool(m.end_loads[1]) << YAML::EndSeq;
   }
+  if (m.mac_camy_fuchs) {
+    out << YAML::Key << "mac_camy_fuchs" << YAML::Value << Bool(true);
+  }
   // The reader takes one of the two; elements wins when set.
   if (m.elements > 0) {
     out << YAML::Key << "elements" << YAML::Value << std::to_string(m.elements);
