@@ -13,6 +13,9 @@
 #               wave grid over the whole WaveTMax.
 # --no-direct   skip the hydrofit run with simulation.kinematics: direct (the
 #               default run is the case as generated).
+# --no-conventions  skip the hydrofit run with `conventions: hydrodyn`
+#               (HydroDyn's still-water hydrostatics and undisplaced member
+#               axes, docs/physics.md), whose loads should match HydroDyn's.
 # --out DIR     default out/peer_bench; writes DIR/peer_bench.md (the tables
 #               printed), DIR/peer_bench.json, and per case DIR/CASE/: the runs'
 #               outputs and logs, time_*.txt (GNU time), loads_*.txt.
@@ -24,14 +27,15 @@
 # Exit status 1 if any run failed (the others still run and are reported).
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
-CASES=C4,JS DURATION="" OUT=out/peer_bench DIRECT=1
+CASES=C4,JS DURATION="" OUT=out/peer_bench DIRECT=1 CONVENTIONS=1
 while [ $# -gt 0 ]; do
   case $1 in
     --cases) CASES=$2; shift 2 ;;
     --duration) DURATION=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --no-direct) DIRECT=0; shift ;;
-    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --no-conventions) CONVENTIONS=0; shift ;;
+    -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "peer_bench: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -100,15 +104,20 @@ for c in ${CASES//,/ }; do
   fi
   # the direct-kinematics variant: the run's case plus one key (maps merge key by key)
   printf 'base: %s_run.yaml\nsimulation: {kinematics: direct}\n' "$c" > "$hfd/${c}_direct.yaml"
+  # HydroDyn's conventions
+  printf 'base: %s_run.yaml\nconventions: hydrodyn\n' "$c" > "$hfd/${c}_conventions.yaml"
 
   if timed "$c" hydrodyn "$hdd" "$PEER/hydrodyn_driver" "$c.dvr"; then
     if [ -f "$hdd/$c.out" ]; then cp "$hdd/$c.out" "$OUT/$c/hydrodyn.out"
     else echo "   hydrodyn: no $c.out written" >&2; FAILED=1; fi
   fi
   variants=precomputed
-  [ "$DIRECT" = 1 ] && variants="precomputed direct"
+  [ "$DIRECT" = 1 ] && variants="$variants direct"
+  [ "$CONVENTIONS" = 1 ] && variants="$variants conventions"
   for v in $variants; do
-    yaml=${c}_run.yaml; [ "$v" = direct ] && yaml=${c}_direct.yaml
+    yaml=${c}_run.yaml
+    [ "$v" = direct ] && yaml=${c}_direct.yaml
+    [ "$v" = conventions ] && yaml=${c}_conventions.yaml
     timed "$c" "hydrofit_$v" "$hfd" "$HF" simulate "$yaml" --out "$OUT/$c/hydrofit_$v" --quiet || continue
     if [ -f "$OUT/$c/hydrodyn.out" ]; then
       python3 "$PEER/cases/compare_loads.py" "$OUT/$c/hydrodyn.out" \
@@ -161,7 +170,8 @@ for c in cases:
     if not os.path.isdir(d):
         continue
     runs = {n: gnu_time(os.path.join(d, "time_%s.txt" % n))
-            for n in ("hydrodyn", "hydrofit_precomputed", "hydrofit_direct")}
+            for n in ("hydrodyn", "hydrofit_precomputed", "hydrofit_direct",
+                      "hydrofit_conventions")}
     runs = {n: r for n, r in runs.items() if r}
     hd = runs.get("hydrodyn")
     md += ["## %s" % c, "",
@@ -176,13 +186,14 @@ for c in cases:
             n.replace("_", " "), "" if r["exit"] == 0 else " (FAILED, exit %d)" % r["exit"],
             r["wall_s"], r["cpu_s"], r["peak_mb"], f("wall_s"), f("cpu_s"), f("peak_mb")))
     loads = {}
-    for v in ("precomputed", "direct"):
+    for v in ("precomputed", "direct", "conventions"):
         p = os.path.join(d, "loads_hydrodyn_vs_%s.txt" % v)
         if not os.path.exists(p):
             continue
         text = open(p).read().rstrip("\n").splitlines()
         md += ["", "Loads, HydroDyn vs hydrofit %s (compare_loads.py: totals fk + inertia + drag; "
-               "ratios hydrofit/HydroDyn; nRMSdiff = RMS(hf - HD) / std(HD)):" % v, "", "```"] + text + ["```"]
+               "ratios hydrofit/HydroDyn; nRMSdiff = RMS(hf - HD) / std(HD)):" % (
+                   "with conventions: hydrodyn" if v == "conventions" else v), "", "```"] + text + ["```"]
         rows = {}
         for l in text:
             w = l.split()

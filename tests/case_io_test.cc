@@ -1654,6 +1654,47 @@ TEST(CasePotential, HydrostaticsKey) {
                          "source 'linear'; expected one of members, database"}));
 }
 
+// conventions: hydrofit's by default and then not written; the word
+// hydrodyn (both), a map of either key, written as the map and read back;
+// a wrong word or value names the key and the choices
+TEST(CaseConventions, ConventionsKey) {
+  CaseText t;
+  t.head = "name: x\n";
+  const CaseConfig plain = ParseCase(t.Text(), kFile);
+  EXPECT_FALSE(plain.conventions.still_water_hydrostatics);
+  EXPECT_FALSE(plain.conventions.undisplaced_axes);
+  EXPECT_EQ(WriteCaseYaml(plain).find("conventions"), std::string::npos);
+  t.extra = "conventions: hydrodyn\n";
+  const CaseConfig hd = ParseCase(t.Text(), kFile);
+  EXPECT_TRUE(hd.conventions.still_water_hydrostatics);
+  EXPECT_TRUE(hd.conventions.undisplaced_axes);
+  const std::string yaml = WriteCaseYaml(hd);
+  EXPECT_NE(yaml.find("conventions:\n  hydrostatics: still_water\n  "
+                      "member_axes: undisplaced\n"),
+            std::string::npos)
+      << yaml;
+  const CaseConfig back = ParseCase(yaml, kFile);
+  EXPECT_TRUE(back.conventions.still_water_hydrostatics);
+  EXPECT_TRUE(back.conventions.undisplaced_axes);
+  t.extra = "conventions: {member_axes: undisplaced}\n";
+  const CaseConfig axes = ParseCase(t.Text(), kFile);
+  EXPECT_FALSE(axes.conventions.still_water_hydrostatics);
+  EXPECT_TRUE(axes.conventions.undisplaced_axes);
+  t.extra = "conventions: hydrodin\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "conventions: hydrodin",
+                        {"conventions: unknown conventions 'hydrodin'; "
+                         "expected hydrodyn, hydrofit or a map",
+                         "did you mean 'hydrodyn'?"}));
+  t.extra = "conventions:\n  hydrostatics: swl\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "hydrostatics: swl",
+                        {"conventions.hydrostatics", "unknown hydrostatics "
+                         "convention 'swl'; expected one of free_surface, "
+                         "still_water"}));
+  t.extra = "conventions:\n  axes: undisplaced\n";
+  EXPECT_TRUE(FailsWith(t.Text(), "axes: undisplaced",
+                        {"conventions: unknown key 'axes'"}));
+}
+
 TEST(CasePotential, MemoryKeyErrors) {
   CaseText t;
   t.head = "name: x\nmethod: potential\n";

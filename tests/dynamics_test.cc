@@ -319,18 +319,63 @@ TEST(ModelErrors, EmptyIrregularFrequencyBand) {
                        "give both limits"});
 }
 
-TEST(ModelErrors, MemberEntirelyAboveWater) {
+TEST(Model, DryMembersAreTakenAndWetInACrest) {
+  // A horizontal brace 0.5 m above the SWL beside the floating cylinder,
+  // held fixed in a 3 m regular wave: it is taken with a warning, carries
+  // nothing while the surface stays below it and loads the body under a
+  // crest (HydroDyn takes such members; before, they were refused)
   CaseConfig c = FloatingCylinder();
   c.source_file = "cases/cyl.yaml";
-  MemberConfig deck = c.members[0];
-  deck.name = "deck_brace";
-  deck.end_a = Eigen::Vector3d(0, 0, 0.0);  // touching the SWL is not wet
-  deck.end_b = Eigen::Vector3d(5, 0, 6.0);  // an inclined brace
-  deck.line = 17;
-  c.members.push_back(deck);
-  ExpectInputError(c, {"cases/cyl.yaml:17", "members[1] ('deck_brace')",
-                       "entirely above the still-water level", "end_a z = 0 m",
-                       "end_b z = 6 m"});
+  c.platform.restrained = {true, true, true, true, true, true};
+  c.waves.type = WaveType::kRegular;
+  c.waves.height = 3.0;
+  c.waves.period = 8.0;
+  c.waves.stretching = Stretching::kWheeler;
+  c.simulation.ramp_time = 0.0;
+  const Model without = BuildModel(c);
+  MemberConfig brace = c.members[0];
+  brace.name = "deck_brace";
+  brace.end_a = Eigen::Vector3d(6.0, -4.0, 0.5);
+  brace.end_b = Eigen::Vector3d(6.0, 4.0, 0.5);
+  brace.diameter = 1.0;
+  brace.cd = {1.0, 1.0};
+  brace.line = 17;
+  c.members.push_back(brace);
+  const Model with = BuildModel(c);
+  bool warned = false;
+  for (const std::string& w : with.warnings) {
+    warned = warned ||
+             (w.find("cases/cyl.yaml:17: members[1] ('deck_brace') is dry at "
+                     "rest (end_a z = 0.5 m, end_b z = 0.5 m") !=
+              std::string::npos);
+  }
+  EXPECT_TRUE(warned);
+  Parameters<double> p0 = Parameters<double>::FromModel(without);
+  Parameters<double> p1 = Parameters<double>::FromModel(with);
+  Dynamics<double> d0(without, p0), d1(with, p1);
+  int wet = 0, dry = 0;
+  for (int s = 0; s < 80; ++s) {
+    const double t = 0.1 * s;
+    Details<double> a, b;
+    Matrix6<double> ma, mb;
+    d0.ComputeLoads(t, d0.InitialState(), &a, &ma);
+    d1.ComputeLoads(t, d1.InitialState(), &b, &mb);
+    std::vector<SurfaceSample> eta;
+    with.waves->Elevation(t, {Eigen::Vector2d(6.0, 0.0)}, false, &eta);
+    double diff = 0.0;
+    for (int k = 0; k < kNumLoadKinds; ++k) {
+      diff = std::max(diff, (b.loads[k] - a.loads[k]).cwiseAbs().maxCoeff());
+    }
+    if (eta[0].height < 0.5 - 0.5) {  // the surface below the brace's bottom
+      EXPECT_EQ(diff, 0.0) << "t " << t;
+      ++dry;
+    } else if (eta[0].height > 0.5 + 0.5) {  // above its top
+      EXPECT_GT(diff, 1e3) << "t " << t;
+      ++wet;
+    }
+  }
+  EXPECT_GT(wet, 5);
+  EXPECT_GT(dry, 5);
 }
 
 TEST(ModelErrors, AutoPretensionNeedsBuoyancyAboveWeight) {

@@ -407,6 +407,26 @@ struct PotentialConfig {
   int line = 0;  ///< line of the potential: key
 };
 
+/// conventions:  Which of two modelling conventions the members' loads
+/// follow: hydrofit's (the default, the more exact) or OpenFAST HydroDyn's,
+/// so that a HydroDyn model can be reproduced. Either the word `hydrodyn`
+/// (both below) or `hydrofit` (neither), or a map of the two keys.
+struct ConventionsConfig {
+  /// hydrostatics: free_surface (default: the hydrostatic pressure
+  /// integrated with the Froude-Krylov pressure over the wetted surface up
+  /// to the instantaneous free surface) or still_water (HydroDyn's HstMod 0:
+  /// the displaced members' hydrostatics cut by the still-water plane z = 0,
+  /// and the dynamic Froude-Krylov pressure on the strips up to the free
+  /// surface, without the waterplane correction).
+  bool still_water_hydrostatics = false;
+  /// member_axes: displaced (default: drag, added mass, Froude-Krylov and
+  /// end-face loads normal and along the members' displaced axes) or
+  /// undisplaced (HydroDyn v5: along the axes at rest; positions and lever
+  /// arms stay displaced).
+  bool undisplaced_axes = false;
+  int line = 0;  ///< line of the conventions key (for messages)
+};
+
 /// The whole case.
 /// motion:  A prescribed motion (forced-oscillation tests): the degrees of
 /// freedom named in `dofs` follow a record's columns instead of the
@@ -458,6 +478,7 @@ struct CaseConfig {
   PotentialConfig potential;   ///< key: potential (method potential)
   SimulationConfig simulation;
   MotionConfig motion;         ///< key: motion (optional)
+  ConventionsConfig conventions;  ///< key: conventions (optional)
 };
 
 }  // namespace hydrofit

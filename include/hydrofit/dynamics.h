@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -243,6 +244,11 @@ class Dynamics {
   std::vector<Query> queries_;
   std::vector<Eigen::Vector3d> query_points_;
   std::vector<WaveKinematics> kinematics_;
+  // conventions.hydrostatics still_water: the still-water model's dynamics,
+  // evaluated at the same state for its hydrostatic load
+  std::unique_ptr<Dynamics<T>> still_water_;
+  Details<T> still_water_details_;
+  Matrix6<T> still_water_added_mass_;
   // the MacCamy-Fuchs members' element queries of one diffracted sea:
   // their indices into queries_, points and kinematics
   std::vector<size_t> diffracted_index_;

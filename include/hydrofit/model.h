@@ -273,6 +273,14 @@ struct Model {
   std::vector<MemberModel> members;
   /// One per distinct diameter of the mac_camy_fuchs members.
   std::vector<DiffractedSea> mac_camy_fuchs_seas;
+  /// conventions.member_axes undisplaced: the members' axes at rest for
+  /// the projections of drag, added mass, Froude-Krylov and end loads.
+  bool undisplaced_axes = false;
+  /// conventions.hydrostatics still_water: a calm copy of this model with
+  /// hydrofit's own conventions (no potential part), whose "fk" load at the
+  /// body's position is the displaced members' hydrostatics cut by z = 0;
+  /// this model then keeps only the dynamic pressure. Null otherwise.
+  std::shared_ptr<const Model> still_water;
   std::vector<Eigen::Vector3d> nodes_b;  ///< all element nodes, b [m]
   std::vector<TendonModel> tendons;
   bool pretension_auto = false;

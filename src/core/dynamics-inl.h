@@ -181,6 +181,9 @@ template <typename T>
 Dynamics<T>::Dynamics(const Model& model, const Parameters<T>& params)
     : model_(model), params_(params), with_gradient_(kIsJet<T>) {
   CHECK(model_.waves != nullptr);
+  if (model_.still_water != nullptr) {
+    still_water_ = std::make_unique<Dynamics<T>>(*model_.still_water, params_);
+  }
   CHECK_EQ(params_.cd.size(), model_.members.size());
   const size_t n = model_.nodes_b.size();
   node_g_.resize(n);
@@ -492,6 +495,11 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   // potential.hydrostatics database: no members' pressure (the linear
   // restoring below replaces it)
   const bool member_pressure = !(potential && m.potential.linear_hydrostatics);
+  // conventions (HydroDyn's): hydrostatics of the still-water plane from
+  // the still-water model below, only the dynamic pressure here; the axes
+  // at rest for the projections
+  const bool still_water = still_water_ != nullptr;
+  const bool undisplaced = m.undisplaced_axes;
   const Vector3<T> e_z(T(0.0), T(0.0), T(1.0));
   Vector6<T>& f_fk = d->loads[kFroudeKrylov];
   Vector6<T>& f_in = d->loads[kInertia];
@@ -501,9 +509,16 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
   // the members' axes in g, once per member
   member_axes_.resize(m.members.size());
   for (size_t mi = 0; mi < m.members.size(); ++mi) {
-    member_axes_[mi][0] = rot * m.members[mi].axis_b;
-    member_axes_[mi][1] = rot * m.members[mi].e1_b;
-    member_axes_[mi][2] = rot * m.members[mi].e2_b;
+    if (undisplaced) {
+      // b = g at rest: the axes as given
+      member_axes_[mi][0] = m.members[mi].axis_b.cast<T>();
+      member_axes_[mi][1] = m.members[mi].e1_b.cast<T>();
+      member_axes_[mi][2] = m.members[mi].e2_b.cast<T>();
+    } else {
+      member_axes_[mi][0] = rot * m.members[mi].axis_b;
+      member_axes_[mi][1] = rot * m.members[mi].e1_b;
+      member_axes_[mi][2] = rot * m.members[mi].e2_b;
+    }
   }
   // the members' added mass in b, upper triangle (mirrored below): fully
   // wet elements and end faces through double sums per member of their unit
@@ -533,7 +548,9 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       // difference, with its first moment
       const WaterplaneCut& cut = cuts_[q.cut];
       d->wetted_volume += cut.volume;
-      if (!member_pressure) continue;
+      // still_water: the hydrostatics is cut by z = 0 below, and the
+      // dynamic pressure stays on the strips
+      if (!member_pressure || still_water) continue;
       const Vector3<T> a_fk = a_w + g * e_z;
       internal::AddForce<T>(r, (rho * cut.volume) * a_fk, &f_fk);
       f_fk.template tail<3>() += rho * cut.moment.cross(a_fk);
@@ -545,9 +562,19 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       d->wetted_volume += mem.area * wet_length;
       // Froude-Krylov + hydrostatic on the lateral surface: the normal part of
       // rho A dl (du/dt + g e_z)
-      if (member_pressure) {
+      // (conventions: the dynamic part normal to the axis the convention
+      // says, the hydrostatic part always to the displaced one, or, with
+      // still_water hydrostatics, from the still-water model)
+      if (member_pressure && !still_water && !undisplaced) {
         Vector3<T> a_fk = a_w + g * e_z;
         a_fk -= axis.dot(a_fk) * axis;
+        internal::AddForce<T>(r, mass_per_area * a_fk, &f_fk);
+      } else if (member_pressure) {
+        Vector3<T> a_fk = a_w - axis.dot(a_w) * axis;
+        if (!still_water) {
+          const Vector3<T> displaced = rot * mem.axis_b;
+          a_fk += g * (e_z - displaced(2) * displaced);
+        }
         internal::AddForce<T>(r, mass_per_area * a_fk, &f_fk);
       }
 
@@ -564,7 +591,18 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         const Vector3<T> a_rel = a_w - centripetal;
         internal::AddForce<T>(
             r, (c1 * e1.dot(a_rel)) * e1 + (c2 * e2.dot(a_rel)) * e2, &f_in);
-        if (Value(q.s_lo) == 0.0 && Value(q.s_hi) == 1.0) {
+        if (undisplaced) {
+          // the axes at rest are rot^T e in b, so no sums of constant
+          // unit matrices in b
+          const int j0 = q.element + q.member;
+          const Vector3<T> r_b =
+              m.nodes_b[j0] + (T(0.5) * (q.s_lo + q.s_hi)) *
+                                  (m.nodes_b[j0 + 1] - m.nodes_b[j0]);
+          internal::AddRankOneAddedMass<T>(
+              r_b, Vector3<T>(rot.transpose() * e1), c1, &members_added_mass);
+          internal::AddRankOneAddedMass<T>(
+              r_b, Vector3<T>(rot.transpose() * e2), c2, &members_added_mass);
+        } else if (Value(q.s_lo) == 0.0 && Value(q.s_hi) == 1.0) {
           WetSums& w = TouchWetSums(q.member);
           const auto& u = element_added_mass_b_[q.element];
           for (int k = 0; k < 21; ++k) {
@@ -598,9 +636,21 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
       if (member_pressure) {
         const T p_d = internal::Lift<T>(
             k.dynamic_pressure, k.d_dynamic_pressure, dp);
-        const T pressure = -rho * g * q.p_g(2) + p_d;
         const double sign = q.kind == 1 ? 1.0 : -1.0;
-        internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
+        if (!still_water && !undisplaced) {
+          const T pressure = -rho * g * q.p_g(2) + p_d;
+          internal::AddForce<T>(r, (sign * mem.area) * pressure * axis, &f_fk);
+        } else {
+          // the dynamic pressure along the convention's axis, the
+          // hydrostatic (unless from the still-water model) along the
+          // displaced one
+          Vector3<T> f = (sign * mem.area * p_d) * axis;
+          if (!still_water) {
+            f += (sign * mem.area * (-rho * g * q.p_g(2))) *
+                 Vector3<T>(rot * mem.axis_b);
+          }
+          internal::AddForce<T>(r, f, &f_fk);
+        }
       }
       const T end_ca = params_.end_ca[q.member];
       // skipped at zero only for double: a Jet keeps the derivative
@@ -608,9 +658,16 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
         const T c_end = (rho * mem.end_volume) * end_ca;
         internal::AddForce<T>(
             r, (c_end * axis.dot(Vector3<T>(a_w - centripetal))) * axis, &f_in);
-        WetSums& w = TouchWetSums(q.member);
-        const auto& u = end_added_mass_b_[2 * q.member + (q.kind - 1)];
-        for (int k = 0; k < 21; ++k) w.ends[k] += u[k];
+        if (undisplaced) {
+          const int j = mem.first_node + (q.kind == 1 ? 0 : mem.n_elements);
+          internal::AddRankOneAddedMass<T>(
+              Vector3<T>(m.nodes_b[j].cast<T>()),
+              Vector3<T>(rot.transpose() * axis), c_end, &members_added_mass);
+        } else {
+          WetSums& w = TouchWetSums(q.member);
+          const auto& u = end_added_mass_b_[2 * q.member + (q.kind - 1)];
+          for (int k = 0; k < 21; ++k) w.ends[k] += u[k];
+        }
       }
       const T end_cd = params_.end_cd[q.member];
       if (kIsJet<T> || Value(end_cd) != 0.0) {
@@ -664,6 +721,15 @@ void Dynamics<T>::ComputeLoads(double t, const State<T>& y, Details<T>* d,
     f_fk.template tail<3>() =
         f_ref.template tail<3>() +
         arm.cross(Vector3<T>(f_ref.template head<3>()));
+  }
+
+  // still_water: the displaced members' hydrostatics cut by z = 0, from the
+  // still-water model (its own conventions: the pressure integrated over
+  // the exact wetted part, displaced axes)
+  if (still_water) {
+    still_water_->ComputeLoads(t, y, &still_water_details_,
+                               &still_water_added_mass_);
+    f_fk += still_water_details_.loads[kFroudeKrylov];
   }
 
   // weight

@@ -493,11 +493,14 @@ Model BuildModel(const CaseConfig& c) {
            "end points [m]");
     }
     if (mc.end_a.z() >= 0.0 && mc.end_b.z() >= 0.0) {
-      Fail(c, mc.line, key,
-           "entirely above the still-water level (end_a z = " +
-               Num(mc.end_a.z()) + " m, end_b z = " + Num(mc.end_b.z()) +
-               " m); expected a member at least partly submerged at rest "
-               "(z < 0 at one end at least)");
+      // taken, as HydroDyn takes it: a deck brace or an upper pontoon wets
+      // in a crest or a large motion
+      m.warnings.push_back(
+          Where(c, mc.line) + ": " + key +
+          " is dry at rest (end_a z = " + Num(mc.end_a.z()) +
+          " m, end_b z = " + Num(mc.end_b.z()) +
+          " m, both at or above the still-water level): it carries loads "
+          "only where waves or the motion wet it");
     }
     mm.axis_b = ab / mm.length;
     Eigen::Vector3d up;
@@ -682,6 +685,32 @@ Model BuildModel(const CaseConfig& c) {
 
   // potential method: database, kernel, diffraction force
   BuildPotentialModel(&m);
+
+  // conventions: HydroDyn's axes at rest; its still-water hydrostatics from
+  // a calm copy of the members with hydrofit's own conventions (their exact
+  // pressure over the part below z = 0 at the displaced position)
+  m.undisplaced_axes = c.conventions.undisplaced_axes;
+  if (c.conventions.still_water_hydrostatics) {
+    if (m.potential.linear_hydrostatics) {
+      Fail(c, c.conventions.line, "conventions.hydrostatics",
+           "still_water with potential.hydrostatics: database; expected one "
+           "of them (the database's linear hydrostatics leaves the members "
+           "no pressure to integrate)");
+    }
+    Model calm = CalmWaterCopy(m);
+    calm.potential = PotentialModel();
+    calm.undisplaced_axes = false;
+    calm.still_water = nullptr;
+    calm.mac_camy_fuchs_seas.clear();
+    // each member a closed body, as HydroDyn's member hydrostatics takes
+    // it: faces that meet cancel, and a face tilted against its neighbour
+    // (rounded end points) adds no horizontal force
+    for (MemberModel& mm : calm.members) {
+      mm.mac_camy_fuchs_sea = -1;
+      mm.end_loads = {true, true};
+    }
+    m.still_water = std::make_shared<const Model>(std::move(calm));
+  }
 
   // pretension "auto": the tendons share the vertical imbalance at rest
   if (m.pretension_auto) {

@@ -1858,6 +1858,57 @@ PotentialConfig ReadPotential(const Node& n) {
   return p;
 }
 
+// conventions: hydrodyn | hydrofit | {hydrostatics: ..., member_axes: ...}
+ConventionsConfig ReadConventions(const Node& n) {
+  ConventionsConfig cc;
+  cc.line = n.key_line;
+  if (n.kind == Kind::kScalar) {
+    if (n.text == "hydrodyn") {
+      cc.still_water_hydrostatics = true;
+      cc.undisplaced_axes = true;
+    } else if (n.text != "hydrofit") {
+      Fail(n, "conventions",
+           "unknown conventions '" + n.text +
+               "'; expected hydrodyn, hydrofit or a map {hydrostatics: "
+               "free_surface|still_water, member_axes: displaced|undisplaced}" +
+               DidYouMean(n.text, {"hydrodyn", "hydrofit"}));
+    }
+    return cc;
+  }
+  if (n.kind != Kind::kMap) {
+    Fail(n, "conventions",
+         "wrong type; got " + Describe(n) +
+             ", expected hydrodyn, hydrofit or a map {hydrostatics: "
+             "free_surface|still_water, member_axes: displaced|undisplaced}");
+  }
+  MapReader m(n, "conventions", {"hydrostatics", "member_axes"});
+  const EnumSpec<bool> hydrostatics_spec{
+      "hydrostatics convention",
+      {false, true},
+      [](bool still) -> std::string {
+        return still ? "still_water" : "free_surface";
+      },
+      [](const std::string& name, bool* still) {
+        if (name != "still_water" && name != "free_surface") return false;
+        *still = name == "still_water";
+        return true;
+      }};
+  m.Enum("hydrostatics", hydrostatics_spec, &cc.still_water_hydrostatics);
+  const EnumSpec<bool> axes_spec{
+      "member axes convention",
+      {false, true},
+      [](bool undisplaced) -> std::string {
+        return undisplaced ? "undisplaced" : "displaced";
+      },
+      [](const std::string& name, bool* undisplaced) {
+        if (name != "undisplaced" && name != "displaced") return false;
+        *undisplaced = name == "undisplaced";
+        return true;
+      }};
+  m.Enum("member_axes", axes_spec, &cc.undisplaced_axes);
+  return cc;
+}
+
 RestoringConfig ReadRestoring(const Node& n) {
   MapReader m(n, "restoring",
               {"stiffness_matrix", "linear_damping", "quadratic_damping",
@@ -2070,7 +2121,7 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   MapReader m(root, "",
               {"name", "method", "base", "environment", "platform", "members",
                "tendons", "waves", "current", "restoring", "potential",
-               "simulation", "motion"});
+               "simulation", "motion", "conventions"});
   CaseConfig c;
   c.source_file = source_name;
   m.String("name", "a case name", true, &c.name);
@@ -2158,6 +2209,9 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   }
   c.simulation = ReadSimulation(m.Need("simulation"));
   if (const Node* v = m.Find("motion")) c.motion = ReadMotion(*v);
+  if (const Node* v = m.Find("conventions")) {
+    c.conventions = ReadConventions(*v);
+  }
   {
     static const char* kVelocityKeys[6] = {"surge", "sway", "heave",
                                            "roll_deg", "pitch_deg", "yaw_deg"};

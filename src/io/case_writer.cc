@@ -466,6 +466,17 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     out << YAML::EndMap << YAML::EndMap;
   }
 
+  // conventions: only when not hydrofit's (older cases read back unchanged)
+  const ConventionsConfig& cv = c.conventions;
+  if (cv.still_water_hydrostatics || cv.undisplaced_axes) {
+    out << YAML::Key << "conventions" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "hydrostatics" << YAML::Value
+        << (cv.still_water_hydrostatics ? "still_water" : "free_surface");
+    out << YAML::Key << "member_axes" << YAML::Value
+        << (cv.undisplaced_axes ? "undisplaced" : "displaced");
+    out << YAML::EndMap;
+  }
+
   const SimulationConfig& s = c.simulation;
   out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "duration" << YAML::Value << Number(s.duration);
