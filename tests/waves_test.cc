@@ -1022,6 +1022,23 @@ struct RelativeRms {
   double value() const { return std::sqrt(diff2 / ref2); }
 };
 
+// n random points of the lattice tests' box (x, y in [-10, 10] m, z in
+// [-22, 4] m), and their horizontal positions
+void RandomPoints(std::mt19937_64* rng, int n,
+                  std::vector<Eigen::Vector3d>* points,
+                  std::vector<Eigen::Vector2d>* xy) {
+  std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4);
+  points->clear();
+  xy->clear();
+  for (int i = 0; i < n; ++i) {
+    // drawn x, y, z in this order (as arguments of one call their order
+    // would be unspecified)
+    const double x = ux(*rng), y = ux(*rng), z = uz(*rng);
+    points->emplace_back(x, y, z);
+    xy->emplace_back(x, y);
+  }
+}
+
 // The lattice against the direct sum it tabulates, for every stretching, in
 // finite and infinite depth, on a crossing sea of two headings (so both
 // lattices and their sum are exercised), at random points of the box and
@@ -1044,8 +1061,7 @@ TEST(PrecomputedWaveFieldTest, MatchesTheDirectSumItTabulates) {
           Eigen::Vector2d(10, 10), -25.0);
       const PrecomputedWaveField pre(direct, grid);
       std::mt19937_64 rng(3);
-      std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
-          ut(0, 30);
+      std::uniform_real_distribution<double> ut(0, 30);
       RelativeRms vel, acc, pres, eta, d_vel, d_acc, d_pres, d_eta;
       std::vector<WaveKinematics> kd, kp;
       std::vector<SurfaceSample> ed, ep;
@@ -1054,10 +1070,7 @@ TEST(PrecomputedWaveFieldTest, MatchesTheDirectSumItTabulates) {
         const double t = ut(rng);
         std::vector<Eigen::Vector3d> points;
         std::vector<Eigen::Vector2d> xy;
-        for (int i = 0; i < 60; ++i) {
-          points.emplace_back(ux(rng), ux(rng), uz(rng));
-          xy.emplace_back(points.back().head<2>());
-        }
+        RandomPoints(&rng, 60, &points, &xy);
         direct->Kinematics(t, points, true, &kd);
         pre.Kinematics(t, points, true, &kp);
         direct->Elevation(t, xy, true, &ed);
@@ -1164,8 +1177,7 @@ TEST(PrecomputedWaveFieldTest, FftFillEqualsTheRecurrence) {
     EXPECT_EQ(rec.grid().dt, fft.grid().dt);
 
     std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
-        ut(0, t_end);
+    std::uniform_real_distribution<double> ut(0, t_end);
     RelativeRms vel, acc, pres, eta, d_vel, vs_direct;
     std::vector<WaveKinematics> kf, kr, kd;
     std::vector<SurfaceSample> ef, er;
@@ -1173,10 +1185,7 @@ TEST(PrecomputedWaveFieldTest, FftFillEqualsTheRecurrence) {
       const double t = ut(rng);
       std::vector<Eigen::Vector3d> points;
       std::vector<Eigen::Vector2d> xy;
-      for (int i = 0; i < 40; ++i) {
-        points.emplace_back(ux(rng), ux(rng), uz(rng));
-        xy.emplace_back(points.back().head<2>());
-      }
+      RandomPoints(&rng, 40, &points, &xy);
       fft.Kinematics(t, points, true, &kf);
       rec.Kinematics(t, points, true, &kr);
       direct->Kinematics(t, points, false, &kd);
@@ -1236,8 +1245,7 @@ TEST(PrecomputedWaveFieldTest, FactoredSeaMatchesItsDirectSum) {
       const PrecomputedWaveField pre(direct, grid);
       EXPECT_EQ(pre.stats().fft_fill, fill == SeaFill::kFft);
       std::mt19937_64 rng(9);
-      std::uniform_real_distribution<double> ux(-10, 10), uz(-22, 4),
-          ut(0, t_end);
+      std::uniform_real_distribution<double> ut(0, t_end);
       RelativeRms acc, d_acc, vel;
       std::vector<WaveKinematics> kd, kp;
       std::vector<SurfaceSample> ed;
@@ -1245,10 +1253,7 @@ TEST(PrecomputedWaveFieldTest, FactoredSeaMatchesItsDirectSum) {
         const double t = ut(rng);
         std::vector<Eigen::Vector3d> points;
         std::vector<Eigen::Vector2d> xy;
-        for (int i = 0; i < 40; ++i) {
-          points.emplace_back(ux(rng), ux(rng), uz(rng));
-          xy.emplace_back(points.back().head<2>());
-        }
+        RandomPoints(&rng, 40, &points, &xy);
         direct->Kinematics(t, points, true, &kd);
         pre.Kinematics(t, points, true, &kp);
         direct->Elevation(t, xy, false, &ed);

@@ -135,6 +135,25 @@ inline bool ParseExcitationSource(const std::string& name,
   return true;
 }
 
+// conventions.hydrostatics and conventions.member_axes (ConventionsConfig)
+inline std::string HydrostaticsConventionName(bool still_water) {
+  return still_water ? "still_water" : "free_surface";
+}
+inline bool ParseHydrostaticsConvention(const std::string& name,
+                                        bool* still_water) {
+  if (name != "still_water" && name != "free_surface") return false;
+  *still_water = name == "still_water";
+  return true;
+}
+inline std::string MemberAxesName(bool undisplaced) {
+  return undisplaced ? "undisplaced" : "displaced";
+}
+inline bool ParseMemberAxes(const std::string& name, bool* undisplaced) {
+  if (name != "undisplaced" && name != "displaced") return false;
+  *undisplaced = name == "undisplaced";
+  return true;
+}
+
 inline std::string HydrostaticsSourceName(HydrostaticsSource h) {
   return h == HydrostaticsSource::kDatabase ? "database" : "members";
 }

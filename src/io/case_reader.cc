@@ -1883,28 +1883,13 @@ ConventionsConfig ReadConventions(const Node& n) {
   }
   MapReader m(n, "conventions", {"hydrostatics", "member_axes"});
   const EnumSpec<bool> hydrostatics_spec{
-      "hydrostatics convention",
-      {false, true},
-      [](bool still) -> std::string {
-        return still ? "still_water" : "free_surface";
-      },
-      [](const std::string& name, bool* still) {
-        if (name != "still_water" && name != "free_surface") return false;
-        *still = name == "still_water";
-        return true;
-      }};
+      "hydrostatics convention", {false, true},
+      &io_internal::HydrostaticsConventionName,
+      &io_internal::ParseHydrostaticsConvention};
   m.Enum("hydrostatics", hydrostatics_spec, &cc.still_water_hydrostatics);
-  const EnumSpec<bool> axes_spec{
-      "member axes convention",
-      {false, true},
-      [](bool undisplaced) -> std::string {
-        return undisplaced ? "undisplaced" : "displaced";
-      },
-      [](const std::string& name, bool* undisplaced) {
-        if (name != "undisplaced" && name != "displaced") return false;
-        *undisplaced = name == "undisplaced";
-        return true;
-      }};
+  const EnumSpec<bool> axes_spec{"member axes convention", {false, true},
+                                 &io_internal::MemberAxesName,
+                                 &io_internal::ParseMemberAxes};
   m.Enum("member_axes", axes_spec, &cc.undisplaced_axes);
   return cc;
 }

@@ -471,9 +471,10 @@ std::string WriteCaseYaml(const CaseConfig& c) {
   if (cv.still_water_hydrostatics || cv.undisplaced_axes) {
     out << YAML::Key << "conventions" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "hydrostatics" << YAML::Value
-        << (cv.still_water_hydrostatics ? "still_water" : "free_surface");
+        << io_internal::HydrostaticsConventionName(
+               cv.still_water_hydrostatics);
     out << YAML::Key << "member_axes" << YAML::Value
-        << (cv.undisplaced_axes ? "undisplaced" : "displaced");
+        << io_internal::MemberAxesName(cv.undisplaced_axes);
     out << YAML::EndMap;
   }
 
