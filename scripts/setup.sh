@@ -5,9 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# clang and its libFuzzer runtime build the fuzz targets of the readers
+# (fuzz/, scripts/fuzz.sh; the test suite runs them briefly)
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
-          liblzma-dev libfftw3-dev pkg-config gnuplot-nox)
+          liblzma-dev libfftw3-dev pkg-config gnuplot-nox
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
@@ -25,3 +28,10 @@ fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
 cmake --build build -j2 >&2
 echo "setup: built build/hydrofit" >&2
+# the fuzz targets, when clang is there (a machine without it skips them)
+if command -v clang++ >/dev/null; then
+  cmake -S fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >&2
+  cmake --build build/fuzz -j2 >&2
+  echo "setup: built the fuzz targets in build/fuzz" >&2
+fi

@@ -15,3 +15,11 @@ foreach(test_source ${HYDROFIT_TEST_SOURCES})
   add_dependencies(${test_name} hydrofit_cli)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The fuzz targets (fuzz/), a short run of each: 20 s per reader under
+# libFuzzer with ASan and UBSan, built by clang into build/fuzz (scripts/
+# setup.sh builds them when clang is present; skipped, exit 77, without it).
+add_test(NAME FuzzSmoke
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --seconds 20
+          --build ${PROJECT_BINARY_DIR}/fuzz --out ${PROJECT_BINARY_DIR}/fuzz-smoke)
+set_tests_properties(FuzzSmoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

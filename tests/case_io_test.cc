@@ -772,6 +772,19 @@ TEST(CaseErrors, SecondDocument) {
   EXPECT_TRUE(FailsWith(text, "name: again", {"second YAML document"}));
 }
 
+// yaml-cpp 0.7 reads a ',' at the start of a line under a block map as an
+// endless series of empty documents (YAML::LoadAll never returned, taking
+// memory as it went: found by fuzz/case_reader_fuzz.cc); now an error at
+// that line
+TEST(CaseErrors, CommaLineDoesNotHangTheReader) {
+  EXPECT_TRUE(FailsWith(" a: b\n,\n", ",",
+                        {"YAML syntax error: this line cannot be read as a "
+                         "key, a value or a list item"}));
+  EXPECT_TRUE(FailsWith("# the shape fuzzing found\n    name: x\n   ,# a "
+                        "comment\n",
+                        ",#", {"YAML syntax error: this line cannot be read"}));
+}
+
 TEST(CaseErrors, RecursiveAlias) {
   EXPECT_TRUE(FailsWith("name: &a [*a]\n",
                         "name:", {"nested too deeply", "recursive alias"}));

@@ -417,6 +417,14 @@ TEST(FitReaderErrors, SecondDocument) {
                          "fit file with one document"}));
 }
 
+// the yaml-cpp 0.7 loop on a ',' line (fuzz/fit_reader_fuzz.cc found it in
+// the flume's fit file with one comment line edited)
+TEST(FitReaderErrors, CommaLineDoesNotHangTheReader) {
+  EXPECT_TRUE(FailsWith("    name: x\n   ,# (the wavemaker)\n", ",#",
+                        {"YAML syntax error: this line cannot be read as a "
+                         "key, a value or a list item"}));
+}
+
 TEST(FitReaderErrors, TopLevelNotAMap) {
   EXPECT_TRUE(FailsWith("- records\n- parameters\n", "- records",
                         {"wrong type at the top level; got ['records', "

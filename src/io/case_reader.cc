@@ -351,9 +351,9 @@ const char kTopLevelKeysHint[] =
     "current, restoring, simulation";
 
 NodePtr LoadDocument(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  io_internal::YamlDocument doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = io_internal::LoadFirstYamlDocument(text);
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
     std::string what = "YAML syntax error: " + e.msg;
@@ -362,19 +362,24 @@ NodePtr LoadDocument(const std::string& text, const std::string& file) {
     }
     Fail(file, line, "", what);
   }
-  if (docs.empty() || docs[0].IsNull()) {
+  if (doc.second_not_a_document) {
+    Fail(file, doc.second_line, "",
+         "YAML syntax error: this line cannot be read as a key, a value or a "
+         "list item (a ',' or another flow indicator outside [ ] or { }?); "
+         "expected 'key: value' at the indentation of its map");
+  }
+  if (doc.node.IsNull()) {
     Fail(file, 1, "",
          std::string("the case file is empty; expected a map of case keys (") +
              kTopLevelKeysHint + ")");
   }
-  if (docs.size() > 1) {
-    const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 1;
-    Fail(file, line, "",
+  if (doc.second_line > 0) {
+    Fail(file, doc.second_line, "",
          "a second YAML document (after '---'); expected a case file with "
          "one document");
   }
   size_t count = 0;
-  NodePtr root = Convert(docs[0], file, 1, 0, "", &count);
+  NodePtr root = Convert(doc.node, file, 1, 0, "", &count);
   if (root->kind != Kind::kMap) {
     Fail(*root, "",
          "wrong type at the top level; got " + Describe(*root) +

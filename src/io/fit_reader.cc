@@ -314,9 +314,9 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file,
                       const std::string& what = "fit",
                       const std::string& top_level_keys = kTopLevelKeys) {
   const std::string noun = what + " file";
-  std::vector<YAML::Node> docs;
+  io_internal::YamlDocument doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = io_internal::LoadFirstYamlDocument(text);
   } catch (const YAML::Exception& e) {
     std::string what = "YAML syntax error: " + e.msg;
     if (e.mark.column >= 0) {
@@ -324,18 +324,24 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file,
     }
     Fail(file, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", what);
   }
-  if (docs.empty() || docs[0].IsNull()) {
+  if (doc.second_not_a_document) {
+    Fail(file, doc.second_line, "",
+         "YAML syntax error: this line cannot be read as a key, a value or a "
+         "list item (a ',' or another flow indicator outside [ ] or { }?); "
+         "expected 'key: value' at the indentation of its map");
+  }
+  if (doc.node.IsNull()) {
     Fail(file, 1, "",
          "the " + noun + " is empty; expected a map of " + what + " keys (" +
              top_level_keys + ")");
   }
-  if (docs.size() > 1) {
-    Fail(file, docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 1, "",
+  if (doc.second_line > 0) {
+    Fail(file, doc.second_line, "",
          "a second YAML document (after '---'); expected a " + noun +
              " with one document");
   }
   size_t count = 0;
-  ValuePtr root = Convert(docs[0], file, 1, 0, "", 0, &count);
+  ValuePtr root = Convert(doc.node, file, 1, 0, "", 0, &count);
   if (root->kind != Kind::kMap) {
     Fail(*root, "",
          "wrong type at the top level; got " + Describe(*root) +

@@ -2,11 +2,14 @@
 
 #include "io/text_util.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <system_error>
 
 namespace hydrofit {
@@ -86,6 +89,71 @@ bool ReadTextFile(const std::string& path, std::string* text,
     return false;
   }
   return true;
+}
+
+namespace {
+
+// Counts documents; keeps the line where the second starts and the line of
+// its first node (what a message points at); ignores the rest.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int second_start = -1;  // 0-based, as yaml-cpp's marks
+  int second_node = -1;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second_start = mark.line;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&,
+                       YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Node(const YAML::Mark& m) {
+    if (documents == 2 && second_node < 0) second_node = m.line;
+  }
+};
+
+}  // namespace
+
+YamlDocument LoadFirstYamlDocument(const std::string& text) {
+  YamlDocument out;
+  out.node = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  for (int i = 0; i < 3 && parser.HandleNextDocument(counter); ++i) {
+  }
+  if (counter.documents >= 2) {
+    // a real document starts with '---' on the line where it starts
+    const int start = std::max(counter.second_start, 0);
+    size_t pos = 0;
+    for (int l = 0; l < start && pos != std::string::npos; ++l) {
+      pos = text.find('\n', pos);
+      if (pos != std::string::npos) ++pos;
+    }
+    out.second_not_a_document =
+        pos == std::string::npos || text.compare(pos, 3, "---") != 0;
+    out.second_line =
+        (out.second_not_a_document || counter.second_node < 0
+             ? start
+             : counter.second_node) +
+        1;
+  }
+  return out;
 }
 
 }  // namespace io_internal

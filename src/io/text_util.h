@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 namespace hydrofit {
 namespace io_internal {
 
@@ -34,6 +36,23 @@ constexpr size_t kMaxYamlValues = 1000000;
 constexpr size_t kMaxRecordBytes = size_t{2} << 30;
 bool ReadTextFile(const std::string& path, std::string* text,
                   std::string* error, size_t max_bytes = kMaxYamlBytes);
+
+/// The first YAML document of a text, and where a second one starts.
+struct YamlDocument {
+  YAML::Node node;      ///< the first document (null for an empty text)
+  /// 1-based line of a second document's first node (of its start when
+  /// it has none, or when it is not a document); 0: no second document
+  int second_line = 0;
+  /// That second "document" is not one ('---' does not start its line):
+  /// yaml-cpp 0.7 (Debian 12) reads some malformed text, such as a ',' at
+  /// the start of a line under a block map, as an endless series of empty
+  /// documents (github.com/jbeder/yaml-cpp/issues/1040), so YAML::LoadAll
+  /// never returns; the text there is not YAML.
+  bool second_not_a_document = false;
+};
+/// YAML::LoadAll, bounded: the first document, and at most two more
+/// counted. Throws YAML::Exception as YAML::LoadAll does.
+YamlDocument LoadFirstYamlDocument(const std::string& text);
 
 }  // namespace io_internal
 }  // namespace hydrofit
