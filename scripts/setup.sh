@@ -2,15 +2,18 @@
 # Installs hydrofit's dependencies from Debian's packages (idempotent; needs
 # root or sudo) and builds it (Release, -j2) into build/. gnuplot-nox draws
 # the plots of `hydrofit report`; hydrofit runs without it (no plots).
+# clang and chromium serve the test suite only (fuzzing, the report's
+# render).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # clang and its libFuzzer runtime build the fuzz targets of the readers
-# (fuzz/, scripts/fuzz.sh; the test suite runs them briefly)
+# (fuzz/, scripts/fuzz.sh; the test suite runs them briefly); chromium
+# renders report.html headlessly in the test suite
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
           liblzma-dev libfftw3-dev pkg-config gnuplot-nox
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

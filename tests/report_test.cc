@@ -764,7 +764,11 @@ TEST_F(ReportCli, BadInput) {
   EXPECT_NE(r.out.find("report DIR"), std::string::npos) << "listed in help";
 }
 
-// The report renders in a real browser without network access.
+// The report renders in a real browser without network access: a
+// screenshot that is a real picture, no message on the page's console, and
+// every image decoded (checked from a page that holds the report in a frame:
+// each img complete with a natural width). scripts/setup.sh installs
+// Debian's chromium; without it (another machine) the test is skipped.
 TEST_F(ReportCli, RendersInHeadlessChromium) {
   std::string browser;
   for (const char* name : {"chromium", "chromium-browser"}) {
@@ -778,15 +782,64 @@ TEST_F(ReportCli, RendersInHeadlessChromium) {
   fs::remove_all(dir);
   fs::copy(Dir("decay"), dir);
   ASSERT_EQ(Cli("report '" + dir.string() + "'").status, 0);
+  const std::string headless =
+      browser + " --headless --disable-gpu --no-sandbox --no-first-run ";
+  const std::string url = "'file://" + (dir / "report.html").string() + "'";
+  // the screenshot
   const fs::path shot = dir / "shot.png";
-  const std::string cmd =
-      browser + " --headless --disable-gpu --no-sandbox --screenshot='" +
-      shot.string() + "' --window-size=1000,1400 'file://" +
-      (dir / "report.html").string() + "' > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
+  std::string cmd = headless + "--screenshot='" + shot.string() +
+                    "' --window-size=1000,1400 " + url + " > /dev/null 2>&1";
+  int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
   EXPECT_TRUE(IsPng(shot));
   EXPECT_GT(fs::file_size(shot), 10000u);
+  // the console: headless Chromium logs each message as INFO:CONSOLE
+  const fs::path log = dir / "console.txt";
+  cmd = headless + "--enable-logging=stderr --v=0 --dump-dom " + url +
+        " > /dev/null 2> '" + log.string() + "'";
+  status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  std::istringstream console(testing::ReadFile(log));
+  std::string line;
+  while (std::getline(console, line)) {
+    EXPECT_EQ(line.find(":CONSOLE"), std::string::npos) << line;
+  }
+  // the images, from a frame's parent
+  {
+    std::ofstream page(dir / "images.html");
+    page << "<!DOCTYPE html><html><body><iframe id=\"f\" src=\"report.html\" "
+            "width=\"1000\" height=\"1400\"></iframe><script>\n"
+            "document.getElementById('f').onload = function () {\n"
+            "  var imgs = this.contentDocument.images, bad = 0;\n"
+            "  for (var i = 0; i < imgs.length; ++i) {\n"
+            "    if (!imgs[i].complete || imgs[i].naturalWidth === 0) ++bad;\n"
+            "  }\n"
+            "  var p = document.createElement('pre');\n"
+            "  p.id = 'result';\n"
+            "  p.textContent = 'images ' + imgs.length + ' broken ' + bad;\n"
+            "  document.body.appendChild(p);\n"
+            "};\n</script></body></html>\n";
+  }
+  const fs::path dom = dir / "images_dom.html";
+  cmd = headless + "--allow-file-access-from-files --virtual-time-budget=10000 "
+                   "--dump-dom 'file://" +
+        (dir / "images.html").string() + "' > '" + dom.string() +
+        "' 2> /dev/null";
+  status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  const std::string dumped = testing::ReadFile(dom);
+  const std::regex result(R"(images (\d+) broken (\d+))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dumped, m, result)) << dumped.substr(0, 2000);
+  const std::string html = testing::ReadFile(dir / "report.html");
+  size_t expected_images = 0;
+  for (size_t pos = html.find("<img"); pos != std::string::npos;
+       pos = html.find("<img", pos + 1)) {
+    ++expected_images;
+  }
+  EXPECT_GT(expected_images, 0u);
+  EXPECT_EQ(std::stoul(m[1].str()), expected_images);
+  EXPECT_EQ(m[2].str(), "0") << "images that did not load";
 }
 
 }  // namespace
