@@ -181,7 +181,7 @@ TEST(InputBounds, ComponentCountIsBounded) {
 
 // A YAML alias bomb: seven lines that alias each other stand for 1e7
 // values; expanded into the readers' trees they took seconds and GBs
-// before any key was checked. Both readers stop at a million values,
+// before any key was checked. Both readers stop at 100,000 values,
 // naming the file and the path reached.
 TEST(InputBounds, AliasBombIsStoppedEarly) {
   const fs::path file = fs::temp_directory_path() / "hydrofit_alias_bomb.yaml";
@@ -205,7 +205,7 @@ TEST(InputBounds, AliasBombIsStoppedEarly) {
       ADD_FAILURE() << "no InputError from reader " << reader;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(
-                    "more than 1000000 values (aliases expanded over and "
+                    "more than 100000 values (aliases expanded over and "
                     "over?)"),
                 std::string::npos)
           << e.what();

@@ -31,8 +31,11 @@ std::string Truncate(const std::string& s, size_t n);
 /// YAML inputs are bounded by kMaxYamlBytes, records by kMaxRecordBytes.
 constexpr size_t kMaxYamlBytes = size_t{64} << 20;
 /// Values (scalars, lists, maps) a YAML input may expand to, aliases
-/// expanded: far above any real case or fit file.
-constexpr size_t kMaxYamlValues = 1000000;
+/// expanded: far above any real case or fit file (the peer's 210-component
+/// JONSWAP case holds about 1100; the largest shipped file a few hundred),
+/// and low enough that an alias bomb is refused in a fraction of a second
+/// (1e6 took 1.7 s and 190 MB, over 10 s under the fuzzer's sanitizers).
+constexpr size_t kMaxYamlValues = 100000;
 constexpr size_t kMaxRecordBytes = size_t{2} << 30;
 bool ReadTextFile(const std::string& path, std::string* text,
                   std::string* error, size_t max_bytes = kMaxYamlBytes);
