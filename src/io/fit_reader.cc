@@ -325,10 +325,7 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file,
     Fail(file, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", what);
   }
   if (doc.second_not_a_document) {
-    Fail(file, doc.second_line, "",
-         "YAML syntax error: this line cannot be read as a key, a value or a "
-         "list item (a ',' or another flow indicator outside [ ] or { }?); "
-         "expected 'key: value' at the indentation of its map");
+    Fail(file, doc.second_line, "", io_internal::kLineNotYaml);
   }
   if (doc.node.IsNull()) {
     Fail(file, 1, "",

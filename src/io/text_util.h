@@ -53,6 +53,12 @@ struct YamlDocument {
   /// never returns; the text there is not YAML.
   bool second_not_a_document = false;
 };
+/// What the readers say at YamlDocument::second_line when
+/// second_not_a_document.
+inline constexpr char kLineNotYaml[] =
+    "YAML syntax error: this line cannot be read as a key, a value or a "
+    "list item (a ',' or another flow indicator outside [ ] or { }?); "
+    "expected 'key: value' at the indentation of its map";
 /// YAML::LoadAll, bounded: the first document, and at most two more
 /// counted. Throws YAML::Exception as YAML::LoadAll does.
 YamlDocument LoadFirstYamlDocument(const std::string& text);
