@@ -35,7 +35,7 @@ while [ $# -gt 0 ]; do
     --out) OUT=$2; shift 2 ;;
     --no-direct) DIRECT=0; shift ;;
     --no-conventions) CONVENTIONS=0; shift ;;
-    -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "peer_bench: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
