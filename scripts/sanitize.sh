@@ -2,15 +2,20 @@
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, with
 # float-cast-overflow (GCC's -fsanitize=undefined leaves it out; the
 # overflowing sizes of issue 17 were exactly that), every report fatal.
-# Builds into build-sanitize/ (-O1, line tables only: the Jet
-# instantiations take long enough as it is) and runs ctest there.
+# Builds into build-sanitize/ (-O1, line tables only) and runs ctest there.
 # Usage: scripts/sanitize.sh [ctest arguments, e.g. -R Fit]
-# Takes well over an hour on 2 cores (the build most of it); not part of
-# the README's test command.
+# Compiles with clang when it is installed (scripts/setup.sh installs it):
+# GCC with ASan and the core's raised inlining budgets (CMakeLists.txt, GCC
+# only) takes over 25 minutes per Jet instantiation, clang 35 s. Not part of
+# the README's test command; see docs/errors.md "Sanitizers" for its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+COMPILER=()
+if command -v clang++ >/dev/null 2>&1; then
+  COMPILER=(-DCMAKE_CXX_COMPILER=clang++)
+fi
 FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize \
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize "${COMPILER[@]}" \
   -DCMAKE_CXX_FLAGS="$FLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
   -DHYDROFIT_BUILD_BENCH=OFF
