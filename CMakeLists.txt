@@ -20,6 +20,10 @@ find_package(LibLZMA REQUIRED)  # .xz-compressed records
 # frequencies; Debian ships it with pkg-config files only
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+# BEM databases from Capytaine (NetCDF) and WEC-Sim BEMIO (HDF5), through
+# their C libraries (Debian: libnetcdf-dev, libhdf5-dev)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 # One library per module folder (src/<module>/*.cc; src/cli is the front
 # end); the core templates are instantiated for double and the Jet type
@@ -34,7 +38,8 @@ target_include_directories(hydrofit
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
   LibLZMA::LibLZMA)
-target_link_libraries(hydrofit PRIVATE PkgConfig::FFTW3F)
+target_link_libraries(hydrofit PRIVATE PkgConfig::FFTW3F PkgConfig::NETCDF
+  PkgConfig::HDF5)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The core's instantiations: Dynamics::ComputeLoads is one large function
 # full of small Jet and Eigen operations, and GCC's default inlining budgets

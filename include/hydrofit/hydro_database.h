@@ -1,7 +1,9 @@
 // Frequency-domain hydrodynamic database of a rigid floating body (the input
-// of the potential-theory method, THEORY.md sect. 5), and its reader for
-// WAMIT-format output files (WAMIT itself, HAMS, and other codes that write
-// the same files).
+// of the potential-theory method, THEORY.md sect. 5), and its readers: WAMIT-
+// format output files (WAMIT itself, HAMS, and other codes that write the
+// same files), Capytaine NetCDF, NEMOH output folders and WEC-Sim BEMIO HDF5
+// (ReadHydroDatabase picks one by the path; docs/bem_formats.md states each
+// format's units, DOF order and phase convention).
 //
 // Everything here is double and dimensional SI once read. Frames: the body
 // frame of the BEM run, x forward, z up, origin at the BEM reference point
@@ -42,6 +44,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,10 +63,24 @@ using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
 /// both rotational by m^2. Excitation: [N/m] for forces and [N m/m] for
 /// moments, per metre of wave amplitude.
 struct HydroDatabase {
-  /// Base path the database was read from (no extension).
+  /// Base path the database was read from (WAMIT: no extension; else the
+  /// file or folder named).
   std::string source;
+  /// Its format: "wamit", "capytaine", "nemoh", "bemio" (or "constant").
+  std::string format = "wamit";
   /// The files actually read, in order.
   std::vector<std::string> files_read;
+  /// Density and gravity of the BEM run, when its files state them
+  /// (Capytaine, NEMOH, BEMIO); NaN for WAMIT, whose files are
+  /// nondimensional. The coefficients are rescaled from these to rho and g.
+  double bem_rho = std::numeric_limits<double>::quiet_NaN();
+  double bem_g = std::numeric_limits<double>::quiet_NaN();
+  /// Water depth of the BEM run [m] (infinity: deep water), when its files
+  /// state it; NaN for WAMIT.
+  double water_depth = std::numeric_limits<double>::quiet_NaN();
+  /// What the reader did that a user should know (frequencies dropped,
+  /// coefficients rescaled, phases moved), one sentence each.
+  std::vector<std::string> notes;
   double rho = 1025.0;  ///< water density used to dimensionalise [kg/m^3]
   double g = 9.80665;   ///< gravity used to dimensionalise [m/s^2]
   double ulen = 1.0;    ///< WAMIT length scale ULEN used [m]
@@ -150,9 +167,73 @@ struct WamitOptions {
 ///    frequency of the file has; in .3 every (frequency, heading) has every
 ///    mode, and every frequency the same headings;
 ///  - the .3 (.3fk, .3sc) finite frequencies equal the .1 finite frequencies
-///    (relative tolerance 1e-6 on column 1); their limit rows, if any, are
+///    (relative tolerance 1e-5 on column 1: files print 6 or 7 digits); their limit rows, if any, are
 ///    ignored.
 HydroDatabase ReadWamit(const std::string& base_path,
+                        const WamitOptions& options = WamitOptions());
+
+/// The formats ReadHydroDatabase reads.
+enum class DatabaseFormat {
+  kAuto,       ///< from the path (InferDatabaseFormat)
+  kWamit,      ///< WAMIT .1 .3 .hst (.3fk .3sc): ReadWamit
+  kCapytaine,  ///< Capytaine's NetCDF dataset (.nc): ReadCapytaine
+  kNemoh,      ///< a NEMOH run's folder (Nemoh.cal, Results/, Mesh/): ReadNemoh
+  kBemio,      ///< WEC-Sim BEMIO's HDF5 file (.h5): ReadBemio
+};
+
+/// "auto", "wamit", "capytaine", "nemoh", "bemio".
+const char* DatabaseFormatName(DatabaseFormat format);
+
+/// The format of a database path: a name ending in .nc is Capytaine's, in
+/// .h5 or .hdf5 BEMIO's; a folder, or a file named Nemoh.cal, is a NEMOH
+/// run; anything else is a WAMIT base path (files `<path>.1` ...).
+DatabaseFormat InferDatabaseFormat(const std::string& path);
+
+/// Reads a database in any of the formats (kAuto: InferDatabaseFormat).
+/// options.rho and options.g are the density and gravity the coefficients
+/// are dimensionalised to: WAMIT's nondimensional values by them, the
+/// dimensional formats' values rescaled from their own run's rho and g (A
+/// and B by the ratio of densities, excitation and restoring by the ratio of
+/// rho g; a note says so). ulen and frequency_column apply to WAMIT only.
+/// Every format's excitation is returned in WAMIT's convention (see the
+/// file comment), about the reference point of the BEM run (the point its
+/// rotations and moments are about) and with the phase of the incident
+/// elevation at that point's horizontal position.
+HydroDatabase ReadHydroDatabase(const std::string& path,
+                                DatabaseFormat format,
+                                const WamitOptions& options = WamitOptions());
+
+/// Capytaine's NetCDF dataset (`cpt.assemble_dataset(...)` written by
+/// `to_netcdf`, with `separate_complex_values`): added_mass and
+/// radiation_damping (omega, radiating_dof, influenced_dof), the excitation
+/// (excitation_force, or diffraction_force + Froude_Krylov_force; complex,
+/// omega, wave_direction, influenced_dof) and hydrostatic_stiffness when
+/// present; the six rigid-body DOFs of one body. Capytaine's e^{-i w t}
+/// convention is conjugated to WAMIT's. Frequencies whose coefficients are
+/// all NaN (not computed) are dropped with a note; omega = 0 and omega =
+/// infinity become the limits.
+HydroDatabase ReadCapytaine(const std::string& path,
+                            const WamitOptions& options = WamitOptions());
+
+/// A NEMOH (v2 or v3) run: `path` is its folder or its Nemoh.cal. Reads
+/// rho, g, depth, the bodies and DOFs, the wave measurement point from
+/// Nemoh.cal; RadiationCoefficients.tec, ExcitationForce.tec and, when they
+/// exist, DiffractionForce.tec and FKForce.tec from Results/ (or results/);
+/// the hydrostatic matrix from Mesh/KH.dat when it exists. One body with
+/// the six rigid-body DOFs, rotations about one point (the reference
+/// point); NEMOH's e^{-i w t} phases conjugated to WAMIT's, and moved from
+/// the wave measurement point to the reference point.
+HydroDatabase ReadNemoh(const std::string& path,
+                        const WamitOptions& options = WamitOptions());
+
+/// WEC-Sim BEMIO's HDF5 file (Write_H5 / writeBEMIOH5): /simulation_
+/// parameters (w, rho, g, water_depth, wave_dir, scaled), and for the one
+/// body /body1/hydro_coeffs: added_mass (components and inf_freq),
+/// radiation_damping, excitation (re, im; scattering, froude-krylov),
+/// linear_restoring_stiffness. Values stored normalised (scaled = 0:
+/// A / rho, B / (rho w), X and C / (rho g), as BEMIO keeps them) are
+/// dimensionalised with the file's rho and g.
+HydroDatabase ReadBemio(const std::string& path,
                         const WamitOptions& options = WamitOptions());
 
 /// The rigid-body transformation matrix T(r) with xi_O = T xi_P for the

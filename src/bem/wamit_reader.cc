@@ -31,9 +31,12 @@ namespace hydrofit {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925;
-// Relative tolerance when the .3 frequencies are matched to the .1 ones, and
-// when headings are compared across frequencies (absolute, in degrees).
-constexpr double kFrequencyMatchTolerance = 1e-6;
+// Relative tolerance when the .3 frequencies are matched to the .1 ones
+// (WAMIT prints the .3fk and .3sc periods to 6 digits, the .1 to 7: WEC-Sim's
+// sphere.3fk has 157.080 s for the .1's 157.0796 s, 2.6e-6 apart; distinct
+// frequencies of a database are far more than 1e-5 apart), and when headings
+// are compared across frequencies (absolute, in degrees).
+constexpr double kFrequencyMatchTolerance = 1e-5;
 constexpr double kHeadingMatchToleranceDeg = 1e-6;
 
 // ---------------------------------------------------------------------------
