@@ -19,7 +19,13 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
+#include "hydrofit/case_io.h"
+#include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
+#include "hydrofit/model.h"
+#include "hydrofit/parameters.h"
 #include "hydrofit/hydro_database.h"
 #include "hydrofit/radiation.h"
 #include "hydrofit/waves.h"
@@ -199,9 +205,9 @@ TEST(BemFormats, SphereHydrostaticsAgreeAcrossFormats) {
 
 // The heave RAO of the free sphere, mass rho V (V from C33-consistent
 // displacement of the data set, 261.36 m^3), from one database.
-Complex HeaveRao(const HydroDatabase& d, size_t f) {
+Complex HeaveRao(const HydroDatabase& d, size_t f,
+                 double mass = 1000.0 * 261.36) {
   const double w = d.omega[f];
-  const double mass = 1000.0 * 261.36;
   return d.excitation[0][f](2) /
          Complex(d.hydrostatic(2, 2) - w * w * (mass + d.added_mass[f](2, 2)),
                  w * d.damping[f](2, 2));
@@ -350,7 +356,7 @@ TEST(BemFormats, DimensionalFormatsAreRescaledToTheCasesDensity) {
   EXPECT_EQ(d.rho, 1025.0);
   ASSERT_EQ(d.notes.size(), 2u);
   EXPECT_NE(d.notes[1].find("the BEM run's rho = 1000 kg/m^3 and g = 9.81 "
-                            "m/s^2 differ from the case's 1025 and 9.80665"),
+                            "m/s^2 differ from those asked for, 1025 and 9.80665"),
             std::string::npos)
       << d.notes[1];
 }
@@ -491,6 +497,71 @@ TEST(BemFormats, NemohPhasesMoveFromTheWaveMeasurementPoint) {
                          std::string::npos;
   }
   EXPECT_TRUE(noted);
+}
+
+
+// a cos(w t) + b sin(w t) + c fitted to x(t) by least squares: the complex
+// amplitude a - i b (x = Re{(a - i b) e^{i w t}})
+Complex Harmonic(const std::vector<double>& t, const std::vector<double>& x,
+                 double w) {
+  Eigen::MatrixXd m(t.size(), 3);
+  Eigen::VectorXd y(t.size());
+  for (size_t k = 0; k < t.size(); ++k) {
+    m(k, 0) = std::cos(w * t[k]);
+    m(k, 1) = std::sin(w * t[k]);
+    m(k, 2) = 1.0;
+    y(k) = x[k];
+  }
+  const Eigen::Vector3d c = m.colPivHouseholderQr().solve(y);
+  return Complex(c(0), -c(1));
+}
+
+TEST(BemFormats, SphereSimulatedHeaveAgreesAcrossFormats) {
+  // docs/examples/sphere_capytaine.yaml (free in heave, a 0.2 m wave of
+  // 1 rad/s, hydrostatics from the database) with each of the four
+  // databases: the steady heave amplitude against that database's own
+  // frequency-domain RAO within 0.5 % (what is left: the kernel's
+  // reconstruction of A33 and B33 at 1 rad/s, RK4 at 126 steps a period,
+  // the 0.2 m wave's second-order terms: measured within 0.3 %), and the four
+  // runs within 3 % of the WAMIT run (the solvers' spread above).
+  const CaseConfig base =
+      ReadCase(SourcePath("docs/examples/sphere_capytaine.yaml"));
+  double wamit_amplitude = 0.0;
+  for (const char* db :
+       {"wamit/sphere", "capytaine/sphere_hydrodynamics.nc", "nemoh_v3.0.2",
+        "nemoh_v2.3/Nemoh.cal"}) {
+    CaseConfig c = base;
+    c.potential.database = SourcePath(kSphere + db);
+    const Model model = BuildModel(c);
+    EXPECT_EQ(model.potential.database_format,
+              DatabaseFormatName(InferDatabaseFormat(c.potential.database)));
+    std::vector<double> t, heave;
+    const Parameters<double> p = Parameters<double>::FromModel(model);
+    Simulator<double> sim(model, p);
+    sim.Run([&](const StepRecord<double>& r) {
+      if (r.time < 100.0) return;
+      t.push_back(r.time);
+      heave.push_back(r.state(kPos + 2) - model.cog_g(2));
+    });
+    const double td = std::abs(Harmonic(t, heave, 1.0));
+    const HydroDatabase d = Read(db);
+    const int f = IndexOf(d, 1.0);
+    ASSERT_GE(f, 0);
+    // the case's rho (1000) and g (9.80665) against the runs' 9.81: the
+    // restoring and excitation of the model are the database's rescaled
+    WamitOptions o;
+    o.rho = 1000.0;
+    o.g = c.environment.gravity;
+    const HydroDatabase dc = ReadHydroDatabase(c.potential.database,
+                                               DatabaseFormat::kAuto, o);
+    const double fd = 0.1 * std::abs(HeaveRao(dc, f, model.mass));
+    EXPECT_NEAR(td, fd, 0.005 * fd) << db;
+    if (wamit_amplitude == 0.0) wamit_amplitude = td;
+    EXPECT_NEAR(td, wamit_amplitude, kSolverTolerance * wamit_amplitude) << db;
+    std::printf("%-36s heave amplitude %.5f m, its database's RAO x a %.5f m "
+                "(%+.3f %%)\n",
+                db, td, fd, 100.0 * (td / fd - 1.0));
+  }
 }
 
 }  // namespace

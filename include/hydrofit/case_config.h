@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "hydrofit/hydro_database.h"
 #include "hydrofit/signal.h"
 #include "hydrofit/waves.h"
 
@@ -359,10 +360,20 @@ struct ConstantCoefficientsConfig {
 /// potential:  (method potential only)
 struct PotentialConfig {
   /// database [path]: WAMIT-format files without extension (.1 .3 .hst,
-  /// .3sc optional), relative to the case file that names it; stored
-  /// absolute (so a resolved case written elsewhere still finds it).
+  /// .3sc optional), a Capytaine .nc, a NEMOH run's folder (or its
+  /// Nemoh.cal) or a BEMIO .h5, relative to the case file that names it;
+  /// stored absolute (so a resolved case written elsewhere still finds it).
   /// Empty when `constant` is given (exactly one of the two).
   std::string database;
+  /// database_format: auto (from the path, InferDatabaseFormat), wamit,
+  /// capytaine, nemoh, bemio.
+  DatabaseFormat database_format = DatabaseFormat::kAuto;
+  /// The format the database is read in: database_format, or the path's.
+  DatabaseFormat EffectiveDatabaseFormat() const {
+    return database_format == DatabaseFormat::kAuto
+               ? InferDatabaseFormat(database)
+               : database_format;
+  }
   /// constant: constant coefficients instead of a database; the keys that
   /// configure a database's kernel and excitation (frequency_column, ulen,
   /// tau_max, taper_fraction, kernel_extent, cutoff_factor, memory,

@@ -140,6 +140,9 @@ struct WamitOptions {
   double g = 9.80665;   ///< gravity [m/s^2]
   double ulen = 1.0;    ///< WAMIT ULEN [m]
   WamitFrequencyColumn frequency_column = WamitFrequencyColumn::kPeriod;
+  /// The dimensional formats (Capytaine, NEMOH, BEMIO) only: keep their
+  /// run's rho and g (rho and g above are then not used for them).
+  bool keep_bem_rho_g = false;
   bool require_excitation = true;    ///< the .3 file must exist
   bool require_hydrostatics = true;  ///< the .hst file must exist
 };

@@ -17,7 +17,9 @@
 namespace hydrofit {
 
 struct IrfOptions {
-  std::string database;   ///< base path, no extension
+  std::string database;   ///< WAMIT base path (no extension), .nc, .h5, folder
+  /// its format (--format; kAuto: from the path)
+  DatabaseFormat format = DatabaseFormat::kAuto;
   std::string out_dir;
   WamitOptions wamit;
   KernelOptions kernel;
@@ -33,6 +35,8 @@ struct IrfOptions {
 };
 
 struct IrfResult {
+  std::string database_format;              ///< the format read
+  std::vector<std::string> database_notes;  ///< the reader's notes
   std::string kernel_path;          ///< DIR/kernel.csv
   std::string reconstruction_path;  ///< DIR/reconstruction.csv
   std::string summary_path;         ///< DIR/irf.json

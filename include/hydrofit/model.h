@@ -92,6 +92,8 @@ struct PotentialModel {
   bool enabled = false;
   RadiationFormulation radiation = RadiationFormulation::kSmallRotations;
   std::string database;  ///< base path of the database read ("": constant)
+  /// its format: wamit, capytaine, nemoh, bemio ("constant" with constant)
+  std::string database_format;
   /// potential.constant: the radiation force is -A a - B V with A in
   /// added_mass_infinite and B below (a delta kernel); the kernel is one zero
   /// sample, so there is no memory and tau_max is 0.

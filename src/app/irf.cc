@@ -28,7 +28,7 @@ std::string PairName(int i, int j) {
 }  // namespace
 
 IrfResult RunIrf(const IrfOptions& o) {
-  HydroDatabase db = ReadWamit(o.database, o.wamit);
+  HydroDatabase db = ReadHydroDatabase(o.database, o.format, o.wamit);
   if (o.point.norm() > 0.0) db = TransferToPoint(db, o.point);
   // the output directory before the work, so that an unusable --out is
   // reported before the kernel is computed
@@ -36,6 +36,8 @@ IrfResult RunIrf(const IrfOptions& o) {
   // one run at a time in this directory (another is refused, not mixed in)
   DirectoryLock directory_lock(o.out_dir, "irf");
   IrfResult r;
+  r.database_format = db.format;
+  r.database_notes = db.notes;
   r.kernel = ComputeRadiationKernel(db, o.kernel);
   r.check = CheckReconstruction(db, r.kernel);
   // how far the kernel has decayed where --tau-max would cut it
@@ -164,6 +166,12 @@ IrfResult RunIrf(const IrfOptions& o) {
     };
     js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
     js << "  \"database\": \"" << JsonEscape(o.database) << "\",\n";
+    js << "  \"database_format\": \"" << JsonEscape(db.format) << "\",\n";
+    js << "  \"database_notes\": [";
+    for (size_t i = 0; i < db.notes.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << JsonEscape(db.notes[i]) << "\"";
+    }
+    js << "],\n";
     js << "  \"files_read\": [";
     for (size_t i = 0; i < db.files_read.size(); ++i) {
       js << (i ? ", " : "") << "\"" << JsonEscape(db.files_read[i]) << "\"";

@@ -226,6 +226,7 @@ SimulateResult RunSimulate(const std::string& case_path,
   if (model.potential.enabled) {
     const PotentialModel& pm = model.potential;
     js << "  \"potential\": {\n    \"database\": \"" << JsonEscape(pm.database)
+       << "\",\n    \"database_format\": \"" << JsonEscape(pm.database_format)
        << "\",\n    \"radiation\": \""
        << (pm.radiation == RadiationFormulation::kBodyFrame ? "body_frame"
                                                            : "small_rotations")

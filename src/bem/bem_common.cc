@@ -32,6 +32,7 @@ std::string Num(double v) {
 }
 
 void CheckDensityAndGravity(const WamitOptions& o, const std::string& where) {
+  if (o.keep_bem_rho_g) return;
   if (!(o.rho > 0.0) || !std::isfinite(o.rho)) {
     throw InputError(where + ": option rho = " + Num(o.rho) +
                      "; expected a density > 0 [kg/m^3]");
@@ -102,6 +103,11 @@ void MarkPresentEntries(HydroDatabase* db) {
 }
 
 void RescaleToCase(HydroDatabase* db, const WamitOptions& o) {
+  if (o.keep_bem_rho_g) {
+    db->rho = db->bem_rho;
+    db->g = db->bem_g;
+    return;
+  }
   const double r = o.rho / db->bem_rho;
   const double rg = (o.rho * o.g) / (db->bem_rho * db->bem_g);
   if (r != 1.0) {
@@ -124,8 +130,9 @@ void RescaleToCase(HydroDatabase* db, const WamitOptions& o) {
   if (r != 1.0 || rg != 1.0) {
     db->notes.push_back(
         "the BEM run's rho = " + Num(db->bem_rho) + " kg/m^3 and g = " +
-        Num(db->bem_g) + " m/s^2 differ from the case's " + Num(o.rho) +
-        " and " + Num(o.g) + ": added mass and damping scaled by " + Num(r) +
+        Num(db->bem_g) + " m/s^2 differ from those asked for, " +
+        Num(o.rho) + " and " + Num(o.g) +
+        ": added mass and damping scaled by " + Num(r) +
         ", excitation and restoring by " + Num(rg));
   }
   db->rho = o.rho;

@@ -101,20 +101,28 @@ const char kSimulateHelp[] =
 const char kIrfHelp[] =
     "usage: hydrofit irf DATABASE --out DIR [options]\n"
     "\n"
-    "Radiation kernels L(tau) = (2/pi) int B(w) cos(w tau) dw of a WAMIT-format\n"
-    "database (DATABASE.1 required; .3, .hst read and checked if present), the\n"
+    "Radiation kernels L(tau) = (2/pi) int B(w) cos(w tau) dw of a BEM\n"
+    "database (WAMIT: DATABASE.1 required, .3, .hst read and checked if\n"
+    "present; Capytaine .nc; NEMOH run folder; BEMIO .h5), the\n"
     "infinite-frequency added mass by Ogilvie's relation (mean over the\n"
     "database frequencies) beside the database's own limit, and A(w), B(w)\n"
     "rebuilt from (A_inf, L) beside the database with their errors.\n"
     "\n"
     "arguments:\n"
-    "  DATABASE             path without extension, e.g.\n"
-    "                       data/issc_tlp/issc_tlp_h450\n"
+    "  DATABASE             a WAMIT path without extension, e.g.\n"
+    "                       data/issc_tlp/issc_tlp_h450; a Capytaine .nc;\n"
+    "                       a NEMOH run's folder or Nemoh.cal; a BEMIO .h5\n"
     "  --out DIR            output directory (created if missing)\n"
-    "  --rho R              water density of the BEM run [kg/m^3] (1025)\n"
-    "  --g G                gravity [m/s^2] (9.80665)\n"
+    "  --format F           auto (default: from the path), wamit, capytaine,\n"
+    "                       nemoh or bemio (docs/bem_formats.md)\n"
+    "  --rho R              water density [kg/m^3]: WAMIT's files are\n"
+    "                       dimensionalised by it (1025); the other formats\n"
+    "                       are rescaled to it from their run's (default:\n"
+    "                       kept)\n"
+    "  --g G                gravity [m/s^2] (9.80665), the same way\n"
     "  --ulen L             WAMIT length scale ULEN [m] (1)\n"
-    "  --frequency-column C period (default) or omega: what column 1 holds\n"
+    "  --frequency-column C period (default) or omega: what column 1 of a\n"
+    "                       WAMIT file holds\n"
     "  --dt S               kernel time step [s] (0.05)\n"
     "  --extent S           kernel extent [s] (60)\n"
     "  --cutoff-factor F    B extended to zero at F x the last frequency (1.5)\n"
@@ -158,6 +166,7 @@ bool ParseNumberArg(const std::string& flag, const std::string& text,
 int Irf(const std::vector<std::string>& args) {
   hydrofit::IrfOptions o;
   bool report = false;
+  bool rho_or_g_given = false;
   o.wamit.require_excitation = false;     // the kernel needs only .1
   o.wamit.require_hydrostatics = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -187,6 +196,7 @@ int Irf(const std::vector<std::string>& args) {
       }
       if (a == "--rho") o.wamit.rho = x;
       if (a == "--g") o.wamit.g = x;
+      if (a == "--rho" || a == "--g") rho_or_g_given = true;
       if (a == "--ulen") o.wamit.ulen = x;
       if (a == "--dt") o.kernel.dt = x;
       if (a == "--extent") o.kernel.tau_extent = x;
@@ -207,6 +217,24 @@ int Irf(const std::vector<std::string>& args) {
       if (a == "--tau-max") o.tau_max = x;
       if (a == "--taper-fraction") o.taper_fraction = x;
       if (a == "--state-space-tolerance") o.realization.tolerance = x;
+    } else if (a == "--format") {
+      if (!value(&v)) return 1;
+      bool known = false;
+      for (hydrofit::DatabaseFormat f :
+           {hydrofit::DatabaseFormat::kAuto, hydrofit::DatabaseFormat::kWamit,
+            hydrofit::DatabaseFormat::kCapytaine,
+            hydrofit::DatabaseFormat::kNemoh,
+            hydrofit::DatabaseFormat::kBemio}) {
+        if (v == hydrofit::DatabaseFormatName(f)) {
+          o.format = f;
+          known = true;
+        }
+      }
+      if (!known) {
+        std::fprintf(stderr, "hydrofit irf: --format: got '%s', expected "
+                     "auto, wamit, capytaine, nemoh or bemio\n", v.c_str());
+        return 1;
+      }
     } else if (a == "--frequency-column") {
       if (!value(&v)) return 1;
       if (v == "period") {
@@ -251,7 +279,12 @@ int Irf(const std::vector<std::string>& args) {
                  "DIR; see 'hydrofit irf --help'\n");
     return 1;
   }
+  // the dimensional formats keep their run's rho and g unless told
+  o.wamit.keep_bem_rho_g = !rho_or_g_given;
   const hydrofit::IrfResult r = hydrofit::RunIrf(o);
+  for (const std::string& n : r.database_notes) {
+    std::fprintf(stderr, "hydrofit irf: note: %s\n", n.c_str());
+  }
   for (const std::string& w : r.kernel.metadata.warnings) {
     std::fprintf(stderr, "hydrofit irf: warning: %s\n", w.c_str());
   }

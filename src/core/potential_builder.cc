@@ -152,6 +152,7 @@ HydroDatabase ConstantDatabase(const ConstantCoefficientsConfig& cc,
                                double heading) {
   HydroDatabase db;
   db.source = "potential.constant";
+  db.format = "constant";
   db.omega = {cc.Omega()};
   db.added_mass = {cc.added_mass};
   db.damping = {cc.damping};
@@ -322,7 +323,7 @@ void BuildPotentialModel(Model* model) {
                           std::remainder(constant_heading, 2.0 * kPi));
   } else {
     try {
-      db = ReadWamit(pc.database, options);
+      db = ReadHydroDatabase(pc.database, pc.database_format, options);
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + " (the database of " +
                        (c.source_file.empty() ? "<case>" : c.source_file) +
@@ -331,10 +332,37 @@ void BuildPotentialModel(Model* model) {
   }
   if (linear_hydrostatics && !db.has_hydrostatic) {
     Fail(c, "potential.hydrostatics",
-         "'database' but " + pc.database +
-             ".hst does not exist; expected a WAMIT .hst file beside the "
-             "database's .1 (or hydrostatics: members, the members' "
-             "buoyancy)");
+         "'database' but " +
+             (db.format == "wamit"
+                  ? pc.database + ".hst does not exist; expected a WAMIT "
+                                  ".hst file beside the database's .1"
+                  : "the " + db.format + " database " + pc.database +
+                        " has no hydrostatic stiffness; expected one in it") +
+             " (or hydrostatics: members, the members' buoyancy)");
+  }
+  pm.database_format = db.format;
+  if (!constant) {
+    for (const std::string& n : db.notes) {
+      pm.notes.push_back("database (" + db.format + "): " + n);
+    }
+    // the BEM run's depth against the case's: the coefficients hold for
+    // the depth they were computed at
+    const double h_bem = db.water_depth;
+    const double h = c.environment.water_depth;
+    if (!std::isnan(h_bem) && !db.omega.empty()) {
+      // a deep-water run stands for the case's depth where the longest
+      // database wave feels no bottom there (k h > 3: tanh within 0.5 %)
+      const double k_min = db.omega.front() * db.omega.front() / db.g;
+      const bool differ = std::isinf(h_bem) ? k_min * h < 3.0
+                                            : std::abs(h_bem - h) > 0.01 * h;
+      if (differ) {
+        m.warnings.push_back(
+            "potential.database " + pc.database + " was computed for a water "
+            "depth of " + Num(h_bem) + " m, the case's is " + Num(h) +
+            " m: its coefficients hold for its own depth (the sea's "
+            "kinematics use the case's)");
+      }
+    }
   }
   // coefficients about the CG; the BEM frame is parallel to g
   const Eigen::Vector3d r_cg = m.cog_g - pc.reference_point;
@@ -463,8 +491,13 @@ void BuildPotentialModel(Model* model) {
   if (db.has_hydrostatic) {
     // heave, roll and pitch as a note; a warning when the run uses the .hst
     // and it disagrees with the geometry whose buoyancy holds it at rest
-    std::string note = "hydrostatic stiffness at the reference point, " +
-                       pc.database + ".hst against the members':";
+    // what the database's stiffness is called: WAMIT's .hst file, or the
+    // other formats' matrix in the named file or folder
+    const std::string hst = db.format == "wamit"
+                                ? pc.database + ".hst"
+                                : "the hydrostatic stiffness of " + pc.database;
+    std::string note = "hydrostatic stiffness at the reference point, " + hst +
+                       " against the members':";
     std::string disagree;
     for (int i = 2; i < 5; ++i) {
       const double a = db.hydrostatic(i, i);
@@ -484,12 +517,12 @@ void BuildPotentialModel(Model* model) {
     pm.notes.push_back(note);
     if (linear_hydrostatics && !disagree.empty()) {
       m.warnings.push_back(
-          "potential.hydrostatics database: " + pc.database +
-          ".hst differs by more than 5 % from the members' hydrostatic "
+          "potential.hydrostatics database: " + hst +
+          " differs by more than 5 % from the members' hydrostatic "
           "stiffness at rest (" + disagree +
-          "); the run takes its restoring from the .hst and its buoyancy at "
-          "rest from the members, so check that both describe the same hull "
-          "about the same reference point");
+          "); the run takes its restoring from the database and its "
+          "buoyancy at rest from the members, so check that both describe "
+          "the same hull about the same reference point");
     }
   }
 

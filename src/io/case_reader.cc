@@ -1699,8 +1699,8 @@ ConstantCoefficientsConfig ReadConstant(const Node& n,
 
 PotentialConfig ReadPotential(const Node& n) {
   MapReader m(n, "potential",
-              {"database", "constant", "reference_point", "frequency_column",
-               "ulen", "tau_max", "taper_fraction", "kernel_extent",
+              {"database", "database_format", "constant", "reference_point",
+               "frequency_column", "ulen", "tau_max", "taper_fraction", "kernel_extent",
                "cutoff_factor", "radiation", "memory",
                "state_space_tolerance", "excitation",
                "added_mass_infinite", "added_mass_scale",
@@ -1716,14 +1716,14 @@ PotentialConfig ReadPotential(const Node& n) {
   if (!m.Has("database") && !m.Has("constant")) {
     Fail(n, "potential",
          "missing required key 'database' [path] or 'constant' [map] (give "
-         "exactly one: a WAMIT-format database, or constant coefficients at "
-         "one frequency)");
+         "exactly one: a BEM database (WAMIT, Capytaine .nc, NEMOH folder, "
+         "BEMIO .h5), or constant coefficients at one frequency)");
   }
   if (const Node* block = m.Find("constant")) {
     // the keys of a database's kernel and excitation do not apply
     for (const char* key :
-         {"frequency_column", "ulen", "tau_max", "taper_fraction",
-          "kernel_extent", "cutoff_factor", "memory",
+         {"database_format", "frequency_column", "ulen", "tau_max",
+          "taper_fraction", "kernel_extent", "cutoff_factor", "memory",
           "state_space_tolerance", "excitation", "added_mass_infinite",
           "hydrostatics"}) {
       if (const Node* k = m.Find(key)) {
@@ -1740,6 +1740,28 @@ PotentialConfig ReadPotential(const Node& n) {
   } else {
     p.database = ReadFilePath(m.Need("database", "path"), m.Sub("database"),
                               "a database path");
+    const EnumSpec<DatabaseFormat> format_spec{
+        "database format",
+        {DatabaseFormat::kAuto, DatabaseFormat::kWamit,
+         DatabaseFormat::kCapytaine, DatabaseFormat::kNemoh,
+         DatabaseFormat::kBemio},
+        &io_internal::DatabaseFormatText,
+        &io_internal::ParseDatabaseFormat};
+    m.Enum("database_format", format_spec, &p.database_format);
+    // WAMIT's nondimensional files only: the other formats state their
+    // units and frequencies
+    if (p.EffectiveDatabaseFormat() != DatabaseFormat::kWamit) {
+      for (const char* key : {"frequency_column", "ulen"}) {
+        if (const Node* k = m.Find(key)) {
+          m.FailAtKey(key,
+                      std::string("applies only to WAMIT databases; got ") +
+                          Describe(*k) + " with a " +
+                          DatabaseFormatName(p.EffectiveDatabaseFormat()) +
+                          " database, expected no " + key +
+                          " (its files state their frequencies and units)");
+        }
+      }
+    }
   }
   if (m.Has("reference_point")) {
     p.reference_point = m.NeedVector3("reference_point", "m");

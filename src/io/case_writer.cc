@@ -394,11 +394,17 @@ std::string WriteCaseYaml(const CaseConfig& c) {
     const PotentialConfig& pc = c.potential;
     out << YAML::Key << "potential" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "database" << YAML::Value << pc.database;
+    if (pc.database_format != DatabaseFormat::kAuto) {
+      out << YAML::Key << "database_format" << YAML::Value
+          << DatabaseFormatName(pc.database_format);
+    }
     out << YAML::Key << "reference_point" << YAML::Value;
     FlowNumbers(out, pc.reference_point);
-    out << YAML::Key << "frequency_column" << YAML::Value
-        << io_internal::FrequencyColumnName(pc.frequency_is_period);
-    out << YAML::Key << "ulen" << YAML::Value << Number(pc.ulen);
+    if (pc.EffectiveDatabaseFormat() == DatabaseFormat::kWamit) {
+      out << YAML::Key << "frequency_column" << YAML::Value
+          << io_internal::FrequencyColumnName(pc.frequency_is_period);
+      out << YAML::Key << "ulen" << YAML::Value << Number(pc.ulen);
+    }
     out << YAML::Key << "tau_max" << YAML::Value << Number(pc.tau_max);
     out << YAML::Key << "taper_fraction" << YAML::Value
         << Number(pc.taper_fraction);

@@ -344,6 +344,15 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
     result.kind = "case";
     const CaseConfig in = ReadCase(input);
     CaseConfig scaled = ScaleCase(in, s);
+    if (in.method == Method::kPotential && !in.potential.constant &&
+        in.potential.EffectiveDatabaseFormat() != DatabaseFormat::kWamit) {
+      throw InputError(
+          input + ": potential.database " + in.potential.database + " is a " +
+          DatabaseFormatName(in.potential.EffectiveDatabaseFormat()) +
+          " database; expected a WAMIT-format one (hydrofit scale copies "
+          "WAMIT's nondimensional files with their periods scaled, and "
+          "writes no other format)");
+    }
     if (in.method == Method::kPotential && !in.potential.constant) {
       // The scaled database beside the output, named after it; the case
       // names it relative to its own directory.

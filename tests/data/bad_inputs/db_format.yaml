@@ -1,0 +1,5 @@
+base: cylinder.yaml
+method: potential
+potential:
+  database: no_such_run.nc
+  database_format: hdf5

@@ -1,0 +1,4 @@
+base: cylinder.yaml
+method: potential
+potential:
+  database: no_such_run.nc
