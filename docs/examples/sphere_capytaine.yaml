@@ -1,13 +1,13 @@
 # The WEC-Sim sphere (r = 5 m, half immersed, 50 m depth) in a regular wave
 # of 1 rad/s, free in heave only, by the potential method with its
 # Capytaine database (data/bem_formats/; docs/bem_formats.md). The same run
-# with the sphere's WAMIT, NEMOH and BEMIO-free formats: sphere_wamit.yaml,
-# sphere_nemoh.yaml.
+# with the sphere's WAMIT and NEMOH runs: sphere_wamit.yaml, sphere_nemoh.yaml.
 name: WEC-Sim sphere, regular wave, Capytaine database
 method: potential
 environment:
   water_depth: 50.0                    # m, as the BEM runs
   water_density: 1000.0                # kg/m^3, as the BEM runs
+  gravity: 9.81                        # m/s^2, as the BEM runs
 platform:
   mass: 261800.0                       # kg: rho (2/3) pi r^3, floating freely
   cog: [0.0, 0.0, -2.0]                # m: the runs' rotation centre

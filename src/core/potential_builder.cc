@@ -537,8 +537,9 @@ void BuildPotentialModel(Model* model) {
   if (!components.empty() && n_head == 0) {
     Fail(c, "potential.database",
          "the database " + pc.database +
-             " has no excitation (.3) file; expected one for a sea with "
-             "waves");
+             (db.format == "wamit" ? std::string(" has no excitation (.3) file")
+                                   : " has no wave excitation") +
+             "; expected one for a sea with waves");
   }
   if (constant && !components.empty() && !pc.constant->excitation_given) {
     Fail(c, "potential.constant.excitation",
@@ -556,8 +557,12 @@ void BuildPotentialModel(Model* model) {
   } else if (pc.excitation == ExcitationSource::kScattering) {
     if (!at_cg.excitation_scattering) {
       Fail(c, "potential.excitation",
-           "'scattering' but " + pc.database +
-               ".3sc does not exist; expected total_minus_fk or auto");
+           "'scattering' but " +
+               (db.format == "wamit"
+                    ? pc.database + ".3sc does not exist"
+                    : "the " + db.format + " database " + pc.database +
+                          " has no scattering (diffraction) force") +
+               "; expected total_minus_fk or auto");
     }
     use_scattering = true;
   } else if (pc.excitation == ExcitationSource::kAuto) {
@@ -617,14 +622,19 @@ void BuildPotentialModel(Model* model) {
                     " rad/s; that scattering part is the same for every wave "
                     "component";
     } else {
+      // WAMIT's files by name, the other formats' by what they hold
+      const std::string total_name =
+          db.format == "wamit" ? ".3" : db.format + " excitation";
+      const std::string scattering_name =
+          db.format == "wamit" ? ".3sc" : db.format + " diffraction force";
       pm.excitation_used =
           linear_hydrostatics
-              ? "total: the database's total excitation (.3), as "
+              ? "total: the database's total excitation (" + total_name + "), as "
                 "potential.hydrostatics is database (the members' pressure "
                 "is off)"
           : use_scattering
-              ? "scattering: the database's .3sc"
-              : "total_minus_fk: the database's total excitation (.3) minus "
+              ? "scattering: the database's " + scattering_name
+              : "total_minus_fk: the database's total excitation (" + total_name + ") minus "
                 "the members' linear Froude-Krylov force at the mean position";
     }
   } else {
