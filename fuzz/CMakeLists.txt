@@ -17,6 +17,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(LibLZMA REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(SANITIZE -fsanitize=address,undefined,float-cast-overflow
@@ -30,6 +33,10 @@ add_library(hydrofit_readers STATIC
   ${ROOT}/src/io/record_reader.cc
   ${ROOT}/src/io/text_util.cc
   ${ROOT}/src/bem/wamit_reader.cc
+  ${ROOT}/src/bem/bem_common.cc
+  ${ROOT}/src/bem/nemoh_reader.cc
+  ${ROOT}/src/bem/capytaine_reader.cc
+  ${ROOT}/src/bem/bemio_reader.cc
   ${ROOT}/src/waves/linear_wave_field.cc
   ${ROOT}/src/waves/spectra.cc
   ${ROOT}/src/waves/dispersion.cc
@@ -37,14 +44,14 @@ add_library(hydrofit_readers STATIC
 target_include_directories(hydrofit_readers
   PUBLIC ${ROOT}/include ${ROOT}/src)
 target_link_libraries(hydrofit_readers PUBLIC Eigen3::Eigen glog::glog
-  yaml-cpp LibLZMA::LibLZMA)
+  yaml-cpp LibLZMA::LibLZMA PkgConfig::NETCDF PkgConfig::HDF5)
 target_compile_options(hydrofit_readers PUBLIC -g -O1 ${SANITIZE}
   -fsanitize=fuzzer-no-link)
 target_compile_definitions(hydrofit_readers PUBLIC
   HYDROFIT_VERSION="fuzz" HYDROFIT_SOURCE_DIR="${ROOT}")
 
 foreach(target case_reader_fuzz fit_reader_fuzz record_reader_fuzz
-               wamit_reader_fuzz)
+               wamit_reader_fuzz nemoh_reader_fuzz)
   add_executable(${target} ${target}.cc)
   target_link_libraries(${target} PRIVATE hydrofit_readers)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer ${SANITIZE})

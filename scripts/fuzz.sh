@@ -2,15 +2,16 @@
 # The input readers under libFuzzer with AddressSanitizer and
 # UndefinedBehaviorSanitizer (float-cast-overflow included; every report
 # fatal): the case reader, the fit reader, the record readers (delimited
-# text, OpenFAST .out, either xz-compressed) and the WAMIT reader (fuzz/).
+# text, OpenFAST .out, either xz-compressed), the WAMIT reader and the NEMOH
+# reader (fuzz/).
 #
 #   scripts/fuzz.sh [--seconds S] [--runs N] [--targets a,b] [--build DIR]
 #                   [--out DIR]
 #
 # --seconds S  run each target S seconds (default 60); --runs N: N inputs
 #              each instead (the first limit reached ends a target's run).
-# --targets    some of case_reader, fit_reader, record_reader, wamit_reader
-#              (default all four, one after the other).
+# --targets    some of case_reader, fit_reader, record_reader, wamit_reader,
+#              nemoh_reader (default all five, one after the other).
 # --build DIR  where the targets are built with clang (default build/fuzz;
 #              scripts/setup.sh builds them there when clang is present).
 # --out DIR    default out/fuzz: per target its corpus (the seeds from data/,
@@ -25,7 +26,7 @@
 # 1000000); docs/errors.md has the counts reached.
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
-SECONDS_EACH=60 RUNS="" TARGETS=case_reader,fit_reader,record_reader,wamit_reader
+SECONDS_EACH=60 RUNS="" TARGETS=case_reader,fit_reader,record_reader,wamit_reader,nemoh_reader
 BUILD=$REPO/build/fuzz OUT=$REPO/out/fuzz
 while [ $# -gt 0 ]; do
   case $1 in
@@ -80,13 +81,24 @@ mkdir -p "$OUT/wamit_reader/corpus"
 cp "$REPO/tests/data/bem/tiny.1" "$OUT/wamit_reader/corpus/tiny_1"
 { cat "$REPO/tests/data/bad_inputs/broken.1"; printf '=3=\n'
   cat "$REPO/tests/data/bad_inputs/broken.3"; } > "$OUT/wamit_reader/corpus/broken"
+# the NEMOH target's input: Nemoh.cal, "=rad=" and RadiationCoefficients.tec,
+# "=exc=" and ExcitationForce.tec, "=kh=" and KH.dat; the sphere's NEMOH runs
+# cut to their first three frequencies (each zone's first three rows)
+mkdir -p "$OUT/nemoh_reader/corpus"
+first_rows() { awk '/^ *Zone/ {n = 0; print; next} /^ *[-0-9.]/ {if (n++ < 3) print; next} {print}' "$1"; }
+for v in nemoh_v2.3 nemoh_v3.0.2; do
+  d=$REPO/data/bem_formats/wecsim_sphere/$v
+  { cat "$d/Nemoh.cal"; printf '\n=rad=\n'; first_rows "$d/Results/RadiationCoefficients.tec"
+    printf '\n=exc=\n'; first_rows "$d/Results/ExcitationForce.tec"
+    printf '\n=kh=\n'; cat "$d/Mesh/KH.dat"; } > "$OUT/nemoh_reader/corpus/sphere_$v"
+done
 
 FOUND=0
 json="{\"seconds_each\": $SECONDS_EACH, \"runs_limit\": ${RUNS:-null}, \"targets\": {"
 first=1
 for t in ${TARGETS//,/ }; do
   bin=$BUILD/${t}_fuzz
-  [ -x "$bin" ] || { echo "fuzz: unknown target '$t' (case_reader, fit_reader, record_reader, wamit_reader)" >&2; exit 2; }
+  [ -x "$bin" ] || { echo "fuzz: unknown target '$t' (case_reader, fit_reader, record_reader, wamit_reader, nemoh_reader)" >&2; exit 2; }
   rm -f "$OUT/$t"/crash-* "$OUT/$t"/leak-* "$OUT/$t"/timeout-* "$OUT/$t"/oom-*
   args=(-max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048
         -max_len=65536 -print_final_stats=1 -artifact_prefix="$OUT/$t/")
