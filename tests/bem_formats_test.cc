@@ -500,6 +500,52 @@ TEST(BemFormats, NemohPhasesMoveFromTheWaveMeasurementPoint) {
 }
 
 
+TEST(BemFormats, DeepWaterEllipsoidAgreesAcrossFormats) {
+  // The WEC-Sim ellipsoid in deep water (WAMIT HBOT 0, NEMOH DEPTH 0,
+  // Capytaine water_depth inf), 308 frequencies 0.03-9.24 rad/s: the depth
+  // read as infinity, and heave A33, B33 and X3 of NEMOH v3.0.2 and
+  // Capytaine within 3 % of the WAMIT run's peaks over 0.1-2 rad/s (the
+  // same solvers' spread as on the sphere; measured printed below).
+  const std::string dir = "data/bem_formats/wecsim_ellipsoid/";
+  auto read = [&](const std::string& rel) {
+    return ReadHydroDatabase(SourcePath(dir + rel), DatabaseFormat::kAuto,
+                             RunOptions());
+  };
+  const HydroDatabase wamit = read("wamit/ellipsoid");
+  const HydroDatabase nemoh = read("nemoh_v3.0.2");
+  const HydroDatabase capy = read("capytaine/ellipsoid_hydrodynamics.nc");
+  EXPECT_TRUE(std::isinf(nemoh.water_depth));
+  EXPECT_TRUE(std::isinf(capy.water_depth));
+  EXPECT_TRUE(std::isnan(wamit.water_depth));
+  double peak_a = 0.0, peak_b = 0.0, peak_x = 0.0;
+  for (size_t f = 0; f < wamit.omega.size(); ++f) {
+    if (!InBand(wamit.omega[f])) continue;
+    peak_a = std::max(peak_a, std::abs(wamit.added_mass[f](2, 2)));
+    peak_b = std::max(peak_b, std::abs(wamit.damping[f](2, 2)));
+    peak_x = std::max(peak_x, std::abs(wamit.excitation[0][f](2)));
+  }
+  for (const HydroDatabase* d : {&nemoh, &capy}) {
+    double wa = 0.0, wb = 0.0, wx = 0.0;
+    for (size_t f = 0; f < wamit.omega.size(); ++f) {
+      const double w = wamit.omega[f];
+      const int g = IndexOf(*d, w);
+      if (!InBand(w) || g < 0) continue;
+      wa = std::max(wa, std::abs(d->added_mass[g](2, 2) -
+                                 wamit.added_mass[f](2, 2)) / peak_a);
+      wb = std::max(wb, std::abs(d->damping[g](2, 2) -
+                                 wamit.damping[f](2, 2)) / peak_b);
+      wx = std::max(wx, std::abs(d->excitation[0][g](2) -
+                                 wamit.excitation[0][f](2)) / peak_x);
+    }
+    EXPECT_LE(wa, kSolverTolerance) << Name(*d);
+    EXPECT_LE(wb, kSolverTolerance) << Name(*d);
+    EXPECT_LE(wx, kSolverTolerance) << Name(*d);
+    std::printf("ellipsoid, %s against WAMIT: A33 %.2f %%, B33 %.2f %%, X3 "
+                "%.2f %% of their peaks\n",
+                Name(*d).c_str(), 100.0 * wa, 100.0 * wb, 100.0 * wx);
+  }
+}
+
 // a cos(w t) + b sin(w t) + c fitted to x(t) by least squares: the complex
 // amplitude a - i b (x = Re{(a - i b) e^{i w t}})
 Complex Harmonic(const std::vector<double>& t, const std::vector<double>& x,
