@@ -140,6 +140,82 @@ TEST_F(CliTest, SimulateWritesAllOutputs) {
   EXPECT_EQ(ReadFile(out2 / "timeseries.csv"), csv);
 }
 
+// The i-th comma-separated column of each line of a CSV text.
+std::vector<std::string> CsvColumn(const std::string& csv, size_t column) {
+  std::vector<std::string> out;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    out.push_back(column < cells.size() ? cells[column] : "<missing>");
+  }
+  return out;
+}
+
+TEST_F(CliTest, SimulateChannelsSelectsColumnsByNameAndGlob) {
+  // --channels heave,probe_*,drag_f?: time first, then the channels matched
+  // in timeseries.csv's own order, each column the same text as in the full
+  // run's file; summary.json keeps every channel and lists the columns
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path all = dir_ / "all", some = dir_ / "some";
+  ASSERT_EQ(RunCli("simulate " + c.string() + " --out " + all.string() +
+                   " --quiet").status, 0);
+  const Result r = RunCli("simulate " + c.string() + " --out " +
+                          some.string() +
+                          " --quiet --channels=drag_f?,heave,probe_*");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string full = ReadFile(all / "timeseries.csv");
+  const std::string part = ReadFile(some / "timeseries.csv");
+  const std::string header = part.substr(0, part.find('\n'));
+  EXPECT_EQ(header,
+            "time [s],heave [m],probe_1_elevation [m],drag_fx [N],"
+            "drag_fy [N],drag_fz [N]");
+  const std::string full_header = full.substr(0, full.find('\n'));
+  size_t k = 0;
+  for (const std::string& want :
+       {"time [s]", "heave [m]", "probe_1_elevation [m]", "drag_fx [N]",
+        "drag_fy [N]", "drag_fz [N]"}) {
+    // the full file's column of that name
+    size_t j = 0;
+    for (std::string h = full_header; ; ++j) {
+      const size_t comma = h.find(',');
+      if (h.substr(0, comma) == want) break;
+      ASSERT_NE(comma, std::string::npos) << want;
+      h = h.substr(comma + 1);
+    }
+    EXPECT_EQ(CsvColumn(part, k), CsvColumn(full, j)) << want;
+    ++k;
+  }
+  const std::string summary = ReadFile(some / "summary.json");
+  EXPECT_NE(summary.find("\"timeseries_columns\": [\"time\", \"heave\", "
+                         "\"probe_1_elevation\", \"drag_fx\", \"drag_fy\", "
+                         "\"drag_fz\"]"),
+            std::string::npos);
+  EXPECT_NE(summary.find("\"wetted_volume\": {\"unit\""), std::string::npos);
+}
+
+TEST_F(CliTest, SimulateChannelsThatMatchNothingAreRefusedBeforeTheRun) {
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " +
+                          out.string() + " --channels heave,heav_acc");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--channels: 'heav_acc' matches no channel of this "
+                          "case; expected a channel name or a glob"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("did you mean 'heave_acc'?"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const Result e = RunCli("simulate " + c.string() + " --out " +
+                          out.string() + " --channels heave,");
+  EXPECT_EQ(e.status, 1);
+  EXPECT_NE(e.output.find("no empty item"), std::string::npos) << e.output;
+}
+
 TEST_F(CliTest, ReportOptionWritesTheReportAndNeverFailsTheRun) {
   // --report: the run's outputs, then report.html beside them; without
   // gnuplot the report has no figures, a message says why, the run still

@@ -39,7 +39,20 @@ struct SimulateOptions {
   /// stops at its next output step and throws InterruptedError; nothing is
   /// written (the temporary files are removed).
   const std::atomic<int>* stop = nullptr;
+  /// --channels: the columns of timeseries.csv, as names or shell globs
+  /// (`*`, `?`, `[...]`) matched against the channel names (time is always
+  /// written, first); empty: every channel. A pattern that matches nothing
+  /// is an InputError. summary.json keeps every channel's statistics.
+  std::vector<std::string> channel_patterns;
 };
+
+/// The indices into `channels` that `patterns` select, in column order,
+/// time (index 0) always first; every index when patterns is empty. Throws
+/// InputError("<where>: ...") naming a pattern that matches no channel,
+/// with the channels there are and the closest name.
+std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
+                                   const std::vector<std::string>& patterns,
+                                   const std::string& where);
 
 struct SimulateResult {
   std::string timeseries_path;

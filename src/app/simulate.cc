@@ -2,6 +2,8 @@
 
 #include "hydrofit/simulate.h"
 
+#include <fnmatch.h>
+
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -20,6 +22,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/output.h"
 #include "hydrofit/parameters.h"
+#include "io/text_util.h"
 
 namespace hydrofit {
 
@@ -109,6 +112,47 @@ void ChannelValues(const Model& model, const StepRecord<double>& r,
   v.push_back(d.wetted_volume);
 }
 
+std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
+                                   const std::vector<std::string>& patterns,
+                                   const std::string& where) {
+  std::vector<size_t> out;
+  if (patterns.empty()) {
+    for (size_t i = 0; i < channels.size(); ++i) out.push_back(i);
+    return out;
+  }
+  std::vector<bool> chosen(channels.size(), false);
+  chosen[0] = true;  // time
+  for (const std::string& p : patterns) {
+    bool any = false;
+    for (size_t i = 0; i < channels.size(); ++i) {
+      if (fnmatch(p.c_str(), channels[i].name.c_str(), 0) == 0) {
+        chosen[i] = true;
+        any = true;
+      }
+    }
+    if (!any) {
+      std::string list, closest;
+      size_t best = std::string::npos;
+      for (const Channel& c : channels) {
+        list += (list.empty() ? "" : ", ") + c.name;
+        const size_t d = io_internal::EditDistance(p, c.name);
+        if (d < best) {
+          best = d;
+          closest = c.name;
+        }
+      }
+      throw InputError(where + ": '" + p +
+                       "' matches no channel of this case; expected a "
+                       "channel name or a glob (* ? [...]) of: " + list +
+                       (best <= 3 ? "; did you mean '" + closest + "'?" : ""));
+    }
+  }
+  for (size_t i = 0; i < channels.size(); ++i) {
+    if (chosen[i]) out.push_back(i);
+  }
+  return out;
+}
+
 SimulateResult RunSimulate(const std::string& case_path,
                            const std::string& out_dir,
                            const SimulateOptions& options) {
@@ -124,6 +168,11 @@ SimulateResult RunSimulate(const std::string& case_path,
   for (const std::string& w : model.warnings) {
     std::fprintf(stderr, "hydrofit simulate: warning: %s\n", w.c_str());
   }
+  const std::vector<Channel> channels = TimeSeriesChannels(model);
+  // the columns written (--channels), checked before anything is written;
+  // every channel's statistics are kept
+  const std::vector<size_t> columns =
+      SelectChannels(channels, options.channel_patterns, "--channels");
   MakeDirectories(out_dir);
   // one run at a time in this directory (another is refused, not mixed in)
   DirectoryLock directory_lock(out_dir, "simulate");
@@ -133,12 +182,11 @@ SimulateResult RunSimulate(const std::string& case_path,
   result.summary_path = (dir / "summary.json").string();
   result.resolved_path = (dir / "case.resolved.yaml").string();
 
-  const std::vector<Channel> channels = TimeSeriesChannels(model);
   std::vector<ChannelStats> stats(channels.size());
   AtomicFile csv(result.timeseries_path);
   std::ostream& os = csv.stream();
-  for (size_t i = 0; i < channels.size(); ++i) {
-    os << (i ? "," : "") << channels[i].header();
+  for (size_t k = 0; k < columns.size(); ++k) {
+    os << (k ? "," : "") << channels[columns[k]].header();
   }
   os << "\n";
 
@@ -152,12 +200,13 @@ SimulateResult RunSimulate(const std::string& case_path,
     // stream's); + 0.0: no "-0"
     line.clear();
     char num[40];
-    for (size_t i = 0; i < values.size(); ++i) {
-      if (i) line += ',';
-      const auto end = std::to_chars(num, num + sizeof(num), values[i] + 0.0,
+    for (size_t i = 0; i < values.size(); ++i) stats[i].Add(values[i]);
+    for (size_t k = 0; k < columns.size(); ++k) {
+      if (k) line += ',';
+      const auto end = std::to_chars(num, num + sizeof(num),
+                                     values[columns[k]] + 0.0,
                                      std::chars_format::general, 9);
       line.append(num, end.ptr);
-      stats[i].Add(values[i]);
     }
     line += '\n';
     os.write(line.data(), static_cast<std::streamsize>(line.size()));
@@ -397,6 +446,13 @@ SimulateResult RunSimulate(const std::string& case_path,
        << (first_slack[i] >= 0 ? JsonNumber(first_slack[i]) : "null") << "}";
   }
   js << (model.tendons.empty() ? "" : "\n  ") << "],\n";
+  // the columns of timeseries.csv (all, or those --channels chose)
+  js << "  \"timeseries_columns\": [";
+  for (size_t k = 0; k < columns.size(); ++k) {
+    js << (k ? ", " : "") << "\"" << JsonEscape(channels[columns[k]].name)
+       << "\"";
+  }
+  js << "],\n";
   js << "  \"channels\": {";
   for (size_t i = 0; i < channels.size(); ++i) {
     const ChannelStats& s = stats[i];

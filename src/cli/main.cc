@@ -56,8 +56,8 @@ const char kMainHelpTail[] =
     "other failures. Documentation: docs/ (docs/cli.md, docs/case_reference.md).\n";
 
 const char kSimulateHelp[] =
-    "usage: hydrofit simulate CASE.yaml --out DIR [--threads N] [--quiet]\n"
-    "                         [--report]\n"
+    "usage: hydrofit simulate CASE.yaml --out DIR [--channels A,B,...]\n"
+    "                         [--threads N] [--quiet] [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
     "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
@@ -70,6 +70,10 @@ const char kSimulateHelp[] =
     "  CASE.yaml      the case file; paths inside it are relative to it\n"
     "  --out DIR      output directory (created if missing; files in it are\n"
     "                 replaced only when the run succeeds)\n"
+    "  --channels A,B the columns of timeseries.csv: channel names or shell\n"
+    "                 globs (* ? [...]), e.g. heave,pitch,tendon_*_tension;\n"
+    "                 time always comes first; default every channel\n"
+    "                 (summary.json has every channel's statistics either way)\n"
     "  --threads N    threads (default: all cores) for filling a precomputed\n"
     "                 sea and, when no DOF is free (all prescribed or held),\n"
     "                 for the output steps, shared out in time; the results\n"
@@ -620,11 +624,35 @@ int Simulate(const std::vector<std::string>& args) {
   std::string case_path, out_dir;
   bool quiet = false, report = false;
   int threads = 0;
+  std::vector<std::string> channel_patterns;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
       std::fputs(kSimulateHelp, stdout);
       return 0;
+    } else if (a == "--channels" || a.rfind("--channels=", 0) == 0) {
+      if (a == "--channels" && i + 1 >= args.size()) {
+        std::fprintf(stderr, "hydrofit simulate: --channels needs a list of "
+                     "channel names or globs, e.g. heave,pitch\n");
+        return 1;
+      }
+      const std::string list = a == "--channels" ? args[++i] : a.substr(11);
+      size_t start = 0;
+      while (true) {
+        const size_t comma = list.find(',', start);
+        const std::string item = list.substr(
+            start, comma == std::string::npos ? std::string::npos
+                                              : comma - start);
+        if (item.empty()) {
+          std::fprintf(stderr, "hydrofit simulate: --channels: got '%s', "
+                       "expected channel names or globs separated by single "
+                       "commas (no empty item)\n", list.c_str());
+          return 1;
+        }
+        channel_patterns.push_back(item);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
     } else if (a == "--out") {
       if (i + 1 >= args.size()) {
         std::fprintf(stderr, "hydrofit simulate: --out needs a directory\n");
@@ -655,6 +683,7 @@ int Simulate(const std::vector<std::string>& args) {
   hydrofit::SimulateOptions options;
   options.progress = !quiet;
   options.threads = threads;
+  options.channel_patterns = channel_patterns;
   options.stop = &g_signal;
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
