@@ -2,7 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per test file (tests/<module>_test.cc), each test case
-# registered with CTest.
+# registered with CTest, each with a timeout of HYDROFIT_TEST_TIMEOUT
+# seconds (scripts/sanitize.sh raises it: under ASan and UBSan the docs'
+# commands take over 600 s).
+set(HYDROFIT_TEST_TIMEOUT 600 CACHE STRING "Timeout of each test [s]")
 file(GLOB HYDROFIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(test_source ${HYDROFIT_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -13,7 +16,8 @@ foreach(test_source ${HYDROFIT_TEST_SOURCES})
     HYDROFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HYDROFIT_CLI="$<TARGET_FILE:hydrofit_cli>")
   add_dependencies(${test_name} hydrofit_cli)
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${HYDROFIT_TEST_TIMEOUT})
 endforeach()
 
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under
