@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hydrofit/fit_config.h"
+#include "hydrofit/simulate.h"
 #include "test_util.h"
 
 namespace hydrofit {
@@ -214,6 +216,51 @@ TEST_F(CliTest, SimulateChannelsThatMatchNothingAreRefusedBeforeTheRun) {
                           out.string() + " --channels heave,");
   EXPECT_EQ(e.status, 1);
   EXPECT_NE(e.output.find("no empty item"), std::string::npos) << e.output;
+}
+
+TEST_F(CliTest, SimulateOpenFastOutputReadsBackAsTheCsv) {
+  // --openfast writes timeseries.out beside the CSV: OpenFAST's layout
+  // (free text, Time and the names tab-separated, units in parentheses),
+  // which hydrofit's own OpenFAST record reader reads back: every column's
+  // name, unit (blanks spelled '-') and values equal the CSV's. Both print
+  // 9 significant digits of the same double: 1e-8 relative.
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " +
+                          out.string() + " --quiet --openfast");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("OpenFAST:    " + (out / "timeseries.out").string()),
+            std::string::npos)
+      << r.output;
+  const RecordTable csv = ReadRecord((out / "timeseries.csv").string());
+  const RecordTable of = ReadRecord((out / "timeseries.out").string());
+  EXPECT_EQ(of.format, "openfast");
+  ASSERT_EQ(of.names, csv.names);
+  ASSERT_EQ(of.columns.size(), csv.columns.size());
+  for (size_t k = 0; k < csv.names.size(); ++k) {
+    EXPECT_EQ(of.units[k], OpenFastUnit(csv.units[k])) << csv.names[k];
+    const RecordUnit* a = FindRecordUnit(of.units[k]);
+    const RecordUnit* b = FindRecordUnit(csv.units[k]);
+    ASSERT_NE(a, nullptr) << of.units[k];
+    ASSERT_NE(b, nullptr) << csv.units[k];
+    EXPECT_EQ(a->si_factor, b->si_factor) << csv.names[k];
+    ASSERT_EQ(of.columns[k].size(), csv.columns[k].size());
+    for (size_t i = 0; i < csv.columns[k].size(); ++i) {
+      EXPECT_NEAR(of.columns[k][i], csv.columns[k][i],
+                  1e-8 * std::abs(csv.columns[k][i]) + 1e-300)
+          << csv.names[k] << " row " << i;
+    }
+  }
+  // with --channels, the same selection
+  const fs::path some = dir_ / "some";
+  ASSERT_EQ(RunCli("simulate " + c.string() + " --out " + some.string() +
+                   " --quiet --openfast --channels heave,added_mass_pitch")
+                .status,
+            0);
+  const RecordTable sel = ReadRecord((some / "timeseries.out").string());
+  EXPECT_EQ(sel.names,
+            (std::vector<std::string>{"time", "heave", "added_mass_pitch"}));
+  EXPECT_EQ(sel.units[2], "kg-m^2");
 }
 
 TEST_F(CliTest, ReportOptionWritesTheReportAndNeverFailsTheRun) {

@@ -44,7 +44,16 @@ struct SimulateOptions {
   /// written, first); empty: every channel. A pattern that matches nothing
   /// is an InputError. summary.json keeps every channel's statistics.
   std::vector<std::string> channel_patterns;
+  /// --openfast: also write DIR/timeseries.out, the same columns in
+  /// OpenFAST's text output format (header lines, tab-separated channel
+  /// names from Time, units in parentheses, rows), for OpenFAST's
+  /// post-processing tools.
+  bool openfast = false;
 };
+
+/// A unit in OpenFAST's spelling: blanks become '-' ("N m" -> "N-m",
+/// "kg m^2" -> "kg-m^2").
+std::string OpenFastUnit(const std::string& unit);
 
 /// The indices into `channels` that `patterns` select, in column order,
 /// time (index 0) always first; every index when patterns is empty. Throws
@@ -56,6 +65,8 @@ std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
 
 struct SimulateResult {
   std::string timeseries_path;
+  std::string openfast_path;  ///< DIR/timeseries.out with --openfast, else ""
+
   std::string summary_path;
   std::string resolved_path;
   double wall_time = 0.0;  ///< [s]

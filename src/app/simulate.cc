@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -153,6 +154,14 @@ std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
   return out;
 }
 
+std::string OpenFastUnit(const std::string& unit) {
+  std::string u = unit;
+  for (char& c : u) {
+    if (c == ' ') c = '-';
+  }
+  return u;
+}
+
 SimulateResult RunSimulate(const std::string& case_path,
                            const std::string& out_dir,
                            const SimulateOptions& options) {
@@ -189,6 +198,29 @@ SimulateResult RunSimulate(const std::string& case_path,
     os << (k ? "," : "") << channels[columns[k]].header();
   }
   os << "\n";
+  // --openfast: the same columns as OpenFAST's text output
+  std::unique_ptr<AtomicFile> out_file;
+  if (options.openfast) {
+    result.openfast_path = (dir / "timeseries.out").string();
+    out_file = std::make_unique<AtomicFile>(result.openfast_path);
+    std::ostream& of = out_file->stream();
+    of << "\nPredictions were generated on " << started_at
+       << " using hydrofit " << HYDROFIT_VERSION
+       << " (hydrofit simulate --openfast)\n\nDescription: "
+       << (config.name.empty() ? std::string("(no case name)") : config.name)
+       << ", from " << case_path << "\n\n";
+    for (size_t k = 0; k < columns.size(); ++k) {
+      of << (k ? "\t" : "") << (k == 0 ? std::string("Time")
+                                       : channels[columns[k]].name);
+    }
+    of << "\n";
+    for (size_t k = 0; k < columns.size(); ++k) {
+      of << (k ? "\t" : "") << "(" << OpenFastUnit(channels[columns[k]].unit)
+         << ")";
+    }
+    of << "\n";
+  }
+  std::string out_line;
 
   std::vector<long> slack_samples(model.tendons.size(), 0);
   std::vector<double> first_slack(model.tendons.size(), -1.0);
@@ -210,6 +242,20 @@ SimulateResult RunSimulate(const std::string& case_path,
     }
     line += '\n';
     os.write(line.data(), static_cast<std::streamsize>(line.size()));
+    if (out_file) {
+      // OpenFAST's rows: tab-separated, scientific with 9 digits
+      out_line.clear();
+      for (size_t k = 0; k < columns.size(); ++k) {
+        if (k) out_line += '\t';
+        const auto end = std::to_chars(num, num + sizeof(num),
+                                       values[columns[k]] + 0.0,
+                                       std::chars_format::scientific, 8);
+        out_line.append(num, end.ptr);
+      }
+      out_line += '\n';
+      out_file->stream().write(out_line.data(),
+                               static_cast<std::streamsize>(out_line.size()));
+    }
     for (size_t i = 0; i < model.tendons.size(); ++i) {
       if (r.details.tendon_slack[i]) {
         if (slack_samples[i]++ == 0) first_slack[i] = r.time;
@@ -261,6 +307,7 @@ SimulateResult RunSimulate(const std::string& case_path,
         e.time());
   }
   csv.Commit();
+  if (out_file) out_file->Commit();
   result.wall_time =
       std::chrono::duration<double>(Clock::now() - start).count();
 

@@ -57,7 +57,7 @@ const char kMainHelpTail[] =
 
 const char kSimulateHelp[] =
     "usage: hydrofit simulate CASE.yaml --out DIR [--channels A,B,...]\n"
-    "                         [--threads N] [--quiet] [--report]\n"
+    "                         [--openfast] [--threads N] [--quiet] [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
     "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
@@ -74,6 +74,9 @@ const char kSimulateHelp[] =
     "                 globs (* ? [...]), e.g. heave,pitch,tendon_*_tension;\n"
     "                 time always comes first; default every channel\n"
     "                 (summary.json has every channel's statistics either way)\n"
+    "  --openfast     also write DIR/timeseries.out: the same columns in\n"
+    "                 OpenFAST's text output format (Time, tab-separated,\n"
+    "                 units in parentheses) for OpenFAST's post-processing\n"
     "  --threads N    threads (default: all cores) for filling a precomputed\n"
     "                 sea and, when no DOF is free (all prescribed or held),\n"
     "                 for the output steps, shared out in time; the results\n"
@@ -625,6 +628,7 @@ int Simulate(const std::vector<std::string>& args) {
   bool quiet = false, report = false;
   int threads = 0;
   std::vector<std::string> channel_patterns;
+  bool openfast = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -663,6 +667,8 @@ int Simulate(const std::vector<std::string>& args) {
       out_dir = a.substr(6);
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--openfast") {
+      openfast = true;
     } else if (a == "--report") {
       report = true;
     } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
@@ -684,6 +690,7 @@ int Simulate(const std::vector<std::string>& args) {
   options.progress = !quiet;
   options.threads = threads;
   options.channel_patterns = channel_patterns;
+  options.openfast = openfast;
   options.stop = &g_signal;
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
@@ -691,9 +698,12 @@ int Simulate(const std::vector<std::string>& args) {
       hydrofit::RunSimulate(case_path, out_dir, options);
   std::printf("hydrofit simulate: %ld samples in %.2f s wall time\n", r.samples,
               r.wall_time);
-  std::printf("  time series: %s\n  summary:     %s\n  resolved:    %s\n",
-              r.timeseries_path.c_str(), r.summary_path.c_str(),
-              r.resolved_path.c_str());
+  std::printf("  time series: %s\n", r.timeseries_path.c_str());
+  if (!r.openfast_path.empty()) {
+    std::printf("  OpenFAST:    %s\n", r.openfast_path.c_str());
+  }
+  std::printf("  summary:     %s\n  resolved:    %s\n",
+              r.summary_path.c_str(), r.resolved_path.c_str());
   if (report) hydrofit::cli::ReportAfter("simulate", out_dir);
   return 0;
 }

@@ -71,6 +71,7 @@ const std::vector<Unit>& UnitTable() {
       {"deg/s^2", kDegree, 0, 0, -2, true}, {"rad/s^2", 1.0, 0, 0, -2, true},
       {"kg", 1.0, 1, 0, 0, true},       {"t", 1e3, 1, 0, 0, true},
       {"kg m", 1.0, 1, 1, 0, true},     {"kg m^2", 1.0, 1, 2, 0, true},
+      {"kg-m", 1.0, 1, 1, 0, true},     {"kg-m^2", 1.0, 1, 2, 0, true},
       {"m^2", 1.0, 0, 2, 0, true},      {"m^3", 1.0, 0, 3, 0, true},
       {"-", 1.0, 0, 0, 0, true},        {"", 1.0, 0, 0, 0, false},
       {"W", 1.0, 1, 2, -3, true},       {"kW", 1e3, 1, 2, -3, true},
