@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -261,6 +262,61 @@ TEST_F(CliTest, SimulateOpenFastOutputReadsBackAsTheCsv) {
   EXPECT_EQ(sel.names,
             (std::vector<std::string>{"time", "heave", "added_mass_pitch"}));
   EXPECT_EQ(sel.units[2], "kg-m^2");
+}
+
+TEST_F(CliTest, SimulateStatsFromSkipsTheStart) {
+  // --stats-from 12: summary.json's statistics over the rows at t >= 12 s,
+  // equal to those computed here from the CSV (its 9 digits: 1e-7 of the
+  // std); --stats-from ramp starts at the case's ramp_time (5 s); a start
+  // past the last row is refused before anything is written
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(RunCli("simulate " + c.string() + " --out " + out.string() +
+                   " --quiet --stats-from 12").status, 0);
+  const RecordTable t = ReadRecord((out / "timeseries.csv").string());
+  size_t heave = 0;
+  while (t.names[heave] != "heave") ++heave;
+  double sum = 0.0, sum2 = 0.0, lo = 1e300;
+  long n = 0;
+  for (size_t i = 0; i < t.columns[0].size(); ++i) {
+    if (t.columns[0][i] < 12.0 - 1e-9) continue;
+    const double x = t.columns[heave][i];
+    sum += x;
+    sum2 += x * x;
+    lo = std::min(lo, x);
+    ++n;
+  }
+  const double mean = sum / n;
+  const double std = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_EQ(n, 181);  // 12.0, 12.1, ..., 30.0
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"statistics_from_s\": 12,"), std::string::npos);
+  EXPECT_NE(summary.find("\"time\": {\"unit\": \"s\", \"mean\": 21, "),
+            std::string::npos)
+      << summary.substr(summary.find("\"time\": {"), 80);
+  const size_t at = summary.find("\"heave\": {\"unit\": \"m\", \"mean\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double got_mean = std::stod(summary.substr(at + 31));
+  const size_t s_at = summary.find("\"std\": ", at);
+  const double got_std = std::stod(summary.substr(s_at + 7));
+  EXPECT_NEAR(got_mean, mean, 1e-7 * std);
+  EXPECT_NEAR(got_std, std, 1e-6 * std);
+
+  const fs::path ramp = dir_ / "ramp";
+  ASSERT_EQ(RunCli("simulate " + c.string() + " --out " + ramp.string() +
+                   " --quiet --stats-from ramp").status, 0);
+  EXPECT_NE(ReadFile(ramp / "summary.json").find("\"statistics_from_s\": 5,"),
+            std::string::npos);
+
+  const fs::path late = dir_ / "late";
+  const Result r = RunCli("simulate " + c.string() + " --out " +
+                          late.string() + " --stats-from 31");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--stats-from: got 31 s, expected at most the last "
+                          "output time, 30 s (statistics over no row)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(late));
 }
 
 TEST_F(CliTest, ReportOptionWritesTheReportAndNeverFailsTheRun) {

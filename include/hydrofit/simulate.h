@@ -49,6 +49,11 @@ struct SimulateOptions {
   /// names from Time, units in parentheses, rows), for OpenFAST's
   /// post-processing tools.
   bool openfast = false;
+  /// --stats-from: summary.json's channel statistics over the rows at
+  /// t >= this [s] (0: the whole record; a negative value, set by
+  /// `--stats-from ramp`, means the case's simulation.ramp_time). Past the
+  /// last row is an InputError.
+  double stats_from = 0.0;
 };
 
 /// A unit in OpenFAST's spelling: blanks become '-' ("N m" -> "N-m",

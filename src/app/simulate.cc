@@ -178,6 +178,23 @@ SimulateResult RunSimulate(const std::string& case_path,
     std::fprintf(stderr, "hydrofit simulate: warning: %s\n", w.c_str());
   }
   const std::vector<Channel> channels = TimeSeriesChannels(model);
+  // the statistics window (--stats-from), checked before anything is
+  // written: it must hold a row
+  const double stats_from =
+      options.stats_from < 0.0 ? model.ramp_time : options.stats_from;
+  {
+    const double last_row =
+        std::floor(static_cast<double>(model.n_steps) / model.output_every) *
+        model.output_every * model.time_step;
+    if (stats_from > last_row + 1e-9 * std::max(1.0, last_row)) {
+      throw InputError("--stats-from: got " + JsonNumber(stats_from) +
+                       " s" +
+                       (options.stats_from < 0.0 ? " (the case's ramp_time)"
+                                                 : "") +
+                       ", expected at most the last output time, " +
+                       JsonNumber(last_row) + " s (statistics over no row)");
+    }
+  }
   // the columns written (--channels), checked before anything is written;
   // every channel's statistics are kept
   const std::vector<size_t> columns =
@@ -232,7 +249,9 @@ SimulateResult RunSimulate(const std::string& case_path,
     // stream's); + 0.0: no "-0"
     line.clear();
     char num[40];
-    for (size_t i = 0; i < values.size(); ++i) stats[i].Add(values[i]);
+    if (r.time >= stats_from - 1e-9 * std::max(1.0, stats_from)) {
+      for (size_t i = 0; i < values.size(); ++i) stats[i].Add(values[i]);
+    }
     for (size_t k = 0; k < columns.size(); ++k) {
       if (k) line += ',';
       const auto end = std::to_chars(num, num + sizeof(num),
@@ -410,6 +429,7 @@ SimulateResult RunSimulate(const std::string& case_path,
      << JsonNumber(model.time_step * model.output_every) << ",\n";
   js << "  \"steps\": " << model.n_steps << ",\n";
   js << "  \"samples\": " << result.samples << ",\n";
+  js << "  \"statistics_from_s\": " << JsonNumber(stats_from) << ",\n";
   js << "  \"members\": " << model.members.size() << ",\n";
   int n_elements = 0;
   for (const MemberModel& m : model.members) n_elements += m.n_elements;

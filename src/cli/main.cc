@@ -57,7 +57,8 @@ const char kMainHelpTail[] =
 
 const char kSimulateHelp[] =
     "usage: hydrofit simulate CASE.yaml --out DIR [--channels A,B,...]\n"
-    "                         [--openfast] [--threads N] [--quiet] [--report]\n"
+    "                         [--openfast] [--stats-from T|ramp]\n"
+    "                         [--threads N] [--quiet] [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
     "every key): nonlinear 6-DOF rigid body, loads over the instantaneous\n"
@@ -77,6 +78,8 @@ const char kSimulateHelp[] =
     "  --openfast     also write DIR/timeseries.out: the same columns in\n"
     "                 OpenFAST's text output format (Time, tab-separated,\n"
     "                 units in parentheses) for OpenFAST's post-processing\n"
+    "  --stats-from T summary.json's channel statistics over t >= T [s] only\n"
+    "                 ('ramp': the case's ramp_time); default the whole run\n"
     "  --threads N    threads (default: all cores) for filling a precomputed\n"
     "                 sea and, when no DOF is free (all prescribed or held),\n"
     "                 for the output steps, shared out in time; the results\n"
@@ -629,6 +632,7 @@ int Simulate(const std::vector<std::string>& args) {
   int threads = 0;
   std::vector<std::string> channel_patterns;
   bool openfast = false;
+  double stats_from = 0.0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -669,6 +673,25 @@ int Simulate(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--openfast") {
       openfast = true;
+    } else if (a == "--stats-from" || a.rfind("--stats-from=", 0) == 0) {
+      if (a == "--stats-from" && i + 1 >= args.size()) {
+        std::fprintf(stderr, "hydrofit simulate: --stats-from needs a time "
+                     "[s] or 'ramp'\n");
+        return 1;
+      }
+      const std::string v = a == "--stats-from" ? args[++i] : a.substr(13);
+      if (v == "ramp") {
+        stats_from = -1.0;
+      } else {
+        double x = 0.0;
+        if (!ParseNumberArg("--stats-from", v, &x, "simulate")) return 1;
+        if (x < 0.0) {
+          std::fprintf(stderr, "hydrofit simulate: --stats-from: got %s, "
+                       "expected a time >= 0 [s] or 'ramp'\n", v.c_str());
+          return 1;
+        }
+        stats_from = x;
+      }
     } else if (a == "--report") {
       report = true;
     } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
@@ -691,6 +714,7 @@ int Simulate(const std::vector<std::string>& args) {
   options.threads = threads;
   options.channel_patterns = channel_patterns;
   options.openfast = openfast;
+  options.stats_from = stats_from;
   options.stop = &g_signal;
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
