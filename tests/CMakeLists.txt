@@ -20,6 +20,9 @@ foreach(test_source ${HYDROFIT_TEST_SOURCES})
     PROPERTIES TIMEOUT ${HYDROFIT_TEST_TIMEOUT})
 endforeach()
 
+# cli_test reads the NetCDF time series of simulate --netcdf itself
+target_link_libraries(cli_test PRIVATE PkgConfig::NETCDF)
+
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under
 # libFuzzer with ASan and UBSan, built by clang into build/fuzz (scripts/
 # setup.sh builds them when clang is present; skipped, exit 77, without it).

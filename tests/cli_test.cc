@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <netcdf.h>
+
 #include "hydrofit/fit_config.h"
 #include "hydrofit/simulate.h"
 #include "test_util.h"
@@ -317,6 +319,62 @@ TEST_F(CliTest, SimulateStatsFromSkipsTheStart) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(late));
+}
+
+// A text attribute of a NetCDF variable ("" when absent).
+std::string NcText(int id, int var, const char* name) {
+  size_t len = 0;
+  if (nc_inq_attlen(id, var, name, &len) != NC_NOERR) return "";
+  std::string v(len, '\0');
+  nc_get_att_text(id, var, name, v.data());
+  return v;
+}
+
+TEST_F(CliTest, SimulateNetCdfHoldsTheCsvWithUnitsAndATimeCoordinate) {
+  // --netcdf writes timeseries.nc beside the CSV: dimension time (the rows),
+  // the coordinate time(time) [s], one variable per column with its units;
+  // each value the double the CSV prints to 9 digits (1e-8 relative); the
+  // file is part of the run's published set (complete.json)
+  const fs::path c = Write("case.yaml", kSmallCase);
+  const fs::path out = dir_ / "out";
+  const Result r = RunCli("simulate " + c.string() + " --out " +
+                          out.string() + " --quiet --netcdf");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RecordTable csv = ReadRecord((out / "timeseries.csv").string());
+  int id = -1;
+  ASSERT_EQ(nc_open((out / "timeseries.nc").c_str(), NC_NOWRITE, &id),
+            NC_NOERR);
+  int dim = -1;
+  size_t rows = 0;
+  ASSERT_EQ(nc_inq_dimid(id, "time", &dim), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimlen(id, dim, &rows), NC_NOERR);
+  EXPECT_EQ(rows, csv.columns[0].size());
+  int nvars = 0;
+  ASSERT_EQ(nc_inq_nvars(id, &nvars), NC_NOERR);
+  EXPECT_EQ(static_cast<size_t>(nvars), csv.names.size());
+  for (size_t k = 0; k < csv.names.size(); ++k) {
+    int var = -1;
+    ASSERT_EQ(nc_inq_varid(id, csv.names[k].c_str(), &var), NC_NOERR)
+        << csv.names[k];
+    EXPECT_EQ(NcText(id, var, "units"), csv.units[k]) << csv.names[k];
+    std::vector<double> v(rows);
+    ASSERT_EQ(nc_get_var_double(id, var, v.data()), NC_NOERR);
+    for (size_t i = 0; i < rows; ++i) {
+      // the record reader's columns are SI (deg -> rad); the file's are in
+      // the units it states
+      const double printed = csv.columns[k][i] / csv.si_factor[k];
+      EXPECT_NEAR(v[i], printed, 1e-8 * std::abs(v[i]) + 1e-300)
+          << csv.names[k] << " row " << i;
+    }
+  }
+  int time_var = -1;
+  ASSERT_EQ(nc_inq_varid(id, "time", &time_var), NC_NOERR);
+  EXPECT_EQ(NcText(id, time_var, "axis"), "T");
+  EXPECT_EQ(NcText(id, NC_GLOBAL, "Conventions"), "CF-1.8");
+  EXPECT_EQ(NcText(id, NC_GLOBAL, "title"), "small cylinder");
+  nc_close(id);
+  EXPECT_NE(ReadFile(out / "complete.json").find("timeseries.nc"),
+            std::string::npos);
 }
 
 TEST_F(CliTest, ReportOptionWritesTheReportAndNeverFailsTheRun) {

@@ -31,6 +31,9 @@ class AtomicFile {
   /// Leave the rows written as `path + ".partial"` when destroyed without
   /// Commit().
   void Keep() { keep_ = true; }
+  /// Closes the stream, so that a library (NetCDF) writes temporary_path()
+  /// itself and closes it; Commit() then syncs and renames it.
+  void ReleaseStream();
   const std::string& path() const { return path_; }
   /// The name a kept file gets (and the one error messages use).
   std::string partial_path() const { return path_ + ".partial"; }
@@ -43,6 +46,7 @@ class AtomicFile {
   std::ofstream stream_;
   bool committed_ = false;
   bool keep_ = false;
+  bool released_ = false;
 };
 
 /// Holds an output directory for one run: an exclusive lock (flock) on

@@ -49,6 +49,10 @@ struct SimulateOptions {
   /// names from Time, units in parentheses, rows), for OpenFAST's
   /// post-processing tools.
   bool openfast = false;
+  /// --netcdf: also write DIR/timeseries.nc, the same columns as a NetCDF
+  /// file (an unlimited time dimension and coordinate, one variable per
+  /// channel with its units) that xarray.open_dataset reads.
+  bool netcdf = false;
   /// --stats-from: summary.json's channel statistics over the rows at
   /// t >= this [s] (0: the whole record; a negative value, set by
   /// `--stats-from ramp`, means the case's simulation.ramp_time). Past the
@@ -71,6 +75,7 @@ std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
 struct SimulateResult {
   std::string timeseries_path;
   std::string openfast_path;  ///< DIR/timeseries.out with --openfast, else ""
+  std::string netcdf_path;    ///< DIR/timeseries.nc with --netcdf, else ""
 
   std::string summary_path;
   std::string resolved_path;

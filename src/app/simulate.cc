@@ -23,6 +23,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/output.h"
 #include "hydrofit/parameters.h"
+#include "io/netcdf_series.h"
 #include "io/text_util.h"
 
 namespace hydrofit {
@@ -237,6 +238,30 @@ SimulateResult RunSimulate(const std::string& case_path,
     }
     of << "\n";
   }
+  // --netcdf: the same columns as a NetCDF file, written by the library
+  // into the atomic file's temporary name
+  std::unique_ptr<AtomicFile> nc_file;
+  std::unique_ptr<io_internal::NetCdfSeries> nc_series;
+  std::vector<double> nc_row(columns.size());
+  if (options.netcdf) {
+    result.netcdf_path = (dir / "timeseries.nc").string();
+    nc_file = std::make_unique<AtomicFile>(result.netcdf_path);
+    nc_file->ReleaseStream();
+    std::vector<std::string> names, units;
+    for (size_t k : columns) {
+      names.push_back(channels[k].name);
+      units.push_back(channels[k].unit);
+    }
+    nc_series = std::make_unique<io_internal::NetCdfSeries>(
+        nc_file->temporary_path(), names, units,
+        std::vector<std::pair<std::string, std::string>>{
+            {"title", config.name.empty() ? std::string("hydrofit simulate")
+                                          : config.name},
+            {"source", std::string("hydrofit ") + HYDROFIT_VERSION +
+                           " (hydrofit simulate --netcdf)"},
+            {"case_file", case_path},
+            {"history", started_at + ": hydrofit simulate"}});
+  }
   std::string out_line;
 
   std::vector<long> slack_samples(model.tendons.size(), 0);
@@ -261,6 +286,12 @@ SimulateResult RunSimulate(const std::string& case_path,
     }
     line += '\n';
     os.write(line.data(), static_cast<std::streamsize>(line.size()));
+    if (nc_series) {
+      for (size_t k = 0; k < columns.size(); ++k) {
+        nc_row[k] = values[columns[k]];
+      }
+      nc_series->AddRow(nc_row);
+    }
     if (out_file) {
       // OpenFAST's rows: tab-separated, scientific with 9 digits
       out_line.clear();
@@ -327,6 +358,10 @@ SimulateResult RunSimulate(const std::string& case_path,
   }
   csv.Commit();
   if (out_file) out_file->Commit();
+  if (nc_series) {
+    nc_series->Close();
+    nc_file->Commit();
+  }
   result.wall_time =
       std::chrono::duration<double>(Clock::now() - start).count();
 

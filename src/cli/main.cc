@@ -57,7 +57,7 @@ const char kMainHelpTail[] =
 
 const char kSimulateHelp[] =
     "usage: hydrofit simulate CASE.yaml --out DIR [--channels A,B,...]\n"
-    "                         [--openfast] [--stats-from T|ramp]\n"
+    "                         [--openfast] [--netcdf] [--stats-from T|ramp]\n"
     "                         [--threads N] [--quiet] [--report]\n"
     "\n"
     "Runs the forward simulation of CASE.yaml (see docs/case_reference.md for\n"
@@ -78,6 +78,8 @@ const char kSimulateHelp[] =
     "  --openfast     also write DIR/timeseries.out: the same columns in\n"
     "                 OpenFAST's text output format (Time, tab-separated,\n"
     "                 units in parentheses) for OpenFAST's post-processing\n"
+    "  --netcdf       also write DIR/timeseries.nc: the same columns as a\n"
+    "                 NetCDF file (time coordinate, units) for xarray\n"
     "  --stats-from T summary.json's channel statistics over t >= T [s] only\n"
     "                 ('ramp': the case's ramp_time); default the whole run\n"
     "  --threads N    threads (default: all cores) for filling a precomputed\n"
@@ -631,7 +633,7 @@ int Simulate(const std::vector<std::string>& args) {
   bool quiet = false, report = false;
   int threads = 0;
   std::vector<std::string> channel_patterns;
-  bool openfast = false;
+  bool openfast = false, netcdf = false;
   double stats_from = 0.0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -673,6 +675,8 @@ int Simulate(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--openfast") {
       openfast = true;
+    } else if (a == "--netcdf") {
+      netcdf = true;
     } else if (a == "--stats-from" || a.rfind("--stats-from=", 0) == 0) {
       if (a == "--stats-from" && i + 1 >= args.size()) {
         std::fprintf(stderr, "hydrofit simulate: --stats-from needs a time "
@@ -714,6 +718,7 @@ int Simulate(const std::vector<std::string>& args) {
   options.threads = threads;
   options.channel_patterns = channel_patterns;
   options.openfast = openfast;
+  options.netcdf = netcdf;
   options.stats_from = stats_from;
   options.stop = &g_signal;
   std::signal(SIGINT, OnStopSignal);
@@ -725,6 +730,9 @@ int Simulate(const std::vector<std::string>& args) {
   std::printf("  time series: %s\n", r.timeseries_path.c_str());
   if (!r.openfast_path.empty()) {
     std::printf("  OpenFAST:    %s\n", r.openfast_path.c_str());
+  }
+  if (!r.netcdf_path.empty()) {
+    std::printf("  NetCDF:      %s\n", r.netcdf_path.c_str());
   }
   std::printf("  summary:     %s\n  resolved:    %s\n",
               r.summary_path.c_str(), r.resolved_path.c_str());

@@ -72,17 +72,26 @@ AtomicFile::~AtomicFile() {
   }
 }
 
+void AtomicFile::ReleaseStream() {
+  if (stream_.is_open()) stream_.close();
+  released_ = true;
+}
+
 void AtomicFile::Commit() {
   if (committed_) return;
-  stream_.flush();
-  if (!stream_) {
-    throw std::runtime_error("error writing output file '" + partial_path() +
-                             "' (disk full?); '" + path_ + "' was not written");
-  }
-  stream_.close();
-  if (stream_.fail()) {
-    throw std::runtime_error("error closing output file '" + partial_path() +
-                             "'; '" + path_ + "' was not written");
+  if (!released_) {
+    stream_.flush();
+    if (!stream_) {
+      throw std::runtime_error("error writing output file '" +
+                               partial_path() + "' (disk full?); '" + path_ +
+                               "' was not written");
+    }
+    stream_.close();
+    if (stream_.fail()) {
+      throw std::runtime_error("error closing output file '" +
+                               partial_path() + "'; '" + path_ +
+                               "' was not written");
+    }
   }
   // the data on the disk before the name points at it
   errno = 0;
