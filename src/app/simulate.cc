@@ -155,6 +155,27 @@ std::vector<size_t> SelectChannels(const std::vector<Channel>& channels,
   return out;
 }
 
+namespace {
+
+// One row of the chosen columns: values[columns[k]] separated by `sep`,
+// by to_chars (the C locale's format, many times faster than a stream's;
+// + 0.0: no "-0"), and a newline.
+void AppendRow(const std::vector<double>& values,
+               const std::vector<size_t>& columns, char sep,
+               std::chars_format format, int precision, std::string* line) {
+  char num[40];
+  for (size_t k = 0; k < columns.size(); ++k) {
+    if (k) *line += sep;
+    const auto end = std::to_chars(num, num + sizeof(num),
+                                   values[columns[k]] + 0.0, format,
+                                   precision);
+    line->append(num, end.ptr);
+  }
+  *line += '\n';
+}
+
+}  // namespace
+
 std::string OpenFastUnit(const std::string& unit) {
   std::string u = unit;
   for (char& c : u) {
@@ -270,21 +291,12 @@ SimulateResult RunSimulate(const std::string& case_path,
   std::string line;
   auto observer = [&](const StepRecord<double>& r) {
     ChannelValues(model, r, &values);
-    // %.9g by to_chars (the C locale's format, many times faster than the
-    // stream's); + 0.0: no "-0"
+    // the CSV's %.9g
     line.clear();
-    char num[40];
     if (r.time >= stats_from - 1e-9 * std::max(1.0, stats_from)) {
       for (size_t i = 0; i < values.size(); ++i) stats[i].Add(values[i]);
     }
-    for (size_t k = 0; k < columns.size(); ++k) {
-      if (k) line += ',';
-      const auto end = std::to_chars(num, num + sizeof(num),
-                                     values[columns[k]] + 0.0,
-                                     std::chars_format::general, 9);
-      line.append(num, end.ptr);
-    }
-    line += '\n';
+    AppendRow(values, columns, ',', std::chars_format::general, 9, &line);
     os.write(line.data(), static_cast<std::streamsize>(line.size()));
     if (nc_series) {
       for (size_t k = 0; k < columns.size(); ++k) {
@@ -295,14 +307,8 @@ SimulateResult RunSimulate(const std::string& case_path,
     if (out_file) {
       // OpenFAST's rows: tab-separated, scientific with 9 digits
       out_line.clear();
-      for (size_t k = 0; k < columns.size(); ++k) {
-        if (k) out_line += '\t';
-        const auto end = std::to_chars(num, num + sizeof(num),
-                                       values[columns[k]] + 0.0,
-                                       std::chars_format::scientific, 8);
-        out_line.append(num, end.ptr);
-      }
-      out_line += '\n';
+      AppendRow(values, columns, '\t', std::chars_format::scientific, 8,
+                &out_line);
       out_file->stream().write(out_line.data(),
                                static_cast<std::streamsize>(out_line.size()));
     }
