@@ -546,6 +546,31 @@ TEST(BemFormats, DeepWaterEllipsoidAgreesAcrossFormats) {
   }
 }
 
+TEST(BemFormats, ResolvedCaseKeepsTheFormat) {
+  // case.resolved.yaml of a Capytaine case: no WAMIT-only keys (they would
+  // be refused on reading it back), database_format only when given; it
+  // reads back to the same database and format
+  CaseConfig c = ReadCase(SourcePath("docs/examples/sphere_capytaine.yaml"));
+  std::string yaml = WriteCaseYaml(c);
+  EXPECT_EQ(yaml.find("frequency_column"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("ulen"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("database_format"), std::string::npos) << yaml;
+  CaseConfig back = ParseCase(yaml, "resolved.yaml");
+  EXPECT_EQ(back.potential.database, c.potential.database);
+  EXPECT_EQ(back.potential.EffectiveDatabaseFormat(),
+            DatabaseFormat::kCapytaine);
+  c.potential.database_format = DatabaseFormat::kCapytaine;
+  yaml = WriteCaseYaml(c);
+  EXPECT_NE(yaml.find("  database_format: capytaine\n"), std::string::npos)
+      << yaml;
+  back = ParseCase(yaml, "resolved.yaml");
+  EXPECT_EQ(back.potential.database_format, DatabaseFormat::kCapytaine);
+  // a WAMIT case keeps writing them
+  const CaseConfig w = ReadCase(SourcePath("docs/examples/sphere_wamit.yaml"));
+  EXPECT_NE(WriteCaseYaml(w).find("  frequency_column: period\n"),
+            std::string::npos);
+}
+
 // a cos(w t) + b sin(w t) + c fitted to x(t) by least squares: the complex
 // amplitude a - i b (x = Re{(a - i b) e^{i w t}})
 Complex Harmonic(const std::vector<double>& t, const std::vector<double>& x,

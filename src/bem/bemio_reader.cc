@@ -172,7 +172,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
     db.water_depth = h5.Scalar(sp + "water_depth");
   } catch (const InputError&) {
     db.water_depth = std::numeric_limits<double>::infinity();
-    db.notes.push_back("water_depth is not a number: taken as deep water");
+    db.notes.push_back(sp + "water_depth is missing or not a number (some "
+                       "BEMIO versions write 'infinite'): taken as deep water");
   }
   const double scaled =
       h5.Has(sp + "scaled") ? h5.Scalar(sp + "scaled") : 0.0;
