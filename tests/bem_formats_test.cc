@@ -24,6 +24,7 @@
 #include "hydrofit/case_io.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
+#include "hydrofit/froude.h"
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
 #include "hydrofit/hydro_database.h"
@@ -36,6 +37,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Complex = std::complex<double>;
+using testing::ReadFile;
 using testing::SourcePath;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -569,6 +571,97 @@ TEST(BemFormats, ResolvedCaseKeepsTheFormat) {
   const CaseConfig w = ReadCase(SourcePath("docs/examples/sphere_wamit.yaml"));
   EXPECT_NE(WriteCaseYaml(w).find("  frequency_column: period\n"),
             std::string::npos);
+}
+
+TEST(BemFormats, WamitCopyReadsBackTheDatabase) {
+  // WriteWamitDatabase of the Capytaine sphere, read back by ReadWamit at
+  // the same rho and g: A, B, the limits, X (total and parts) and C within
+  // the 10 printed digits (1e-9 of each matrix's or vector's largest entry)
+  const HydroDatabase& d = TheSphere().capytaine;
+  const std::string base =
+      (testing::ScratchDir("bem_formats_wamit_copy") / "sphere").string();
+  WriteWamitDatabase(d, base);
+  const HydroDatabase w = ReadWamit(base, RunOptions());
+  ASSERT_EQ(w.omega.size(), d.omega.size());
+  ASSERT_EQ(w.headings.size(), d.headings.size());
+  for (size_t f = 0; f < d.omega.size(); ++f) {
+    EXPECT_NEAR(w.omega[f], d.omega[f], 1e-9 * d.omega[f]);
+    EXPECT_LE((w.added_mass[f] - d.added_mass[f]).cwiseAbs().maxCoeff(),
+              1e-9 * d.added_mass[f].cwiseAbs().maxCoeff());
+    EXPECT_LE((w.damping[f] - d.damping[f]).cwiseAbs().maxCoeff(),
+              1e-9 * d.damping[f].cwiseAbs().maxCoeff());
+    EXPECT_LE((w.excitation[0][f] - d.excitation[0][f]).cwiseAbs().maxCoeff(),
+              1e-9 * d.excitation[0][f].cwiseAbs().maxCoeff());
+    EXPECT_LE(((*w.excitation_scattering)[0][f] -
+               (*d.excitation_scattering)[0][f]).cwiseAbs().maxCoeff(),
+              1e-9 * d.excitation[0][f].cwiseAbs().maxCoeff());
+  }
+  EXPECT_TRUE(w.has_hydrostatic);
+  EXPECT_LE((w.hydrostatic - d.hydrostatic).cwiseAbs().maxCoeff(),
+            1e-9 * d.hydrostatic.cwiseAbs().maxCoeff());
+}
+
+// The heave record of a case, after t0.
+std::vector<double> HeaveAfter(const CaseConfig& c, double t0,
+                               std::vector<double>* t) {
+  const Model model = BuildModel(c);
+  std::vector<double> heave;
+  const Parameters<double> p = Parameters<double>::FromModel(model);
+  Simulator<double> sim(model, p);
+  sim.Run([&](const StepRecord<double>& r) {
+    if (r.time < t0 - 1e-9) return;
+    t->push_back(r.time);
+    heave.push_back(r.state(kPos + 2) - model.cog_g(2));
+  });
+  return heave;
+}
+
+TEST(BemFormats, ScalingACapytaineCaseWritesAWamitCopy) {
+  // hydrofit scale of the Capytaine sphere case to 1:10 model scale: the
+  // database is written as WAMIT files beside the scaled case, which names
+  // them; simulated, the model's heave times 10 is the full scale's, its
+  // times times sqrt(10) (a Froude-similar system, the kernel sampled at the
+  // scaled step: 1e-6 of the amplitude)
+  const fs::path dir = testing::ScratchDir("bem_formats_scale");
+  FroudeScale s;
+  s.factor = 10.0;
+  s.rho_model = 1000.0;
+  s.rho_full = 1000.0;
+  s.direction = ScaleDirection::kToModel;
+  const ScaleResult r = RunScale(
+      SourcePath("docs/examples/sphere_capytaine.yaml"),
+      (dir / "model.yaml").string(), s);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("was written as WAMIT-format files"),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "model.bem.1"));
+  EXPECT_TRUE(fs::exists(dir / "model.bem.hst"));
+  EXPECT_FALSE(fs::exists(dir / "model.bem.unscaled.1"));
+  const CaseConfig model = ReadCase((dir / "model.yaml").string());
+  EXPECT_EQ(model.potential.EffectiveDatabaseFormat(), DatabaseFormat::kWamit);
+  EXPECT_DOUBLE_EQ(model.potential.ulen, 0.1);
+  const CaseConfig full =
+      ReadCase(SourcePath("docs/examples/sphere_capytaine.yaml"));
+  std::vector<double> tm, tf;
+  const std::vector<double> hm = HeaveAfter(model, 100.0 / std::sqrt(10.0), &tm);
+  const std::vector<double> hf = HeaveAfter(full, 100.0, &tf);
+  ASSERT_EQ(hm.size(), hf.size());
+  double amplitude = 0.0, worst = 0.0;
+  for (size_t i = 0; i < hf.size(); ++i) {
+    amplitude = std::max(amplitude, std::abs(hf[i]));
+    worst = std::max(worst, std::abs(10.0 * hm[i] - hf[i]));
+    EXPECT_NEAR(tm[i] * std::sqrt(10.0), tf[i], 1e-9 * tf[i]);
+  }
+  EXPECT_LE(worst, 1e-6 * amplitude);
+  std::printf("model heave x 10 against full scale: %.2e of the amplitude "
+              "%.4f m\n", worst / amplitude, amplitude);
+  // the WAMIT case, whose real files start with a header line, scales too
+  const ScaleResult rw = RunScale(
+      SourcePath("docs/examples/sphere_wamit.yaml"),
+      (dir / "model_wamit.yaml").string(), s);
+  EXPECT_TRUE(rw.notes.empty());
+  EXPECT_EQ(ReadFile(dir / "model_wamit.bem.1").substr(0, 30),
+            ReadFile(SourcePath(kSphere + "wamit/sphere.1")).substr(0, 30));
 }
 
 // a cos(w t) + b sin(w t) + c fitted to x(t) by least squares: the complex

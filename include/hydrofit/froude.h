@@ -148,11 +148,14 @@ struct ScaleResult {
   std::string output;    ///< the file written
   std::string database;  ///< the scaled database base path (potential cases)
   double length_factor = 1.0;  ///< the factor applied to lengths
+  /// What a user should know (a non-WAMIT database written as WAMIT's).
+  std::vector<std::string> notes;
 };
 
 /// `hydrofit scale INPUT --out OUTPUT`: a case (INPUT ending .yaml or .yml)
 /// is read with ReadCase, scaled and written with WriteCaseYaml (a potential
-/// case's database scaled next to it as OUTPUT's stem + ".bem.*"); anything
+/// case's database scaled next to it as OUTPUT's stem + ".bem.*", WAMIT-
+/// format files whatever the input's format); anything
 /// else is read as a record (ReadRecord: CSV, OpenFAST .out, .xz) and written
 /// with WriteRecordCsv. OUTPUT's directory is created if missing.
 ScaleResult RunScale(const std::string& input, const std::string& output,

@@ -239,6 +239,16 @@ HydroDatabase ReadNemoh(const std::string& path,
 HydroDatabase ReadBemio(const std::string& path,
                         const WamitOptions& options = WamitOptions());
 
+/// Writes `db` as WAMIT-format files `<base>.1` (with the limits it has),
+/// `.3`, `.3fk`, `.3sc` (those it has) and `.hst` (when it has one),
+/// nondimensionalised with db.rho, db.g and `ulen` as ReadWamit
+/// dimensionalises them, column 1 the period, one header line, 10
+/// significant digits: ReadWamit(base) with the same rho, g and ULEN gives
+/// the database back (the pairs it writes are those pair_present marks).
+/// Each file is written atomically.
+void WriteWamitDatabase(const HydroDatabase& db, const std::string& base,
+                        double ulen = 1.0);
+
 /// The rigid-body transformation matrix T(r) with xi_O = T xi_P for the
 /// motions xi = (translation; rotation) of the reference point O and of a
 /// point P = O + r: T = [I S(r); 0 I], S(r) w = r x w.

@@ -106,6 +106,9 @@ int Scale(const std::vector<std::string>& args) {
     std::printf("  database: %s.* (the scaled copy the case names)\n",
                 r.database.c_str());
   }
+  for (const std::string& n : r.notes) {
+    std::fprintf(stderr, "hydrofit scale: note: %s\n", n.c_str());
+  }
   return 0;
 }
 

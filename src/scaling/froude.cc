@@ -246,6 +246,7 @@ std::string WriteScaledDatabase(const PotentialConfig& potential,
     std::ostringstream text;
     std::string line;
     int number = 0;
+    bool first = true;  // the first non-blank line may be a header
     while (std::getline(in, line)) {
       ++number;
       if (std::string(ext) == ".hst") {
@@ -262,7 +263,17 @@ std::string WriteScaledDatabase(const PotentialConfig& potential,
       double x = 0.0;
       const auto r =
           std::from_chars(line.data() + begin, line.data() + end, x);
-      if (r.ec != std::errc() || r.ptr != line.data() + end) {
+      const bool number_first =
+          r.ec == std::errc() && r.ptr == line.data() + end;
+      if (first && !number_first) {
+        // a header line ("WAMIT Numeric Output -- ..."), as ReadWamit
+        // takes it: copied as it is
+        first = false;
+        text << line << '\n';
+        continue;
+      }
+      first = false;
+      if (!number_first) {
         throw InputError(from + ":" + std::to_string(number) +
                          ": column 1: not a number; got '" +
                          line.substr(begin, end - begin) +
@@ -344,21 +355,51 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
     result.kind = "case";
     const CaseConfig in = ReadCase(input);
     CaseConfig scaled = ScaleCase(in, s);
-    if (in.method == Method::kPotential && !in.potential.constant &&
-        in.potential.EffectiveDatabaseFormat() != DatabaseFormat::kWamit) {
-      throw InputError(
-          input + ": potential.database " + in.potential.database + " is a " +
-          DatabaseFormatName(in.potential.EffectiveDatabaseFormat()) +
-          " database; expected a WAMIT-format one (hydrofit scale copies "
-          "WAMIT's nondimensional files with their periods scaled, and "
-          "writes no other format)");
-    }
     if (in.method == Method::kPotential && !in.potential.constant) {
       // The scaled database beside the output, named after it; the case
       // names it relative to its own directory.
       const fs::path base = out_path.parent_path() /
                             (out_path.stem().string() + ".bem");
-      result.database = WriteScaledDatabase(in.potential, base.string(), s);
+      if (in.potential.EffectiveDatabaseFormat() == DatabaseFormat::kWamit) {
+        result.database = WriteScaledDatabase(in.potential, base.string(), s);
+      } else {
+        // another format: written as WAMIT's nondimensional files first
+        // (at the case's rho and g, ULEN 1), and those scaled as WAMIT's
+        // are; the scaled case then names a WAMIT database
+        WamitOptions o;
+        o.rho = in.environment.water_density;
+        o.g = in.environment.gravity;
+        o.require_excitation = false;
+        o.require_hydrostatics = false;
+        const HydroDatabase db = ReadHydroDatabase(
+            in.potential.database, in.potential.database_format, o);
+        const std::string unscaled = base.string() + ".unscaled";
+        WriteWamitDatabase(db, unscaled, 1.0);
+        PotentialConfig as_wamit = in.potential;
+        as_wamit.database = unscaled;
+        as_wamit.database_format = DatabaseFormat::kWamit;
+        as_wamit.frequency_is_period = true;
+        as_wamit.ulen = 1.0;
+        try {
+          result.database = WriteScaledDatabase(as_wamit, base.string(), s);
+        } catch (...) {
+          for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".hst"}) {
+            std::remove((unscaled + ext).c_str());
+          }
+          throw;
+        }
+        for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".hst"}) {
+          std::remove((unscaled + ext).c_str());
+        }
+        scaled.potential.database_format = DatabaseFormat::kWamit;
+        scaled.potential.frequency_is_period = true;
+        result.notes.push_back(
+            "the " + std::string(DatabaseFormatName(
+                         in.potential.EffectiveDatabaseFormat())) +
+            " database " + in.potential.database +
+            " was written as WAMIT-format files (nondimensional, ULEN " +
+            Shortest(scaled.potential.ulen) + " m at the new scale)");
+      }
       scaled.potential.database = base.filename().string();
     }
     // read back before it is written: a value the factor takes past the
