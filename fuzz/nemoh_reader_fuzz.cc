@@ -24,10 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fs::create_directories(run / "Results");
   fs::create_directories(run / "Mesh");
   const char* markers[3] = {"\n=rad=\n", "\n=exc=\n", "\n=kh=\n"};
-  const fs::path files[4] = {run / "Nemoh.cal",
-                             run / "Results" / "RadiationCoefficients.tec",
-                             run / "Results" / "ExcitationForce.tec",
-                             run / "Mesh" / "KH.dat"};
+  const fs::path files[4] = {
+      run / "Nemoh.cal", run / "Results" / "RadiationCoefficients.tec",
+      run / "Results" / "ExcitationForce.tec", run / "Mesh" / "KH.dat"};
   // part k runs from after marker k-1 (the start for k = 0) to the next
   // marker found after it
   size_t from = 0;
@@ -42,8 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const size_t at = text.find(markers[j], from);
       if (at != std::string::npos && at < to) to = at;
     }
-    std::ofstream(files[k], std::ios::binary)
-        << text.substr(from, to - from);
+    std::ofstream(files[k], std::ios::binary) << text.substr(from, to - from);
   }
   for (bool all : {true, false}) {
     hydrofit::WamitOptions options;

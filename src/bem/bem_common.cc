@@ -3,12 +3,12 @@
 #include "bem/bem_common.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
-#include <complex>
 #include <filesystem>
 #include <numeric>
 #include <string>
@@ -128,12 +128,12 @@ void RescaleToCase(HydroDatabase* db, const WamitOptions& o) {
     db->hydrostatic *= rg;
   }
   if (r != 1.0 || rg != 1.0) {
-    db->notes.push_back(
-        "the BEM run's rho = " + Num(db->bem_rho) + " kg/m^3 and g = " +
-        Num(db->bem_g) + " m/s^2 differ from those asked for, " +
-        Num(o.rho) + " and " + Num(o.g) +
-        ": added mass and damping scaled by " + Num(r) +
-        ", excitation and restoring by " + Num(rg));
+    db->notes.push_back("the BEM run's rho = " + Num(db->bem_rho) +
+                        " kg/m^3 and g = " + Num(db->bem_g) +
+                        " m/s^2 differ from those asked for, " + Num(o.rho) +
+                        " and " + Num(o.g) +
+                        ": added mass and damping scaled by " + Num(r) +
+                        ", excitation and restoring by " + Num(rg));
   }
   db->rho = o.rho;
   db->g = o.g;
@@ -145,13 +145,13 @@ void MovePhaseOrigin(HydroDatabase* db, const Eigen::Vector2d& d, double g) {
   if (!(depth > 0.0)) {
     throw InputError(db->source + ": the water depth " + Num(depth) +
                      " m; expected a depth > 0 (or infinity) to move the "
-                     "excitation's phase origin by (" + Num(d.x()) + ", " +
-                     Num(d.y()) + ") m");
+                     "excitation's phase origin by (" +
+                     Num(d.x()) + ", " + Num(d.y()) + ") m");
   }
   auto move = [&](std::vector<std::vector<Vector6cd>>* x) {
     for (size_t h = 0; h < db->headings.size(); ++h) {
-      const double along = d.x() * std::cos(db->headings[h]) +
-                           d.y() * std::sin(db->headings[h]);
+      const double along =
+          d.x() * std::cos(db->headings[h]) + d.y() * std::sin(db->headings[h]);
       for (size_t f = 0; f < db->omega.size(); ++f) {
         const double k = WaveNumber(db->omega[f], depth, g);
         (*x)[h][f] *= std::polar(1.0, k * along);
@@ -173,7 +173,8 @@ int ModeOfDofName(const std::string& name) {
   std::string lower;
   for (char c : name) {
     if (c == '\0') break;
-    lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    lower.push_back(
+        static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
   }
   while (!lower.empty() && lower.back() == ' ') lower.pop_back();
   for (int i = 0; i < 6; ++i) {
@@ -186,11 +187,16 @@ int ModeOfDofName(const std::string& name) {
 
 const char* DatabaseFormatName(DatabaseFormat format) {
   switch (format) {
-    case DatabaseFormat::kAuto: return "auto";
-    case DatabaseFormat::kWamit: return "wamit";
-    case DatabaseFormat::kCapytaine: return "capytaine";
-    case DatabaseFormat::kNemoh: return "nemoh";
-    case DatabaseFormat::kBemio: return "bemio";
+    case DatabaseFormat::kAuto:
+      return "auto";
+    case DatabaseFormat::kWamit:
+      return "wamit";
+    case DatabaseFormat::kCapytaine:
+      return "capytaine";
+    case DatabaseFormat::kNemoh:
+      return "nemoh";
+    case DatabaseFormat::kBemio:
+      return "bemio";
   }
   return "auto";
 }
@@ -200,8 +206,8 @@ namespace {
 bool EndsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   for (size_t k = 0; k < suffix.size(); ++k) {
-    const char a = static_cast<char>(
-        std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + k])));
+    const char a = static_cast<char>(std::tolower(
+        static_cast<unsigned char>(s[s.size() - suffix.size() + k])));
     if (a != suffix[k]) return false;
   }
   return true;
@@ -224,11 +230,15 @@ HydroDatabase ReadHydroDatabase(const std::string& path, DatabaseFormat format,
                                 const WamitOptions& options) {
   if (format == DatabaseFormat::kAuto) format = InferDatabaseFormat(path);
   switch (format) {
-    case DatabaseFormat::kCapytaine: return ReadCapytaine(path, options);
-    case DatabaseFormat::kNemoh: return ReadNemoh(path, options);
-    case DatabaseFormat::kBemio: return ReadBemio(path, options);
+    case DatabaseFormat::kCapytaine:
+      return ReadCapytaine(path, options);
+    case DatabaseFormat::kNemoh:
+      return ReadNemoh(path, options);
+    case DatabaseFormat::kBemio:
+      return ReadBemio(path, options);
     case DatabaseFormat::kAuto:
-    case DatabaseFormat::kWamit: break;
+    case DatabaseFormat::kWamit:
+      break;
   }
   HydroDatabase db = ReadWamit(path, options);
   db.format = "wamit";

@@ -34,12 +34,14 @@ class H5File {
     // no HDF5 error stack on stderr: every failure is reported here
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     if (H5Fis_hdf5(path.c_str()) <= 0) {
-      throw InputError(path + ": cannot be read as HDF5 (missing, unreadable "
+      throw InputError(path +
+                       ": cannot be read as HDF5 (missing, unreadable "
                        "or not an HDF5 file); expected WEC-Sim BEMIO's .h5");
     }
     id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (id_ < 0) {
-      throw InputError(path + ": cannot open the HDF5 file; expected WEC-Sim "
+      throw InputError(path +
+                       ": cannot open the HDF5 file; expected WEC-Sim "
                        "BEMIO's .h5");
     }
   }
@@ -90,8 +92,8 @@ class H5File {
       total *= k;
     }
     const hid_t type = H5Dget_type(d);
-    const bool numeric = H5Tget_class(type) == H5T_FLOAT ||
-                         H5Tget_class(type) == H5T_INTEGER;
+    const bool numeric =
+        H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER;
     H5Tclose(type);
     herr_t status = -1;
     if (numeric && n >= 0) {
@@ -112,8 +114,10 @@ class H5File {
                                  const std::vector<hsize_t>& want) const {
     Data d = Read(name);
     std::vector<hsize_t> got, expect;
-    for (hsize_t k : d.dims) if (k != 1) got.push_back(k);
-    for (hsize_t k : want) if (k != 1) expect.push_back(k);
+    for (hsize_t k : d.dims)
+      if (k != 1) got.push_back(k);
+    for (hsize_t k : want)
+      if (k != 1) expect.push_back(k);
     if (got != expect) {
       auto text = [](const std::vector<hsize_t>& v) {
         std::string s;
@@ -154,7 +158,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
   db.source = path;
   db.files_read.push_back(path);
   if (h5.Has("/body2")) {
-    throw InputError(path + ": holds /body2; expected one body (hydrofit "
+    throw InputError(path +
+                     ": holds /body2; expected one body (hydrofit "
                      "models one rigid body; a multibody file's coupling "
                      "between bodies has no place in it)");
   }
@@ -162,8 +167,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
   const std::string hc = "/body1/hydro_coeffs/";
   db.bem_rho = h5.Scalar(sp + "rho");
   db.bem_g = h5.Scalar(sp + "g");
-  if (!(db.bem_rho > 0.0) || !std::isfinite(db.bem_rho) ||
-      !(db.bem_g > 0.0) || !std::isfinite(db.bem_g)) {
+  if (!(db.bem_rho > 0.0) || !std::isfinite(db.bem_rho) || !(db.bem_g > 0.0) ||
+      !std::isfinite(db.bem_g)) {
     throw InputError(path + ": rho = " + Num(db.bem_rho) + ", g = " +
                      Num(db.bem_g) + "; expected a density and gravity > 0");
   }
@@ -172,11 +177,11 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
     db.water_depth = h5.Scalar(sp + "water_depth");
   } catch (const InputError&) {
     db.water_depth = std::numeric_limits<double>::infinity();
-    db.notes.push_back(sp + "water_depth is missing or not a number (some "
+    db.notes.push_back(sp +
+                       "water_depth is missing or not a number (some "
                        "BEMIO versions write 'infinite'): taken as deep water");
   }
-  const double scaled =
-      h5.Has(sp + "scaled") ? h5.Scalar(sp + "scaled") : 0.0;
+  const double scaled = h5.Has(sp + "scaled") ? h5.Scalar(sp + "scaled") : 0.0;
   if (scaled != 0.0 && scaled != 1.0) {
     throw InputError(path + ": " + sp + "scaled = " + Num(scaled) +
                      "; expected 0 (normalised values) or 1 (dimensional)");
@@ -184,7 +189,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
   const std::vector<double> w = h5.Read(sp + "w").values;
   const hsize_t nf = w.size();
   if (nf == 0) {
-    throw InputError(path + ": " + sp + "w is empty; expected the "
+    throw InputError(path + ": " + sp +
+                     "w is empty; expected the "
                      "frequencies [rad/s]");
   }
   for (double x : w) {
@@ -193,7 +199,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
                        "; expected frequencies > 0 [rad/s]");
     }
   }
-  const std::vector<double> a = h5.ReadShaped(hc + "added_mass/all", {6, 6, nf});
+  const std::vector<double> a =
+      h5.ReadShaped(hc + "added_mass/all", {6, 6, nf});
   const std::vector<double> b =
       h5.ReadShaped(hc + "radiation_damping/all", {6, 6, nf});
   // scaled 0: A = rho Abar, B = rho w Bbar, X = rho g Xbar, C = rho g Cbar
@@ -230,7 +237,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
     std::vector<double> dirs = h5.Read(sp + "wave_dir").values;
     const hsize_t nh = dirs.size();
     if (nh == 0) {
-      throw InputError(path + ": " + sp + "wave_dir is empty; expected the "
+      throw InputError(path + ": " + sp +
+                       "wave_dir is empty; expected the "
                        "headings [deg]");
     }
     for (double d : dirs) {
@@ -277,7 +285,8 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
       const std::string group = std::string("excitation/") + part;
       if (!h5.Has(hc + group + "/re")) continue;
       if (!finite(group)) {
-        db.notes.push_back(hc + group + " holds NaN (not computed) and was "
+        db.notes.push_back(hc + group +
+                           " holds NaN (not computed) and was "
                            "left out");
         continue;
       }
@@ -292,12 +301,14 @@ HydroDatabase ReadBemio(const std::string& path, const WamitOptions& options) {
       for (int j = 0; j < 6; ++j) db.hydrostatic(i, j) = rho_g * c[6 * i + j];
     }
     if (!db.hydrostatic.allFinite()) {
-      throw InputError(path + ": " + hc + "linear_restoring_stiffness is not "
+      throw InputError(path + ": " + hc +
+                       "linear_restoring_stiffness is not "
                        "finite; expected a 6 x 6 matrix of numbers");
     }
     db.has_hydrostatic = true;
   } else if (options.require_hydrostatics) {
-    throw InputError(path + ": no " + hc + "linear_restoring_stiffness; "
+    throw InputError(path + ": no " + hc +
+                     "linear_restoring_stiffness; "
                      "expected the hydrostatic stiffness");
   }
   bem_internal::SortFrequencies(&db, path);

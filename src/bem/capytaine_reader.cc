@@ -146,8 +146,9 @@ class NcFile {
  private:
   void Check(int status, const std::string& name) const {
     if (status != NC_NOERR) {
-      throw InputError(path_ + ": variable '" + name + "': " +
-                       nc_strerror(status) + "; expected a readable NetCDF "
+      throw InputError(path_ + ": variable '" + name +
+                       "': " + nc_strerror(status) +
+                       "; expected a readable NetCDF "
                        "variable");
     }
   }
@@ -168,8 +169,9 @@ class Indexer {
       : var_(v) {
     if (v.dims.size() != want.size()) {
       throw InputError(file.path() + ": variable '" + name + "' has " +
-                       std::to_string(v.dims.size()) + " dimensions; expected " +
-                       std::to_string(want.size()) + " (" + List(want) + ")");
+                       std::to_string(v.dims.size()) +
+                       " dimensions; expected " + std::to_string(want.size()) +
+                       " (" + List(want) + ")");
     }
     stride_.assign(want.size(), 0);
     for (size_t w = 0; w < want.size(); ++w) {
@@ -179,10 +181,10 @@ class Indexer {
         if (v.dims[d] == want[w].first) {
           found = true;
           if (v.sizes[d] != want[w].second) {
-            throw InputError(file.path() + ": variable '" + name + "': " +
-                             want[w].first + " has " +
-                             std::to_string(v.sizes[d]) + " entries; expected " +
-                             std::to_string(want[w].second));
+            throw InputError(
+                file.path() + ": variable '" + name + "': " + want[w].first +
+                " has " + std::to_string(v.sizes[d]) + " entries; expected " +
+                std::to_string(want[w].second));
           }
           stride_[w] = s;
         }
@@ -202,7 +204,8 @@ class Indexer {
   }
 
  private:
-  static std::string List(const std::vector<std::pair<std::string, size_t>>& w) {
+  static std::string List(
+      const std::vector<std::pair<std::string, size_t>>& w) {
     std::string s;
     for (const auto& p : w) s += (s.empty() ? "" : ", ") + p.first;
     return s;
@@ -256,14 +259,14 @@ HydroDatabase ReadCapytaine(const std::string& path,
   db.files_read.push_back(path);
   db.bem_rho = nc.Scalar("rho");
   db.bem_g = nc.Scalar("g");
-  if (!(db.bem_rho > 0.0) || !std::isfinite(db.bem_rho) ||
-      !(db.bem_g > 0.0) || !std::isfinite(db.bem_g)) {
+  if (!(db.bem_rho > 0.0) || !std::isfinite(db.bem_rho) || !(db.bem_g > 0.0) ||
+      !std::isfinite(db.bem_g)) {
     throw InputError(path + ": rho = " + Num(db.bem_rho) + ", g = " +
                      Num(db.bem_g) + "; expected a density and gravity > 0");
   }
-  db.water_depth =
-      nc.Has("water_depth") ? nc.Scalar("water_depth")
-                            : std::numeric_limits<double>::quiet_NaN();
+  db.water_depth = nc.Has("water_depth")
+                       ? nc.Scalar("water_depth")
+                       : std::numeric_limits<double>::quiet_NaN();
   if (nc.Has("forward_speed")) {
     const double u = nc.Scalar("forward_speed");
     if (u != 0.0 && !std::isnan(u)) {
@@ -283,10 +286,12 @@ HydroDatabase ReadCapytaine(const std::string& path,
   }
   const std::vector<int> rmodes = Modes(nc, "radiating_dof", nr);
   const std::vector<int> imodes = Modes(nc, "influenced_dof", ni);
-  const Indexer a(nc, "added_mass", a_var,
-                  {{"omega", nf}, {"radiating_dof", nr}, {"influenced_dof", ni}});
-  const Indexer b(nc, "radiation_damping", b_var,
-                  {{"omega", nf}, {"radiating_dof", nr}, {"influenced_dof", ni}});
+  const Indexer a(
+      nc, "added_mass", a_var,
+      {{"omega", nf}, {"radiating_dof", nr}, {"influenced_dof", ni}});
+  const Indexer b(
+      nc, "radiation_damping", b_var,
+      {{"omega", nf}, {"radiating_dof", nr}, {"influenced_dof", ni}});
 
   // excitation: total, or the sum of its parts
   size_t nh = 0;
@@ -300,19 +305,22 @@ HydroDatabase ReadCapytaine(const std::string& path,
   auto read_force = [&](const std::string& name) {
     auto c = std::make_unique<Complex4>();
     c->var = nc.Read(name);
-    c->at.emplace(nc, name, c->var,
-                  std::vector<std::pair<std::string, size_t>>{
-                      {"complex", 2}, {"omega", nf},
-                      {"wave_direction", nh}, {"influenced_dof", ni}});
+    c->at.emplace(
+        nc, name, c->var,
+        std::vector<std::pair<std::string, size_t>>{{"complex", 2},
+                                                    {"omega", nf},
+                                                    {"wave_direction", nh},
+                                                    {"influenced_dof", ni}});
     return c;
   };
   std::unique_ptr<Complex4> total, fk, diff;
-  const bool want_excitation =
-      options.require_excitation || nc.Has("excitation_force") ||
-      nc.Has("diffraction_force");
+  const bool want_excitation = options.require_excitation ||
+                               nc.Has("excitation_force") ||
+                               nc.Has("diffraction_force");
   if (want_excitation) {
     if (nh == 0) {
-      throw InputError(path + ": no wave_direction; expected the headings of "
+      throw InputError(path +
+                       ": no wave_direction; expected the headings of "
                        "the excitation [rad]");
     }
     if (nc.Has("diffraction_force")) diff = read_force("diffraction_force");
@@ -320,7 +328,8 @@ HydroDatabase ReadCapytaine(const std::string& path,
     if (nc.Has("excitation_force")) {
       total = read_force("excitation_force");
     } else if (!(diff && fk)) {
-      throw InputError(path + ": no excitation_force, nor both "
+      throw InputError(path +
+                       ": no excitation_force, nor both "
                        "diffraction_force and Froude_Krylov_force; expected "
                        "the wave excitation (or potential.excitation needs "
                        "none: a calm sea)");
@@ -378,10 +387,12 @@ HydroDatabase ReadCapytaine(const std::string& path,
     for (double w : dropped) list += (list.empty() ? "" : ", ") + Num(w);
     db.notes.push_back(std::to_string(dropped.size()) +
                        " frequencies whose added mass and damping are all NaN "
-                       "(not computed) were left out: " + list + " rad/s");
+                       "(not computed) were left out: " +
+                       list + " rad/s");
   }
   if (db.omega.empty()) {
-    throw InputError(path + ": no finite frequency with coefficients; "
+    throw InputError(path +
+                     ": no finite frequency with coefficients; "
                      "expected at least one");
   }
   if (want_excitation) {
@@ -406,9 +417,9 @@ HydroDatabase ReadCapytaine(const std::string& path,
             }
             if (!std::isfinite(re) || !std::isfinite(im)) {
               throw InputError(
-                  path + ": the excitation at omega = " +
-                  Num(omega.values[f]) + " rad/s, heading " + Num(headings[h]) +
-                  " rad, " + std::to_string(i + 1) +
+                  path + ": the excitation at omega = " + Num(omega.values[f]) +
+                  " rad/s, heading " + Num(headings[h]) + " rad, " +
+                  std::to_string(i + 1) +
                   "th influenced DOF is not finite; expected finite forces "
                   "wherever the added mass is");
             }
@@ -419,8 +430,8 @@ HydroDatabase ReadCapytaine(const std::string& path,
       }
       return out;
     };
-    db.excitation = total ? take(total.get(), nullptr)
-                          : take(diff.get(), fk.get());
+    db.excitation =
+        total ? take(total.get(), nullptr) : take(diff.get(), fk.get());
     if (fk) db.excitation_froude_krylov = take(fk.get(), nullptr);
     if (diff) db.excitation_scattering = take(diff.get(), nullptr);
   }
@@ -439,12 +450,14 @@ HydroDatabase ReadCapytaine(const std::string& path,
     db.has_hydrostatic = finite;
     if (!finite) {
       db.hydrostatic.setZero();
-      db.notes.push_back("hydrostatic_stiffness holds NaN (not computed) and "
-                         "was left out");
+      db.notes.push_back(
+          "hydrostatic_stiffness holds NaN (not computed) and "
+          "was left out");
     }
   }
   if (!db.has_hydrostatic && options.require_hydrostatics) {
-    throw InputError(path + ": no hydrostatic_stiffness; expected Capytaine's "
+    throw InputError(path +
+                     ": no hydrostatic_stiffness; expected Capytaine's "
                      "hydrostatics in the dataset");
   }
   // rotation centre (BEMRosetta writes it): the phases refer to the mesh's

@@ -107,7 +107,8 @@ std::vector<std::string> Fields(const std::string& text) {
 std::string FindIgnoringCase(const std::string& dir, const std::string& name) {
   std::error_code ec;
   auto lower = [](std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : s)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
   };
   const std::string want = lower(name);
@@ -288,8 +289,9 @@ Tec ReadTec(const std::string& path, const std::string& what, size_t columns,
     if (!pending.empty()) {
       FailAt(path, where,
              "a row of " + std::to_string(pending.size()) + " numbers",
-             std::to_string(columns) + " numbers a row (w, then two for each "
-             "of the Nemoh.cal generalised forces)");
+             std::to_string(columns) +
+                 " numbers a row (w, then two for each "
+                 "of the Nemoh.cal generalised forces)");
     }
   };
   for (const Line& l : *storage) {
@@ -300,9 +302,9 @@ Tec ReadTec(const std::string& path, const std::string& what, size_t columns,
       continue;
     }
     if (t[0] == '"') continue;  // the variable names of the header
-    if (t.size() >= 4 && (t.compare(0, 4, "Zone") == 0 ||
-                          t.compare(0, 4, "ZONE") == 0 ||
-                          t.compare(0, 4, "zone") == 0)) {
+    if (t.size() >= 4 &&
+        (t.compare(0, 4, "Zone") == 0 || t.compare(0, 4, "ZONE") == 0 ||
+         t.compare(0, 4, "zone") == 0)) {
       flush(l);
       tec.zones.emplace_back();
       zone = &tec.zones.back();
@@ -440,7 +442,8 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
   if (fs::is_directory(path, ec)) {
     cal_path = FindIgnoringCase(path, "Nemoh.cal");
     if (cal_path.empty()) {
-      throw InputError(path + ": a folder without Nemoh.cal; expected a NEMOH "
+      throw InputError(path +
+                       ": a folder without Nemoh.cal; expected a NEMOH "
                        "run's folder (Nemoh.cal, Results/, Mesh/)");
     }
   } else {
@@ -450,7 +453,8 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
   }
   const NemohCal cal = ReadCal(cal_path);
   if (cal.dofs.empty()) {
-    throw InputError(cal_path + ": no degrees of freedom; expected the "
+    throw InputError(cal_path +
+                     ": no degrees of freedom; expected the "
                      "body's rigid-body modes");
   }
   HydroDatabase db;
@@ -469,7 +473,8 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
   }
   // radiation: one zone per DOF, (A, B) for each force
   const std::string rad_path = [&] {
-    const std::string p = FindIgnoringCase(results, "RadiationCoefficients.tec");
+    const std::string p =
+        FindIgnoringCase(results, "RadiationCoefficients.tec");
     return p.empty() ? results + "/RadiationCoefficients.tec" : p;
   }();
   std::vector<Line> storage;
@@ -493,12 +498,11 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
     double dof_number;
     if (NumberAfter(z.title, "DoF", &dof_number) &&
         dof_number != static_cast<double>(j + 1)) {
-      FailAt(rad_path, *z.header, "DoF " + Num(dof_number) + " as zone " +
-                                      std::to_string(j + 1),
+      FailAt(rad_path, *z.header,
+             "DoF " + Num(dof_number) + " as zone " + std::to_string(j + 1),
              "the zones in the order of the degrees of freedom");
     }
-    CheckSameOmegas(rad, z, ZoneOmegas(rad, z), db.omega,
-                    "the first zone");
+    CheckSameOmegas(rad, z, ZoneOmegas(rad, z), db.omega, "the first zone");
     const int mj = cal.dofs[j].mode;
     for (size_t f = 0; f < z.rows.size(); ++f) {
       for (size_t k = 0; k < cal.forces.size(); ++k) {
@@ -514,9 +518,8 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
     return p.empty() ? results + "/ExcitationForce.tec" : p;
   }();
   if (options.require_excitation || fs::exists(ex_path, ec)) {
-    const Excitation ex =
-        ReadExcitationTec(ex_path, "NEMOH's ExcitationForce.tec", cal,
-                          db.omega, rad_path);
+    const Excitation ex = ReadExcitationTec(
+        ex_path, "NEMOH's ExcitationForce.tec", cal, db.omega, rad_path);
     db.files_read.push_back(ex_path);
     db.headings = ex.headings;
     db.excitation = ex.values;
@@ -566,7 +569,8 @@ HydroDatabase ReadNemoh(const std::string& path, const WamitOptions& options) {
     db.has_hydrostatic = true;
     db.files_read.push_back(kh);
   } else if (options.require_hydrostatics) {
-    throw InputError(dir + ": no Mesh/KH.dat; expected NEMOH's hydrostatic "
+    throw InputError(dir +
+                     ": no Mesh/KH.dat; expected NEMOH's hydrostatic "
                      "stiffness there");
   }
   bem_internal::SortFrequencies(&db, rad_path);

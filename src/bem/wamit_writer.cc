@@ -46,9 +46,8 @@ void WriteWamitDatabase(const HydroDatabase& db, const std::string& base,
       for (int j = 0; j < 6; ++j) {
         if (!db.pair_present[i][j]) continue;
         char line[96];
-        std::snprintf(line, sizeof line, "%16.9E %5d %5d %17.9E\n", per,
-                      i + 1, j + 1,
-                      (*a)(i, j) / (rho * LengthPower(ulen, 3, i, j)));
+        std::snprintf(line, sizeof line, "%16.9E %5d %5d %17.9E\n", per, i + 1,
+                      j + 1, (*a)(i, j) / (rho * LengthPower(ulen, 3, i, j)));
         one += line;
       }
     }
@@ -84,9 +83,9 @@ void WriteWamitDatabase(const HydroDatabase& db, const std::string& base,
           char line[160];
           std::snprintf(line, sizeof line,
                         "%16.9E %16.9E %5d %17.9E %17.9E %17.9E %17.9E\n",
-                        kTwoPi / db.omega[f],
-                        db.headings[h] * 360.0 / kTwoPi, i + 1, std::abs(v),
-                        std::arg(v) * 360.0 / kTwoPi, v.real(), v.imag());
+                        kTwoPi / db.omega[f], db.headings[h] * 360.0 / kTwoPi,
+                        i + 1, std::abs(v), std::arg(v) * 360.0 / kTwoPi,
+                        v.real(), v.imag());
           t += line;
         }
       }
@@ -105,9 +104,9 @@ void WriteWamitDatabase(const HydroDatabase& db, const std::string& base,
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         char line[80];
-        std::snprintf(line, sizeof line, "%5d %5d %17.9E\n", i + 1, j + 1,
-                      db.hydrostatic(i, j) /
-                          (rho * g * LengthPower(ulen, 2, i, j)));
+        std::snprintf(
+            line, sizeof line, "%5d %5d %17.9E\n", i + 1, j + 1,
+            db.hydrostatic(i, j) / (rho * g * LengthPower(ulen, 2, i, j)));
         t += line;
       }
     }

@@ -629,13 +629,15 @@ void BuildPotentialModel(Model* model) {
           db.format == "wamit" ? ".3sc" : db.format + " diffraction force";
       pm.excitation_used =
           linear_hydrostatics
-              ? "total: the database's total excitation (" + total_name + "), as "
-                "potential.hydrostatics is database (the members' pressure "
-                "is off)"
+              ? "total: the database's total excitation (" + total_name +
+                    "), as potential.hydrostatics is database (the members' "
+                    "pressure is off)"
           : use_scattering
               ? "scattering: the database's " + scattering_name
-              : "total_minus_fk: the database's total excitation (" + total_name + ") minus "
-                "the members' linear Froude-Krylov force at the mean position";
+              : "total_minus_fk: the database's total excitation (" +
+                    total_name +
+                    ") minus the members' linear Froude-Krylov force at the "
+                    "mean position";
     }
   } else {
     pm.excitation_used = "none (calm water)";

@@ -1700,8 +1700,8 @@ ConstantCoefficientsConfig ReadConstant(const Node& n,
 PotentialConfig ReadPotential(const Node& n) {
   MapReader m(n, "potential",
               {"database", "database_format", "constant", "reference_point",
-               "frequency_column", "ulen", "tau_max", "taper_fraction", "kernel_extent",
-               "cutoff_factor", "radiation", "memory",
+               "frequency_column", "ulen", "tau_max", "taper_fraction",
+               "kernel_extent", "cutoff_factor", "radiation", "memory",
                "state_space_tolerance", "excitation",
                "added_mass_infinite", "added_mass_scale",
                "diffraction_position", "hydrostatics"});

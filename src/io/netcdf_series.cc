@@ -35,8 +35,7 @@ NetCdfSeries::NetCdfSeries(
     Fail(s, "the time dimension");
   }
   auto text = [&](int var, const char* name, const std::string& value) {
-    const int st =
-        nc_put_att_text(id_, var, name, value.size(), value.c_str());
+    const int st = nc_put_att_text(id_, var, name, value.size(), value.c_str());
     if (st != NC_NOERR) Fail(st, std::string("attribute ") + name);
   };
   for (size_t k = 0; k < names.size(); ++k) {

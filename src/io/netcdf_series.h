@@ -20,10 +20,10 @@ class NetCdfSeries {
   /// the time, written as the coordinate `time`) and their `units`;
   /// `attributes` are global text attributes (title, source, ...). Throws
   /// std::runtime_error naming the path on a NetCDF error.
-  NetCdfSeries(const std::string& path, const std::vector<std::string>& names,
-               const std::vector<std::string>& units,
-               const std::vector<std::pair<std::string, std::string>>&
-                   attributes);
+  NetCdfSeries(
+      const std::string& path, const std::vector<std::string>& names,
+      const std::vector<std::string>& units,
+      const std::vector<std::pair<std::string, std::string>>& attributes);
   ~NetCdfSeries();
   NetCdfSeries(const NetCdfSeries&) = delete;
   NetCdfSeries& operator=(const NetCdfSeries&) = delete;
