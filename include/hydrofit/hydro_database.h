@@ -186,6 +186,8 @@ enum class DatabaseFormat {
 
 /// "auto", "wamit", "capytaine", "nemoh", "bemio".
 const char* DatabaseFormatName(DatabaseFormat format);
+/// The format of one of those names; false for any other text.
+bool ParseDatabaseFormat(const std::string& name, DatabaseFormat* format);
 
 /// The format of a database path: a name ending in .nc is Capytaine's, in
 /// .h5 or .hdf5 BEMIO's; a folder, or a file named Nemoh.cal, is a NEMOH

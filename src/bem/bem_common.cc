@@ -201,6 +201,19 @@ const char* DatabaseFormatName(DatabaseFormat format) {
   return "auto";
 }
 
+bool ParseDatabaseFormat(const std::string& name, DatabaseFormat* format) {
+  for (DatabaseFormat f :
+       {DatabaseFormat::kAuto, DatabaseFormat::kWamit,
+        DatabaseFormat::kCapytaine, DatabaseFormat::kNemoh,
+        DatabaseFormat::kBemio}) {
+    if (name == DatabaseFormatName(f)) {
+      *format = f;
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {

@@ -231,18 +231,7 @@ int Irf(const std::vector<std::string>& args) {
       if (a == "--state-space-tolerance") o.realization.tolerance = x;
     } else if (a == "--format") {
       if (!value(&v)) return 1;
-      bool known = false;
-      for (hydrofit::DatabaseFormat f :
-           {hydrofit::DatabaseFormat::kAuto, hydrofit::DatabaseFormat::kWamit,
-            hydrofit::DatabaseFormat::kCapytaine,
-            hydrofit::DatabaseFormat::kNemoh,
-            hydrofit::DatabaseFormat::kBemio}) {
-        if (v == hydrofit::DatabaseFormatName(f)) {
-          o.format = f;
-          known = true;
-        }
-      }
-      if (!known) {
+      if (!hydrofit::ParseDatabaseFormat(v, &o.format)) {
         std::fprintf(stderr, "hydrofit irf: --format: got '%s', expected "
                      "auto, wamit, capytaine, nemoh or bemio\n", v.c_str());
         return 1;

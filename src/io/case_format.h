@@ -186,18 +186,6 @@ inline bool ParseFrequencyColumn(const std::string& name, bool* is_period) {
 inline std::string DatabaseFormatText(DatabaseFormat f) {
   return DatabaseFormatName(f);
 }
-inline bool ParseDatabaseFormat(const std::string& name, DatabaseFormat* f) {
-  for (DatabaseFormat c :
-       {DatabaseFormat::kAuto, DatabaseFormat::kWamit,
-        DatabaseFormat::kCapytaine, DatabaseFormat::kNemoh,
-        DatabaseFormat::kBemio}) {
-    if (name == DatabaseFormatName(c)) {
-      *f = c;
-      return true;
-    }
-  }
-  return false;
-}
 
 inline std::string AddedMassInfiniteName(bool database) {
   return database ? "database" : "ogilvie";

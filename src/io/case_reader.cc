@@ -1746,7 +1746,7 @@ PotentialConfig ReadPotential(const Node& n) {
          DatabaseFormat::kCapytaine, DatabaseFormat::kNemoh,
          DatabaseFormat::kBemio},
         &io_internal::DatabaseFormatText,
-        &io_internal::ParseDatabaseFormat};
+        &hydrofit::ParseDatabaseFormat};
     m.Enum("database_format", format_spec, &p.database_format);
     // WAMIT's nondimensional files only: the other formats state their
     // units and frequencies
