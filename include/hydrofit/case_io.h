@@ -4,8 +4,10 @@
 #define HYDROFIT_CASE_IO_H_
 
 #include <string>
+#include <vector>
 
 #include "hydrofit/case_config.h"
+#include "hydrofit/overrides.h"
 
 namespace hydrofit {
 
@@ -16,6 +18,13 @@ namespace hydrofit {
 /// for: unreadable file, YAML syntax, unknown key, missing required key, wrong
 /// type, out-of-range value, unknown enumerator.
 CaseConfig ReadCase(const std::string& path);
+
+/// ReadCase with the command line's `--set` overrides applied on top of the
+/// file and its bases, in order, before the case is checked; a mistake in
+/// an override's value is reported as "--set KEY=VALUE: KEY: ..."
+/// (overrides.h).
+CaseConfig ReadCase(const std::string& path,
+                    const std::vector<KeyOverride>& overrides);
 
 /// Parses a case from YAML text; `source_name` is used in messages and as the
 /// directory for relative paths (its parent directory).

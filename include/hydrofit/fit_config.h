@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "hydrofit/overrides.h"
 #include "hydrofit/signal.h"
 
 namespace hydrofit {
@@ -231,6 +232,9 @@ struct FitReadOptions {
   /// `hydrofit compare` (nothing is fitted): `parameters` may be missing or
   /// an empty list. `hydrofit fit` (false) needs at least one parameter.
   bool allow_no_parameters = false;
+  /// The command line's `--set KEY.PATH=VALUE` on top of the fit file's
+  /// keys, in order, before it is checked (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 /// Reads and checks a fit file; record and case paths are resolved relative

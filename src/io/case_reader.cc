@@ -33,6 +33,7 @@
 #include "io/text_util.h"
 #include "hydrofit/waves.h"
 #include "io/case_format.h"
+#include "io/yaml_tree.h"
 
 namespace hydrofit {
 
@@ -79,312 +80,34 @@ namespace fs = std::filesystem;
 using io_internal::DegreesToRadians;
 
 // ---------------------------------------------------------------------------
-// The tree.
+// The tree (src/io/yaml_tree.h).
 
-struct Node;
-using NodePtr = std::shared_ptr<const Node>;
-
-struct Entry {
-  std::string key;
-  int key_line = 0;  // 1-based, in value->file
-  NodePtr value;
-};
-
-struct Node {
-  enum class Kind { kNull, kScalar, kList, kMap };
-  Kind kind = Kind::kNull;
-  std::string text;            // kScalar
-  bool plain = true;           // kScalar written without quotes or tag
-  std::vector<NodePtr> items;  // kList
-  std::vector<Entry> entries;  // kMap, in file order
-  std::string file;            // where this value was written
-  int line = 1;                // 1-based, where the value starts
-  // The line of the key that holds the value (its own line for list items
-  // and the top level): where messages about a whole map or list point.
-  int key_line = 1;
-
-  const Entry* Find(const std::string& key) const {
-    for (const Entry& e : entries) {
-      if (e.key == key) return &e;
-    }
-    return nullptr;
-  }
-};
-
+using Node = io_internal::YamlNode;
+using NodePtr = io_internal::YamlNodePtr;
+using Entry = io_internal::YamlEntry;
 using Kind = Node::Kind;
-
-// ---------------------------------------------------------------------------
-// Messages.
-
-[[noreturn]] void Fail(const std::string& file, int line,
-                       const std::string& path, const std::string& what) {
-  std::string message = file + ":" + std::to_string(line) + ": ";
-  if (!path.empty()) message += path + ": ";
-  throw InputError(message + what);
-}
-
-// A scalar's message points to the scalar, a map's or list's to its key.
-[[noreturn]] void Fail(const Node& node, const std::string& path,
-                       const std::string& what) {
-  const bool container =
-      node.kind == Node::Kind::kMap || node.kind == Node::Kind::kList;
-  Fail(node.file, container ? node.key_line : node.line, path, what);
-}
-
-
-
-
-std::string Lower(std::string s) {
-  for (char& c : s)
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-
-// The candidate the user most likely meant, or "" when none is close.
-std::string Suggest(const std::string& word,
-                    const std::vector<std::string>& candidates) {
-  const std::string w = Lower(word);
-  // An angle given without its unit suffix, or in radians.
-  for (const std::string& c : candidates) {
-    if (c == w + "_deg") return c;
-    if (w.size() > 4 && w.compare(w.size() - 4, 4, "_rad") == 0 &&
-        c == w.substr(0, w.size() - 4) + "_deg") {
-      return c;
-    }
-  }
-  // A key cut short: ramp for ramp_time.
-  if (w.size() >= 3) {
-    for (const std::string& c : candidates) {
-      if (c.size() > w.size() && c.compare(0, w.size(), w) == 0 &&
-          c[w.size()] == '_') {
-        return c;
-      }
-    }
-  }
-  std::string best;
-  size_t best_distance = std::numeric_limits<size_t>::max();
-  for (const std::string& c : candidates) {
-    const size_t d = EditDistance(w, Lower(c));
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  if (best_distance <= 2 && 2 * best_distance <= w.size()) return best;
-  return "";
-}
-
-std::string DidYouMean(const std::string& word,
-                       const std::vector<std::string>& candidates) {
-  const std::string s = Suggest(word, candidates);
-  if (s.empty()) return "";
-  std::string hint = "; did you mean '" + s + "'?";
-  if (s.size() > 4 && s.compare(s.size() - 4, 4, "_deg") == 0) {
-    hint += " (angles are given in degrees)";
-  }
-  return hint;
-}
-
-
-// A plain scalar shown without quotes: numbers (also malformed ones) and
-// booleans. Everything else is shown in quotes so that it reads as a string.
-bool ShowsBare(const Node& n) {
-  if (!n.plain || n.text.empty()) return false;
-  if (n.text.find_first_of(" \t") != std::string::npos) return false;
-  const char c = n.text[0];
-  if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' ||
-      c == '.') {
-    return true;
-  }
-  const std::string l = Lower(n.text);
-  return l == "true" || l == "false" || l == "nan" || l == "inf" ||
-         l == "infinity";
-}
-
-// YAML-like inline text of a value.
-std::string Inline(const Node& n) {
-  switch (n.kind) {
-    case Kind::kNull:
-      return "~";
-    case Kind::kScalar:
-      return ShowsBare(n) ? Truncate(n.text, 40)
-                          : "'" + Truncate(n.text, 40) + "'";
-    case Kind::kList: {
-      std::string s = "[";
-      for (size_t i = 0; i < n.items.size(); ++i) {
-        if (i) s += ", ";
-        s += Inline(*n.items[i]);
-      }
-      return s + "]";
-    }
-    case Kind::kMap: {
-      std::string s = "{";
-      for (size_t i = 0; i < n.entries.size(); ++i) {
-        if (i) s += ", ";
-        s += n.entries[i].key + ": " + Inline(*n.entries[i].value);
-      }
-      return s + "}";
-    }
-  }
-  return "";
-}
-
-// How a value is shown after "got".
-std::string Describe(const Node& n) {
-  switch (n.kind) {
-    case Kind::kNull:
-      return "an empty value";
-    case Kind::kScalar:
-      if (n.text.empty()) return "an empty string";
-      return Inline(n);
-    case Kind::kList: {
-      if (n.items.empty()) return "an empty list";
-      const std::string s = Inline(n);
-      if (s.size() <= 80) return s;
-      return "a list of " + std::to_string(n.items.size()) + " items";
-    }
-    case Kind::kMap: {
-      std::vector<std::string> keys;
-      for (const Entry& e : n.entries) keys.push_back(e.key);
-      if (keys.empty()) return "an empty map";
-      return "a map with keys " + Truncate(Join(keys), 80);
-    }
-  }
-  return "";
-}
-
-// ---------------------------------------------------------------------------
-// Loading YAML into the tree.
-
-// `key_line`: the line of the key holding `y`, or 0 for list items and the
-// top level; `fallback_line` for values without a mark.
-NodePtr Convert(const YAML::Node& y, const std::string& file, int fallback_line,
-                int key_line, const std::string& path, size_t* count,
-                int depth = 0) {
-  auto n = std::make_shared<Node>();
-  // aliases are expanded as the tree is built: a dozen lines that alias
-  // each other can stand for billions of values (took seconds and GBs)
-  if (++*count > io_internal::kMaxYamlValues) {
-    Fail(file, y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line, path,
-         "more than " + std::to_string(io_internal::kMaxYamlValues) +
-             " values (aliases expanded over and over?); expected a case "
-             "file");
-  }
-  n->file = file;
-  const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
-  n->key_line = key_line > 0 ? key_line : mark_line;
-  // No case nests deeper than a few levels; this also stops an alias that
-  // refers to itself (&a [*a]).
-  constexpr int kMaxDepth = 32;
-  if (depth > kMaxDepth) {
-    Fail(file, mark_line, path,
-         "nested too deeply; got more than " + std::to_string(kMaxDepth) +
-             " levels of lists and maps (a recursive alias?), expected a "
-             "case file");
-  }
-  switch (y.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      // yaml-cpp marks an empty value at the token after it; the key's line
-      // is the useful one.
-      n->kind = Kind::kNull;
-      n->line = fallback_line;
-      break;
-    case YAML::NodeType::Scalar:
-      n->kind = Kind::kScalar;
-      n->text = y.Scalar();
-      n->plain = y.Tag() == "?";
-      n->line = mark_line;
-      break;
-    case YAML::NodeType::Sequence: {
-      n->kind = Kind::kList;
-      n->line = mark_line;
-      size_t i = 0;
-      for (const YAML::Node& item : y) {
-        n->items.push_back(
-            Convert(item, file, mark_line, 0, Index(path, i++), count,
-                    depth + 1));
-      }
-      break;
-    }
-    case YAML::NodeType::Map: {
-      n->kind = Kind::kMap;
-      n->line = mark_line;
-      for (auto it = y.begin(); it != y.end(); ++it) {
-        // Copies: it-> yields a proxy that dies with the expression.
-        const YAML::Node key = it->first;
-        const YAML::Node value = it->second;
-        const int entry_line =
-            key.Mark().line >= 0 ? key.Mark().line + 1 : mark_line;
-        if (!key.IsScalar()) {
-          Fail(file, entry_line, path,
-               "a key must be a plain name; got a " +
-                   std::string(key.IsSequence() ? "list" : "map") +
-                   " as a key, expected a name such as 'diameter'");
-        }
-        const std::string name = key.Scalar();
-        for (const Entry& e : n->entries) {
-          if (e.key == name) {
-            Fail(file, entry_line, path,
-                 "duplicate key '" + name +
-                     "'; got it again here, expected "
-                     "each key once (first given on line " +
-                     std::to_string(e.key_line) + ")");
-          }
-        }
-        Entry entry;
-        entry.key = name;
-        entry.key_line = entry_line;
-        entry.value = Convert(value, file, entry_line, entry_line,
-                              Child(path, name), count, depth + 1);
-        n->entries.push_back(std::move(entry));
-      }
-      break;
-    }
-  }
-  return n;
-}
+using io_internal::Contains;
+using io_internal::Describe;
+using io_internal::DidYouMean;
+using io_internal::Fail;
+using io_internal::Inline;
+using io_internal::Lower;
+using io_internal::NumberStatus;
+using io_internal::ParseNumber;
 
 const char kTopLevelKeysHint[] =
     "name, method, base, environment, platform, members, tendons, waves, "
     "current, restoring, simulation";
 
-NodePtr LoadDocument(const std::string& text, const std::string& file) {
-  io_internal::YamlDocument doc;
-  try {
-    doc = io_internal::LoadFirstYamlDocument(text);
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
-    std::string what = "YAML syntax error: " + e.msg;
-    if (e.mark.column >= 0) {
-      what += " (column " + std::to_string(e.mark.column + 1) + ")";
-    }
-    Fail(file, line, "", what);
-  }
-  if (doc.second_not_a_document) {
-    Fail(file, doc.second_line, "", io_internal::kLineNotYaml);
-  }
-  if (doc.node.IsNull()) {
-    Fail(file, 1, "",
-         std::string("the case file is empty; expected a map of case keys (") +
-             kTopLevelKeysHint + ")");
-  }
-  if (doc.second_line > 0) {
-    Fail(file, doc.second_line, "",
-         "a second YAML document (after '---'); expected a case file with "
-         "one document");
-  }
-  size_t count = 0;
-  NodePtr root = Convert(doc.node, file, 1, 0, "", &count);
-  if (root->kind != Kind::kMap) {
-    Fail(*root, "",
-         "wrong type at the top level; got " + Describe(*root) +
-             ", expected a map of case keys (" + kTopLevelKeysHint + ")");
-  }
-  return root;
+const io_internal::YamlFileKind& CaseKind() {
+  static const io_internal::YamlFileKind kind{
+      "case", kTopLevelKeysHint, "a name such as 'diameter'"};
+  return kind;
 }
 
+NodePtr LoadDocument(const std::string& text, const std::string& file) {
+  return io_internal::LoadYamlTree(text, file, CaseKind());
+}
 
 std::string CannotOpen(const std::string& path, const std::string& reason) {
   return "cannot open case file '" + path + "': " + reason;
@@ -398,32 +121,6 @@ std::string FileKey(const std::string& file) {
   fs::path canonical = fs::weakly_canonical(absolute, ec);
   if (ec) return absolute.lexically_normal().string();
   return canonical.string();
-}
-
-// `over` on top of `base`: maps merged key by key, everything else replaced.
-// An empty value in `over` removes the base's key (to drop, say, the base's
-// waves.height when changing the wave type).
-NodePtr Merge(const NodePtr& base, const NodePtr& over) {
-  if (base->kind != Kind::kMap || over->kind != Kind::kMap) return over;
-  auto out = std::make_shared<Node>();
-  out->kind = Kind::kMap;
-  out->file = over->file;
-  out->line = over->line;
-  out->key_line = over->key_line;
-  for (const Entry& b : base->entries) {
-    const Entry* o = over->Find(b.key);
-    if (o == nullptr) {
-      out->entries.push_back(b);
-    } else if (o->value->kind != Kind::kNull) {
-      Entry merged = *o;
-      merged.value = Merge(b.value, o->value);
-      out->entries.push_back(std::move(merged));
-    }
-  }
-  for (const Entry& o : over->entries) {
-    if (base->Find(o.key) == nullptr) out->entries.push_back(o);
-  }
-  return out;
 }
 
 struct ChainLink {
@@ -475,38 +172,13 @@ NodePtr LoadWithBases(const std::string& text, const std::string& file,
       std::remove_if(own->entries.begin(), own->entries.end(),
                      [](const Entry& e) { return e.key == "base"; }),
       own->entries.end());
-  return Merge(base_root, own);
+  // an empty value removes the base's key (to drop, say, the base's
+  // waves.height when changing the wave type)
+  return io_internal::MergeYaml(base_root, own);
 }
 
 // ---------------------------------------------------------------------------
 // Scalars.
-
-enum class NumberStatus { kOk, kNotNumber, kNotFinite, kOutOfRange };
-
-NumberStatus ParseNumber(const std::string& s, double* x) {
-  const std::string l = Lower(s);
-  for (const char* special :
-       {".nan", ".inf", "+.inf", "-.inf", "nan", "inf", "+inf", "-inf",
-        "infinity", "+infinity", "-infinity", "+nan", "-nan"}) {
-    if (l == special) return NumberStatus::kNotFinite;
-  }
-  const char* begin = s.data();
-  const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  if (begin == end || *begin == '+' ||
-      (*begin == '-' && end - begin > 1 && begin[1] == '+')) {
-    return NumberStatus::kNotNumber;
-  }
-  const auto result = std::from_chars(begin, end, *x);
-  if (result.ec == std::errc::result_out_of_range) {
-    return NumberStatus::kOutOfRange;
-  }
-  if (result.ec != std::errc() || result.ptr != end) {
-    return NumberStatus::kNotNumber;
-  }
-  if (!std::isfinite(*x)) return NumberStatus::kNotFinite;
-  return NumberStatus::kOk;
-}
 
 enum class Bound { kAny, kPositive, kNonNegative };
 
@@ -2252,15 +1924,19 @@ CaseConfig ReadRoot(const Node& root, const std::string& source_name) {
   return c;
 }
 
-CaseConfig ParseText(const std::string& text, const std::string& source_name) {
+CaseConfig ParseText(const std::string& text, const std::string& source_name,
+                     const std::vector<KeyOverride>& overrides) {
   try {
     std::vector<ChainLink> chain;
-    const NodePtr root = LoadWithBases(text, source_name, &chain);
+    NodePtr root = LoadWithBases(text, source_name, &chain);
+    // the command line's --set on top of the file and its bases
+    root = io_internal::ApplyOverrides(root, overrides, CaseKind());
     return ReadRoot(*root, source_name);
   } catch (const InputError& e) {
     // A mistake in a base file: say which case it was reached from.
     const std::string message = e.what();
-    if (message.compare(0, source_name.size() + 1, source_name + ":") == 0) {
+    if (message.compare(0, source_name.size() + 1, source_name + ":") == 0 ||
+        message.compare(0, 6, "--set ") == 0) {
       throw;
     }
     throw InputError(message + " (in a base of " + source_name + ")");
@@ -2269,17 +1945,20 @@ CaseConfig ParseText(const std::string& text, const std::string& source_name) {
 
 }  // namespace
 
-CaseConfig ReadCase(const std::string& path) {
+CaseConfig ReadCase(const std::string& path) { return ReadCase(path, {}); }
+
+CaseConfig ReadCase(const std::string& path,
+                    const std::vector<KeyOverride>& overrides) {
   std::string text, error;
   if (!ReadTextFile(path, &text, &error)) {
     throw InputError(CannotOpen(path, error));
   }
-  return ParseText(text, path);
+  return ParseText(text, path, overrides);
 }
 
 CaseConfig ParseCase(const std::string& yaml_text,
                      const std::string& source_name) {
-  return ParseText(yaml_text, source_name);
+  return ParseText(yaml_text, source_name, {});
 }
 
 }  // namespace hydrofit

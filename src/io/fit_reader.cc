@@ -7,8 +7,8 @@
 // src/io/case_reader.cc,
 //   <file>:<line>: <key.path>: <what is wrong>; got <value>, expected <...>
 // with the same format rules (finite numbers, unquoted booleans, no empty
-// values, unknown keys listed with the closest suggested). The helpers of
-// case_reader.cc are private to it, so the few needed here are restated.
+// values, unknown keys listed with the closest suggested), on the same
+// line-tracked tree (src/io/yaml_tree.h).
 //
 // A sensitivity file (`hydrofit sensitivity CASE --params PARAMS.yaml`,
 // sensitivity_config.h) is read here too, with the same tree, readers and
@@ -39,6 +39,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/sensitivity_config.h"
 #include "io/case_format.h"
+#include "io/yaml_tree.h"
 
 namespace hydrofit {
 namespace {
@@ -54,298 +55,36 @@ namespace fs = std::filesystem;
 using io_internal::DegreesToRadians;
 
 // ---------------------------------------------------------------------------
-// The tree.
+// The tree (src/io/yaml_tree.h).
 
-struct Value;
-using ValuePtr = std::unique_ptr<Value>;
-
-struct Member {
-  std::string key;
-  int key_line = 0;  // 1-based
-  ValuePtr value;
-};
-
-struct Value {
-  enum class Kind { kNull, kScalar, kList, kMap };
-  Kind kind = Kind::kNull;
-  std::string text;             // kScalar
-  bool plain = true;            // kScalar written without quotes or tag
-  std::vector<ValuePtr> items;  // kList
-  std::vector<Member> members;  // kMap, in file order
-  std::string file;
-  int line = 1;  // where the value starts
-  // The line of the key holding the value (the value's own line for list
-  // items and the top level): where messages about a whole map or list point.
-  int key_line = 1;
-
-  const Value* Find(const std::string& key) const {
-    for (const Member& m : members) {
-      if (m.key == key) return m.value.get();
-    }
-    return nullptr;
-  }
-  const Member* FindMember(const std::string& key) const {
-    for (const Member& m : members) {
-      if (m.key == key) return &m;
-    }
-    return nullptr;
-  }
-};
-
+using Value = io_internal::YamlNode;
+using ValuePtr = io_internal::YamlNodePtr;
+using Entry = io_internal::YamlEntry;
 using Kind = Value::Kind;
-
-// ---------------------------------------------------------------------------
-// Messages.
-
-[[noreturn]] void Fail(const std::string& file, int line,
-                       const std::string& path, const std::string& what) {
-  std::string message = file + ":" + std::to_string(line) + ": ";
-  if (!path.empty()) message += path + ": ";
-  throw InputError(message + what);
-}
-
-// A scalar's message points to the scalar, a map's or list's to its key.
-[[noreturn]] void Fail(const Value& v, const std::string& path,
-                       const std::string& what) {
-  const bool container = v.kind == Kind::kMap || v.kind == Kind::kList;
-  Fail(v.file, container ? v.key_line : v.line, path, what);
-}
-
-
-
-
-std::string Lower(std::string s) {
-  for (char& c : s) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return s;
-}
-
-bool Contains(const std::vector<std::string>& words, const std::string& w) {
-  return std::find(words.begin(), words.end(), w) != words.end();
-}
-
-
-// "; did you mean 'x'?" for the closest candidate, or "" when none is close:
-// a word cut short (aut for auto, time for time_column), else one within two
-// edits (and at most half the word).
-std::string DidYouMean(const std::string& word,
-                       const std::vector<std::string>& candidates) {
-  const std::string w = Lower(word);
-  std::string best;
-  if (w.size() >= 3) {
-    for (const std::string& c : candidates) {
-      if (c.size() > w.size() && c.compare(0, w.size(), w) == 0) {
-        best = c;
-        break;
-      }
-    }
-  }
-  if (best.empty()) {
-    size_t best_distance = std::numeric_limits<size_t>::max();
-    for (const std::string& c : candidates) {
-      const size_t d = EditDistance(w, Lower(c));
-      if (d < best_distance) {
-        best_distance = d;
-        best = c;
-      }
-    }
-    if (best_distance > 2 || 2 * best_distance > w.size()) best.clear();
-  }
-  return best.empty() ? "" : "; did you mean '" + best + "'?";
-}
-
-
-// Numbers (also malformed ones) and booleans are shown bare, other scalars
-// in quotes so that they read as strings.
-bool ShowsBare(const Value& v) {
-  if (!v.plain || v.text.empty()) return false;
-  if (v.text.find_first_of(" \t") != std::string::npos) return false;
-  const char c = v.text[0];
-  if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' ||
-      c == '.') {
-    return true;
-  }
-  const std::string l = Lower(v.text);
-  return l == "true" || l == "false" || l == "nan" || l == "inf";
-}
-
-std::string Inline(const Value& v) {
-  switch (v.kind) {
-    case Kind::kNull:
-      return "~";
-    case Kind::kScalar:
-      return ShowsBare(v) ? Truncate(v.text, 40)
-                          : "'" + Truncate(v.text, 40) + "'";
-    case Kind::kList: {
-      std::string s = "[";
-      for (size_t i = 0; i < v.items.size(); ++i) {
-        if (i) s += ", ";
-        s += Inline(*v.items[i]);
-      }
-      return s + "]";
-    }
-    case Kind::kMap: {
-      std::string s = "{";
-      for (size_t i = 0; i < v.members.size(); ++i) {
-        if (i) s += ", ";
-        s += v.members[i].key + ": " + Inline(*v.members[i].value);
-      }
-      return s + "}";
-    }
-  }
-  return "";
-}
-
-// How a value is shown after "got".
-std::string Describe(const Value& v) {
-  switch (v.kind) {
-    case Kind::kNull:
-      return "an empty value";
-    case Kind::kScalar:
-      return v.text.empty() ? "an empty string" : Inline(v);
-    case Kind::kList: {
-      if (v.items.empty()) return "an empty list";
-      const std::string s = Inline(v);
-      if (s.size() <= 80) return s;
-      return "a list of " + std::to_string(v.items.size()) + " items";
-    }
-    case Kind::kMap: {
-      if (v.members.empty()) return "an empty map";
-      std::vector<std::string> keys;
-      for (const Member& m : v.members) keys.push_back(m.key);
-      return "a map with keys " + Truncate(Join(keys), 80);
-    }
-  }
-  return "";
-}
-
-// ---------------------------------------------------------------------------
-// Loading.
+using io_internal::Contains;
+using io_internal::Describe;
+using io_internal::DidYouMean;
+using io_internal::Fail;
+using io_internal::Inline;
+using io_internal::Lower;
+using io_internal::NumberStatus;
+using io_internal::ParseNumber;
 
 const char kTopLevelKeys[] = "name, records, parameters, solver, design";
 
-// `key_line`: the line of the key holding `y`, 0 for list items and the top
-// level; `fallback_line` for values without a mark (empty ones).
-ValuePtr Convert(const YAML::Node& y, const std::string& file,
-                 int fallback_line, int key_line, const std::string& path,
-                 int depth, size_t* count) {
-  auto v = std::make_unique<Value>();
-  // aliases are expanded as the tree is built: a dozen lines that alias
-  // each other can stand for billions of values
-  if (++*count > io_internal::kMaxYamlValues) {
-    Fail(file, y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line, path,
-         "more than " + std::to_string(io_internal::kMaxYamlValues) +
-             " values (aliases expanded over and over?); expected a fit "
-             "file");
-  }
-  v->file = file;
-  const int mark_line = y.Mark().line >= 0 ? y.Mark().line + 1 : fallback_line;
-  v->line = mark_line;
-  v->key_line = key_line > 0 ? key_line : mark_line;
-  // A fit file nests four levels deep; this also stops a recursive alias.
-  constexpr int kMaxDepth = 32;
-  if (depth > kMaxDepth) {
-    Fail(file, mark_line, path,
-         "nested too deeply; got more than " + std::to_string(kMaxDepth) +
-             " levels of lists and maps (a recursive alias?), expected a fit "
-             "file");
-  }
-  switch (y.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      // yaml-cpp marks an empty value at the token after it.
-      v->kind = Kind::kNull;
-      v->line = fallback_line;
-      break;
-    case YAML::NodeType::Scalar:
-      v->kind = Kind::kScalar;
-      v->text = y.Scalar();
-      v->plain = y.Tag() == "?";
-      break;
-    case YAML::NodeType::Sequence: {
-      v->kind = Kind::kList;
-      size_t i = 0;
-      for (const YAML::Node& item : y) {
-        v->items.push_back(
-            Convert(item, file, mark_line, 0, Index(path, i++), depth + 1,
-                    count));
-      }
-      break;
-    }
-    case YAML::NodeType::Map: {
-      v->kind = Kind::kMap;
-      for (auto it = y.begin(); it != y.end(); ++it) {
-        const YAML::Node key = it->first;
-        const YAML::Node value = it->second;
-        const int line = key.Mark().line >= 0 ? key.Mark().line + 1 : mark_line;
-        if (!key.IsScalar()) {
-          Fail(file, line, path,
-               "a key must be a plain name; got a " +
-                   std::string(key.IsSequence() ? "list" : "map") +
-                   " as a key, expected a name such as 'records'");
-        }
-        const std::string name = key.Scalar();
-        if (const Member* first = v->FindMember(name)) {
-          Fail(file, line, path,
-               "duplicate key '" + name +
-                   "'; got it again here, expected each key once (first "
-                   "given on line " +
-                   std::to_string(first->key_line) + ")");
-        }
-        Member m;
-        m.key = name;
-        m.key_line = line;
-        m.value =
-            Convert(value, file, line, line, Child(path, name), depth + 1,
-                    count);
-        v->members.push_back(std::move(m));
-      }
-      break;
-    }
-  }
-  return v;
-}
-
-
 // `what`: "fit" (a fit file, a map of fit keys); `top_level_keys`: listed
-// in the messages.
+// in the messages; `overrides`: the command line's --set, applied on top.
 ValuePtr LoadDocument(const std::string& text, const std::string& file,
                       const std::string& what = "fit",
-                      const std::string& top_level_keys = kTopLevelKeys) {
-  const std::string noun = what + " file";
-  io_internal::YamlDocument doc;
-  try {
-    doc = io_internal::LoadFirstYamlDocument(text);
-  } catch (const YAML::Exception& e) {
-    std::string what = "YAML syntax error: " + e.msg;
-    if (e.mark.column >= 0) {
-      what += " (column " + std::to_string(e.mark.column + 1) + ")";
-    }
-    Fail(file, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", what);
-  }
-  if (doc.second_not_a_document) {
-    Fail(file, doc.second_line, "", io_internal::kLineNotYaml);
-  }
-  if (doc.node.IsNull()) {
-    Fail(file, 1, "",
-         "the " + noun + " is empty; expected a map of " + what + " keys (" +
-             top_level_keys + ")");
-  }
-  if (doc.second_line > 0) {
-    Fail(file, doc.second_line, "",
-         "a second YAML document (after '---'); expected a " + noun +
-             " with one document");
-  }
-  size_t count = 0;
-  ValuePtr root = Convert(doc.node, file, 1, 0, "", 0, &count);
-  if (root->kind != Kind::kMap) {
-    Fail(*root, "",
-         "wrong type at the top level; got " + Describe(*root) +
-             ", expected a map of " + what + " keys (" + top_level_keys + ")");
-  }
-  return root;
+                      const std::string& top_level_keys = kTopLevelKeys,
+                      const std::vector<KeyOverride>& overrides = {}) {
+  const io_internal::YamlFileKind kind{
+      what, top_level_keys,
+      what == "fit" ? "a name such as 'records'" : "a name such as 'parameters'"};
+  return io_internal::ApplyOverrides(
+      io_internal::LoadYamlTree(text, file, kind), overrides, kind);
 }
+
 
 // ---------------------------------------------------------------------------
 // Scalars.
@@ -371,34 +110,6 @@ std::string Expectation(const Quantity& q) {
   return s + UnitSuffix(q.unit);
 }
 
-enum class NumberStatus { kOk, kNotNumber, kNotFinite, kOutOfRange };
-
-NumberStatus ParseNumber(const std::string& s, double* x) {
-  const std::string l = Lower(s);
-  for (const char* special :
-       {".nan", ".inf", "+.inf", "-.inf", "+nan", "-nan", "nan", "inf", "+inf",
-        "-inf", "infinity", "+infinity", "-infinity"}) {
-    if (l == special) return NumberStatus::kNotFinite;
-  }
-  const char* begin = s.data();
-  const char* end = begin + s.size();
-  // from_chars takes no '+'; one is allowed, not followed by another sign.
-  if (begin != end && *begin == '+') {
-    ++begin;
-    if (begin != end && (*begin == '+' || *begin == '-')) {
-      return NumberStatus::kNotNumber;
-    }
-  }
-  if (begin == end) return NumberStatus::kNotNumber;
-  const auto result = std::from_chars(begin, end, *x);
-  if (result.ec == std::errc::result_out_of_range) {
-    return NumberStatus::kOutOfRange;
-  }
-  if (result.ec != std::errc() || result.ptr != end) {
-    return NumberStatus::kNotNumber;
-  }
-  return std::isfinite(*x) ? NumberStatus::kOk : NumberStatus::kNotFinite;
-}
 
 double ReadNumber(const Value& v, const std::string& path, const Quantity& q) {
   const std::string expected = Expectation(q);
@@ -554,9 +265,9 @@ class MapReader {
            "wrong type; got " + Describe(v) + ", expected a map with keys " +
                Join(allowed));
     }
-    for (const Member& m : v.members) {
+    for (const Entry& m : v.entries) {
       if (Contains(allowed, m.key)) continue;
-      Fail(v.file, m.key_line, path_,
+      Fail(m.value->file, m.key_line, path_,
            std::string(path_.empty() ? "unknown top-level key '"
                                      : "unknown key '") +
                m.key + "'; allowed keys: " + Join(allowed) +
@@ -567,11 +278,11 @@ class MapReader {
   const Value& value() const { return v_; }
   const std::string& path() const { return path_; }
   std::string Sub(const std::string& key) const { return Child(path_, key); }
-  const Value* Find(const std::string& key) const { return v_.Find(key); }
+  const Value* FindValue(const std::string& key) const { return v_.FindValue(key); }
 
   // `what` says what the key holds: "a record name".
   const Value& Need(const std::string& key, const std::string& what) const {
-    const Value* v = Find(key);
+    const Value* v = FindValue(key);
     if (v == nullptr) {
       Fail(v_, path_,
            std::string(path_.empty() ? "missing required top-level key '"
@@ -584,7 +295,8 @@ class MapReader {
   // At `key`'s line: for a key that is there but must not be.
   [[noreturn]] void FailAtKey(const std::string& key,
                               const std::string& what) const {
-    Fail(v_.file, v_.FindMember(key)->key_line, Sub(key), what);
+    const Entry* e = v_.Find(key);
+    Fail(e->value->file, e->key_line, Sub(key), what);
   }
 
   // Keys that belong to one variant of the map (residual spectrum, kind
@@ -600,7 +312,7 @@ class MapReader {
       if (name == chosen)
         allowed.insert(allowed.end(), keys.begin(), keys.end());
     }
-    for (const Member& m : v_.members) {
+    for (const Entry& m : v_.entries) {
       if (Contains(allowed, m.key)) continue;
       std::vector<std::string> owners;
       for (const auto& [name, keys] : variants) {
@@ -622,7 +334,7 @@ class MapReader {
   }
 
   bool Number(const std::string& key, const Quantity& q, double* out) const {
-    const Value* v = Find(key);
+    const Value* v = FindValue(key);
     if (v == nullptr) return false;
     *out = ReadNumber(*v, Sub(key), q);
     return true;
@@ -723,7 +435,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
                         "the name of a column of the record file (without "
                         "its unit)");
   const std::string expected_quantity = "a model quantity: " + QuantityList();
-  if (const Value* q = m.Find("quantity")) {
+  if (const Value* q = m.FindValue("quantity")) {
     c.quantity = ReadString(*q, m.Sub("quantity"), expected_quantity);
     if (!IsQuantity(c.quantity)) {
       Fail(*q, m.Sub("quantity"),
@@ -741,7 +453,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
                DidYouMean(c.quantity, ModelQuantities()));
     }
   }
-  if (const Value* w = m.Find("weight")) {
+  if (const Value* w = m.FindValue("weight")) {
     const std::string p = m.Sub("weight");
     const std::string expected =
         "a weight > 0 [1/SI unit of the quantity], auto (1/the channel's "
@@ -765,12 +477,12 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
       c.weight_rule = FitChannelConfig::WeightRule::kGiven;
     }
   }
-  if (const Value* v = m.Find("noise")) {
+  if (const Value* v = m.FindValue("noise")) {
     const std::string p = m.Sub("noise");
-    if (m.Find("weight") != nullptr) {
+    if (m.FindValue("weight") != nullptr) {
       Fail(*v, p,
            "both weight and noise given; got noise " + Describe(*v) +
-               " and weight " + Describe(*m.Find("weight")) +
+               " and weight " + Describe(*m.FindValue("weight")) +
                ", expected one of them (the weight is 1 / the noise std)");
     }
     if (v->kind != Kind::kMap) {
@@ -780,27 +492,27 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
     }
     MapReader o(*v, p, {"std", "calm", "highpass_hz"});
     int given = 0;
-    for (const char* k : {"std", "calm", "highpass_hz"}) given += o.Find(k) != nullptr;
+    for (const char* k : {"std", "calm", "highpass_hz"}) given += o.FindValue(k) != nullptr;
     if (given != 1) {
       Fail(*v, p,
            "got " + Describe(*v) +
                ", expected exactly one of std, calm, highpass_hz");
     }
-    if (const Value* s = o.Find("std")) {
+    if (const Value* s = o.FindValue("std")) {
       c.noise_std = ReadNumber(
           *s, o.Sub("std"),
           {"a noise std", "SI unit of the quantity", Bound::kPositive});
-    } else if (const Value* s = o.Find("calm")) {
+    } else if (const Value* s = o.FindValue("calm")) {
       c.noise_calm = ReadInterval(*s, o.Sub("calm"), "[t0, t1]",
                                   {"a time", "s", Bound::kNonNegative});
     } else {
       c.noise_highpass_hz =
-          ReadNumber(*o.Find("highpass_hz"), o.Sub("highpass_hz"),
+          ReadNumber(*o.FindValue("highpass_hz"), o.Sub("highpass_hz"),
                      {"a high-pass cut-off", "Hz", Bound::kPositive});
     }
     c.weight_rule = FitChannelConfig::WeightRule::kNoise;
   }
-  if (const Value* v = m.Find("scale")) {
+  if (const Value* v = m.FindValue("scale")) {
     c.map.scale = ReadNumber(*v, m.Sub("scale"),
                          {"a factor (-1 flips the sign)", "", Bound::kAny});
     if (c.map.scale == 0.0) {
@@ -809,7 +521,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
                ", expected a nonzero factor (-1 flips the sign)");
     }
   }
-  if (const Value* v = m.Find("offset")) {
+  if (const Value* v = m.FindValue("offset")) {
     const std::string p = m.Sub("offset");
     if (v->kind == Kind::kMap) {
       MapReader o(*v, p, {"calm"});
@@ -823,14 +535,14 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
            Bound::kAny});
     }
   }
-  if (const Value* v = m.Find("lowpass_hz")) {
+  if (const Value* v = m.FindValue("lowpass_hz")) {
     c.map.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
                               {"a low-pass cut-off", "Hz", Bound::kPositive});
   }
   // an accelerometer's place, direction and gravity; only for that quantity
   const bool accelerometer = c.quantity == "accelerometer";
   for (const char* key : {"position", "axis", "gravity"}) {
-    const Value* v = m.Find(key);
+    const Value* v = m.FindValue(key);
     if (v != nullptr && !accelerometer) {
       Fail(*v, m.Sub(key),
            "applies only to quantity accelerometer; got " + Describe(*v) +
@@ -853,7 +565,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
     };
     const Value& pos = m.Need("position", "[x, y, z] [m] of the sensor in case coordinates at rest");
     c.position = vector3(pos, m.Sub("position"), "m");
-    if (const Value* v = m.Find("axis")) {
+    if (const Value* v = m.FindValue("axis")) {
       const Eigen::Vector3d a = vector3(*v, m.Sub("axis"), "");
       if (!(a.norm() > 0.0)) {
         Fail(*v, m.Sub("axis"),
@@ -863,7 +575,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
       }
       c.axis = a.normalized();
     }
-    if (const Value* v = m.Find("gravity")) c.gravity = ReadBool(*v, m.Sub("gravity"));
+    if (const Value* v = m.FindValue("gravity")) c.gravity = ReadBool(*v, m.Sub("gravity"));
   }
   return c;
 }
@@ -892,7 +604,7 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
                       "a record name");
 
   std::string residual = "time_series";
-  if (const Value* v = m.Find("residual")) {
+  if (const Value* v = m.FindValue("residual")) {
     residual = ReadChoice(*v, m.Sub("residual"), "residual",
                           {"time_series", "spectrum", "statistics"});
   }
@@ -904,17 +616,17 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
   r.case_file = ReadExistingFile(
       m.Need("case", "the path of the case file that reproduces the record"),
       m.Sub("case"), "case file");
-  if (!allow_no_file || m.Find("file") != nullptr) {
+  if (!allow_no_file || m.FindValue("file") != nullptr) {
     r.file = ReadExistingFile(
         m.Need("file", "the path of the record file (CSV)"), m.Sub("file"),
         "record file");
   }
-  if (const Value* v = m.Find("time_column")) {
+  if (const Value* v = m.FindValue("time_column")) {
     r.time_column =
         ReadString(*v, m.Sub("time_column"),
                    "the name of the time column of the record file");
   }
-  if (const Value* v = m.Find("window")) {
+  if (const Value* v = m.FindValue("window")) {
     const auto [start, end] =
         ReadInterval(*v, m.Sub("window"), "[start, end]",
                      {"a time", "s", Bound::kNonNegative});
@@ -934,12 +646,12 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
           ReadInterval(*items[i], Index(p, i), "[w_lo, w_hi]",
                        {"a frequency", "rad/s", Bound::kPositive}));
     }
-    if (const Value* v = m.Find("log"))
+    if (const Value* v = m.FindValue("log"))
       r.log_spectrum = ReadBool(*v, m.Sub("log"));
   }
 
   if (r.residual == ResidualKind::kStatistics) {
-    if (const Value* v = m.Find("statistics")) {
+    if (const Value* v = m.FindValue("statistics")) {
       const std::string p = m.Sub("statistics");
       const std::string of_what = "statistics (" + Join(StatisticNames()) + ")";
       const std::vector<ValuePtr>& items = ReadList(*v, p, of_what, 1);
@@ -970,7 +682,7 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
     FitChannelConfig c = ReadChannel(*items[i], Index(p, i));
     for (size_t j = 0; j < r.channels.size(); ++j) {
       if (r.channels[j].column == c.column) {
-        const Value& column = *items[i]->Find("column");
+        const Value& column = *items[i]->FindValue("column");
         Fail(column, Child(Index(p, i), "column"),
              "duplicate column; got " + Describe(column) +
                  ", expected each column once per record (" + Index(p, j) +
@@ -1053,14 +765,14 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
                                      "range", "values", "points"};
   if (sensitivity != nullptr && n.kind == Kind::kMap) {
     for (const auto& [key, why] : FitOnlyParameterKeys()) {
-      const Member* member = n.FindMember(key);
+      const Entry* member = n.Find(key);
       if (member == nullptr) continue;
-      Fail(n.file, member->key_line, Child(path, key),
+      Fail(member->value->file, member->key_line, Child(path, key),
            "does not apply to a sensitivity parameter (" + why + "); got " +
                Describe(*member->value) + ", expected only the keys " +
                Join(common) + " and those of the kind");
     }
-    if (const Value* kind = n.Find("kind")) {
+    if (const Value* kind = n.FindValue("kind")) {
       if (kind->kind == Kind::kScalar && kind->text == "time_shift") {
         Fail(*kind, Child(path, "kind"),
              "does not apply to a sensitivity study (a time shift moves a "
@@ -1094,7 +806,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
   if (p.kind == "drag" || p.kind == "added_mass") {
     p.group = ReadString(m.Need("group", "the member group it applies to"),
                          m.Sub("group"), "a member group");
-    if (const Value* v = m.Find("direction")) {
+    if (const Value* v = m.FindValue("direction")) {
       const std::string d =
           ReadChoice(*v, m.Sub("direction"), "direction", {"both", "y", "z"});
       p.direction = d == "y" ? 0 : d == "z" ? 1 : -1;
@@ -1118,7 +830,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = p.kind + "." + DofNames()[p.row] + "." + DofNames()[p.col];
   } else if (p.kind == "added_mass_scale") {
     p.row = -1;
-    if (const Value* v = m.Find("dof")) p.row = ReadDof(*v, m.Sub("dof"), true);
+    if (const Value* v = m.FindValue("dof")) p.row = ReadDof(*v, m.Sub("dof"), true);
     derived = "added_mass_scale." +
               (p.row < 0 ? std::string("all") : DofNames()[p.row]);
   } else if (p.kind == "initial_displacement") {
@@ -1132,7 +844,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = p.kind;  // current_speed, tau_max, time_shift (below)
   }
 
-  if (const Value* v = m.Find("records")) {
+  if (const Value* v = m.FindValue("records")) {
     const std::string rp = m.Sub("records");
     std::vector<std::string> names;
     for (const FitRecordConfig& r : records) names.push_back(r.name);
@@ -1150,7 +862,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     }
   }
   if (p.kind == "time_shift") {
-    const Value* v = m.Find("records");
+    const Value* v = m.FindValue("records");
     if (v == nullptr) {
       Fail(n, path,
            "missing required key 'records'; expected a list of the one record "
@@ -1165,7 +877,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = "time_shift." + p.records[0];
   }
   p.name = derived;
-  if (const Value* v = m.Find("name")) {
+  if (const Value* v = m.FindValue("name")) {
     p.name = ReadString(*v, m.Sub("name"), "a parameter name");
   }
 
@@ -1177,11 +889,11 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
       p.kind == "initial_displacement" ? (degrees ? "deg" : "m") : info.unit;
   if (sensitivity != nullptr) {
     // optional: the nominal value, by default the case's
-    *sensitivity = m.Find("start") != nullptr;
+    *sensitivity = m.FindValue("start") != nullptr;
     if (*sensitivity) {
       const bool positive = p.kind == "tau_max" || p.kind == "added_mass_scale";
       p.start = ReadNumber(
-          *m.Find("start"), m.Sub("start"),
+          *m.FindValue("start"), m.Sub("start"),
           {"a nominal value", unit,
            positive ? Bound::kPositive
                     : (info.natural_lower_zero ? Bound::kNonNegative
@@ -1202,18 +914,18 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
                     "; give lower: to allow negative values)"
               : "";
   if (p.lower && p.upper && !(*p.lower < *p.upper)) {
-    const Value& u = *m.Find("upper");
+    const Value& u = *m.FindValue("upper");
     Fail(u, m.Sub("upper"),
          "must exceed the lower bound; got " + Describe(u) +
              ", expected upper > lower = " +
-             (natural ? std::string("0") : Inline(*m.Find("lower"))) +
+             (natural ? std::string("0") : Inline(*m.FindValue("lower"))) +
              UnitSuffix(unit) + natural_note);
   }
   if ((p.lower && p.start < *p.lower) || (p.upper && p.start > *p.upper)) {
-    const Value& s = *m.Find("start");
+    const Value& s = *m.FindValue("start");
     std::string range = "start";
     const auto text = [&](const char* key) {
-      const Value* v = m.Find(key);
+      const Value* v = m.FindValue(key);
       return v != nullptr ? Inline(*v) : std::string("0");
     };
     if (p.lower) range = text("lower") + " <= " + range;
@@ -1222,7 +934,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
          "outside the bounds; got " + Describe(s) + ", expected " + range +
              UnitSuffix(unit) + natural_note);
   }
-  if (const Value* v = m.Find("prior")) {
+  if (const Value* v = m.FindValue("prior")) {
     MapReader prior(*v, m.Sub("prior"), {"mean", "std"});
     p.prior_mean =
         ReadNumber(prior.Need("mean", "the prior mean" + UnitSuffix(unit)),
@@ -1255,22 +967,22 @@ FitSolverConfig ReadSolver(const Value& n) {
                "parameter_tolerance", "trust_region",
                "initial_trust_region_radius", "starts", "start_seed"});
   FitSolverConfig s;
-  if (const Value* v = m.Find("max_iterations")) {
+  if (const Value* v = m.FindValue("max_iterations")) {
     s.max_iterations =
         ReadInteger(*v, m.Sub("max_iterations"), "a number of iterations", 1,
                     std::numeric_limits<int>::max());
   }
-  if (const Value* v = m.Find("derivatives")) {
+  if (const Value* v = m.FindValue("derivatives")) {
     s.numeric_derivatives = ReadChoice(*v, m.Sub("derivatives"), "derivatives",
                                        {"automatic", "numeric"}) == "numeric";
   }
-  if (const Value* v = m.Find("loss")) {
+  if (const Value* v = m.FindValue("loss")) {
     s.loss = ReadChoice(*v, m.Sub("loss"), "loss", {"none", "huber", "cauchy"});
   }
-  if (m.Find("loss_scale") != nullptr && s.loss == "none") {
+  if (m.FindValue("loss_scale") != nullptr && s.loss == "none") {
     m.FailAtKey("loss_scale",
                 "applies only to loss huber or cauchy; got " +
-                    Describe(*m.Find("loss_scale")) +
+                    Describe(*m.FindValue("loss_scale")) +
                     ", expected no loss_scale with loss none (or loss: huber "
                     "or cauchy)");
   }
@@ -1285,7 +997,7 @@ FitSolverConfig ReadSolver(const Value& n) {
            &s.gradient_tolerance);
   m.Number("parameter_tolerance",
            {"a relative step", "", Bound::kPositive}, &s.parameter_tolerance);
-  if (const Value* v = m.Find("trust_region")) {
+  if (const Value* v = m.FindValue("trust_region")) {
     s.dogleg = ReadChoice(*v, m.Sub("trust_region"), "trust_region",
                           {"levenberg_marquardt", "dogleg"}) == "dogleg";
   }
@@ -1293,10 +1005,10 @@ FitSolverConfig ReadSolver(const Value& n) {
            {"a trust-region radius (in the solver's scaled variables)", "",
             Bound::kPositive},
            &s.initial_trust_region_radius);
-  if (const Value* v = m.Find("starts")) {
+  if (const Value* v = m.FindValue("starts")) {
     s.starts = ReadInteger(*v, m.Sub("starts"), "a number of starts", 1, 1000);
   }
-  if (const Value* v = m.Find("start_seed")) {
+  if (const Value* v = m.FindValue("start_seed")) {
     s.start_seed = ReadInteger(*v, m.Sub("start_seed"), "a seed", 0,
                                std::numeric_limits<int>::max());
   }
@@ -1318,10 +1030,10 @@ FitDesignConfig ReadDesign(const Value& n,
            &d.noise_correlation);
   if (d.noise_correlation >= 1.0) {
     m.FailAtKey("noise_correlation",
-                "too large; got " + Describe(*m.Find("noise_correlation")) +
+                "too large; got " + Describe(*m.FindValue("noise_correlation")) +
                     ", expected a correlation in [0, 1)");
   }
-  if (const Value* v = m.Find("candidates")) {
+  if (const Value* v = m.FindValue("candidates")) {
     const char* of_what = "candidate records {name, case, channels, ...}";
     const std::vector<ValuePtr>& items =
         ReadList(*v, "design.candidates", of_what, 1);
@@ -1332,7 +1044,7 @@ FitDesignConfig ReadDesign(const Value& n,
                        const std::string& where) {
         for (size_t j = 0; j < list.size(); ++j) {
           if (list[j].name != r.name) continue;
-          const Value& name = *items[i]->Find("name");
+          const Value& name = *items[i]->FindValue("name");
           Fail(name, Child(path, "name"),
                "duplicate record name; got " + Describe(name) +
                    ", expected a name not used before (" + where + "[" +
@@ -1353,7 +1065,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
   MapReader m(root, "", {"name", "records", "parameters", "solver", "design"});
   FitConfig c;
   c.source_file = source;
-  if (const Value* v = m.Find("name")) {
+  if (const Value* v = m.FindValue("name")) {
     c.name = ReadString(*v, "name", "a fit name");
   }
   {
@@ -1366,7 +1078,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
       FitRecordConfig r = ReadRecord(*items[i], path, options.allow_no_file);
       for (size_t j = 0; j < c.records.size(); ++j) {
         if (c.records[j].name == r.name) {
-          const Value& name = *items[i]->Find("name");
+          const Value& name = *items[i]->FindValue("name");
           Fail(name, Child(path, "name"),
                "duplicate record name; got " + Describe(name) +
                    ", expected a name not used before (records[" +
@@ -1382,7 +1094,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
     // hydrofit fit needs something to fit; hydrofit compare runs the cases
     // as they are when there is no parameter (missing key or [])
     static const std::vector<ValuePtr> kNone;
-    const Value* list = options.allow_no_parameters ? m.Find("parameters")
+    const Value* list = options.allow_no_parameters ? m.FindValue("parameters")
                                                     : nullptr;
     const std::vector<ValuePtr>& items =
         options.allow_no_parameters
@@ -1395,7 +1107,7 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
       FitParameterConfig p = ReadParameter(*items[i], path, c.records);
       for (size_t j = 0; j < c.parameters.size(); ++j) {
         if (c.parameters[j].name != p.name) continue;
-        const Value* name = items[i]->Find("name");
+        const Value* name = items[i]->FindValue("name");
         const std::string where =
             "parameters[" + std::to_string(j) + "] on line " +
             std::to_string(c.parameters[j].line) + " has it";
@@ -1413,8 +1125,8 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
       c.parameters.push_back(std::move(p));
     }
   }
-  if (const Value* v = m.Find("solver")) c.solver = ReadSolver(*v);
-  if (const Value* v = m.Find("design")) c.design = ReadDesign(*v, c.records);
+  if (const Value* v = m.FindValue("solver")) c.solver = ReadSolver(*v);
+  if (const Value* v = m.FindValue("design")) c.design = ReadDesign(*v, c.records);
   return c;
 }
 
@@ -1432,7 +1144,7 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
                    bool with_values, SweepConfig* sweep) {
   // a truncation time or an A_inf scale must stay > 0
   const bool positive = kind == "tau_max" || kind == "added_mass_scale";
-  if (const Value* v = m.Find("range")) {
+  if (const Value* v = m.FindValue("range")) {
     const auto [lo, hi] = ReadInterval(
         *v, m.Sub("range"), "[low, high]",
         {"a factor on the nominal value", "-",
@@ -1442,11 +1154,11 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
     sweep->values.reset();
   }
   if (with_values) {
-    if (const Value* v = m.Find("values")) {
-      if (m.Find("range") != nullptr) {
+    if (const Value* v = m.FindValue("values")) {
+      if (m.FindValue("range") != nullptr) {
         m.FailAtKey("values",
                     "given with range; got values " + Describe(*v) +
-                        " and range " + Describe(*m.Find("range")) +
+                        " and range " + Describe(*m.FindValue("range")) +
                         ", expected one of them (range: factors on the "
                         "nominal value, values: the ends in the kind's unit)");
       }
@@ -1461,7 +1173,7 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
       sweep->values = interval;
     }
   }
-  if (const Value* v = m.Find("points")) {
+  if (const Value* v = m.FindValue("points")) {
     sweep->points =
         ReadInteger(*v, m.Sub("points"), "a number of sweep points", 3, 1001);
   }
@@ -1483,7 +1195,7 @@ SensitivityParameterConfig ReadSensitivityParameter(
   out.sweep = sweep;
   // ReadParameter has checked the keys
   std::vector<std::string> keys;
-  for (const Member& member : n.members) keys.push_back(member.key);
+  for (const Entry& member : n.entries) keys.push_back(member.key);
   const MapReader m(n, path, keys);
   ReadSweepKeys(m, p.kind, unit, degrees,
                 info.natural_lower_zero ? Bound::kNonNegative : Bound::kAny,
@@ -1508,12 +1220,12 @@ SensitivityStatisticConfig ReadSensitivityStatistic(const Value& n,
       m.Need("statistic", "one of " + Join(SensitivityStatisticNames())),
       m.Sub("statistic"), "statistic", SensitivityStatisticNames());
   s.name = s.channel + "." + s.statistic;
-  if (const Value* v = m.Find("window")) {
+  if (const Value* v = m.FindValue("window")) {
     s.window = ReadInterval(*v, m.Sub("window"), "[t0, t1]",
                             {"a time", "s", Bound::kNonNegative});
     s.name += "@" + v->items[0]->text + "-" + v->items[1]->text;
   }
-  if (const Value* v = m.Find("name")) {
+  if (const Value* v = m.FindValue("name")) {
     s.name = ReadString(*v, m.Sub("name"), "a statistic name");
   }
   return s;
@@ -1524,12 +1236,12 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
   MapReader m(root, "", {"name", "parameters", "statistics", "sweep"});
   SensitivityConfig c;
   c.source_file = source;
-  if (const Value* v = m.Find("name")) {
+  if (const Value* v = m.FindValue("name")) {
     c.name = ReadString(*v, "name", "a study name");
   }
-  if (const Value* v = m.Find("sweep")) {
+  if (const Value* v = m.FindValue("sweep")) {
     const MapReader sweep(*v, "sweep", {"enabled", "range", "points"});
-    if (const Value* e = sweep.Find("enabled")) {
+    if (const Value* e = sweep.FindValue("enabled")) {
       c.sweep_enabled = ReadBool(*e, sweep.Sub("enabled"));
     }
     ReadSweepKeys(sweep, "", "", false, Bound::kAny, false, &c.sweep);
@@ -1545,7 +1257,7 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
           ReadSensitivityParameter(*items[i], path, c.sweep);
       for (size_t j = 0; j < c.parameters.size(); ++j) {
         if (c.parameters[j].parameter.name != p.parameter.name) continue;
-        const Value* name = items[i]->Find("name");
+        const Value* name = items[i]->FindValue("name");
         const std::string where = "parameters[" + std::to_string(j) +
                                   "] on line " +
                                   std::to_string(c.parameters[j].line) +
@@ -1574,7 +1286,7 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
       SensitivityStatisticConfig s = ReadSensitivityStatistic(*items[i], path);
       for (size_t j = 0; j < c.statistics.size(); ++j) {
         if (c.statistics[j].name != s.name) continue;
-        const Value* name = items[i]->Find("name");
+        const Value* name = items[i]->FindValue("name");
         Fail(name != nullptr ? *name : *items[i],
              name != nullptr ? Child(path, "name") : path,
              "duplicate statistic name; got '" + s.name + "'" +
@@ -1599,7 +1311,8 @@ FitConfig ReadFitConfig(const std::string& path,
   if (!ReadTextFile(path, &text, &error)) {
     throw InputError("cannot open fit file '" + path + "': " + error);
   }
-  const ValuePtr root = LoadDocument(text, path);
+  const ValuePtr root =
+      LoadDocument(text, path, "fit", kTopLevelKeys, options.overrides);
   return ReadRoot(*root, path, options);
 }
 
