@@ -57,7 +57,9 @@ target_compile_definitions(hydrofit PUBLIC HYDROFIT_VERSION="${PROJECT_VERSION}"
 
 add_executable(hydrofit_cli ${HYDROFIT_CLI_SOURCES})
 set_target_properties(hydrofit_cli PROPERTIES OUTPUT_NAME hydrofit)
-target_link_libraries(hydrofit_cli PRIVATE hydrofit)
+# one command-line grammar for every command (src/cli/command_line.h)
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(hydrofit_cli PRIVATE hydrofit CLI11::CLI11)
 target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 if(HYDROFIT_BUILD_TESTS)

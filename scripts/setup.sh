@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 # renders report.html headlessly in the test suite
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
-          liblzma-dev libfftw3-dev libnetcdf-dev libhdf5-dev pkg-config
+          liblzma-dev libfftw3-dev libnetcdf-dev libhdf5-dev libcli11-dev
+          pkg-config
           gnuplot-nox
           clang libclang-rt-14-dev chromium)
 missing=()

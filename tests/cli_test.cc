@@ -660,7 +660,7 @@ TEST_F(CliTest, IrfBadDatabaseAndFlags) {
 
 // --threads takes a whole number from 1 to 1024, on fit and sensitivity
 TEST_F(CliTest, ThreadsFlag) {
-  for (const char* bad : {"0", "two", "2000", ""}) {
+  for (const char* bad : {"0", "two", "2000", "2.5"}) {
     Result r = RunCli("fit f.yaml --out " + (dir_ / "o").string() +
                       " --threads=" + bad);
     EXPECT_EQ(r.status, 1) << bad;
@@ -669,7 +669,14 @@ TEST_F(CliTest, ThreadsFlag) {
               std::string::npos)
         << r.output;
   }
-  Result r = RunCli("sensitivity c.yaml --params p.yaml --out o --threads -1");
+  // an empty value is a missing one
+  Result r = RunCli("fit f.yaml --out " + (dir_ / "o").string() + " --threads=");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("hydrofit fit: --threads needs a value (N); see "
+                          "'hydrofit fit --help'"),
+            std::string::npos)
+      << r.output;
+  r = RunCli("sensitivity c.yaml --params p.yaml --out o --threads -1");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("hydrofit sensitivity: --threads: got '-1'"),
             std::string::npos)

@@ -403,7 +403,7 @@ TEST(Compare, BadInputIsRefusedAndWritesNothing) {
       {"--values " + no_params.string(),
        {"no \"parameters\"; expected a fit.json"}},
       {"--bogus", {"hydrofit compare: unknown option '--bogus'"}},
-      {"--max-lag -1", {"--max-lag: got '-1', expected a lag bound >= 0 [s]"}},
+      {"--max-lag -1", {"--max-lag: got -1, expected a lag bound >= 0 [s]"}},
       {"--max-lag", {"--max-lag needs a value"}},
       // issue 17: 1e9 s overflowed the lag count and crashed
       {"--max-lag 1e9",

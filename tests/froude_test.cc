@@ -830,7 +830,7 @@ TEST(FroudeCli, BadArguments) {
   std::string out;
   const std::string in = RecordsPath("indexed.csv");
   EXPECT_EQ(RunCli("scale " + in + " --factor -2 --to full --out x.csv", &out), 1);
-  EXPECT_NE(out.find("--factor: got '-2', expected a finite number > 0"),
+  EXPECT_NE(out.find("--factor: got -2, expected a finite number > 0"),
             std::string::npos)
       << out;
   EXPECT_EQ(RunCli("scale " + in + " --factor 50 --to big --out x.csv", &out), 1);
@@ -838,7 +838,7 @@ TEST(FroudeCli, BadArguments) {
             std::string::npos)
       << out;
   EXPECT_EQ(RunCli("scale " + in + " --factor 50 --out x.csv", &out), 1);
-  EXPECT_NE(out.find("expected INPUT, --factor LAMBDA, --to"),
+  EXPECT_NE(out.find("hydrofit scale: expected --to full|model; see"),
             std::string::npos)
       << out;
   EXPECT_EQ(RunCli("scale " + RecordsPath("corrupt.csv.xz") +

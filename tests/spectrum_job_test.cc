@@ -434,6 +434,12 @@ TEST_F(SpectrumJobTest, CliErrors) {
   }
   CliResult r = RunCli("spectrum " + record);
   EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("hydrofit spectrum: expected --out DIR; see"),
+            std::string::npos)
+      << r.output;
+  // what is missing is named, all of it
+  r = RunCli("spectrum");
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("expected a record file and --out DIR"),
             std::string::npos)
       << r.output;

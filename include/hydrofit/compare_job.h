@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 struct CompareJobOptions {
@@ -22,6 +24,9 @@ struct CompareJobOptions {
   /// maximises the record's mean R^2 over its channels (0: no search).
   double max_lag = 0.0;
   bool progress = true;  ///< progress lines on stderr
+  /// The command line's --set KEY.PATH=VALUE on the fit file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 /// The errors of one channel (display units: m, deg, m/s, N, N m).

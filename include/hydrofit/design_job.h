@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 /// Predicted uncertainty of the parameters from an information matrix (in
@@ -55,6 +57,9 @@ struct DesignResult {
 
 struct DesignJobOptions {
   bool progress = true;
+  /// The command line's --set KEY.PATH=VALUE on the fit file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 /// Runs the design of fit_path into out_dir (DIR/design.json,

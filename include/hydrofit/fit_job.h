@@ -17,6 +17,8 @@
 
 #include "hydrofit/fit.h"
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 struct FitJobOptions {
@@ -26,6 +28,9 @@ struct FitJobOptions {
   /// Parameters (by name, or "all") whose profile-likelihood interval is
   /// computed after the fit (--profile; fit.h, ProfileParameter).
   std::vector<std::string> profile;
+  /// The command line's --set KEY.PATH=VALUE on the fit file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 struct FitJobResult {
@@ -61,6 +66,9 @@ struct RecordJobOptions {
   /// seeded by the seed and the channel's name, so its noise does not
   /// depend on which other channels are recorded or in what order.
   std::uint64_t seed = 1;
+  /// The command line's --set KEY.PATH=VALUE on the case file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 /// Simulates the case and writes its channels (time [s] first; angles in

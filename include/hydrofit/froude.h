@@ -18,6 +18,8 @@
 #include "hydrofit/case_config.h"
 #include "hydrofit/fit_config.h"
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 /// The dimension of a quantity: exponents of kg, m and s in its SI unit
@@ -158,8 +160,11 @@ struct ScaleResult {
 /// format files whatever the input's format); anything
 /// else is read as a record (ReadRecord: CSV, OpenFAST .out, .xz) and written
 /// with WriteRecordCsv. OUTPUT's directory is created if missing.
+/// `overrides` (the command line's --set) apply to a case input's keys
+/// before it is scaled; with a record input they are refused.
 ScaleResult RunScale(const std::string& input, const std::string& output,
-                     const FroudeScale& scale);
+                     const FroudeScale& scale,
+                     const std::vector<KeyOverride>& overrides = {});
 
 }  // namespace hydrofit
 

@@ -14,12 +14,17 @@
 #include "hydrofit/fit.h"
 #include "hydrofit/sensitivity.h"
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 struct SensitivityJobOptions {
   bool sweep = true;  ///< false: no sweeps (--no-sweep), whatever the file says
   bool progress = true;  ///< lines on stderr
   int threads = 0;       ///< sweep points in parallel; 0: all cores
+  /// The command line's --set KEY.PATH=VALUE on the case file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 struct SensitivityJobResult {

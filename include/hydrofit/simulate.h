@@ -13,6 +13,8 @@
 #include "hydrofit/dynamics.h"
 #include "hydrofit/model.h"
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 /// One output column: "name [unit]" in the CSV header.
@@ -58,6 +60,9 @@ struct SimulateOptions {
   /// `--stats-from ramp`, means the case's simulation.ramp_time). Past the
   /// last row is an InputError.
   double stats_from = 0.0;
+  /// The command line's --set KEY.PATH=VALUE on the case file's keys, in order
+  /// (overrides.h).
+  std::vector<KeyOverride> overrides;
 };
 
 /// A unit in OpenFAST's spelling: blanks become '-' ("N m" -> "N-m",

@@ -146,6 +146,7 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   }
   FitReadOptions read;
   read.allow_no_parameters = true;
+  read.overrides = options.overrides;
   app_internal::LoadFitOptions load;
   load.fit = false;  // no weights, no spectrum checks: nothing is fitted
   const LoadedFit problem = app_internal::LoadFit(ReadFitConfig(fit_path, read), load);

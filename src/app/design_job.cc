@@ -151,6 +151,7 @@ DesignResult RunDesignJob(const std::string& fit_path,
                           const DesignJobOptions& options) {
   FitReadOptions read;
   read.allow_no_file = true;
+  read.overrides = options.overrides;
   FitConfig fc = ReadFitConfig(fit_path, read);
   if (!fc.design) {
     throw InputError(fit_path +

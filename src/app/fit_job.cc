@@ -616,7 +616,9 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                        const FitJobOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start_time = Clock::now();
-  const LoadedFit problem = LoadFit(ReadFitConfig(fit_path));
+  FitReadOptions read;
+  read.overrides = options.overrides;
+  const LoadedFit problem = LoadFit(ReadFitConfig(fit_path, read));
   const FitConfig& fc = problem.config;
   const std::vector<LoadedRecord>& loaded = problem.loaded;
   const std::vector<FitRecord>& records = problem.records;
@@ -733,6 +735,12 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << std::setprecision(10);
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
+  js << "  \"overrides\": [";
+  for (size_t i = 0; i < options.overrides.size(); ++i) {
+    js << (i ? ", " : "") << "\"" << JsonEscape(options.overrides[i].text)
+       << "\"";
+  }
+  js << "],\n";
   js << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
   js << "  \"interrupted\": " << (f.interrupted ? "true" : "false") << ",\n";
   js << "  \"termination\": \"" << JsonEscape(f.termination) << "\",\n";
@@ -1035,7 +1043,11 @@ std::uint64_t ChannelSeed(std::uint64_t seed, const std::string& name) {
 
 long RunRecordJob(const std::string& case_path, const std::string& out_file,
                   const RecordJobOptions& options) {
-  const CaseConfig c = ReadCase(case_path);
+  // the file's folder first, so that a path that cannot be written fails
+  // before the simulation
+  const std::filesystem::path folder = std::filesystem::path(out_file).parent_path();
+  if (!folder.empty()) MakeDirectories(folder.string());
+  const CaseConfig c = ReadCase(case_path, options.overrides);
   const Model model = BuildModel(c);
   std::vector<QuantityInfo> qs;
   std::vector<RecordChannel> channels;

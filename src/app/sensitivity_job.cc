@@ -143,7 +143,7 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   using Clock = std::chrono::steady_clock;
   const auto start_time = Clock::now();
   const SensitivityConfig sc = ReadSensitivityConfig(params_path);
-  const CaseConfig case_config = ReadCase(case_path);
+  const CaseConfig case_config = ReadCase(case_path, options.overrides);
   const Model model = BuildModel(case_config);
   const double duration = model.n_steps * model.time_step;
   SensitivityJobResult out;

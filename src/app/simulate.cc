@@ -191,7 +191,7 @@ SimulateResult RunSimulate(const std::string& case_path,
   const auto start = Clock::now();
   const std::string started_at = UtcNow();
 
-  const CaseConfig config = ReadCase(case_path);
+  const CaseConfig config = ReadCase(case_path, options.overrides);
   const Model model = BuildModel(config);
   const NaturalPeriods& periods = model.natural_periods;
   const Vector6d imbalance = StaticImbalance(model);
@@ -376,6 +376,12 @@ SimulateResult RunSimulate(const std::string& case_path,
   js << std::setprecision(10);
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
+  js << "  \"overrides\": [";
+  for (size_t i = 0; i < options.overrides.size(); ++i) {
+    js << (i ? ", " : "") << "\"" << JsonEscape(options.overrides[i].text)
+       << "\"";
+  }
+  js << "],\n";
   js << "  \"case_name\": \"" << JsonEscape(config.name) << "\",\n";
   js << "  \"method\": \""
      << (model.potential.enabled ? "potential" : "morison") << "\",\n";

@@ -3,9 +3,13 @@
 // dispatches to them and lists them in its help without knowing each one.
 //
 //   namespace {
-//   int Decay(const std::vector<std::string>& args) { ... }
-//   const hydrofit::cli::Registrar kDecay{
-//       {"decay", "decay RECORD --channel NAME --out DIR", "...", Decay}};
+//   int Decay(const std::vector<std::string>& args) {
+//     hydrofit::cli::CommandLine cl("decay", "...");  // command_line.h
+//     ...
+//     if (const auto status = cl.Parse(args)) return *status;
+//     ...
+//   }
+//   const hydrofit::cli::Registrar kDecay{{"decay", "what it does", Decay}};
 //   }  // namespace
 //
 // A command returns the process's exit status (0 success, 1 bad input); an
@@ -23,13 +27,13 @@ namespace cli {
 
 struct Command {
   const char* name;     ///< the word after `hydrofit`
-  const char* usage;    ///< one line for the main help: "decay RECORD ..."
   const char* summary;  ///< what it writes, for the main help (may wrap with \n)
   int (*run)(const std::vector<std::string>& args);  ///< args after the name
 };
 
 /// The registered commands, in registration order (file order at link time;
-/// main.cc sorts them by name for its help).
+/// main.cc puts simulate, irf, fit and record first, then the others by
+/// name).
 std::vector<Command>& RegisteredCommands();
 
 /// Registers a command at static-initialisation time.

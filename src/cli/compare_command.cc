@@ -6,111 +6,53 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli_util.h"
+#include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/compare_job.h"
 
 namespace {
 
-const char kCompareHelp[] =
-    "usage: hydrofit compare FIT.yaml --out DIR [--values FIT_JSON]\n"
-    "                        [--max-lag SECONDS] [--report] [--quiet]\n"
-    "\n"
-    "Simulates the case of every record of a fit file once and compares it\n"
-    "with the record, without fitting: the records, windows, channels and\n"
-    "channel maps as 'hydrofit fit' reads them (docs/fit_reference.md; the\n"
-    "parameters may be missing or []). Every parameter takes its start value,\n"
-    "or with --values the value of the parameter of the same name in a\n"
-    "fit.json; the names not matched either way are listed (stderr and\n"
-    "compare.json).\n"
-    "\n"
-    "arguments:\n"
-    "  FIT.yaml           the fit file; exactly one\n"
-    "  --out DIR          output directory (created if missing)\n"
-    "  --values FIT_JSON  parameter values by name from a fit.json of\n"
-    "                     'hydrofit fit' (SI, angles in rad)\n"
-    "  --max-lag S        also search the lag in [-S, S] s (record step,\n"
-    "                     refined by a parabola) that maximises the record's\n"
-    "                     mean R^2 over its channels; reported, not applied\n"
-    "                     (default 0: no search)\n"
-    "  --report           also write DIR/report.html and DIR/plots/*.png\n"
-    "                     (as 'hydrofit report DIR'; plots need gnuplot)\n"
-    "  --quiet            no progress lines on stderr\n"
-    "\n"
-    "outputs (docs/compare.md):\n"
-    "  DIR/compare.json               values used and their source; per\n"
-    "                                 record and channel RMSE, NRMSE, R^2,\n"
-    "                                 correlation, std ratio, mean error;\n"
-    "                                 the best lag and the errors there\n"
-    "  DIR/comparison_<record>.csv    measured and simulated channels at the\n"
-    "                                 record times (and at the best lag)\n"
-    "  DIR/case_<record>.yaml         the record's case with the values,\n"
-    "                                 runnable by hydrofit simulate\n";
-
 int Compare(const std::vector<std::string>& args) {
+  hydrofit::cli::CommandLine cl(
+      "compare",
+      "Simulates the case of every record of a fit file once and compares it "
+      "with the record, without fitting: the records, windows, channels and "
+      "channel maps as 'hydrofit fit' reads them (docs/fit_reference.md; the "
+      "parameters may be missing or []). Every parameter takes its start "
+      "value, or with --values the value of the parameter of the same name "
+      "in a fit.json; the names not matched either way are listed (stderr "
+      "and compare.json).");
   std::string fit_path, out_dir;
   bool quiet = false, report = false;
   hydrofit::CompareJobOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    // --flag VALUE or --flag=VALUE
-    auto value = [&](const char* flag, std::string* v, bool* error) {
-      const std::string f = flag;
-      if (a == f) {
-        if (i + 1 >= args.size()) {
-          std::fprintf(stderr, "hydrofit compare: %s needs a value; see "
-                       "'hydrofit compare --help'\n", flag);
-          *error = true;
-          return true;
-        }
-        *v = args[++i];
-        return true;
-      }
-      if (a.rfind(f + "=", 0) == 0) {
-        *v = a.substr(f.size() + 1);
-        return true;
-      }
-      return false;
-    };
-    bool error = false;
-    std::string lag;
-    if (a == "--help" || a == "-h") {
-      std::fputs(kCompareHelp, stdout);
-      return 0;
-    } else if (value("--out", &out_dir, &error)) {
-      if (error) return 1;
-    } else if (value("--values", &o.values_path, &error)) {
-      if (error) return 1;
-    } else if (value("--max-lag", &lag, &error)) {
-      if (error) return 1;
-      double x = NAN;
-      size_t used = 0;
-      try {
-        x = std::stod(lag, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != lag.size() || !std::isfinite(x) || x < 0.0) {
-        std::fprintf(stderr, "hydrofit compare: --max-lag: got '%s', "
-                     "expected a lag bound >= 0 [s]\n", lag.c_str());
-        return 1;
-      }
-      o.max_lag = x;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--report") {
-      report = true;
-    } else if (!hydrofit::cli::TakePositional("compare", a, "fit file",
-                                               &fit_path)) {
-      return 1;
-    }
-  }
-  if (fit_path.empty() || out_dir.empty()) {
-    std::fprintf(stderr, "hydrofit compare: expected a fit file and --out "
-                 "DIR; see 'hydrofit compare --help'\n");
-    return 1;
-  }
+  cl.Positional("FIT.yaml", "fit file", "the fit file", &fit_path);
+  cl.Out(&out_dir, "DIR", "output directory (created if missing)");
+  cl.Set(&o.overrides, "the fit file");
+  cl.Text("--values", "FIT_JSON",
+          "parameter values by name from a fit.json of 'hydrofit fit' (SI, "
+          "angles in rad)",
+          &o.values_path);
+  cl.Number("--max-lag", "S",
+            "also search the lag in [-S, S] s (record step, refined by a "
+            "parabola) that maximises the record's mean R^2 over its "
+            "channels; reported, not applied (default 0: no search)",
+            &o.max_lag, [](double x) {
+              return x >= 0.0 ? std::string() : "a lag bound >= 0 [s]";
+            });
+  cl.Quiet(&quiet);
+  cl.Report(&report);
+  cl.Epilog(
+      "outputs (docs/compare.md):\n"
+      "  DIR/compare.json               values used and their source; per\n"
+      "                                 record and channel RMSE, NRMSE, R^2,\n"
+      "                                 correlation, std ratio, mean error;\n"
+      "                                 the best lag and the errors there\n"
+      "  DIR/comparison_<record>.csv    measured and simulated channels at the\n"
+      "                                 record times (and at the best lag)\n"
+      "  DIR/case_<record>.yaml         the record's case with the values,\n"
+      "                                 runnable by hydrofit simulate\n");
+  if (const auto status = cl.Parse(args)) return *status;
   o.progress = !quiet;
   const hydrofit::CompareJobResult r =
       hydrofit::RunCompareJob(fit_path, out_dir, o);
@@ -176,7 +118,7 @@ int Compare(const std::vector<std::string>& args) {
 }
 
 const hydrofit::cli::Registrar kCompare{
-    {"compare", "compare FIT.yaml --out DIR",
+    {"compare",
      "a prediction against records, without\nfitting; DIR/compare.json,\n"
      "DIR/comparison_<record>.csv,\nDIR/case_<record>.yaml",
      Compare}};

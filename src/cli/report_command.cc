@@ -2,108 +2,71 @@
 // output directory of any hydrofit command (include/hydrofit/report.h,
 // docs/report.md).
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
 
-#include "cli/cli_util.h"
+#include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "hydrofit/report.h"
 
 namespace {
 
-const char kReportHelp[] =
-    "usage: hydrofit report DIR [--out FILE.html] [--no-plots] [--title T]\n"
-    "                       [--width PX]\n"
-    "\n"
-    "Reads the outputs that a hydrofit command wrote into DIR and writes\n"
-    "PNG figures and one self-contained HTML page (figures embedded, inline\n"
-    "CSS, no scripts, no network) with the tables of parameters and\n"
-    "statistics and the inputs as text. It recognises, in DIR:\n"
-    "  simulate  timeseries.csv, summary.json, case.resolved.yaml\n"
-    "  irf       kernel.csv, reconstruction.csv, irf.json\n"
-    "  fit       fit.json, comparison_<record>.csv, fitted_case*.yaml\n"
-    "  spectrum  spectrum.csv, spectrum.json, rao.csv\n"
-    "  decay     decay.json, decay_cycles.csv (and the record, if found)\n"
-    "  sensitivity  sensitivity.json (and sensitivity.csv, sweeps.csv)\n"
-    "\n"
-    "arguments:\n"
-    "  DIR              an output directory of hydrofit simulate, irf, fit,\n"
-    "                   spectrum, decay or sensitivity\n"
-    "  --out FILE.html  the report (default DIR/report.html); the figures go\n"
-    "                   into the folder plots/ beside it\n"
-    "  --no-plots       tables only: no figures, gnuplot not run\n"
-    "  --title T        the page title (default from the case or fit name)\n"
-    "  --width PX       width of the figures in pixels, 300 to 4000 (default\n"
-    "                   900); heights scale with it\n"
-    "\n"
-    "Figures are drawn by gnuplot (Debian package gnuplot-nox), found on PATH\n"
-    "or given by the environment variable HYDROFIT_GNUPLOT. Without it the\n"
-    "report is written with its tables and a note in place of each figure,\n"
-    "and the command still succeeds. docs/report.md lists every figure.\n"
-    "\n"
-    "Exit status: 0 on success (also without gnuplot), 1 for bad input (no\n"
-    "such directory, no hydrofit outputs in it, a malformed file), 3 when\n"
-    "gnuplot fails (its messages are shown) or a file cannot be written.\n";
-
 int Report(const std::vector<std::string>& args) {
+  hydrofit::cli::CommandLine cl(
+      "report",
+      "Reads the outputs that a hydrofit command wrote into DIR and writes "
+      "PNG figures and one self-contained HTML page (figures embedded, "
+      "inline CSS, no scripts, no network) with the tables of parameters and "
+      "statistics and the inputs as text. It recognises in DIR the outputs "
+      "of simulate (timeseries.csv, summary.json, case.resolved.yaml), irf "
+      "(kernel.csv, reconstruction.csv, irf.json), fit (fit.json, "
+      "comparison_<record>.csv, fitted_case*.yaml), compare (compare.json), "
+      "spectrum (spectrum.csv, spectrum.json, rao.csv), decay (decay.json, "
+      "decay_cycles.csv and the record, if found) and sensitivity "
+      "(sensitivity.json, sensitivity.csv, sweeps.csv).");
   std::string dir;
+  bool quiet = false;
   hydrofit::ReportOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string* v) {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr,
-                     "hydrofit report: %s needs a value; see "
-                     "'hydrofit report --help'\n",
-                     a.c_str());
-        return false;
-      }
-      *v = args[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kReportHelp, stdout);
-      return 0;
-    } else if (a == "--out") {
-      if (!value(&o.out_path)) return 1;
-    } else if (a.rfind("--out=", 0) == 0) {
-      o.out_path = a.substr(6);
-    } else if (a == "--title") {
-      if (!value(&o.title)) return 1;
-    } else if (a.rfind("--title=", 0) == 0) {
-      o.title = a.substr(8);
-    } else if (a == "--width") {
-      std::string v;
-      if (!value(&v)) return 1;
-      size_t used = 0;
-      int w = 0;
-      try {
-        w = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || v.empty()) {
-        std::fprintf(stderr,
-                     "hydrofit report: --width: got '%s', expected a "
-                     "whole number of pixels\n",
-                     v.c_str());
-        return 1;
-      }
-      o.width_px = w;
-    } else if (a == "--no-plots") {
-      o.plots = false;
-    } else if (!hydrofit::cli::TakePositional("report", a, "directory", &dir)) {
-      return 1;
-    }
-  }
-  if (dir.empty()) {
-    std::fprintf(stderr,
-                 "hydrofit report: expected an output directory; "
-                 "see 'hydrofit report --help'\n");
-    return 1;
-  }
+  cl.Positional("DIR", "directory",
+                "an output directory of hydrofit simulate, irf, fit, compare, "
+                "spectrum, decay or sensitivity",
+                &dir);
+  cl.Text("-o,--out", "FILE.html",
+          "the report (default DIR/report.html); the figures go into the "
+          "folder plots/ beside it",
+          &o.out_path);
+  bool no_plots = false;
+  cl.Flag("--no-plots", "tables only: no figures, gnuplot not run",
+          &no_plots);
+  cl.Text("--title", "T", "the page title (default from the case or fit name)",
+          &o.title);
+  cl.Option("--width", "PX",
+            "width of the figures in pixels, 300 to 4000 (default 900); "
+            "heights scale with it",
+            [&o](const std::string& v) {
+              double w = 0.0;
+              if (!hydrofit::cli::ParseNumber(v, &w) || w != std::floor(w) ||
+                  std::fabs(w) > 1e9) {
+                return "got '" + v + "', expected a whole number of pixels";
+              }
+              o.width_px = static_cast<int>(w);
+              return std::string();
+            });
+  cl.Quiet(&quiet);
+  cl.Epilog(
+      "Figures are drawn by gnuplot (Debian package gnuplot-nox), found on PATH\n"
+      "or given by the environment variable HYDROFIT_GNUPLOT. Without it the\n"
+      "report is written with its tables and a note in place of each figure,\n"
+      "and the command still succeeds. docs/report.md lists every figure.\n"
+      "\n"
+      "Exit status: 0 on success (also without gnuplot), 1 for bad input (no\n"
+      "such directory, no hydrofit outputs in it, a malformed file), 3 when\n"
+      "gnuplot fails (its messages are shown) or a file cannot be written.\n");
+  if (const auto status = cl.Parse(args)) return *status;
+  o.plots = !no_plots;
   if (o.out_path.empty() == false && o.out_path.back() == '/') {
     std::fprintf(stderr,
                  "hydrofit report: --out: got '%s', expected a file "
@@ -134,8 +97,8 @@ int Report(const std::vector<std::string>& args) {
 }
 
 const hydrofit::cli::Registrar kReport{
-    {"report", "report DIR [--out FILE.html] [--no-plots]",
-     "plots (DIR/plots/*.png, gnuplot) and a self-\ncontained DIR/report.html "
+    {"report",
+     "plots (DIR/plots/*.png, gnuplot) and a self-contained DIR/report.html "
      "for the outputs\nof simulate, irf, fit, spectrum, decay or sensitivity",
      Report}};
 

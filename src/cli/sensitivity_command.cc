@@ -9,100 +9,55 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli_util.h"
+#include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/sensitivity_job.h"
 
 namespace {
 
-const char kSensitivityHelp[] =
-    "usage: hydrofit sensitivity CASE.yaml --params PARAMS.yaml --out DIR\n"
-    "                            [--no-sweep] [--threads N] [--quiet]\n"
-    "\n"
-    "Sensitivity of response statistics of a case to its parameters: the\n"
-    "local derivative dS/dp of every statistic S (mean, std, max, min,\n"
-    "range, sda, peak_period, peak_value of a channel over a window) with\n"
-    "respect to every parameter p (named as in a fit file: C_d, C_a per\n"
-    "group, damping entries, current, tau_max, A_inf scale, initial\n"
-    "displacement) by automatic differentiation through the simulation,\n"
-    "the elasticity (p / S) dS/dp, a ranking of the parameters per\n"
-    "statistic, and one-at-a-time sweeps (default +-50 %, 9 points) that\n"
-    "show where the response is nonlinear. Nominal values: the case's.\n"
-    "\n"
-    "arguments:\n"
-    "  CASE.yaml            the case (docs/case_reference.md)\n"
-    "  --params PARAMS.yaml parameters, statistics and sweeps\n"
-    "                       (docs/sensitivity.md)\n"
-    "  --out DIR            output directory (created if missing)\n"
-    "  --no-sweep           derivatives only (one double run and one Jet\n"
-    "                       run, of one derivative slot per parameter, up\n"
-    "                       to 8 a run); no DIR/sweeps.csv\n"
-    "  --threads N          run the sweep points on N threads (default: all\n"
-    "                       cores; the results are a serial run's)\n"
-    "  --quiet              no progress lines on stderr\n"
-    "  --report             also write DIR/report.html and DIR/plots/*.png\n"
-    "                       (as 'hydrofit report DIR'; plots need gnuplot)\n"
-    "\n"
-    "outputs (docs/sensitivity.md explains every column and key; SI, rad):\n"
-    "  DIR/sensitivity.json parameters (nominal, unit, sweep), statistics\n"
-    "                       (nominal, derivatives, elasticities, ranking,\n"
-    "                       sweep values, nonlinearity), warnings\n"
-    "  DIR/sensitivity.csv  one row per (statistic, parameter)\n"
-    "  DIR/sweeps.csv       the sweeps in long format (statistic, parameter,\n"
-    "                       factor, parameter value, statistic value)\n";
-
 int Sensitivity(const std::vector<std::string>& args) {
+  hydrofit::cli::CommandLine cl(
+      "sensitivity",
+      "Sensitivity of response statistics of a case to its parameters: the "
+      "local derivative dS/dp of every statistic S (mean, std, max, min, "
+      "range, sda, peak_period, peak_value of a channel over a window) with "
+      "respect to every parameter p (named as in a fit file: C_d, C_a per "
+      "group, damping entries, current, tau_max, A_inf scale, initial "
+      "displacement) by automatic differentiation through the simulation, "
+      "the elasticity (p / S) dS/dp, a ranking of the parameters per "
+      "statistic, and one-at-a-time sweeps (default +-50 %, 9 points) that "
+      "show where the response is nonlinear. Nominal values: the case's.");
   std::string case_path, params, out_dir;
-  bool report = false;
+  bool report = false, quiet = false, no_sweep = false;
   hydrofit::SensitivityJobOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string* v) {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "hydrofit sensitivity: %s needs a value\n",
-                     a.c_str());
-        return false;
-      }
-      *v = args[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kSensitivityHelp, stdout);
-      return 0;
-    } else if (a == "--out") {
-      if (!value(&out_dir)) return 1;
-    } else if (a.rfind("--out=", 0) == 0) {
-      out_dir = a.substr(6);
-    } else if (a == "--params") {
-      if (!value(&params)) return 1;
-    } else if (a.rfind("--params=", 0) == 0) {
-      params = a.substr(9);
-    } else if (a == "--no-sweep") {
-      o.sweep = false;
-    } else if (a == "--threads" || a.rfind("--threads=", 0) == 0) {
-      std::string v;
-      if (a == "--threads") {
-        if (!value(&v)) return 1;
-      } else {
-        v = a.substr(10);
-      }
-      if (!hydrofit::cli::ParseThreads("sensitivity", v, &o.threads)) return 1;
-    } else if (a == "--quiet") {
-      o.progress = false;
-    } else if (a == "--report") {
-      report = true;
-    } else if (!hydrofit::cli::TakePositional("sensitivity", a, "case file", &case_path)) {
-      return 1;
-    }
-  }
-  if (case_path.empty() || params.empty() || out_dir.empty()) {
-    std::fprintf(stderr,
-                 "hydrofit sensitivity: expected a case file, --params "
-                 "PARAMS.yaml and --out DIR; see 'hydrofit sensitivity "
-                 "--help'\n");
-    return 1;
-  }
+  cl.Positional("CASE.yaml", "case file", "the case (docs/case_reference.md)",
+                &case_path);
+  cl.Text("--params", "PARAMS.yaml",
+          "parameters, statistics and sweeps (docs/sensitivity.md)", &params,
+          true);
+  cl.Out(&out_dir, "DIR", "output directory (created if missing)");
+  cl.Set(&o.overrides, "the case");
+  cl.Flag("--no-sweep",
+          "derivatives only (one double run and one Jet run, of one "
+          "derivative slot per parameter, up to 8 a run); no DIR/sweeps.csv",
+          &no_sweep);
+  cl.Threads(&o.threads,
+             "run the sweep points on N threads (default: all cores; the "
+             "results are a serial run's)");
+  cl.Quiet(&quiet);
+  cl.Report(&report);
+  cl.Epilog(
+      "outputs (docs/sensitivity.md explains every column and key; SI, rad):\n"
+      "  DIR/sensitivity.json parameters (nominal, unit, sweep), statistics\n"
+      "                       (nominal, derivatives, elasticities, ranking,\n"
+      "                       sweep values, nonlinearity), warnings\n"
+      "  DIR/sensitivity.csv  one row per (statistic, parameter)\n"
+      "  DIR/sweeps.csv       the sweeps in long format (statistic, parameter,\n"
+      "                       factor, parameter value, statistic value)\n");
+  if (const auto status = cl.Parse(args)) return *status;
+  o.sweep = !no_sweep;
+  o.progress = !quiet;
   const hydrofit::SensitivityJobResult j =
       hydrofit::RunSensitivityJob(case_path, params, out_dir, o);
   const hydrofit::SensitivityResult& r = j.result;
@@ -143,7 +98,7 @@ int Sensitivity(const std::vector<std::string>& args) {
 }
 
 const hydrofit::cli::Registrar kSensitivity{
-    {"sensitivity", "sensitivity CASE.yaml --params PARAMS.yaml --out DIR",
+    {"sensitivity",
      "derivatives, elasticities, rankings and\nsweeps of response "
      "statistics;\nDIR/sensitivity.json, DIR/sensitivity.csv,\n"
      "DIR/sweeps.csv",

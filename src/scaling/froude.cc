@@ -339,7 +339,8 @@ void WriteRecordCsv(const RecordTable& record, const std::string& path,
 }
 
 ScaleResult RunScale(const std::string& input, const std::string& output,
-                     const FroudeScale& s) {
+                     const FroudeScale& s,
+                     const std::vector<KeyOverride>& overrides) {
   CheckFroudeScale(s);
   ScaleResult result;
   result.output = output;
@@ -353,7 +354,7 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
                            " by hydrofit scale";
   if (ext == ".yaml" || ext == ".yml") {
     result.kind = "case";
-    const CaseConfig in = ReadCase(input);
+    const CaseConfig in = ReadCase(input, overrides);
     CaseConfig scaled = ScaleCase(in, s);
     if (in.method == Method::kPotential && !in.potential.constant) {
       // The scaled database beside the output, named after it; the case
@@ -409,6 +410,11 @@ ScaleResult RunScale(const std::string& input, const std::string& output,
     ParseCase(yaml, output + " (the scaled case, before writing)");
     WriteFileAtomically(output, "# " + note + "\n" + yaml);
   } else {
+    if (!overrides.empty()) {
+      throw InputError("--set " + overrides.front().text + ": " + input +
+                       " is a record, not a case; expected --set only with a "
+                       "case input (.yaml, .yml)");
+    }
     result.kind = "record";
     const RecordTable in = ReadRecord(input);
     const RecordTable scaled = ScaleRecord(in, s);
