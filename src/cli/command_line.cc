@@ -324,38 +324,38 @@ std::string CommandLine::Usage() const {
   return s + " [--help]";
 }
 
-std::string CommandLine::Help() const {
-  // the usage wrapped at brackets, continued under the first argument
+std::string CommandLine::WrappedUsage() const {
+  // wrapped at the brackets, continued under the first argument
   const std::string usage = Usage();
   const size_t indent = std::string("usage: hydrofit ").size() +
                         command_.size() + 1;
-  std::string out;
-  {
-    std::string line;
-    size_t start = 0;
-    std::vector<std::string> parts;  // "[--x V]" kept whole
-    while (start < usage.size()) {
-      size_t end;
-      if (usage[start] == '[') {
-        end = usage.find(']', start) + 1;
-      } else {
-        end = usage.find(' ', start);
-        if (end == std::string::npos) end = usage.size();
-      }
-      parts.push_back(usage.substr(start, end - start));
-      start = end + 1;
+  std::vector<std::string> parts;  // "[--x V]" kept whole
+  size_t start = 0;
+  while (start < usage.size()) {
+    size_t end;
+    if (usage[start] == '[') {
+      end = usage.find(']', start) + 1;
+    } else {
+      end = usage.find(' ', start);
+      if (end == std::string::npos) end = usage.size();
     }
-    line = "usage: " + parts[0];
-    for (size_t i = 1; i < parts.size(); ++i) {
-      if (line.size() + 1 + parts[i].size() > 78) {
-        out += line + "\n";
-        line = std::string(indent, ' ') + parts[i];
-      } else {
-        line += " " + parts[i];
-      }
-    }
-    out += line + "\n";
+    parts.push_back(usage.substr(start, end - start));
+    start = end + 1;
   }
+  std::string out, line = "usage: " + parts[0];
+  for (size_t i = 1; i < parts.size(); ++i) {
+    if (line.size() + 1 + parts[i].size() > 78) {
+      out += line + "\n";
+      line = std::string(indent, ' ') + parts[i];
+    } else {
+      line += " " + parts[i];
+    }
+  }
+  return out + line + "\n";
+}
+
+std::string CommandLine::Help() const {
+  std::string out = WrappedUsage();
   // the description, paragraph by paragraph
   std::string paragraph;
   std::istringstream lines(description_);
@@ -391,7 +391,13 @@ std::string CommandLine::Help() const {
 }
 
 std::string CommandLine::Markdown() const {
-  std::string out = "```text\n" + Usage() + "\n```\n\n";
+  // the wrapped usage without its "usage: " (and 7 columns less indent)
+  std::string usage = WrappedUsage().substr(7);
+  for (size_t at = usage.find("\n       "); at != std::string::npos;
+       at = usage.find("\n       ", at + 1)) {
+    usage.erase(at + 1, 7);
+  }
+  std::string out = "```text\n" + usage + "```\n\n";
   out += "| argument | meaning |\n|---|---|\n";
   for (const ArgumentHelp& a : arguments_) {
     std::string names;
@@ -413,7 +419,8 @@ std::string CommandLine::Markdown() const {
       }
     }
     out += "| " + MarkdownCell(names) + " | " +
-           MarkdownCell(a.help + (a.required ? " (required)" : "")) + " |\n";
+           MarkdownCell((a.required ? "**required.** " : "") + a.help) +
+           " |\n";
   }
   out += "| `-h`, `--help` | this help, on stdout |\n";
   return out;

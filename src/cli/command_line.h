@@ -126,6 +126,8 @@ class CommandLine {
   std::string Synopsis() const;
   /// The usage: the synopsis and every optional argument in brackets.
   std::string Usage() const;
+  /// "usage: " and the usage wrapped at 78 columns, ending in a newline.
+  std::string WrappedUsage() const;
 
   const std::string& command() const { return command_; }
   const std::vector<ArgumentHelp>& arguments() const { return arguments_; }

@@ -439,9 +439,11 @@ YamlNodePtr SetAt(const YamlNodePtr& node,
       Fail(source, 0, path,
            "is a list of " + std::to_string(copy->items.size()) + " item" +
                (copy->items.size() == 1 ? "" : "s") + " (" + Where(*node) +
-               "); got '" + part + "', expected an index from 0 to " +
-               std::to_string(copy->items.size()) + " - 1" +
-               (copy->items.empty() ? " (none)" : ""));
+               "); got '" + part + "', expected " +
+               (copy->items.empty()
+                    ? std::string("none: the list is empty")
+                    : "an index from 0 to " +
+                          std::to_string(copy->items.size() - 1)));
     }
     const std::string item_path = Index(path, index);
     if (last) {
