@@ -189,6 +189,37 @@ TEST(CliGrammar, SetOverridesTheCaseAndTheLastValueWins) {
   EXPECT_FALSE(fs::exists(bad / "summary.json"));
 }
 
+// A word after an option's value is the positional argument, not a second
+// value of the option (it was taken as one: `compare --out DIR FIT.yaml`
+// said "expected a fit file", and `FIT --out A B` wrote into B).
+TEST(CliGrammar, PositionalAfterAnOptionIsThePositional) {
+  const fs::path out = Scratch() / "positional_last";
+  const CliResult r =
+      RunCli("simulate -q --out " + out.string() +
+             " --set simulation.duration=1 " + kCase);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  const CliResult two =
+      RunCli("simulate " + kCase + " --out " + out.string() + " extra.yaml");
+  EXPECT_EQ(two.status, 1);
+  EXPECT_NE(two.output.find("unexpected argument 'extra.yaml'"),
+            std::string::npos)
+      << two.output;
+}
+
+// Two options that set one thing, given together, are refused rather than
+// one silently winning by its place in the code.
+TEST(CliGrammar, SegmentInSecondsAndSamplesTogetherIsRefused) {
+  const CliResult r =
+      RunCli("spectrum r.csv --out " + (Scratch() / "sp").string() +
+             " --segment-samples 8 --segment 3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("hydrofit spectrum: --segment and --segment-samples "
+                          "both given; expected one of them"),
+            std::string::npos)
+      << r.output;
+}
+
 // record writes into a folder it creates, and takes --set like simulate
 TEST(CliGrammar, RecordCreatesItsFolder) {
   const fs::path file = Scratch() / "new" / "deeper" / "r.csv";

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "hydrofit/overrides.h"
+
 namespace hydrofit {
 
 /// A file written under a temporary name unique to this process and file,
@@ -104,6 +106,10 @@ struct ChannelStats {
 
 /// Escapes a string for JSON.
 std::string JsonEscape(const std::string& s);
+/// ["a", "b"]: a list of strings for JSON (JsonEscape).
+std::string JsonStrings(const std::vector<std::string>& v);
+/// The --set overrides as given, for the outputs' "overrides": ["k=v", ...].
+std::string OverridesJson(const std::vector<KeyOverride>& overrides);
 /// A double formatted for JSON (%.10g; non-finite values as null).
 std::string JsonNumber(double x);
 /// {"name": value, ...} for names and values of the same length (JsonEscape,

@@ -125,14 +125,6 @@ double Interpolate(const std::vector<double>& t, const std::vector<double>& x,
   return x[i - 1] + f * (x[i] - x[i - 1]);
 }
 
-std::string JsonStrings(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) {
-    s += (i ? ", " : "") + ("\"" + JsonEscape(v[i]) + "\"");
-  }
-  return s + "]";
-}
-
 }  // namespace
 
 CompareJobResult RunCompareJob(const std::string& fit_path,
@@ -457,6 +449,7 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   head << std::setprecision(10);
   head << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   head << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
+  head << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
   head << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
   head << "  \"values_file\": "
        << (options.values_path.empty()

@@ -325,6 +325,7 @@ DesignResult RunDesignJob(const std::string& fit_path,
   js << std::setprecision(10);
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
+  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
   js << "  \"noise\": " << JsonNumber(design.noise)
      << ",\n  \"noise_correlation\": " << JsonNumber(design.noise_correlation)
      << ",\n  \"parameters\": [";

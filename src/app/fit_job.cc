@@ -735,12 +735,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   js << std::setprecision(10);
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
-  js << "  \"overrides\": [";
-  for (size_t i = 0; i < options.overrides.size(); ++i) {
-    js << (i ? ", " : "") << "\"" << JsonEscape(options.overrides[i].text)
-       << "\"";
-  }
-  js << "],\n";
+  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
   js << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
   js << "  \"interrupted\": " << (f.interrupted ? "true" : "false") << ",\n";
   js << "  \"termination\": \"" << JsonEscape(f.termination) << "\",\n";

@@ -371,6 +371,7 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   std::ostringstream js;
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
+  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
   js << "  \"params_file\": \"" << JsonEscape(params_path) << "\",\n";
   js << "  \"name\": \"" << JsonEscape(sc.name) << "\",\n";
   js << "  \"derivatives\": \"automatic\",\n";

@@ -376,12 +376,7 @@ SimulateResult RunSimulate(const std::string& case_path,
   js << std::setprecision(10);
   js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
   js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
-  js << "  \"overrides\": [";
-  for (size_t i = 0; i < options.overrides.size(); ++i) {
-    js << (i ? ", " : "") << "\"" << JsonEscape(options.overrides[i].text)
-       << "\"";
-  }
-  js << "],\n";
+  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
   js << "  \"case_name\": \"" << JsonEscape(config.name) << "\",\n";
   js << "  \"method\": \""
      << (model.potential.enabled ? "potential" : "morison") << "\",\n";

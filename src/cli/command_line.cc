@@ -171,8 +171,10 @@ void CommandLine::Option(const std::string& names, const std::string& metavar,
   s->required = required;
   // given twice, each value is taken in order: the last one wins, and a
   // list adds up
+  // (one value per occurrence: a word after it is the positional argument)
   s->option = impl_->app.add_option(names, s->many)
                   ->expected(1)
+                  ->allow_extra_args(false)
                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   arguments_.push_back({ShownNames(names), metavar, help, required, false});
 }
@@ -287,6 +289,7 @@ void CommandLine::Set(std::vector<KeyOverride>* value,
   };
   s->option = impl_->app.add_option("--set", s->many)
                   ->expected(1)
+                  ->allow_extra_args(false)
                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   arguments_.push_back(
       {"--set", "KEY=VALUE",

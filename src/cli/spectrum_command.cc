@@ -37,9 +37,11 @@ int Spectrum(const std::vector<std::string>& args) {
   cl.Out(&out_dir, "DIR", "output directory (created if missing)");
   cl.List("--channels", "A,B,...",
           "the columns analysed (default: all but time)", &o.channels);
+  bool segment_seconds = false, segment_samples = false;
   cl.Option("--segment", "SECONDS",
             "Welch segment length (default: 8 segments)",
-            [&o](const std::string& v) {
+            [&o, &segment_seconds](const std::string& v) {
+              segment_seconds = true;
               double x = 0.0;
               if (!hydrofit::cli::ParseNumber(v, &x)) {
                 return "got '" + v + "', expected a duration > 0 [s]";
@@ -49,8 +51,10 @@ int Spectrum(const std::vector<std::string>& args) {
               o.welch.segment_samples = 0;
               return std::string();
             });
-  cl.Option("--segment-samples", "N", "the segment length in samples",
-            [&o](const std::string& v) {
+  cl.Option("--segment-samples", "N",
+            "the segment length in samples (instead of --segment)",
+            [&o, &segment_samples](const std::string& v) {
+              segment_samples = true;
               double x = 0.0;
               if (!hydrofit::cli::ParseNumber(v, &x)) {
                 return "got '" + v + "', expected a whole number >= 4";
@@ -106,6 +110,11 @@ int Spectrum(const std::vector<std::string>& args) {
       "  DIR/rao.csv        with --rao-input: omega, frequency, rao_<name>,\n"
       "                     phase_<name> [deg], coherence_<name> per channel\n");
   if (const auto status = cl.Parse(args)) return *status;
+  if (segment_seconds && segment_samples) {
+    std::fprintf(stderr, "hydrofit spectrum: --segment and --segment-samples "
+                 "both given; expected one of them\n");
+    return 1;
+  }
   o.progress = !quiet;
   const hydrofit::SpectrumJobResult r =
       hydrofit::RunSpectrumJob(record, out_dir, o);

@@ -266,6 +266,20 @@ double ChannelStats::std() const {
   return std::sqrt(std::max(0.0, m2) / static_cast<double>(count));
 }
 
+std::string JsonStrings(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) {
+    s += (i ? ", " : "") + ("\"" + JsonEscape(v[i]) + "\"");
+  }
+  return s + "]";
+}
+
+std::string OverridesJson(const std::vector<KeyOverride>& overrides) {
+  std::vector<std::string> texts;
+  for (const KeyOverride& o : overrides) texts.push_back(o.text);
+  return JsonStrings(texts);
+}
+
 std::string JsonEscape(const std::string& s) {
   std::string out;
   out.reserve(s.size());
