@@ -20,6 +20,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -199,10 +200,11 @@ TEST(ReportCsv, ErrorsNameFileLineAndColumn) {
     report::ReadCsvTable(bad.string());
     FAIL() << "no error";
   } catch (const InputError& e) {
+    // the record reader's messages (one reader of delimited tables)
     EXPECT_EQ(std::string(e.what()),
               bad.string() +
-                  ": line 3, column 2 ('x'): got 'abc', expected a "
-                  "number");
+                  ":3: column 2 'x': not a number; got 'abc', expected a "
+                  "number [m]");
   }
   const fs::path short_row = tmp.Write("short.csv", "time [s],x [m]\n0\n");
   try {
@@ -211,9 +213,31 @@ TEST(ReportCsv, ErrorsNameFileLineAndColumn) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               short_row.string() +
-                  ": line 2: 1 cells; expected 2 as in the "
-                  "header");
+                  ":2: wrong number of fields; got 1 in '0', expected 2 as "
+                  "in the header (line 1)");
   }
+}
+
+// What hydrofit writes for a value it does not have reads as NaN, any unit
+// is kept as written, comments before the header are kept, and a header
+// without rows is a table of none.
+TEST(ReportCsv, HydrofitsOwnTablesAsWritten) {
+  TempDir tmp("csv_own");
+  const fs::path f = tmp.Write(
+      "own.csv",
+      "# made by a test\r\n\r\ntime [s],x [furlong],y\r\n0,nan,1e400\r\n"
+      "0.5,,-inf\r\n1,null,2.5\r\n");
+  const report::CsvTable t = report::ReadCsvTable(f.string());
+  ASSERT_EQ(t.names, (std::vector<std::string>{"time", "x", "y"}));
+  EXPECT_EQ(t.units, (std::vector<std::string>{"s", "furlong", ""}));
+  EXPECT_EQ(t.comments, (std::vector<std::string>{"made by a test"}));
+  ASSERT_EQ(t.rows(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isnan(t.columns[1][i])) << i;
+  EXPECT_EQ(t.columns[2][0], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(t.columns[2][1], -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(t.columns[2][2], 2.5);
+  const fs::path empty = tmp.Write("empty.csv", "time [s],x [m]\n");
+  EXPECT_EQ(report::ReadCsvTable(empty.string()).rows(), 0u);
 }
 
 TEST(ReportHtml, Base64AndEscape) {

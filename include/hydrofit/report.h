@@ -154,10 +154,12 @@ struct CsvTable {
   const std::vector<double>& Column(const std::string& name) const;
 };
 
-/// Reads a CSV table: any unit is accepted (no conversion), leading lines
-/// starting with `#` are comments, blank lines are skipped. Throws
-/// InputError naming the file, the line and the column on a cell that is
-/// not a number or a row of the wrong length.
+/// Reads a CSV table with the record reader's rules (ReadRecord), except
+/// that any unit is accepted (no conversion), an empty, nan or null cell is
+/// NaN, and a header without rows is allowed; leading lines starting with
+/// `#` are comments, blank lines are skipped. Throws InputError
+/// "FILE:LINE: column K 'NAME': ..." on a cell that is not a number or a
+/// row of the wrong length.
 CsvTable ReadCsvTable(const std::string& path);
 
 // ---------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -36,6 +37,7 @@
 #include "io/text_util.h"
 #include "hydrofit/fit_config.h"
 #include "io/case_format.h"
+#include "io/delimited_table.h"
 
 namespace hydrofit {
 namespace {
@@ -122,6 +124,15 @@ std::string Shown(std::string_view s) {
 }
 
 enum class Delimiter { kComma, kTab, kBlanks };
+
+// How a delimited file is read: a record (units converted to SI, every
+// field a finite number, at least one row), or one of hydrofit's own tables
+// for the report (io_internal::ReadDelimitedTable: units as written, an
+// empty, nan or null field NaN, inf kept, no row needed).
+struct DelimitedMode {
+  bool as_written = false;
+  std::vector<std::string>* comments = nullptr;  // the lines before the header
+};
 
 // Splits a data row into fields (views into `line`).
 void SplitRow(std::string_view line, Delimiter d,
@@ -340,7 +351,7 @@ bool IsIndexName(std::string_view name) {
 // name and the unit.
 void AddColumn(const std::string& path, int line, size_t k,
                std::string_view name, std::string_view unit,
-               RecordTable* table) {
+               const DelimitedMode& mode, RecordTable* table) {
   const std::string named = Named(k, name);
   for (size_t j = 0; j < table->names.size(); ++j) {
     if (table->names[j] == name) {
@@ -351,15 +362,15 @@ void AddColumn(const std::string& path, int line, size_t k,
                std::to_string(j + 1) + " has it)");
     }
   }
-  const Unit* found = FindUnit(unit);
-  if (found == nullptr) {
+  const Unit* found = mode.as_written ? nullptr : FindUnit(unit);
+  if (found == nullptr && !mode.as_written) {
     Fail(path, line,
          named + ": unknown unit; got " + Shown(unit) + ", expected one of " +
              KnownUnits());
   }
   table->names.emplace_back(name);
   table->units.emplace_back(unit);
-  table->si_factor.push_back(found->si_factor);
+  table->si_factor.push_back(found == nullptr ? 1.0 : found->si_factor);
 }
 
 // Reads the data rows after the header. `skip` leading fields of each row
@@ -367,7 +378,8 @@ void AddColumn(const std::string& path, int line, size_t k,
 // messages refer to for the expected field count.
 void ReadRows(const std::string& path, const std::string& text,
               LineCursor* lines, Delimiter delimiter, size_t skip,
-              int header_line, RecordTable* table) {
+              int header_line, const DelimitedMode& mode,
+              RecordTable* table) {
   const size_t n = table->names.size();
   const size_t n_fields = n + skip;
   table->columns.assign(n, {});
@@ -395,9 +407,27 @@ void ReadRows(const std::string& path, const std::string& text,
         table->columns[k].push_back(x * table->si_factor[k]);
         continue;
       }
+      if (mode.as_written) {
+        // what hydrofit writes for a value it does not have
+        if (status == FieldStatus::kEmpty || status == FieldStatus::kNotFinite ||
+            field == "null" || field == "NaN" || field == "-nan") {
+          table->columns[k].push_back(
+              status == FieldStatus::kNotFinite
+                  ? x
+                  : std::numeric_limits<double>::quiet_NaN());
+          continue;
+        }
+        if (status == FieldStatus::kOutOfRange) {
+          table->columns[k].push_back(
+              field.front() == '-' ? -std::numeric_limits<double>::infinity()
+                                   : std::numeric_limits<double>::infinity());
+          continue;
+        }
+      }
       const std::string where = Named(k + skip, table->names[k]) + ": ";
       const std::string expected =
-          "a finite number" + (table->units[k].empty()
+          (mode.as_written ? "a number" : "a finite number") +
+          (table->units[k].empty()
                                    ? std::string()
                                    : " [" + table->units[k] + "]");
       switch (status) {
@@ -419,14 +449,16 @@ void ReadRows(const std::string& path, const std::string& text,
       }
     }
   }
-  if (table->columns.empty() || table->columns[0].empty()) {
+  if ((table->columns.empty() || table->columns[0].empty()) &&
+      !mode.as_written) {
     Fail(path, header_line,
          "no data rows after the header; got none, expected rows of " +
              std::to_string(n_fields) + " numbers");
   }
 }
 
-RecordTable ParseDelimited(const std::string& path, const std::string& text) {
+RecordTable ParseDelimited(const std::string& path, const std::string& text,
+                           const DelimitedMode& mode = DelimitedMode()) {
   RecordTable table;
   table.source = path;
   table.format = "delimited";
@@ -438,6 +470,10 @@ RecordTable ParseDelimited(const std::string& path, const std::string& text) {
     if (!Skipped(line)) {
       have_header = true;
       break;
+    }
+    const std::string_view t = Trim(line);
+    if (mode.comments != nullptr && !t.empty()) {
+      mode.comments->emplace_back(Trim(t.substr(1)));
     }
   }
   if (!have_header) {
@@ -491,9 +527,9 @@ RecordTable ParseDelimited(const std::string& path, const std::string& text) {
            column + ": empty column name; got " + Shown(cell) + ", expected " +
                kCellForm);
     }
-    AddColumn(path, header_line, k, name, unit, &table);
+    AddColumn(path, header_line, k, name, unit, mode, &table);
   }
-  ReadRows(path, text, &lines, delimiter, skip, header_line, &table);
+  ReadRows(path, text, &lines, delimiter, skip, header_line, mode, &table);
   return table;
 }
 
@@ -608,9 +644,10 @@ RecordTable ParseOpenFast(const std::string& path, const std::string& text) {
     const std::string_view unit = Trim(cell.substr(1, cell.size() - 2));
     const std::string_view name = k == 0 ? std::string_view("time") : names[k];
     // Messages about the unit refer to the unit line.
-    AddColumn(path, unit_line, k, name, unit, &table);
+    AddColumn(path, unit_line, k, name, unit, DelimitedMode(), &table);
   }
-  ReadRows(path, text, &lines, Delimiter::kBlanks, 0, unit_line, &table);
+  ReadRows(path, text, &lines, Delimiter::kBlanks, 0, unit_line,
+           DelimitedMode(), &table);
   return table;
 }
 
@@ -643,5 +680,25 @@ RecordTable ReadRecord(const std::string& path) {
 }
 
 RecordTable ReadRecordCsv(const std::string& path) { return ReadRecord(path); }
+
+namespace io_internal {
+
+DelimitedTable ReadDelimitedTable(const std::string& path) {
+  std::string text, error;
+  if (!ReadTextFile(path, &text, &error, kMaxRecordBytes)) {
+    throw InputError("cannot open table '" + path + "': " + error);
+  }
+  DelimitedTable out;
+  DelimitedMode mode;
+  mode.as_written = true;
+  mode.comments = &out.comments;
+  RecordTable t = ParseDelimited(path, text, mode);
+  out.names = std::move(t.names);
+  out.units = std::move(t.units);
+  out.columns = std::move(t.columns);
+  return out;
+}
+
+}  // namespace io_internal
 
 }  // namespace hydrofit
