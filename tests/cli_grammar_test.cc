@@ -235,5 +235,33 @@ TEST(CliGrammar, RecordCreatesItsFolder) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 13);
 }
 
+// record's --channels takes globs as simulate's does: tendon_*_tension is
+// every tendon's, in the case's order, and a glob that matches nothing is
+// refused with the case's quantities.
+TEST(CliGrammar, RecordChannelsTakeGlobs) {
+  const fs::path file = Scratch() / "globs.csv";
+  const CliResult r =
+      RunCli("record " + kCase + " --channels heave,tendon_*_tension,hea* "
+             "--out " + file.string() + " --set simulation.duration=0.5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string text = ReadFile(file);
+  // heave once (named, then matched again by hea*), then heave_vel and
+  // heave_acc from hea*, after the tendons
+  EXPECT_NE(text.find("\ntime [s],heave [m],tendon_t1_tension [N],"),
+            std::string::npos)
+      << text.substr(0, 300);
+  EXPECT_NE(text.find(",tendon_t4_tension [N],heave_vel [m/s],heave_acc "
+                      "[m/s^2]\n"),
+            std::string::npos)
+      << text.substr(0, 400);
+  const CliResult none = RunCli("record " + kCase + " --channels 'mooring_*' "
+                                "--out " + file.string());
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find("--channels: 'mooring_*' matches no quantity of "
+                             "this case; expected a name or a glob"),
+            std::string::npos)
+      << none.output;
+}
+
 }  // namespace
 }  // namespace hydrofit

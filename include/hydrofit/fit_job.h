@@ -47,7 +47,8 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                        const FitJobOptions& options);
 
 struct RecordJobOptions {
-  std::vector<std::string> channels;  ///< quantity names (see QuantitySpec)
+  /// quantity names (see QuantitySpec) or shell globs of them (--channels)
+  std::vector<std::string> channels;
   /// Gaussian noise of `noise` times each channel's std over the noise
   /// window (--noise)...
   double noise = 0.0;

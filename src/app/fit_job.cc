@@ -6,6 +6,8 @@
 #include "hydrofit/fit_job.h"
 #include "hydrofit/signal.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +38,7 @@ using app_internal::CheckParameterOnModel;
 using app_internal::CompareChannel;
 using app_internal::ComparisonCsv;
 using app_internal::KnownQuantities;
+using app_internal::QuantityNames;
 using app_internal::LoadedFit;
 using app_internal::LoadedRecord;
 using app_internal::LoadFit;
@@ -1046,15 +1049,38 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
   const Model model = BuildModel(c);
   std::vector<QuantityInfo> qs;
   std::vector<RecordChannel> channels;
-  for (size_t k = 0; k < options.channels.size(); ++k) {
-    const std::string& name = options.channels[k];
+  // shell globs (tendon_*_tension) stand for the model's quantities they
+  // match, in the model's order, each once
+  std::vector<std::string> names;
+  for (const std::string& pattern : options.channels) {
+    if (pattern.find_first_of("*?[") == std::string::npos) {
+      names.push_back(pattern);
+      continue;
+    }
+    bool matched = false;
+    for (const std::string& n : QuantityNames(model)) {
+      if (fnmatch(pattern.c_str(), n.c_str(), 0) != 0) continue;
+      matched = true;
+      if (std::find(names.begin(), names.end(), n) == names.end()) {
+        names.push_back(n);
+      }
+    }
+    if (!matched) {
+      throw InputError("--channels: '" + pattern +
+                       "' matches no quantity of this case; expected a name "
+                       "or a glob (* ? [...]) of " + KnownQuantities(model));
+    }
+  }
+  for (size_t k = 0; k < names.size(); ++k) {
+    const std::string& name = names[k];
     QuantityInfo q;
     if (!ParseQuantity(name, model, &q)) {
       throw InputError("--channels: unknown quantity '" + name +
-                       "'; expected one of " + KnownQuantities(model));
+                       "'; expected one of " + KnownQuantities(model) +
+                       " (or a glob of them)");
     }
     for (size_t j = 0; j < k; ++j) {
-      if (options.channels[j] == name) {
+      if (names[j] == name) {
         throw InputError("--channels: '" + name +
                          "' is listed twice; expected each channel once");
       }
@@ -1065,8 +1091,7 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
     channels.push_back(ch);
   }
   for (const auto& [name, sigma] : options.noise_std) {
-    if (std::find(options.channels.begin(), options.channels.end(), name) ==
-        options.channels.end()) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
       throw InputError("--noise-std: '" + name + "=" + Num(sigma) +
                        "' names a channel that is not recorded; expected one "
                        "of the --channels");
@@ -1092,7 +1117,7 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
   const double rho = options.noise_correlation;
   const double innovation = std::sqrt(1.0 - rho * rho);
   for (size_t c = 0; c < sim.size(); ++c) {
-    const std::string& name = options.channels[c];
+    const std::string& name = names[c];
     double sigma = 0.0;  // SI
     if (const auto it = options.noise_std.find(name); it != options.noise_std.end()) {
       sigma = it->second / qs[c].display;
@@ -1141,7 +1166,7 @@ long RunRecordJob(const std::string& case_path, const std::string& out_file,
   os << ", seed " << options.seed << ")\n";
   os << "time [s]";
   for (size_t c = 0; c < qs.size(); ++c) {
-    os << "," << options.channels[c] << " [" << qs[c].unit << "]";
+    os << "," << names[c] << " [" << qs[c].unit << "]";
   }
   os << "\n";
   for (size_t i = 0; i < times.size(); ++i) {

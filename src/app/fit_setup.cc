@@ -78,6 +78,22 @@ bool ParseQuantity(const std::string& name, const Model& model,
   return false;
 }
 
+std::vector<std::string> QuantityNames(const Model& model) {
+  std::vector<std::string> names = {
+      "surge",    "sway",     "heave",    "roll",     "pitch",    "yaw",
+      "surge_vel", "sway_vel", "heave_vel", "surge_acc", "sway_acc",
+      "heave_acc"};
+  for (const TendonModel& t : model.tendons) {
+    names.push_back("tendon_" + t.name + "_tension");
+  }
+  for (int kind : OutputLoadKinds(model)) {
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) {
+      names.push_back(std::string(LoadKindName(kind)) + "_" + c);
+    }
+  }
+  return names;
+}
+
 std::string KnownQuantities(const Model& model) {
   std::string s =
       "surge, sway, heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel, "

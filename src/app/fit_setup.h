@@ -36,6 +36,10 @@ bool ParseQuantity(const std::string& name, const Model& model,
 /// The names ParseQuantity accepts for the model, for messages.
 std::string KnownQuantities(const Model& model);
 
+/// Every name ParseQuantity accepts for the model, in the order of
+/// KnownQuantities (the loads' six components each).
+std::vector<std::string> QuantityNames(const Model& model);
+
 /// The kind of a parameter by its fit-file name ("drag", ...,
 /// "current_direction_deg", "time_shift"); the reader has checked it.
 FitParameterKind KindOf(const std::string& kind);

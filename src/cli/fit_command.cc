@@ -120,16 +120,19 @@ int Record(const std::vector<std::string>& args) {
       "'name [unit]', time first, angles in deg) with Gaussian noise, from a "
       "seeded generator per channel (same seed and channel name, same noise, "
       "whatever the other channels and their order). Channels: surge, sway, "
-      "heave, roll, pitch, yaw, their velocities (surge_vel ... yaw_vel) and "
-      "accelerations (surge_acc ... yaw_acc), tendon_<name>_tension and the "
-      "case's load columns KIND_fx ... KIND_mz (an unknown name lists the "
-      "case's). Use it to make reference records and to check what a "
+      "heave, roll, pitch, yaw, surge_vel, sway_vel, heave_vel, surge_acc, "
+      "sway_acc, heave_acc, tendon_<name>_tension and the case's load "
+      "columns KIND_fx ... KIND_mz (an unknown name lists the case's). Use "
+      "it to make reference records and to check what a "
       "planned test can identify.");
   std::string case_path, out;
   hydrofit::RecordJobOptions o;
   bool quiet = false;
   cl.Positional("CASE.yaml", "case file", "the case file", &case_path);
-  cl.List("--channels", "A,B,...", "the channels of the record, in order",
+  cl.List("--channels", "A,B,...",
+          "the channels of the record, in order: names or shell globs (* ? "
+          "[...]) of them, e.g. surge,pitch,tendon_*_tension (a glob adds "
+          "the channels it matches in the case's order)",
           &o.channels, true);
   cl.Out(&out, "FILE.csv",
          "the record file (its folder is created if missing)");
