@@ -241,7 +241,7 @@ TEST(CliGrammar, RecordCreatesItsFolder) {
 TEST(CliGrammar, RecordChannelsTakeGlobs) {
   const fs::path file = Scratch() / "globs.csv";
   const CliResult r =
-      RunCli("record " + kCase + " --channels heave,tendon_*_tension,hea* "
+      RunCli("record " + kCase + " --channels 'heave,tendon_*_tension,hea*' "
              "--out " + file.string() + " --set simulation.duration=0.5");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string text = ReadFile(file);
