@@ -27,6 +27,18 @@ std::string Suffix(const std::string& unit) {
 
 }  // namespace
 
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    items.push_back(text.substr(
+        start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
 NumberCheck AnyNumber() {
   return [](double) { return std::string(); };
 }
@@ -227,21 +239,13 @@ void CommandLine::List(const std::string& names, const std::string& metavar,
   Option(
       names, metavar, help,
       [value](const std::string& v) {
-        std::vector<std::string> items;
-        size_t start = 0;
-        while (true) {
-          const size_t comma = v.find(',', start);
-          const std::string item = v.substr(
-              start, comma == std::string::npos ? std::string::npos
-                                                : comma - start);
+        const std::vector<std::string> items = SplitCommas(v);
+        for (const std::string& item : items) {
           if (item.empty()) {
             return "got '" + v +
                    "', expected items separated by single commas (no empty "
                    "item)";
           }
-          items.push_back(item);
-          if (comma == std::string::npos) break;
-          start = comma + 1;
         }
         value->insert(value->end(), items.begin(), items.end());
         return std::string();

@@ -52,6 +52,10 @@ using Take = std::function<std::string(const std::string& value)>;
 /// independent of the locale ("1e-3", "+2"; not "1,5", "nan", "0x10").
 bool ParseNumber(const std::string& text, double* x);
 
+/// "a,b,,c" -> {"a", "b", "", "c"}: the items of a comma-separated value,
+/// empty ones kept (the caller says what an empty one means).
+std::vector<std::string> SplitCommas(const std::string& text);
+
 /// What --help and the docs show of one argument.
 struct ArgumentHelp {
   std::string names;    ///< "-o, --out" or "CASE.yaml"

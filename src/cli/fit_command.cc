@@ -145,12 +145,7 @@ int Record(const std::vector<std::string>& args) {
             "noise std V for every channel, or A=V,... per channel (others "
             "0), in the file's units (deg for angles); instead of --noise",
             [&o](const std::string& list) {
-              size_t start = 0;
-              while (true) {
-                const size_t comma = list.find(',', start);
-                const std::string item = list.substr(
-                    start, comma == std::string::npos ? std::string::npos
-                                                      : comma - start);
+              for (const std::string& item : hydrofit::cli::SplitCommas(list)) {
                 const size_t eq = item.find('=');
                 const std::string text =
                     eq == std::string::npos ? item : item.substr(eq + 1);
@@ -168,8 +163,6 @@ int Record(const std::vector<std::string>& args) {
                 } else {
                   o.noise_std[item.substr(0, eq)] = v;
                 }
-                if (comma == std::string::npos) break;
-                start = comma + 1;
               }
               return std::string();
             });

@@ -91,20 +91,12 @@ int Irf(const std::vector<std::string>& args) {
             "point [m] (e.g. the CG)",
             [&o](const std::string& v) {
               std::vector<double> xyz;
-              size_t start = 0;
-              while (true) {
-                const size_t comma = v.find(',', start);
+              for (const std::string& part : hydrofit::cli::SplitCommas(v)) {
                 double x = 0.0;
-                if (!hydrofit::cli::ParseNumber(
-                        v.substr(start, comma == std::string::npos
-                                            ? std::string::npos
-                                            : comma - start),
-                        &x)) {
+                if (!hydrofit::cli::ParseNumber(part, &x)) {
                   return "got '" + v + "', expected X,Y,Z [m]";
                 }
                 xyz.push_back(x);
-                if (comma == std::string::npos) break;
-                start = comma + 1;
               }
               if (xyz.size() != 3) return "got '" + v + "', expected X,Y,Z [m]";
               o.point = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
