@@ -133,6 +133,14 @@ TEST(CliGrammar, UsageErrorsSayWhatIsWrong) {
             "'--out'?); see 'hydrofit simulate --help'"},
            {"simulate " + kCase + " --out", "hydrofit simulate: --out needs "
                                             "a value (DIR); see"},
+           // another option is not a value ('--out --help' made a folder
+           // named --help)
+           {"simulate " + kCase + " --out --help",
+            "hydrofit simulate: --out needs a value (DIR); got the option "
+            "'--help' instead; see"},
+           {"simulate " + kCase + " --out " + out + " --stats-from --quiet",
+            "hydrofit simulate: --stats-from needs a value (T|ramp); got the "
+            "option '--quiet' instead"},
            {"simulate " + kCase + " other.yaml --out " + out,
             "hydrofit simulate: unexpected argument 'other.yaml' (the case "
             "file is '" + kCase + "')"},

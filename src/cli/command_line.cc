@@ -512,6 +512,24 @@ std::optional<int> CommandLine::Parse(const std::vector<std::string>& args) {
     return fail("expected " + list + see);
   }
   if (impl_->positional != nullptr) *impl_->positional = impl_->positional_raw;
+  // CLI11 takes the word after an option as its value even when it is
+  // another option ('--out --help'): an option left without its value
+  std::vector<std::string> option_names = {"-h", "--help"};
+  for (const auto& slot : impl_->slots) {
+    for (const std::string& n : SplitCommas(slot->names)) option_names.push_back(n);
+  }
+  for (const auto& slot : impl_->slots) {
+    if (slot->flag || slot->option->count() == 0) continue;
+    for (const std::string& v : slot->many) {
+      const std::string name = v.substr(0, v.find('='));
+      if (std::find(option_names.begin(), option_names.end(), name) !=
+          option_names.end()) {
+        return fail(LongName(slot->names) + " needs a value" +
+                    (slot->metavar.empty() ? "" : " (" + slot->metavar + ")") +
+                    "; got the option '" + v + "' instead" + see);
+      }
+    }
+  }
   for (const auto& slot : impl_->slots) {
     if (slot->flag || slot->option->count() == 0) continue;
     for (const std::string& v : slot->many) {
