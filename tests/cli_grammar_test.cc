@@ -185,6 +185,13 @@ TEST(CliGrammar, SetOverridesTheCaseAndTheLastValueWins) {
   const std::string ts = ReadFile(out / "timeseries.csv");
   EXPECT_EQ(std::count(ts.begin(), ts.end(), '\n'), 22) << ts.substr(0, 200);
 
+  // -o=DIR is -o DIR (it wrote into a folder named '=DIR')
+  const fs::path joined = Scratch() / "short_equals";
+  const CliResult j = RunCli("simulate " + kCase + " -o=" + joined.string() +
+                             " --set simulation.duration=0.5 -q");
+  ASSERT_EQ(j.status, 0) << j.output;
+  EXPECT_TRUE(fs::exists(joined / "summary.json")) << j.output;
+
   // a bad override: exit 1, named, nothing written
   const fs::path bad = Scratch() / "set_bad";
   const CliResult e = RunCli("simulate " + kCase + " --out " + bad.string() +

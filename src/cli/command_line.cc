@@ -445,7 +445,26 @@ std::optional<int> CommandLine::Parse(const std::vector<std::string>& args) {
                  message.c_str());
     return std::optional<int>(1);
   };
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  // "-o=DIR" as "--out=DIR" (CLI11 reads it as "-o" with the value "=DIR")
+  std::vector<std::string> given;
+  for (const std::string& a : args) {
+    const size_t eq = a.find('=');
+    bool short_option = false;
+    if (a.size() > 2 && a[0] == '-' && a[1] != '-' && eq == 2) {
+      for (const auto& slot : impl_->slots) {
+        for (const std::string& n : SplitCommas(slot->names)) {
+          short_option = short_option || n == a.substr(0, 2);
+        }
+      }
+    }
+    if (short_option) {
+      given.push_back(a.substr(0, 2));
+      given.push_back(a.substr(3));
+    } else {
+      given.push_back(a);
+    }
+  }
+  std::vector<std::string> reversed(given.rbegin(), given.rend());
   try {
     impl_->app.parse(reversed);
   } catch (const CLI::ParseError& e) {
