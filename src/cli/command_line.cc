@@ -445,18 +445,20 @@ std::optional<int> CommandLine::Parse(const std::vector<std::string>& args) {
                  message.c_str());
     return std::optional<int>(1);
   };
+  // every spelling of every option ("-o", "--out", ...)
+  std::vector<std::string> option_names = {"-h", "--help"};
+  for (const auto& slot : impl_->slots) {
+    for (const std::string& n : SplitCommas(slot->names)) option_names.push_back(n);
+  }
+  auto is_option = [&](const std::string& word) {
+    return std::find(option_names.begin(), option_names.end(), word) !=
+           option_names.end();
+  };
   // "-o=DIR" as "--out=DIR" (CLI11 reads it as "-o" with the value "=DIR")
   std::vector<std::string> given;
   for (const std::string& a : args) {
-    const size_t eq = a.find('=');
-    bool short_option = false;
-    if (a.size() > 2 && a[0] == '-' && a[1] != '-' && eq == 2) {
-      for (const auto& slot : impl_->slots) {
-        for (const std::string& n : SplitCommas(slot->names)) {
-          short_option = short_option || n == a.substr(0, 2);
-        }
-      }
-    }
+    const bool short_option = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
+                              a[2] == '=' && is_option(a.substr(0, 2));
     if (short_option) {
       given.push_back(a.substr(0, 2));
       given.push_back(a.substr(3));
@@ -473,19 +475,8 @@ std::optional<int> CommandLine::Parse(const std::vector<std::string>& args) {
     const std::string name = what.substr(0, what.find(':'));
     for (const auto& slot : impl_->slots) {
       const std::string long_name = LongName(slot->names);
-      bool named = false;
-      size_t start = 0;
-      while (start <= slot->names.size()) {
-        const size_t comma = slot->names.find(',', start);
-        if (slot->names.substr(start, comma == std::string::npos
-                                          ? std::string::npos
-                                          : comma - start) == name) {
-          named = true;
-        }
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-      if (!named) continue;
+      const std::vector<std::string> names = SplitCommas(slot->names);
+      if (std::find(names.begin(), names.end(), name) == names.end()) continue;
       return fail(long_name + " needs a value" +
                   (slot->metavar.empty() ? "" : " (" + slot->metavar + ")") +
                   see);
@@ -533,16 +524,10 @@ std::optional<int> CommandLine::Parse(const std::vector<std::string>& args) {
   if (impl_->positional != nullptr) *impl_->positional = impl_->positional_raw;
   // CLI11 takes the word after an option as its value even when it is
   // another option ('--out --help'): an option left without its value
-  std::vector<std::string> option_names = {"-h", "--help"};
-  for (const auto& slot : impl_->slots) {
-    for (const std::string& n : SplitCommas(slot->names)) option_names.push_back(n);
-  }
   for (const auto& slot : impl_->slots) {
     if (slot->flag || slot->option->count() == 0) continue;
     for (const std::string& v : slot->many) {
-      const std::string name = v.substr(0, v.find('='));
-      if (std::find(option_names.begin(), option_names.end(), name) !=
-          option_names.end()) {
+      if (is_option(v.substr(0, v.find('=')))) {
         return fail(LongName(slot->names) + " needs a value" +
                     (slot->metavar.empty() ? "" : " (" + slot->metavar + ")") +
                     "; got the option '" + v + "' instead" + see);
