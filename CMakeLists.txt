@@ -16,6 +16,8 @@ find_package(Ceres REQUIRED)
 find_package(glog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(LibLZMA REQUIRED)  # .xz-compressed records
+# every JSON file read and written (src/io/json.h; Debian nlohmann-json3-dev)
+find_package(nlohmann_json 3 REQUIRED)
 # FFTW (single precision) fills the precomputed sea of commensurate
 # frequencies; Debian ships it with pkg-config files only
 find_package(PkgConfig REQUIRED)
@@ -39,7 +41,7 @@ target_include_directories(hydrofit
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
   LibLZMA::LibLZMA)
 target_link_libraries(hydrofit PRIVATE PkgConfig::FFTW3F PkgConfig::NETCDF
-  PkgConfig::HDF5)
+  PkgConfig::HDF5 nlohmann_json::nlohmann_json)
 target_compile_options(hydrofit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The core's instantiations: Dynamics::ComputeLoads is one large function
 # full of small Jet and Eigen operations, and GCC's default inlining budgets
@@ -59,7 +61,8 @@ add_executable(hydrofit_cli ${HYDROFIT_CLI_SOURCES})
 set_target_properties(hydrofit_cli PROPERTIES OUTPUT_NAME hydrofit)
 # one command-line grammar for every command (src/cli/command_line.h)
 find_package(CLI11 CONFIG REQUIRED)
-target_link_libraries(hydrofit_cli PRIVATE hydrofit CLI11::CLI11)
+target_link_libraries(hydrofit_cli PRIVATE hydrofit CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 if(HYDROFIT_BUILD_TESTS)

@@ -5,11 +5,14 @@
 # text, OpenFAST .out, either xz-compressed), the WAMIT reader and the NEMOH
 # reader (fuzz/).
 #
-#   scripts/fuzz.sh [--seconds S] [--runs N] [--targets a,b] [--build DIR]
-#                   [--out DIR]
+#   scripts/fuzz.sh [--seconds S] [--runs N] [--timeout S] [--targets a,b]
+#                   [--build DIR] [--out DIR]
 #
 # --seconds S  run each target S seconds (default 60); --runs N: N inputs
 #              each instead (the first limit reached ends a target's run).
+# --timeout S  an input running longer than S wall seconds is a finding, a
+#              hang (default 10; a long run beside other work may need
+#              more, since a starved fuzzer's inputs take longer on the clock).
 # --targets    some of case_reader, fit_reader, record_reader, wamit_reader,
 #              nemoh_reader (default all five, one after the other).
 # --build DIR  where the targets are built with clang (default build/fuzz;
@@ -26,20 +29,22 @@
 # 1000000); docs/errors.md has the counts reached.
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
-SECONDS_EACH=60 RUNS="" TARGETS=case_reader,fit_reader,record_reader,wamit_reader,nemoh_reader
+SECONDS_EACH=60 RUNS="" TIMEOUT=10 TARGETS=case_reader,fit_reader,record_reader,wamit_reader,nemoh_reader
 BUILD=$REPO/build/fuzz OUT=$REPO/out/fuzz
 while [ $# -gt 0 ]; do
   case $1 in
     --seconds) SECONDS_EACH=$2; shift 2 ;;
     --runs) RUNS=$2; shift 2 ;;
+    --timeout) TIMEOUT=$2; shift 2 ;;
     --targets) TARGETS=$2; shift 2 ;;
     --build) BUILD=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
-    -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "fuzz: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_EACH =~ ^[0-9]+$ ]] || { echo "fuzz: --seconds '$SECONDS_EACH': expected a whole number" >&2; exit 2; }
+[[ $TIMEOUT =~ ^[0-9]+$ ]] && [ "$TIMEOUT" -gt 0 ] || { echo "fuzz: --timeout '$TIMEOUT': expected a whole number of seconds above 0" >&2; exit 2; }
 [ -z "$RUNS" ] || [[ $RUNS =~ ^[0-9]+$ ]] || { echo "fuzz: --runs '$RUNS': expected a whole number" >&2; exit 2; }
 
 if ! command -v clang++ >/dev/null ||
@@ -94,13 +99,13 @@ for v in nemoh_v2.3 nemoh_v3.0.2; do
 done
 
 FOUND=0
-json="{\"seconds_each\": $SECONDS_EACH, \"runs_limit\": ${RUNS:-null}, \"targets\": {"
+json="{\"seconds_each\": $SECONDS_EACH, \"timeout_s\": $TIMEOUT, \"runs_limit\": ${RUNS:-null}, \"targets\": {"
 first=1
 for t in ${TARGETS//,/ }; do
   bin=$BUILD/${t}_fuzz
   [ -x "$bin" ] || { echo "fuzz: unknown target '$t' (case_reader, fit_reader, record_reader, wamit_reader, nemoh_reader)" >&2; exit 2; }
   rm -f "$OUT/$t"/crash-* "$OUT/$t"/leak-* "$OUT/$t"/timeout-* "$OUT/$t"/oom-*
-  args=(-max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048
+  args=(-max_total_time="$SECONDS_EACH" -timeout="$TIMEOUT" -rss_limit_mb=2048
         -max_len=65536 -print_final_stats=1 -artifact_prefix="$OUT/$t/")
   [ -n "$RUNS" ] && args+=(-runs="$RUNS")
   echo "fuzz: $t (${SECONDS_EACH} s${RUNS:+ or $RUNS inputs})" >&2

@@ -13,6 +13,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
           liblzma-dev libfftw3-dev libnetcdf-dev libhdf5-dev libcli11-dev
+          nlohmann-json3-dev
           pkg-config
           gnuplot-nox
           clang libclang-rt-14-dev chromium)

@@ -10,7 +10,8 @@ file(GLOB HYDROFIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(test_source ${HYDROFIT_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE hydrofit GTest::gtest GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE hydrofit GTest::gtest GTest::gtest_main
+    nlohmann_json::nlohmann_json)
   target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${test_name} PRIVATE
     HYDROFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

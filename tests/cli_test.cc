@@ -22,6 +22,7 @@
 
 #include "hydrofit/fit_config.h"
 #include "hydrofit/simulate.h"
+#include "io/json.h"
 #include "test_util.h"
 
 namespace hydrofit {
@@ -577,24 +578,18 @@ TEST_F(CliTest, IrfWritesKernelsAndReconstruction) {
   const std::string rec = ReadFile(out / "reconstruction.csv");
   EXPECT_NE(rec.find("A33_database [kg],A33_kernel [kg],A33_error [-]"),
             std::string::npos);
-  const std::string js = ReadFile(out / "irf.json");
-  // the 6x6 matrix after the key, as 36 numbers
-  const std::string key = "\"added_mass_infinite_ogilvie\": ";
-  const size_t begin = js.find(key);
-  ASSERT_NE(begin, std::string::npos);
-  const size_t end = js.find("]]", begin);
-  std::string matrix = js.substr(begin + key.size(), end - begin - key.size());
-  for (char& ch : matrix) {
-    if (ch == '[' || ch == ']' || ch == ',') ch = ' ';
-  }
-  std::stringstream ss(matrix);
+  const json::Json js =
+      json::Parse(ReadFile(out / "irf.json"), "irf.json");
+  // the 6x6 matrix, row by row
+  const json::Json& a_inf = js.at("added_mass_infinite_ogilvie");
   std::vector<double> values;
-  double x;
-  while (ss >> x) values.push_back(x);
-  ASSERT_EQ(values.size(), 36u) << matrix;
+  for (const json::Json& row : a_inf) {
+    for (const json::Json& x : row) values.push_back(x.get<double>());
+  }
+  ASSERT_EQ(values.size(), 36u) << a_inf;
   const double a33 = values[2 * 6 + 2];
   const double hulme = 0.5 * 2.0 / 3.0 * testing::kPi * 1025.0;
-  EXPECT_NEAR(a33, hulme, 0.01 * hulme) << matrix;
+  EXPECT_NEAR(a33, hulme, 0.01 * hulme) << a_inf;
 }
 
 TEST_F(CliTest, IrfStateSpaceReportsTheRealization) {
@@ -612,7 +607,7 @@ TEST_F(CliTest, IrfStateSpaceReportsTheRealization) {
       << r.output;
   EXPECT_NE(r.output.find("L33:"), std::string::npos) << r.output;
   const std::string js = ReadFile(out / "irf.json");
-  EXPECT_NE(js.find("\"state_space\": {\"tau_max_s\": 10"), std::string::npos)
+  EXPECT_EQ(json::Parse(js, "irf.json").at("state_space").at("tau_max_s"), 10)
       << js;
   for (const char* key : {"\"total_order\": ", "\"max_error\": ",
                           "\"entry\": \"L33\"", "\"passivity\"",
@@ -702,8 +697,11 @@ TEST_F(CliTest, PotentialMethodRunWritesRadiationAndDiffraction) {
   EXPECT_NE(summary.find("\"method\": \"potential\""), std::string::npos);
   EXPECT_NE(summary.find("\"excitation\": \"total_minus_fk"),
             std::string::npos);
-  EXPECT_NE(summary.find("\"added_mass_infinite_database\": [["),
-            std::string::npos);
+  const json::Json a_inf = json::Parse(summary, "summary.json")
+                               .at("potential")
+                               .at("added_mass_infinite_database");
+  ASSERT_EQ(a_inf.size(), 6u) << a_inf;  // the database's 6x6 rows
+  EXPECT_EQ(a_inf[0].size(), 6u) << a_inf;
   // the resolved case names the database by an absolute path and runs
   const std::string resolved = ReadFile(out / "case.resolved.yaml");
   EXPECT_NE(resolved.find("database: /"), std::string::npos) << resolved;

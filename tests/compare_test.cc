@@ -398,8 +398,9 @@ TEST(Compare, BadInputIsRefusedAndWritesNothing) {
        {"--values " + missing.string() + ": file not found",
         "expected a fit.json written by hydrofit fit"}},
       {"--values " + broken.string(),
-       {"--values " + broken.string() + ": line 2, column 1: unexpected end "
-        "of file", "must be a fit.json written by hydrofit fit"}},
+       {"--values " + broken.string() + ": line 2, column 1: syntax error "
+        "while parsing object key - unexpected end of input",
+        "must be a fit.json written by hydrofit fit"}},
       {"--values " + no_params.string(),
        {"no \"parameters\"; expected a fit.json"}},
       {"--bogus", {"hydrofit compare: unknown option '--bogus'"}},

@@ -1,5 +1,5 @@
-// Tests of src/io/output.cc: atomic result files, output directories, channel
-// statistics and the JSON helpers.
+// Tests of src/io/output.cc: atomic result files, output directories and
+// channel statistics (its JSON parts: json_test.cc).
 
 #include "hydrofit/output.h"
 
@@ -354,33 +354,6 @@ TEST(ChannelStats, ConstantAndSmallCases) {
   EXPECT_DOUBLE_EQ(neg.std(), std::sqrt(2.0 / 3.0));
   EXPECT_EQ(neg.sum, -6);
   EXPECT_EQ(neg.sum_sq, 14);
-}
-
-TEST(Json, Number) {
-  EXPECT_EQ(JsonNumber(0.0), "0");
-  EXPECT_EQ(JsonNumber(1.5), "1.5");
-  EXPECT_EQ(JsonNumber(-2.0), "-2");
-  EXPECT_EQ(JsonNumber(1.0 / 3.0), "0.3333333333");
-  EXPECT_EQ(JsonNumber(123456789012.0), "1.23456789e+11");
-  EXPECT_EQ(JsonNumber(1e-7), "1e-07");
-  EXPECT_EQ(JsonNumber(9.80665), "9.80665");
-  EXPECT_EQ(JsonNumber(std::numeric_limits<double>::quiet_NaN()), "null");
-  EXPECT_EQ(JsonNumber(std::numeric_limits<double>::infinity()), "null");
-  EXPECT_EQ(JsonNumber(-std::numeric_limits<double>::infinity()), "null");
-  char buf[64];
-  for (double x : {3.141592653589793, -1e300, 6.02214076e23, 0.1, 1e-320}) {
-    std::snprintf(buf, sizeof(buf), "%.10g", x);
-    EXPECT_EQ(JsonNumber(x), buf);
-  }
-}
-
-TEST(Json, Escape) {
-  EXPECT_EQ(JsonEscape("plain"), "plain");
-  EXPECT_EQ(JsonEscape("a\"b\\c"), "a\\\"b\\\\c");
-  EXPECT_EQ(JsonEscape("line\nnext\ttab\r"), "line\\nnext\\ttab\\r");
-  EXPECT_EQ(JsonEscape(std::string("\x01\x1f", 2)), "\\u0001\\u001f");
-  EXPECT_EQ(JsonEscape(std::string("nul\0x", 5)), "nul\\u0000x");
-  EXPECT_EQ(JsonEscape("cases/tlp \xc3\xa9.yaml"), "cases/tlp \xc3\xa9.yaml");
 }
 
 }  // namespace

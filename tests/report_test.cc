@@ -95,39 +95,53 @@ std::string JsonError(const std::string& text) {
   return "";
 }
 
+// The messages are nlohmann::json's after our "source: line L, column C: "
+// (io/json.cc); these pin the position and the part a user acts on.
 TEST(ReportJson, ErrorsNameLineColumnAndExpectation) {
   EXPECT_EQ(JsonError("{\n  \"a\": 1,\n  \"b\" 2\n}"),
-            "f.json: line 3, column 7: unexpected '2' after the key \"b\"; "
-            "expected ':'");
+            "f.json: line 3, column 7: syntax error while parsing object "
+            "separator - unexpected number literal; expected ':'");
   EXPECT_EQ(JsonError("[1, 2"),
-            "f.json: line 1, column 6: unexpected end of file in an array; "
-            "expected ',' or ']'");
+            "f.json: line 1, column 6: syntax error while parsing array - "
+            "unexpected end of input; expected ']'");
   EXPECT_EQ(JsonError("{\"a\": 1,}"),
-            "f.json: line 1, column 9: unexpected '}'; expected a key in "
-            "double quotes");
+            "f.json: line 1, column 9: syntax error while parsing object key "
+            "- unexpected '}'; expected string literal");
   EXPECT_EQ(JsonError("[01]"),
-            "f.json: line 1, column 3: a number with a leading zero; expected "
-            "no leading zeros");
-  EXPECT_EQ(JsonError("[1.]"),
-            "f.json: line 1, column 4: unexpected ']' after the decimal "
-            "point; expected a digit");
+            "f.json: line 1, column 3: syntax error while parsing array - "
+            "unexpected number literal; expected ']'");
+  EXPECT_NE(JsonError("[1.]").find("line 1, column 4: syntax error while "
+                                   "parsing value - invalid number; expected "
+                                   "digit after '.'"),
+            std::string::npos);
   EXPECT_EQ(JsonError("[nan]"),
-            "f.json: line 1, column 2: unexpected 'n'; expected a value "
-            "(object, array, string, number, true, false or null)");
-  EXPECT_EQ(JsonError("{} x"),
-            "f.json: line 1, column 4: unexpected 'x' after the end of the "
-            "document; expected nothing more");
-  EXPECT_EQ(JsonError("\"a\nb\""),
-            "f.json: line 1, column 3: unexpected control character 0x0a in "
-            "a string; expected it escaped (\\n, \\t, \\u00XX)");
-  EXPECT_NE(JsonError("\"\\x\"").find("unknown escape '\\x'"),
+            "f.json: line 1, column 3: syntax error while parsing value - "
+            "invalid literal; last read: '[na'; expected a value: an object, "
+            "array, string, number, true, false or null (JSON has no NaN or "
+            "Infinity)");
+  EXPECT_NE(JsonError("{} x").find("line 1, column 4:"), std::string::npos);
+  EXPECT_NE(JsonError("{} x").find("expected end of input"), std::string::npos);
+  EXPECT_NE(JsonError("\"a\nb\"").find("line 1, column 3: syntax error while "
+                                       "parsing value - invalid string: "
+                                       "control character U+000A (LF) must "
+                                       "be escaped"),
             std::string::npos);
-  EXPECT_NE(JsonError("\"\\ud83d\"").find("high surrogate"), std::string::npos);
-  EXPECT_NE(JsonError("\"\\u12g4\"").find("4 hexadecimal digits"),
+  EXPECT_NE(JsonError("\"\\x\"").find("forbidden character after backslash"),
             std::string::npos);
-  EXPECT_NE(JsonError(""), "");
-  EXPECT_NE(JsonError(std::string(500, '[')).find("nesting deeper"),
+  EXPECT_NE(JsonError("\"\\ud83d\"").find("surrogate U+D800..U+DBFF must be "
+                                          "followed by U+DC00..U+DFFF"),
             std::string::npos);
+  EXPECT_NE(JsonError("\"\\u12g4\"").find("must be followed by 4 hex digits"),
+            std::string::npos);
+  EXPECT_EQ(JsonError(""),
+            "f.json: line 1, column 1: syntax error while parsing value - "
+            "unexpected end of input; expected '[', '{', or a literal");
+  EXPECT_EQ(JsonError("[1e999]"), "f.json: number overflow parsing '1e999'");
+  EXPECT_EQ(JsonError(std::string(500, '[')),
+            "f.json: nesting deeper than 200 levels");
+  EXPECT_EQ(JsonError(std::string(200, '[') + std::string(200, ']')), "");
+  EXPECT_EQ(JsonError(std::string(201, '[') + std::string(201, ']')),
+            "f.json: nesting deeper than 200 levels");
   EXPECT_EQ(JsonError("[1, -0.5e-3, true, null, {\"k\": []}]"), "");
 }
 
@@ -775,7 +789,8 @@ TEST_F(ReportCli, BadInput) {
   r = Cli("report '" + broken.string() + "' --no-plots");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find(broken.string() +
-                       "/decay.json: line 3, column 1: unexpected '}'"),
+                       "/decay.json: line 3, column 1: syntax error while "
+                       "parsing value - unexpected '}'"),
             std::string::npos)
       << r.err;
   r = Cli("report '" + empty.string() + "' --bogus");

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "io/json.h"
 #include "test_util.h"
 
 namespace hydrofit {
@@ -211,7 +212,6 @@ TEST_F(SpectrumJobTest, WritesSpectraStatisticsAndRaoInRecordUnits) {
         "\"step_samples\": 500, \"segments\": 11, \"samples_used\": 6000, "
         "\"delta_omega_rad_s\": 0.03141592654, \"delta_frequency_hz\": 0.005, "
         "\"noise_bandwidth_rad_s\": 0.04712388",
-        "\"eta\": {\"unit\": \"m\", \"spectrum_column\": \"S_eta [m^2 s/rad]\"",
         "\"statistics\": {\"samples\": 6000, \"mean\": ",
         "\"std\": ",
         "\"time_of_min_s\": ",
@@ -233,14 +233,19 @@ TEST_F(SpectrumJobTest, WritesSpectraStatisticsAndRaoInRecordUnits) {
         "\"tm01_s\": ",
         "\"bandwidth\": ",
         "\"m0_over_variance\": ",
-        "\"rao\": {\"input\": \"eta\", \"input_unit\": \"m\", "
-        "\"coherence_threshold\": 0.9, \"channels\": {",
         "\"pitch\": {\"unit\": \"deg/m\", \"coherent_bins\": ",
         "\"peak_amplitude\": ",
         "\"omega_at_peak_rad_s\": ",
         "\"phase_at_peak_deg\": "}) {
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
   }
+  const json::Json parsed = json::Parse(js, "spectrum.json");
+  EXPECT_EQ(parsed["channels"]["eta"]["unit"], "m") << js;
+  EXPECT_EQ(parsed["channels"]["eta"]["spectrum_column"], "S_eta [m^2 s/rad]");
+  EXPECT_EQ(parsed["rao"]["input"], "eta") << js;
+  EXPECT_EQ(parsed["rao"]["input_unit"], "m");
+  EXPECT_EQ(parsed["rao"]["coherence_threshold"], 0.9);
+  EXPECT_TRUE(parsed["rao"]["channels"].is_object());
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".partial"), std::string::npos)
         << e.path();
@@ -380,11 +385,13 @@ TEST_F(SpectrumJobTest, CliOnTheShippedRecord) {
   const std::string js = ReadFile(out / "spectrum.json");
   for (const char* key :
        {"\"window\": \"hamming\"", "\"segment_samples\": 80",
-        "\"overlap\": 0.6", "\"step_samples\": 32", "\"segments\": 6",
-        "\"surge\": {\"unit\": \"m\"", "\"pitch\": {\"unit\": \"deg\"",
-        "\"tendon_t1_tension\": {\"unit\": \"N\""}) {
+        "\"overlap\": 0.6", "\"step_samples\": 32", "\"segments\": 6"}) {
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
   }
+  const json::Json channels = json::Parse(js, "spectrum.json").at("channels");
+  EXPECT_EQ(channels["surge"]["unit"], "m") << js;
+  EXPECT_EQ(channels["pitch"]["unit"], "deg") << js;
+  EXPECT_EQ(channels["tendon_t1_tension"]["unit"], "N") << js;
   // an RAO of pitch against heave, the two in the same 7 s wave
   const CliResult rr = RunCli("spectrum " + record + " --out " + out.string() +
                               " --channels pitch --rao-input heave --quiet");

@@ -104,35 +104,6 @@ struct ChannelStats {
   double std() const;  ///< population standard deviation
 };
 
-/// Escapes a string for JSON.
-std::string JsonEscape(const std::string& s);
-/// ["a", "b"]: a list of strings for JSON (JsonEscape).
-std::string JsonStrings(const std::vector<std::string>& v);
-/// The --set overrides as given, for the outputs' "overrides": ["k=v", ...].
-std::string OverridesJson(const std::vector<KeyOverride>& overrides);
-/// A double formatted for JSON (%.10g; non-finite values as null).
-std::string JsonNumber(double x);
-/// {"name": value, ...} for names and values of the same length (JsonEscape,
-/// JsonNumber).
-std::string JsonObjectOf(const std::vector<std::string>& names,
-                         const std::vector<double>& values);
-
-struct KernelPassivity;
-/// A KernelPassivity as a JSON object (docs/outputs.md, potential.passivity):
-/// checked, passive (no DOF and no coupling active), tau_max_s,
-/// taper_fraction, band_rad_s, frequencies, per DOF min_damping,
-/// min_damping_omega_rad_s, max_damping and active, min_eigenvalue,
-/// min_eigenvalue_omega_rad_s, coupled_active, and passive_tau_max_s,
-/// passive_taper_fraction, search_extent_s (null when not searched or none).
-std::string PassivityJson(const KernelPassivity& p);
-
-struct Model;
-/// How a model's wave kinematics are evaluated, as a JSON object: method
-/// (precomputed, direct), and for precomputed the lattice (dt_s, dx_m, dz_m,
-/// z_min_m, headings, xi_points, z_levels, time_samples), tiles filled of
-/// tiles total, memory_mb, fill_s and fallback_points so far.
-std::string KinematicsJson(const Model& model);
-
 }  // namespace hydrofit
 
 #endif  // HYDROFIT_OUTPUT_H_

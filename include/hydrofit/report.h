@@ -71,7 +71,7 @@ ReportResult RunReportJob(const std::string& dir, const ReportOptions& options);
 namespace report {
 
 // ---------------------------------------------------------------------------
-// JSON: enough of RFC 8259 to read what hydrofit writes, and any valid JSON.
+// JSON: any valid JSON (RFC 8259), parsed by nlohmann::json.
 
 /// A JSON value. Objects keep their members in file order.
 class JsonValue {
@@ -126,7 +126,8 @@ class JsonValue {
 
 /// Parses one JSON document. `source` names it in messages. Throws
 /// InputError "SOURCE: line L, column C: ..." on a syntax error, saying what
-/// was found and what was expected. Duplicate keys keep the last value.
+/// was found and what was expected, and on nesting deeper than 200 levels.
+/// Duplicate keys keep the last value.
 JsonValue ParseJson(const std::string& text, const std::string& source);
 
 /// Reads and parses a JSON file; InputError naming the file when it cannot

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <map>
 #include <sstream>
 #include <string>
@@ -19,6 +18,7 @@
 
 #include "app/fit_records.h"
 #include "app/fit_setup.h"
+#include "io/json.h"
 #include "hydrofit/case_io.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
@@ -221,8 +221,7 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
     std::string path, text;
   };
   std::vector<File> files;
-  std::ostringstream js;
-  js << std::setprecision(10);
+  json::Json records_json = json::Json::array();
   for (size_t r = 0; r < problem.records.size(); ++r) {
     const FitRecord& fr = problem.records[r];
     const LoadedRecord& lr = problem.loaded[r];
@@ -397,90 +396,82 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
                                                      values, ri))});
     out.cases.push_back(case_path);
 
-    js << (r ? "," : "") << "\n    {\"name\": \"" << JsonEscape(fr.name)
-       << "\",\n     \"case\": \"" << JsonEscape(rc.case_file)
-       << "\", \"record_file\": \"" << JsonEscape(rc.file)
-       << "\", \"time_column\": \"" << JsonEscape(rc.time_column)
-       << "\",\n     \"case_written\": \""
-       << JsonEscape(fs::path(case_path).filename().string())
-       << "\", \"comparison\": \""
-       << JsonEscape(fs::path(cmp).filename().string())
-       << "\",\n     \"window_s\": [" << JsonNumber(res.window_start) << ", "
-       << JsonNumber(res.window_end) << "], \"samples\": " << t_rec.size()
-       << ", \"time_shift_s\": " << JsonNumber(res.time_shift)
-       << ", \"r2_mean\": " << JsonNumber(res.r2_mean)
-       << ",\n     \"channels\": [";
-    for (size_t c = 0; c < nc; ++c) {
-      const CompareChannelResult& ch = res.channels[c];
-      js << (c ? "," : "") << "\n       {\"column\": \""
-         << JsonEscape(ch.column) << "\", \"quantity\": \""
-         << JsonEscape(ch.quantity) << "\", \"unit\": \"" << ch.unit
-         << "\", \"samples\": " << ch.samples
-         << ", \"rmse\": " << JsonNumber(ch.rmse)
-         << ", \"nrmse\": " << JsonNumber(ch.nrmse)
-         << ", \"r2\": " << JsonNumber(ch.r2)
-         << ", \"correlation\": " << JsonNumber(ch.correlation)
-         << ", \"std_ratio\": " << JsonNumber(ch.std_ratio)
-         << ", \"mean_error\": " << JsonNumber(ch.mean_error) << "}";
+    json::Json channels_json = json::Json::array();
+    for (const CompareChannelResult& ch : res.channels) {
+      channels_json.push_back({{"column", ch.column},
+                               {"quantity", ch.quantity},
+                               {"unit", ch.unit},
+                               {"samples", ch.samples},
+                               {"rmse", json::Number(ch.rmse)},
+                               {"nrmse", json::Number(ch.nrmse)},
+                               {"r2", json::Number(ch.r2)},
+                               {"correlation", json::Number(ch.correlation)},
+                               {"std_ratio", json::Number(ch.std_ratio)},
+                               {"mean_error", json::Number(ch.mean_error)}});
     }
-    js << "],\n     \"lag\": ";
-    if (!res.lag_searched) {
-      js << "null}";
-    } else {
-      js << "{\"max_lag_s\": " << JsonNumber(options.max_lag)
-         << ", \"step_s\": " << JsonNumber(res.lag_step)
-         << ", \"best_lag_s\": " << JsonNumber(res.best_lag)
-         << ", \"at_bound\": " << (res.lag_at_bound ? "true" : "false")
-         << ", \"r2_mean_at_lag\": " << JsonNumber(res.r2_mean_at_lag)
-         << ",\n       \"channels\": [";
-      for (size_t c = 0; c < nc; ++c) {
-        const CompareChannelResult& ch = res.channels[c];
-        js << (c ? ", " : "") << "{\"column\": \"" << JsonEscape(ch.column)
-           << "\", \"rmse\": " << JsonNumber(ch.rmse_at_lag)
-           << ", \"nrmse\": " << JsonNumber(ch.nrmse_at_lag)
-           << ", \"r2\": " << JsonNumber(ch.r2_at_lag) << "}";
+    json::Json lag_json;  // null without a lag search
+    if (res.lag_searched) {
+      json::Json lag_channels = json::Json::array();
+      for (const CompareChannelResult& ch : res.channels) {
+        lag_channels.push_back({{"column", ch.column},
+                                {"rmse", json::Number(ch.rmse_at_lag)},
+                                {"nrmse", json::Number(ch.nrmse_at_lag)},
+                                {"r2", json::Number(ch.r2_at_lag)}});
       }
-      js << "]}}";
+      lag_json = {{"max_lag_s", json::Number(options.max_lag)},
+                  {"step_s", json::Number(res.lag_step)},
+                  {"best_lag_s", json::Number(res.best_lag)},
+                  {"at_bound", res.lag_at_bound},
+                  {"r2_mean_at_lag", json::Number(res.r2_mean_at_lag)},
+                  {"channels", lag_channels}};
     }
+    records_json.push_back(
+        {{"name", fr.name},
+         {"case", rc.case_file},
+         {"record_file", rc.file},
+         {"time_column", rc.time_column},
+         {"case_written", fs::path(case_path).filename().string()},
+         {"comparison", fs::path(cmp).filename().string()},
+         {"window_s", json::Json::array({json::Number(res.window_start),
+                                         json::Number(res.window_end)})},
+         {"samples", t_rec.size()},
+         {"time_shift_s", json::Number(res.time_shift)},
+         {"r2_mean", json::Number(res.r2_mean)},
+         {"channels", channels_json},
+         {"lag", lag_json}});
     out.records.push_back(res);
   }
 
-  std::ostringstream head;
-  head << std::setprecision(10);
-  head << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-  head << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
-  head << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
-  head << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
-  head << "  \"values_file\": "
-       << (options.values_path.empty()
-               ? std::string("null")
-               : "\"" + JsonEscape(options.values_path) + "\"")
-       << ",\n";
-  head << "  \"max_lag_s\": " << JsonNumber(options.max_lag) << ",\n";
-  head << "  \"parameters\": [";
-  for (size_t k = 0; k < out.parameters.size(); ++k) {
-    const CompareParameter& p = out.parameters[k];
-    head << (k ? "," : "") << "\n    {\"name\": \"" << JsonEscape(p.name)
-         << "\", \"unit\": \"" << p.unit
-         << "\", \"value\": " << JsonNumber(p.value)
-         << ", \"start\": " << JsonNumber(p.start) << ", \"source\": \""
-         << (p.from_values ? "values" : "start") << "\"}";
+  json::Json parameters_json = json::Json::array();
+  for (const CompareParameter& p : out.parameters) {
+    parameters_json.push_back({{"name", p.name},
+                               {"unit", p.unit},
+                               {"value", json::Number(p.value)},
+                               {"start", json::Number(p.start)},
+                               {"source", p.from_values ? "values" : "start"}});
   }
-  head << (out.parameters.empty() ? "" : "\n  ") << "],\n";
-  head << "  \"not_in_values\": " << JsonStrings(out.not_in_values) << ",\n";
-  head << "  \"not_in_fit_file\": " << JsonStrings(out.not_in_fit_file)
-       << ",\n";
-  head << "  \"warnings\": " << JsonStrings(out.warnings) << ",\n";
-  head << "  \"records\": [";
+  json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"fit_file", fit_path},
+      {"overrides", json::Overrides(options.overrides)},
+      {"name", fc.name},
+      {"values_file", options.values_path.empty()
+                          ? json::Json()
+                          : json::Json(options.values_path)},
+      {"max_lag_s", json::Number(options.max_lag)},
+      {"parameters", parameters_json},
+      {"not_in_values", json::Json(out.not_in_values)},
+      {"not_in_fit_file", json::Json(out.not_in_fit_file)},
+      {"warnings", json::Json(out.warnings)},
+      {"records", records_json}};
 
   MakeDirectories(out_dir);
   for (const File& f : files) WriteFileAtomically(f.path, f.text);
   out.wall_time =
       std::chrono::duration<double>(Clock::now() - start_time).count();
   out.compare_json = (dir / "compare.json").string();
-  WriteFileAtomically(out.compare_json,
-                      head.str() + js.str() + "\n  ],\n  \"wall_time_s\": " +
-                          JsonNumber(out.wall_time) + "\n}\n");
+  js["wall_time_s"] = json::Number(out.wall_time);
+  WriteFileAtomically(out.compare_json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
   return out;
 }

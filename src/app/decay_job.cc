@@ -12,6 +12,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
+#include "io/json.h"
 
 namespace hydrofit {
 namespace {
@@ -48,8 +49,8 @@ std::string SiUnit(const std::string& unit, double factor) {
   return factor == 1.0 ? unit : "SI";
 }
 
-std::string JsonOpt(const std::optional<double>& x) {
-  return x ? JsonNumber(*x) : "null";
+json::Json JsonOpt(const std::optional<double>& x) {
+  return x ? json::Number(*x) : json::Json();
 }
 
 }  // namespace
@@ -219,101 +220,87 @@ DecayJobResult RunDecayJob(const std::string& record_path,
   }
 
   // decay.json
-  std::ostringstream js;
   double x_min = r.cycles.front().amplitude, x_max = x_min;
   for (const DecayCycle& c : r.cycles) {
     x_min = std::min(x_min, c.amplitude);
     x_max = std::max(x_max, c.amplitude);
   }
-  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n"
-     << "  \"record_file\": \"" << JsonEscape(record_path) << "\",\n"
-     << "  \"channel\": \"" << JsonEscape(options.channel) << "\",\n"
-     << "  \"record_unit\": \"" << JsonEscape(record_unit) << "\",\n"
-     << "  \"unit\": \"" << JsonEscape(u) << "\",\n"
-     << "  \"dof\": "
-     << (out.dof.empty() ? "null" : "\"" + JsonEscape(out.dof) + "\"") << ",\n"
-     << "  \"settings\": {\n"
-     << "    \"time_column\": \"" << JsonEscape(options.time_column) << "\",\n"
-     << "    \"from_s\": " << JsonOpt(options.t_start) << ",\n"
-     << "    \"to_s\": " << JsonOpt(options.t_end) << ",\n"
-     << "    \"equilibrium\": " << JsonOpt(o.equilibrium) << ",\n"
-     << "    \"min_amplitude\": " << JsonOpt(options.min_amplitude ?
-                                              std::optional<double>(o.min_amplitude)
-                                              : std::nullopt) << ",\n"
-     << "    \"tail_fraction\": " << JsonNumber(o.tail_fraction) << ",\n"
-     << "    \"basis\": \"" << DecrementBasisName(r.basis) << "\",\n"
-     << "    \"peak_fit_fraction\": " << JsonNumber(o.peak_fit_fraction) << ",\n"
-     << "    \"weighted_fit\": " << (o.weighted_fit ? "true" : "false") << ",\n"
-     << "    \"mass\": " << JsonOpt(options.mass) << ",\n"
-     << "    \"added_mass\": " << JsonOpt(options.added_mass) << ",\n"
-     << "    \"stiffness\": " << JsonOpt(options.stiffness) << "\n"
-     << "  },\n"
-     << "  \"window_s\": [" << JsonNumber(r.window_start) << ", "
-     << JsonNumber(r.window_end) << "],\n"
-     << "  \"samples\": " << r.samples << ",\n"
-     << "  \"equilibrium\": " << JsonNumber(r.equilibrium) << ",\n"
-     << "  \"equilibrium_method\": \"" << r.equilibrium_method << "\",\n"
-     << "  \"noise_std\": " << JsonNumber(r.noise_std) << ",\n"
-     << "  \"amplitude_threshold\": " << JsonNumber(r.amplitude_threshold)
-     << ",\n"
-     << "  \"hysteresis\": " << JsonNumber(r.hysteresis) << ",\n"
-     << "  \"extrema_found\": " << r.extrema.size() << ",\n"
-     << "  \"extrema_used\": " << r.extrema_used << ",\n"
-     << "  \"extrema_below_threshold\": " << r.extrema_below_threshold << ",\n"
-     << "  \"cycles_used\": " << r.cycles.size() << ",\n"
-     << "  \"damped_period_s\": {\"mean\": " << JsonNumber(r.damped_period)
-     << ", \"std\": " << JsonNumber(r.damped_period_std) << "},\n"
-     << "  \"damped_period_extrema_s\": {\"mean\": "
-     << JsonNumber(r.damped_period_extrema)
-     << ", \"std\": " << JsonNumber(r.damped_period_extrema_std) << "},\n"
-     << "  \"natural_period_s\": " << JsonNumber(r.natural_period) << ",\n"
-     << "  \"natural_frequency_rad_s\": "
-     << JsonNumber(2.0 * 3.14159265358979323846 / r.natural_period) << ",\n"
-     << "  \"damping_ratio_mean\": " << JsonNumber(r.damping_ratio_mean)
-     << ",\n"
-     << "  \"pq\": {\"p\": " << JsonNumber(r.p)
-     << ", \"p_std_error\": " << JsonNumber(r.p_std_error)
-     << ", \"q\": " << JsonNumber(r.q)
-     << ", \"q_std_error\": " << JsonNumber(r.q_std_error)
-     << ", \"q_unit\": \"1/" << JsonEscape(u) << "\""
-     << ", \"rms_residual\": " << JsonNumber(r.pq_rms_residual)
-     << ", \"amplitude_min\": " << JsonNumber(x_min)
-     << ", \"amplitude_max\": " << JsonNumber(x_max) << "},\n";
+  json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"record_file", record_path},
+      {"channel", options.channel},
+      {"record_unit", record_unit},
+      {"unit", u},
+      {"dof", out.dof.empty() ? json::Json() : json::Json(out.dof)},
+      {"settings",
+       {{"time_column", options.time_column},
+        {"from_s", JsonOpt(options.t_start)},
+        {"to_s", JsonOpt(options.t_end)},
+        {"equilibrium", JsonOpt(o.equilibrium)},
+        {"min_amplitude", options.min_amplitude ? json::Number(o.min_amplitude)
+                                                : json::Json()},
+        {"tail_fraction", json::Number(o.tail_fraction)},
+        {"basis", DecrementBasisName(r.basis)},
+        {"peak_fit_fraction", json::Number(o.peak_fit_fraction)},
+        {"weighted_fit", o.weighted_fit},
+        {"mass", JsonOpt(options.mass)},
+        {"added_mass", JsonOpt(options.added_mass)},
+        {"stiffness", JsonOpt(options.stiffness)}}},
+      {"window_s", json::Json::array({json::Number(r.window_start),
+                                      json::Number(r.window_end)})},
+      {"samples", r.samples},
+      {"equilibrium", json::Number(r.equilibrium)},
+      {"equilibrium_method", r.equilibrium_method},
+      {"noise_std", json::Number(r.noise_std)},
+      {"amplitude_threshold", json::Number(r.amplitude_threshold)},
+      {"hysteresis", json::Number(r.hysteresis)},
+      {"extrema_found", r.extrema.size()},
+      {"extrema_used", r.extrema_used},
+      {"extrema_below_threshold", r.extrema_below_threshold},
+      {"cycles_used", r.cycles.size()},
+      {"damped_period_s",
+       {{"mean", json::Number(r.damped_period)},
+        {"std", json::Number(r.damped_period_std)}}},
+      {"damped_period_extrema_s",
+       {{"mean", json::Number(r.damped_period_extrema)},
+        {"std", json::Number(r.damped_period_extrema_std)}}},
+      {"natural_period_s", json::Number(r.natural_period)},
+      {"natural_frequency_rad_s",
+       json::Number(2.0 * 3.14159265358979323846 / r.natural_period)},
+      {"damping_ratio_mean", json::Number(r.damping_ratio_mean)},
+      {"pq",
+       {{"p", json::Number(r.p)},
+        {"p_std_error", json::Number(r.p_std_error)},
+        {"q", json::Number(r.q)},
+        {"q_std_error", json::Number(r.q_std_error)},
+        {"q_unit", "1/" + u},
+        {"rms_residual", json::Number(r.pq_rms_residual)},
+        {"amplitude_min", json::Number(x_min)},
+        {"amplitude_max", json::Number(x_max)}}}};
+  json::Json dimensional;  // null without the mass or stiffness
   if (r.has_dimensional) {
-    js << "  \"dimensional\": {\n"
-       << "    \"mass\": " << JsonNumber(r.mass) << ",\n"
-       << "    \"mass_unit\": \"" << mass_unit << "\",\n"
-       << "    \"mass_from_stiffness\": "
-       << (r.mass_from_stiffness ? "true" : "false") << ",\n"
-       << "    \"stiffness\": " << JsonOpt(options.stiffness) << ",\n"
-       << "    \"stiffness_unit\": \"" << stiffness_unit << "\",\n"
-       << "    \"model_natural_period_s\": "
-       << (r.model_natural_period > 0.0 ? JsonNumber(r.model_natural_period)
-                                        : "null")
-       << ",\n"
-       << "    \"b1\": " << JsonNumber(r.b1) << ",\n"
-       << "    \"b1_std_error\": " << JsonNumber(r.b1_std_error) << ",\n"
-       << "    \"b1_unit\": \"" << b1_unit << "\",\n"
-       << "    \"b2\": " << JsonNumber(r.b2) << ",\n"
-       << "    \"b2_std_error\": " << JsonNumber(r.b2_std_error) << ",\n"
-       << "    \"b2_unit\": \"" << b2_unit << "\"\n"
-       << "  },\n";
-  } else {
-    js << "  \"dimensional\": null,\n";
+    dimensional = {
+        {"mass", json::Number(r.mass)},
+        {"mass_unit", mass_unit},
+        {"mass_from_stiffness", r.mass_from_stiffness},
+        {"stiffness", JsonOpt(options.stiffness)},
+        {"stiffness_unit", stiffness_unit},
+        {"model_natural_period_s", r.model_natural_period > 0.0
+                                       ? json::Number(r.model_natural_period)
+                                       : json::Json()},
+        {"b1", json::Number(r.b1)},
+        {"b1_std_error", json::Number(r.b1_std_error)},
+        {"b1_unit", b1_unit},
+        {"b2", json::Number(r.b2)},
+        {"b2_std_error", json::Number(r.b2_std_error)},
+        {"b2_unit", b2_unit}};
   }
-  js << "  \"fit_seed\": "
-     << (out.fit_seed.empty() ? "null" : "\"" + JsonEscape(out.fit_seed) + "\"")
-     << ",\n  \"notes\": [";
-  for (size_t i = 0; i < notes.size(); ++i) {
-    js << (i ? ", " : "") << "\"" << JsonEscape(notes[i]) << "\"";
-  }
-  js << "],\n  \"warnings\": [";
-  for (size_t i = 0; i < r.warnings.size(); ++i) {
-    js << (i ? ",\n    " : "\n    ") << "\"" << JsonEscape(r.warnings[i])
-       << "\"";
-  }
-  js << (r.warnings.empty() ? "" : "\n  ") << "]\n}\n";
-  WriteFileAtomically(out.summary_json, js.str());
+  js["dimensional"] = dimensional;
+  js["fit_seed"] =
+      out.fit_seed.empty() ? json::Json() : json::Json(out.fit_seed);
+  js["notes"] = notes;
+  js["warnings"] = r.warnings;
+  WriteFileAtomically(out.summary_json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
   return out;
 }

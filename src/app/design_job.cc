@@ -20,6 +20,7 @@
 #include "hydrofit/fit.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
+#include "io/json.h"
 
 namespace hydrofit {
 
@@ -126,22 +127,13 @@ std::string Num(double x) {
   return os.str();
 }
 
-// The fields of a prediction (without the braces around them).
-void WritePredictionFields(std::ostream& js, const DesignResult& d,
-                           const DesignPrediction& p,
-                           const std::string& indent) {
-  js << "\"jacobian_rank\": " << p.rank
-     << ", \"log_det\": " << JsonNumber(p.log_det)
-     << ",\n" << indent << "\"std_error\": " << JsonObjectOf(d.parameters, p.std_error)
-     << ",\n" << indent << "\"correlation\": [";
-  for (Eigen::Index i = 0; i < p.correlation.rows(); ++i) {
-    js << (i ? ", [" : "[");
-    for (Eigen::Index j = 0; j < p.correlation.cols(); ++j) {
-      js << (j ? ", " : "") << JsonNumber(p.correlation(i, j));
-    }
-    js << "]";
-  }
-  js << "]";
+// A prediction's members: jacobian_rank, log_det, std_error by parameter,
+// correlation.
+json::Json PredictionJson(const DesignResult& d, const DesignPrediction& p) {
+  return {{"jacobian_rank", p.rank},
+          {"log_det", json::Number(p.log_det)},
+          {"std_error", json::NamedNumbers(d.parameters, p.std_error)},
+          {"correlation", json::Matrix(p.correlation)}};
 }
 
 }  // namespace
@@ -321,43 +313,36 @@ DesignResult RunDesignJob(const std::string& fit_path,
 
   // design.json
   const std::filesystem::path dir(out_dir);
-  std::ostringstream js;
-  js << std::setprecision(10);
-  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-  js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
-  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
-  js << "  \"noise\": " << JsonNumber(design.noise)
-     << ",\n  \"noise_correlation\": " << JsonNumber(design.noise_correlation)
-     << ",\n  \"parameters\": [";
+  json::Json parameters = json::Json::array();
   for (size_t i = 0; i < n; ++i) {
-    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(params[i].name)
-       << "\", \"unit\": \"" << out.units[i]
-       << "\", \"start\": " << JsonNumber(out.start[i])
-       << ", \"predicted_std_error\": " << JsonNumber(p.std_error[i]) << "}";
+    parameters.push_back({{"name", params[i].name},
+                          {"unit", out.units[i]},
+                          {"start", json::Number(out.start[i])},
+                          {"predicted_std_error", json::Number(p.std_error[i])}});
   }
-  js << "\n  ],\n  \"planned\": {\"records\": [";
-  for (size_t r = 0; r < planned; ++r) {
-    js << (r ? ", " : "") << "\"" << JsonEscape(out.planned[r]) << "\"";
-  }
-  js << "],\n    ";
-  WritePredictionFields(js, out, p, "    ");
-  js << "},\n  \"candidates\": [";
+  // the planned records, then the prediction's members
+  json::Json planned_json = {{"records", json::Json(out.planned)}};
+  planned_json.update(PredictionJson(out, p));
+  json::Json candidates = json::Json::array();
   for (size_t k = 0; k < out.candidates.size(); ++k) {
     const DesignCandidate& c = out.candidates[k];
-    js << (k ? "," : "") << "\n    {\"rank\": " << k + 1 << ", \"name\": \""
-       << JsonEscape(c.name) << "\", \"log_det_gain\": "
-       << JsonNumber(c.log_det_gain) << ",\n     \"with\": ";
-    js << "{";
-    WritePredictionFields(js, out, c.with, "      ");
-    js << "}}";
+    candidates.push_back({{"rank", k + 1},
+                          {"name", c.name},
+                          {"log_det_gain", json::Number(c.log_det_gain)},
+                          {"with", PredictionJson(out, c.with)}});
   }
-  js << (out.candidates.empty() ? "" : "\n  ") << "],\n  \"warnings\": [";
-  for (size_t i = 0; i < out.warnings.size(); ++i) {
-    js << (i ? "," : "") << "\n    \"" << JsonEscape(out.warnings[i]) << "\"";
-  }
-  js << (out.warnings.empty() ? "" : "\n  ") << "]\n}\n";
+  const json::Json js = {{"hydrofit_version", HYDROFIT_VERSION},
+                         {"fit_file", fit_path},
+                         {"overrides", json::Overrides(options.overrides)},
+                         {"noise", json::Number(design.noise)},
+                         {"noise_correlation",
+                          json::Number(design.noise_correlation)},
+                         {"parameters", parameters},
+                         {"planned", planned_json},
+                         {"candidates", candidates},
+                         {"warnings", json::Json(out.warnings)}};
   out.design_json = (dir / "design.json").string();
-  WriteFileAtomically(out.design_json, js.str());
+  WriteFileAtomically(out.design_json, json::Dump(js));
 
   // design.csv: the planned set, then each candidate added to it
   std::ostringstream csv;
@@ -370,9 +355,9 @@ DesignResult RunDesignJob(const std::string& fit_path,
   auto row_of = [&](const std::string& rank, const std::string& set,
                     const DesignPrediction& q, double gain) {
     csv << rank << "," << set << "," << q.rank << ","
-        << (std::isfinite(gain) ? JsonNumber(gain) : "");
+        << (std::isfinite(gain) ? json::NumberText(gain) : "");
     for (size_t i = 0; i < n; ++i) {
-      csv << "," << (std::isfinite(q.std_error[i]) ? JsonNumber(q.std_error[i]) : "");
+      csv << "," << (std::isfinite(q.std_error[i]) ? json::NumberText(q.std_error[i]) : "");
     }
     csv << "\n";
   };

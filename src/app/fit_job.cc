@@ -27,6 +27,7 @@
 #include "hydrofit/output.h"
 #include "app/fit_records.h"
 #include "app/fit_setup.h"
+#include "io/json.h"
 
 namespace hydrofit {
 
@@ -120,16 +121,6 @@ std::string Num(double x) {
                        const std::string& what) {
   throw InputError(f.source_file + (line > 0 ? ":" + std::to_string(line) : "") +
                    ": " + key + ": " + what);
-}
-
-void JsonMatrix(std::ostream& js, const Eigen::MatrixXd& a) {
-  js << "[";
-  for (int i = 0; i < a.rows(); ++i) {
-    js << (i ? ", " : "") << "[";
-    for (int j = 0; j < a.cols(); ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
-    js << "]";
-  }
-  js << "]";
 }
 
 // The channel map of a record's column x (SI): scale (lowpass(x) - offset),
@@ -734,135 +725,125 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
 
   // outputs
   const std::filesystem::path dir(out_dir);
-  std::ostringstream js;
-  js << std::setprecision(10);
-  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-  js << "  \"fit_file\": \"" << JsonEscape(fit_path) << "\",\n";
-  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
-  js << "  \"name\": \"" << JsonEscape(fc.name) << "\",\n";
-  js << "  \"interrupted\": " << (f.interrupted ? "true" : "false") << ",\n";
-  js << "  \"termination\": \"" << JsonEscape(f.termination) << "\",\n";
-  js << "  \"iterations\": " << f.iterations << ",\n";
-  js << "  \"cost_before\": " << JsonNumber(f.initial_cost) << ",\n";
-  js << "  \"cost_after\": " << JsonNumber(f.final_cost) << ",\n";
-  js << "  \"residuals\": " << f.residuals << ",\n";
-  js << "  \"parameters_count\": " << params.size() << ",\n";
-  js << "  \"residual_variance\": " << JsonNumber(f.residual_variance) << ",\n";
-  js << "  \"jacobian_rank\": " << f.rank << ",\n";
-  js << "  \"robust_lags\": " << f.robust_lags << ",\n";
-  // which standard error the printed summary and ci95 use (the robust one
-  // is beside it in every parameter)
-  js << "  \"summary_std_error\": \"classical\",\n";
-  js << "  \"noise_passes\": " << f.noise_passes << ",\n";
-  js << "  \"noise_converged\": " << (f.noise_converged ? "true" : "false")
-     << ",\n";
-  js << "  \"derivatives\": \"" << (fo.numeric_derivatives ? "numeric" : "automatic")
-     << "\",\n";
-  js << "  \"solver\": {\"max_iterations\": " << fo.max_iterations
-     << ", \"loss\": \"" << fo.loss << "\", \"loss_scale\": "
-     << JsonNumber(fo.loss_scale) << ", \"trust_region\": \""
-     << (fo.dogleg ? "dogleg" : "levenberg_marquardt")
-     << "\", \"initial_trust_region_radius\": "
-     << JsonNumber(fo.initial_trust_region_radius)
-     << ", \"function_tolerance\": " << JsonNumber(fo.function_tolerance)
-     << ", \"gradient_tolerance\": " << JsonNumber(fo.gradient_tolerance)
-     << ", \"parameter_tolerance\": " << JsonNumber(fo.parameter_tolerance)
-     << ", \"starts\": " << fo.starts << ", \"start_seed\": " << fo.start_seed
-     << "},\n";
+  json::Json solver = {
+      {"max_iterations", fo.max_iterations},
+      {"loss", fo.loss},
+      {"loss_scale", json::Number(fo.loss_scale)},
+      {"trust_region", fo.dogleg ? "dogleg" : "levenberg_marquardt"},
+      {"initial_trust_region_radius",
+       json::Number(fo.initial_trust_region_radius)},
+      {"function_tolerance", json::Number(fo.function_tolerance)},
+      {"gradient_tolerance", json::Number(fo.gradient_tolerance)},
+      {"parameter_tolerance", json::Number(fo.parameter_tolerance)},
+      {"starts", fo.starts},
+      {"start_seed", fo.start_seed}};
   // multi-start: every start and the distinct minima
-  js << "  \"multi_start\": ";
-  if (f.start_runs.empty()) {
-    js << "null,\n";
-  } else {
-    auto named = [&](const std::vector<double>& v) {
-      return JsonObjectOf(f.names, v);
-    };
-    js << "{\n    \"runs\": [";
-    for (size_t k = 0; k < f.start_runs.size(); ++k) {
-      const FitResult::StartRun& run = f.start_runs[k];
-      js << (k ? "," : "") << "\n      {\"start\": " << named(run.start)
-         << ", \"value\": " << named(run.value)
-         << ", \"cost\": " << JsonNumber(run.cost)
-         << ", \"termination\": \"" << JsonEscape(run.termination)
-         << "\", \"minimum\": " << run.minimum << "}";
+  json::Json multi_start;  // null with a single start
+  if (!f.start_runs.empty()) {
+    json::Json runs = json::Json::array(), minima = json::Json::array();
+    for (const FitResult::StartRun& run : f.start_runs) {
+      runs.push_back({{"start", json::NamedNumbers(f.names, run.start)},
+                      {"value", json::NamedNumbers(f.names, run.value)},
+                      {"cost", json::Number(run.cost)},
+                      {"termination", run.termination},
+                      {"minimum", run.minimum}});
     }
-    js << "\n    ],\n    \"minima\": [";
-    for (size_t q = 0; q < f.minima.size(); ++q) {
-      js << (q ? "," : "") << "\n      {\"value\": " << named(f.minima[q].value)
-         << ", \"cost\": " << JsonNumber(f.minima[q].cost)
-         << ", \"runs\": " << f.minima[q].runs << "}";
+    for (const FitResult::Minimum& m : f.minima) {
+      minima.push_back({{"value", json::NamedNumbers(f.names, m.value)},
+                        {"cost", json::Number(m.cost)},
+                        {"runs", m.runs}});
     }
-    js << "\n    ]\n  },\n";
+    multi_start = {{"runs", runs}, {"minima", minima}};
   }
   // Ceres' iteration summaries: the solver's cost (robustified, priors
   // included) per iteration, 0 being the start
-  js << "  \"iterations_history\": [";
-  for (size_t k = 0; k < f.history.size(); ++k) {
-    const FitResult::Iteration& h = f.history[k];
-    js << (k ? "," : "") << "\n    {\"iteration\": " << h.iteration
-       << ", \"cost\": " << JsonNumber(h.cost)
-       << ", \"cost_change\": " << JsonNumber(h.cost_change)
-       << ", \"gradient_max_norm\": " << JsonNumber(h.gradient_max_norm)
-       << ", \"step_norm\": " << JsonNumber(h.step_norm)
-       << ", \"trust_region_radius\": " << JsonNumber(h.trust_region_radius)
-       << ", \"step_is_successful\": "
-       << (h.step_is_successful ? "true" : "false")
-       << ", \"pass\": " << h.pass << "}";
+  json::Json history = json::Json::array();
+  for (const FitResult::Iteration& h : f.history) {
+    history.push_back(
+        {{"iteration", h.iteration},
+         {"cost", json::Number(h.cost)},
+         {"cost_change", json::Number(h.cost_change)},
+         {"gradient_max_norm", json::Number(h.gradient_max_norm)},
+         {"step_norm", json::Number(h.step_norm)},
+         {"trust_region_radius", json::Number(h.trust_region_radius)},
+         {"step_is_successful", h.step_is_successful},
+         {"pass", h.pass}});
   }
-  js << (f.history.empty() ? "" : "\n  ") << "],\n";
-  js << "  \"parameters\": [";
+  json::Json parameters = json::Json::array();
   for (size_t i = 0; i < params.size(); ++i) {
-    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(f.names[i])
-       << "\", \"unit\": \"" << ParameterUnit(params[i])
-       << "\", \"start\": " << JsonNumber(f.start[i])
-       << ", \"value\": " << JsonNumber(f.value[i])
-       << ", \"std_error\": " << JsonNumber(f.std_error[i])
-       << ", \"ci95\": [" << JsonNumber(f.value[i] - 1.96 * f.std_error[i])
-       << ", " << JsonNumber(f.value[i] + 1.96 * f.std_error[i]) << "]"
-       << ", \"std_error_robust\": " << JsonNumber(f.std_error_robust[i])
-       << ", \"ci95_robust\": ["
-       << JsonNumber(f.value[i] - 1.96 * f.std_error_robust[i]) << ", "
-       << JsonNumber(f.value[i] + 1.96 * f.std_error_robust[i]) << "]"
-       << ", \"lower\": "
-       << (params[i].lower > -1e299 ? JsonNumber(params[i].lower) : "null")
-       << ", \"upper\": "
-       << (params[i].upper < 1e299 ? JsonNumber(params[i].upper) : "null")
-       << ", \"at_bound\": "
-       << (f.at_bound[i] < 0   ? "\"lower\""
-           : f.at_bound[i] > 0 ? "\"upper\""
-                               : "null")
-       << ", \"profile\": ";
     const ProfileInterval* pr = nullptr;
     for (const ProfileInterval& q : out.profiles) {
       if (q.parameter == static_cast<int>(i)) pr = &q;
     }
-    if (pr == nullptr) {
-      js << "null";
-    } else {
-      js << "{\"ci95\": [" << JsonNumber(pr->lower) << ", "
-         << JsonNumber(pr->upper) << "], \"lower_at_bound\": "
-         << (pr->lower_at_bound ? "true" : "false")
-         << ", \"upper_at_bound\": " << (pr->upper_at_bound ? "true" : "false")
-         << ", \"points\": [";
-      for (size_t k = 0; k < pr->points.size(); ++k) {
-        js << (k ? ", " : "") << "[" << JsonNumber(pr->points[k].first) << ", "
-           << JsonNumber(pr->points[k].second) << "]";
+    json::Json profile;  // null when not profiled
+    if (pr != nullptr) {
+      json::Json points = json::Json::array();
+      for (const auto& [x, y] : pr->points) {
+        points.push_back(json::Json::array({json::Number(x), json::Number(y)}));
       }
-      js << "]}";
+      profile = {{"ci95", json::Json::array({json::Number(pr->lower),
+                                             json::Number(pr->upper)})},
+                 {"lower_at_bound", pr->lower_at_bound},
+                 {"upper_at_bound", pr->upper_at_bound},
+                 {"points", points}};
     }
-    js << "}";
+    const double half = 1.96 * f.std_error[i];
+    const double half_robust = 1.96 * f.std_error_robust[i];
+    parameters.push_back(
+        {{"name", f.names[i]},
+         {"unit", ParameterUnit(params[i])},
+         {"start", json::Number(f.start[i])},
+         {"value", json::Number(f.value[i])},
+         {"std_error", json::Number(f.std_error[i])},
+         {"ci95", json::Json::array({json::Number(f.value[i] - half),
+                                     json::Number(f.value[i] + half)})},
+         {"std_error_robust", json::Number(f.std_error_robust[i])},
+         {"ci95_robust",
+          json::Json::array({json::Number(f.value[i] - half_robust),
+                             json::Number(f.value[i] + half_robust)})},
+         {"lower", params[i].lower > -1e299 ? json::Number(params[i].lower)
+                                            : json::Json()},
+         {"upper", params[i].upper < 1e299 ? json::Number(params[i].upper)
+                                           : json::Json()},
+         {"at_bound", f.at_bound[i] < 0   ? json::Json("lower")
+                      : f.at_bound[i] > 0 ? json::Json("upper")
+                                          : json::Json()},
+         {"profile", profile}});
   }
-  js << "\n  ],\n  \"correlation\": ";
-  JsonMatrix(js, f.correlation);
-  js << ",\n  \"determined_combinations\": [";
-  for (size_t k = 0; k < f.determined.size(); ++k) {
-    const FitResult::Combination& c = f.determined[k];
-    js << (k ? "," : "") << "\n    {\"coefficients\": "
-       << JsonObjectOf(f.names, c.coefficients)
-       << ", \"value\": " << JsonNumber(c.value)
-       << ", \"std_error\": " << JsonNumber(c.std_error) << "}";
+  json::Json determined = json::Json::array();
+  for (const FitResult::Combination& c : f.determined) {
+    determined.push_back(
+        {{"coefficients", json::NamedNumbers(f.names, c.coefficients)},
+         {"value", json::Number(c.value)},
+         {"std_error", json::Number(c.std_error)}});
   }
-  js << (f.determined.empty() ? "" : "\n  ") << "]";
+  json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"fit_file", fit_path},
+      {"overrides", json::Overrides(options.overrides)},
+      {"name", fc.name},
+      {"interrupted", f.interrupted},
+      {"termination", f.termination},
+      {"iterations", f.iterations},
+      {"cost_before", json::Number(f.initial_cost)},
+      {"cost_after", json::Number(f.final_cost)},
+      {"residuals", f.residuals},
+      {"parameters_count", params.size()},
+      {"residual_variance", json::Number(f.residual_variance)},
+      {"jacobian_rank", f.rank},
+      {"robust_lags", f.robust_lags},
+      // which standard error the printed summary and ci95 use (the robust
+      // one is beside it in every parameter)
+      {"summary_std_error", "classical"},
+      {"noise_passes", f.noise_passes},
+      {"noise_converged", f.noise_converged},
+      {"derivatives", fo.numeric_derivatives ? "numeric" : "automatic"},
+      {"solver", solver},
+      {"multi_start", multi_start},
+      {"iterations_history", history},
+      {"parameters", parameters},
+      {"correlation", json::Matrix(f.correlation)},
+      {"determined_combinations", determined}};
 
   // every record at the start values and at the fitted ones, and the
   // whiteness of each time-series channel's residuals at the fitted ones:
@@ -911,89 +892,81 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
         out.fit.warnings.push_back(
             "record " + fr.name + ", channel " + loaded[r].columns[c] +
             ": residuals not white (lag-1 autocorrelation " +
-            JsonNumber(std::round(100.0 * w.lag1_autocorrelation) / 100.0) +
-            ", Ljung-Box Q = " + JsonNumber(std::round(w.ljung_box_q)) +
+            json::NumberText(std::round(100.0 * w.lag1_autocorrelation) /
+                             100.0) +
+            ", Ljung-Box Q = " + json::NumberText(std::round(w.ljung_box_q)) +
             " over " + std::to_string(w.lags) + " lags, p = " +
-            JsonNumber(w.p_value) + "): " + where +
+            json::NumberText(w.p_value) + "): " + where +
             ", or the noise is correlated; the standard errors assume "
             "independent residuals and are then too small "
             "(std_error_robust allows for it)");
       }
     }
   }
-  js << ",\n  \"warnings\": [";
-  for (size_t i = 0; i < f.warnings.size(); ++i) {
-    js << (i ? "," : "") << "\n    \"" << JsonEscape(f.warnings[i]) << "\"";
-  }
-  js << "\n  ],\n  \"records\": [";
+  js["warnings"] = json::Json(f.warnings);
 
+  json::Json records_json = json::Json::array();
   for (size_t r = 0; r < records.size(); ++r) {
     const FitRecord& fr = records[r];
     const LoadedRecord& lr = loaded[r];
     // before and after
     const std::vector<std::vector<double>>& before = before_all[r];
     const std::vector<std::vector<double>>& after = after_all[r];
-    js << (r ? "," : "") << "\n    {\"name\": \"" << JsonEscape(fr.name)
-       << "\", \"residual\": \""
-       << (fr.kind == FitResidualKind::kSpectrum
-               ? "spectrum"
-               : (fr.kind == FitResidualKind::kStatistics ? "statistics"
-                                                          : "time_series"))
-       << "\", \"channels\": [";
+    json::Json channels = json::Json::array();
     for (size_t c = 0; c < fr.channels.size(); ++c) {
       // NRMSE (by the measured range) and R^2 of the time series, after
       const RecordChannel& ch = fr.channels[c];
       const ChannelErrors e = CompareChannel(ch.value, after[c]);
-      js << (c ? ", " : "") << "{\"column\": \"" << JsonEscape(lr.columns[c])
-         << "\", \"weight\": " << JsonNumber(f.weights[r][c])
-         << ", \"weight_source\": \"" << lr.weight_sources[c] << "\""
-         << ", \"noise_std\": "
-         << JsonNumber(f.noise_std[r][c] * lr.quantities[c].display)
-         << ", \"samples\": " << ch.value.size()
-         << ", \"rmse\": " << JsonNumber(e.rmse * lr.quantities[c].display)
-         << ", \"unit\": \"" << lr.quantities[c].unit
-         << "\", \"nrmse\": " << JsonNumber(e.nrmse)
-         << ", \"r2\": " << JsonNumber(e.r2);
+      json::Json cj = {
+          {"column", lr.columns[c]},
+          {"weight", json::Number(f.weights[r][c])},
+          {"weight_source", lr.weight_sources[c]},
+          {"noise_std",
+           json::Number(f.noise_std[r][c] * lr.quantities[c].display)},
+          {"samples", ch.value.size()},
+          {"rmse", json::Number(e.rmse * lr.quantities[c].display)},
+          {"unit", lr.quantities[c].unit},
+          {"nrmse", json::Number(e.nrmse)},
+          {"r2", json::Number(e.r2)}};
       if (c < whiteness[r].size()) {
         const signal::Whiteness& w = whiteness[r][c];
-        js << ", \"residual_lag1_autocorrelation\": "
-           << JsonNumber(w.lag1_autocorrelation)
-           << ", \"ljung_box\": {\"lags\": " << w.lags
-           << ", \"q\": " << JsonNumber(w.ljung_box_q)
-           << ", \"p_value\": " << JsonNumber(w.p_value) << "}";
+        cj["residual_lag1_autocorrelation"] =
+            json::Number(w.lag1_autocorrelation);
+        cj["ljung_box"] = {{"lags", w.lags},
+                           {"q", json::Number(w.ljung_box_q)},
+                           {"p_value", json::Number(w.p_value)}};
         const ResidualSpectrum& sp = spectra[r][c];
-        js << ", \"residual_spectrum\": ";
-        if (!sp.ok) {
-          js << "null";
-        } else {
+        json::Json spectrum;  // null when the channel has none
+        if (sp.ok) {
           const double d2 = lr.quantities[c].display * lr.quantities[c].display;
-          auto list = [&](const std::vector<double>& v, double factor) {
-            js << "[";
-            for (size_t k = 0; k < v.size(); ++k) {
-              js << (k ? ", " : "") << JsonNumber(v[k] * factor);
-            }
-            js << "]";
+          auto scaled = [d2](std::vector<double> v) {
+            for (double& x : v) x *= d2;
+            return json::Numbers(v);
           };
           // the unit squared per Hz: (m/s^2)^2/Hz for a compound unit
           const std::string& u = lr.quantities[c].unit;
           const bool compound = u.find_first_of("/^ ") != std::string::npos;
-          js << "{\"unit\": \"" << (compound ? "(" + u + ")" : u)
-             << "^2/Hz\", \"segments\": " << sp.segments
-             << ", \"peak_hz\": " << JsonNumber(sp.peak_hz)
-             << ", \"peak_over_median\": " << JsonNumber(sp.peak_over_median)
-             << ", \"peak_share_of_measured\": " << JsonNumber(sp.peak_share)
-             << ", \"frequency_hz\": ";
-          list(sp.frequency_hz, 1.0);
-          js << ", \"residual\": ";
-          list(sp.residual, d2);
-          js << ", \"measured\": ";
-          list(sp.measured, d2);
-          js << "}";
+          spectrum = {{"unit", (compound ? "(" + u + ")" : u) + "^2/Hz"},
+                      {"segments", sp.segments},
+                      {"peak_hz", json::Number(sp.peak_hz)},
+                      {"peak_over_median", json::Number(sp.peak_over_median)},
+                      {"peak_share_of_measured", json::Number(sp.peak_share)},
+                      {"frequency_hz", json::Numbers(sp.frequency_hz)},
+                      {"residual", scaled(sp.residual)},
+                      {"measured", scaled(sp.measured)}};
         }
+        cj["residual_spectrum"] = spectrum;
       }
-      js << "}";
+      channels.push_back(std::move(cj));
     }
-    js << "]}";
+    records_json.push_back(
+        {{"name", fr.name},
+         {"residual", fr.kind == FitResidualKind::kSpectrum
+                          ? "spectrum"
+                          : (fr.kind == FitResidualKind::kStatistics
+                                 ? "statistics"
+                                 : "time_series")},
+         {"channels", channels}});
     const std::string csv =
         ComparisonCsv(fr, lr, {{"_before", &before}, {"_after", &after}});
     const std::string cmp = (dir / ("comparison_" + fr.name + ".csv")).string();
@@ -1013,9 +986,10 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     }
   }
   out.wall_time = std::chrono::duration<double>(Clock::now() - start_time).count();
-  js << "\n  ],\n  \"wall_time_s\": " << JsonNumber(out.wall_time) << "\n}\n";
+  js["records"] = records_json;
+  js["wall_time_s"] = json::Number(out.wall_time);
   out.fit_json = (dir / "fit.json").string();
-  WriteFileAtomically(out.fit_json, js.str());
+  WriteFileAtomically(out.fit_json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
   return out;
 }

@@ -3,6 +3,7 @@
 #include "hydrofit/irf.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -10,6 +11,8 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/model.h"
 #include "hydrofit/output.h"
+#include "io/json.h"
+#include "io/output_json.h"
 
 namespace hydrofit {
 
@@ -54,13 +57,14 @@ IrfResult RunIrf(const IrfOptions& o) {
   if (o.state_space) {
     const double extent = r.kernel.tau.back();
     if (!(o.tau_max > 0.0) || o.tau_max > extent + 1e-9) {
-      throw InputError("hydrofit irf: --tau-max = " + JsonNumber(o.tau_max) +
+      throw InputError("hydrofit irf: --tau-max = " +
+                       json::NumberText(o.tau_max) +
                        " s; expected 0 < tau_max <= the kernel extent " +
-                       JsonNumber(extent) + " s (--extent)");
+                       json::NumberText(extent) + " s (--extent)");
     }
     if (!(o.taper_fraction > 0.0) || o.taper_fraction > 1.0) {
       throw InputError("hydrofit irf: --taper-fraction = " +
-                       JsonNumber(o.taper_fraction) +
+                       json::NumberText(o.taper_fraction) +
                        "; expected 0 < taper_fraction <= 1");
     }
     tapered.resize(r.kernel.kernel.size());
@@ -154,112 +158,74 @@ IrfResult RunIrf(const IrfOptions& o) {
   }
   {
     const RadiationKernel& k = r.kernel;
-    std::ostringstream js;
-    auto matrix = [&](const Matrix6d& a) {
-      js << "[";
-      for (int i = 0; i < 6; ++i) {
-        js << (i ? ", " : "") << "[";
-        for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
-        js << "]";
-      }
-      js << "]";
+    const auto numbers = [](const std::array<double, 6>& a) {
+      return json::Numbers(std::vector<double>(a.begin(), a.end()));
     };
-    js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-    js << "  \"database\": \"" << JsonEscape(o.database) << "\",\n";
-    js << "  \"database_format\": \"" << JsonEscape(db.format) << "\",\n";
-    js << "  \"database_notes\": [";
-    for (size_t i = 0; i < db.notes.size(); ++i) {
-      js << (i ? ", " : "") << "\"" << JsonEscape(db.notes[i]) << "\"";
-    }
-    js << "],\n";
-    js << "  \"files_read\": [";
-    for (size_t i = 0; i < db.files_read.size(); ++i) {
-      js << (i ? ", " : "") << "\"" << JsonEscape(db.files_read[i]) << "\"";
-    }
-    js << "],\n";
-    js << "  \"rho_kg_m3\": " << JsonNumber(db.rho) << ", \"g_m_s2\": "
-       << JsonNumber(db.g) << ", \"ulen_m\": " << JsonNumber(db.ulen) << ",\n";
-    js << "  \"point_m\": [" << JsonNumber(o.point.x()) << ", "
-       << JsonNumber(o.point.y()) << ", " << JsonNumber(o.point.z()) << "],\n";
-    js << "  \"kernel_dt_s\": " << JsonNumber(k.dt) << ",\n";
-    js << "  \"kernel_extent_s\": " << JsonNumber(k.tau.back()) << ",\n";
-    js << "  \"integration\": \"" << JsonEscape(k.metadata.integration)
-       << "\",\n";
-    js << "  \"tail\": \"" << JsonEscape(k.metadata.tail) << "\",\n";
-    js << "  \"low_frequency\": \"" << JsonEscape(k.metadata.low_frequency)
-       << "\",\n";
-    js << "  \"tail_share\": [";
-    for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << JsonNumber(k.metadata.tail_share[i]);
-    }
-    js << "],\n  \"added_mass_infinite_ogilvie\": ";
-    matrix(k.added_mass_infinite);
-    js << ",\n  \"added_mass_infinite_ogilvie_std\": ";
-    matrix(k.added_mass_infinite_std);
-    js << ",\n  \"added_mass_infinite_database\": ";
+    json::Json js = {
+        {"hydrofit_version", HYDROFIT_VERSION},
+        {"database", o.database},
+        {"database_format", db.format},
+        {"database_notes", db.notes},
+        {"files_read", db.files_read},
+        {"rho_kg_m3", json::Number(db.rho)},
+        {"g_m_s2", json::Number(db.g)},
+        {"ulen_m", json::Number(db.ulen)},
+        {"point_m", json::Numbers(o.point)},
+        {"kernel_dt_s", json::Number(k.dt)},
+        {"kernel_extent_s", json::Number(k.tau.back())},
+        {"integration", k.metadata.integration},
+        {"tail", k.metadata.tail},
+        {"low_frequency", k.metadata.low_frequency},
+        {"tail_share", numbers(k.metadata.tail_share)},
+        {"added_mass_infinite_ogilvie", json::Matrix(k.added_mass_infinite)},
+        {"added_mass_infinite_ogilvie_std",
+         json::Matrix(k.added_mass_infinite_std)}};
     if (k.added_mass_infinite_database) {
-      matrix(*k.added_mass_infinite_database);
-      js << ",\n  \"added_mass_infinite_relative_difference\": ";
-      matrix(*k.added_mass_infinite_relative_difference);
+      js["added_mass_infinite_database"] =
+          json::Matrix(*k.added_mass_infinite_database);
+      js["added_mass_infinite_relative_difference"] =
+          json::Matrix(*k.added_mass_infinite_relative_difference);
     } else {
-      js << "null";
+      js["added_mass_infinite_database"] = nullptr;
     }
-    js << ",\n  \"reconstruction_max_error\": {\"added_mass\": ";
-    matrix(r.check.added_mass_max_error);
-    js << ", \"damping\": ";
-    matrix(r.check.damping_max_error);
-    js << "},\n";
+    js["reconstruction_max_error"] = {
+        {"added_mass", json::Matrix(r.check.added_mass_max_error)},
+        {"damping", json::Matrix(r.check.damping_max_error)}};
     if (r.realization) {
       const KernelRealization& ss = *r.realization;
-      js << "  \"state_space\": {\"tau_max_s\": " << JsonNumber(o.tau_max)
-         << ", \"taper_fraction\": " << JsonNumber(o.taper_fraction)
-         << ", \"dt_s\": " << JsonNumber(ss.dt)
-         << ", \"tolerance\": " << JsonNumber(ss.tolerance)
-         << ", \"max_order\": " << ss.max_order
-         << ", \"total_order\": " << ss.total_order
-         << ", \"max_error\": " << JsonNumber(ss.max_error)
-         << ",\n    \"hankel\": {\"rows\": " << ss.hankel_rows
-         << ", \"columns\": " << ss.hankel_cols
-         << ", \"column_stride\": " << ss.hankel_stride
-         << ", \"lags\": " << ss.markov_count << "},\n    \"entries\": [";
-      for (size_t e = 0; e < ss.entries.size(); ++e) {
-        const RealizedEntry& en = ss.entries[e];
-        js << (e ? ", " : "") << "\n      {\"entry\": \"L"
-           << PairName(en.row, en.col) << "\", \"order\": " << en.order
-           << ", \"error\": " << JsonNumber(en.error)
-           << ", \"spectral_radius\": " << JsonNumber(en.spectral_radius)
-           << ", \"reflected\": " << (en.reflected ? "true" : "false") << "}";
+      json::Json entries = json::Json::array();
+      for (const RealizedEntry& en : ss.entries) {
+        entries.push_back({{"entry", "L" + PairName(en.row, en.col)},
+                           {"order", en.order},
+                           {"error", json::Number(en.error)},
+                           {"spectral_radius", json::Number(en.spectral_radius)},
+                           {"reflected", en.reflected}});
       }
-      js << "],\n    \"orders\": [";
-      for (int i = 0; i < 6; ++i) {
-        js << (i ? ", " : "") << "[";
-        for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << ss.orders(i, j);
-        js << "]";
-      }
-      js << "],\n    \"passivity\": {\"min_damping\": [";
-      for (int i = 0; i < 6; ++i) {
-        js << (i ? ", " : "") << JsonNumber(ss.min_damping[i]);
-      }
-      js << "], \"min_damping_omega_rad_s\": [";
-      for (int i = 0; i < 6; ++i) {
-        js << (i ? ", " : "") << JsonNumber(ss.min_damping_omega[i]);
-      }
-      js << "], \"min_damping_sampled_kernel\": [";
-      for (int i = 0; i < 6; ++i) {
-        js << (i ? ", " : "") << JsonNumber(ss.min_damping_exact[i]);
-      }
-      js << "]}},\n";
+      js["state_space"] = {
+          {"tau_max_s", json::Number(o.tau_max)},
+          {"taper_fraction", json::Number(o.taper_fraction)},
+          {"dt_s", json::Number(ss.dt)},
+          {"tolerance", json::Number(ss.tolerance)},
+          {"max_order", ss.max_order},
+          {"total_order", ss.total_order},
+          {"max_error", json::Number(ss.max_error)},
+          {"hankel",
+           {{"rows", ss.hankel_rows},
+            {"columns", ss.hankel_cols},
+            {"column_stride", ss.hankel_stride},
+            {"lags", ss.markov_count}}},
+          {"entries", std::move(entries)},
+          {"orders", json::Matrix(ss.orders.cast<double>())},
+          {"passivity",
+           {{"min_damping", numbers(ss.min_damping)},
+            {"min_damping_omega_rad_s", numbers(ss.min_damping_omega)},
+            {"min_damping_sampled_kernel", numbers(ss.min_damping_exact)}}}};
     }
-    const Vector6d& decay = r.kernel_decay;
-    js << "  \"kernel_decay_at_tau_max\": {\"tau_max_s\": "
-       << JsonNumber(o.tau_max)
-       << ", \"taper_fraction\": " << JsonNumber(o.taper_fraction)
-       << ", \"ratio\": [";
-    for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << JsonNumber(decay(i));
-    }
-    js << "]},\n";
-    js << "  \"passivity\": " << PassivityJson(r.passivity) << ",\n";
+    js["kernel_decay_at_tau_max"] = {
+        {"tau_max_s", json::Number(o.tau_max)},
+        {"taper_fraction", json::Number(o.taper_fraction)},
+        {"ratio", json::Numbers(r.kernel_decay)}};
+    js["passivity"] = PassivityJson(r.passivity);
     std::vector<std::string> warnings = k.metadata.warnings;
     warnings.insert(warnings.end(), r.kernel_decay_notes.begin(),
                     r.kernel_decay_notes.end());
@@ -269,12 +235,8 @@ IrfResult RunIrf(const IrfOptions& o) {
       warnings.insert(warnings.end(), r.realization->warnings.begin(),
                       r.realization->warnings.end());
     }
-    js << "  \"warnings\": [";
-    for (size_t i = 0; i < warnings.size(); ++i) {
-      js << (i ? ", " : "") << "\n    \"" << JsonEscape(warnings[i]) << "\"";
-    }
-    js << "]\n}\n";
-    WriteFileAtomically(r.summary_path, js.str());
+    js["warnings"] = warnings;
+    WriteFileAtomically(r.summary_path, json::Dump(js));
   }
   directory_lock.Publish();  // the set is complete
   return r;

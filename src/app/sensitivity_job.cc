@@ -15,6 +15,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/output.h"
 #include "hydrofit/sensitivity_config.h"
+#include "io/json.h"
 
 namespace hydrofit {
 
@@ -361,90 +362,80 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
 
   out.wall_time =
       std::chrono::duration<double>(Clock::now() - start_time).count();
-  auto list = [](const std::vector<double>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) {
-      s += (i ? ", " : "") + JsonNumber(v[i]);
-    }
-    return s + "]";
-  };
-  std::ostringstream js;
-  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-  js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
-  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
-  js << "  \"params_file\": \"" << JsonEscape(params_path) << "\",\n";
-  js << "  \"name\": \"" << JsonEscape(sc.name) << "\",\n";
-  js << "  \"derivatives\": \"automatic\",\n";
-  js << "  \"jet_passes\": " << r.jet_passes << ",\n";
-  js << "  \"double_runs\": " << r.double_runs << ",\n";
-  js << "  \"jet_double_mismatch\": " << JsonNumber(r.jet_double_mismatch)
-     << ",\n";
-  js << "  \"simulated_duration_s\": " << JsonNumber(duration) << ",\n";
-  js << "  \"output_step_s\": "
-     << JsonNumber(model.output_every * model.time_step) << ",\n";
-  js << "  \"swept\": " << (sweep ? "true" : "false") << ",\n";
-  js << "  \"parameters\": [";
+  json::Json parameters_js = json::Json::array();
   for (size_t p = 0; p < np; ++p) {
     const FitParameter& f = out.parameters[p];
-    js << (p ? "," : "") << "\n    {\"name\": \"" << JsonEscape(f.name)
-       << "\", \"kind\": \"" << sc.parameters[p].parameter.kind
-       << "\", \"unit\": \"" << out.parameter_units[p]
-       << "\", \"nominal\": " << JsonNumber(nominal[p])
-       << ", \"nominal_from\": \"" << sources[p] << "\", \"sweep\": ";
+    json::Json sweep_js;  // null when not swept
     if (sweep && !r.sweeps[p].values.empty()) {
-      js << "{\"values\": " << list(r.sweeps[p].values)
-         << ", \"factors\": " << list(r.sweeps[p].factors)
-         << ", \"nominal_index\": " << r.sweeps[p].nominal_index << "}";
-    } else {
-      js << "null";
+      sweep_js = {{"values", json::Numbers(r.sweeps[p].values)},
+                  {"factors", json::Numbers(r.sweeps[p].factors)},
+                  {"nominal_index", r.sweeps[p].nominal_index}};
     }
-    js << "}";
+    parameters_js.push_back({{"name", f.name},
+                             {"kind", sc.parameters[p].parameter.kind},
+                             {"unit", out.parameter_units[p]},
+                             {"nominal", json::Number(nominal[p])},
+                             {"nominal_from", sources[p]},
+                             {"sweep", std::move(sweep_js)}});
   }
-  js << "\n  ],\n  \"statistics\": [";
+  json::Json statistics_js = json::Json::array();
   for (size_t s = 0; s < ns; ++s) {
     const ResponseStatistic& st = out.statistics[s];
-    js << (s ? "," : "") << "\n    {\"name\": \"" << JsonEscape(st.name)
-       << "\", \"channel\": \"" << JsonEscape(sc.statistics[s].channel)
-       << "\", \"statistic\": \"" << StatisticKindName(st.kind)
-       << "\", \"unit\": \"" << JsonEscape(out.statistic_units[s])
-       << "\", \"window\": [" << JsonNumber(st.window_start) << ", "
-       << JsonNumber(st.window_end)
-       << "], \"samples\": " << WindowSamples(model, st).size()
-       << ", \"nominal\": " << JsonNumber(r.nominal[s]) << ", \"ranking\": [";
+    json::Json ranking = json::Json::array();
     for (size_t k = 0; k < np; ++k) {
-      js << (k ? ", " : "") << "\""
-         << JsonEscape(out.parameters[r.ranking[s][k]].name) << "\"";
+      ranking.push_back(out.parameters[r.ranking[s][k]].name);
     }
-    js << "],\n     \"sensitivities\": [";
+    json::Json sensitivities = json::Json::array();
     for (size_t p = 0; p < np; ++p) {
-      js << (p ? "," : "") << "\n       {\"parameter\": \""
-         << JsonEscape(out.parameters[p].name)
-         << "\", \"derivative\": " << JsonNumber(r.derivative(s, p))
-         << ", \"derivative_unit\": \""
-         << JsonEscape(PerUnit(out.statistic_units[s], out.parameter_units[p]))
-         << "\", \"elasticity\": " << JsonNumber(r.elasticity(s, p))
-         << ", \"rank\": " << r.rank(s, p) << ", \"sweep\": ";
+      json::Json sweep_js;  // null when not swept
       if (sweep && !r.sweeps[p].values.empty()) {
-        js << "{\"statistic\": " << list(r.sweeps[p].statistic[s])
-           << ", \"min\": " << JsonNumber(r.sweep_min(s, p))
-           << ", \"max\": " << JsonNumber(r.sweep_max(s, p))
-           << ", \"local_slope\": " << JsonNumber(r.local_slope(s, p))
-           << ", \"nonlinearity\": " << JsonNumber(r.nonlinearity(s, p))
-           << ", \"assessment\": \"" << JsonEscape(r.assessment[s][p]) << "\"}";
-      } else {
-        js << "null";
+        sweep_js = {{"statistic", json::Numbers(r.sweeps[p].statistic[s])},
+                    {"min", json::Number(r.sweep_min(s, p))},
+                    {"max", json::Number(r.sweep_max(s, p))},
+                    {"local_slope", json::Number(r.local_slope(s, p))},
+                    {"nonlinearity", json::Number(r.nonlinearity(s, p))},
+                    {"assessment", r.assessment[s][p]}};
       }
-      js << "}";
+      sensitivities.push_back(
+          {{"parameter", out.parameters[p].name},
+           {"derivative", json::Number(r.derivative(s, p))},
+           {"derivative_unit",
+            PerUnit(out.statistic_units[s], out.parameter_units[p])},
+           {"elasticity", json::Number(r.elasticity(s, p))},
+           {"rank", r.rank(s, p)},
+           {"sweep", std::move(sweep_js)}});
     }
-    js << "]}";
+    statistics_js.push_back(
+        {{"name", st.name},
+         {"channel", sc.statistics[s].channel},
+         {"statistic", StatisticKindName(st.kind)},
+         {"unit", out.statistic_units[s]},
+         {"window", json::Json::array({json::Number(st.window_start),
+                                       json::Number(st.window_end)})},
+         {"samples", WindowSamples(model, st).size()},
+         {"nominal", json::Number(r.nominal[s])},
+         {"ranking", std::move(ranking)},
+         {"sensitivities", std::move(sensitivities)}});
   }
-  js << "\n  ],\n  \"warnings\": [";
-  for (size_t i = 0; i < r.warnings.size(); ++i) {
-    js << (i ? "," : "") << "\n    \"" << JsonEscape(r.warnings[i]) << "\"";
-  }
-  js << "\n  ],\n  \"wall_time_s\": " << JsonNumber(out.wall_time) << "\n}\n";
+  const json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"case_file", case_path},
+      {"overrides", json::Overrides(options.overrides)},
+      {"params_file", params_path},
+      {"name", sc.name},
+      {"derivatives", "automatic"},
+      {"jet_passes", r.jet_passes},
+      {"double_runs", r.double_runs},
+      {"jet_double_mismatch", json::Number(r.jet_double_mismatch)},
+      {"simulated_duration_s", json::Number(duration)},
+      {"output_step_s", json::Number(model.output_every * model.time_step)},
+      {"swept", sweep},
+      {"parameters", std::move(parameters_js)},
+      {"statistics", std::move(statistics_js)},
+      {"warnings", json::Json(r.warnings)},
+      {"wall_time_s", json::Number(out.wall_time)}};
   out.json = (dir / "sensitivity.json").string();
-  WriteFileAtomically(out.json, js.str());
+  WriteFileAtomically(out.json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
   return out;
 }

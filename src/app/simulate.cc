@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -23,7 +22,9 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/output.h"
 #include "hydrofit/parameters.h"
+#include "io/json.h"
 #include "io/netcdf_series.h"
+#include "io/output_json.h"
 #include "io/text_util.h"
 
 namespace hydrofit {
@@ -33,16 +34,6 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char* kLoadSuffix[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-
-void JsonMatrix(std::ostream& js, const Matrix6d& a) {
-  js << "[";
-  for (int i = 0; i < 6; ++i) {
-    js << (i ? ", " : "") << "[";
-    for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << JsonNumber(a(i, j));
-    js << "]";
-  }
-  js << "]";
-}
 
 std::string UtcNow() {
   std::time_t now = std::time(nullptr);
@@ -209,12 +200,13 @@ SimulateResult RunSimulate(const std::string& case_path,
         std::floor(static_cast<double>(model.n_steps) / model.output_every) *
         model.output_every * model.time_step;
     if (stats_from > last_row + 1e-9 * std::max(1.0, last_row)) {
-      throw InputError("--stats-from: got " + JsonNumber(stats_from) +
+      throw InputError("--stats-from: got " + json::NumberText(stats_from) +
                        " s" +
                        (options.stats_from < 0.0 ? " (the case's ramp_time)"
                                                  : "") +
                        ", expected at most the last output time, " +
-                       JsonNumber(last_row) + " s (statistics over no row)");
+                       json::NumberText(last_row) +
+                       " s (statistics over no row)");
     }
   }
   // the columns written (--channels), checked before anything is written;
@@ -372,210 +364,167 @@ SimulateResult RunSimulate(const std::string& case_path,
       std::chrono::duration<double>(Clock::now() - start).count();
 
   // summary.json
-  std::ostringstream js;
-  js << std::setprecision(10);
-  js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n";
-  js << "  \"case_file\": \"" << JsonEscape(case_path) << "\",\n";
-  js << "  \"overrides\": " << OverridesJson(options.overrides) << ",\n";
-  js << "  \"case_name\": \"" << JsonEscape(config.name) << "\",\n";
-  js << "  \"method\": \""
-     << (model.potential.enabled ? "potential" : "morison") << "\",\n";
+  json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"case_file", case_path},
+      {"overrides", json::Overrides(options.overrides)},
+      {"case_name", config.name},
+      {"method", model.potential.enabled ? "potential" : "morison"}};
   if (model.potential.enabled) {
     const PotentialModel& pm = model.potential;
-    js << "  \"potential\": {\n    \"database\": \"" << JsonEscape(pm.database)
-       << "\",\n    \"database_format\": \"" << JsonEscape(pm.database_format)
-       << "\",\n    \"radiation\": \""
-       << (pm.radiation == RadiationFormulation::kBodyFrame ? "body_frame"
-                                                           : "small_rotations")
-       << "\",\n    \"tau_max_s\": " << JsonNumber(pm.tau_max)
-       << ",\n    \"taper\": \"half-cosine from "
-       << JsonNumber((1.0 - pm.taper_fraction) * pm.tau_max) << " s to "
-       << JsonNumber(pm.tau_max) << " s\""
-       << ",\n    \"memory\": \""
-       << (pm.memory == RadiationMemory::kStateSpace ? "state_space"
-                                                      : "convolution")
-       << "\"";
+    json::Json p = {
+        {"database", pm.database},
+        {"database_format", pm.database_format},
+        {"radiation", pm.radiation == RadiationFormulation::kBodyFrame
+                          ? "body_frame"
+                          : "small_rotations"},
+        {"tau_max_s", json::Number(pm.tau_max)},
+        {"taper", "half-cosine from " +
+                      json::NumberText((1.0 - pm.taper_fraction) * pm.tau_max) +
+                      " s to " + json::NumberText(pm.tau_max) + " s"},
+        {"memory", pm.memory == RadiationMemory::kStateSpace ? "state_space"
+                                                              : "convolution"}};
     if (pm.memory == RadiationMemory::kStateSpace) {
       const KernelRealization& r = pm.realization;
-      js << ",\n    \"state_space\": {\"tolerance\": "
-         << JsonNumber(r.tolerance) << ", \"total_order\": " << r.total_order
-         << ", \"max_error\": " << JsonNumber(r.max_error)
-         << ", \"entries\": " << r.entries.size() << "}";
+      p["state_space"] = {{"tolerance", json::Number(r.tolerance)},
+                          {"total_order", r.total_order},
+                          {"max_error", json::Number(r.max_error)},
+                          {"entries", r.entries.size()}};
     }
-    js << ",\n    \"kernel_dt_s\": " << JsonNumber(pm.kernel_dt)
-       << ",\n    \"kernel_extent_s\": "
-       << JsonNumber(pm.kernel_dt * (pm.kernel.size() - 1))
-       << ",\n    \"excitation\": \"" << JsonEscape(pm.excitation_used)
-       << "\",\n    \"diffraction_position\": \""
-       << (pm.diffraction_follows_body ? "instantaneous" : "mean")
-       << "\",\n    \"hydrostatics\": {\"source\": \""
-       << (pm.linear_hydrostatics ? "database" : "members")
-       << "\", \"rest_load_at_reference\": [";
-    for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << JsonNumber(pm.hydrostatic_rest_load(i));
-    }
-    js << "],\n      \"members_stiffness_at_reference\": ";
-    JsonMatrix(js, pm.members_hydrostatic_stiffness);
-    js << ",\n      \"database_stiffness_at_reference\": ";
-    if (pm.has_database_hydrostatics) {
-      JsonMatrix(js, pm.database_hydrostatic_stiffness);
-    } else {
-      js << "null";
-    }
-    js << "},\n    \"kernel_decay_at_tau_max\": [";
-    for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << JsonNumber(pm.kernel_decay(i));
-    }
-    js << "],\n    \"passivity\": " << PassivityJson(pm.passivity)
-       << ",\n    \"froude_krylov_share\": [";
-    for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << JsonNumber(pm.froude_krylov_share(i));
-    }
-    js << "],\n    \"coefficients\": \""
-       << (pm.constant_coefficients ? "constant" : "database") << "\"";
+    p["kernel_dt_s"] = json::Number(pm.kernel_dt);
+    p["kernel_extent_s"] = json::Number(pm.kernel_dt * (pm.kernel.size() - 1));
+    p["excitation"] = pm.excitation_used;
+    p["diffraction_position"] =
+        pm.diffraction_follows_body ? "instantaneous" : "mean";
+    p["hydrostatics"] = {
+        {"source", pm.linear_hydrostatics ? "database" : "members"},
+        {"rest_load_at_reference", json::Numbers(pm.hydrostatic_rest_load)},
+        {"members_stiffness_at_reference",
+         json::Matrix(pm.members_hydrostatic_stiffness)},
+        {"database_stiffness_at_reference",
+         pm.has_database_hydrostatics
+             ? json::Matrix(pm.database_hydrostatic_stiffness)
+             : json::Json()}};
+    p["kernel_decay_at_tau_max"] = json::Numbers(pm.kernel_decay);
+    p["passivity"] = PassivityJson(pm.passivity);
+    p["froude_krylov_share"] = json::Numbers(pm.froude_krylov_share);
+    p["coefficients"] = pm.constant_coefficients ? "constant" : "database";
     if (pm.constant_coefficients) {
-      js << ",\n    \"constant_frequency_rad_s\": "
-         << JsonNumber(pm.constant_omega)
-         << ",\n    \"radiation_damping\": ";
-      JsonMatrix(js, pm.radiation_damping);
+      p["constant_frequency_rad_s"] = json::Number(pm.constant_omega);
+      p["radiation_damping"] = json::Matrix(pm.radiation_damping);
     }
-    js << ",\n    \"added_mass_infinite_used\": ";
     Matrix6d scaled = pm.added_mass_infinite;
     const Vector6d& s = model.config.potential.added_mass_scale;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) scaled(i, j) *= std::sqrt(s(i) * s(j));
     }
-    JsonMatrix(js, scaled);
-    js << ",\n    \"added_mass_infinite_ogilvie\": ";
-    JsonMatrix(js, pm.added_mass_infinite_ogilvie);
-    js << ",\n    \"added_mass_infinite_database\": ";
-    if (pm.has_database_added_mass_infinite) {
-      JsonMatrix(js, pm.added_mass_infinite_database);
-    } else {
-      js << "null";
-    }
-    js << ",\n    \"notes\": [";
-    for (size_t i = 0; i < pm.notes.size(); ++i) {
-      js << (i ? ", " : "") << "\"" << JsonEscape(pm.notes[i]) << "\"";
-    }
-    js << "]\n  },\n";
+    p["added_mass_infinite_used"] = json::Matrix(scaled);
+    p["added_mass_infinite_ogilvie"] =
+        json::Matrix(pm.added_mass_infinite_ogilvie);
+    p["added_mass_infinite_database"] =
+        pm.has_database_added_mass_infinite
+            ? json::Matrix(pm.added_mass_infinite_database)
+            : json::Json();
+    p["notes"] = pm.notes;
+    js["potential"] = std::move(p);
   }
-  js << "  \"started_at\": \"" << started_at << "\",\n";
-  js << "  \"wall_time_s\": " << JsonNumber(result.wall_time) << ",\n";
-  js << "  \"simulated_s_per_wall_s\": "
-     << JsonNumber(model.n_steps * model.time_step / result.wall_time) << ",\n";
-  js << "  \"duration_s\": " << JsonNumber(model.n_steps * model.time_step)
-     << ",\n";
-  js << "  \"time_step_s\": " << JsonNumber(model.time_step) << ",\n";
-  js << "  \"output_step_s\": "
-     << JsonNumber(model.time_step * model.output_every) << ",\n";
-  js << "  \"steps\": " << model.n_steps << ",\n";
-  js << "  \"samples\": " << result.samples << ",\n";
-  js << "  \"statistics_from_s\": " << JsonNumber(stats_from) << ",\n";
-  js << "  \"members\": " << model.members.size() << ",\n";
+  js["started_at"] = started_at;
+  js["wall_time_s"] = json::Number(result.wall_time);
+  js["simulated_s_per_wall_s"] =
+      json::Number(model.n_steps * model.time_step / result.wall_time);
+  js["duration_s"] = json::Number(model.n_steps * model.time_step);
+  js["time_step_s"] = json::Number(model.time_step);
+  js["output_step_s"] = json::Number(model.time_step * model.output_every);
+  js["steps"] = model.n_steps;
+  js["samples"] = result.samples;
+  js["statistics_from_s"] = json::Number(stats_from);
+  js["members"] = model.members.size();
   int n_elements = 0;
   for (const MemberModel& m : model.members) n_elements += m.n_elements;
-  js << "  \"elements\": " << n_elements << ",\n";
-  js << "  \"waves\": {\"type\": \"" << WaveTypeName(config.waves.type)
-     << "\", \"components\": " << model.linear_waves->components().size()
-     << ", \"stretching\": \"" << StretchingName(config.waves.stretching)
-     << "\"";
+  js["elements"] = n_elements;
+  json::Json waves = {
+      {"type", WaveTypeName(config.waves.type)},
+      {"components", model.linear_waves->components().size()},
+      {"stretching", StretchingName(config.waves.stretching)}};
   if (model.irregular_sea) {
     const IrregularSeaInfo& info = model.irregular_info;
-    js << ", \"omega_min_rad_s\": " << JsonNumber(info.omega_min)
-       << ", \"omega_max_rad_s\": " << JsonNumber(info.omega_max)
-       << ", \"delta_omega_rad_s\": " << JsonNumber(info.delta_omega)
-       << ", \"repetition_period_s\": " << JsonNumber(info.repetition_period)
-       << ", \"variance_target_m2\": " << JsonNumber(info.variance_target)
-       << ", \"variance_discrete_m2\": " << JsonNumber(info.variance_discrete);
+    waves["omega_min_rad_s"] = json::Number(info.omega_min);
+    waves["omega_max_rad_s"] = json::Number(info.omega_max);
+    waves["delta_omega_rad_s"] = json::Number(info.delta_omega);
+    waves["repetition_period_s"] = json::Number(info.repetition_period);
+    waves["variance_target_m2"] = json::Number(info.variance_target);
+    waves["variance_discrete_m2"] = json::Number(info.variance_discrete);
   }
   if (model.measured_sea) {
     const MeasuredElevationInfo& info = model.measured_info;
-    js << ", \"record\": \"" << JsonEscape(config.waves.record) << "\""
-       << ", \"time_origin_s\": " << JsonNumber(model.measured_time_origin)
-       << ", \"samples\": " << info.samples
-       << ", \"time_step_s\": " << JsonNumber(info.time_step)
-       << ", \"window_s\": " << JsonNumber(info.window)
-       << ", \"delta_omega_rad_s\": " << JsonNumber(info.delta_omega)
-       << ", \"omega_max_rad_s\": " << JsonNumber(info.omega_max)
-       << ", \"mean_removed_m\": " << JsonNumber(info.mean_removed)
-       << ", \"variance_record_m2\": " << JsonNumber(info.variance_record)
-       << ", \"variance_retained_m2\": " << JsonNumber(info.variance_retained)
-       << ", \"probe_rms_error\": " << JsonNumber(info.probe_rms_error);
+    waves["record"] = config.waves.record;
+    waves["time_origin_s"] = json::Number(model.measured_time_origin);
+    waves["samples"] = info.samples;
+    waves["time_step_s"] = json::Number(info.time_step);
+    waves["window_s"] = json::Number(info.window);
+    waves["delta_omega_rad_s"] = json::Number(info.delta_omega);
+    waves["omega_max_rad_s"] = json::Number(info.omega_max);
+    waves["mean_removed_m"] = json::Number(info.mean_removed);
+    waves["variance_record_m2"] = json::Number(info.variance_record);
+    waves["variance_retained_m2"] = json::Number(info.variance_retained);
+    waves["probe_rms_error"] = json::Number(info.probe_rms_error);
     if (model.measured_check_rms_error >= 0.0) {
-      js << ", \"check_probe_rms_error\": "
-         << JsonNumber(model.measured_check_rms_error)
-         << ", \"check_excluded_s\": "
-         << JsonNumber(model.measured_check_excluded);
+      waves["check_probe_rms_error"] =
+          json::Number(model.measured_check_rms_error);
+      waves["check_excluded_s"] = json::Number(model.measured_check_excluded);
     }
   }
-  js << "},\n";
-  js << "  \"kinematics\": " << KinematicsJson(model) << ",\n";
-  js << "  \"static_imbalance_at_rest\": [";
-  for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(imbalance(i));
-  js << "],\n";
-  js << "  \"natural_periods_s\": {\"uncoupled\": {";
+  js["waves"] = std::move(waves);
+  js["kinematics"] = KinematicsJson(model);
+  js["static_imbalance_at_rest"] = json::Numbers(imbalance);
+  json::Json uncoupled = json::Json::object();
   for (int i = 0; i < 6; ++i) {
-    js << (i ? ", " : "") << "\"" << kDofNames[i]
-       << "\": " << JsonNumber(periods.uncoupled(i));
+    uncoupled[kDofNames[i]] = json::Number(periods.uncoupled(i));
   }
-  js << "}, \"coupled\": [";
-  for (size_t i = 0; i < periods.coupled.size(); ++i) {
-    js << (i ? ", " : "") << JsonNumber(periods.coupled[i]);
-  }
-  js << "]";
+  json::Json natural = {{"uncoupled", std::move(uncoupled)},
+                        {"coupled", json::Numbers(periods.coupled)}};
   if (periods.frequency_dependent) {
-    js << ", \"uncoupled_frequency_dependent\": {";
+    json::Json uncoupled_fd = json::Json::object();
     for (int i = 0; i < 6; ++i) {
-      js << (i ? ", " : "") << "\"" << kDofNames[i] << "\": "
-         << JsonNumber(periods.uncoupled_frequency_dependent(i));
+      uncoupled_fd[kDofNames[i]] =
+          json::Number(periods.uncoupled_frequency_dependent(i));
     }
-    js << "}, \"coupled_frequency_dependent\": [";
-    for (size_t i = 0; i < periods.coupled_frequency_dependent.size(); ++i) {
-      js << (i ? ", " : "")
-         << JsonNumber(periods.coupled_frequency_dependent[i]);
-    }
-    js << "]";
+    natural["uncoupled_frequency_dependent"] = std::move(uncoupled_fd);
+    natural["coupled_frequency_dependent"] =
+        json::Numbers(periods.coupled_frequency_dependent);
   }
-  js << "},\n";
-  js << "  \"warnings\": [";
-  for (size_t i = 0; i < model.warnings.size(); ++i) {
-    js << (i ? ", " : "") << "\"" << JsonEscape(model.warnings[i]) << "\"";
-  }
-  js << "],\n";
-  js << "  \"tendons\": [";
+  js["natural_periods_s"] = std::move(natural);
+  js["warnings"] = model.warnings;
+  json::Json tendons = json::Json::array();
   for (size_t i = 0; i < model.tendons.size(); ++i) {
     const TendonModel& t = model.tendons[i];
-    js << (i ? ", " : "") << "\n    {\"name\": \"" << JsonEscape(t.name)
-       << "\", \"pretension_N\": " << JsonNumber(t.pretension)
-       << ", \"pretension_auto\": " << (model.pretension_auto ? "true" : "false")
-       << ", \"stiffness_N_m\": " << JsonNumber(t.stiffness)
-       << ", \"slack_samples\": " << slack_samples[i]
-       << ", \"first_slack_time_s\": "
-       << (first_slack[i] >= 0 ? JsonNumber(first_slack[i]) : "null") << "}";
+    tendons.push_back(
+        {{"name", t.name},
+         {"pretension_N", json::Number(t.pretension)},
+         {"pretension_auto", model.pretension_auto},
+         {"stiffness_N_m", json::Number(t.stiffness)},
+         {"slack_samples", slack_samples[i]},
+         {"first_slack_time_s",
+          first_slack[i] >= 0 ? json::Number(first_slack[i]) : json::Json()}});
   }
-  js << (model.tendons.empty() ? "" : "\n  ") << "],\n";
+  js["tendons"] = std::move(tendons);
   // the columns of timeseries.csv (all, or those --channels chose)
-  js << "  \"timeseries_columns\": [";
-  for (size_t k = 0; k < columns.size(); ++k) {
-    js << (k ? ", " : "") << "\"" << JsonEscape(channels[columns[k]].name)
-       << "\"";
-  }
-  js << "],\n";
-  js << "  \"channels\": {";
+  json::Json timeseries_columns = json::Json::array();
+  for (size_t k : columns) timeseries_columns.push_back(channels[k].name);
+  js["timeseries_columns"] = std::move(timeseries_columns);
+  json::Json channel_stats = json::Json::object();
   for (size_t i = 0; i < channels.size(); ++i) {
     const ChannelStats& s = stats[i];
-    js << (i ? "," : "") << "\n    \"" << JsonEscape(channels[i].name)
-       << "\": {\"unit\": \"" << channels[i].unit
-       << "\", \"mean\": " << JsonNumber(s.mean())
-       << ", \"std\": " << JsonNumber(s.std())
-       << ", \"min\": " << JsonNumber(s.min)
-       << ", \"max\": " << JsonNumber(s.max) << "}";
+    channel_stats[channels[i].name] = {{"unit", channels[i].unit},
+                                       {"mean", json::Number(s.mean())},
+                                       {"std", json::Number(s.std())},
+                                       {"min", json::Number(s.min)},
+                                       {"max", json::Number(s.max)}};
   }
-  js << "\n  }\n}\n";
+  js["channels"] = std::move(channel_stats);
 
   WriteFileAtomically(result.resolved_path, WriteCaseYaml(config));
-  WriteFileAtomically(result.summary_path, js.str());
+  WriteFileAtomically(result.summary_path, json::Dump(js));
   directory_lock.Publish();  // the set is complete
   return result;
 }

@@ -14,6 +14,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
+#include "io/json.h"
 
 namespace hydrofit {
 namespace {
@@ -28,9 +29,10 @@ std::string Num(double x) {
   return buf;
 }
 
-// A CSV field: %.10g, "nan" when not finite.
+// A CSV field: %.10g (independent of the C locale, no "-0"), "nan" when
+// not finite.
 std::string Field(double x) {
-  return std::isfinite(x) ? JsonNumber(x) : std::string("nan");
+  return std::isfinite(x) ? json::NumberText(x) : "nan";
 }
 
 // A unit as a factor of a product: "m" stays, "m/s" becomes "(m/s)".
@@ -80,32 +82,36 @@ auto WithContext(const std::string& context, F f) -> decltype(f()) {
   }
 }
 
-void JsonStatistics(std::ostream& js, const signal::SignalStatistics& s) {
-  js << "{\"samples\": " << s.samples << ", \"mean\": " << JsonNumber(s.mean)
-     << ", \"std\": " << JsonNumber(s.std) << ", \"min\": " << JsonNumber(s.min)
-     << ", \"max\": " << JsonNumber(s.max)
-     << ", \"time_of_min_s\": " << JsonNumber(s.time_of_min)
-     << ", \"time_of_max_s\": " << JsonNumber(s.time_of_max)
-     << ", \"up_crossings\": " << s.up_crossings
-     << ", \"zero_crossing_period_s\": " << JsonNumber(s.zero_crossing_period)
-     << ", \"waves\": " << s.waves
-     << ", \"max_wave_height\": " << JsonNumber(s.max_wave_height)
-     << ", \"significant_double_amplitude\": "
-     << JsonNumber(s.significant_double_amplitude) << "}";
+json::Json StatisticsJson(const signal::SignalStatistics& s) {
+  return {{"samples", s.samples},
+          {"mean", json::Number(s.mean)},
+          {"std", json::Number(s.std)},
+          {"min", json::Number(s.min)},
+          {"max", json::Number(s.max)},
+          {"time_of_min_s", json::Number(s.time_of_min)},
+          {"time_of_max_s", json::Number(s.time_of_max)},
+          {"up_crossings", s.up_crossings},
+          {"zero_crossing_period_s", json::Number(s.zero_crossing_period)},
+          {"waves", s.waves},
+          {"max_wave_height", json::Number(s.max_wave_height)},
+          {"significant_double_amplitude",
+           json::Number(s.significant_double_amplitude)}};
 }
 
-void JsonMoments(std::ostream& js, const signal::SpectralMoments& m,
-                 double variance) {
-  js << "{\"m0\": " << JsonNumber(m.m0) << ", \"m1\": " << JsonNumber(m.m1)
-     << ", \"m2\": " << JsonNumber(m.m2) << ", \"m4\": " << JsonNumber(m.m4)
-     << ", \"hs\": " << JsonNumber(m.hs) << ", \"tp_s\": " << JsonNumber(m.tp)
-     << ", \"omega_peak_rad_s\": " << JsonNumber(m.omega_peak)
-     << ", \"omega_peak_bin_rad_s\": " << JsonNumber(m.omega_peak_bin)
-     << ", \"tz_s\": " << JsonNumber(m.tz)
-     << ", \"tm01_s\": " << JsonNumber(m.tm01)
-     << ", \"bandwidth\": " << JsonNumber(m.bandwidth)
-     << ", \"m0_over_variance\": "
-     << JsonNumber(variance > 0.0 ? m.m0 / variance : std::nan("")) << "}";
+json::Json MomentsJson(const signal::SpectralMoments& m, double variance) {
+  return {{"m0", json::Number(m.m0)},
+          {"m1", json::Number(m.m1)},
+          {"m2", json::Number(m.m2)},
+          {"m4", json::Number(m.m4)},
+          {"hs", json::Number(m.hs)},
+          {"tp_s", json::Number(m.tp)},
+          {"omega_peak_rad_s", json::Number(m.omega_peak)},
+          {"omega_peak_bin_rad_s", json::Number(m.omega_peak_bin)},
+          {"tz_s", json::Number(m.tz)},
+          {"tm01_s", json::Number(m.tm01)},
+          {"bandwidth", json::Number(m.bandwidth)},
+          {"m0_over_variance",
+           json::Number(variance > 0.0 ? m.m0 / variance : std::nan(""))}};
 }
 
 }  // namespace
@@ -315,48 +321,41 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
     WriteFileAtomically(result.rao_csv, csv.str());
   }
   {
-    std::ostringstream js;
-    js << "{\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n"
-       << "  \"record\": \"" << JsonEscape(record_path) << "\",\n"
-       << "  \"time_column\": \"" << JsonEscape(options.time_column) << "\",\n"
-       << "  \"window_s\": [" << JsonNumber(time.front()) << ", "
-       << JsonNumber(time.back()) << "],\n"
-       << "  \"samples\": " << time.size() << ",\n"
-       << "  \"time_step_s\": " << JsonNumber(dt) << ",\n"
-       << "  \"resampled\": " << (result.resampled ? "true" : "false") << ",\n"
-       << "  \"density\": \"one-sided, per rad/s: S(f) [per Hz] = 2 pi "
-          "S(omega)\",\n"
-       << "  \"welch\": {\"window\": \"" << signal::WindowName(info.window)
-       << "\", \"detrend\": \"" << signal::DetrendName(info.detrend)
-       << "\", \"segment_samples\": " << info.segment_samples
-       << ", \"segment_s\": " << JsonNumber(info.segment_duration)
-       << ", \"overlap\": " << JsonNumber(info.overlap)
-       << ", \"step_samples\": " << info.step_samples
-       << ", \"segments\": " << info.segments
-       << ", \"samples_used\": " << info.samples_used
-       << ", \"delta_omega_rad_s\": " << JsonNumber(info.delta_omega)
-       << ", \"delta_frequency_hz\": "
-       << JsonNumber(info.delta_omega / (2.0 * kPi))
-       << ", \"noise_bandwidth_rad_s\": " << JsonNumber(info.noise_bandwidth)
-       << "},\n  \"channels\": {";
+    json::Json channels_js = json::Json::object();
     for (size_t c = 0; c < cols.size(); ++c) {
       const double sd = result.statistics[c].std;
-      js << (c ? "," : "") << "\n    \"" << JsonEscape(names[c])
-         << "\": {\"unit\": \"" << JsonEscape(units[c])
-         << "\", \"spectrum_column\": \"S_" << JsonEscape(names[c]) << " ["
-         << JsonEscape(DensityUnit(units[c])) << "]\",\n      \"statistics\": ";
-      JsonStatistics(js, result.statistics[c]);
-      js << ",\n      \"spectrum\": ";
-      JsonMoments(js, result.moments[c], sd * sd);
-      js << "}";
+      channels_js[names[c]] = {
+          {"unit", units[c]},
+          {"spectrum_column",
+           "S_" + names[c] + " [" + DensityUnit(units[c]) + "]"},
+          {"statistics", StatisticsJson(result.statistics[c])},
+          {"spectrum", MomentsJson(result.moments[c], sd * sd)}};
     }
-    js << "\n  }";
+    json::Json js = {
+        {"hydrofit_version", HYDROFIT_VERSION},
+        {"record", record_path},
+        {"time_column", options.time_column},
+        {"window_s", json::Json::array({json::Number(time.front()),
+                                        json::Number(time.back())})},
+        {"samples", time.size()},
+        {"time_step_s", json::Number(dt)},
+        {"resampled", result.resampled},
+        {"density", "one-sided, per rad/s: S(f) [per Hz] = 2 pi S(omega)"},
+        {"welch",
+         {{"window", signal::WindowName(info.window)},
+          {"detrend", signal::DetrendName(info.detrend)},
+          {"segment_samples", info.segment_samples},
+          {"segment_s", json::Number(info.segment_duration)},
+          {"overlap", json::Number(info.overlap)},
+          {"step_samples", info.step_samples},
+          {"segments", info.segments},
+          {"samples_used", info.samples_used},
+          {"delta_omega_rad_s", json::Number(info.delta_omega)},
+          {"delta_frequency_hz", json::Number(info.delta_omega / (2.0 * kPi))},
+          {"noise_bandwidth_rad_s", json::Number(info.noise_bandwidth)}}},
+        {"channels", std::move(channels_js)}};
     if (input >= 0) {
-      js << ",\n  \"rao\": {\"input\": \"" << JsonEscape(names[input])
-         << "\", \"input_unit\": \"" << JsonEscape(units[input])
-         << "\", \"coherence_threshold\": " << JsonNumber(kCoherent)
-         << ", \"channels\": {";
-      bool first = true;
+      json::Json rao_channels = json::Json::object();
       for (size_t c = 0; c < cols.size(); ++c) {
         if (static_cast<int>(c) == input) continue;
         const signal::TransferFunction& t = rao[c];
@@ -372,19 +371,20 @@ SpectrumJobResult RunSpectrumJob(const std::string& record_path,
             phase_peak = t.phase[k] * 180.0 / kPi;
           }
         }
-        js << (first ? "" : ",") << "\n    \"" << JsonEscape(names[c])
-           << "\": {\"unit\": \"" << JsonEscape(RaoUnit(units[c], units[input]))
-           << "\", \"coherent_bins\": " << coherent
-           << ", \"peak_amplitude\": " << JsonNumber(peak)
-           << ", \"omega_at_peak_rad_s\": " << JsonNumber(omega_peak)
-           << ", \"phase_at_peak_deg\": " << JsonNumber(phase_peak) << "}";
-        first = false;
+        rao_channels[names[c]] = {
+            {"unit", RaoUnit(units[c], units[input])},
+            {"coherent_bins", coherent},
+            {"peak_amplitude", json::Number(peak)},
+            {"omega_at_peak_rad_s", json::Number(omega_peak)},
+            {"phase_at_peak_deg", json::Number(phase_peak)}};
       }
-      js << "\n  }}";
+      js["rao"] = {{"input", names[input]},
+                   {"input_unit", units[input]},
+                   {"coherence_threshold", json::Number(kCoherent)},
+                   {"channels", std::move(rao_channels)}};
     }
-    js << "\n}\n";
     result.spectrum_json = (fs::path(out_dir) / "spectrum.json").string();
-    WriteFileAtomically(result.spectrum_json, js.str());
+    WriteFileAtomically(result.spectrum_json, json::Dump(js));
   }
 
   result.channels = names;

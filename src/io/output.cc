@@ -1,5 +1,5 @@
 // Result files written atomically, output directories, channel statistics
-// and the small JSON helpers of the run summary.
+// and the JSON parts more than one job writes (io/output_json.h).
 
 #include "hydrofit/output.h"
 
@@ -24,6 +24,8 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/model.h"
+#include "io/json.h"
+#include "io/output_json.h"
 
 namespace hydrofit {
 
@@ -147,38 +149,35 @@ void DirectoryLock::NoteCommitted(const std::string& path) {
 
 void DirectoryLock::Publish() {
   if (command_.empty()) return;
-  std::ostringstream js;
-  js << "{\n  \"command\": \"" << JsonEscape(command_)
-     << "\",\n  \"hydrofit_version\": \"" << HYDROFIT_VERSION << "\",\n"
-     << "  \"finished_utc\": \"";
+  char finished[32];
   {
     const std::time_t now = std::time(nullptr);
     std::tm utc{};
     gmtime_r(&now, &utc);
-    char buf[32];
-    std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &utc);
-    js << buf;
+    std::strftime(finished, sizeof(finished), "%Y-%m-%dT%H:%M:%SZ", &utc);
   }
-  js << "\",\n  \"files\": [";
   std::vector<std::string> files;
   {
     std::lock_guard<std::mutex> lock(g_sets_mutex);
     files = files_;
   }
-  for (size_t i = 0; i < files.size(); ++i) {
+  json::Json listed = json::Json::array();
+  for (const std::string& file : files) {
     std::error_code ec;
-    const auto bytes = std::filesystem::file_size(
-        std::filesystem::path(dir_) / files[i], ec);
-    js << (i ? "," : "") << "\n    {\"name\": \"" << JsonEscape(files[i])
-       << "\", \"bytes\": " << (ec ? std::string("null") : std::to_string(bytes))
-       << "}";
+    const auto bytes =
+        std::filesystem::file_size(std::filesystem::path(dir_) / file, ec);
+    listed.push_back(
+        {{"name", file}, {"bytes", ec ? json::Json() : json::Json(bytes)}});
   }
-  js << (files.empty() ? "" : "\n  ") << "]\n}\n";
+  const json::Json js = {{"command", command_},
+                         {"hydrofit_version", HYDROFIT_VERSION},
+                         {"finished_utc", finished},
+                         {"files", std::move(listed)}};
   const std::string marker =
       (std::filesystem::path(dir_) / "complete.json").string();
   // (complete.json itself is not listed: the set is noted before it)
   const std::string name = "complete.json";
-  WriteFileAtomically(marker, js.str());
+  WriteFileAtomically(marker, json::Dump(js));
   std::lock_guard<std::mutex> lock(g_sets_mutex);
   files_.erase(std::remove(files_.begin(), files_.end(), name), files_.end());
 }
@@ -266,141 +265,57 @@ double ChannelStats::std() const {
   return std::sqrt(std::max(0.0, m2) / static_cast<double>(count));
 }
 
-std::string JsonStrings(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) {
-    s += (i ? ", " : "") + ("\"" + JsonEscape(v[i]) + "\"");
-  }
-  return s + "]";
-}
-
-std::string OverridesJson(const std::vector<KeyOverride>& overrides) {
-  std::vector<std::string> texts;
-  for (const KeyOverride& o : overrides) texts.push_back(o.text);
-  return JsonStrings(texts);
-}
-
-std::string JsonEscape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-          out += buf;
-        } else {
-          out += ch;  // UTF-8 passes through
-        }
-    }
-  }
-  return out;
-}
-
-std::string JsonNumber(double x) {
-  if (!std::isfinite(x)) return "null";
-  x += 0.0;  // no "-0"
-  // %.10g, but independent of the C locale's decimal point.
-  char buf[64];
-  const auto result =
-      std::to_chars(buf, buf + sizeof(buf), x, std::chars_format::general, 10);
-  return std::string(buf, result.ptr);
-}
-
-std::string JsonObjectOf(const std::vector<std::string>& names,
-                         const std::vector<double>& values) {
-  std::string s = "{";
-  for (size_t i = 0; i < names.size() && i < values.size(); ++i) {
-    s += (i ? ", \"" : "\"") + JsonEscape(names[i]) + "\": " + JsonNumber(values[i]);
-  }
-  return s + "}";
-}
-
-std::string KinematicsJson(const Model& model) {
+json::Json KinematicsJson(const Model& model) {
   const auto* pre =
       dynamic_cast<const PrecomputedWaveField*>(model.waves.get());
-  if (pre == nullptr) return "{\"method\": \"direct\"}";
+  if (pre == nullptr) return {{"method", "direct"}};
   const PrecomputedSeaGrid& g = pre->grid();
   const PrecomputedSeaStats s = pre->stats();
-  std::string js = "{\"method\": \"precomputed\"";
-  js += ", \"resolution_rad\": " + JsonNumber(g.resolution);
-  js += ", \"dt_s\": " + JsonNumber(g.dt);
-  js += ", \"dx_m\": " + JsonNumber(g.dx);
-  js += ", \"dz_m\": " + JsonNumber(g.dz);
-  js += ", \"z_min_m\": " + JsonNumber(g.z_min);
-  js += ", \"headings\": " + std::to_string(s.headings);
-  js += ", \"xi_points\": " + std::to_string(s.xi_points);
-  js += ", \"z_levels\": " + std::to_string(s.z_levels);
-  js += ", \"time_samples\": " + std::to_string(s.time_samples);
-  js += ", \"tiles_filled\": " + std::to_string(s.tiles_filled);
-  js += ", \"tiles_total\": " + std::to_string(s.tiles_total);
-  js += ", \"memory_mb\": " + JsonNumber(s.memory_mb);
-  js += ", \"fill_s\": " + JsonNumber(s.fill_seconds);
-  js += ", \"fallback_points\": " + std::to_string(s.fallback_points);
-  js += std::string(", \"fill_method\": \"") +
-        (s.fft_fill ? "fft" : "recurrence") + "\"";
+  json::Json js = {{"method", "precomputed"},
+                   {"resolution_rad", json::Number(g.resolution)},
+                   {"dt_s", json::Number(g.dt)},
+                   {"dx_m", json::Number(g.dx)},
+                   {"dz_m", json::Number(g.dz)},
+                   {"z_min_m", json::Number(g.z_min)},
+                   {"headings", s.headings},
+                   {"xi_points", s.xi_points},
+                   {"z_levels", s.z_levels},
+                   {"time_samples", s.time_samples},
+                   {"tiles_filled", s.tiles_filled},
+                   {"tiles_total", s.tiles_total},
+                   {"memory_mb", json::Number(s.memory_mb)},
+                   {"fill_s", json::Number(s.fill_seconds)},
+                   {"fallback_points", s.fallback_points},
+                   {"fill_method", s.fft_fill ? "fft" : "recurrence"}};
   if (s.fft_fill) {
-    js += ", \"fft_samples\": " + std::to_string(s.fft_samples);
-    js += ", \"fft_period_s\": " + JsonNumber(s.fft_period);
+    js["fft_samples"] = s.fft_samples;
+    js["fft_period_s"] = json::Number(s.fft_period);
   }
-  return js + "}";
+  return js;
 }
 
-std::string PassivityJson(const KernelPassivity& p) {
-  std::ostringstream js;
-  auto vec = [&js](const Vector6d& v) {
-    js << "[";
-    for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << JsonNumber(v(i));
-    js << "]";
-  };
+json::Json PassivityJson(const KernelPassivity& p) {
   const bool passive =
       !p.coupled_active &&
       std::none_of(p.active.begin(), p.active.end(), [](bool a) { return a; });
-  js << "{\"checked\": " << (p.checked ? "true" : "false")
-     << ", \"passive\": " << (p.checked ? (passive ? "true" : "false") : "null")
-     << ", \"tau_max_s\": " << JsonNumber(p.tau_max)
-     << ", \"taper_fraction\": " << JsonNumber(p.taper_fraction)
-     << ", \"band_rad_s\": [0, " << JsonNumber(p.omega_max) << "]"
-     << ", \"frequencies\": " << p.frequencies << ", \"min_damping\": ";
-  vec(p.min_damping);
-  js << ", \"min_damping_omega_rad_s\": ";
-  vec(p.min_damping_omega);
-  js << ", \"max_damping\": ";
-  vec(p.max_damping);
-  js << ", \"active\": [";
-  for (int i = 0; i < 6; ++i) js << (i ? ", " : "") << (p.active[i] ? "true" : "false");
-  js << "], \"min_eigenvalue\": " << JsonNumber(p.min_eigenvalue)
-     << ", \"min_eigenvalue_omega_rad_s\": "
-     << JsonNumber(p.min_eigenvalue_omega)
-     << ", \"coupled_active\": " << (p.coupled_active ? "true" : "false")
-     << ", \"passive_tau_max_s\": " << JsonNumber(p.passive_tau_max_above)
-     << ", \"passive_taper_fraction\": "
-     << JsonNumber(p.passive_taper_fraction) << ", \"search_extent_s\": "
-     << (p.search_extent > 0.0 ? JsonNumber(p.search_extent) : "null") << "}";
-  return js.str();
+  return {{"checked", p.checked},
+          {"passive", p.checked ? json::Json(passive) : json::Json()},
+          {"tau_max_s", json::Number(p.tau_max)},
+          {"taper_fraction", json::Number(p.taper_fraction)},
+          {"band_rad_s", {0, json::Number(p.omega_max)}},
+          {"frequencies", p.frequencies},
+          {"min_damping", json::Numbers(p.min_damping)},
+          {"min_damping_omega_rad_s", json::Numbers(p.min_damping_omega)},
+          {"max_damping", json::Numbers(p.max_damping)},
+          {"active", p.active},
+          {"min_eigenvalue", json::Number(p.min_eigenvalue)},
+          {"min_eigenvalue_omega_rad_s", json::Number(p.min_eigenvalue_omega)},
+          {"coupled_active", p.coupled_active},
+          {"passive_tau_max_s", json::Number(p.passive_tau_max_above)},
+          {"passive_taper_fraction", json::Number(p.passive_taper_fraction)},
+          {"search_extent_s", p.search_extent > 0.0
+                                  ? json::Number(p.search_extent)
+                                  : json::Json()}};
 }
 
 }  // namespace hydrofit

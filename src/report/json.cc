@@ -1,6 +1,5 @@
-// A small recursive-descent JSON reader for the report (RFC 8259): objects,
-// arrays, strings with every escape (\uXXXX and surrogate pairs to UTF-8),
-// numbers, true, false, null. Errors name the source, line and column.
+// The report's view of a JSON file: parsed by nlohmann::json (io/json.h,
+// whose errors name the source, line and column) into JsonValue.
 
 #include <cerrno>
 #include <cmath>
@@ -16,6 +15,7 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/report.h"
+#include "io/json.h"
 
 namespace hydrofit {
 namespace report {
@@ -143,320 +143,45 @@ std::string JsonValue::ToText() const {
 
 namespace {
 
-constexpr int kMaxDepth = 200;
-
-class Parser {
- public:
-  Parser(const std::string& text, const std::string& source)
-      : text_(text), source_(source) {}
-
-  JsonValue Document() {
-    SkipSpace();
-    JsonValue v = Value(0);
-    SkipSpace();
-    if (pos_ < text_.size()) {
-      Fail("unexpected " + Describe() +
-           " after the end of the document; "
-           "expected nothing more");
-    }
-    return v;
-  }
-
- private:
-  [[noreturn]] void Fail(const std::string& what) const {
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i < pos_ && i < text_.size(); ++i) {
-      if (text_[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError(source_ + ": line " + std::to_string(line) + ", column " +
-                     std::to_string(column) + ": " + what);
-  }
-
-  // what is at the current position, for messages
-  std::string Describe() const {
-    if (pos_ >= text_.size()) return "end of file";
-    const char c = text_[pos_];
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[40];
-      std::snprintf(buf, sizeof(buf), "control character 0x%02x",
-                    static_cast<unsigned char>(c));
-      return buf;
-    }
-    return std::string("'") + c + "'";
-  }
-
-  void SkipSpace() {
-    while (pos_ < text_.size() &&
-           (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' ||
-            text_[pos_] == '\r')) {
-      ++pos_;
-    }
-  }
-
-  JsonValue Value(int depth) {
-    if (depth > kMaxDepth) {
-      Fail("nesting deeper than " + std::to_string(kMaxDepth) + " levels");
-    }
-    if (pos_ >= text_.size()) Fail("unexpected end of file; expected a value");
-    const char c = text_[pos_];
-    if (c == '{') return ObjectValue(depth);
-    if (c == '[') return ArrayValue(depth);
-    if (c == '"') return JsonValue::String(StringValue());
-    if (c == '-' || (c >= '0' && c <= '9')) return NumberValue();
-    if (Literal("true")) return JsonValue::Bool(true);
-    if (Literal("false")) return JsonValue::Bool(false);
-    if (Literal("null")) return JsonValue();
-    Fail("unexpected " + Describe() +
-         "; expected a value (object, array, string, number, true, false or "
-         "null)");
-  }
-
-  bool Literal(const char* word) {
-    const std::string w(word);
-    if (text_.compare(pos_, w.size(), w) != 0) return false;
-    pos_ += w.size();
-    return true;
-  }
-
-  JsonValue ObjectValue(int depth) {
-    ++pos_;  // {
-    std::vector<std::pair<std::string, JsonValue>> members;
-    SkipSpace();
-    if (pos_ < text_.size() && text_[pos_] == '}') {
-      ++pos_;
-      return JsonValue::Object(std::move(members));
-    }
-    while (true) {
-      SkipSpace();
-      if (pos_ >= text_.size() || text_[pos_] != '"') {
-        Fail("unexpected " + Describe() + "; expected a key in double quotes");
-      }
-      std::string key = StringValue();
-      SkipSpace();
-      if (pos_ >= text_.size() || text_[pos_] != ':') {
-        Fail("unexpected " + Describe() + " after the key \"" + key +
-             "\"; expected ':'");
-      }
-      ++pos_;
-      SkipSpace();
-      JsonValue v = Value(depth + 1);
-      members.emplace_back(std::move(key), std::move(v));
-      SkipSpace();
-      if (pos_ < text_.size() && text_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      if (pos_ < text_.size() && text_[pos_] == '}') {
-        ++pos_;
-        return JsonValue::Object(std::move(members));
-      }
-      Fail("unexpected " + Describe() + " in an object; expected ',' or '}'");
-    }
-  }
-
-  JsonValue ArrayValue(int depth) {
-    ++pos_;  // [
-    std::vector<JsonValue> items;
-    SkipSpace();
-    if (pos_ < text_.size() && text_[pos_] == ']') {
-      ++pos_;
+JsonValue FromJson(const json::Json& j) {
+  switch (j.type()) {
+    case json::Json::value_t::boolean:
+      return JsonValue::Bool(j.get<bool>());
+    case json::Json::value_t::number_integer:
+    case json::Json::value_t::number_unsigned:
+    case json::Json::value_t::number_float:
+      return JsonValue::Number(j.get<double>());
+    case json::Json::value_t::string:
+      return JsonValue::String(j.get<std::string>());
+    case json::Json::value_t::array: {
+      std::vector<JsonValue> items;
+      items.reserve(j.size());
+      for (const json::Json& item : j) items.push_back(FromJson(item));
       return JsonValue::Array(std::move(items));
     }
-    while (true) {
-      SkipSpace();
-      items.push_back(Value(depth + 1));
-      SkipSpace();
-      if (pos_ < text_.size() && text_[pos_] == ',') {
-        ++pos_;
-        continue;
+    case json::Json::value_t::object: {
+      std::vector<std::pair<std::string, JsonValue>> members;
+      members.reserve(j.size());
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        members.emplace_back(it.key(), FromJson(it.value()));
       }
-      if (pos_ < text_.size() && text_[pos_] == ']') {
-        ++pos_;
-        return JsonValue::Array(std::move(items));
-      }
-      Fail("unexpected " + Describe() + " in an array; expected ',' or ']'");
+      return JsonValue::Object(std::move(members));
     }
+    default:
+      return JsonValue();
   }
-
-  unsigned Hex4() {
-    unsigned u = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (pos_ >= text_.size()) Fail("unexpected end of file in \\u escape");
-      const char c = text_[pos_];
-      u <<= 4;
-      if (c >= '0' && c <= '9') {
-        u |= c - '0';
-      } else if (c >= 'a' && c <= 'f') {
-        u |= c - 'a' + 10;
-      } else if (c >= 'A' && c <= 'F') {
-        u |= c - 'A' + 10;
-      } else {
-        Fail("unexpected " + Describe() +
-             " in a \\u escape; expected 4 hexadecimal digits");
-      }
-      ++pos_;
-    }
-    return u;
-  }
-
-  static void AppendUtf8(unsigned cp, std::string* out) {
-    if (cp < 0x80) {
-      *out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-      *out += static_cast<char>(0xC0 | (cp >> 6));
-      *out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      *out += static_cast<char>(0xE0 | (cp >> 12));
-      *out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      *out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-      *out += static_cast<char>(0xF0 | (cp >> 18));
-      *out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      *out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      *out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-  }
-
-  std::string StringValue() {
-    ++pos_;  // "
-    std::string s;
-    while (true) {
-      if (pos_ >= text_.size()) {
-        Fail("unexpected end of file in a string; expected a closing '\"'");
-      }
-      const char c = text_[pos_];
-      if (c == '"') {
-        ++pos_;
-        return s;
-      }
-      if (static_cast<unsigned char>(c) < 0x20) {
-        Fail("unexpected " + Describe() +
-             " in a string; expected it escaped (\\n, \\t, \\u00XX)");
-      }
-      if (c != '\\') {
-        s += c;
-        ++pos_;
-        continue;
-      }
-      ++pos_;
-      if (pos_ >= text_.size()) Fail("unexpected end of file after '\\'");
-      const char e = text_[pos_++];
-      switch (e) {
-        case '"':
-          s += '"';
-          break;
-        case '\\':
-          s += '\\';
-          break;
-        case '/':
-          s += '/';
-          break;
-        case 'b':
-          s += '\b';
-          break;
-        case 'f':
-          s += '\f';
-          break;
-        case 'n':
-          s += '\n';
-          break;
-        case 'r':
-          s += '\r';
-          break;
-        case 't':
-          s += '\t';
-          break;
-        case 'u': {
-          unsigned cp = Hex4();
-          if (cp >= 0xD800 && cp <= 0xDBFF) {
-            if (text_.compare(pos_, 2, "\\u") != 0) {
-              Fail("a high surrogate \\u escape not followed by a low one");
-            }
-            pos_ += 2;
-            const unsigned low = Hex4();
-            if (low < 0xDC00 || low > 0xDFFF) {
-              Fail("a high surrogate \\u escape not followed by a low one");
-            }
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
-          } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
-            Fail("a low surrogate \\u escape without a high one before it");
-          }
-          AppendUtf8(cp, &s);
-          break;
-        }
-        default:
-          --pos_;
-          Fail("unknown escape '\\" + std::string(1, e) +
-               "'; expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX");
-      }
-    }
-  }
-
-  JsonValue NumberValue() {
-    const size_t start = pos_;
-    auto digits = [&]() {
-      const size_t from = pos_;
-      while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') {
-        ++pos_;
-      }
-      return pos_ - from;
-    };
-    if (text_[pos_] == '-') ++pos_;
-    if (pos_ < text_.size() && text_[pos_] == '0') {
-      ++pos_;
-      if (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') {
-        Fail("a number with a leading zero; expected no leading zeros");
-      }
-    } else if (digits() == 0) {
-      Fail("unexpected " + Describe() + " in a number; expected a digit");
-    }
-    if (pos_ < text_.size() && text_[pos_] == '.') {
-      ++pos_;
-      if (digits() == 0) {
-        Fail("unexpected " + Describe() +
-             " after the decimal point; expected a digit");
-      }
-    }
-    if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
-      ++pos_;
-      if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) {
-        ++pos_;
-      }
-      if (digits() == 0) {
-        Fail("unexpected " + Describe() + " in an exponent; expected a digit");
-      }
-    }
-    const std::string number = text_.substr(start, pos_ - start);
-    // strtod is locale-dependent only in the decimal point; JSON numbers
-    // use '.', as does the "C" locale the program runs in.
-    return JsonValue::Number(std::strtod(number.c_str(), nullptr));
-  }
-
-  const std::string& text_;
-  const std::string& source_;
-  size_t pos_ = 0;
-};
+}
 
 }  // namespace
 
+// json::Parse bounds the nesting (200 levels), so FromJson's recursion is
+// bounded too.
 JsonValue ParseJson(const std::string& text, const std::string& source) {
-  return Parser(text, source).Document();
+  return FromJson(json::Parse(text, source));
 }
 
 JsonValue ReadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot be read (" + std::strerror(errno) + ")");
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return ParseJson(ss.str(), path);
+  return FromJson(json::ReadFile(path));
 }
 
 }  // namespace report
