@@ -33,6 +33,7 @@ add_library(hydrofit_readers STATIC
   ${ROOT}/src/io/record_reader.cc
   ${ROOT}/src/io/text_util.cc
   ${ROOT}/src/io/yaml_tree.cc
+  ${ROOT}/src/io/yaml_read.cc
   ${ROOT}/src/bem/wamit_reader.cc
   ${ROOT}/src/bem/bem_common.cc
   ${ROOT}/src/bem/nemoh_reader.cc

@@ -161,5 +161,19 @@ TEST(Overrides, FitFileKeys) {
   }
 }
 
+// A value a --set gave is named by the override, without a line of the file
+// whose key it replaced and without calling it inherited from the base (the
+// mass is in the case's base; the message used to say "--set ...:<line>"
+// and "(inherited from the base; ...)").
+TEST(CaseOverrides, ARefusedValueIsNamedByItsOverrideAlone) {
+  const std::string e = CaseError({"platform.mass=1e13"});
+  EXPECT_EQ(e.rfind("--set platform.mass=1e13: platform.mass: out of range; "
+                    "got 1e13, expected a mass of at most 1e12 kg",
+                    0),
+            0u)
+      << e;
+  EXPECT_EQ(e.find("inherited"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace hydrofit

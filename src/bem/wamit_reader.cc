@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <complex>
@@ -17,10 +18,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -66,21 +69,34 @@ std::string Location(const std::string& path, const Line& line) {
                    "\"; got '" + got + "', expected " + expected);
 }
 
-// Parses a real number (Fortran 'D' exponents accepted). Returns false when
-// the text is not a number; *value may then be anything.
+// Parses a real number (Fortran 'D' exponents accepted, one leading '+'),
+// independent of the C locale (std::from_chars: a library's caller may have
+// set a locale whose decimal point is a comma). Returns false when the text
+// is not a number; *value may then be anything. Overflow gives +-inf, caught
+// downstream as non-finite; underflow to a tiny number is harmless.
 bool ParseNumber(const std::string& text, double* value) {
   std::string t = text;
   for (char& c : t) {
     if (c == 'D' || c == 'd') c = 'E';
   }
-  if (t.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  *value = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size()) return false;
-  // strtod sets ERANGE for overflow (then +-HUGE_VAL) and for underflow;
-  // underflow to a tiny number is harmless, overflow is caught as non-finite.
-  return true;
+  const char* begin = t.data();
+  const char* end = begin + t.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end || *begin == '+') return false;
+  const auto result = std::from_chars(begin, end, *value);
+  if (result.ptr != end) return false;
+  if (result.ec == std::errc::result_out_of_range) {
+    // from_chars leaves the value unset out of range: overflow is +-inf,
+    // underflow 0
+    const bool negative = *begin == '-';
+    const bool tiny = t.find_first_of("Ee") != std::string::npos &&
+                      t[t.find_first_of("Ee") + 1] == '-';
+    *value = tiny ? 0.0
+                  : (negative ? -std::numeric_limits<double>::infinity()
+                              : std::numeric_limits<double>::infinity());
+    return true;
+  }
+  return result.ec == std::errc();
 }
 
 // Reads the non-blank lines of a file; the first non-blank line is dropped

@@ -33,6 +33,7 @@
 #include "io/text_util.h"
 #include "hydrofit/waves.h"
 #include "io/case_format.h"
+#include "io/yaml_read.h"
 #include "io/yaml_tree.h"
 
 namespace hydrofit {
@@ -94,6 +95,15 @@ using io_internal::Inline;
 using io_internal::Lower;
 using io_internal::NumberStatus;
 using io_internal::ParseNumber;
+using io_internal::Bound;
+using io_internal::InheritedHint;
+using io_internal::ParseBool;
+using io_internal::Quantity;
+using io_internal::ReadInteger;
+using io_internal::ReadList;
+using io_internal::ReadNumber;
+using io_internal::ReadString;
+using io_internal::UnitSuffix;
 
 const char kTopLevelKeysHint[] =
     "name, method, base, environment, platform, members, tendons, waves, "
@@ -180,109 +190,7 @@ NodePtr LoadWithBases(const std::string& text, const std::string& file,
 // ---------------------------------------------------------------------------
 // Scalars.
 
-enum class Bound { kAny, kPositive, kNonNegative };
-
-// What a number stands for: "a diameter", "m", kPositive reads
-// "a diameter > 0 [m]" in messages.
-struct Quantity {
-  const char* noun;
-  const char* unit;
-  Bound bound = Bound::kAny;
-};
-
-std::string UnitSuffix(const char* unit) {
-  return (unit != nullptr && *unit) ? std::string(" [") + unit + "]" : "";
-}
-
-std::string Expectation(const Quantity& q) {
-  std::string s = q.noun;
-  if (q.bound == Bound::kPositive) s += " > 0";
-  if (q.bound == Bound::kNonNegative) s += " >= 0";
-  return s + UnitSuffix(q.unit);
-}
-
-double ReadNumber(const Node& n, const std::string& path, const Quantity& q) {
-  const std::string expected = Expectation(q);
-  const std::string a_number = std::strcmp(q.noun, "a number") == 0
-                                   ? expected
-                                   : "a number (" + expected + ")";
-  if (n.kind != Kind::kScalar) {
-    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + a_number);
-  }
-  double x = 0.0;
-  switch (ParseNumber(n.text, &x)) {
-    case NumberStatus::kOk:
-      break;
-    case NumberStatus::kNotNumber:
-      Fail(n, path,
-           "not a number; got " + Describe(n) + ", expected " + a_number);
-    case NumberStatus::kNotFinite:
-      Fail(n, path,
-           "must be a finite number; got " + Describe(n) + ", expected " +
-               expected);
-    case NumberStatus::kOutOfRange:
-      Fail(n, path,
-           "out of the range of a double; got " + Describe(n) + ", expected " +
-               expected);
-  }
-  if (q.bound == Bound::kPositive && !(x > 0.0)) {
-    Fail(n, path,
-         "must be positive; got " + Describe(n) + ", expected " + expected);
-  }
-  if (q.bound == Bound::kNonNegative && x < 0.0) {
-    Fail(n, path,
-         "must not be negative; got " + Describe(n) + ", expected " + expected);
-  }
-  return x;
-}
-
-// An integer in [min, max]; `noun` as in Quantity ("a number of elements").
-long long ReadInteger(const Node& n, const std::string& path, const char* noun,
-                      long long min, long long max) {
-  const std::string expected =
-      std::string(noun) + ", an integer >= " + std::to_string(min);
-  if (n.kind != Kind::kScalar) {
-    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
-  }
-  const char* begin = n.text.data();
-  const char* end = begin + n.text.size();
-  if (begin != end && *begin == '+') ++begin;
-  long long value = 0;
-  const auto result = std::from_chars(begin, end, value);
-  if (result.ec == std::errc::result_out_of_range) {
-    Fail(n, path,
-         "too large; got " + Describe(n) + ", expected " + expected +
-             " and <= " + std::to_string(max));
-  }
-  if (result.ec != std::errc() || result.ptr != end || begin == end ||
-      *begin == '+') {
-    double x;
-    if (ParseNumber(n.text, &x) != NumberStatus::kOk) {
-      Fail(n, path,
-           "wrong type; got " + Describe(n) + ", expected " + expected);
-    }
-    if (x != std::floor(x)) {
-      Fail(n, path,
-           "must be an integer; got " + Describe(n) + ", expected " + expected);
-    }
-    // An integral number written as such (1e3, 200.0).
-    if (std::abs(x) > 9.0e15) {
-      Fail(n, path,
-           "too large; got " + Describe(n) + ", expected " + expected +
-               " and <= " + std::to_string(max));
-    }
-    value = static_cast<long long>(x);
-  }
-  if (value < min) {
-    Fail(n, path, "too small; got " + Describe(n) + ", expected " + expected);
-  }
-  if (value > max) {
-    Fail(n, path,
-         "too large; got " + Describe(n) + ", expected " + expected +
-             " and <= " + std::to_string(max));
-  }
-  return value;
-}
+// Numbers, integers, booleans, strings and lists: src/io/yaml_read.h.
 
 std::uint64_t ReadSeed(const Node& n, const std::string& path) {
   const std::string expected =
@@ -307,33 +215,6 @@ std::uint64_t ReadSeed(const Node& n, const std::string& path) {
     Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + expected);
   }
   return value;
-}
-
-bool ParseBool(const Node& n, bool* b) {
-  if (n.kind != Kind::kScalar || !n.plain) return false;
-  const std::string l = Lower(n.text);
-  if (l == "true" || l == "yes" || l == "on") {
-    *b = true;
-    return true;
-  }
-  if (l == "false" || l == "no" || l == "off") {
-    *b = false;
-    return true;
-  }
-  return false;
-}
-
-std::string ReadString(const Node& n, const std::string& path, const char* noun,
-                       bool allow_empty) {
-  if (n.kind != Kind::kScalar) {
-    Fail(n, path, "wrong type; got " + Describe(n) + ", expected " + noun);
-  }
-  if (!allow_empty && n.text.empty()) {
-    Fail(n, path,
-         "must not be empty; got an empty string, expected " +
-             std::string(noun));
-  }
-  return n.text;
 }
 
 // A list of N numbers.
@@ -421,109 +302,14 @@ const EnumSpec<SectionType>& SectionSpec() {
 // ---------------------------------------------------------------------------
 // Maps.
 
-// For a key that must not be there but came from a base file: how to drop it.
-std::string InheritedHint(const Entry& e, const Node& map) {
-  if (e.value->file == map.file) return "";
-  return " (inherited from the base; an empty value '" + e.key + ":' in " +
-         map.file + " removes it)";
-}
-
-// Reports the first key of `map` that is not in `allowed`.
-void CheckKeys(const Node& map, const std::string& path,
-               const std::vector<std::string>& allowed) {
-  for (const Entry& e : map.entries) {
-    if (std::find(allowed.begin(), allowed.end(), e.key) != allowed.end()) {
-      continue;
-    }
-    Fail(e.value->file, e.key_line, path,
-         std::string(path.empty() ? "unknown top-level key '"
-                                  : "unknown key '") +
-             e.key + "'; allowed keys: " + Join(allowed) +
-             DidYouMean(e.key, allowed));
-  }
-}
-
-// One map of the case with its key path; typed accessors for its keys.
-class MapReader {
+// One map of the case with its key path (src/io/yaml_read.h), with the
+// case's own typed keys: enumerations and 3-vectors.
+class MapReader : public io_internal::MapReader {
  public:
-  MapReader(const Node& node, std::string path,
-            const std::vector<std::string>& allowed, bool check_keys = true)
-      : node_(node), path_(std::move(path)) {
-    if (node.kind != Kind::kMap) {
-      Fail(node, path_,
-           "wrong type; got " + Describe(node) + ", expected a map with keys " +
-               Join(allowed));
-    }
-    if (check_keys) CheckKeys(node, path_, allowed);
-  }
+  using io_internal::MapReader::MapReader;
 
-  const Node& node() const { return node_; }
-  const std::string& path() const { return path_; }
-  std::string Sub(const std::string& key) const { return Child(path_, key); }
-
-  const Entry* FindEntry(const std::string& key) const {
-    return node_.Find(key);
-  }
-  const Node* Find(const std::string& key) const {
-    const Entry* e = node_.Find(key);
-    return e == nullptr ? nullptr : e->value.get();
-  }
-  bool Has(const std::string& key) const { return Find(key) != nullptr; }
-
-  const Node& Need(const std::string& key, const char* unit = "") const {
-    const Node* v = Find(key);
-    if (v == nullptr) {
-      Fail(node_, path_,
-           std::string(path_.empty() ? "missing required top-level key '"
-                                     : "missing required key '") +
-               key + "'" + UnitSuffix(unit));
-    }
-    return *v;
-  }
-
-  // Fails at `key`'s line: for keys that are present but must not be.
-  [[noreturn]] void FailAtKey(const std::string& key,
-                              const std::string& what) const {
-    const Entry* e = FindEntry(key);
-    Fail(e->value->file, e->key_line, Sub(key),
-         what + InheritedHint(*e, node_));
-  }
-
-  bool Number(const std::string& key, const Quantity& q, double* out) const {
-    const Node* v = Find(key);
-    if (v == nullptr) return false;
-    *out = ReadNumber(*v, Sub(key), q);
-    return true;
-  }
-  double NeedNumber(const std::string& key, const Quantity& q) const {
-    return ReadNumber(Need(key, q.unit), Sub(key), q);
-  }
-  // A key ending in _deg, stored in radians.
-  bool Angle(const std::string& key, const char* noun, double* out_rad,
-             const char* unit = "deg") const {
-    double deg;
-    if (!Number(key, {noun, unit}, &deg)) return false;
-    *out_rad = DegreesToRadians(deg);
-    return true;
-  }
-  bool String(const std::string& key, const char* noun, bool allow_empty,
-              std::string* out) const {
-    const Node* v = Find(key);
-    if (v == nullptr) return false;
-    *out = ReadString(*v, Sub(key), noun, allow_empty);
-    return true;
-  }
   Eigen::Vector3d NeedVector3(const std::string& key, const char* unit) const {
     return ReadVector3(Need(key, unit), Sub(key), unit);
-  }
-  // Of two keys given together that exclude each other, the one to blame:
-  // one inherited from a base, else the later one.
-  std::string Later(const std::string& a, const std::string& b) const {
-    const Entry* ea = FindEntry(a);
-    const Entry* eb = FindEntry(b);
-    if (ea->value->file != node_.file) return a;
-    if (eb->value->file != node_.file) return b;
-    return eb->key_line >= ea->key_line ? b : a;
   }
 
   template <typename E>
@@ -533,21 +319,7 @@ class MapReader {
     *out = ReadEnum(*v, Sub(key), spec);
     return true;
   }
-
- private:
-  const Node& node_;
-  std::string path_;
 };
-
-// Items of a list-valued key (`what` names them: "members").
-const std::vector<NodePtr>& ReadList(const Node& n, const std::string& path,
-                                     const char* what) {
-  if (n.kind != Kind::kList) {
-    Fail(n, path,
-         "wrong type; got " + Describe(n) + ", expected a list of " + what);
-  }
-  return n.items;
-}
 
 // ---------------------------------------------------------------------------
 // Sections.

@@ -39,6 +39,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/sensitivity_config.h"
 #include "io/case_format.h"
+#include "io/yaml_read.h"
 #include "io/yaml_tree.h"
 
 namespace hydrofit {
@@ -69,6 +70,14 @@ using io_internal::Inline;
 using io_internal::Lower;
 using io_internal::NumberStatus;
 using io_internal::ParseNumber;
+using io_internal::Bound;
+using io_internal::Quantity;
+using io_internal::ReadBool;
+using io_internal::ReadInteger;
+using io_internal::ReadList;
+using io_internal::ReadNumber;
+using io_internal::ReadString;
+using io_internal::UnitSuffix;
 
 const char kTopLevelKeys[] = "name, records, parameters, solver, design";
 
@@ -89,114 +98,7 @@ ValuePtr LoadDocument(const std::string& text, const std::string& file,
 // ---------------------------------------------------------------------------
 // Scalars.
 
-enum class Bound { kAny, kPositive, kNonNegative };
-
-// What a number stands for, as shown in messages: {"a start value", "deg"}
-// reads "a start value [deg]", with kPositive "a scale > 0 [deg]".
-struct Quantity {
-  std::string noun;
-  std::string unit;
-  Bound bound = Bound::kAny;
-};
-
-std::string UnitSuffix(const std::string& unit) {
-  return unit.empty() ? "" : " [" + unit + "]";
-}
-
-std::string Expectation(const Quantity& q) {
-  std::string s = q.noun;
-  if (q.bound == Bound::kPositive) s += " > 0";
-  if (q.bound == Bound::kNonNegative) s += " >= 0";
-  return s + UnitSuffix(q.unit);
-}
-
-
-double ReadNumber(const Value& v, const std::string& path, const Quantity& q) {
-  const std::string expected = Expectation(q);
-  const std::string a_number = "a number (" + expected + ")";
-  if (v.kind != Kind::kScalar) {
-    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + a_number);
-  }
-  double x = 0.0;
-  switch (ParseNumber(v.text, &x)) {
-    case NumberStatus::kOk:
-      break;
-    case NumberStatus::kNotNumber:
-      Fail(v, path,
-           "not a number; got " + Describe(v) + ", expected " + a_number);
-    case NumberStatus::kNotFinite:
-      Fail(v, path,
-           "must be a finite number; got " + Describe(v) + ", expected " +
-               expected);
-    case NumberStatus::kOutOfRange:
-      Fail(v, path,
-           "out of the range of a double; got " + Describe(v) + ", expected " +
-               expected);
-  }
-  if (q.bound == Bound::kPositive && !(x > 0.0)) {
-    Fail(v, path,
-         "must be positive; got " + Describe(v) + ", expected " + expected);
-  }
-  if (q.bound == Bound::kNonNegative && x < 0.0) {
-    Fail(v, path,
-         "must not be negative; got " + Describe(v) + ", expected " + expected);
-  }
-  return x;
-}
-
-// An integer in [min, max]; also an integral number written as 1e3 or 50.0.
-int ReadInteger(const Value& v, const std::string& path,
-                const std::string& noun, int min, int max) {
-  const std::string expected = noun + ", an integer >= " + std::to_string(min);
-  if (v.kind != Kind::kScalar) {
-    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + expected);
-  }
-  double x = 0.0;
-  const NumberStatus status = ParseNumber(v.text, &x);
-  if (status == NumberStatus::kNotNumber) {
-    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + expected);
-  }
-  if (status != NumberStatus::kOk) {
-    Fail(v, path,
-         "too large; got " + Describe(v) + ", expected " + expected +
-             " and <= " + std::to_string(max));
-  }
-  if (x != std::floor(x)) {
-    Fail(v, path,
-         "must be an integer; got " + Describe(v) + ", expected " + expected);
-  }
-  if (x < min) {
-    Fail(v, path, "too small; got " + Describe(v) + ", expected " + expected);
-  }
-  if (x > max) {
-    Fail(v, path,
-         "too large; got " + Describe(v) + ", expected " + expected +
-             " and <= " + std::to_string(max));
-  }
-  return static_cast<int>(x);
-}
-
-bool ReadBool(const Value& v, const std::string& path) {
-  if (v.kind == Kind::kScalar && v.plain) {
-    const std::string l = Lower(v.text);
-    if (l == "true" || l == "yes" || l == "on") return true;
-    if (l == "false" || l == "no" || l == "off") return false;
-  }
-  Fail(
-      v, path,
-      "wrong type; got " + Describe(v) + ", expected true or false (unquoted)");
-}
-
-std::string ReadString(const Value& v, const std::string& path,
-                       const std::string& noun) {
-  if (v.kind != Kind::kScalar) {
-    Fail(v, path, "wrong type; got " + Describe(v) + ", expected " + noun);
-  }
-  if (v.text.empty()) {
-    Fail(v, path, "must not be empty; got an empty string, expected " + noun);
-  }
-  return v.text;
-}
+// Numbers, integers, booleans, strings and lists: src/io/yaml_read.h.
 
 // One of `names`; `what` names the choice in messages ("residual").
 std::string ReadChoice(const Value& v, const std::string& path,
@@ -212,23 +114,6 @@ std::string ReadChoice(const Value& v, const std::string& path,
              Join(names) + DidYouMean(v.text, names));
   }
   return v.text;
-}
-
-// The items of a list, at least `min_items` of them.
-const std::vector<ValuePtr>& ReadList(const Value& v, const std::string& path,
-                                      const std::string& of_what,
-                                      size_t min_items) {
-  if (v.kind != Kind::kList) {
-    Fail(v, path,
-         "wrong type; got " + Describe(v) + ", expected a list of " + of_what);
-  }
-  if (v.items.size() < min_items) {
-    Fail(v, path,
-         "needs at least " + std::to_string(min_items) + " item" +
-             (min_items == 1 ? "" : "s") + "; got " + Describe(v) +
-             ", expected a list of " + of_what);
-  }
-  return v.items;
 }
 
 // A list of exactly two numbers [a, b] with a < b.
@@ -253,97 +138,8 @@ std::pair<double, double> ReadInterval(const Value& v, const std::string& path,
 // ---------------------------------------------------------------------------
 // Maps.
 
-// One map of the file with its key path.
-class MapReader {
- public:
-  // Checks the type and that every key is in `allowed`.
-  MapReader(const Value& v, std::string path,
-            const std::vector<std::string>& allowed)
-      : v_(v), path_(std::move(path)) {
-    if (v.kind != Kind::kMap) {
-      Fail(v, path_,
-           "wrong type; got " + Describe(v) + ", expected a map with keys " +
-               Join(allowed));
-    }
-    for (const Entry& m : v.entries) {
-      if (Contains(allowed, m.key)) continue;
-      Fail(m.value->file, m.key_line, path_,
-           std::string(path_.empty() ? "unknown top-level key '"
-                                     : "unknown key '") +
-               m.key + "'; allowed keys: " + Join(allowed) +
-               DidYouMean(m.key, allowed));
-    }
-  }
-
-  const Value& value() const { return v_; }
-  const std::string& path() const { return path_; }
-  std::string Sub(const std::string& key) const { return Child(path_, key); }
-  const Value* FindValue(const std::string& key) const { return v_.FindValue(key); }
-
-  // `what` says what the key holds: "a record name".
-  const Value& Need(const std::string& key, const std::string& what) const {
-    const Value* v = FindValue(key);
-    if (v == nullptr) {
-      Fail(v_, path_,
-           std::string(path_.empty() ? "missing required top-level key '"
-                                     : "missing required key '") +
-               key + "'; expected " + what);
-    }
-    return *v;
-  }
-
-  // At `key`'s line: for a key that is there but must not be.
-  [[noreturn]] void FailAtKey(const std::string& key,
-                              const std::string& what) const {
-    const Entry* e = v_.Find(key);
-    Fail(e->value->file, e->key_line, Sub(key), what);
-  }
-
-  // Keys that belong to one variant of the map (residual spectrum, kind
-  // drag): a key of another variant is reported as not applying to this one.
-  // `variants` maps each variant to its own keys; `common` apply to all.
-  void CheckVariantKeys(
-      const std::string& what, const std::string& chosen,
-      const std::vector<std::string>& common,
-      const std::vector<std::pair<std::string, std::vector<std::string>>>&
-          variants) const {
-    std::vector<std::string> allowed = common;
-    for (const auto& [name, keys] : variants) {
-      if (name == chosen)
-        allowed.insert(allowed.end(), keys.begin(), keys.end());
-    }
-    for (const Entry& m : v_.entries) {
-      if (Contains(allowed, m.key)) continue;
-      std::vector<std::string> owners;
-      for (const auto& [name, keys] : variants) {
-        if (Contains(keys, m.key)) owners.push_back(name);
-      }
-      std::string owner_text;
-      for (size_t i = 0; i < owners.size(); ++i) {
-        owner_text += (i == 0                   ? ""
-                       : i + 1 == owners.size() ? " or "
-                                                : ", ") +
-                      owners[i];
-      }
-      FailAtKey(m.key, "does not apply to " + what + " " + chosen +
-                           " (it is a key of " + what + " " + owner_text +
-                           "); got " + Describe(*m.value) +
-                           ", expected only the keys of " + what + " " +
-                           chosen + ": " + Join(allowed));
-    }
-  }
-
-  bool Number(const std::string& key, const Quantity& q, double* out) const {
-    const Value* v = FindValue(key);
-    if (v == nullptr) return false;
-    *out = ReadNumber(*v, Sub(key), q);
-    return true;
-  }
-
- private:
-  const Value& v_;
-  std::string path_;
-};
+// One map of the file with its key path: src/io/yaml_read.h.
+using io_internal::MapReader;
 
 // ---------------------------------------------------------------------------
 // Records.
@@ -430,12 +226,12 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
   FitChannelConfig c;
   c.line = n.line;
   const Value& column =
-      m.Need("column", "the name of a column of the record file");
+      m.NeedExpecting("column", "the name of a column of the record file");
   c.column = ReadString(column, m.Sub("column"),
                         "the name of a column of the record file (without "
                         "its unit)");
   const std::string expected_quantity = "a model quantity: " + QuantityList();
-  if (const Value* q = m.FindValue("quantity")) {
+  if (const Value* q = m.Find("quantity")) {
     c.quantity = ReadString(*q, m.Sub("quantity"), expected_quantity);
     if (!IsQuantity(c.quantity)) {
       Fail(*q, m.Sub("quantity"),
@@ -453,7 +249,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
                DidYouMean(c.quantity, ModelQuantities()));
     }
   }
-  if (const Value* w = m.FindValue("weight")) {
+  if (const Value* w = m.Find("weight")) {
     const std::string p = m.Sub("weight");
     const std::string expected =
         "a weight > 0 [1/SI unit of the quantity], auto (1/the channel's "
@@ -477,12 +273,12 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
       c.weight_rule = FitChannelConfig::WeightRule::kGiven;
     }
   }
-  if (const Value* v = m.FindValue("noise")) {
+  if (const Value* v = m.Find("noise")) {
     const std::string p = m.Sub("noise");
-    if (m.FindValue("weight") != nullptr) {
+    if (m.Find("weight") != nullptr) {
       Fail(*v, p,
            "both weight and noise given; got noise " + Describe(*v) +
-               " and weight " + Describe(*m.FindValue("weight")) +
+               " and weight " + Describe(*m.Find("weight")) +
                ", expected one of them (the weight is 1 / the noise std)");
     }
     if (v->kind != Kind::kMap) {
@@ -492,27 +288,27 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
     }
     MapReader o(*v, p, {"std", "calm", "highpass_hz"});
     int given = 0;
-    for (const char* k : {"std", "calm", "highpass_hz"}) given += o.FindValue(k) != nullptr;
+    for (const char* k : {"std", "calm", "highpass_hz"}) given += o.Find(k) != nullptr;
     if (given != 1) {
       Fail(*v, p,
            "got " + Describe(*v) +
                ", expected exactly one of std, calm, highpass_hz");
     }
-    if (const Value* s = o.FindValue("std")) {
+    if (const Value* s = o.Find("std")) {
       c.noise_std = ReadNumber(
           *s, o.Sub("std"),
           {"a noise std", "SI unit of the quantity", Bound::kPositive});
-    } else if (const Value* s = o.FindValue("calm")) {
+    } else if (const Value* s = o.Find("calm")) {
       c.noise_calm = ReadInterval(*s, o.Sub("calm"), "[t0, t1]",
                                   {"a time", "s", Bound::kNonNegative});
     } else {
       c.noise_highpass_hz =
-          ReadNumber(*o.FindValue("highpass_hz"), o.Sub("highpass_hz"),
+          ReadNumber(*o.Find("highpass_hz"), o.Sub("highpass_hz"),
                      {"a high-pass cut-off", "Hz", Bound::kPositive});
     }
     c.weight_rule = FitChannelConfig::WeightRule::kNoise;
   }
-  if (const Value* v = m.FindValue("scale")) {
+  if (const Value* v = m.Find("scale")) {
     c.map.scale = ReadNumber(*v, m.Sub("scale"),
                          {"a factor (-1 flips the sign)", "", Bound::kAny});
     if (c.map.scale == 0.0) {
@@ -521,11 +317,11 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
                ", expected a nonzero factor (-1 flips the sign)");
     }
   }
-  if (const Value* v = m.FindValue("offset")) {
+  if (const Value* v = m.Find("offset")) {
     const std::string p = m.Sub("offset");
     if (v->kind == Kind::kMap) {
       MapReader o(*v, p, {"calm"});
-      const Value& calm = o.Need("calm", "[t0, t1] [s]");
+      const Value& calm = o.NeedExpecting("calm", "[t0, t1] [s]");
       c.map.offset_calm = ReadInterval(calm, o.Sub("calm"), "[t0, t1]",
                                    {"a time", "s", Bound::kNonNegative});
     } else {
@@ -535,14 +331,14 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
            Bound::kAny});
     }
   }
-  if (const Value* v = m.FindValue("lowpass_hz")) {
+  if (const Value* v = m.Find("lowpass_hz")) {
     c.map.lowpass_hz = ReadNumber(*v, m.Sub("lowpass_hz"),
                               {"a low-pass cut-off", "Hz", Bound::kPositive});
   }
   // an accelerometer's place, direction and gravity; only for that quantity
   const bool accelerometer = c.quantity == "accelerometer";
   for (const char* key : {"position", "axis", "gravity"}) {
-    const Value* v = m.FindValue(key);
+    const Value* v = m.Find(key);
     if (v != nullptr && !accelerometer) {
       Fail(*v, m.Sub(key),
            "applies only to quantity accelerometer; got " + Describe(*v) +
@@ -563,9 +359,9 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
       }
       return out;
     };
-    const Value& pos = m.Need("position", "[x, y, z] [m] of the sensor in case coordinates at rest");
+    const Value& pos = m.NeedExpecting("position", "[x, y, z] [m] of the sensor in case coordinates at rest");
     c.position = vector3(pos, m.Sub("position"), "m");
-    if (const Value* v = m.FindValue("axis")) {
+    if (const Value* v = m.Find("axis")) {
       const Eigen::Vector3d a = vector3(*v, m.Sub("axis"), "");
       if (!(a.norm() > 0.0)) {
         Fail(*v, m.Sub("axis"),
@@ -575,7 +371,7 @@ FitChannelConfig ReadChannel(const Value& n, const std::string& path) {
       }
       c.axis = a.normalized();
     }
-    if (const Value* v = m.FindValue("gravity")) c.gravity = ReadBool(*v, m.Sub("gravity"));
+    if (const Value* v = m.Find("gravity")) c.gravity = ReadBool(*v, m.Sub("gravity"));
   }
   return c;
 }
@@ -600,11 +396,11 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
   MapReader m(n, path, all);
   FitRecordConfig r;
   r.line = n.line;
-  r.name = ReadString(m.Need("name", "a record name"), m.Sub("name"),
+  r.name = ReadString(m.NeedExpecting("name", "a record name"), m.Sub("name"),
                       "a record name");
 
   std::string residual = "time_series";
-  if (const Value* v = m.FindValue("residual")) {
+  if (const Value* v = m.Find("residual")) {
     residual = ReadChoice(*v, m.Sub("residual"), "residual",
                           {"time_series", "spectrum", "statistics"});
   }
@@ -614,19 +410,19 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
                                           : ResidualKind::kTimeSeries;
 
   r.case_file = ReadExistingFile(
-      m.Need("case", "the path of the case file that reproduces the record"),
+      m.NeedExpecting("case", "the path of the case file that reproduces the record"),
       m.Sub("case"), "case file");
-  if (!allow_no_file || m.FindValue("file") != nullptr) {
+  if (!allow_no_file || m.Find("file") != nullptr) {
     r.file = ReadExistingFile(
-        m.Need("file", "the path of the record file (CSV)"), m.Sub("file"),
+        m.NeedExpecting("file", "the path of the record file (CSV)"), m.Sub("file"),
         "record file");
   }
-  if (const Value* v = m.FindValue("time_column")) {
+  if (const Value* v = m.Find("time_column")) {
     r.time_column =
         ReadString(*v, m.Sub("time_column"),
                    "the name of the time column of the record file");
   }
-  if (const Value* v = m.FindValue("window")) {
+  if (const Value* v = m.Find("window")) {
     const auto [start, end] =
         ReadInterval(*v, m.Sub("window"), "[start, end]",
                      {"a time", "s", Bound::kNonNegative});
@@ -637,7 +433,7 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
   if (r.residual == ResidualKind::kSpectrum) {
     const std::string p = m.Sub("bands");
     const char* of_what = "bands [w_lo, w_hi] [rad/s]";
-    const Value& list = m.Need("bands",
+    const Value& list = m.NeedExpecting("bands",
                                "a list of frequency bands [w_lo, w_hi] [rad/s] "
                                "(residual spectrum compares band powers)");
     const std::vector<ValuePtr>& items = ReadList(list, p, of_what, 1);
@@ -646,12 +442,12 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
           ReadInterval(*items[i], Index(p, i), "[w_lo, w_hi]",
                        {"a frequency", "rad/s", Bound::kPositive}));
     }
-    if (const Value* v = m.FindValue("log"))
+    if (const Value* v = m.Find("log"))
       r.log_spectrum = ReadBool(*v, m.Sub("log"));
   }
 
   if (r.residual == ResidualKind::kStatistics) {
-    if (const Value* v = m.FindValue("statistics")) {
+    if (const Value* v = m.Find("statistics")) {
       const std::string p = m.Sub("statistics");
       const std::string of_what = "statistics (" + Join(StatisticNames()) + ")";
       const std::vector<ValuePtr>& items = ReadList(*v, p, of_what, 1);
@@ -675,7 +471,7 @@ FitRecordConfig ReadRecord(const Value& n, const std::string& path,
 
   const std::string p = m.Sub("channels");
   const Value& list =
-      m.Need("channels", "a list of channels {column, quantity, weight}");
+      m.NeedExpecting("channels", "a list of channels {column, quantity, weight}");
   const std::vector<ValuePtr>& items =
       ReadList(list, p, "channels {column, quantity, weight}", 1);
   for (size_t i = 0; i < items.size(); ++i) {
@@ -795,7 +591,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
   MapReader m(n, path, all);
   FitParameterConfig p;
   p.line = n.line;
-  p.kind = ReadChoice(m.Need("kind", "one of " + Join(kind_names)),
+  p.kind = ReadChoice(m.NeedExpecting("kind", "one of " + Join(kind_names)),
                       m.Sub("kind"), "parameter kind", kind_names);
   const KindInfo& info =
       *std::find_if(Kinds().begin(), Kinds().end(),
@@ -804,9 +600,9 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
 
   std::string derived;
   if (p.kind == "drag" || p.kind == "added_mass") {
-    p.group = ReadString(m.Need("group", "the member group it applies to"),
+    p.group = ReadString(m.NeedExpecting("group", "the member group it applies to"),
                          m.Sub("group"), "a member group");
-    if (const Value* v = m.FindValue("direction")) {
+    if (const Value* v = m.Find("direction")) {
       const std::string d =
           ReadChoice(*v, m.Sub("direction"), "direction", {"both", "y", "z"});
       p.direction = d == "y" ? 0 : d == "z" ? 1 : -1;
@@ -817,7 +613,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
                                   : "");
   } else if (p.kind == "linear_damping" || p.kind == "quadratic_damping") {
     const std::string dp = m.Sub("dofs");
-    const Value& v = m.Need(
+    const Value& v = m.NeedExpecting(
         "dofs", "[row, col] of the damping matrix as degrees of freedom (" +
                     Join(DofNames()) + ")");
     if (v.kind != Kind::kList || v.items.size() != 2) {
@@ -830,12 +626,12 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = p.kind + "." + DofNames()[p.row] + "." + DofNames()[p.col];
   } else if (p.kind == "added_mass_scale") {
     p.row = -1;
-    if (const Value* v = m.FindValue("dof")) p.row = ReadDof(*v, m.Sub("dof"), true);
+    if (const Value* v = m.Find("dof")) p.row = ReadDof(*v, m.Sub("dof"), true);
     derived = "added_mass_scale." +
               (p.row < 0 ? std::string("all") : DofNames()[p.row]);
   } else if (p.kind == "initial_displacement") {
     p.row =
-        ReadDof(m.Need("dof", "a degree of freedom (" + Join(DofNames()) + ")"),
+        ReadDof(m.NeedExpecting("dof", "a degree of freedom (" + Join(DofNames()) + ")"),
                 m.Sub("dof"), false);
     derived = "initial." + DofNames()[p.row];
   } else if (p.kind == "current_direction_deg") {
@@ -844,7 +640,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = p.kind;  // current_speed, tau_max, time_shift (below)
   }
 
-  if (const Value* v = m.FindValue("records")) {
+  if (const Value* v = m.Find("records")) {
     const std::string rp = m.Sub("records");
     std::vector<std::string> names;
     for (const FitRecordConfig& r : records) names.push_back(r.name);
@@ -862,7 +658,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     }
   }
   if (p.kind == "time_shift") {
-    const Value* v = m.FindValue("records");
+    const Value* v = m.Find("records");
     if (v == nullptr) {
       Fail(n, path,
            "missing required key 'records'; expected a list of the one record "
@@ -877,7 +673,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     derived = "time_shift." + p.records[0];
   }
   p.name = derived;
-  if (const Value* v = m.FindValue("name")) {
+  if (const Value* v = m.Find("name")) {
     p.name = ReadString(*v, m.Sub("name"), "a parameter name");
   }
 
@@ -889,11 +685,11 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
       p.kind == "initial_displacement" ? (degrees ? "deg" : "m") : info.unit;
   if (sensitivity != nullptr) {
     // optional: the nominal value, by default the case's
-    *sensitivity = m.FindValue("start") != nullptr;
+    *sensitivity = m.Find("start") != nullptr;
     if (*sensitivity) {
       const bool positive = p.kind == "tau_max" || p.kind == "added_mass_scale";
       p.start = ReadNumber(
-          *m.FindValue("start"), m.Sub("start"),
+          *m.Find("start"), m.Sub("start"),
           {"a nominal value", unit,
            positive ? Bound::kPositive
                     : (info.natural_lower_zero ? Bound::kNonNegative
@@ -902,7 +698,7 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
     if (degrees) p.start = DegreesToRadians(p.start);
     return p;
   }
-  p.start = ReadNumber(m.Need("start", "a start value" + UnitSuffix(unit)),
+  p.start = ReadNumber(m.NeedExpecting("start", "a start value" + UnitSuffix(unit)),
                        m.Sub("start"), {"a start value", unit});
   double x = 0.0;
   if (m.Number("lower", {"a lower bound", unit}, &x)) p.lower = x;
@@ -914,18 +710,18 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
                     "; give lower: to allow negative values)"
               : "";
   if (p.lower && p.upper && !(*p.lower < *p.upper)) {
-    const Value& u = *m.FindValue("upper");
+    const Value& u = *m.Find("upper");
     Fail(u, m.Sub("upper"),
          "must exceed the lower bound; got " + Describe(u) +
              ", expected upper > lower = " +
-             (natural ? std::string("0") : Inline(*m.FindValue("lower"))) +
+             (natural ? std::string("0") : Inline(*m.Find("lower"))) +
              UnitSuffix(unit) + natural_note);
   }
   if ((p.lower && p.start < *p.lower) || (p.upper && p.start > *p.upper)) {
-    const Value& s = *m.FindValue("start");
+    const Value& s = *m.Find("start");
     std::string range = "start";
     const auto text = [&](const char* key) {
-      const Value* v = m.FindValue(key);
+      const Value* v = m.Find(key);
       return v != nullptr ? Inline(*v) : std::string("0");
     };
     if (p.lower) range = text("lower") + " <= " + range;
@@ -934,13 +730,13 @@ FitParameterConfig ReadParameter(const Value& n, const std::string& path,
          "outside the bounds; got " + Describe(s) + ", expected " + range +
              UnitSuffix(unit) + natural_note);
   }
-  if (const Value* v = m.FindValue("prior")) {
+  if (const Value* v = m.Find("prior")) {
     MapReader prior(*v, m.Sub("prior"), {"mean", "std"});
     p.prior_mean =
-        ReadNumber(prior.Need("mean", "the prior mean" + UnitSuffix(unit)),
+        ReadNumber(prior.NeedExpecting("mean", "the prior mean" + UnitSuffix(unit)),
                    prior.Sub("mean"), {"a prior mean", unit});
     p.prior_std = ReadNumber(
-        prior.Need("std", "the prior standard deviation" + UnitSuffix(unit)),
+        prior.NeedExpecting("std", "the prior standard deviation" + UnitSuffix(unit)),
         prior.Sub("std"),
         {"a prior standard deviation", unit, Bound::kPositive});
   }
@@ -967,22 +763,23 @@ FitSolverConfig ReadSolver(const Value& n) {
                "parameter_tolerance", "trust_region",
                "initial_trust_region_radius", "starts", "start_seed"});
   FitSolverConfig s;
-  if (const Value* v = m.FindValue("max_iterations")) {
+  if (const Value* v = m.Find("max_iterations")) {
     s.max_iterations =
-        ReadInteger(*v, m.Sub("max_iterations"), "a number of iterations", 1,
-                    std::numeric_limits<int>::max());
+        static_cast<int>(ReadInteger(*v, m.Sub("max_iterations"),
+                                     "a number of iterations", 1,
+                                     std::numeric_limits<int>::max()));
   }
-  if (const Value* v = m.FindValue("derivatives")) {
+  if (const Value* v = m.Find("derivatives")) {
     s.numeric_derivatives = ReadChoice(*v, m.Sub("derivatives"), "derivatives",
                                        {"automatic", "numeric"}) == "numeric";
   }
-  if (const Value* v = m.FindValue("loss")) {
+  if (const Value* v = m.Find("loss")) {
     s.loss = ReadChoice(*v, m.Sub("loss"), "loss", {"none", "huber", "cauchy"});
   }
-  if (m.FindValue("loss_scale") != nullptr && s.loss == "none") {
+  if (m.Find("loss_scale") != nullptr && s.loss == "none") {
     m.FailAtKey("loss_scale",
                 "applies only to loss huber or cauchy; got " +
-                    Describe(*m.FindValue("loss_scale")) +
+                    Describe(*m.Find("loss_scale")) +
                     ", expected no loss_scale with loss none (or loss: huber "
                     "or cauchy)");
   }
@@ -997,7 +794,7 @@ FitSolverConfig ReadSolver(const Value& n) {
            &s.gradient_tolerance);
   m.Number("parameter_tolerance",
            {"a relative step", "", Bound::kPositive}, &s.parameter_tolerance);
-  if (const Value* v = m.FindValue("trust_region")) {
+  if (const Value* v = m.Find("trust_region")) {
     s.dogleg = ReadChoice(*v, m.Sub("trust_region"), "trust_region",
                           {"levenberg_marquardt", "dogleg"}) == "dogleg";
   }
@@ -1005,12 +802,13 @@ FitSolverConfig ReadSolver(const Value& n) {
            {"a trust-region radius (in the solver's scaled variables)", "",
             Bound::kPositive},
            &s.initial_trust_region_radius);
-  if (const Value* v = m.FindValue("starts")) {
-    s.starts = ReadInteger(*v, m.Sub("starts"), "a number of starts", 1, 1000);
+  if (const Value* v = m.Find("starts")) {
+    s.starts = static_cast<int>(
+        ReadInteger(*v, m.Sub("starts"), "a number of starts", 1, 1000));
   }
-  if (const Value* v = m.FindValue("start_seed")) {
-    s.start_seed = ReadInteger(*v, m.Sub("start_seed"), "a seed", 0,
-                               std::numeric_limits<int>::max());
+  if (const Value* v = m.Find("start_seed")) {
+    s.start_seed = static_cast<int>(ReadInteger(
+        *v, m.Sub("start_seed"), "a seed", 0, std::numeric_limits<int>::max()));
   }
   return s;
 }
@@ -1030,10 +828,10 @@ FitDesignConfig ReadDesign(const Value& n,
            &d.noise_correlation);
   if (d.noise_correlation >= 1.0) {
     m.FailAtKey("noise_correlation",
-                "too large; got " + Describe(*m.FindValue("noise_correlation")) +
+                "too large; got " + Describe(*m.Find("noise_correlation")) +
                     ", expected a correlation in [0, 1)");
   }
-  if (const Value* v = m.FindValue("candidates")) {
+  if (const Value* v = m.Find("candidates")) {
     const char* of_what = "candidate records {name, case, channels, ...}";
     const std::vector<ValuePtr>& items =
         ReadList(*v, "design.candidates", of_what, 1);
@@ -1065,13 +863,13 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
   MapReader m(root, "", {"name", "records", "parameters", "solver", "design"});
   FitConfig c;
   c.source_file = source;
-  if (const Value* v = m.FindValue("name")) {
+  if (const Value* v = m.Find("name")) {
     c.name = ReadString(*v, "name", "a fit name");
   }
   {
     const char* of_what = "records {name, case, file, channels, ...}";
     const std::vector<ValuePtr>& items =
-        ReadList(m.Need("records", std::string("a list of ") + of_what),
+        ReadList(m.NeedExpecting("records", std::string("a list of ") + of_what),
                  "records", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("records", i);
@@ -1094,13 +892,13 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
     // hydrofit fit needs something to fit; hydrofit compare runs the cases
     // as they are when there is no parameter (missing key or [])
     static const std::vector<ValuePtr> kNone;
-    const Value* list = options.allow_no_parameters ? m.FindValue("parameters")
+    const Value* list = options.allow_no_parameters ? m.Find("parameters")
                                                     : nullptr;
     const std::vector<ValuePtr>& items =
         options.allow_no_parameters
             ? (list == nullptr ? kNone
                                : ReadList(*list, "parameters", of_what, 0))
-            : ReadList(m.Need("parameters", std::string("a list of ") + of_what),
+            : ReadList(m.NeedExpecting("parameters", std::string("a list of ") + of_what),
                        "parameters", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("parameters", i);
@@ -1125,8 +923,8 @@ FitConfig ReadRoot(const Value& root, const std::string& source,
       c.parameters.push_back(std::move(p));
     }
   }
-  if (const Value* v = m.FindValue("solver")) c.solver = ReadSolver(*v);
-  if (const Value* v = m.FindValue("design")) c.design = ReadDesign(*v, c.records);
+  if (const Value* v = m.Find("solver")) c.solver = ReadSolver(*v);
+  if (const Value* v = m.Find("design")) c.design = ReadDesign(*v, c.records);
   return c;
 }
 
@@ -1144,7 +942,7 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
                    bool with_values, SweepConfig* sweep) {
   // a truncation time or an A_inf scale must stay > 0
   const bool positive = kind == "tau_max" || kind == "added_mass_scale";
-  if (const Value* v = m.FindValue("range")) {
+  if (const Value* v = m.Find("range")) {
     const auto [lo, hi] = ReadInterval(
         *v, m.Sub("range"), "[low, high]",
         {"a factor on the nominal value", "-",
@@ -1154,11 +952,11 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
     sweep->values.reset();
   }
   if (with_values) {
-    if (const Value* v = m.FindValue("values")) {
-      if (m.FindValue("range") != nullptr) {
+    if (const Value* v = m.Find("values")) {
+      if (m.Find("range") != nullptr) {
         m.FailAtKey("values",
                     "given with range; got values " + Describe(*v) +
-                        " and range " + Describe(*m.FindValue("range")) +
+                        " and range " + Describe(*m.Find("range")) +
                         ", expected one of them (range: factors on the "
                         "nominal value, values: the ends in the kind's unit)");
       }
@@ -1173,9 +971,10 @@ void ReadSweepKeys(const MapReader& m, const std::string& kind,
       sweep->values = interval;
     }
   }
-  if (const Value* v = m.FindValue("points")) {
+  if (const Value* v = m.Find("points")) {
     sweep->points =
-        ReadInteger(*v, m.Sub("points"), "a number of sweep points", 3, 1001);
+        static_cast<int>(ReadInteger(*v, m.Sub("points"),
+                                     "a number of sweep points", 3, 1001));
   }
 }
 
@@ -1209,7 +1008,7 @@ SensitivityStatisticConfig ReadSensitivityStatistic(const Value& n,
   SensitivityStatisticConfig s;
   s.line = n.line;
   const std::string expected_channel = "a model quantity: " + QuantityList();
-  const Value& channel = m.Need("channel", expected_channel);
+  const Value& channel = m.NeedExpecting("channel", expected_channel);
   s.channel = ReadString(channel, m.Sub("channel"), expected_channel);
   if (!IsQuantity(s.channel)) {
     Fail(channel, m.Sub("channel"),
@@ -1217,15 +1016,15 @@ SensitivityStatisticConfig ReadSensitivityStatistic(const Value& n,
              expected_channel + DidYouMean(s.channel, ModelQuantities()));
   }
   s.statistic = ReadChoice(
-      m.Need("statistic", "one of " + Join(SensitivityStatisticNames())),
+      m.NeedExpecting("statistic", "one of " + Join(SensitivityStatisticNames())),
       m.Sub("statistic"), "statistic", SensitivityStatisticNames());
   s.name = s.channel + "." + s.statistic;
-  if (const Value* v = m.FindValue("window")) {
+  if (const Value* v = m.Find("window")) {
     s.window = ReadInterval(*v, m.Sub("window"), "[t0, t1]",
                             {"a time", "s", Bound::kNonNegative});
     s.name += "@" + v->items[0]->text + "-" + v->items[1]->text;
   }
-  if (const Value* v = m.FindValue("name")) {
+  if (const Value* v = m.Find("name")) {
     s.name = ReadString(*v, m.Sub("name"), "a statistic name");
   }
   return s;
@@ -1236,12 +1035,12 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
   MapReader m(root, "", {"name", "parameters", "statistics", "sweep"});
   SensitivityConfig c;
   c.source_file = source;
-  if (const Value* v = m.FindValue("name")) {
+  if (const Value* v = m.Find("name")) {
     c.name = ReadString(*v, "name", "a study name");
   }
-  if (const Value* v = m.FindValue("sweep")) {
+  if (const Value* v = m.Find("sweep")) {
     const MapReader sweep(*v, "sweep", {"enabled", "range", "points"});
-    if (const Value* e = sweep.FindValue("enabled")) {
+    if (const Value* e = sweep.Find("enabled")) {
       c.sweep_enabled = ReadBool(*e, sweep.Sub("enabled"));
     }
     ReadSweepKeys(sweep, "", "", false, Bound::kAny, false, &c.sweep);
@@ -1249,7 +1048,7 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
   {
     const char* of_what = "parameters {kind, start, range, ...}";
     const std::vector<ValuePtr>& items =
-        ReadList(m.Need("parameters", std::string("a list of ") + of_what),
+        ReadList(m.NeedExpecting("parameters", std::string("a list of ") + of_what),
                  "parameters", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("parameters", i);
@@ -1279,7 +1078,7 @@ SensitivityConfig ReadSensitivityRoot(const Value& root,
   {
     const char* of_what = "statistics {channel, statistic, window, name}";
     const std::vector<ValuePtr>& items =
-        ReadList(m.Need("statistics", std::string("a list of ") + of_what),
+        ReadList(m.NeedExpecting("statistics", std::string("a list of ") + of_what),
                  "statistics", of_what, 1);
     for (size_t i = 0; i < items.size(); ++i) {
       const std::string path = Index("statistics", i);
