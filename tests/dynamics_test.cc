@@ -134,6 +134,30 @@ TEST(FreeDecay, FloatingCylinderHeavePeriod) {
   EXPECT_NEAR(np.uncoupled(2), expected, 1e-3 * expected);
 }
 
+// The simulator keeps its own copy of the parameters: a temporary passed to
+// it (the way a library user writes it) gives the same run as a named one.
+// It used to hand the temporary to its Dynamics, which keeps a reference:
+// a read of a destroyed object (a segfault in examples/consumer, a
+// stack-use-after-scope under ASan).
+TEST(FreeDecay, SimulatorOwnsItsParameters) {
+  CaseConfig c = FloatingCylinder();
+  c.simulation.initial_displacement(2) = 0.2;
+  c.simulation.duration = 10.0;
+  const Model model = BuildModel(c);
+  const Series named = RunModel(model);
+  Simulator<double> sim(model, Parameters<double>::FromModel(model));
+  // overwrite the stack where the temporary was
+  volatile double scratch[512];
+  for (int i = 0; i < 512; ++i) scratch[i] = 1e300;
+  (void)scratch[0];
+  std::vector<State<double>> states;
+  sim.Run([&](const StepRecord<double>& r) { states.push_back(r.state); });
+  ASSERT_EQ(states.size(), named.y.size());
+  for (size_t i = 0; i < states.size(); ++i) {
+    ASSERT_EQ(states[i], named.y[i]) << "sample " << i;  // bit for bit
+  }
+}
+
 TEST(FreeDecay, UndampedHeaveConservesEnergy) {
   // E = (m + A33) w^2 / 2 + C33 z^2 / 2 is exact for this linear system; RK4
   // at about 58 steps per period loses ~ (w dt)^6 / 144 per step, ~1e-4 over

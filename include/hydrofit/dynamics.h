@@ -294,6 +294,8 @@ struct StepRecord {
 template <typename T>
 class Simulator {
  public:
+  /// `model` is referenced and must outlive the simulator; `params` is
+  /// copied (a temporary, Parameters<T>::FromModel(model), may be passed).
   Simulator(const Model& model, const Parameters<T>& params);
 
   /// Runs from t = 0 to the model's duration, calling observer at every

@@ -1182,7 +1182,7 @@ template <typename T>
 Simulator<T>::Simulator(const Model& model, const Parameters<T>& params)
     : model_(model),
       params_(params),
-      dynamics_(model, params),
+      dynamics_(model, params_),  // the copy: Dynamics keeps a reference
       history_(!model.potential.enabled ? 0
                : model.potential.memory == RadiationMemory::kStateSpace
                    ? 1
