@@ -31,12 +31,20 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # end); the core templates are instantiated for double and the Jet type
 # inside src/core (see include/hydrofit/scalar.h).
 file(GLOB HYDROFIT_SOURCES CONFIGURE_DEPENDS src/*/*.cc)
-list(FILTER HYDROFIT_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER HYDROFIT_SOURCES EXCLUDE REGEX "/src/(cli|python)/")
 file(GLOB HYDROFIT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cc)
 
+include(GNUInstallDirs)
+
 add_library(hydrofit ${HYDROFIT_SOURCES})
+add_library(hydrofit::hydrofit ALIAS hydrofit)
+# position-independent, so that a shared object (the Python module) can link
+# the static library; Debian's GCC compiles position-independent executables
+# by default, so the code the command runs is the same
+set_target_properties(hydrofit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(hydrofit
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hydrofit PUBLIC Eigen3::Eigen Ceres::ceres glog::glog yaml-cpp
   LibLZMA::LibLZMA)
@@ -64,6 +72,72 @@ find_package(CLI11 CONFIG REQUIRED)
 target_link_libraries(hydrofit_cli PRIVATE hydrofit CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# The Python module (src/python, docs/python.md): pybind11 (Debian
+# pybind11-dev) for Debian's python3 (python3-numpy); built into
+# build/python/hydrofit, so that PYTHONPATH=build/python imports it.
+option(HYDROFIT_BUILD_PYTHON "Build the Python module" ON)
+if(HYDROFIT_BUILD_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with numpy
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+  if(Python_FOUND AND pybind11_FOUND)
+    # NO_EXTRAS: no link-time optimisation of the module (its code is the
+    # library's, already optimised; LTO only slowed the link)
+    pybind11_add_module(_hydrofit NO_EXTRAS src/python/hydrofit_module.cc)
+    target_link_libraries(_hydrofit PRIVATE hydrofit)
+    set(HYDROFIT_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+    set_target_properties(_hydrofit PROPERTIES
+      LIBRARY_OUTPUT_DIRECTORY ${HYDROFIT_PYTHON_DIR}/hydrofit)
+    configure_file(src/python/hydrofit/__init__.py
+      ${HYDROFIT_PYTHON_DIR}/hydrofit/__init__.py COPYONLY)
+    # installed where the interpreter looks under the prefix (Debian:
+    # PREFIX/lib/python3.N/dist-packages)
+    execute_process(COMMAND ${Python_EXECUTABLE} -c
+      "import sysconfig; p = sysconfig.get_path('platlib'); print('lib/python%d.%d/%s' % (__import__('sys').version_info[:2] + ('dist-packages' if 'dist-packages' in p else 'site-packages',)))"
+      OUTPUT_VARIABLE HYDROFIT_PYTHON_DEFAULT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(HYDROFIT_PYTHON_INSTALL_DIR ${HYDROFIT_PYTHON_DEFAULT_DIR} CACHE STRING
+      "Where the Python package is installed, relative to the prefix")
+    install(TARGETS _hydrofit
+      LIBRARY DESTINATION ${HYDROFIT_PYTHON_INSTALL_DIR}/hydrofit)
+    install(FILES src/python/hydrofit/__init__.py
+      DESTINATION ${HYDROFIT_PYTHON_INSTALL_DIR}/hydrofit)
+  else()
+    message(STATUS "pybind11 or Python 3 not found: no Python module "
+                   "(Debian: pybind11-dev python3-dev python3-numpy)")
+  endif()
+endif()
+
+# Installation: the library, its public headers, the command, the shipped
+# data and a CMake package, so that another project does
+#   find_package(hydrofit 0.1 REQUIRED)
+#   target_link_libraries(app PRIVATE hydrofit::hydrofit)
+# (docs/api.md; examples/consumer is such a project, built by the tests
+# against an installed prefix).
+include(CMakePackageConfigHelpers)
+set(HYDROFIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hydrofit)
+install(TARGETS hydrofit EXPORT hydrofitTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hydrofit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/hydrofit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrofit/data)
+install(EXPORT hydrofitTargets NAMESPACE hydrofit::
+  DESTINATION ${HYDROFIT_CMAKE_DIR})
+configure_package_config_file(cmake/hydrofitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hydrofitConfig.cmake
+  INSTALL_DESTINATION ${HYDROFIT_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+# 0.x: a minor version may change the API
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/hydrofitConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydrofitConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/hydrofitConfigVersion.cmake
+  DESTINATION ${HYDROFIT_CMAKE_DIR})
 
 if(HYDROFIT_BUILD_TESTS)
   enable_testing()

@@ -18,7 +18,11 @@ FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-o
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize "${COMPILER[@]}" \
   -DCMAKE_CXX_FLAGS="$FLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
-  -DHYDROFIT_BUILD_BENCH=OFF -DHYDROFIT_TEST_TIMEOUT=3600
+  -DHYDROFIT_BUILD_BENCH=OFF -DHYDROFIT_TEST_TIMEOUT=3600 \
+  -DHYDROFIT_BUILD_PYTHON=OFF -DHYDROFIT_TEST_INSTALL=OFF
+# (no Python module: a sanitized module cannot be loaded by an unsanitized
+# python3; no installed-package test: its consumer is built without the
+# sanitizers' flags)
 cmake --build build-sanitize -j "$(nproc)"
 # leaks are not checked here (detect_leaks=0): memory errors and undefined
 # behaviour are

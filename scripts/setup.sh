@@ -3,7 +3,8 @@
 # root or sudo) and builds it (Release, -j2) into build/. gnuplot-nox draws
 # the plots of `hydrofit report`; hydrofit runs without it (no plots).
 # clang and chromium serve the test suite only (fuzzing, the report's
-# render).
+# render); pybind11, python3-dev and python3-numpy build the Python module
+# (docs/python.md), python3-pytest tests it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,6 +15,7 @@ packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           libgflags-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
           liblzma-dev libfftw3-dev libnetcdf-dev libhdf5-dev libcli11-dev
           nlohmann-json3-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest
           pkg-config
           gnuplot-nox
           clang libclang-rt-14-dev chromium)

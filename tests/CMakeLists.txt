@@ -24,6 +24,31 @@ endforeach()
 # cli_test reads the NetCDF time series of simulate --netcdf itself
 target_link_libraries(cli_test PRIVATE PkgConfig::NETCDF)
 
+# The Python module: tests/python under pytest (Debian python3-pytest),
+# importing the module from build/python
+if(TARGET _hydrofit)
+  add_test(NAME PythonModule
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;HYDROFIT_CLI=$<TARGET_FILE:hydrofit_cli>;HYDROFIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
+# The installed package: cmake --install into a temporary prefix, the
+# consumer example (examples/consumer) built against it with find_package,
+# its numbers equal to the installed command's
+option(HYDROFIT_TEST_INSTALL "Test the installed package" ON)
+if(HYDROFIT_TEST_INSTALL)
+  set(HYDROFIT_TEST_PYTHON "")
+  if(TARGET _hydrofit)
+    set(HYDROFIT_TEST_PYTHON ${Python_EXECUTABLE})
+  endif()
+  add_test(NAME InstallConsumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${HYDROFIT_TEST_PYTHON})
+  set_tests_properties(InstallConsumer PROPERTIES TIMEOUT 900)
+endif()
+
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under
 # libFuzzer with ASan and UBSan, built by clang into build/fuzz (scripts/
 # setup.sh builds them when clang is present; skipped, exit 77, without it).

@@ -15,6 +15,8 @@
 //    of its page wrote there), any other `--out DIR` (or `--out=DIR`)
 //    redirected into a temporary directory of its own, and exits with
 //    status 0;
+//  - every ```cpp block whose first line is `// file PATH` (```cmake: `#
+//    file PATH`) holds exactly the file PATH's lines after the first;
 //  - every relative link of docs/*.md points to an existing file.
 // The docs are read when the tests run, not when they are built.
 
@@ -227,6 +229,35 @@ TEST(Docs, CaseBlocksParseAndBuild) {
   }
   std::printf("checked %d complete cases\n", checked);
   EXPECT_GT(checked, 0);
+}
+
+// A ```cpp block whose first line is `// file PATH`, or a ```cmake block
+// whose first line is `# file PATH`, is the file PATH (relative to the
+// repository root) as the tests build it (docs/api.md: examples/consumer,
+// built and run against an installed prefix by InstallConsumer): the file
+// must hold exactly the block's lines after the first.
+TEST(Docs, ProgramBlocksAreTheTestedFiles) {
+  static const std::regex kCpp(R"(^// file\s+(\S+)\s*$)");
+  static const std::regex kCmake(R"(^# file\s+(\S+)\s*$)");
+  int checked = 0;
+  for (const Block& b : AllBlocks()) {
+    if (b.lines.empty()) continue;
+    std::smatch m;
+    const bool cpp = b.lang == "cpp" && std::regex_match(b.lines[0], m, kCpp);
+    const bool cmake =
+        !cpp && b.lang == "cmake" && std::regex_match(b.lines[0], m, kCmake);
+    if (!cpp && !cmake) continue;
+    const std::string where = b.page + ":" + std::to_string(b.line);
+    const fs::path file = kRoot / m[1].str();
+    ASSERT_TRUE(fs::exists(file))
+        << where << ": the block says it is " << m[1].str()
+        << ", which does not exist";
+    EXPECT_EQ(Join(b.lines, 1), ReadFile(file))
+        << where << ": the block differs from " << m[1].str()
+        << " (the block, without its 'file' line, must equal the file)";
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);  // docs/api.md's program and its CMakeLists.txt
 }
 
 TEST(Docs, ExampleCaseFilesReadAndBuild) {

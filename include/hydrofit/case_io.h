@@ -30,6 +30,10 @@ CaseConfig ReadCase(const std::string& path,
 /// directory for relative paths (its parent directory).
 CaseConfig ParseCase(const std::string& yaml_text,
                      const std::string& source_name);
+/// ParseCase with `--set` overrides, as ReadCase applies them.
+CaseConfig ParseCase(const std::string& yaml_text,
+                     const std::string& source_name,
+                     const std::vector<KeyOverride>& overrides);
 
 /// The case as YAML with every default filled in (angles back in degrees,
 /// keys as in the input). ParseCase(WriteCaseYaml(c)) reproduces c.

@@ -1733,4 +1733,10 @@ CaseConfig ParseCase(const std::string& yaml_text,
   return ParseText(yaml_text, source_name, {});
 }
 
+CaseConfig ParseCase(const std::string& yaml_text,
+                     const std::string& source_name,
+                     const std::vector<KeyOverride>& overrides) {
+  return ParseText(yaml_text, source_name, overrides);
+}
+
 }  // namespace hydrofit

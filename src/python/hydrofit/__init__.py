@@ -1,0 +1,101 @@
+"""hydrofit from Python: read and edit cases, simulate, fit (docs/python.md).
+
+The module calls the same library as the ``hydrofit`` command, so a run or a
+fit gives the command line's numbers. Errors raise ``hydrofit.InputError``
+(bad input; a ``ValueError``) or ``hydrofit.DivergenceError`` (a run that
+blew up; a ``RuntimeError``) with the command line's message; Ctrl-C raises
+``KeyboardInterrupt`` (a fit stops after its iteration, as on the command
+line).
+"""
+
+from ._hydrofit import (Case, DivergenceError, InputError, __version__,
+                        read_case)
+from . import _hydrofit
+
+__all__ = ["Case", "DivergenceError", "InputError", "Simulation", "FitResult",
+           "read_case", "simulate", "fit", "__version__"]
+
+
+class Simulation:
+    """The result of :func:`simulate`.
+
+    ``channels``: name -> numpy array, one value per output step (the
+    columns of ``timeseries.csv``, ``time`` first); ``units``: name -> unit;
+    ``summary``: name -> {unit, mean, std, min, max} over the whole run
+    (``summary.json``'s ``channels``, every channel even when ``channels``
+    picked some); ``warnings``: the model's warnings.
+    """
+
+    def __init__(self, raw):
+        self.channels = raw["channels"]
+        self.units = raw["units"]
+        self.summary = raw["summary"]
+        self.warnings = list(raw["warnings"])
+        self.case_name = raw["case_name"]
+        self.time_step = raw["time_step"]
+        self.duration = raw["duration"]
+
+    @property
+    def time(self):
+        """The output times [s]."""
+        return self.channels["time"]
+
+    def __getitem__(self, name):
+        return self.channels[name]
+
+    def to_dataframe(self):
+        """The channels as a pandas DataFrame indexed by time, its columns
+        named "name [unit]" as in timeseries.csv (pandas is needed for this
+        method only)."""
+        import pandas  # optional: only this method needs it
+        columns = {f"{n} [{self.units[n]}]": v
+                   for n, v in self.channels.items() if n != "time"}
+        return pandas.DataFrame(columns, index=pandas.Index(self.time,
+                                                            name="time [s]"))
+
+    def __repr__(self):
+        return (f"<hydrofit.Simulation '{self.case_name}': "
+                f"{len(self.time)} samples of {len(self.channels)} channels>")
+
+
+def simulate(case, channels=None, progress=None):
+    """Runs a case (a :class:`Case`, or the path of a case file) and returns
+    a :class:`Simulation`. ``channels``: names or shell globs of the
+    channels to keep (``time`` always; default all), as ``simulate
+    --channels``; ``progress(t, duration)`` is called as the run goes."""
+    if not isinstance(case, Case):
+        case = read_case(str(case))
+    return Simulation(_hydrofit._simulate(case, list(channels or []),
+                                          progress))
+
+
+class FitResult:
+    """The result of :func:`fit`: ``values``, ``std_errors`` (name ->
+    value, SI units as fit.json), ``parameters`` (name -> start, value,
+    std_error, std_error_robust, at_bound), ``names`` (their order),
+    ``correlation`` (numpy, in that order), ``warnings``, ``termination``,
+    ``iterations``, ``cost_before``, ``cost_after``, ``interrupted``, and
+    ``out`` (the folder of fit.json and the fitted cases, or None)."""
+
+    def __init__(self, raw):
+        self.__dict__.update(raw)
+        self.warnings = list(raw["warnings"])
+        self.values = {n: p["value"] for n, p in self.parameters.items()}
+        self.std_errors = {n: p["std_error"]
+                           for n, p in self.parameters.items()}
+
+    def __repr__(self):
+        body = ", ".join(f"{n} = {self.values[n]:.6g} +- "
+                         f"{self.std_errors[n]:.2g}" for n in self.names)
+        return f"<hydrofit.FitResult {body}>"
+
+
+def fit(fit_file, out=None, set=(), progress=False):
+    """Fits a fit file (docs/fit_reference.md) as ``hydrofit fit`` does and
+    returns a :class:`FitResult`. ``out``: a folder for fit.json, the fitted
+    cases and the comparisons (default: none kept); ``set``: the fit file's
+    overrides, as ``--set KEY.PATH=VALUE`` texts; ``progress``: the
+    iterations on stderr."""
+    return FitResult(_hydrofit._fit(str(fit_file), "" if out is None else
+                                    str(out), [str(s) for s in set],
+                                    bool(progress)))

@@ -1,0 +1,181 @@
+"""Tests of the Python module (src/python, docs/python.md): the same numbers
+as the command line, edits checked like the file's keys, errors with the
+command line's messages, Ctrl-C, and the fit's results.
+
+Run by ctest (PythonModule) with PYTHONPATH=build/python; HYDROFIT_CLI
+names the command, HYDROFIT_SOURCE_DIR the source tree."""
+
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import hydrofit
+
+SOURCE = os.environ["HYDROFIT_SOURCE_DIR"]
+CLI = os.environ["HYDROFIT_CLI"]
+TLP = os.path.join(SOURCE, "data", "issc_tlp", "regular_current.yaml")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+def read_csv(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    names = [h.split(" [")[0] for h in header]
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def assert_csv_close(python, csv):
+    # timeseries.csv holds 9 significant digits: a value and its CSV text
+    # differ by at most 5e-9 of the value (and of the channel's scale for
+    # values near zero)
+    scale = np.max(np.abs(csv)) if np.any(csv) else 1.0
+    np.testing.assert_allclose(python, csv, rtol=1e-8, atol=1e-8 * scale)
+
+
+def test_version_is_the_commands():
+    out = cli("--version").stdout
+    assert hydrofit.__version__ in out
+
+
+def test_simulate_gives_the_command_lines_numbers(tmp_path):
+    case = hydrofit.read_case(TLP)
+    case.set("simulation.duration", 60)
+    run = hydrofit.simulate(case)
+    r = cli("simulate", TLP, "--set", "simulation.duration=60",
+            "--out", str(tmp_path), "--quiet")
+    assert r.returncode == 0, r.stderr
+    csv = read_csv(tmp_path / "timeseries.csv")
+    assert list(run.channels) == list(csv)  # the same columns, in order
+    for name, values in csv.items():
+        assert_csv_close(run[name], values)
+    assert run.units["heave"] == "m" and run.units["pitch"] == "deg"
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    for name, s in summary["channels"].items():
+        for key in ("mean", "std", "min", "max"):
+            # summary.json: 10 significant digits of the same statistics
+            assert run.summary[name][key] == pytest.approx(
+                s[key], rel=1e-9, abs=1e-9 * (abs(s["max"]) + abs(s["min"])))
+    assert len(run.time) == summary["samples"]
+    assert run.time[-1] == pytest.approx(60.0)
+    assert np.ptp(run["heave"]) > 0.01  # the platform moves
+
+
+def test_channels_pick_columns_by_name_or_glob():
+    case = hydrofit.read_case(TLP)
+    case.set("simulation.duration", 5)
+    run = hydrofit.simulate(case, channels=["heave", "tendon_*_tension"])
+    assert list(run.channels) == ["time", "heave", "tendon_t1_tension",
+                                  "tendon_t2_tension", "tendon_t3_tension",
+                                  "tendon_t4_tension"]
+    assert "surge" in run.summary  # statistics of every channel
+    with pytest.raises(hydrofit.InputError, match="nosuch"):
+        hydrofit.simulate(case, channels=["nosuch"])
+
+
+def test_set_is_checked_like_the_files_keys():
+    case = hydrofit.read_case(TLP)
+    case.set("waves.height", 4.5)
+    assert "height: 4.5" in case.to_yaml()
+    assert case.overrides == ["waves.height=4.5"]
+    with pytest.raises(hydrofit.InputError) as e:
+        case.set("waves.height", "abc")
+    # the command line's message for the same --set
+    r = cli("simulate", TLP, "--set", "waves.height=abc", "--out", "/nonexistent/x")
+    assert r.returncode == 1
+    assert str(e.value) in r.stderr, (str(e.value), r.stderr)
+    assert case.overrides == ["waves.height=4.5"]  # the bad edit undone
+    with pytest.raises(hydrofit.InputError, match="unknown key 'hieght'"):
+        case.set("waves.hieght", 4)
+    # lists and booleans as YAML
+    case.set("platform.cog", [0.0, 0.0, -8.0])
+    assert "[0, 0, -8]" in case.to_yaml().replace(".0", "")
+
+
+def test_a_case_from_yaml_text_and_its_round_trip():
+    text = open(TLP).read()
+    case = hydrofit.Case.from_yaml(text, source=TLP)  # base: beside TLP
+    case.set("simulation.duration", 10)
+    again = hydrofit.Case.from_yaml(case.to_yaml(), source=TLP)
+    a, b = hydrofit.simulate(case), hydrofit.simulate(again)
+    for name in a.channels:
+        np.testing.assert_array_equal(a[name], b[name])  # bit for bit
+
+
+def test_errors_carry_the_command_lines_message():
+    missing = os.path.join(SOURCE, "no_such_case.yaml")
+    with pytest.raises(hydrofit.InputError) as e:
+        hydrofit.read_case(missing)
+    assert isinstance(e.value, ValueError)
+    r = cli("simulate", missing, "--out", "/nonexistent/x")
+    assert r.returncode == 1 and str(e.value) in r.stderr
+    with pytest.raises(hydrofit.InputError, match="^bad.yaml:2: YAML syntax error"):
+        hydrofit.Case.from_yaml("waves: [\n", source="bad.yaml")
+
+
+def test_progress_is_reported_and_ctrl_c_stops_the_run():
+    case = hydrofit.read_case(TLP)
+    case.set("simulation.duration", 20)
+    seen = []
+    hydrofit.simulate(case, progress=lambda t, d: seen.append((t, d)))
+    assert seen and seen[-1][1] == pytest.approx(20.0)
+    assert all(a[0] <= b[0] for a, b in zip(seen, seen[1:]))
+
+    def interrupt(t, duration):
+        if t > 5.0:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        hydrofit.simulate(case, progress=interrupt)
+
+
+def test_fit_gives_the_command_lines_values(tmp_path):
+    fit_file = os.path.join(SOURCE, "data", "issc_tlp", "fit_example",
+                            "fit_cd.yaml")
+    result = hydrofit.fit(fit_file, out=tmp_path / "py")
+    r = cli("fit", fit_file, "--out", str(tmp_path / "cli"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    fit_json = json.loads((tmp_path / "cli" / "fit.json").read_text())
+    assert result.names == [p["name"] for p in fit_json["parameters"]]
+    for p in fit_json["parameters"]:
+        # fit.json: 10 significant digits of the same solve
+        assert result.values[p["name"]] == pytest.approx(p["value"], rel=1e-9)
+        assert result.std_errors[p["name"]] == pytest.approx(p["std_error"],
+                                                             rel=1e-9)
+    assert result.values["cd.columns"] == pytest.approx(1.0, abs=0.02)
+    assert result.correlation.shape == (1, 1)
+    assert result.warnings == fit_json["warnings"]
+    assert (tmp_path / "py" / "fit.json").exists()
+    assert not result.interrupted
+    # without out, nothing is kept
+    again = hydrofit.fit(fit_file)
+    assert again.out is None and again.values == result.values
+
+
+def test_the_docs_session_runs_as_written(tmp_path, monkeypatch):
+    # docs/python.md's ```python blocks, in order, in one namespace, from a
+    # folder where data/ is the repository's (its out/ goes to tmp_path)
+    page = open(os.path.join(SOURCE, "docs", "python.md")).read()
+    blocks, inside, lines = [], False, []
+    for line in page.splitlines():
+        if line.strip() == "```python":
+            inside, lines = True, []
+        elif inside and line.strip() == "```":
+            inside = False
+            blocks.append("\n".join(lines))
+        elif inside:
+            lines.append(line)
+    assert len(blocks) >= 4
+    os.symlink(os.path.join(SOURCE, "data"), tmp_path / "data")
+    monkeypatch.chdir(tmp_path)
+    namespace = {}
+    for block in blocks:
+        exec(compile(block, "docs/python.md", "exec"), namespace)
+    assert namespace["result"].values["cd.columns"] == pytest.approx(1.0,
+                                                                     abs=0.02)
+    assert (tmp_path / "out" / "python" / "fit" / "fit.json").exists()
