@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "hydrofit/case_io.h"
+#include "hydrofit/compare_job.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_job.h"
@@ -25,6 +26,7 @@
 #include "hydrofit/output.h"
 #include "hydrofit/overrides.h"
 #include "hydrofit/parameters.h"
+#include "hydrofit/sensitivity_job.h"
 #include "hydrofit/simulate.h"
 
 namespace py = pybind11;
@@ -76,6 +78,7 @@ class PyCase {
   std::string ToYaml() const { return WriteCaseYaml(config_); }
   const CaseConfig& config() const { return config_; }
   const std::string& path() const { return path_; }
+  bool from_text() const { return from_text_; }
   std::vector<std::string> Overrides() const {
     std::vector<std::string> texts;
     for (const KeyOverride& o : overrides_) texts.push_back(o.text);
@@ -186,6 +189,8 @@ py::dict SimulateCase(const PyCase& c, const std::vector<std::string>& channels,
   return out;
 }
 
+std::vector<KeyOverride> ParseOverrides(const std::vector<std::string>& set);
+
 // SIGINT and SIGTERM during a fit set the fit's stop flag (the fit then
 // ends after its iteration with the best estimate, as on the command
 // line); the handlers before are restored after.
@@ -197,14 +202,7 @@ py::dict FitFile(const std::string& fit_path, const std::string& out,
   namespace fs = std::filesystem;
   FitJobOptions options;
   options.progress = progress;
-  for (const std::string& text : set) {
-    KeyOverride o;
-    std::string error;
-    if (!ParseKeyOverride(text, &o, &error)) {
-      throw InputError("set: " + error);
-    }
-    options.overrides.push_back(o);
-  }
+  options.overrides = ParseOverrides(set);
   std::string dir = out;
   bool temporary = false;
   if (dir.empty()) {
@@ -272,6 +270,43 @@ py::dict FitFile(const std::string& fit_path, const std::string& out,
   return result;
 }
 
+std::vector<KeyOverride> ParseOverrides(const std::vector<std::string>& set) {
+  std::vector<KeyOverride> overrides;
+  for (const std::string& text : set) {
+    KeyOverride o;
+    std::string error;
+    if (!ParseKeyOverride(text, &o, &error)) throw InputError("set: " + error);
+    overrides.push_back(o);
+  }
+  return overrides;
+}
+
+// The sensitivity job into `out` (sensitivity.json, .csv, sweeps.csv): the
+// case file with its overrides, the parameters file.
+void Sensitivity(const std::string& case_path, const std::string& params_path,
+                 const std::string& out, const std::vector<std::string>& set,
+                 bool sweep, bool progress) {
+  SensitivityJobOptions options;
+  options.sweep = sweep;
+  options.progress = progress;
+  options.overrides = ParseOverrides(set);
+  py::gil_scoped_release release;  // its sweep runs threads of its own
+  RunSensitivityJob(case_path, params_path, out, options);
+}
+
+// The compare job into `out` (compare.json, the cases, the comparisons).
+void Compare(const std::string& fit_path, const std::string& out,
+             const std::string& values, double max_lag,
+             const std::vector<std::string>& set, bool progress) {
+  CompareJobOptions options;
+  options.values_path = values;
+  options.max_lag = max_lag;
+  options.progress = progress;
+  options.overrides = ParseOverrides(set);
+  py::gil_scoped_release release;
+  RunCompareJob(fit_path, out, options);
+}
+
 }  // namespace
 }  // namespace hydrofit
 
@@ -310,6 +345,7 @@ PYBIND11_MODULE(_hydrofit, m) {
                              [](const PyCase& c) { return c.config().name; })
       .def_property_readonly("path", &PyCase::path)
       .def_property_readonly("overrides", &PyCase::Overrides)
+      .def_property_readonly("_from_text", &PyCase::from_text)
       .def("__repr__", [](const PyCase& c) {
         return "<hydrofit.Case '" + c.config().name + "' from " + c.path() +
                ">";
@@ -319,6 +355,12 @@ PYBIND11_MODULE(_hydrofit, m) {
   m.def("_simulate", &SimulateCase, py::arg("case"),
         py::arg("channels") = std::vector<std::string>{},
         py::arg("progress") = py::none());
+  m.def("_sensitivity", &Sensitivity, py::arg("case_path"),
+        py::arg("params_path"), py::arg("out"), py::arg("set"),
+        py::arg("sweep"), py::arg("progress"));
+  m.def("_compare", &Compare, py::arg("fit_file"), py::arg("out"),
+        py::arg("values"), py::arg("max_lag"), py::arg("set"),
+        py::arg("progress"));
   m.def("_fit", &FitFile, py::arg("fit_file"), py::arg("out") = "",
         py::arg("set") = std::vector<std::string>{},
         py::arg("progress") = false);

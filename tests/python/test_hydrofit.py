@@ -179,3 +179,53 @@ def test_the_docs_session_runs_as_written(tmp_path, monkeypatch):
     assert namespace["result"].values["cd.columns"] == pytest.approx(1.0,
                                                                      abs=0.02)
     assert (tmp_path / "out" / "python" / "fit" / "fit.json").exists()
+
+
+def strip_runs(d):
+    # what differs between two runs of one job: the wall time, the paths
+    if isinstance(d, dict):
+        return {k: strip_runs(v) for k, v in d.items()
+                if k not in ("wall_time_s", "started_at") and not
+                k.endswith("_file") and k not in ("case", "comparison")}
+    if isinstance(d, list):
+        return [strip_runs(v) for v in d]
+    return d
+
+
+def test_sensitivity_gives_the_command_lines_derivatives(tmp_path):
+    folder = os.path.join(SOURCE, "data", "issc_tlp", "sensitivity_example")
+    case_file = os.path.join(folder, "case.yaml")
+    params = os.path.join(folder, "params.yaml")
+    r = cli("sensitivity", case_file, "--params", params, "--no-sweep",
+            "--set", "simulation.duration=60", "--out", str(tmp_path / "cli"),
+            "--quiet")
+    assert r.returncode == 0, r.stderr
+    expected = json.loads((tmp_path / "cli" / "sensitivity.json").read_text())
+    case = hydrofit.read_case(case_file)
+    case.set("simulation.duration", 60)
+    got = hydrofit.sensitivity(case, params, sweep=False)
+    assert strip_runs(got) == strip_runs(expected)
+    assert got["overrides"] == ["simulation.duration=60"]
+    # a case from text runs as its resolved YAML: the same numbers
+    text_case = hydrofit.Case.from_yaml(case.to_yaml(), source=case_file)
+    again = hydrofit.sensitivity(text_case, params, sweep=False)
+    assert again["statistics"] == got["statistics"]
+
+
+def test_compare_at_fitted_values(tmp_path):
+    fit_file = os.path.join(SOURCE, "data", "issc_tlp", "fit_example",
+                            "fit_cd.yaml")
+    result = hydrofit.fit(fit_file, out=tmp_path / "fit")
+    at_start = hydrofit.compare(fit_file)
+    at_fit = hydrofit.compare(fit_file, values=result)
+    r = cli("compare", fit_file, "--values", str(tmp_path / "fit" / "fit.json"),
+            "--out", str(tmp_path / "cli"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    expected = json.loads((tmp_path / "cli" / "compare.json").read_text())
+    assert strip_runs(at_fit["records"]) == strip_runs(expected["records"])
+    # the fitted C_d predicts the record better than the start
+    assert at_fit["records"][0]["r2_mean"] > at_start["records"][0]["r2_mean"]
+    with pytest.raises(hydrofit.InputError, match="max-lag"):
+        hydrofit.compare(fit_file, max_lag=-1.0)
+    with pytest.raises(hydrofit.InputError, match="without out"):
+        hydrofit.compare(fit_file, values=hydrofit.fit(fit_file))

@@ -12,8 +12,14 @@ from ._hydrofit import (Case, DivergenceError, InputError, __version__,
                         read_case)
 from . import _hydrofit
 
+import contextlib
+import json
+import os
+import tempfile
+
 __all__ = ["Case", "DivergenceError", "InputError", "Simulation", "FitResult",
-           "read_case", "simulate", "fit", "__version__"]
+           "read_case", "simulate", "fit", "sensitivity", "compare",
+           "__version__"]
 
 
 class Simulation:
@@ -99,3 +105,63 @@ def fit(fit_file, out=None, set=(), progress=False):
     return FitResult(_hydrofit._fit(str(fit_file), "" if out is None else
                                     str(out), [str(s) for s in set],
                                     bool(progress)))
+
+
+@contextlib.contextmanager
+def _out_dir(out):
+    """`out` made if missing, or a temporary folder removed afterwards."""
+    if out is not None:
+        yield str(out)
+    else:
+        with tempfile.TemporaryDirectory(prefix="hydrofit_") as tmp:
+            yield os.path.join(tmp, "out")
+
+
+def _read_json(folder, name):
+    with open(os.path.join(folder, name)) as f:
+        return json.load(f)
+
+
+def sensitivity(case, params, out=None, sweep=True, set=(), progress=False):
+    """The derivatives of response statistics with respect to the
+    coefficients, as ``hydrofit sensitivity CASE --params PARAMS``
+    (docs/sensitivity.md). ``case``: a :class:`Case` or a case file;
+    ``params``: the parameters file; ``sweep=False``: no sweeps;
+    ``set``: overrides of the case's keys. Returns the content of
+    sensitivity.json as a dict (``out`` keeps the files)."""
+    overrides = [str(s) for s in set]
+    with _out_dir(out) as folder, tempfile.TemporaryDirectory() as tmp:
+        if isinstance(case, Case):
+            if case._from_text:  # a case from text: its resolved YAML
+                path = os.path.join(tmp, "case.yaml")
+                with open(path, "w") as f:
+                    f.write(case.to_yaml())
+                case_path, overrides = path, overrides
+            else:
+                case_path, overrides = case.path, case.overrides + overrides
+        else:
+            case_path = str(case)
+        _hydrofit._sensitivity(case_path, str(params), folder, overrides,
+                               bool(sweep), bool(progress))
+        return _read_json(folder, "sensitivity.json")
+
+
+def compare(fit_file, out=None, values=None, max_lag=0.0, set=(),
+            progress=False):
+    """A prediction against the records of a fit file without fitting, as
+    ``hydrofit compare`` (docs/compare.md): the parameters at their start
+    values, or at those of ``values`` (a fit.json, or a :class:`FitResult`
+    fitted with ``out``); ``max_lag`` [s]: search the best time lag.
+    Returns the content of compare.json as a dict."""
+    if isinstance(values, FitResult):
+        if values.out is None:
+            raise InputError("compare: values: a FitResult fitted without "
+                             "out has no fit.json; expected fit(..., out=DIR)"
+                             " or the path of a fit.json")
+        values = os.path.join(values.out, "fit.json")
+    with _out_dir(out) as folder:
+        _hydrofit._compare(str(fit_file), folder,
+                           "" if values is None else str(values),
+                           float(max_lag), [str(s) for s in set],
+                           bool(progress))
+        return _read_json(folder, "compare.json")
