@@ -21,6 +21,7 @@
 #include "hydrofit/compare_job.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_config.h"
 #include "hydrofit/fit_job.h"
 #include "hydrofit/model.h"
 #include "hydrofit/output.h"
@@ -361,6 +362,13 @@ PYBIND11_MODULE(_hydrofit, m) {
   m.def("_compare", &Compare, py::arg("fit_file"), py::arg("out"),
         py::arg("values"), py::arg("max_lag"), py::arg("set"),
         py::arg("progress"));
+  m.def("_fit_record_names", [](const std::string& fit_file) {
+    std::vector<std::string> names;
+    for (const FitRecordConfig& r : ReadFitConfig(fit_file).records) {
+      names.push_back(r.name);
+    }
+    return names;
+  });
   m.def("_fit", &FitFile, py::arg("fit_file"), py::arg("out") = "",
         py::arg("set") = std::vector<std::string>{},
         py::arg("progress") = false);

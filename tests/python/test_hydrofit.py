@@ -229,3 +229,25 @@ def test_compare_at_fitted_values(tmp_path):
         hydrofit.compare(fit_file, max_lag=-1.0)
     with pytest.raises(hydrofit.InputError, match="without out"):
         hydrofit.compare(fit_file, values=hydrofit.fit(fit_file))
+
+
+def test_a_record_from_numpy_arrays_fits_as_its_file(tmp_path):
+    folder = os.path.join(SOURCE, "data", "issc_tlp", "fit_example")
+    fit_file = os.path.join(folder, "fit_cd.yaml")
+    record = os.path.join(folder, "record.csv")
+    with open(record) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    headers = lines[0].strip().split(",")
+    data = np.loadtxt(lines[1:], delimiter=",")
+    table = {h: data[:, i] for i, h in enumerate(headers)}
+    from_arrays = hydrofit.fit(fit_file, records={"regular": table})
+    from_file = hydrofit.fit(fit_file)
+    # the file's text holds the arrays' values exactly: the same fit
+    assert from_arrays.values == from_file.values
+    assert from_arrays.std_errors == from_file.std_errors
+    with pytest.raises(hydrofit.InputError, match="no record 'other'"):
+        hydrofit.fit(fit_file, records={"other": table})
+    short = dict(table)
+    short[headers[1]] = short[headers[1]][:-1]
+    with pytest.raises(hydrofit.InputError, match="expected one length"):
+        hydrofit.fit(fit_file, records={"regular": short})

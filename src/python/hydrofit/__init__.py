@@ -96,15 +96,51 @@ class FitResult:
         return f"<hydrofit.FitResult {body}>"
 
 
-def fit(fit_file, out=None, set=(), progress=False):
+def _write_record(path, table):
+    """A record file (docs/fit_reference.md, "name [unit]" headers) from a
+    pandas DataFrame or a dict of 1-D arrays keyed by such headers."""
+    import numpy
+    if hasattr(table, "columns") and hasattr(table, "to_numpy"):  # pandas
+        headers = [str(c) for c in table.columns]
+        columns = [table[c].to_numpy(dtype=float) for c in table.columns]
+    else:
+        headers = [str(k) for k in table]
+        columns = [numpy.asarray(v, dtype=float) for v in table.values()]
+    lengths = {len(c) for c in columns}
+    if len(lengths) != 1:
+        raise InputError(f"records: the columns of {os.path.basename(path)} "
+                         f"have {sorted(lengths)} values; expected one "
+                         "length for all")
+    with open(path, "w") as f:
+        f.write(",".join(headers) + "\n")
+        for row in zip(*columns):
+            f.write(",".join(repr(float(x)) for x in row) + "\n")
+
+
+def fit(fit_file, out=None, set=(), progress=False, records=None):
     """Fits a fit file (docs/fit_reference.md) as ``hydrofit fit`` does and
     returns a :class:`FitResult`. ``out``: a folder for fit.json, the fitted
     cases and the comparisons (default: none kept); ``set``: the fit file's
     overrides, as ``--set KEY.PATH=VALUE`` texts; ``progress``: the
-    iterations on stderr."""
-    return FitResult(_hydrofit._fit(str(fit_file), "" if out is None else
-                                    str(out), [str(s) for s in set],
-                                    bool(progress)))
+    iterations on stderr. ``records``: {record name: table} in place of the
+    files the fit file names, a table being a pandas DataFrame or a dict of
+    numpy arrays whose keys are the file's headers ("time [s]", "surge
+    [m]", ...)."""
+    overrides = [str(s) for s in set]
+    with tempfile.TemporaryDirectory(prefix="hydrofit_records_") as tmp:
+        if records:
+            names = _hydrofit._fit_record_names(str(fit_file))
+            for name, table in records.items():
+                if name not in names:
+                    raise InputError(f"records: no record '{name}' in "
+                                     f"{fit_file}; expected one of "
+                                     f"{', '.join(names)}")
+                path = os.path.join(tmp, f"{name}.csv")
+                _write_record(path, table)
+                overrides.append(f"records.{names.index(name)}.file={path}")
+        return FitResult(_hydrofit._fit(str(fit_file), "" if out is None
+                                        else str(out), overrides,
+                                        bool(progress)))
 
 
 @contextlib.contextmanager
