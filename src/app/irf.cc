@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -31,6 +32,18 @@ std::string PairName(int i, int j) {
 }  // namespace
 
 IrfResult RunIrf(const IrfOptions& o) {
+  // the taper's settings are checked before any work, with or without
+  // --state-space (the command line checks them too; a library caller
+  // gets the same refusal)
+  if (!(o.tau_max > 0.0) || !std::isfinite(o.tau_max)) {
+    throw InputError("hydrofit irf: --tau-max = " +
+                     json::NumberText(o.tau_max) + " s; expected tau_max > 0");
+  }
+  if (!(o.taper_fraction > 0.0) || o.taper_fraction > 1.0) {
+    throw InputError("hydrofit irf: --taper-fraction = " +
+                     json::NumberText(o.taper_fraction) +
+                     "; expected 0 < taper_fraction <= 1");
+  }
   HydroDatabase db = ReadHydroDatabase(o.database, o.format, o.wamit);
   if (o.point.norm() > 0.0) db = TransferToPoint(db, o.point);
   // the output directory before the work, so that an unusable --out is
@@ -56,16 +69,11 @@ IrfResult RunIrf(const IrfOptions& o) {
   std::vector<Matrix6d> tapered;
   if (o.state_space) {
     const double extent = r.kernel.tau.back();
-    if (!(o.tau_max > 0.0) || o.tau_max > extent + 1e-9) {
+    if (o.tau_max > extent + 1e-9) {
       throw InputError("hydrofit irf: --tau-max = " +
                        json::NumberText(o.tau_max) +
                        " s; expected 0 < tau_max <= the kernel extent " +
                        json::NumberText(extent) + " s (--extent)");
-    }
-    if (!(o.taper_fraction > 0.0) || o.taper_fraction > 1.0) {
-      throw InputError("hydrofit irf: --taper-fraction = " +
-                       json::NumberText(o.taper_fraction) +
-                       "; expected 0 < taper_fraction <= 1");
     }
     tapered.resize(r.kernel.kernel.size());
     for (size_t n = 0; n < tapered.size(); ++n) {

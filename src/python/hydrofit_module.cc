@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -19,16 +20,19 @@
 
 #include "hydrofit/case_io.h"
 #include "hydrofit/compare_job.h"
+#include "hydrofit/decay_job.h"
 #include "hydrofit/dynamics.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_config.h"
 #include "hydrofit/fit_job.h"
+#include "hydrofit/irf.h"
 #include "hydrofit/model.h"
 #include "hydrofit/output.h"
 #include "hydrofit/overrides.h"
 #include "hydrofit/parameters.h"
 #include "hydrofit/sensitivity_job.h"
 #include "hydrofit/simulate.h"
+#include "hydrofit/spectrum_job.h"
 
 namespace py = pybind11;
 
@@ -308,6 +312,93 @@ void Compare(const std::string& fit_path, const std::string& out,
   RunCompareJob(fit_path, out, options);
 }
 
+// The decay job into `out` (decay.json, decay_cycles.csv, fit_seed.yaml);
+// the library checks every value (decay_job.cc, analysis/decay.cc).
+void Decay(const std::string& record, const std::string& out,
+           const std::string& channel, const std::string& dof,
+           std::optional<double> mass, std::optional<double> added_mass,
+           std::optional<double> stiffness, std::optional<double> start,
+           std::optional<double> end, std::optional<double> equilibrium,
+           std::optional<double> min_amplitude, bool full_cycles,
+           const std::string& time_column) {
+  DecayJobOptions o;
+  o.channel = channel;
+  o.dof = dof;
+  o.mass = mass;
+  o.added_mass = added_mass;
+  o.stiffness = stiffness;
+  o.t_start = start;
+  o.t_end = end;
+  o.equilibrium = equilibrium;
+  o.min_amplitude = min_amplitude;
+  o.basis = full_cycles ? DecrementBasis::kFullCycle
+                        : DecrementBasis::kHalfCycle;
+  o.time_column = time_column;
+  if (start && end && !(*end > *start)) {
+    throw InputError("decay: start " + py::repr(py::float_(*start))
+                         .cast<std::string>() + " s, end " +
+                     py::repr(py::float_(*end)).cast<std::string>() +
+                     " s: expected start < end");
+  }
+  RunDecayJob(record, out, o);
+}
+
+// The spectrum job into `out` (spectrum.csv, spectrum.json, rao.csv); the
+// library checks the Welch settings (signal/welch.cc) and the columns.
+void Spectrum(const std::string& record, const std::string& out,
+              const std::vector<std::string>& channels, double segment,
+              int segment_samples, double overlap, const std::string& window,
+              const std::string& detrend, const std::string& rao_input,
+              std::optional<double> start, std::optional<double> end,
+              const std::string& time_column, bool resample) {
+  SpectrumJobOptions o;
+  o.channels = channels;
+  o.welch.segment_duration = segment;
+  o.welch.segment_samples = segment_samples;
+  o.welch.overlap = overlap;
+  if (!signal::ParseWindow(window, &o.welch.window)) {
+    throw InputError("spectrum: window: got '" + window +
+                     "', expected one of " + signal::WindowNames());
+  }
+  if (!signal::ParseDetrend(detrend, &o.welch.detrend)) {
+    throw InputError("spectrum: detrend: got '" + detrend +
+                     "', expected none, mean or linear");
+  }
+  o.rao_input = rao_input;
+  o.from = start;
+  o.to = end;
+  o.time_column = time_column;
+  o.resample = resample;
+  o.progress = false;
+  RunSpectrumJob(record, out, o);
+}
+
+// The irf job into `out` (kernel.csv, reconstruction.csv, irf.json,
+// state_space.csv); the library checks the kernel's and taper's settings.
+void Irf(const std::string& database, const std::string& out,
+         const std::string& format, double dt, double extent, double tau_max,
+         double taper_fraction, bool state_space,
+         const std::vector<double>& point) {
+  IrfOptions o;
+  o.database = database;
+  if (!ParseDatabaseFormat(format, &o.format)) {
+    throw InputError("irf: format: got '" + format +
+                     "', expected auto, wamit, capytaine, nemoh or bemio");
+  }
+  if (point.size() != 3) {
+    throw InputError("irf: point: got " + std::to_string(point.size()) +
+                     " numbers, expected [x, y, z] [m]");
+  }
+  o.point = Eigen::Vector3d(point[0], point[1], point[2]);
+  o.out_dir = out;
+  o.kernel.dt = dt;
+  o.kernel.tau_extent = extent;
+  o.tau_max = tau_max;
+  o.taper_fraction = taper_fraction;
+  o.state_space = state_space;
+  RunIrf(o);
+}
+
 }  // namespace
 }  // namespace hydrofit
 
@@ -362,6 +453,20 @@ PYBIND11_MODULE(_hydrofit, m) {
   m.def("_compare", &Compare, py::arg("fit_file"), py::arg("out"),
         py::arg("values"), py::arg("max_lag"), py::arg("set"),
         py::arg("progress"));
+  m.def("_decay", &Decay, py::arg("record"), py::arg("out"),
+        py::arg("channel"), py::arg("dof"), py::arg("mass"),
+        py::arg("added_mass"), py::arg("stiffness"), py::arg("start"),
+        py::arg("end"), py::arg("equilibrium"), py::arg("min_amplitude"),
+        py::arg("full_cycles"), py::arg("time_column"));
+  m.def("_spectrum", &Spectrum, py::arg("record"), py::arg("out"),
+        py::arg("channels"), py::arg("segment"), py::arg("segment_samples"),
+        py::arg("overlap"), py::arg("window"), py::arg("detrend"),
+        py::arg("rao_input"), py::arg("start"), py::arg("end"),
+        py::arg("time_column"), py::arg("resample"));
+  m.def("_irf", &Irf, py::arg("database"), py::arg("out"),
+        py::arg("format"), py::arg("dt"), py::arg("extent"),
+        py::arg("tau_max"), py::arg("taper_fraction"),
+        py::arg("state_space"), py::arg("point"));
   m.def("_fit_record_names", [](const std::string& fit_file) {
     std::vector<std::string> names;
     for (const FitRecordConfig& r : ReadFitConfig(fit_file).records) {

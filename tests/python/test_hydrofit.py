@@ -251,3 +251,56 @@ def test_a_record_from_numpy_arrays_fits_as_its_file(tmp_path):
     short[headers[1]] = short[headers[1]][:-1]
     with pytest.raises(hydrofit.InputError, match="expected one length"):
         hydrofit.fit(fit_file, records={"regular": short})
+
+
+def test_decay_and_spectrum_give_the_command_lines_results(tmp_path):
+    record = os.path.join(SOURCE, "data", "decay_example", "record.csv")
+    got = hydrofit.decay(record, "heave", mass=402516.56)
+    r = cli("decay", record, "--channel", "heave", "--mass", "402516.56",
+            "--out", str(tmp_path / "decay"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    expected = json.loads((tmp_path / "decay" / "decay.json").read_text())
+    cycles = got.pop("cycles")
+    seed = got.pop("fit_seed_yaml")
+    assert got.pop("fit_seed") is None and expected.pop("fit_seed")
+    assert strip_runs(got) == strip_runs(expected)
+    assert seed == (tmp_path / "decay" / "fit_seed.yaml").read_text()
+    assert len(next(iter(cycles.values()))) == expected["cycles_used"]
+    with pytest.raises(hydrofit.InputError, match="mass must be positive"):
+        hydrofit.decay(record, "heave", mass=-1.0)
+    with pytest.raises(hydrofit.InputError, match="expected start < end"):
+        hydrofit.decay(record, "heave", start=10.0, end=5.0)
+
+    spec = hydrofit.spectrum(record, channels=["heave"], overlap=0.6)
+    r = cli("spectrum", record, "--channels", "heave", "--overlap", "0.6",
+            "--out", str(tmp_path / "spec"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    expected = json.loads((tmp_path / "spec" / "spectrum.json").read_text())
+    spectra = spec.pop("spectra")
+    assert strip_runs(spec) == strip_runs(expected)
+    csv = read_csv(tmp_path / "spec" / "spectrum.csv")
+    omega = next(iter(spectra.values()))
+    np.testing.assert_array_equal(omega, csv["omega"])
+    with pytest.raises(hydrofit.InputError, match="overlap"):
+        hydrofit.spectrum(record, overlap=0.99)
+    with pytest.raises(hydrofit.InputError, match="window"):
+        hydrofit.spectrum(record, window="triangle")
+
+
+def test_irf_gives_the_command_lines_kernel(tmp_path):
+    database = os.path.join(SOURCE, "data", "hemisphere_r1_wamit", "sphere")
+    got = hydrofit.irf(database, extent=20.0, tau_max=10.0)
+    r = cli("irf", database, "--extent", "20", "--tau-max", "10",
+            "--out", str(tmp_path), "--quiet")
+    assert r.returncode == 0, r.stderr
+    expected = json.loads((tmp_path / "irf.json").read_text())
+    kernel = got.pop("kernel")
+    got.pop("reconstruction")
+    assert strip_runs(got) == strip_runs(expected)
+    csv = read_csv(tmp_path / "kernel.csv")
+    assert_csv_close(kernel["L33 [kg/s^2]"], csv["L33"])
+    # the library refuses what the command line refuses, state space or not
+    with pytest.raises(hydrofit.InputError, match="--taper-fraction"):
+        hydrofit.irf(database, taper_fraction=0.0)
+    with pytest.raises(hydrofit.InputError, match="option dt"):
+        hydrofit.irf(database, dt=-1.0)

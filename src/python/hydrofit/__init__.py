@@ -19,7 +19,7 @@ import tempfile
 
 __all__ = ["Case", "DivergenceError", "InputError", "Simulation", "FitResult",
            "read_case", "simulate", "fit", "sensitivity", "compare",
-           "__version__"]
+           "decay", "spectrum", "irf", "__version__"]
 
 
 class Simulation:
@@ -201,3 +201,82 @@ def compare(fit_file, out=None, values=None, max_lag=0.0, set=(),
                            float(max_lag), [str(s) for s in set],
                            bool(progress))
         return _read_json(folder, "compare.json")
+
+
+def _read_table(path):
+    """A CSV hydrofit wrote: {"name [unit]": numpy array}."""
+    import numpy
+    with open(path) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    headers = lines[0].strip().split(",")
+    data = numpy.loadtxt(lines[1:], delimiter=",", ndmin=2) if lines[1:] \
+        else numpy.zeros((0, len(headers)))
+    return {h: data[:, i] for i, h in enumerate(headers)}
+
+
+def decay(record, channel, out=None, dof=None, mass=None, added_mass=None,
+          stiffness=None, start=None, end=None, equilibrium=None,
+          min_amplitude=None, full_cycles=False, time_column="time"):
+    """Free-decay analysis of a record's channel, as ``hydrofit decay``
+    (docs/decay.md; the keywords are its options, ``start``/``end`` its
+    ``--from``/``--to``). Returns decay.json's content as a dict, with
+    ``cycles`` added: decay_cycles.csv as {"name [unit]": numpy array},
+    and ``fit_seed_yaml``: fit_seed.yaml's text when it is written."""
+    with _out_dir(out) as folder:
+        _hydrofit._decay(str(record), folder, str(channel), dof or "", mass,
+                         added_mass, stiffness, start, end, equilibrium,
+                         min_amplitude, bool(full_cycles), str(time_column))
+        result = _read_json(folder, "decay.json")
+        result["cycles"] = _read_table(os.path.join(folder,
+                                                    "decay_cycles.csv"))
+        if result.get("fit_seed"):  # its text, for a fit file
+            with open(result["fit_seed"]) as f:
+                result["fit_seed_yaml"] = f.read()
+            if out is None:
+                result["fit_seed"] = None  # the folder is gone
+        return result
+
+
+def spectrum(record, out=None, channels=(), segment=None,
+             segment_samples=None, overlap=0.5, window="hann",
+             detrend="mean", rao_input=None, start=None, end=None,
+             time_column="time", resample=False):
+    """Welch spectra, moments and statistics of a record's channels (and
+    RAOs against ``rao_input``), as ``hydrofit spectrum``
+    (docs/spectrum.md; the keywords are its options). Returns
+    spectrum.json's content as a dict, with ``spectra`` (spectrum.csv) and,
+    with ``rao_input``, ``rao`` (rao.csv) added as {"name [unit]": numpy
+    array}."""
+    if segment is not None and segment_samples is not None:
+        raise InputError("spectrum: segment and segment_samples both given; "
+                         "expected one of them")
+    with _out_dir(out) as folder:
+        _hydrofit._spectrum(str(record), folder, [str(c) for c in channels],
+                            float(segment or 0.0), int(segment_samples or 0),
+                            float(overlap), str(window), str(detrend),
+                            rao_input or "", start, end, str(time_column),
+                            bool(resample))
+        result = _read_json(folder, "spectrum.json")
+        result["spectra"] = _read_table(os.path.join(folder, "spectrum.csv"))
+        if rao_input:
+            result["rao"] = _read_table(os.path.join(folder, "rao.csv"))
+        return result
+
+
+def irf(database, out=None, format="auto", dt=0.05, extent=60.0,
+        tau_max=30.0, taper_fraction=0.2, state_space=False,
+        point=(0.0, 0.0, 0.0)):
+    """The radiation kernel of a BEM database and its check, as ``hydrofit
+    irf`` (docs/outputs.md "hydrofit irf outputs"; the keywords are its
+    options). Returns irf.json's content as a dict, with ``kernel``
+    (kernel.csv) and ``reconstruction`` (reconstruction.csv) added as
+    {"name [unit]": numpy array}."""
+    with _out_dir(out) as folder:
+        _hydrofit._irf(str(database), folder, str(format), float(dt),
+                       float(extent), float(tau_max), float(taper_fraction),
+                       bool(state_space), [float(x) for x in point])
+        result = _read_json(folder, "irf.json")
+        result["kernel"] = _read_table(os.path.join(folder, "kernel.csv"))
+        result["reconstruction"] = _read_table(
+            os.path.join(folder, "reconstruction.csv"))
+        return result
