@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -136,6 +137,10 @@ struct FitOptions {
   /// Per-iteration lines on stderr, and within an iteration a line at
   /// least every 5 s saying which record is being simulated and how far.
   bool progress = false;
+  /// Called after each iteration (the start included) with its number,
+  /// numbered across the solver's rounds, and the cost then; on the
+  /// solver's thread (the Python module's fit(progress=callable)).
+  std::function<void(int iteration, double cost)> on_iteration;
   double function_tolerance = 1e-8;
   double gradient_tolerance = 1e-10;   ///< Ceres' gradient_tolerance
   double parameter_tolerance = 1e-8;   ///< Ceres' parameter_tolerance

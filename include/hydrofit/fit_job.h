@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -23,6 +24,8 @@ namespace hydrofit {
 
 struct FitJobOptions {
   bool progress = true;
+  /// FitOptions::on_iteration: called with each iteration's number and cost.
+  std::function<void(int iteration, double cost)> on_iteration;
   const std::atomic<bool>* stop = nullptr;  ///< Ctrl-C
   int threads = 0;  ///< records simulated in parallel; 0: all cores
   /// Parameters (by name, or "all") whose profile-likelihood interval is

@@ -632,6 +632,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   fo.starts = fc.solver.starts;
   fo.start_seed = static_cast<std::uint64_t>(fc.solver.start_seed);
   fo.progress = options.progress;
+  fo.on_iteration = options.on_iteration;
   fo.stop = options.stop;
   fo.threads = options.threads;
   if (options.progress) {

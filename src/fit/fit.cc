@@ -337,11 +337,14 @@ class ProgressCallback : public ceres::IterationCallback {
  public:
   static constexpr int kHeldAfter = 3;
 
-  ProgressCallback(bool print, const std::atomic<bool>* stop,
+  ProgressCallback(bool print,
+                   const std::function<void(int, double)>& on_iteration,
+                   const std::atomic<bool>* stop,
                    const std::vector<double>* x,
                    const std::vector<double>* lower,
                    const std::vector<double>* upper)
       : print_(print),
+        on_iteration_(on_iteration),
         stop_(stop),
         x_(x),
         lower_(lower),
@@ -366,12 +369,16 @@ class ProgressCallback : public ceres::IterationCallback {
       stopped_ = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
-    if (print_ && (s.iteration > 0 || offset_ == 0)) {
-      std::fprintf(stderr,
-                   "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
-                   "%.3e  %s\n",
-                   s.iteration + offset_, s.cost, s.gradient_max_norm,
-                   s.step_norm, s.step_is_successful ? "" : "(step rejected)");
+    if (s.iteration > 0 || offset_ == 0) {
+      if (print_) {
+        std::fprintf(stderr,
+                     "fit: iteration %3d  cost %.6e  |gradient| %.3e  |step| "
+                     "%.3e  %s\n",
+                     s.iteration + offset_, s.cost, s.gradient_max_norm,
+                     s.step_norm,
+                     s.step_is_successful ? "" : "(step rejected)");
+      }
+      if (on_iteration_) on_iteration_(s.iteration + offset_, s.cost);
     }
     if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
     for (size_t i = 0; i < x_->size(); ++i) {
@@ -387,6 +394,7 @@ class ProgressCallback : public ceres::IterationCallback {
 
  private:
   bool print_;
+  std::function<void(int, double)> on_iteration_;
   const std::atomic<bool>* stop_;
   const std::vector<double>* x_;
   const std::vector<double>* lower_;
@@ -890,7 +898,8 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
   so.max_num_line_search_step_size_iterations = 4;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
-  ProgressCallback progress(options.progress, options.stop, &x, &lower,
+  ProgressCallback progress(options.progress, options.on_iteration,
+                            options.stop, &x, &lower,
                             &upper);
   so.callbacks.push_back(&progress);
   so.update_state_every_iteration = true;

@@ -203,10 +203,29 @@ std::atomic<bool> g_fit_stop{false};
 extern "C" void StopFit(int) { g_fit_stop.store(true); }
 
 py::dict FitFile(const std::string& fit_path, const std::string& out,
-                 const std::vector<std::string>& set, bool progress) {
+                 const std::vector<std::string>& set,
+                 const py::object& progress) {
   namespace fs = std::filesystem;
   FitJobOptions options;
-  options.progress = progress;
+  // progress: True prints the iterations on stderr, a callable is called
+  // with each iteration's number and cost (an exception it raises stops
+  // the fit and is raised again here)
+  const bool callback = PyCallable_Check(progress.ptr()) != 0;
+  options.progress = !callback && progress.cast<bool>();
+  std::optional<py::error_already_set> callback_error;
+  if (callback) {
+    options.on_iteration = [&progress, &callback_error](int iteration,
+                                                        double cost) {
+      py::gil_scoped_acquire acquire;
+      if (callback_error) return;
+      try {
+        progress(iteration, cost);
+      } catch (py::error_already_set& e) {
+        callback_error = std::move(e);
+        g_fit_stop.store(true);
+      }
+    };
+  }
   options.overrides = ParseOverrides(set);
   std::string dir = out;
   bool temporary = false;
@@ -234,6 +253,7 @@ py::dict FitFile(const std::string& fit_path, const std::string& out,
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
   if (temporary) fs::remove_all(dir);
+  if (callback_error) throw std::move(*callback_error);
 
   const FitResult& f = r.fit;
   py::dict params;
@@ -476,5 +496,5 @@ PYBIND11_MODULE(_hydrofit, m) {
   });
   m.def("_fit", &FitFile, py::arg("fit_file"), py::arg("out") = "",
         py::arg("set") = std::vector<std::string>{},
-        py::arg("progress") = false);
+        py::arg("progress") = py::bool_(false));
 }

@@ -45,11 +45,9 @@ def test_version_is_the_commands():
 
 
 def test_simulate_gives_the_command_lines_numbers(tmp_path):
-    case = hydrofit.read_case(TLP)
-    case.set("simulation.duration", 60)
-    run = hydrofit.simulate(case)
-    r = cli("simulate", TLP, "--set", "simulation.duration=60",
-            "--out", str(tmp_path), "--quiet")
+    # the tutorial's first forward run (docs/tutorial.md), all 400 s
+    run = hydrofit.simulate(hydrofit.read_case(TLP))
+    r = cli("simulate", TLP, "--out", str(tmp_path), "--quiet")
     assert r.returncode == 0, r.stderr
     csv = read_csv(tmp_path / "timeseries.csv")
     assert list(run.channels) == list(csv)  # the same columns, in order
@@ -63,7 +61,7 @@ def test_simulate_gives_the_command_lines_numbers(tmp_path):
             assert run.summary[name][key] == pytest.approx(
                 s[key], rel=1e-9, abs=1e-9 * (abs(s["max"]) + abs(s["min"])))
     assert len(run.time) == summary["samples"]
-    assert run.time[-1] == pytest.approx(60.0)
+    assert run.time[-1] == pytest.approx(summary["duration_s"])
     assert np.ptp(run["heave"]) > 0.01  # the platform moves
 
 
@@ -304,3 +302,30 @@ def test_irf_gives_the_command_lines_kernel(tmp_path):
         hydrofit.irf(database, taper_fraction=0.0)
     with pytest.raises(hydrofit.InputError, match="option dt"):
         hydrofit.irf(database, dt=-1.0)
+
+
+def test_fit_progress_callback_and_ctrl_c():
+    import signal
+    fit_file = os.path.join(SOURCE, "data", "issc_tlp", "fit_example",
+                            "fit_cd.yaml")
+    seen = []
+    result = hydrofit.fit(fit_file, progress=lambda i, cost: seen.append(
+        (i, cost)))
+    assert seen[0][0] == 0 and len(seen) >= result.iterations
+    assert seen[-1][1] == pytest.approx(result.cost_after, rel=1e-6)
+
+    def stop_at_one(i, cost):
+        if i == 1:
+            raise RuntimeError("enough")
+    with pytest.raises(RuntimeError, match="enough"):
+        hydrofit.fit(fit_file, progress=stop_at_one)
+
+    def ctrl_c(i, cost):
+        if i == 1:
+            os.kill(os.getpid(), signal.SIGINT)  # as Ctrl-C would
+    stopped = hydrofit.fit(fit_file, progress=ctrl_c)
+    # the fit ends after the iteration with its best estimate, and
+    # Python's own handler is back
+    assert stopped.interrupted
+    assert stopped.iterations < result.iterations + 2
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -121,8 +121,10 @@ def fit(fit_file, out=None, set=(), progress=False, records=None):
     """Fits a fit file (docs/fit_reference.md) as ``hydrofit fit`` does and
     returns a :class:`FitResult`. ``out``: a folder for fit.json, the fitted
     cases and the comparisons (default: none kept); ``set``: the fit file's
-    overrides, as ``--set KEY.PATH=VALUE`` texts; ``progress``: the
-    iterations on stderr. ``records``: {record name: table} in place of the
+    overrides, as ``--set KEY.PATH=VALUE`` texts; ``progress``: True for
+    the iterations on stderr, or a callable called with each iteration's
+    number and cost (what it raises stops the fit and is raised).
+    ``records``: {record name: table} in place of the
     files the fit file names, a table being a pandas DataFrame or a dict of
     numpy arrays whose keys are the file's headers ("time [s]", "surge
     [m]", ...)."""
@@ -140,7 +142,8 @@ def fit(fit_file, out=None, set=(), progress=False, records=None):
                 overrides.append(f"records.{names.index(name)}.file={path}")
         return FitResult(_hydrofit._fit(str(fit_file), "" if out is None
                                         else str(out), overrides,
-                                        bool(progress)))
+                                        progress if callable(progress)
+                                        else bool(progress)))
 
 
 @contextlib.contextmanager
