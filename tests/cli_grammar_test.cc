@@ -47,7 +47,7 @@ const std::string kCase = SourcePath("data/issc_tlp/regular_current.yaml");
 
 TEST(CliGrammar, TheDocsShowEveryCommandAsDefined) {
   const std::vector<std::string> commands = Commands();
-  ASSERT_EQ(commands.size(), 11u);  // simulate ... spectrum
+  ASSERT_EQ(commands.size(), 12u);  // batch, simulate ... spectrum
   const std::string doc = ReadFile(SourcePath("docs/cli.md"));
   std::set<std::string> documented;
   const std::regex begin("<!-- generated: hydrofit help --markdown ([a-z]+) -->\n");

@@ -1,0 +1,113 @@
+// The `hydrofit batch` job: one case run over a set of variations (seeds,
+// sea states, currents, any key path), each run in its own folder, the
+// batch's statistics in DIR/batch.csv and DIR/batch.json (docs/batch.md).
+
+#ifndef HYDROFIT_BATCH_H_
+#define HYDROFIT_BATCH_H_
+
+#include <atomic>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hydrofit/overrides.h"
+
+namespace hydrofit {
+
+/// One varied key: its path in the case and its values, as the YAML texts
+/// an override takes ("3", "0.5", "jonswap").
+struct BatchVariation {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+/// A batch file (docs/batch.md).
+struct BatchConfig {
+  std::string source;     ///< the batch file
+  std::string name;       ///< name (default: the file's stem)
+  std::string case_file;  ///< case: relative to the batch file, resolved
+  std::vector<BatchVariation> vary;  ///< vary: in the file's order
+  /// combine: product (every combination, the last key varying fastest) or
+  /// zip (the i-th values together; the lists of one length).
+  bool zip = false;
+  /// statistics: "channel.stat", stat one of mean, std, min, max (over the
+  /// run's rows from statistics_from on, as summary.json).
+  std::vector<std::string> statistics;
+  /// timeseries_channels: the columns of each run's timeseries.csv (names
+  /// or globs; default: the statistics' channels).
+  std::vector<std::string> timeseries_channels;
+  /// statistics_from: as simulate --stats-from [s] (negative: the case's
+  /// ramp_time, "ramp" in the file).
+  double statistics_from = 0.0;
+};
+
+/// Reads and checks a batch file; InputError in the house format (file,
+/// line, key path, value, expectation) and a bound on the number of runs.
+BatchConfig ReadBatchConfig(const std::string& path);
+
+/// The runs of a batch: per run the value of each varied key (the order of
+/// BatchConfig::vary), by `product` or `zip`.
+std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& config);
+
+struct BatchOptions {
+  /// Runs at a time (0: all cores); the results are a serial batch's.
+  int threads = 0;
+  /// Skip the runs whose folder holds a complete run of the same
+  /// overrides (complete.json and summary.json); rerun the others.
+  bool resume = false;
+  bool progress = true;  ///< a line on stderr per finished run
+  /// Overrides of the case applied to every run, before its variation.
+  std::vector<KeyOverride> overrides;
+  /// When set and non-zero, no new run starts, the running ones stop at
+  /// their next output step, and RunBatch writes what finished and throws
+  /// InterruptedError.
+  const std::atomic<int>* stop = nullptr;
+};
+
+struct BatchRunResult {
+  std::vector<std::string> values;  ///< of the varied keys
+  std::string folder;               ///< DIR/runs/NNNN
+  /// ok, resumed (kept from an earlier run), failed (error says why),
+  /// interrupted, not_run
+  std::string status;
+  std::string error;
+  double wall_time = 0.0;          ///< [s]
+  std::vector<double> statistics;  ///< BatchConfig::statistics (NaN unless ok)
+};
+
+struct BatchResult {
+  BatchConfig config;
+  std::vector<std::string> statistic_units;  ///< "" until a run gives them
+  std::vector<BatchRunResult> runs;
+  int failed = 0;
+  std::string csv, json;   ///< DIR/batch.csv, DIR/batch.json
+  double wall_time = 0.0;  ///< [s]
+};
+
+/// A Gumbel (extreme value type I) distribution fitted to the maxima (or,
+/// with minima, the minima) of a set of realisations by the method of
+/// moments: scale beta = s sqrt(6) / pi, location mu = mean - gamma beta
+/// (minima: mean + gamma beta), gamma Euler's constant. The location is the
+/// distribution's mode: the most probable extreme of one realisation of the
+/// same length. NaN below 2 values.
+struct GumbelFit {
+  double location = std::numeric_limits<double>::quiet_NaN();
+  double scale = std::numeric_limits<double>::quiet_NaN();
+};
+GumbelFit FitGumbel(const std::vector<double>& x, bool minima = false);
+
+/// The 97.5 % quantile of Student's t with `dof` degrees of freedom (the
+/// half-width of a 95 % interval of a mean over dof + 1 runs, in standard
+/// errors): the table's value up to 10, within 1e-4 beyond; NaN below 1.
+double StudentT975(int dof);
+
+/// Runs the batch file into out_dir. A run that fails is recorded with its
+/// error and the others go on; the batch's files are written at the end
+/// (atomically, complete.json last). Throws InputError for a bad batch
+/// file, InterruptedError after writing what finished when stopped.
+BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
+                     const BatchOptions& options);
+
+}  // namespace hydrofit
+
+#endif  // HYDROFIT_BATCH_H_

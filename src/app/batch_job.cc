@@ -1,0 +1,401 @@
+#include "hydrofit/batch.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "hydrofit/errors.h"
+#include "hydrofit/output.h"
+#include "hydrofit/simulate.h"
+#include "io/json.h"
+
+namespace hydrofit {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string RunFolder(const std::string& out_dir, size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04zu", i + 1);
+  return (fs::path(out_dir) / "runs" / name).string();
+}
+
+// The overrides of run i: the batch's own, then its variation.
+std::vector<KeyOverride> RunOverrides(const BatchConfig& c,
+                                      const std::vector<std::string>& values,
+                                      const std::vector<KeyOverride>& common) {
+  std::vector<KeyOverride> overrides = common;
+  for (size_t k = 0; k < c.vary.size(); ++k) {
+    KeyOverride o;
+    std::string error;
+    if (!ParseKeyOverride(c.vary[k].key + "=" + values[k], &o, &error)) {
+      throw InputError(c.source + ": vary: " + error);
+    }
+    overrides.push_back(o);
+  }
+  return overrides;
+}
+
+std::vector<std::string> OverrideTexts(const std::vector<KeyOverride>& o) {
+  std::vector<std::string> texts;
+  for (const KeyOverride& k : o) texts.push_back(k.text);
+  return texts;
+}
+
+// The statistics of a finished run from its summary.json, with their units;
+// InputError naming a statistic whose channel the run does not have.
+void ReadStatistics(const BatchConfig& c, const std::string& folder,
+                    std::vector<double>* values,
+                    std::vector<std::string>* units, double* wall_time) {
+  const json::Json summary =
+      json::ReadFile((fs::path(folder) / "summary.json").string());
+  const json::Json& channels = summary.at("channels");
+  values->assign(c.statistics.size(),
+                 std::numeric_limits<double>::quiet_NaN());
+  units->assign(c.statistics.size(), "");
+  for (size_t s = 0; s < c.statistics.size(); ++s) {
+    const std::string& name = c.statistics[s];
+    const size_t dot = name.rfind('.');
+    const std::string channel = name.substr(0, dot);
+    const std::string stat = name.substr(dot + 1);
+    if (!channels.contains(channel)) {
+      std::vector<std::string> names;
+      for (auto it = channels.begin(); it != channels.end(); ++it) {
+        names.push_back(it.key());
+      }
+      std::string list;
+      for (size_t i = 0; i < names.size(); ++i) {
+        list += (i ? ", " : "") + names[i];
+      }
+      throw InputError(c.source + ": statistics: no channel '" + channel +
+                       "' in the run (" + name + "); expected one of " + list);
+    }
+    const json::Json& v = channels.at(channel).at(stat);
+    (*values)[s] = v.is_number() ? v.get<double>()
+                                 : std::numeric_limits<double>::quiet_NaN();
+    (*units)[s] = channels.at(channel).value("unit", "");
+  }
+  if (wall_time != nullptr) *wall_time = summary.value("wall_time_s", 0.0);
+}
+
+// Whether folder holds a complete run of these overrides.
+bool Finished(const std::string& folder,
+              const std::vector<KeyOverride>& overrides) {
+  const fs::path f(folder);
+  if (!fs::exists(f / "complete.json") || !fs::exists(f / "summary.json")) {
+    return false;
+  }
+  try {
+    const json::Json summary = json::ReadFile((f / "summary.json").string());
+    return summary.at("overrides") == json::Json(OverrideTexts(overrides));
+  } catch (const std::exception&) {
+    return false;  // unreadable: run it again
+  }
+}
+
+// A CSV cell: quoted when it holds a comma, a quote or a line break.
+std::string Cell(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '"') q += '"';
+    q += ch == '\n' || ch == '\r' ? ' ' : ch;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+GumbelFit FitGumbel(const std::vector<double>& x, bool minima) {
+  GumbelFit f;
+  const size_t n = x.size();
+  if (n < 2) return f;
+  double mean = 0.0, ss = 0.0;
+  for (double v : x) mean += v;
+  mean /= n;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / (n - 1));
+  // mean = mu +- gamma beta, variance = pi^2 beta^2 / 6
+  constexpr double kEulerGamma = 0.57721566490153286;
+  constexpr double kPi = 3.14159265358979323846;
+  f.scale = sd * std::sqrt(6.0) / kPi;
+  f.location = minima ? mean + kEulerGamma * f.scale
+                      : mean - kEulerGamma * f.scale;
+  return f;
+}
+
+double StudentT975(int dof) {
+  if (dof < 1) return std::numeric_limits<double>::quiet_NaN();
+  // the tabulated values up to 10 degrees of freedom, then the
+  // Cornish-Fisher expansion about the normal quantile (Abramowitz and
+  // Stegun 26.7.5), within 1e-5 of the exact value from 11 on (2.228139 at
+  // 10: the expansion there gives 2.22810)
+  static const double kTable[] = {12.706205, 4.302653, 3.182446, 2.776445,
+                                  2.570582,  2.446912, 2.364624, 2.306004,
+                                  2.262157,  2.228139};
+  if (dof <= 10) return kTable[dof - 1];
+  const double z = 1.959963985, v = dof;
+  const double z2 = z * z, z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2,
+               z9 = z7 * z2;
+  return z + (z3 + z) / (4.0 * v) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) /
+                                        (96.0 * v * v) +
+         (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * v * v * v) +
+         (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) /
+             (92160.0 * v * v * v * v);
+}
+
+BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
+                     const BatchOptions& options) {
+  const auto start = Clock::now();
+  BatchResult result;
+  result.config = ReadBatchConfig(batch_path);
+  const BatchConfig& c = result.config;
+  const std::vector<std::vector<std::string>> plan = BatchRuns(c);
+  // every run's overrides before any work: a bad key path or value is
+  // found by the first run, but a malformed override now
+  std::vector<std::vector<KeyOverride>> overrides;
+  for (const auto& values : plan) {
+    overrides.push_back(RunOverrides(c, values, options.overrides));
+  }
+  MakeDirectories(out_dir);
+  DirectoryLock directory_lock(out_dir, "batch");
+
+  result.runs.resize(plan.size());
+  result.statistic_units.assign(c.statistics.size(), "");
+  for (size_t i = 0; i < plan.size(); ++i) {
+    result.runs[i].values = plan[i];
+    result.runs[i].folder = RunFolder(out_dir, i);
+    result.runs[i].status = "not_run";
+    result.runs[i].statistics.assign(c.statistics.size(),
+                                     std::numeric_limits<double>::quiet_NaN());
+  }
+
+  std::mutex mutex;  // result.statistic_units, progress lines
+  size_t done = 0;
+  auto run_one = [&](size_t i) {
+    BatchRunResult& r = result.runs[i];
+    const auto t0 = Clock::now();
+    std::vector<std::string> units;
+    try {
+      if (options.resume && Finished(r.folder, overrides[i])) {
+        ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
+        r.status = "resumed";
+      } else {
+        SimulateOptions so;
+        so.progress = false;
+        so.threads = 1;  // the batch runs its runs in parallel instead
+        so.stop = options.stop;
+        so.overrides = overrides[i];
+        so.channel_patterns = c.timeseries_channels;
+        so.stats_from = c.statistics_from;
+        RunSimulate(c.case_file, r.folder, so);
+        ReadStatistics(c, r.folder, &r.statistics, &units, nullptr);
+        r.status = "ok";
+        r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+    } catch (const InterruptedError&) {
+      r.status = "interrupted";
+    } catch (const std::exception& e) {
+      // bad input or a divergence: recorded, the others go on
+      r.status = "failed";
+      r.error = e.what();
+      r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    for (size_t s = 0; s < units.size(); ++s) {
+      if (result.statistic_units[s].empty()) {
+        result.statistic_units[s] = units[s];
+      }
+    }
+    ++done;
+    if (options.progress) {
+      std::fprintf(stderr, "hydrofit batch: run %zu of %zu %s (%zu done)%s%s\n",
+                   i + 1, plan.size(), r.status.c_str(), done,
+                   r.error.empty() ? "" : ": ", r.error.c_str());
+    }
+  };
+
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = std::min<size_t>(
+      plan.size(), options.threads > 0 ? static_cast<size_t>(options.threads)
+                                       : cores);
+  std::atomic<size_t> next{0};
+  auto worker = [&]() {
+    while (true) {
+      if (options.stop != nullptr && options.stop->load() != 0) return;
+      const size_t i = next.fetch_add(1);
+      if (i >= plan.size()) return;
+      run_one(i);
+    }
+  };
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+  }
+
+  // batch.csv: a row per run, in the plan's order (whatever order the
+  // threads finished in)
+  std::ostringstream csv;
+  csv << "run [-],status [-]";
+  for (const BatchVariation& v : c.vary) csv << "," << Cell(v.key + " [-]");
+  for (size_t s = 0; s < c.statistics.size(); ++s) {
+    const std::string& u = result.statistic_units[s];
+    csv << "," << Cell(c.statistics[s] + " [" + (u.empty() ? "-" : u) + "]");
+  }
+  csv << ",wall_time [s],error [-]\n";
+  json::Json runs = json::Json::array();
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const BatchRunResult& r = result.runs[i];
+    if (r.status == "failed") ++result.failed;
+    csv << (i + 1) << "," << r.status;
+    for (const std::string& v : r.values) csv << "," << Cell(v);
+    json::Json stats = json::Json::object();
+    for (size_t s = 0; s < c.statistics.size(); ++s) {
+      csv << ","
+          << (std::isfinite(r.statistics[s]) ? json::NumberText(r.statistics[s])
+                                             : "nan");
+      stats[c.statistics[s]] = json::Number(r.statistics[s]);
+    }
+    csv << "," << json::NumberText(r.wall_time) << "," << Cell(r.error)
+        << "\n";
+    json::Json values = json::Json::object();
+    for (size_t k = 0; k < c.vary.size(); ++k) values[c.vary[k].key] = r.values[k];
+    runs.push_back({{"run", i + 1},
+                    {"folder", fs::relative(r.folder, out_dir).string()},
+                    {"status", r.status},
+                    {"values", values},
+                    {"statistics", stats},
+                    {"wall_time_s", json::Number(r.wall_time)},
+                    {"error", r.error.empty() ? json::Json() : json::Json(r.error)}});
+  }
+  // The spread over seeds: the runs grouped by the values of every varied
+  // key but waves.seed (a seed study is one group, a matrix without seeds
+  // a group per run), and per group and statistic over its runs that
+  // finished: count, mean, std (n - 1), min, max, the mean's standard error
+  // and 95 % interval, and for a max or min the Gumbel fit.
+  std::vector<size_t> group_keys;  // indices into c.vary
+  for (size_t k = 0; k < c.vary.size(); ++k) {
+    if (c.vary[k].key != "waves.seed") group_keys.push_back(k);
+  }
+  std::vector<std::vector<std::string>> group_values;
+  std::vector<std::vector<size_t>> group_runs;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    std::vector<std::string> key;
+    for (size_t k : group_keys) key.push_back(plan[i][k]);
+    size_t g = std::find(group_values.begin(), group_values.end(), key) -
+               group_values.begin();
+    if (g == group_values.size()) {
+      group_values.push_back(key);
+      group_runs.emplace_back();
+    }
+    group_runs[g].push_back(i);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  json::Json summary = json::Json::array();
+  for (size_t g = 0; g < group_values.size(); ++g) {
+    json::Json values = json::Json::object();
+    for (size_t j = 0; j < group_keys.size(); ++j) {
+      values[c.vary[group_keys[j]].key] = group_values[g][j];
+    }
+    json::Json stats = json::Json::object();
+    for (size_t s = 0; s < c.statistics.size(); ++s) {
+      std::vector<double> x;
+      for (size_t i : group_runs[g]) {
+        const BatchRunResult& r = result.runs[i];
+        if ((r.status == "ok" || r.status == "resumed") &&
+            std::isfinite(r.statistics[s])) {
+          x.push_back(r.statistics[s]);
+        }
+      }
+      const size_t n = x.size();
+      double mean = 0.0, ss = 0.0;
+      for (double v : x) mean += v;
+      mean = n > 0 ? mean / n : nan;
+      for (double v : x) ss += (v - mean) * (v - mean);
+      const double sd = n > 1 ? std::sqrt(ss / (n - 1)) : nan;
+      // the runs as independent samples: Student's t with n - 1 degrees
+      // of freedom
+      const double se = n > 1 ? sd / std::sqrt(double(n)) : nan;
+      const double t = StudentT975(static_cast<int>(n) - 1);
+      json::Json st = {
+          {"unit", result.statistic_units[s]},
+          {"runs", n},
+          {"mean", json::Number(mean)},
+          {"std", json::Number(sd)},
+          {"min", n ? json::Number(*std::min_element(x.begin(), x.end()))
+                    : json::Json()},
+          {"max", n ? json::Number(*std::max_element(x.begin(), x.end()))
+                    : json::Json()},
+          {"std_error_of_mean", json::Number(se)},
+          {"ci95_of_mean", n > 1 ? json::Json::array(
+                                       {json::Number(mean - t * se),
+                                        json::Number(mean + t * se)})
+                                 : json::Json()}};
+      const std::string& name = c.statistics[s];
+      const std::string kind = name.substr(name.rfind('.') + 1);
+      if ((kind == "max" || kind == "min") && n >= 3) {
+        const GumbelFit fit = FitGumbel(x, kind == "min");
+        st["gumbel"] = {{"most_probable", json::Number(fit.location)},
+                        {"scale", json::Number(fit.scale)},
+                        {"method", "moments"}};
+      }
+      stats[name] = std::move(st);
+    }
+    summary.push_back({{"values", values},
+                       {"runs", group_runs[g].size()},
+                       {"statistics", stats}});
+  }
+  size_t finished = 0;
+  for (const BatchRunResult& r : result.runs) {
+    finished += r.status == "ok" || r.status == "resumed" || r.status == "failed";
+  }
+  const bool complete = finished == plan.size();
+  result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
+  json::Json vary = json::Json::object();
+  for (const BatchVariation& v : c.vary) vary[v.key] = v.values;
+  const json::Json js = {
+      {"hydrofit_version", HYDROFIT_VERSION},
+      {"batch_file", batch_path},
+      {"name", c.name},
+      {"case_file", c.case_file},
+      {"overrides", json::Overrides(options.overrides)},
+      {"combine", c.zip ? "zip" : "product"},
+      {"vary", vary},
+      {"statistics_from_s", json::Number(c.statistics_from)},
+      {"runs_planned", plan.size()},
+      {"runs_finished", finished},
+      {"runs_failed", result.failed},
+      {"complete", complete},
+      {"summary", summary},
+      {"runs", runs},
+      {"wall_time_s", json::Number(result.wall_time)}};
+  result.csv = (fs::path(out_dir) / "batch.csv").string();
+  result.json = (fs::path(out_dir) / "batch.json").string();
+  WriteFileAtomically(result.csv, csv.str());
+  WriteFileAtomically(result.json, json::Dump(js));
+  if (!complete) {
+    // what finished is written; no complete.json: the set is not whole
+    const int signal = options.stop != nullptr ? options.stop->load() : 0;
+    throw InterruptedError(
+        "stopped with " + std::to_string(finished) + " of " +
+            std::to_string(plan.size()) + " runs finished; " + result.csv +
+            " and batch.json list them (complete: false); rerun with "
+            "--resume to run the rest",
+        signal);
+  }
+  directory_lock.Publish();
+  return result;
+}
+
+}  // namespace hydrofit

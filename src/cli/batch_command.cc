@@ -1,0 +1,106 @@
+// `hydrofit batch BATCH.yaml --out DIR`: one case over a set of variations,
+// the runs in parallel (include/hydrofit/batch.h, docs/batch.md).
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/command_line.h"
+#include "cli/command_registry.h"
+#include "hydrofit/batch.h"
+
+namespace {
+
+std::atomic<int> g_signal{0};
+// The first SIGINT or SIGTERM starts no new run and stops the running ones
+// at their next output step; batch.csv and batch.json list what finished
+// (exit 128 + the signal); a second one kills the process at once.
+extern "C" void OnBatchStopSignal(int signal) {
+  int none = 0;
+  if (!g_signal.compare_exchange_strong(none, signal)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+
+int Batch(const std::vector<std::string>& args) {
+  hydrofit::cli::CommandLine cl(
+      "batch",
+      "Runs one case over a set of variations: lists or ranges of values for "
+      "any key paths (waves.seed, waves.height, current.speed, ...), "
+      "combined as a product or a zip. Each run writes its own folder "
+      "DIR/runs/NNNN (its summary, resolved case and the statistics' "
+      "channels); the batch writes DIR/batch.csv (a row per run: the varied "
+      "values, the statistics, wall time, status) and DIR/batch.json (the "
+      "same, and per statistic its mean, spread and standard error over the "
+      "runs). A run that fails is recorded with its error and the others go "
+      "on.");
+  std::string batch_path, out_dir;
+  bool quiet = false;
+  hydrofit::BatchOptions o;
+  cl.Positional("BATCH.yaml", "batch file", "the batch (docs/batch.md)",
+                &batch_path);
+  cl.Out(&out_dir, "DIR", "output directory (created if missing)");
+  cl.Set(&o.overrides, "the case, for every run");
+  cl.Threads(&o.threads,
+             "run N runs at a time (default: all cores; the results are a "
+             "serial batch's)");
+  cl.Flag("--resume",
+          "keep the runs already complete in DIR (same overrides) and run "
+          "the others",
+          &o.resume);
+  cl.Quiet(&quiet);
+  cl.Epilog(
+      "outputs (docs/batch.md):\n"
+      "  DIR/batch.csv        run, status, the varied keys, the statistics,\n"
+      "                       wall_time, error\n"
+      "  DIR/batch.json       the plan, every run, and per statistic the runs,\n"
+      "                       mean, std, min, max, std_error_of_mean\n"
+      "  DIR/runs/NNNN/       each run's summary.json, case.resolved.yaml,\n"
+      "                       timeseries.csv (the statistics' channels)\n"
+      "\n"
+      "Ctrl-C or SIGTERM starts no new run, stops the running ones and writes\n"
+      "what finished (complete: false; exit 130 or 143); --resume runs the\n"
+      "rest. Exit 4 when every run finished but some failed.\n");
+  if (const auto status = cl.Parse(args)) return *status;
+  o.progress = !quiet;
+  o.stop = &g_signal;
+  std::signal(SIGINT, OnBatchStopSignal);
+  std::signal(SIGTERM, OnBatchStopSignal);
+  const hydrofit::BatchResult r = hydrofit::RunBatch(batch_path, out_dir, o);
+  std::printf("hydrofit batch: %zu runs, %d failed, %.1f s\n", r.runs.size(),
+              r.failed, r.wall_time);
+  bool seeds_only = true;
+  for (const hydrofit::BatchVariation& v : r.config.vary) {
+    seeds_only = seeds_only && v.key == "waves.seed";
+  }
+  // the means over the seeds (a matrix's statistics by group are in
+  // batch.json)
+  for (size_t s = 0; seeds_only && s < r.config.statistics.size(); ++s) {
+    double sum = 0.0;
+    int n = 0;
+    for (const hydrofit::BatchRunResult& run : r.runs) {
+      if (std::isfinite(run.statistics[s])) {
+        sum += run.statistics[s];
+        ++n;
+      }
+    }
+    std::printf("  %-32s mean %.6g %s over %d runs\n",
+                r.config.statistics[s].c_str(), n ? sum / n : NAN,
+                r.statistic_units[s].c_str(), n);
+  }
+  std::printf("  results: %s\n           %s\n", r.csv.c_str(), r.json.c_str());
+  return r.failed > 0 ? 4 : 0;
+}
+
+const hydrofit::cli::Registrar kBatch{
+    {"batch",
+     "one case over lists or ranges of any keys (seeds,\nsea states, "
+     "currents), runs in parallel;\nDIR/batch.csv, DIR/batch.json, "
+     "DIR/runs/NNNN/",
+     Batch}};
+
+}  // namespace

@@ -1,0 +1,4 @@
+case: cylinder.yaml
+vary:
+  simulation.duration: {from: 1, to: 2}
+statistics: [heave.max]
