@@ -521,6 +521,49 @@ TEST_F(CliTest, SigtermDuringAFitKeepsTheBestEstimate) {
 // file is left, the message says when, and the exit status is 128 + the
 // signal. The ISSC TLP's regular-wave case lengthened to 20000 s (about a
 // minute), interrupted at its first progress line (after 2 s).
+// A batch stopped by Ctrl-C (issue 16): no new run starts, the running one
+// stops, batch.csv and batch.json list what finished with complete: false
+// and no complete.json, exit 130; --resume keeps the finished runs and runs
+// the rest. Six seeds of the Bretschneider case at 300 s, one at a time,
+// interrupted when the first has finished.
+TEST_F(CliTest, CtrlCStopsABatchAndResumeRunsTheRest) {
+  Write("seeds.yaml",
+        "case: " +
+            testing::SourcePath("data/issc_tlp/bretschneider_current.yaml") +
+            "\nvary:\n  waves.seed: [1, 2, 3, 4, 5, 6]\n"
+            "statistics: [surge.max]\n");
+  const fs::path out = dir_ / "batch";
+  const std::vector<std::string> args = {
+      "batch", (dir_ / "seeds.yaml").string(), "--out", out.string(),
+      "--threads", "1", "--set", "simulation.duration=300"};
+  std::string err;
+  const int status = Interrupted(args, "run 1 of 6 ok", SIGINT, 1, &err);
+  ASSERT_TRUE(WIFEXITED(status)) << status << err;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << err;
+  EXPECT_NE(err.find("runs finished; "), std::string::npos) << err;
+  EXPECT_NE(err.find("rerun with --resume"), std::string::npos) << err;
+  const std::string js = ReadFile(out / "batch.json");
+  EXPECT_NE(js.find("\"complete\": false"), std::string::npos) << js;
+  EXPECT_FALSE(fs::exists(out / "complete.json"));
+  const std::string csv = ReadFile(out / "batch.csv");
+  EXPECT_NE(csv.find("\n1,ok,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",not_run,"), std::string::npos) << csv;
+
+  std::vector<std::string> resume = {"batch", (dir_ / "seeds.yaml").string(),
+                                     "--out", out.string(), "--set",
+                                     "simulation.duration=300"};
+  resume.push_back("--resume");
+  resume.push_back("--quiet");
+  std::string line;
+  for (const std::string& a : resume) line += "'" + a + "' ";
+  const Result again = RunCli(line);
+  EXPECT_EQ(again.status, 0) << again.output;
+  const std::string done = ReadFile(out / "batch.csv");
+  EXPECT_NE(done.find("\n1,resumed,1,"), std::string::npos) << done;
+  EXPECT_NE(done.find("\n6,ok,6,"), std::string::npos) << done;
+  EXPECT_TRUE(fs::exists(out / "complete.json"));
+}
+
 TEST_F(CliTest, SigtermStopsASimulationAndWritesNothing) {
   Write("long.yaml", "base: " +
         testing::SourcePath("data/issc_tlp/regular_current.yaml") +

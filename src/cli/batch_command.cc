@@ -1,30 +1,17 @@
 // `hydrofit batch BATCH.yaml --out DIR`: one case over a set of variations,
 // the runs in parallel (include/hydrofit/batch.h, docs/batch.md).
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "hydrofit/batch.h"
 
 namespace {
-
-std::atomic<int> g_signal{0};
-// The first SIGINT or SIGTERM starts no new run and stops the running ones
-// at their next output step; batch.csv and batch.json list what finished
-// (exit 128 + the signal); a second one kills the process at once.
-extern "C" void OnBatchStopSignal(int signal) {
-  int none = 0;
-  if (!g_signal.compare_exchange_strong(none, signal)) {
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-  }
-}
 
 int Batch(const std::vector<std::string>& args) {
   hydrofit::cli::CommandLine cl(
@@ -67,9 +54,7 @@ int Batch(const std::vector<std::string>& args) {
       "rest. Exit 4 when every run finished but some failed.\n");
   if (const auto status = cl.Parse(args)) return *status;
   o.progress = !quiet;
-  o.stop = &g_signal;
-  std::signal(SIGINT, OnBatchStopSignal);
-  std::signal(SIGTERM, OnBatchStopSignal);
+  o.stop = hydrofit::cli::InstallStopSignals();
   const hydrofit::BatchResult r = hydrofit::RunBatch(batch_path, out_dir, o);
   std::printf("hydrofit batch: %zu runs, %d failed, %.1f s\n", r.runs.size(),
               r.failed, r.wall_time);

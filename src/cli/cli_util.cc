@@ -1,12 +1,33 @@
 #include "cli/cli_util.h"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
+namespace {
+
+std::atomic<int> g_stop_signal{0};
+
+extern "C" void OnStopSignal(int signal) {
+  int none = 0;
+  if (!g_stop_signal.compare_exchange_strong(none, signal)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+
+}  // namespace
+
 namespace hydrofit {
 namespace cli {
+
+const std::atomic<int>* InstallStopSignals() {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  return &g_stop_signal;
+}
 
 bool OutputIsTheInput(const char* command, const std::string& output,
                       const std::string& input, const char* input_noun) {

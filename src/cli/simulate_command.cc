@@ -1,30 +1,17 @@
 // `hydrofit simulate CASE.yaml --out DIR`: a forward run of a case
 // (include/hydrofit/simulate.h, docs/cli.md#hydrofit-simulate).
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
 #include "hydrofit/simulate.h"
 
 namespace {
-
-std::atomic<int> g_signal{0};
-// The first SIGINT or SIGTERM stops the run at its next output step
-// (InterruptedError: nothing written, exit 128 + the signal); a second one
-// kills the process at once.
-extern "C" void OnStopSignal(int signal) {
-  int none = 0;
-  if (!g_signal.compare_exchange_strong(none, signal)) {
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-  }
-}
 
 int Simulate(const std::vector<std::string>& args) {
   hydrofit::cli::CommandLine cl(
@@ -106,9 +93,7 @@ int Simulate(const std::vector<std::string>& args) {
   if (const auto status = cl.Parse(args)) return *status;
 
   o.progress = !quiet;
-  o.stop = &g_signal;
-  std::signal(SIGINT, OnStopSignal);
-  std::signal(SIGTERM, OnStopSignal);
+  o.stop = hydrofit::cli::InstallStopSignals();
   const hydrofit::SimulateResult r =
       hydrofit::RunSimulate(case_path, out_dir, o);
   std::printf("hydrofit simulate: %ld samples in %.2f s wall time\n", r.samples,
