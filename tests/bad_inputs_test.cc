@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "test_util.h"
 
@@ -80,7 +81,7 @@ TEST(BadInputs, TheDocsListEveryRow) {
 // status and says its message; nothing is written under OUT but the
 // (empty) directory a command may have made before finding the mistake.
 TEST(BadInputs, EachGivesItsStatusAndMessage) {
-  const fs::path work = fs::temp_directory_path() / "hydrofit_bad_inputs";
+  const fs::path work = fs::temp_directory_path() / ("hydrofit_bad_inputs_" + std::to_string(::getpid()));
   for (const BadInput& r : Catalogue()) {
     fs::remove_all(work);
     fs::create_directories(work);

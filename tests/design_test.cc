@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "hydrofit/design_job.h"
 #include "hydrofit/report.h"
@@ -119,7 +120,7 @@ TEST(Design, PredictedCovarianceMatchesLeastSquaresUnderAr1Noise) {
 // longer-period wave is ranked, and a parameter the plan cannot see is
 // reported.
 TEST(Design, PredictedStandardErrorsMatchFitsToRecordsMadeAsPlanned) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_design_test";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_design_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string example =

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "hydrofit/report.h"
 #include "test_util.h"
@@ -41,7 +42,7 @@ TEST(FitJob, ChannelMapUndoesASignAnOffsetAndUnits) {
   // With scale -1 and that offset the measured column of
   // comparison_regular.csv is the original record's surge, less its own
   // mean over those 4 s (to 1e-6 m: the digits of the two CSV files).
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_map";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_map_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string example = testing::SourcePath("data/issc_tlp/fit_example");
@@ -136,7 +137,7 @@ fs::path ExampleFit(const fs::path& dir, const std::string& name,
 // then "failed at the solution"): the shipped example started at
 // C_d = 1e7, exit 2, the record, the parameter and its start named.
 TEST(FitJob, AFitThatDivergesAtItsStartSaysSo) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_start";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_start_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   ExampleFit(dir, "fit.yaml", {"surge"}, "    start: 1e7\n    upper: 1e8\n");
@@ -158,7 +159,7 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
   // The shipped record (true C_d 1.0) fitted with C_d capped at 0.8: the
   // solver holds it on the cap (stderr says so), fit.json marks it
   // at_bound "upper", and a warning says it rests there.
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_bound";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_bound_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   ExampleFit(dir, "fit.yaml", {"surge", "pitch"},
@@ -192,7 +193,7 @@ TEST(FitJob, AParameterEndingOnItsBoundIsMarkedAndWarned) {
 // the memory is active too: the fit's warnings say so, naming the
 // parameter, its fitted value, the record and surge.
 TEST(FitJob, AFittedTauMaxIsCheckedForPassivity) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_passive";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_passive_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   {
@@ -237,7 +238,7 @@ TEST(FitJob, AFittedTauMaxIsCheckedForPassivity) {
 // white bound 2 / sqrt(161) = 0.16, and a warning names the record, the
 // channel and the frequency of the structure.
 TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_white";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_white_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   auto fit = [&](const std::string& name, const std::string& bound) {
@@ -298,7 +299,7 @@ TEST(FitJob, ResidualsThatAreNotWhiteAreWarned) {
 // linear one-parameter problem (within 10 % of the half-width), printed;
 // an unknown name is refused before the fit, which then writes nothing.
 TEST(FitJob, ProfileIntervalOnTheCommandLine) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_profile";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_profile_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   ExampleFit(dir, "free.yaml", {"surge", "pitch"}, "    start: 0.5\n");
@@ -339,7 +340,7 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
   // One parameter, 161 samples x 3 channels: C_d comes back within 3
   // standard errors and 2 % of 1.0 (the noise is 5 % of each channel's
   // std; the record is exactly reproducible by the model otherwise).
-  const fs::path out = fs::temp_directory_path() / "hydrofit_fit_job_test";
+  const fs::path out = fs::temp_directory_path() / ("hydrofit_fit_job_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const Result r = RunCli(
       "fit " + testing::SourcePath("data/issc_tlp/fit_example/fit_cd.yaml") +
@@ -431,7 +432,7 @@ TEST(FitJob, ColumnsDragFromTheShippedRecord) {
 // start weight auto or signal from: the fit refuses it by name, before any
 // solve, and asks for a given weight or noise.
 TEST(FitJob, ConstantChannelIsRefused) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_constant";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_constant_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   {
@@ -486,7 +487,7 @@ TEST(FitJob, ConstantChannelIsRefused) {
 // single iteration or simulation (no progress line on stderr), so nothing
 // computed is lost.
 TEST(FitJob, AnUnusableOutIsReportedBeforeTheWork) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_job_late_out";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_job_late_out_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   { std::ofstream(dir / "file") << "in the way\n"; }
@@ -536,7 +537,7 @@ std::vector<std::vector<double>> RecordColumns(const std::string& text) {
 // about 10 % (one sigma) from them and its lag-1 correlation within 0.04,
 // so 30 % and 0.15 are 3-4 sigma; white noise's std within 4.6 %, so 20 %.
 TEST(FitJob, RecordNoiseOptions) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_record_noise";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_record_noise_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string truth =
@@ -670,7 +671,7 @@ TEST(FitJob, RecordCommandIsReproducible) {
 }
 
 TEST(FitJob, BadFitInputNamesTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_fit_bad";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_fit_bad_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "fit.yaml")
       << "records:\n  - name: a\n    case: "

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "hydrofit/case_io.h"
 #include "hydrofit/dynamics.h"
@@ -132,7 +133,7 @@ TEST(InputBounds, ADriftIsNotReportedAsABlowUp) {
 // A prescribed surge record that goes past simulation.max_translation is
 // said to be the record's, not a drift or a blow-up.
 TEST(InputBounds, APrescribedMotionPastTheLimitIsSaidToBeTheRecords) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_bounds_motion";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_bounds_motion_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   {
     std::ofstream f(dir / "motion.csv");

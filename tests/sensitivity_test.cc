@@ -126,7 +126,7 @@ TEST(Sensitivity, ThreadedSweepsEqualSerialOnes) {
 // exactly 1 (to round-off: 1e-9), and the derivative is finite, with no
 // warning.
 TEST(Sensitivity, PrescribedMotionDerivativesAreFinite) {
-  const fs::path dir = fs::temp_directory_path() / "hydrofit_sens_prescribed";
+  const fs::path dir = fs::temp_directory_path() / ("hydrofit_sens_prescribed_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   {
