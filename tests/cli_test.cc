@@ -564,6 +564,25 @@ TEST_F(CliTest, CtrlCStopsABatchAndResumeRunsTheRest) {
   EXPECT_TRUE(fs::exists(out / "complete.json"));
 }
 
+// sensitivity stops cleanly on Ctrl-C too (it took the default action):
+// its run ends within 100 steps, nothing is written, exit 130.
+TEST_F(CliTest, CtrlCStopsASensitivityRunAndWritesNothing) {
+  const std::string folder =
+      testing::SourcePath("data/issc_tlp/sensitivity_example");
+  const fs::path out = dir_ / "sens";
+  std::string err;
+  const int status = Interrupted(
+      {"sensitivity", folder + "/case.yaml", "--params", folder + "/params.yaml",
+       "--no-sweep", "--set", "simulation.duration=20000", "--out",
+       out.string()},
+      "sensitivity: nominal run", SIGINT, 1, &err);
+  ASSERT_TRUE(WIFEXITED(status)) << status << err;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << err;
+  EXPECT_NE(err.find("sensitivity: interrupted at t = "), std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out / "sensitivity.json"));
+}
+
 TEST_F(CliTest, SigtermStopsASimulationAndWritesNothing) {
   Write("long.yaml", "base: " +
         testing::SourcePath("data/issc_tlp/regular_current.yaml") +

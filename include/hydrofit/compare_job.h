@@ -9,6 +9,8 @@
 #ifndef HYDROFIT_COMPARE_JOB_H_
 #define HYDROFIT_COMPARE_JOB_H_
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,12 @@ struct CompareJobOptions {
   /// maximises the record's mean R^2 over its channels (0: no search).
   double max_lag = 0.0;
   bool progress = true;  ///< progress lines on stderr
+  /// When set, each progress line (no newline) goes here instead of stderr,
+  /// whatever `progress` says.
+  std::function<void(const std::string& line)> on_progress;
+  /// When set and non-zero (a signal's number), the record's run stops
+  /// within 100 steps; nothing is written and InterruptedError is thrown.
+  const std::atomic<int>* stop = nullptr;
   /// The command line's --set KEY.PATH=VALUE on the fit file's keys, in order
   /// (overrides.h).
   std::vector<KeyOverride> overrides;

@@ -39,6 +39,8 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -104,22 +106,26 @@ std::vector<int> WindowSamples(const Model& model,
 /// Runs the model with the parameters at `values` (double, or Jets whose
 /// derivative parts say what is differentiated) and returns every
 /// statistic. `magnitude`, if given (double only), gets max |x| of each
-/// statistic's samples. Throws DivergenceError when the run diverges.
+/// statistic's samples. Throws DivergenceError when the run diverges, and
+/// InterruptedError within 100 steps of `stop` (if given) becoming
+/// non-zero.
 template <typename T>
 std::vector<T> EvaluateStatistics(const Model& model,
                                   const std::vector<FitParameter>& parameters,
                                   const std::vector<T>& values,
                                   const std::vector<ResponseStatistic>& stats,
-                                  std::vector<double>* magnitude = nullptr);
+                                  std::vector<double>* magnitude = nullptr,
+                                  const std::atomic<int>* stop = nullptr);
 
 extern template std::vector<double> EvaluateStatistics(
     const Model&, const std::vector<FitParameter>&, const std::vector<double>&,
-    const std::vector<ResponseStatistic>&, std::vector<double>*);
+    const std::vector<ResponseStatistic>&, std::vector<double>*,
+    const std::atomic<int>*);
 #define HYDROFIT_EXTERN_STATISTICS(N)                                     \
   extern template std::vector<JetN<N>> EvaluateStatistics(                \
       const Model&, const std::vector<FitParameter>&,                     \
       const std::vector<JetN<N>>&, const std::vector<ResponseStatistic>&, \
-      std::vector<double>*);
+      std::vector<double>*, const std::atomic<int>*);
 HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_EXTERN_STATISTICS)
 #undef HYDROFIT_EXTERN_STATISTICS
 
@@ -130,12 +136,15 @@ int JetPasses(int n_parameters);
 /// dS/dp of every statistic (rows) with respect to every parameter
 /// (columns) at `values`, by Jets of the narrowest width >= n (JetPasses runs);
 /// `nominal_from_jets` (optional) gets the statistics' values of the first
-/// pass. Throws DivergenceError.
+/// pass. Throws DivergenceError, and InterruptedError on `stop` (as
+/// EvaluateStatistics).
 Eigen::MatrixXd StatisticDerivatives(
     const Model& model, const std::vector<FitParameter>& parameters,
     const std::vector<double>& values,
     const std::vector<ResponseStatistic>& stats,
-    std::vector<double>* nominal_from_jets = nullptr, bool progress = false);
+    std::vector<double>* nominal_from_jets = nullptr, bool progress = false,
+    const std::atomic<int>* stop = nullptr,
+    const std::function<void(const std::string&)>& on_progress = {});
 
 /// One parameter's sweep: the others at their nominal values.
 struct ParameterSweep {
@@ -160,6 +169,12 @@ struct SensitivityOptions {
   /// Threads the sweep points run on (results as a serial run's); 0: the
   /// machine's cores.
   int threads = 0;
+  /// When set and non-zero (a signal's number), every run stops within 100
+  /// steps and RunSensitivity throws InterruptedError.
+  const std::atomic<int>* stop = nullptr;
+  /// When set, each progress line (no newline) goes here instead of stderr,
+  /// whatever `progress` says (from the sweep's threads one at a time).
+  std::function<void(const std::string& line)> on_progress;
 };
 
 /// Everything a sensitivity study found. Matrices are [statistic][parameter].

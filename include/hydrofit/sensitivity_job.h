@@ -8,6 +8,8 @@
 #ifndef HYDROFIT_SENSITIVITY_JOB_H_
 #define HYDROFIT_SENSITIVITY_JOB_H_
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,11 @@ struct SensitivityJobOptions {
   bool sweep = true;  ///< false: no sweeps (--no-sweep), whatever the file says
   bool progress = true;  ///< lines on stderr
   int threads = 0;       ///< sweep points in parallel; 0: all cores
+  /// When set and non-zero (a signal's number), the runs stop within 100
+  /// steps; nothing is written and InterruptedError is thrown.
+  const std::atomic<int>* stop = nullptr;
+  /// SensitivityOptions::on_progress: the progress lines to a callback.
+  std::function<void(const std::string& line)> on_progress;
   /// The command line's --set KEY.PATH=VALUE on the case file's keys, in order
   /// (overrides.h).
   std::vector<KeyOverride> overrides;

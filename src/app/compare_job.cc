@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "app/fit_records.h"
+#include "app/progress_line.h"
 #include "app/fit_setup.h"
 #include "io/json.h"
 #include "hydrofit/case_io.h"
@@ -183,18 +185,20 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
   const int from_values = static_cast<int>(std::count_if(
       out.parameters.begin(), out.parameters.end(),
       [](const CompareParameter& p) { return p.from_values; }));
-  if (options.progress && options.values_path.empty()) {
-    std::fprintf(stderr, "compare: %zu parameter%s at their start, %zu "
-                 "record%s\n", params.size(), params.size() == 1 ? "" : "s",
-                 problem.records.size(), problem.records.size() == 1 ? "" : "s");
-  } else if (options.progress) {
-    std::fprintf(stderr,
-                 "compare: %zu parameter%s (%d from %s, %zu at their start), "
-                 "%zu record%s\n",
-                 params.size(), params.size() == 1 ? "" : "s", from_values,
-                 options.values_path.c_str(), params.size() - from_values,
-                 problem.records.size(),
-                 problem.records.size() == 1 ? "" : "s");
+  if (options.values_path.empty()) {
+    app_internal::ProgressLine(
+        options.on_progress, options.progress,
+        "compare: %zu parameter%s at their start, %zu record%s", params.size(),
+        params.size() == 1 ? "" : "s", problem.records.size(),
+        problem.records.size() == 1 ? "" : "s");
+  } else {
+    app_internal::ProgressLine(
+        options.on_progress, options.progress,
+        "compare: %zu parameter%s (%d from %s, %zu at their start), "
+        "%zu record%s",
+        params.size(), params.size() == 1 ? "" : "s", from_values,
+        options.values_path.c_str(), params.size() - from_values,
+        problem.records.size(), problem.records.size() == 1 ? "" : "s");
   }
 
   // a lag beyond a window's length compares the record with none of the
@@ -253,14 +257,22 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
       }
     }
     const auto sim_start = Clock::now();
-    if (options.progress) {
-      std::fprintf(stderr,
-                   "compare: record '%s' (%zu of %zu): simulating %s (%g s)\n",
-                   fr.name.c_str(), r + 1, problem.records.size(),
-                   rc.case_file.c_str(), model.n_steps * model.time_step);
-    }
+    app_internal::ProgressLine(
+        options.on_progress, options.progress,
+        "compare: record '%s' (%zu of %zu): simulating %s (%g s)",
+        fr.name.c_str(), r + 1, problem.records.size(), rc.case_file.c_str(),
+        model.n_steps * model.time_step);
     std::vector<std::vector<double>> all;
-    app_internal::SimulateRecord(problem, ri, values, channels, &all);
+    const std::function<void(double)> tick = [&options, &fr](double t) {
+      if (options.stop != nullptr && options.stop->load() != 0) {
+        throw InterruptedError("compare: interrupted in record '" + fr.name +
+                                   "' at t = " + Num(t) +
+                                   " s; nothing was written",
+                               options.stop->load());
+      }
+    };
+    app_internal::SimulateRecord(problem, ri, values, channels, &all,
+                                 options.stop != nullptr ? &tick : nullptr);
     const size_t nc = fr.channels.size();
     const std::vector<std::vector<double>> sim(all.begin(), all.begin() + nc);
     std::vector<std::vector<double>> samples(all.begin() + nc, all.end());
@@ -362,16 +374,17 @@ CompareJobResult RunCompareJob(const std::string& fit_path,
             "periodic record is ambiguous by whole periods)");
       }
     }
-    if (options.progress) {
-      std::fprintf(stderr, "compare: record '%s': %zu samples, mean R2 %.4g",
-                   fr.name.c_str(), t_rec.size(), res.r2_mean);
+    {
+      char lag[96] = "";
       if (res.lag_searched) {
-        std::fprintf(stderr, ", %.4g at the best lag %.4g s", res.r2_mean_at_lag,
-                     res.best_lag);
+        std::snprintf(lag, sizeof(lag), ", %.4g at the best lag %.4g s",
+                      res.r2_mean_at_lag, res.best_lag);
       }
-      std::fprintf(stderr, " (%.2f s)\n",
-                   std::chrono::duration<double>(Clock::now() - sim_start)
-                       .count());
+      app_internal::ProgressLine(
+          options.on_progress, options.progress,
+          "compare: record '%s': %zu samples, mean R2 %.4g%s (%.2f s)",
+          fr.name.c_str(), t_rec.size(), res.r2_mean, lag,
+          std::chrono::duration<double>(Clock::now() - sim_start).count());
     }
 
     // the files of the record

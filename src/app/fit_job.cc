@@ -534,12 +534,13 @@ CaseConfig CaseWithValues(CaseConfig c,
 void SimulateRecord(const LoadedFit& fit, int r,
                     const std::vector<double>& values,
                     const std::vector<RecordChannel>& channels,
-                    std::vector<std::vector<double>>* simulated) {
+                    std::vector<std::vector<double>>* simulated,
+                    const std::function<void(double)>* progress) {
   const Model& model = *fit.records[r].model;
   Parameters<double> p = Parameters<double>::FromModel(model);
   ApplyFitParameters(model, fit.parameters, values, r, &p);
   SimulateChannels(model, p, channels, simulated,
-                   RecordTimeShift(fit.parameters, values, r));
+                   RecordTimeShift(fit.parameters, values, r), progress);
 }
 
 ChannelErrors CompareChannel(const std::vector<double>& measured,

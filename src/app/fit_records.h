@@ -10,6 +10,7 @@
 #define HYDROFIT_APP_FIT_RECORDS_H_
 
 #include <memory>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,8 @@ LoadedFit LoadFit(const FitConfig& config,
 void SimulateRecord(const LoadedFit& fit, int r,
                     const std::vector<double>& values,
                     const std::vector<RecordChannel>& channels,
-                    std::vector<std::vector<double>>* simulated);
+                    std::vector<std::vector<double>>* simulated,
+                    const std::function<void(double)>* progress = nullptr);
 
 /// The case of record `r` with the values of the parameters that apply to
 /// it written in (cd/ca of a group, a damping entry, the current, tau_max,

@@ -294,6 +294,8 @@ SensitivityJobResult RunSensitivityJob(const std::string& case_path,
   so.sweep = sweep;
   so.progress = options.progress;
   so.threads = options.threads;
+  so.stop = options.stop;
+  so.on_progress = options.on_progress;
   // the output directory before the work (an unusable --out is reported
   // before the runs, not after them)
   MakeDirectories(out_dir);

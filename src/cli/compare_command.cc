@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
@@ -54,6 +55,7 @@ int Compare(const std::vector<std::string>& args) {
       "                                 runnable by hydrofit simulate\n");
   if (const auto status = cl.Parse(args)) return *status;
   o.progress = !quiet;
+  o.stop = hydrofit::cli::InstallStopSignals();  // Ctrl-C: a clean stop
   const hydrofit::CompareJobResult r =
       hydrofit::RunCompareJob(fit_path, out_dir, o);
   // what was not matched is printed even with --quiet: a name that differs

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/report_after.h"
@@ -58,6 +59,7 @@ int Sensitivity(const std::vector<std::string>& args) {
   if (const auto status = cl.Parse(args)) return *status;
   o.sweep = !no_sweep;
   o.progress = !quiet;
+  o.stop = hydrofit::cli::InstallStopSignals();  // Ctrl-C: a clean stop
   const hydrofit::SensitivityJobResult j =
       hydrofit::RunSensitivityJob(case_path, params, out_dir, o);
   const hydrofit::SensitivityResult& r = j.result;

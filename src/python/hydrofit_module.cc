@@ -295,6 +295,31 @@ py::dict FitFile(const std::string& fit_path, const std::string& out,
   return result;
 }
 
+// SIGINT and SIGTERM while a sensitivity run or a comparison runs (the GIL
+// released, Python's handler cannot run): the job's stop flag, so that it
+// ends within 100 steps and raises KeyboardInterrupt here; the handlers
+// before are restored after.
+std::atomic<int> g_job_stop{0};
+extern "C" void StopJob(int signal) { g_job_stop.store(signal); }
+class ScopedStopSignals {
+ public:
+  ScopedStopSignals()
+      : old_int_(std::signal(SIGINT, StopJob)),
+        old_term_(std::signal(SIGTERM, StopJob)) {
+    g_job_stop.store(0);
+  }
+  ~ScopedStopSignals() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+  ScopedStopSignals(const ScopedStopSignals&) = delete;
+  ScopedStopSignals& operator=(const ScopedStopSignals&) = delete;
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
+
 std::vector<KeyOverride> ParseOverrides(const std::vector<std::string>& set) {
   std::vector<KeyOverride> overrides;
   for (const std::string& text : set) {
@@ -308,28 +333,75 @@ std::vector<KeyOverride> ParseOverrides(const std::vector<std::string>& set) {
 
 // The sensitivity job into `out` (sensitivity.json, .csv, sweeps.csv): the
 // case file with its overrides, the parameters file.
+// progress: True for the job's lines on stderr, or a callable called with
+// each line; what the callable raises stops the job (through its stop
+// flag) and is raised again by Run.
+class LineProgress {
+ public:
+  explicit LineProgress(const py::object& progress)
+      : progress_(progress),
+        callback_(PyCallable_Check(progress.ptr()) != 0) {}
+  bool print() const { return !callback_ && progress_.cast<bool>(); }
+  std::function<void(const std::string&)> sink() {
+    if (!callback_) return {};
+    return [this](const std::string& line) {
+      py::gil_scoped_acquire acquire;
+      if (error_) return;
+      try {
+        progress_(line);
+      } catch (py::error_already_set& e) {
+        error_ = std::move(e);
+        g_job_stop.store(SIGINT);
+      }
+    };
+  }
+  // Runs job() with the GIL released; the callable's exception first.
+  template <typename F>
+  void Run(F job) {
+    try {
+      py::gil_scoped_release release;  // the jobs run threads of their own
+      job();
+    } catch (const InterruptedError&) {
+      if (error_) throw std::move(*error_);
+      throw;
+    }
+    if (error_) throw std::move(*error_);
+  }
+
+ private:
+  py::object progress_;
+  bool callback_;
+  std::optional<py::error_already_set> error_;
+};
+
 void Sensitivity(const std::string& case_path, const std::string& params_path,
                  const std::string& out, const std::vector<std::string>& set,
-                 bool sweep, bool progress) {
+                 bool sweep, const py::object& progress) {
   SensitivityJobOptions options;
   options.sweep = sweep;
-  options.progress = progress;
+  LineProgress lines(progress);
+  options.progress = lines.print();
+  options.on_progress = lines.sink();
   options.overrides = ParseOverrides(set);
-  py::gil_scoped_release release;  // its sweep runs threads of its own
-  RunSensitivityJob(case_path, params_path, out, options);
+  ScopedStopSignals signals;
+  options.stop = &g_job_stop;
+  lines.Run([&] { RunSensitivityJob(case_path, params_path, out, options); });
 }
 
 // The compare job into `out` (compare.json, the cases, the comparisons).
 void Compare(const std::string& fit_path, const std::string& out,
              const std::string& values, double max_lag,
-             const std::vector<std::string>& set, bool progress) {
+             const std::vector<std::string>& set, const py::object& progress) {
   CompareJobOptions options;
   options.values_path = values;
   options.max_lag = max_lag;
-  options.progress = progress;
+  LineProgress lines(progress);
+  options.progress = lines.print();
+  options.on_progress = lines.sink();
   options.overrides = ParseOverrides(set);
-  py::gil_scoped_release release;
-  RunCompareJob(fit_path, out, options);
+  ScopedStopSignals signals;
+  options.stop = &g_job_stop;
+  lines.Run([&] { RunCompareJob(fit_path, out, options); });
 }
 
 // The decay job into `out` (decay.json, decay_cycles.csv, fit_seed.yaml);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "app/progress_line.h"
 #include "hydrofit/errors.h"
 
 namespace hydrofit {
@@ -75,7 +77,8 @@ std::vector<T> EvaluateStatistics(const Model& model,
                                   const std::vector<FitParameter>& parameters,
                                   const std::vector<T>& values,
                                   const std::vector<ResponseStatistic>& stats,
-                                  std::vector<double>* magnitude) {
+                                  std::vector<double>* magnitude,
+                                  const std::atomic<int>* stop) {
   // one channel per distinct quantity, sampled at every output time
   const std::vector<double> times = OutputTimes(model);
   std::vector<RecordChannel> channels;
@@ -97,7 +100,18 @@ std::vector<T> EvaluateStatistics(const Model& model,
   Parameters<T> p = Parameters<T>::FromModel(model);
   ApplyFitParameters(model, parameters, values, 0, &p);
   std::vector<std::vector<T>> sim;
-  SimulateChannels(model, p, channels, &sim);
+  // a stop request ends the run at the next progress tick (100 steps)
+  const std::function<void(double)> tick = [stop](double t) {
+    if (stop != nullptr && stop->load() != 0) {
+      char at[48];
+      std::snprintf(at, sizeof(at), "%.6g", t);
+      throw InterruptedError(std::string("sensitivity: interrupted at t = ") +
+                                 at + " s; nothing was written",
+                             stop->load());
+    }
+  };
+  SimulateChannels(model, p, channels, &sim, T(0.0),
+                   stop != nullptr ? &tick : nullptr);
 
   const double dt = model.output_every * model.time_step;
   std::vector<T> out;
@@ -119,12 +133,13 @@ std::vector<T> EvaluateStatistics(const Model& model,
 
 template std::vector<double> EvaluateStatistics(
     const Model&, const std::vector<FitParameter>&, const std::vector<double>&,
-    const std::vector<ResponseStatistic>&, std::vector<double>*);
+    const std::vector<ResponseStatistic>&, std::vector<double>*,
+    const std::atomic<int>*);
 #define HYDROFIT_INSTANTIATE_STATISTICS(N)                                \
   template std::vector<JetN<N>> EvaluateStatistics(                       \
       const Model&, const std::vector<FitParameter>&,                     \
       const std::vector<JetN<N>>&, const std::vector<ResponseStatistic>&, \
-      std::vector<double>*);
+      std::vector<double>*, const std::atomic<int>*);
 HYDROFIT_FOR_EACH_JET_WIDTH(HYDROFIT_INSTANTIATE_STATISTICS)
 #undef HYDROFIT_INSTANTIATE_STATISTICS
 
@@ -138,7 +153,8 @@ void DerivativePass(const Model& model,
                     const std::vector<double>& values,
                     const std::vector<ResponseStatistic>& stats, int first,
                     int last, Eigen::MatrixXd* d,
-                    std::vector<double>* nominal) {
+                    std::vector<double>* nominal,
+                    const std::atomic<int>* stop) {
   using J = JetN<W>;
   const int n = static_cast<int>(parameters.size());
   std::vector<J> x(n);
@@ -146,7 +162,7 @@ void DerivativePass(const Model& model,
     x[k] = (k >= first && k < last) ? J(values[k], k - first) : J(values[k]);
   }
   const std::vector<J> s =
-      EvaluateStatistics(model, parameters, x, stats, nullptr);
+      EvaluateStatistics(model, parameters, x, stats, nullptr, stop);
   for (size_t i = 0; i < stats.size(); ++i) {
     for (int k = first; k < last; ++k) (*d)(i, k) = s[i].v[k - first];
   }
@@ -167,7 +183,9 @@ Eigen::MatrixXd StatisticDerivatives(
     const Model& model, const std::vector<FitParameter>& parameters,
     const std::vector<double>& values,
     const std::vector<ResponseStatistic>& stats,
-    std::vector<double>* nominal_from_jets, bool progress) {
+    std::vector<double>* nominal_from_jets, bool progress,
+    const std::atomic<int>* stop,
+    const std::function<void(const std::string&)>& on_progress) {
   const int n = static_cast<int>(parameters.size());
   // the narrowest compiled Jet with a slot per parameter (8, in several
   // passes, beyond)
@@ -178,21 +196,19 @@ Eigen::MatrixXd StatisticDerivatives(
     const int first = pass * width;
     const int last = std::min(n, first + width);
     const auto start = std::chrono::steady_clock::now();
-    if (progress) {
-      std::fprintf(stderr,
-                   "sensitivity: derivatives, Jet pass %d of %d (parameters "
-                   "%d to %d, %d derivative slots)...\n",
-                   pass + 1, passes, first + 1, last, width);
-    }
+    app_internal::ProgressLine(
+        on_progress, progress,
+        "sensitivity: derivatives, Jet pass %d of %d (parameters %d to %d, "
+        "%d derivative slots)...",
+        pass + 1, passes, first + 1, last, width);
     std::vector<double>* nominal = pass == 0 ? nominal_from_jets : nullptr;
     WithJetWidth(n, [&](auto w) {
       DerivativePass<decltype(w)::value>(model, parameters, values, stats,
-                                         first, last, &d, nominal);
+                                         first, last, &d, nominal, stop);
     });
-    if (progress) {
-      std::fprintf(stderr, "sensitivity: Jet pass %d done in %.1f s\n",
-                   pass + 1, Seconds(start));
-    }
+    app_internal::ProgressLine(on_progress, progress,
+                               "sensitivity: Jet pass %d done in %.1f s",
+                               pass + 1, Seconds(start));
   }
   return d;
 }
@@ -314,20 +330,21 @@ SensitivityResult RunSensitivity(
   const int np = static_cast<int>(parameters.size());
   SensitivityResult r;
   auto start = std::chrono::steady_clock::now();
-  if (options.progress) {
-    std::fprintf(stderr, "sensitivity: nominal run (%d statistics)...\n", ns);
-  }
+  app_internal::ProgressLine(options.on_progress, options.progress,
+                             "sensitivity: nominal run (%d statistics)...", ns);
   r.nominal =
-      EvaluateStatistics(model, parameters, nominal, stats, &r.magnitude);
+      EvaluateStatistics(model, parameters, nominal, stats, &r.magnitude,
+                         options.stop);
   r.double_runs = 1;
   const double one_run = Seconds(start);
-  if (options.progress) {
-    std::fprintf(stderr, "sensitivity: nominal run done in %.1f s\n", one_run);
-  }
+  app_internal::ProgressLine(options.on_progress, options.progress,
+                             "sensitivity: nominal run done in %.1f s",
+                             one_run);
 
   std::vector<double> from_jets;
   r.derivative = StatisticDerivatives(model, parameters, nominal, stats,
-                                      &from_jets, options.progress);
+                                      &from_jets, options.progress,
+                                      options.stop, options.on_progress);
   r.jet_passes = JetPasses(np);
   for (int s = 0; s < ns; ++s) {
     if (std::isnan(r.nominal[s]) && std::isnan(from_jets[s])) continue;
@@ -448,21 +465,25 @@ SensitivityResult RunSensitivity(
       x[p] = sw.values[i];
       try {
         const std::vector<double> y =
-            EvaluateStatistics(model, parameters, x, stats, nullptr);
+            EvaluateStatistics(model, parameters, x, stats, nullptr,
+                               options.stop);
         for (int s = 0; s < ns; ++s) sw.statistic[s][i] = y[s];
       } catch (const DivergenceError& e) {
         sw.diverged[i] = true;
         errors[k] = e.what();
+      } catch (const InterruptedError&) {
+        return;  // the others stop too; thrown after the join
       }
       const int d = ++finished;
-      if (options.progress) {
+      if (options.progress || options.on_progress) {
         std::lock_guard<std::mutex> lock(print);
         const double left = Seconds(start) / d * (total - d);
-        std::fprintf(stderr,
-                     "sensitivity: sweep %s %zu of %zu (%s = %.6g) done, run "
-                     "%d of %d, about %.0f s left\n",
-                     parameters[p].name.c_str(), i + 1, sw.values.size(),
-                     parameters[p].name.c_str(), sw.values[i], d, total, left);
+        app_internal::ProgressLine(
+            options.on_progress, options.progress,
+            "sensitivity: sweep %s %zu of %zu (%s = %.6g) done, run %d of %d, "
+            "about %.0f s left",
+            parameters[p].name.c_str(), i + 1, sw.values.size(),
+            parameters[p].name.c_str(), sw.values[i], d, total, left);
       }
     }
   };
@@ -472,15 +493,21 @@ SensitivityResult RunSensitivity(
                            : static_cast<int>(std::max(
                                  1u, std::thread::hardware_concurrency())),
                        static_cast<int>(points.size())));
-  if (options.progress && threads > 1) {
-    std::fprintf(stderr, "sensitivity: %zu sweep runs on %d threads\n",
-                 points.size(), threads);
+  if (threads > 1) {
+    app_internal::ProgressLine(options.on_progress, options.progress,
+                               "sensitivity: %zu sweep runs on %d threads",
+                               points.size(), threads);
   }
   {
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (std::thread& t : pool) t.join();
+  }
+  if (options.stop != nullptr && options.stop->load() != 0) {
+    throw InterruptedError("sensitivity: interrupted during the sweeps; "
+                           "nothing was written",
+                           options.stop->load());
   }
   for (size_t k = 0; k < points.size(); ++k) {
     ++r.double_runs;
@@ -511,9 +538,10 @@ SensitivityResult RunSensitivity(
       r.assessment[s][p] = words;
     }
   }
-  if (options.progress && total > 0) {
-    std::fprintf(stderr, "sensitivity: %d sweep runs done in %.1f s\n", total,
-                 Seconds(start));
+  if (total > 0) {
+    app_internal::ProgressLine(options.on_progress, options.progress,
+                               "sensitivity: %d sweep runs done in %.1f s",
+                               total, Seconds(start));
   }
   return r;
 }

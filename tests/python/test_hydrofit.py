@@ -329,3 +329,47 @@ def test_fit_progress_callback_and_ctrl_c():
     assert stopped.interrupted
     assert stopped.iterations < result.iterations + 2
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_stops_a_sensitivity_run():
+    # (a comparison stops the same way, through the same stop flag of its
+    # record's run; its runs are too short here to interrupt reliably)
+    import signal
+    import threading
+    import time
+    folder = os.path.join(SOURCE, "data", "issc_tlp", "sensitivity_example")
+    case = hydrofit.read_case(os.path.join(folder, "case.yaml"))
+    case.set("simulation.duration", 20000)  # minutes of work, stopped at once
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        hydrofit.sensitivity(case, os.path.join(folder, "params.yaml"),
+                             sweep=False)
+    assert time.monotonic() - started < 60.0
+    timer.join()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_progress_lines_of_a_sensitivity_run_and_a_comparison():
+    folder = os.path.join(SOURCE, "data", "issc_tlp", "sensitivity_example")
+    case = hydrofit.read_case(os.path.join(folder, "case.yaml"))
+    case.set("simulation.duration", 60)  # its statistics' window ends there
+    lines = []
+    hydrofit.sensitivity(case, os.path.join(folder, "params.yaml"),
+                         sweep=False, progress=lines.append)
+    assert lines[0].startswith("sensitivity: nominal run")
+    assert any("Jet pass 1 done" in line for line in lines)
+
+    def refuse(line):
+        raise ValueError("not now: " + line)
+    with pytest.raises(ValueError, match="not now: sensitivity: nominal"):
+        hydrofit.sensitivity(case, os.path.join(folder, "params.yaml"),
+                             sweep=False, progress=refuse)
+
+    fit_file = os.path.join(SOURCE, "data", "issc_tlp", "fit_example",
+                            "fit_cd.yaml")
+    lines = []
+    hydrofit.compare(fit_file, progress=lines.append)
+    assert lines[0].startswith("compare: 1 parameter at their start")
+    assert any(line.startswith("compare: record 'regular':") for line in lines)

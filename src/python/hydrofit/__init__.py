@@ -161,12 +161,19 @@ def _read_json(folder, name):
         return json.load(f)
 
 
+def _progress(progress):
+    """True/False, or a callable (called with each progress line)."""
+    return progress if callable(progress) else bool(progress)
+
+
 def sensitivity(case, params, out=None, sweep=True, set=(), progress=False):
     """The derivatives of response statistics with respect to the
     coefficients, as ``hydrofit sensitivity CASE --params PARAMS``
     (docs/sensitivity.md). ``case``: a :class:`Case` or a case file;
     ``params``: the parameters file; ``sweep=False``: no sweeps;
-    ``set``: overrides of the case's keys. Returns the content of
+    ``set``: overrides of the case's keys; ``progress``: True for the
+    progress lines on stderr, or a callable called with each line (what
+    it raises stops the run and is raised). Returns the content of
     sensitivity.json as a dict (``out`` keeps the files)."""
     overrides = [str(s) for s in set]
     with _out_dir(out) as folder, tempfile.TemporaryDirectory() as tmp:
@@ -181,7 +188,7 @@ def sensitivity(case, params, out=None, sweep=True, set=(), progress=False):
         else:
             case_path = str(case)
         _hydrofit._sensitivity(case_path, str(params), folder, overrides,
-                               bool(sweep), bool(progress))
+                               bool(sweep), _progress(progress))
         return _read_json(folder, "sensitivity.json")
 
 
@@ -202,7 +209,7 @@ def compare(fit_file, out=None, values=None, max_lag=0.0, set=(),
         _hydrofit._compare(str(fit_file), folder,
                            "" if values is None else str(values),
                            float(max_lag), [str(s) for s in set],
-                           bool(progress))
+                           _progress(progress))
         return _read_json(folder, "compare.json")
 
 
