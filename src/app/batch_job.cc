@@ -15,6 +15,7 @@
 #include "hydrofit/output.h"
 #include "hydrofit/simulate.h"
 #include "io/json.h"
+#include "io/text_util.h"
 
 namespace hydrofit {
 namespace {
@@ -71,12 +72,9 @@ void ReadStatistics(const BatchConfig& c, const std::string& folder,
       for (auto it = channels.begin(); it != channels.end(); ++it) {
         names.push_back(it.key());
       }
-      std::string list;
-      for (size_t i = 0; i < names.size(); ++i) {
-        list += (i ? ", " : "") + names[i];
-      }
       throw InputError(c.source + ": statistics: no channel '" + channel +
-                       "' in the run (" + name + "); expected one of " + list);
+                       "' in the run (" + name + "); expected one of " +
+                       io_internal::Join(names));
     }
     const json::Json& v = channels.at(channel).at(stat);
     (*values)[s] = v.is_number() ? v.get<double>()
