@@ -72,6 +72,21 @@ find_package(CLI11 CONFIG REQUIRED)
 target_link_libraries(hydrofit_cli PRIVATE hydrofit CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_include_directories(hydrofit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# `hydrofit batch` under mpirun (src/cli/mpi_ranks.cc, docs/batch.md): Open
+# MPI from Debian (libopenmpi-dev, openmpi-bin) when found; without it the
+# command runs on one machine's threads and refuses to run as several ranks.
+# Only the command links MPI: the library and the Python module do not.
+option(HYDROFIT_WITH_MPI "hydrofit batch across the ranks of an MPI job" ON)
+if(HYDROFIT_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(hydrofit_cli PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(hydrofit_cli PRIVATE HYDROFIT_HAVE_MPI=1)
+  else()
+    message(STATUS "MPI not found: hydrofit batch without mpirun "
+                   "(Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
 
 # The Python module (src/python, docs/python.md): pybind11 (Debian
 # pybind11-dev) for Debian's python3 (python3-numpy); built into

@@ -19,10 +19,13 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize "${COMPILER[@]}" \
   -DCMAKE_CXX_FLAGS="$FLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
   -DHYDROFIT_BUILD_BENCH=OFF -DHYDROFIT_TEST_TIMEOUT=3600 \
-  -DHYDROFIT_BUILD_PYTHON=OFF -DHYDROFIT_TEST_INSTALL=OFF
+  -DHYDROFIT_BUILD_PYTHON=OFF -DHYDROFIT_TEST_INSTALL=OFF \
+  -DHYDROFIT_WITH_MPI=OFF
 # (no Python module: a sanitized module cannot be loaded by an unsanitized
 # python3; no installed-package test: its consumer is built without the
-# sanitizers' flags)
+# sanitizers' flags; no MPI: Open MPI's libraries are not built with the
+# sanitizers, and the batch's logic is the same with threads, which
+# batch_test runs here)
 cmake --build build-sanitize -j "$(nproc)"
 # leaks are not checked here (detect_leaks=0): memory errors and undefined
 # behaviour are

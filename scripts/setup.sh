@@ -4,7 +4,8 @@
 # the plots of `hydrofit report`; hydrofit runs without it (no plots).
 # clang and chromium serve the test suite only (fuzzing, the report's
 # render); pybind11, python3-dev and python3-numpy build the Python module
-# (docs/python.md), python3-pytest tests it.
+# (docs/python.md), python3-pytest tests it; Open MPI runs `hydrofit batch`
+# across the ranks of an MPI job (docs/batch.md; the suite runs mpirun -np 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +17,7 @@ packages=(build-essential cmake libeigen3-dev libceres-dev libgoogle-glog-dev
           liblzma-dev libfftw3-dev libnetcdf-dev libhdf5-dev libcli11-dev
           nlohmann-json3-dev
           pybind11-dev python3-dev python3-numpy python3-pytest
+          libopenmpi-dev openmpi-bin
           pkg-config
           gnuplot-nox
           clang libclang-rt-14-dev chromium)

@@ -49,6 +49,18 @@ if(HYDROFIT_TEST_INSTALL)
   set_tests_properties(InstallConsumer PROPERTIES TIMEOUT 900)
 endif()
 
+# hydrofit batch under mpirun -np 2 on localhost equals the serial batch
+# (issue 16), when the command was built with MPI and mpiexec is there (the
+# tables are compared by python3's csv and json modules)
+find_program(HYDROFIT_TEST_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND HYDROFIT_TEST_PYTHON3)
+  add_test(NAME MpiBatch
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_batch_test.sh
+            $<TARGET_FILE:hydrofit_cli> ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR} ${HYDROFIT_TEST_PYTHON3})
+  set_tests_properties(MpiBatch PROPERTIES TIMEOUT 600)
+endif()
+
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under
 # libFuzzer with ASan and UBSan, built by clang into build/fuzz (scripts/
 # setup.sh builds them when clang is present; skipped, exit 77, without it).

@@ -6,6 +6,8 @@
 #define HYDROFIT_BATCH_H_
 
 #include <atomic>
+#include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -49,8 +51,47 @@ BatchConfig ReadBatchConfig(const std::string& path);
 /// BatchConfig::vary), by `product` or `zip`.
 std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& config);
 
+/// The processes of a job that share one batch (an MPI job: src/cli/
+/// mpi_ranks.cc; docs/batch.md). Rank 0, the root, hands the runs out one
+/// at a time to whichever thread of any rank asks next, so that a long run
+/// holds up no others (dynamic load balancing); it gathers their results
+/// and writes the batch's files. Every rank writes the folders of the runs
+/// it ran, so DIR is a path all of them see. The messages are opaque text:
+/// this is a transport, the batch's logic is RunBatch's.
+class BatchRanks {
+ public:
+  virtual ~BatchRanks() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  /// The ranks on this machine (their share of its cores).
+  virtual int local_size() const = 0;
+  /// Every rank, once: its error in setting the batch up ("" if none) and
+  /// its worker threads. Returns the errors of all ranks joined ("" when
+  /// there were none) on every rank; *remote_threads (root): the other
+  /// ranks' threads together.
+  virtual std::string Start(const std::string& error, int threads,
+                            int* remote_threads) = 0;
+  /// Not the root, from any of its threads (one at a time): sends the
+  /// result of the thread's last run (when last >= 0) and, when `more`,
+  /// returns the next run for the thread (-1: none is left).
+  virtual long Exchange(long last, const std::string& result, bool more) = 0;
+  /// The root, on its own thread while its workers run: answers the other
+  /// ranks' exchanges with next->fetch_add(1) (-1 from `runs` on, or once
+  /// *stop is set), passes each result to store(rank, run, text), and
+  /// returns when all remote_threads have had -1 or left.
+  virtual void Serve(
+      std::atomic<size_t>* next, size_t runs, int remote_threads,
+      const std::function<void(int rank, long run, const std::string& text)>&
+          store,
+      const std::atomic<int>* stop) = 0;
+  /// Every rank, once at the end: the root's outcome (in `outcome` as the
+  /// root passes it) on every rank.
+  virtual std::string Finish(const std::string& outcome) = 0;
+};
+
 struct BatchOptions {
-  /// Runs at a time (0: all cores); the results are a serial batch's.
+  /// Runs at a time (0: all cores, or under MPI the cores of the machine
+  /// shared among its ranks); the results are a serial batch's.
   int threads = 0;
   /// Skip the runs whose folder holds a complete run of the same
   /// overrides (complete.json and summary.json); rerun the others.
@@ -62,6 +103,9 @@ struct BatchOptions {
   /// their next output step, and RunBatch writes what finished and throws
   /// InterruptedError.
   const std::atomic<int>* stop = nullptr;
+  /// When set, the batch is shared among the ranks of a job (BatchRanks);
+  /// otherwise this process runs all of it.
+  BatchRanks* ranks = nullptr;
 };
 
 struct BatchRunResult {
@@ -82,6 +126,8 @@ struct BatchResult {
   int failed = 0;
   std::string csv, json;   ///< DIR/batch.csv, DIR/batch.json
   double wall_time = 0.0;  ///< [s]
+  int ranks = 1;           ///< processes that ran the batch
+  int threads = 1;         ///< threads per process
 };
 
 /// A Gumbel (extreme value type I) distribution fitted to the maxima (or,
@@ -104,7 +150,11 @@ double StudentT975(int dof);
 /// Runs the batch file into out_dir. A run that fails is recorded with its
 /// error and the others go on; the batch's files are written at the end
 /// (atomically, complete.json last). Throws InputError for a bad batch
-/// file, InterruptedError after writing what finished when stopped.
+/// file, InterruptedError after writing what finished when stopped. With
+/// options.ranks, every rank of the job calls it: the root returns the
+/// whole result and writes the files; another rank's result holds the runs
+/// it ran (the others not_run), its `failed` the root's count, and it
+/// throws as the root does.
 BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
                      const BatchOptions& options);
 

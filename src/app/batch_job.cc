@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -150,98 +153,46 @@ double StudentT975(int dof) {
              (92160.0 * v * v * v * v);
 }
 
-BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
-                     const BatchOptions& options) {
-  const auto start = Clock::now();
-  BatchResult result;
-  result.config = ReadBatchConfig(batch_path);
+namespace {
+
+// A run's result between ranks, every number exact (nlohmann's shortest
+// round trip; NaN as null), so that the root's tables are a serial batch's.
+std::string RunText(const BatchRunResult& r,
+                    const std::vector<std::string>& units) {
+  json::Json stats = json::Json::array();
+  for (double v : r.statistics) {
+    stats.push_back(std::isfinite(v) ? json::Json(v) : json::Json());
+  }
+  return json::Json({{"status", r.status},
+                     {"error", r.error},
+                     {"wall_time", r.wall_time},
+                     {"statistics", stats},
+                     {"units", units}})
+      .dump();
+}
+
+void ReadRunText(const std::string& text, BatchRunResult* r,
+                 std::vector<std::string>* units) {
+  const json::Json j = json::Json::parse(text);
+  r->status = j.at("status").get<std::string>();
+  r->error = j.at("error").get<std::string>();
+  r->wall_time = j.at("wall_time").get<double>();
+  const json::Json& stats = j.at("statistics");
+  for (size_t s = 0; s < r->statistics.size() && s < stats.size(); ++s) {
+    r->statistics[s] = stats[s].is_number()
+                           ? stats[s].get<double>()
+                           : std::numeric_limits<double>::quiet_NaN();
+  }
+  *units = j.at("units").get<std::vector<std::string>>();
+}
+
+// DIR/batch.csv and DIR/batch.json from the runs' results (the root's).
+void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
+                     const std::vector<std::vector<std::string>>& plan,
+                     const BatchOptions& options, Clock::time_point start,
+                     BatchResult* out) {
+  BatchResult& result = *out;
   const BatchConfig& c = result.config;
-  const std::vector<std::vector<std::string>> plan = BatchRuns(c);
-  // every run's overrides before any work: a bad key path or value is
-  // found by the first run, but a malformed override now
-  std::vector<std::vector<KeyOverride>> overrides;
-  for (const auto& values : plan) {
-    overrides.push_back(RunOverrides(c, values, options.overrides));
-  }
-  MakeDirectories(out_dir);
-  DirectoryLock directory_lock(out_dir, "batch");
-
-  result.runs.resize(plan.size());
-  result.statistic_units.assign(c.statistics.size(), "");
-  for (size_t i = 0; i < plan.size(); ++i) {
-    result.runs[i].values = plan[i];
-    result.runs[i].folder = RunFolder(out_dir, i);
-    result.runs[i].status = "not_run";
-    result.runs[i].statistics.assign(c.statistics.size(),
-                                     std::numeric_limits<double>::quiet_NaN());
-  }
-
-  std::mutex mutex;  // result.statistic_units, progress lines
-  size_t done = 0;
-  auto run_one = [&](size_t i) {
-    BatchRunResult& r = result.runs[i];
-    const auto t0 = Clock::now();
-    std::vector<std::string> units;
-    try {
-      if (options.resume && Finished(r.folder, overrides[i])) {
-        ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
-        r.status = "resumed";
-      } else {
-        SimulateOptions so;
-        so.progress = false;
-        so.threads = 1;  // the batch runs its runs in parallel instead
-        so.stop = options.stop;
-        so.overrides = overrides[i];
-        so.channel_patterns = c.timeseries_channels;
-        so.stats_from = c.statistics_from;
-        RunSimulate(c.case_file, r.folder, so);
-        ReadStatistics(c, r.folder, &r.statistics, &units, nullptr);
-        r.status = "ok";
-        r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
-      }
-    } catch (const InterruptedError&) {
-      r.status = "interrupted";
-    } catch (const std::exception& e) {
-      // bad input or a divergence: recorded, the others go on
-      r.status = "failed";
-      r.error = e.what();
-      r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    for (size_t s = 0; s < units.size(); ++s) {
-      if (result.statistic_units[s].empty()) {
-        result.statistic_units[s] = units[s];
-      }
-    }
-    ++done;
-    if (options.progress) {
-      std::fprintf(stderr, "hydrofit batch: run %zu of %zu %s (%zu done)%s%s\n",
-                   i + 1, plan.size(), r.status.c_str(), done,
-                   r.error.empty() ? "" : ": ", r.error.c_str());
-    }
-  };
-
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const size_t threads = std::min<size_t>(
-      plan.size(), options.threads > 0 ? static_cast<size_t>(options.threads)
-                                       : cores);
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    while (true) {
-      if (options.stop != nullptr && options.stop->load() != 0) return;
-      const size_t i = next.fetch_add(1);
-      if (i >= plan.size()) return;
-      run_one(i);
-    }
-  };
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
-
   // batch.csv: a row per run, in the plan's order (whatever order the
   // threads finished in)
   std::ostringstream csv;
@@ -377,14 +328,221 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
       {"complete", complete},
       {"summary", summary},
       {"runs", runs},
+      {"ranks", result.ranks},
+      {"threads_per_rank", result.threads},
       {"wall_time_s", json::Number(result.wall_time)}};
   result.csv = (fs::path(out_dir) / "batch.csv").string();
   result.json = (fs::path(out_dir) / "batch.json").string();
   WriteFileAtomically(result.csv, csv.str());
   WriteFileAtomically(result.json, json::Dump(js));
+}
+}  // namespace
+
+BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
+                     const BatchOptions& options) {
+  const auto start = Clock::now();
+  BatchRanks* const ranks = options.ranks;
+  const bool root = ranks == nullptr || ranks->rank() == 0;
+  BatchResult result;
+  std::vector<std::vector<std::string>> plan;
+  std::vector<std::vector<KeyOverride>> overrides;
+  std::unique_ptr<DirectoryLock> directory_lock;
+  // Every rank reads the batch and checks every run's overrides before any
+  // work (a bad key path or value is found by the first run, but a
+  // malformed override now); the root takes DIR. Under MPI the ranks then
+  // agree: an error on any stops all of them.
+  std::exception_ptr setup_error;
+  std::string setup_message;
+  try {
+    result.config = ReadBatchConfig(batch_path);
+    plan = BatchRuns(result.config);
+    for (const auto& values : plan) {
+      overrides.push_back(RunOverrides(result.config, values, options.overrides));
+    }
+    if (root) {
+      MakeDirectories(out_dir);
+      directory_lock = std::make_unique<DirectoryLock>(out_dir, "batch");
+    }
+  } catch (const std::exception& e) {
+    if (ranks == nullptr) throw;
+    setup_error = std::current_exception();
+    setup_message = e.what();
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned share =
+      ranks == nullptr
+          ? cores
+          : std::max(1u, cores / static_cast<unsigned>(
+                                     std::max(1, ranks->local_size())));
+  const size_t threads = std::max<size_t>(
+      1, std::min<size_t>(plan.size(),
+                          options.threads > 0
+                              ? static_cast<size_t>(options.threads)
+                              : share));
+  int remote_threads = 0;
+  if (ranks != nullptr) {
+    const std::string errors = ranks->Start(
+        setup_message, static_cast<int>(threads), &remote_threads);
+    if (setup_error) std::rethrow_exception(setup_error);
+    if (!errors.empty()) throw InputError(errors);
+  }
+  const BatchConfig& c = result.config;
+  result.ranks = ranks != nullptr ? ranks->size() : 1;
+  result.threads = static_cast<int>(threads);
+
+  result.runs.resize(plan.size());
+  result.statistic_units.assign(c.statistics.size(), "");
+  for (size_t i = 0; i < plan.size(); ++i) {
+    result.runs[i].values = plan[i];
+    result.runs[i].folder = RunFolder(out_dir, i);
+    result.runs[i].status = "not_run";
+    result.runs[i].statistics.assign(c.statistics.size(),
+                                     std::numeric_limits<double>::quiet_NaN());
+  }
+
+  const bool progress = options.progress && root;
+  std::mutex mutex;  // result.statistic_units, done, progress lines
+  size_t done = 0;
+  // a finished run's units and line (under the mutex)
+  auto note = [&](size_t i, const std::vector<std::string>& units, int rank) {
+    const BatchRunResult& r = result.runs[i];
+    for (size_t s = 0; s < units.size() && s < c.statistics.size(); ++s) {
+      if (result.statistic_units[s].empty()) {
+        result.statistic_units[s] = units[s];
+      }
+    }
+    ++done;
+    if (progress) {
+      const std::string where =
+          rank > 0 ? " on rank " + std::to_string(rank) : "";
+      std::fprintf(stderr,
+                   "hydrofit batch: run %zu of %zu %s%s (%zu done)%s%s\n",
+                   i + 1, plan.size(), r.status.c_str(), where.c_str(), done,
+                   r.error.empty() ? "" : ": ", r.error.c_str());
+    }
+  };
+  std::vector<std::vector<std::string>> run_units(plan.size());
+  auto run_one = [&](size_t i) {
+    BatchRunResult& r = result.runs[i];
+    const auto t0 = Clock::now();
+    std::vector<std::string>& units = run_units[i];
+    try {
+      if (options.resume && Finished(r.folder, overrides[i])) {
+        ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
+        r.status = "resumed";
+      } else {
+        SimulateOptions so;
+        so.progress = false;
+        so.threads = 1;  // the batch runs its runs in parallel instead
+        so.stop = options.stop;
+        so.overrides = overrides[i];
+        so.channel_patterns = c.timeseries_channels;
+        so.stats_from = c.statistics_from;
+        RunSimulate(c.case_file, r.folder, so);
+        ReadStatistics(c, r.folder, &r.statistics, &units, nullptr);
+        r.status = "ok";
+        r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+    } catch (const InterruptedError&) {
+      r.status = "interrupted";
+    } catch (const std::exception& e) {
+      // bad input or a divergence: recorded, the others go on
+      r.status = "failed";
+      r.error = e.what();
+      r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    note(i, units, 0);
+  };
+  auto stopped = [&]() {
+    return options.stop != nullptr && options.stop->load() != 0;
+  };
+
+  std::atomic<size_t> next{0};
+  // the root's workers take the runs from `next`, as do (through Serve)
+  // the other ranks'
+  auto worker = [&]() {
+    while (!stopped()) {
+      const size_t i = next.fetch_add(1);
+      if (i >= plan.size()) return;
+      run_one(i);
+    }
+  };
+  // another rank's worker: each exchange sends its last run's result and
+  // asks for the next
+  auto remote_worker = [&]() {
+    long last = -1;
+    std::string text;
+    while (true) {
+      const bool more = !stopped();
+      const long i = ranks->Exchange(last, text, more);
+      if (!more || i < 0 || static_cast<size_t>(i) >= plan.size()) return;
+      run_one(static_cast<size_t>(i));
+      last = i;
+      text = RunText(result.runs[i], run_units[i]);
+    }
+  };
+  if (ranks == nullptr && threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t) {
+      pool.emplace_back(root ? std::function<void()>(worker)
+                             : std::function<void()>(remote_worker));
+    }
+    if (ranks != nullptr && root) {
+      ranks->Serve(
+          &next, plan.size(), remote_threads,
+          [&](int rank, long i, const std::string& text) {
+            if (i < 0 || static_cast<size_t>(i) >= plan.size()) return;
+            std::vector<std::string> units;
+            ReadRunText(text, &result.runs[i], &units);
+            std::lock_guard<std::mutex> lock(mutex);
+            note(static_cast<size_t>(i), units, rank);
+          },
+          options.stop);
+    }
+    for (std::thread& t : pool) t.join();
+  }
+  if (!root) {
+    // the root writes the files and says how the batch ended
+    const json::Json outcome = json::Json::parse(ranks->Finish(""));
+    result.failed = outcome.value("failed", 0);
+    result.wall_time =
+        std::chrono::duration<double>(Clock::now() - start).count();
+    if (!outcome.value("error", std::string()).empty()) {
+      throw std::runtime_error("rank 0: " +
+                               outcome.value("error", std::string()));
+    }
+    if (!outcome.value("complete", false)) {
+      throw InterruptedError("stopped; rank 0 wrote what finished",
+                             outcome.value("signal", 0));
+    }
+    return result;
+  }
+  // the root: the files, then (under MPI) how it ended to every rank
+  try {
+    WriteBatchFiles(batch_path, out_dir, plan, options, start, &result);
+  } catch (const std::exception& e) {
+    if (ranks != nullptr) {
+      ranks->Finish(json::Json({{"error", e.what()}}).dump());
+    }
+    throw;
+  }
+  size_t finished = 0;
+  for (const BatchRunResult& r : result.runs) {
+    finished += r.status == "ok" || r.status == "resumed" || r.status == "failed";
+  }
+  const bool complete = finished == plan.size();
+  const int signal = options.stop != nullptr ? options.stop->load() : 0;
+  if (ranks != nullptr) {
+    ranks->Finish(json::Json({{"complete", complete},
+                              {"failed", result.failed},
+                              {"signal", signal}})
+                      .dump());
+  }
   if (!complete) {
     // what finished is written; no complete.json: the set is not whole
-    const int signal = options.stop != nullptr ? options.stop->load() : 0;
     throw InterruptedError(
         "stopped with " + std::to_string(finished) + " of " +
             std::to_string(plan.size()) + " runs finished; " + result.csv +
@@ -392,7 +550,7 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
             "--resume to run the rest",
         signal);
   }
-  directory_lock.Publish();
+  directory_lock->Publish();
   return result;
 }
 

@@ -9,6 +9,8 @@
 #include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
+#include "cli/mpi_ranks.h"
+#include "hydrofit/errors.h"
 #include "hydrofit/batch.h"
 
 namespace {
@@ -33,8 +35,9 @@ int Batch(const std::vector<std::string>& args) {
   cl.Out(&out_dir, "DIR", "output directory (created if missing)");
   cl.Set(&o.overrides, "the case, for every run");
   cl.Threads(&o.threads,
-             "run N runs at a time (default: all cores; the results are a "
-             "serial batch's)");
+             "run N runs at a time (default: all cores; under mpirun, per "
+             "rank, the machine's cores shared among its ranks; the results "
+             "are a serial batch's)");
   cl.Flag("--resume",
           "keep the runs already complete in DIR (same overrides) and run "
           "the others",
@@ -51,13 +54,39 @@ int Batch(const std::vector<std::string>& args) {
       "\n"
       "Ctrl-C or SIGTERM starts no new run, stops the running ones and writes\n"
       "what finished (complete: false; exit 130 or 143); --resume runs the\n"
-      "rest. Exit 4 when every run finished but some failed.\n");
+      "rest. Exit 4 when every run finished but some failed.\n"
+      "\n"
+      "Under mpirun (a build with MPI: Debian's libopenmpi-dev) the ranks\n"
+      "share the runs, each taking the next when it is free; rank 0 writes\n"
+      "the tables, every rank its runs' folders (DIR on a path all see).\n"
+      "--threads is then per rank (default: the machine's cores shared among\n"
+      "its ranks). The table is a serial batch's but for the wall times.\n");
   if (const auto status = cl.Parse(args)) return *status;
+  hydrofit::cli::MpiJob mpi;
+  o.ranks = mpi.ranks();
   o.progress = !quiet;
   o.stop = hydrofit::cli::InstallStopSignals();
+  if (!mpi.root()) {
+    // rank 0 reports; the others end as it does, quietly
+    try {
+      const hydrofit::BatchResult r = hydrofit::RunBatch(batch_path, out_dir, o);
+      return r.failed > 0 ? 4 : 0;
+    } catch (const hydrofit::InputError&) {
+      return 1;
+    } catch (const hydrofit::InterruptedError& e) {
+      return 128 + e.signal();
+    } catch (const std::exception&) {
+      return 3;
+    }
+  }
   const hydrofit::BatchResult r = hydrofit::RunBatch(batch_path, out_dir, o);
-  std::printf("hydrofit batch: %zu runs, %d failed, %.1f s\n", r.runs.size(),
+  std::printf("hydrofit batch: %zu runs, %d failed, %.1f s", r.runs.size(),
               r.failed, r.wall_time);
+  if (r.ranks > 1) {
+    std::printf(" on %d ranks of %d thread%s", r.ranks, r.threads,
+                r.threads == 1 ? "" : "s");
+  }
+  std::printf("\n");
   bool seeds_only = true;
   for (const hydrofit::BatchVariation& v : r.config.vary) {
     seeds_only = seeds_only && v.key == "waves.seed";
