@@ -742,6 +742,69 @@ TEST(Fit, MultiStartFindsTheLowestOfSeveralMinima) {
   EXPECT_TRUE(said_minima) << ::testing::PrintToString(r.warnings);
 }
 
+// Threads change nothing (issue 16): a fit of four decay records on one
+// thread and on three (more than this machine's two cores, so that the
+// records' order of completion varies) gives the same numbers to the last
+// bit: values, costs, the iteration history and standard errors; and a
+// multi-start fit's starts run side by side give a serial multi-start's
+// runs and result. Exact equality is the claim: the records are evaluated
+// in parallel before the solver reads them, one thread summing in order.
+TEST(Fit, ThreadsGiveASerialFitToTheLastBit) {
+  CaseConfig truth = HeaveDecayTruth();
+  std::vector<Model> models;
+  std::vector<RecordChannel> channels;
+  for (int k = 0; k < 4; ++k) {
+    truth.simulation.initial_displacement(2) = 0.5 + 0.25 * k;
+    truth.simulation.duration = 20.0;
+    const Model m = BuildModel(truth);
+    channels.push_back(Synthesise(m, {"heave"}, 0.05, 20 + k));
+    CaseConfig start = WithoutExtraDamping(truth);
+    models.push_back(BuildModel(start));
+  }
+  std::vector<FitRecord> records;
+  for (int k = 0; k < 4; ++k) {
+    records.push_back({"decay" + std::to_string(k), &models[k], {channels[k]}});
+  }
+  std::vector<FitParameter> params = HeaveDampingParameters();
+  for (FitParameter& p : params) p.lower = 0.0;
+  FitOptions serial;
+  serial.threads = 1;
+  FitOptions threaded = serial;
+  threaded.threads = 3;
+  const FitResult a = Fit(records, params, serial);
+  const FitResult b = Fit(records, params, threaded);
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.std_error, b.std_error);
+  EXPECT_EQ(a.final_cost, b.final_cost);
+  EXPECT_EQ(a.initial_cost, b.initial_cost);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].cost, b.history[i].cost) << i;
+    EXPECT_EQ(a.history[i].gradient_max_norm, b.history[i].gradient_max_norm)
+        << i;
+  }
+  EXPECT_LT(std::abs(a.value[0] - 3e4), 0.1 * 3e4) << a.value[0];
+  EXPECT_GT(a.iterations, 1);
+
+  // four starts on one record, one at a time and side by side
+  std::vector<FitRecord> one = {records[3]};
+  serial.starts = threaded.starts = 4;
+  for (FitParameter& p : params) p.upper = 3.0 * p.start;
+  const FitResult s = Fit(one, params, serial);
+  const FitResult t = Fit(one, params, threaded);
+  ASSERT_EQ(s.start_runs.size(), 4u);
+  ASSERT_EQ(t.start_runs.size(), 4u);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(s.start_runs[k].start, t.start_runs[k].start) << k;
+    EXPECT_EQ(s.start_runs[k].value, t.start_runs[k].value) << k;
+    EXPECT_EQ(s.start_runs[k].cost, t.start_runs[k].cost) << k;
+    EXPECT_EQ(s.start_runs[k].minimum, t.start_runs[k].minimum) << k;
+  }
+  EXPECT_EQ(s.value, t.value);
+  EXPECT_EQ(s.final_cost, t.final_cost);
+  EXPECT_EQ(s.minima.size(), t.minima.size());
+}
+
 TEST(Fit, RecoversEveryKindWithinFivePercentAndThreeStandardErrors) {
   // Recovery with every kind the issue names: C_d of two groups, C_a of
   // one, the current speed, a quadratic damping entry and tau_max. Four

@@ -152,8 +152,11 @@ struct FitOptions {
   /// scale |start| unless given), from a generator seeded by start_seed.
   int starts = 1;
   std::uint64_t start_seed = 1;
-  /// Threads over which the records are simulated (Ceres' num_threads:
-  /// each record is one residual block); 0: the machine's cores.
+  /// Threads over which the records are simulated, and the starts after
+  /// the first run side by side (threads / starts each); 0: the machine's
+  /// cores. The results are a serial fit's to the last bit: the records are
+  /// simulated before the solver reads them and summed in their order.
+  /// Starts side by side report no iterations to on_iteration.
   int threads = 0;
 };
 

@@ -56,7 +56,9 @@ int Fit(const std::vector<std::string>& args) {
           "parameters[].profile)",
           &o.profile);
   cl.Threads(&o.threads,
-             "simulate the records on N threads (default: all cores)");
+             "simulate the records, and run the starts of a multi-start fit, "
+             "on N threads (default: all cores; the results are a serial "
+             "fit's)");
   cl.Quiet(&quiet);
   cl.Report(&report);
   cl.Epilog(

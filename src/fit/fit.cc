@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -21,6 +22,7 @@
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
+#include <ceres/evaluation_callback.h>
 #include <glog/logging.h>
 
 #include "hydrofit/errors.h"
@@ -238,13 +240,31 @@ class CachingCostFunction final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const std::vector<int32_t>& sizes = parameter_block_sizes();
-    const int m = num_residuals();
     bool want_jacobian = false;
     if (jacobians != nullptr) {
       for (size_t i = 0; i < sizes.size(); ++i) {
         if (jacobians[i] != nullptr) want_jacobian = true;
       }
     }
+    return Lookup(parameters, want_jacobian, residuals, jacobians);
+  }
+
+  /// Evaluates at `parameters` into the cache (every block's Jacobian when
+  /// `jacobian`), so that the solver's Evaluate there is a hit.
+  void Prefetch(double const* const* parameters, bool jacobian) const {
+    Lookup(parameters, jacobian, nullptr, nullptr);
+  }
+
+  int hits() const { return hits_; }
+  int misses() const { return misses_; }
+
+ private:
+  // The cached evaluation at `parameters` (made on a miss), copied out to
+  // residuals and the requested jacobians when they are given.
+  bool Lookup(double const* const* parameters, bool want_jacobian,
+              double* residuals, double** jacobians) const {
+    const std::vector<int32_t>& sizes = parameter_block_sizes();
+    const int m = num_residuals();
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<double> x;
     for (size_t i = 0; i < sizes.size(); ++i) {
@@ -271,8 +291,9 @@ class CachingCostFunction final : public ceres::CostFunction {
       valid_ = true;
       has_jacobian_ = want_jacobian;
     }
+    if (residuals == nullptr) return true;  // a prefetch
     std::copy(residuals_.begin(), residuals_.end(), residuals);
-    if (want_jacobian) {
+    if (want_jacobian && jacobians != nullptr) {
       for (size_t i = 0; i < sizes.size(); ++i) {
         if (jacobians[i] != nullptr) {
           std::copy(jacobian_[i].begin(), jacobian_[i].end(), jacobians[i]);
@@ -283,10 +304,6 @@ class CachingCostFunction final : public ceres::CostFunction {
     return true;
   }
 
-  int hits() const { return hits_; }
-  int misses() const { return misses_; }
-
- private:
   std::unique_ptr<ceres::CostFunction> inner_;
   mutable std::mutex mutex_;
   mutable bool valid_ = false;
@@ -296,6 +313,52 @@ class CachingCostFunction final : public ceres::CostFunction {
   mutable std::vector<std::vector<double>> jacobian_;
   mutable int hits_ = 0;
   mutable int misses_ = 0;
+};
+
+// The records' simulations on several threads, deterministically: before
+// each of the solver's evaluations (Ceres' EvaluationCallback, called with
+// the point in the parameter blocks), every record's cost is evaluated into
+// its cache, the records shared out among `threads` threads; the solver,
+// on one thread, then reads the caches and sums the cost and gradient in
+// the records' order. So a fit on any number of threads is a serial fit to
+// the last bit (Ceres' own threads sum per thread, in whichever order the
+// blocks fell to them). An evaluation that fails (a divergence) is not
+// kept, so the solver's own call meets it again and steps back as it would
+// serially.
+class ParallelRecords final : public ceres::EvaluationCallback {
+ public:
+  ParallelRecords(const std::vector<double*>& blocks, int threads)
+      : blocks_(blocks.begin(), blocks.end()), threads_(threads) {}
+  void Add(const CachingCostFunction* cost) { costs_.push_back(cost); }
+
+  void PrepareForEvaluation(bool jacobians, bool new_point) override {
+    const size_t workers =
+        std::min(costs_.size(), static_cast<size_t>(std::max(threads_, 1)));
+    if (workers < 2) return;  // the solver's own call evaluates it
+    std::atomic<size_t> next{0};
+    std::mutex mutex;
+    std::exception_ptr error;
+    auto work = [&]() {
+      for (size_t r; (r = next.fetch_add(1)) < costs_.size();) {
+        try {
+          costs_[r]->Prefetch(blocks_.data(), jacobians);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+  }
+
+ private:
+  std::vector<const double*> blocks_;
+  int threads_;
+  std::vector<const CachingCostFunction*> costs_;
 };
 
 ceres::CostFunction* MakeCost(const FitRecord* record, int index,
@@ -838,13 +901,21 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
   std::vector<double> x(n);
   for (size_t i = 0; i < n; ++i) x[i] = parameters[i].start / scales[i];
 
-  ceres::Problem problem;
   std::vector<double*> blocks(n);
+  for (size_t i = 0; i < n; ++i) blocks[i] = &x[i];
+  // the records on options.threads threads, summed in their order
+  ParallelRecords parallel(
+      blocks, options.threads > 0
+                  ? options.threads
+                  : static_cast<int>(
+                        std::max(1u, std::thread::hardware_concurrency())));
+  ceres::Problem::Options problem_options;
+  problem_options.evaluation_callback = &parallel;
+  ceres::Problem problem(problem_options);
   // the bounds in solver units (+-inf where none)
   std::vector<double> lower(n, -std::numeric_limits<double>::infinity());
   std::vector<double> upper(n, std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < n; ++i) {
-    blocks[i] = &x[i];
     problem.AddParameterBlock(blocks[i], 1);
     if (parameters[i].lower > -1e299) {
       lower[i] = parameters[i].lower / scales[i];
@@ -865,6 +936,7 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
         RobustTransform{options.loss, options.loss_scale},
         options.progress ? &ticker : nullptr));
     record_costs.push_back(cost);
+    parallel.Add(cost);
     m += cost->num_residuals();
     problem.AddResidualBlock(cost, nullptr, blocks);
   }
@@ -903,11 +975,9 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
                             &upper);
   so.callbacks.push_back(&progress);
   so.update_state_every_iteration = true;
-  // the records' simulations in parallel (one residual block each)
-  so.num_threads = options.threads > 0
-                       ? options.threads
-                       : static_cast<int>(std::max(
-                             1u, std::thread::hardware_concurrency()));
+  // one thread: the records run in parallel in `parallel`, before Ceres
+  // reads them
+  so.num_threads = 1;
 
   // Rounds of the solver. Ceres projects each step onto the bounds, which
   // converges only linearly once the cost pushes a parameter against its
@@ -1477,29 +1547,81 @@ FitResult Fit(const std::vector<FitRecord>& records,
       points[k][i] = lo + (slice[k] + uniform()) / m * (hi - lo);
     }
   }
-  bool interrupted = false;
-  for (int k = 0; k < m && !interrupted; ++k) {
+  // The other starts side by side, each on its share of the threads: a
+  // start's solve is the same whichever thread runs it and however many
+  // its records have (ParallelRecords), so the runs are a serial
+  // multi-start's. Side by side, a line per start says where it began and
+  // where it ended (their iterations would interleave).
+  const int threads =
+      options.threads > 0
+          ? options.threads
+          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int pool = std::max(1, std::min(m, threads));
+  FitOptions start_options = options;
+  start_options.threads = std::max(1, threads / pool);
+  if (pool > 1) {
+    start_options.progress = false;
+    start_options.on_iteration = nullptr;
+  }
+  std::vector<FitResult::StartRun> extra(m);
+  std::vector<char> ran(m, 0);
+  std::atomic<int> next{0};
+  std::atomic<bool> interrupted{false};
+  std::mutex mutex;  // progress lines, error
+  std::exception_ptr error;
+  auto solve = [&](int k) {
     std::vector<FitParameter> from = parameters;
     for (size_t i = 0; i < n; ++i) from[i].start = points[k][i];
     if (options.progress) {
+      std::lock_guard<std::mutex> lock(mutex);
       std::fprintf(stderr, "fit: start %d of %d, from %s\n", k + 2, starts,
                    ValuesText(parameters, points[k]).c_str());
     }
-    FitResult::StartRun run;
+    FitResult::StartRun& run = extra[k];
     run.start = points[k];
     try {
-      const FitResult r = FitWithNoise(fixed, from, options);
+      const FitResult r = FitWithNoise(fixed, from, start_options);
       run.value = r.value;
       run.cost = r.final_cost;
       run.termination = r.termination;
-      interrupted = r.interrupted;
+      if (r.interrupted) interrupted = true;
     } catch (const DivergenceError& e) {
       // a start where the model blows up is recorded and the others go on
       run.value = points[k];
       run.cost = std::numeric_limits<double>::infinity();
       run.termination = std::string("FAILURE: ") + e.what();
     }
-    runs.push_back(run);
+    ran[k] = 1;
+    if (options.progress && pool > 1) {
+      std::lock_guard<std::mutex> lock(mutex);
+      std::fprintf(stderr, "fit: start %d of %d ended at %s, cost %s (%s)\n",
+                   k + 2, starts, ValuesText(parameters, run.value).c_str(),
+                   Num(run.cost).c_str(), run.termination.c_str());
+    }
+  };
+  auto work = [&]() {
+    for (int k; !interrupted && (k = next.fetch_add(1)) < m;) {
+      if (options.stop != nullptr && options.stop->load()) {
+        interrupted = true;
+        return;
+      }
+      try {
+        solve(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        interrupted = true;  // no new start
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < pool; ++t) workers.emplace_back(work);
+  work();
+  for (std::thread& t : workers) t.join();
+  if (error) std::rethrow_exception(error);
+  // in the starts' order, those that ran (an interruption leaves the rest)
+  for (int k = 0; k < m; ++k) {
+    if (ran[k]) runs.push_back(extra[k]);
   }
   // the distinct minima, lowest cost first
   std::vector<int> order(runs.size());
