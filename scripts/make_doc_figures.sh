@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the pictures of docs/report.md (docs/figures/*.png) from the
-# shipped examples: runs hydrofit simulate, irf, fit, spectrum, decay and
-# sensitivity on them into a temporary folder, then
-# `hydrofit report --width 800` on each output, and copies nine of the
+# shipped examples: runs hydrofit simulate, irf, fit, spectrum, decay,
+# sensitivity and batch on them into a temporary folder, then
+# `hydrofit report --width 800` on each output, and copies eleven of the
 # figures into docs/figures/.
 #
 #   bash scripts/make_doc_figures.sh            # all; binary: build/hydrofit
@@ -14,7 +14,7 @@
 
 set -euo pipefail
 
-all=(simulate irf spectrum decay sensitivity fit)
+all=(simulate irf spectrum decay sensitivity batch fit)
 if (($# == 0)); then
   parts=("${all[@]}")
 else
@@ -73,6 +73,11 @@ for part in "${parts[@]}"; do
           --params data/issc_tlp/sensitivity_example/params.yaml \
           --out "$work/sensitivity" > /dev/null
       figures=(sensitivity_tornado.png) ;;
+    batch)
+      # the seed study of docs/batch.md, 200 s a run
+      run batch data/issc_tlp/batch_seeds.yaml --out "$work/batch" \
+          --set simulation.duration=200 --quiet > /dev/null 2> "$work/batch.log"
+      figures=(batch_statistics.png batch_gumbel.png) ;;
     fit)
       run fit data/issc_tlp/fit_example/fit_joint.yaml --out "$work/fit" \
           2> "$work/fit.log"

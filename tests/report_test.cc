@@ -408,6 +408,18 @@ class ReportCli : public ::testing::Test {
         "short.yaml",
         "base: " + (root / "data/issc_tlp/regular_current.yaml").string() +
             "\nsimulation:\n  duration: 40.0\n");
+    // batches of the Bretschneider case: four seeds; 2 x 2 sea states
+    const std::string bretschneider =
+        (root / "data/issc_tlp/bretschneider_current.yaml").string();
+    tmp_->Write("batch_seeds.yaml",
+                "name: four seeds\ncase: " + bretschneider +
+                    "\nvary: {waves.seed: [1, 2, 3, 4]}\n"
+                    "statistics: [tendon_t1_tension.max, surge.min, "
+                    "surge.std]\nstatistics_from: ramp\n");
+    tmp_->Write("batch_matrix.yaml",
+                "name: two by two\ncase: " + bretschneider +
+                    "\nvary: {waves.hs: [6, 9], waves.tp: [12, 15]}\n"
+                    "statistics: [surge.max]\n");
     const std::string d = tmp_->path().string();
     runs_ = new std::vector<CliRun>{
         Cli("simulate '" + d + "/short.yaml' --out '" + d + "/sim' --quiet"),
@@ -422,7 +434,11 @@ class ReportCli : public ::testing::Test {
             (root / "data/issc_tlp/sensitivity_example/case.yaml").string() +
             "' --params '" +
             (root / "data/issc_tlp/sensitivity_example/params.yaml").string() +
-            "' --out '" + d + "/sens'")};
+            "' --out '" + d + "/sens'"),
+        Cli("batch '" + d + "/batch_seeds.yaml' --out '" + d +
+            "/batch_seeds' --quiet --set simulation.duration=40"),
+        Cli("batch '" + d + "/batch_matrix.yaml' --out '" + d +
+            "/batch_matrix' --quiet --set simulation.duration=40")};
     // fit: a hand-made fit.json and comparison in the documented format (a
     // real fit takes about a minute), two parameters for the heat map
     tmp_->Write("fit/fit.json", R"({
@@ -689,6 +705,93 @@ TEST_F(ReportCli, Sensitivity) {
   const auto byte = [&](int k) { return static_cast<unsigned char>(png[k]); };
   EXPECT_EQ((byte(20) << 24) | (byte(21) << 16) | (byte(22) << 8) | byte(23),
             810);
+}
+
+// A seed study's report (issue 16): its table of statistics over the seeds
+// as batch.json has them, the statistics per seed with their mean and
+// interval, and the extremes on Gumbel paper (a max and a min; surge.std
+// has no Gumbel fit).
+TEST_F(ReportCli, BatchSeeds) {
+  REQUIRE_GNUPLOT();
+  size_t figures = 0;
+  const std::string html = ReportOf(
+      "batch_seeds", {"batch_statistics.png", "batch_gumbel.png"}, &figures);
+  EXPECT_EQ(figures, 2u);
+  EXPECT_NE(html.find("<title>hydrofit report: batch four seeds"),
+            std::string::npos);
+  const JsonValue j =
+      report::ReadJsonFile((Dir("batch_seeds") / "batch.json").string());
+  const JsonValue* st = j.Find("summary")->items()[0].Find("statistics");
+  ASSERT_NE(st, nullptr);
+  for (const char* name : {"tendon_t1_tension.max", "surge.min", "surge.std"}) {
+    const JsonValue& v = *st->Find(name);
+    const std::string row = "<tr><td>all runs</td><td>" + std::string(name) +
+                            " [" + v.StringAt("unit") +
+                            "]</td><td class=\"n\">4</td><td class=\"n\">" +
+                            v.Find("mean")->ToText() + "</td>";
+    EXPECT_NE(html.find(row), std::string::npos) << row;
+  }
+  EXPECT_NE(html.find(st->Find("surge.min")->Find("gumbel")->Find(
+                          "most_probable")->ToText() + " (scale"),
+            std::string::npos);
+  EXPECT_EQ(html.find("Runs that failed"), std::string::npos);
+  EXPECT_EQ(html.find("did not finish"), std::string::npos);
+  // the Gumbel paper: two panels (the max and the min) side by side
+  const std::string png = ReadFile(tmp_->path() / "report_batch_seeds" /
+                                   "plots" / "batch_gumbel.png");
+  ASSERT_GT(png.size(), 24u);
+  const auto byte = [&](int k) { return static_cast<unsigned char>(png[k]); };
+  EXPECT_EQ((byte(20) << 24) | (byte(21) << 16) | (byte(22) << 8) | byte(23),
+            380);
+}
+
+// A sea-state matrix's report: a group per sea state, the statistic against
+// the first key with a line per value of the second, no Gumbel paper; and
+// a batch with a failed run lists it with its error.
+TEST_F(ReportCli, BatchMatrixAndAFailedRun) {
+  REQUIRE_GNUPLOT();
+  size_t figures = 0;
+  const std::string html =
+      ReportOf("batch_matrix", {"batch_statistics.png"}, &figures);
+  EXPECT_EQ(figures, 1u);
+  for (const char* group : {"waves.hs = 6, waves.tp = 12",
+                            "waves.hs = 9, waves.tp = 15"}) {
+    EXPECT_NE(html.find("<tr><td>" + std::string(group) +
+                        "</td><td>surge.max [m]</td><td class=\"n\">1</td>"),
+              std::string::npos)
+        << group;
+  }
+  EXPECT_NE(html.find("Each statistic against waves.hs"), std::string::npos);
+  // a batch that did not finish says so
+  {
+    const fs::path dir = tmp_->path() / "report_batch_matrix";
+    std::string js = ReadFile(dir / "batch.json");
+    const size_t at = js.find("\"complete\": true");
+    ASSERT_NE(at, std::string::npos);
+    js.replace(at, 16, "\"complete\": false");
+    std::ofstream(dir / "batch.json") << js;
+    const CliRun r = Cli("report '" + dir.string() + "' --no-plots");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(ReadFile(dir / "report.html").find("did not finish"),
+              std::string::npos);
+  }
+
+  tmp_->Write("batch_failed.yaml",
+              "case: " + (fs::path(HYDROFIT_SOURCE_DIR) /
+                          "data/issc_tlp/bretschneider_current.yaml")
+                             .string() +
+                  "\nvary: {waves.hs: [6, -1]}\nstatistics: [surge.max]\n");
+  const fs::path out = tmp_->path() / "batch_failed";
+  const CliRun b = Cli("batch '" + (tmp_->path() / "batch_failed.yaml").string() +
+                       "' --out '" + out.string() +
+                       "' --quiet --report --set simulation.duration=40");
+  EXPECT_EQ(b.status, 4) << b.out << b.err;
+  EXPECT_NE(b.out.find("report:"), std::string::npos) << b.out;
+  const std::string failed = ReadFile(out / "report.html");
+  EXPECT_NE(failed.find("Runs that failed"), std::string::npos);
+  EXPECT_NE(failed.find("<tr><td class=\"n\">2</td><td>waves.hs = -1</td>"
+                        "<td>--set waves.hs=-1: waves.hs: must be positive"),
+            std::string::npos);
 }
 
 TEST_F(ReportCli, SeveralOutputsInOneDirectoryAndOutAndTitle) {

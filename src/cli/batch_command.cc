@@ -10,6 +10,7 @@
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
 #include "cli/mpi_ranks.h"
+#include "cli/report_after.h"
 #include "hydrofit/errors.h"
 #include "hydrofit/batch.h"
 
@@ -28,7 +29,7 @@ int Batch(const std::vector<std::string>& args) {
       "runs). A run that fails is recorded with its error and the others go "
       "on.");
   std::string batch_path, out_dir;
-  bool quiet = false;
+  bool quiet = false, report = false;
   hydrofit::BatchOptions o;
   cl.Positional("BATCH.yaml", "batch file", "the batch (docs/batch.md)",
                 &batch_path);
@@ -43,6 +44,7 @@ int Batch(const std::vector<std::string>& args) {
           "the others",
           &o.resume);
   cl.Quiet(&quiet);
+  cl.Report(&report);
   cl.Epilog(
       "outputs (docs/batch.md):\n"
       "  DIR/batch.csv        run, status, the varied keys, the statistics,\n"
@@ -51,6 +53,8 @@ int Batch(const std::vector<std::string>& args) {
       "                       mean, std, min, max, std_error_of_mean\n"
       "  DIR/runs/NNNN/       each run's summary.json, case.resolved.yaml,\n"
       "                       timeseries.csv (the statistics' channels)\n"
+      "  DIR/report.html      with --report: the statistics against the varied\n"
+      "                       values, and a seed study's extremes on Gumbel paper\n"
       "\n"
       "Ctrl-C or SIGTERM starts no new run, stops the running ones and writes\n"
       "what finished (complete: false; exit 130 or 143); --resume runs the\n"
@@ -107,6 +111,7 @@ int Batch(const std::vector<std::string>& args) {
                 r.statistic_units[s].c_str(), n);
   }
   std::printf("  results: %s\n           %s\n", r.csv.c_str(), r.json.c_str());
+  if (report) hydrofit::cli::ReportAfter("batch", out_dir);
   return r.failed > 0 ? 4 : 0;
 }
 

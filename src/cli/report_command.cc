@@ -25,14 +25,15 @@ int Report(const std::vector<std::string>& args) {
       "(kernel.csv, reconstruction.csv, irf.json), fit (fit.json, "
       "comparison_<record>.csv, fitted_case*.yaml), compare (compare.json), "
       "spectrum (spectrum.csv, spectrum.json, rao.csv), decay (decay.json, "
-      "decay_cycles.csv and the record, if found) and sensitivity "
-      "(sensitivity.json, sensitivity.csv, sweeps.csv).");
+      "decay_cycles.csv and the record, if found), sensitivity "
+      "(sensitivity.json, sensitivity.csv, sweeps.csv) and batch "
+      "(batch.json, batch.csv).");
   std::string dir;
   bool quiet = false;
   hydrofit::ReportOptions o;
   cl.Positional("DIR", "directory",
                 "an output directory of hydrofit simulate, irf, fit, compare, "
-                "spectrum, decay or sensitivity",
+                "spectrum, decay, sensitivity or batch",
                 &dir);
   cl.Text("-o,--out", "FILE.html",
           "the report (default DIR/report.html); the figures go into the "
@@ -99,7 +100,8 @@ int Report(const std::vector<std::string>& args) {
 const hydrofit::cli::Registrar kReport{
     {"report",
      "plots (DIR/plots/*.png, gnuplot) and a self-contained DIR/report.html "
-     "for the outputs\nof simulate, irf, fit, spectrum, decay or sensitivity",
+     "for the outputs\nof simulate, irf, fit, spectrum, decay, sensitivity or "
+     "batch",
      Report}};
 
 }  // namespace

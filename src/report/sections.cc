@@ -1714,6 +1714,385 @@ void SensitivitySection(const Inputs& in, ReportPage* page) {
 }
 
 // ---------------------------------------------------------------------------
+// hydrofit batch: batch.json (batch.csv holds the same rows)
+
+// The number a varied value's text is, or NaN ("jonswap").
+double ValueNumber(const std::string& text) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? x : kNaN;
+}
+
+// Where the probability plot puts the i-th of n sorted extremes (Gringorten's
+// plotting position is biased less for Gumbel, but Weibull's i / (n + 1) is
+// what most guidance draws): the Gumbel reduced variate of its probability,
+// for maxima -ln(-ln p), for minima ln(-ln(1 - p)).
+double ReducedVariate(size_t i, size_t n, bool minima) {
+  const double p = static_cast<double>(i + 1) / static_cast<double>(n + 1);
+  return minima ? std::log(-std::log(1.0 - p)) : -std::log(-std::log(p));
+}
+
+void BatchSection(const Inputs& in, ReportPage* page) {
+  page->Section("batch", "Batch (hydrofit batch)");
+  if (!in.Has("batch.json")) {
+    page->Note("batch.json is missing from " + in.dir.string() +
+               ": the section reads the runs and their statistics from "
+               "that file, so it shows nothing else.");
+    return;
+  }
+  const JsonValue j = ReadJsonFile(in.Path("batch.json"));
+  std::vector<std::string> keys;
+  std::string vary_text;
+  if (const JsonValue* vary = j.Find("vary"); vary && vary->is_object()) {
+    for (const auto& [key, values] : vary->members()) {
+      keys.push_back(key);
+      vary_text += (vary_text.empty() ? "" : "; ") + key + " " +
+                   values.ToText();
+    }
+  }
+  page->Table(
+      "Batch (batch.json)", {"item", "value"},
+      {{"name", j.StringAt("name", "-")},
+       {"case file", j.StringAt("case_file", "-")},
+       {"varied", vary_text.empty() ? "-" : vary_text},
+       {"combined", j.StringAt("combine", "-")},
+       {"runs planned, finished, failed",
+        TextAt(j, "runs_planned") + ", " + TextAt(j, "runs_finished") + ", " +
+            TextAt(j, "runs_failed")},
+       {"statistics from [s]", TextAt(j, "statistics_from_s")},
+       {"ranks x threads", TextAt(j, "ranks") + " x " +
+                               TextAt(j, "threads_per_rank")},
+       {"wall time [s]", TextAt(j, "wall_time_s")}});
+  const JsonValue* complete = j.Find("complete");
+  if (complete == nullptr || !complete->bool_value()) {
+    page->Note("The batch did not finish (complete: false): the statistics "
+               "below are over the runs that did. 'hydrofit batch ... "
+               "--resume' runs the rest.");
+  }
+
+  // the runs: their varied values and statistics
+  struct Run {
+    std::vector<std::string> values;  // in the order of keys
+    std::string status, error;
+    std::vector<double> stats;  // in the order of names
+  };
+  std::vector<std::string> names, units;
+  std::vector<Run> runs;
+  const JsonValue* jr = j.Find("runs");
+  const JsonValue* jsum = j.Find("summary");
+  if (jsum != nullptr && jsum->is_array() && !jsum->items().empty()) {
+    if (const JsonValue* st = jsum->items()[0].Find("statistics");
+        st && st->is_object()) {
+      for (const auto& [name, v] : st->members()) {
+        names.push_back(name);
+        units.push_back(v.StringAt("unit", ""));
+      }
+    }
+  }
+  std::vector<std::vector<std::string>> failed;
+  if (jr != nullptr && jr->is_array()) {
+    for (const JsonValue& r : jr->items()) {
+      Run run;
+      run.status = r.StringAt("status", "?");
+      run.error = r.StringAt("error", "");
+      const JsonValue* v = r.Find("values");
+      for (const std::string& k : keys) {
+        const JsonValue* x = v != nullptr ? v->Find(k) : nullptr;
+        run.values.push_back(x == nullptr ? "" : x->is_string() ? x->string()
+                                                                : x->ToText());
+      }
+      const JsonValue* st = r.Find("statistics");
+      for (const std::string& n : names) {
+        const JsonValue* x = st != nullptr ? st->Find(n) : nullptr;
+        run.stats.push_back(x != nullptr && x->is_number() ? x->number()
+                                                           : kNaN);
+      }
+      if (run.status == "failed") {
+        std::string values;
+        for (size_t k = 0; k < keys.size(); ++k) {
+          values += (k ? ", " : "") + keys[k] + " = " + run.values[k];
+        }
+        failed.push_back({TextAt(r, "run"), values, run.error});
+      }
+      runs.push_back(std::move(run));
+    }
+  }
+  if (!failed.empty()) {
+    page->Subheading("Failed runs");
+    page->Table("Runs that failed, with their errors (batch.csv)",
+                {"run", "values", "error"}, failed);
+  }
+
+  // per group (the varied values but the seed) and statistic: the spread
+  std::vector<std::vector<std::string>> rows;
+  if (jsum != nullptr && jsum->is_array()) {
+    for (const JsonValue& g : jsum->items()) {
+      std::string group;
+      if (const JsonValue* v = g.Find("values"); v && v->is_object()) {
+        for (const auto& [k, x] : v->members()) {
+          group += (group.empty() ? "" : ", ") + k + " = " +
+                   (x.is_string() ? x.string() : x.ToText());
+        }
+      }
+      const JsonValue* st = g.Find("statistics");
+      if (st == nullptr || !st->is_object()) continue;
+      for (const auto& [name, v] : st->members()) {
+        const JsonValue* ci = v.Find("ci95_of_mean");
+        rows.push_back(
+            {group.empty() ? "all runs" : group, WithUnit(name, v.StringAt("unit")),
+             TextAt(v, "runs"), TextAt(v, "mean"), TextAt(v, "std"),
+             TextAt(v, "min"), TextAt(v, "max"),
+             ci != nullptr && ci->is_array()
+                 ? Fmt(VectorEntry(ci, 0)) + " .. " + Fmt(VectorEntry(ci, 1))
+                 : "-",
+             v.Find("gumbel") != nullptr
+                 ? TextAt(v, "gumbel.most_probable") + " (scale " +
+                       TextAt(v, "gumbel.scale") + ")"
+                 : "-"});
+      }
+    }
+  }
+  page->Subheading("Statistics over the runs");
+  page->Paragraph(
+      "Per group of runs that share every varied value but waves.seed, and "
+      "per statistic: the mean over the runs that finished, their standard "
+      "deviation (n - 1), the extremes, and the 95 % interval of the mean "
+      "(Student's t, the runs taken as independent samples: where the mean "
+      "of many more seeds would lie, not where one more run would). For a "
+      "max or min over 3 runs or more, the Gumbel distribution fitted to "
+      "them by moments: its mode is the most probable extreme of one run of "
+      "this duration.");
+  page->Table("Statistics by group (batch.json summary)",
+              {"group", "statistic", "runs", "mean", "std", "min", "max",
+               "95 % interval of the mean", "Gumbel most probable"},
+              rows);
+  if (names.empty() || runs.empty()) return;
+
+  // the statistics against the varied values: x the first varied key but
+  // the seed (the seed itself in a seed study), a series per combination
+  // of the other keys but the seed; every run a point, each group's mean a
+  // line through them
+  int x_key = -1, seed_key = -1;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    if (keys[k] == "waves.seed") {
+      seed_key = static_cast<int>(k);
+    } else if (x_key < 0) {
+      x_key = static_cast<int>(k);
+    }
+  }
+  const bool seeds_only = x_key < 0;
+  if (seeds_only) x_key = seed_key;
+  if (x_key < 0) return;
+  bool numeric = true;
+  std::vector<std::string> x_texts;  // the values of the x key, in order
+  for (const Run& r : runs) {
+    numeric = numeric && std::isfinite(ValueNumber(r.values[x_key]));
+    if (std::find(x_texts.begin(), x_texts.end(), r.values[x_key]) ==
+        x_texts.end()) {
+      x_texts.push_back(r.values[x_key]);
+    }
+  }
+  auto x_of = [&](const Run& r) {
+    return numeric ? ValueNumber(r.values[x_key])
+                   : static_cast<double>(std::find(x_texts.begin(),
+                                                   x_texts.end(),
+                                                   r.values[x_key]) -
+                                         x_texts.begin());
+  };
+  // the series: the other keys' values but the seed
+  auto series_of = [&](const Run& r) {
+    std::string label;
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (static_cast<int>(k) == x_key || static_cast<int>(k) == seed_key) {
+        continue;
+      }
+      label += (label.empty() ? "" : ", ") + keys[k] + " " + r.values[k];
+    }
+    return label;
+  };
+  std::vector<std::string> labels;
+  for (const Run& r : runs) {
+    const std::string l = series_of(r);
+    if (std::find(labels.begin(), labels.end(), l) == labels.end()) {
+      labels.push_back(l);
+    }
+  }
+  auto usable = [](const Run& r, size_t s) {
+    return (r.status == "ok" || r.status == "resumed") &&
+           std::isfinite(r.stats[s]);
+  };
+  // loads in kN or MN
+  std::vector<Scaled> scale(names.size());
+  for (size_t s = 0; s < names.size(); ++s) {
+    std::vector<double> v;
+    for (const Run& r : runs) v.push_back(r.stats[s]);
+    scale[s] = ScaleFor(units[s], MaxAbs(v));
+  }
+  auto y_of = [&](size_t s, double v) { return v * scale[s].factor; };
+  Figure against;
+  against.file = "batch_statistics.png";
+  against.columns = names.size() > 1 ? 2 : 1;
+  const std::string x_name = keys[x_key];
+  if (seeds_only) {
+    against.caption =
+        "Each statistic per seed (points), with the mean over the seeds "
+        "(solid), the 95 % interval of the mean (dashed) and, for a max or "
+        "min, the Gumbel most probable extreme of one run (dashed, a colour "
+        "of its own) (batch.json).";
+  } else {
+    against.caption =
+        "Each statistic against " + x_name +
+        (numeric ? "" : " (the values in order: " + [&] {
+          std::string t;
+          for (size_t i = 0; i < x_texts.size(); ++i) {
+            t += (i ? ", " : "") + std::to_string(i) + " " + x_texts[i];
+          }
+          return t;
+        }() + ")") +
+        ": every run a point, " +
+        (seed_key >= 0 ? "the mean over the seeds a line through them, "
+                       : "a line through them, ") +
+        (labels.size() > 1 ? "a colour per value of the other varied keys "
+                           : "") +
+        "(batch.json).";
+  }
+  for (size_t s = 0; s < names.size(); ++s) {
+    Panel p;
+    p.title = WithUnit(names[s], scale[s].unit);
+    p.x_label = seeds_only ? "waves.seed" : x_name;
+    p.y_label = "[" + (scale[s].unit.empty() ? "-" : scale[s].unit) + "]";
+    p.key = "below";
+    if (seeds_only) {
+      Series points = Line("runs", {}, {}, "points");
+      for (const Run& r : runs) {
+        if (!usable(r, s)) continue;
+        points.x.push_back(x_of(r));
+        points.y.push_back(y_of(s, r.stats[s]));
+      }
+      if (points.x.empty()) continue;
+      const double lo = *std::min_element(points.x.begin(), points.x.end());
+      const double hi = *std::max_element(points.x.begin(), points.x.end());
+      p.series.push_back(points);
+      const JsonValue& g0 = jsum->items()[0];
+      const JsonValue* st = g0.Find("statistics")->Find(names[s]);
+      const double mean = st != nullptr ? st->NumberAt("mean") : kNaN;
+      const JsonValue* ci = st != nullptr ? st->Find("ci95_of_mean") : nullptr;
+      if (std::isfinite(mean)) {
+        Series m = Line("mean", {lo, hi}, {y_of(s, mean), y_of(s, mean)});
+        m.colour = 1;
+        p.series.push_back(m);
+      }
+      if (ci != nullptr && ci->is_array()) {
+        const double c0 = y_of(s, VectorEntry(ci, 0));
+        const double c1 = y_of(s, VectorEntry(ci, 1));
+        Series a = Line("95 % interval of the mean", {lo, hi}, {c0, c0},
+                        "dashed");
+        Series b = Line("", {lo, hi}, {c1, c1}, "dashed");
+        a.colour = b.colour = 1;
+        p.series.push_back(a);
+        p.series.push_back(b);
+      }
+      const double mpm =
+          st != nullptr ? st->NumberAt("gumbel.most_probable") : kNaN;
+      if (std::isfinite(mpm)) {
+        Series g = Line("Gumbel most probable", {lo, hi},
+                        {y_of(s, mpm), y_of(s, mpm)}, "dashed");
+        g.colour = 2;
+        p.series.push_back(g);
+      }
+    } else {
+      for (size_t l = 0; l < labels.size(); ++l) {
+        Series points = Line(labels.size() > 1 ? labels[l] : "runs", {}, {},
+                             "points");
+        points.colour = static_cast<int>(l % 8);
+        // the mean per x value of this series' runs
+        std::vector<double> xs, sums, counts;
+        for (const Run& r : runs) {
+          if (!usable(r, s) || series_of(r) != labels[l]) continue;
+          const double x = x_of(r);
+          points.x.push_back(x);
+          points.y.push_back(y_of(s, r.stats[s]));
+          const size_t at = std::find(xs.begin(), xs.end(), x) - xs.begin();
+          if (at == xs.size()) {
+            xs.push_back(x);
+            sums.push_back(0.0);
+            counts.push_back(0.0);
+          }
+          sums[at] += r.stats[s];
+          counts[at] += 1.0;
+        }
+        if (points.x.empty()) continue;
+        std::vector<size_t> order(xs.size());
+        for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(),
+                  [&](size_t a, size_t b) { return xs[a] < xs[b]; });
+        Series line = Line("", {}, {});
+        line.colour = points.colour;
+        for (size_t i : order) {
+          line.x.push_back(xs[i]);
+          line.y.push_back(y_of(s, sums[i] / counts[i]));
+        }
+        p.series.push_back(points);
+        p.series.push_back(line);
+      }
+      if (labels.size() <= 1) p.key = "off";
+    }
+    if (!p.series.empty()) against.panels.push_back(p);
+  }
+  if (!against.panels.empty()) page->AddFigure(against);
+
+  // a seed study's maxima and minima on Gumbel probability paper: the
+  // sorted extremes against the reduced variate of their plotting
+  // position, and the fitted distribution, a straight line there
+  if (!seeds_only) return;
+  Figure paper;
+  paper.file = "batch_gumbel.png";
+  paper.caption =
+      "The extremes over the seeds on Gumbel probability paper: the sorted "
+      "values (points) at the reduced variate of their plotting position "
+      "i / (n + 1) (maxima -ln(-ln p), minima ln(-ln(1 - p))), and the "
+      "distribution fitted by moments (line): points along the line say the "
+      "Gumbel model holds; its value at 0 is the most probable extreme "
+      "(batch.json).";
+  paper.columns = 2;
+  for (size_t s = 0; s < names.size(); ++s) {
+    const std::string kind = names[s].substr(names[s].rfind('.') + 1);
+    if (kind != "max" && kind != "min") continue;
+    const JsonValue* st = jsum->items()[0].Find("statistics")->Find(names[s]);
+    const double mu = st != nullptr ? st->NumberAt("gumbel.most_probable") : kNaN;
+    const double beta = st != nullptr ? st->NumberAt("gumbel.scale") : kNaN;
+    if (!std::isfinite(mu) || !std::isfinite(beta)) continue;
+    const bool minima = kind == "min";
+    std::vector<double> x;
+    for (const Run& r : runs) {
+      if (usable(r, s)) x.push_back(r.stats[s]);
+    }
+    std::sort(x.begin(), x.end());
+    Panel p;
+    p.title = WithUnit(names[s], scale[s].unit);
+    p.x_label = "Gumbel reduced variate [-]";
+    p.y_label = "[" + (scale[s].unit.empty() ? "-" : scale[s].unit) + "]";
+    p.key = "top left";
+    Series points = Line("seeds", {}, {}, "points");
+    for (size_t i = 0; i < x.size(); ++i) {
+      points.x.push_back(ReducedVariate(i, x.size(), minima));
+      points.y.push_back(y_of(s, x[i]));
+    }
+    const double y0 = points.x.front(), y1 = points.x.back();
+    // maxima: x = mu + beta y; minima (y = ln(-ln(1 - p))): x = mu + beta y
+    Series fit = Line("Gumbel fit", {y0, y1},
+                      {y_of(s, mu + beta * y0), y_of(s, mu + beta * y1)});
+    fit.colour = 1;
+    p.series = {points, fit};
+    paper.panels.push_back(p);
+  }
+  if (!paper.panels.empty()) {
+    if (paper.panels.size() == 1) paper.columns = 1;
+    page->AddFigure(paper);
+  }
+}
+
+// ---------------------------------------------------------------------------
 
 struct SectionKind {
   const char* id;
@@ -1739,6 +2118,7 @@ const std::vector<SectionKind>& Sections() {
        {"sensitivity.json", "sensitivity.csv", "sweeps.csv"},
        "",
        SensitivitySection},
+      {"batch", {"batch.json", "batch.csv"}, "", BatchSection},
   };
   return kSections;
 }
@@ -1771,6 +2151,11 @@ std::string DefaultTitle(const Inputs& in,
       return "hydrofit report: fit " +
              (name.empty() ? f.StringAt("fit_file", "") : name);
     }
+    if (in.Has("batch.json") && !in.Has("summary.json")) {
+      const std::string name =
+          ReadJsonFile(in.Path("batch.json")).StringAt("name");
+      if (!name.empty()) return "hydrofit report: batch " + name;
+    }
     if (in.Has("compare.json")) {
       const JsonValue f = ReadJsonFile(in.Path("compare.json"));
       const std::string name = f.StringAt("name");
@@ -1798,7 +2183,8 @@ ReportResult RunReportJob(const std::string& dir,
         dir + ": " +
         (fs::exists(dir) ? "not a directory" : "no such directory") +
         "; expected the output directory of a hydrofit command "
-        "(simulate, irf, fit, compare, spectrum, decay or sensitivity)");
+        "(simulate, irf, fit, compare, spectrum, decay, sensitivity or "
+        "batch)");
   }
   if (options.width_px < 300 || options.width_px > 4000) {
     throw InputError("--width: got " + std::to_string(options.width_px) +
@@ -1830,7 +2216,8 @@ ReportResult RunReportJob(const std::string& dir,
         "reconstruction.csv or irf.json (irf), fit.json or "
         "comparison_<record>.csv (fit), compare.json (compare), spectrum.csv, spectrum.json or "
         "rao.csv (spectrum), decay.json or decay_cycles.csv (decay), "
-        "sensitivity.json, sensitivity.csv or sweeps.csv (sensitivity)");
+        "sensitivity.json, sensitivity.csv or sweeps.csv (sensitivity), "
+        "batch.json or batch.csv (batch)");
   }
   result.notes = page.notes();
 
