@@ -80,7 +80,7 @@ TEST(BatchConfig, MistakesNameTheLineKeyAndExpectation) {
   const std::string f = (testing::ScratchDir("batch") / "bad.yaml").string();
   EXPECT_EQ(BatchError(kCase + "vary: {waves.seed: [1]}\nstatistcs: [a.max]\n"),
             f + ":3: unknown top-level key 'statistcs'; allowed keys: name, "
-                "case, vary, combine, statistics, timeseries_channels, "
+                "case, vary, table, combine, statistics, timeseries_channels, "
                 "statistics_from; did you mean 'statistics'?");
   EXPECT_EQ(BatchError(kCase + "vary: {waves.seed: [1]}\nstatistics: [surge.median]\n"),
             f + ":3: statistics[0]: not a channel.statistic; got "
@@ -105,6 +105,133 @@ TEST(BatchConfig, MistakesNameTheLineKeyAndExpectation) {
   EXPECT_NE(BatchError("vary: {waves.seed: [1]}\nstatistics: [surge.max]\n")
                 .find("missing required top-level key 'case'"),
             std::string::npos);
+}
+
+// A table of runs (table: FILE.csv): the header's key paths, a run per row
+// (comments, blank lines, spaces and a quoted cell with commas allowed),
+// every row with each of vary's combinations, the table's keys first.
+TEST(BatchConfig, ATableOfRunsAloneAndWithVary) {
+  Write("runs.csv",
+        "# sea states\n"
+        "waves.hs, waves.tp ,current.speed\n"
+        "\n"
+        "6.0,12.0,0.5\r\n"
+        " 9.0 , 14.0 , \"0.7\"\n");
+  const BatchConfig c = ReadBatchConfig(
+      Write("table.yaml", kCase + "table: runs.csv\nstatistics: [surge.max]\n")
+          .string());
+  EXPECT_EQ(c.table_keys, (std::vector<std::string>{"waves.hs", "waves.tp",
+                                                    "current.speed"}));
+  EXPECT_EQ(BatchKeys(c), c.table_keys);
+  const auto runs = BatchRuns(c);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[1], (std::vector<std::string>{"9.0", "14.0", "0.7"}));
+  EXPECT_EQ(c.table_file, (testing::ScratchDir("batch") / "runs.csv").string());
+
+  const BatchConfig both = ReadBatchConfig(
+      Write("both.yaml", kCase +
+                             "table: runs.csv\nvary: {waves.seed: [1, 2, 3]}\n"
+                             "statistics: [surge.max]\n")
+          .string());
+  const auto product = BatchRuns(both);
+  ASSERT_EQ(product.size(), 6u);
+  EXPECT_EQ(BatchKeys(both).back(), "waves.seed");
+  EXPECT_EQ(product[0], (std::vector<std::string>{"6.0", "12.0", "0.5", "1"}));
+  EXPECT_EQ(product[5], (std::vector<std::string>{"9.0", "14.0", "0.7", "3"}));
+
+  // a quoted cell keeps its commas
+  Write("list.csv", "waves.heading_deg,simulation.initial_displacement\n"
+                    "0,\"[0.5, 0, 0, 0, 0, 0]\"\n");
+  const BatchConfig q = ReadBatchConfig(
+      Write("list.yaml", kCase + "table: list.csv\nstatistics: [surge.max]\n")
+          .string());
+  EXPECT_EQ(BatchRuns(q)[0][1], "[0.5, 0, 0, 0, 0, 0]");
+}
+
+// A table's mistakes name the CSV file, its line and the key.
+TEST(BatchConfig, TableMistakesNameTheFileLineAndKey) {
+  const std::string csv = (testing::ScratchDir("batch") / "t.csv").string();
+  auto table_error = [&](const std::string& table, const std::string& extra) {
+    Write("t.csv", table);
+    return BatchError(kCase + "table: t.csv\n" + extra +
+                      "statistics: [surge.max]\n");
+  };
+  EXPECT_EQ(table_error("waves.hs,waves.tp\n6,12\n9\n", ""),
+            csv + ":3: the row has 1 cell; expected 2, one per key of the "
+                  "header (waves.hs, waves.tp)");
+  EXPECT_EQ(table_error("waves.hs,waves.tp\n6,\n", ""),
+            csv + ":2: waves.tp: the cell is empty; expected a value");
+  EXPECT_EQ(table_error("waves.hs,,waves.tp\n", ""),
+            csv + ":1: column 2 of the header is empty; expected a key path "
+                  "(waves.hs) per column");
+  EXPECT_EQ(table_error("waves.hs,waves.hs\n1,2\n", ""),
+            csv + ":1: the key 'waves.hs' heads two columns; expected each "
+                  "key once");
+  EXPECT_EQ(table_error("waves.seed\n1\n", "vary: {waves.seed: [1, 2]}\n"),
+            csv + ":1: the key 'waves.seed' is a column here and in vary of " +
+                (testing::ScratchDir("batch") / "bad.yaml").string() +
+                "; expected it in one of them");
+  EXPECT_EQ(table_error("# only a comment\n", ""),
+            csv + ": no header; expected a line of key paths (waves.hs, "
+                  "waves.tp) and a row of values per run");
+  EXPECT_EQ(table_error("waves.hs\n", ""),
+            csv + ": no rows under the header; expected a row per run");
+  EXPECT_EQ(table_error("waves.hs\n\"6\n", ""),
+            csv + ":2: a quoted cell does not close; got '\"6'");
+  const std::string bad = (testing::ScratchDir("batch") / "bad.yaml").string();
+  EXPECT_EQ(BatchError(kCase + "table: nowhere.csv\nstatistics: [surge.max]\n")
+                .rfind(bad + ": table: cannot open '" +
+                           (testing::ScratchDir("batch") / "nowhere.csv").string() +
+                           "': ",
+                       0),
+            0u);
+  EXPECT_NE(BatchError(kCase + "statistics: [surge.max]\n")
+                .find("or a table of runs (table: runs.csv)"),
+            std::string::npos);
+}
+
+// A table's run equals the case with the row's values: its statistics are
+// a simulation's with those overrides, and a bad value in a row fails that
+// run alone, named by the table.
+TEST(BatchRun, ATableRowIsTheCaseWithItsValues) {
+  Write("rows.csv", "waves.hs,waves.tp\n6,12\n-1,12\n");
+  const fs::path batch = Write(
+      "rows.yaml", kCase + "table: rows.csv\nstatistics: [surge.std]\n");
+  BatchOptions o;
+  o.progress = false;
+  o.threads = 2;
+  o.overrides.resize(1);
+  std::string error;
+  ASSERT_TRUE(ParseKeyOverride("simulation.duration=40", &o.overrides[0],
+                               &error));
+  const fs::path dir = testing::ScratchDir("batch") / "rows";
+  const BatchResult r = RunBatch(batch.string(), dir.string(), o);
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[0].status, "ok") << r.runs[0].error;
+  EXPECT_EQ(r.runs[1].status, "failed");
+  EXPECT_NE(r.runs[1].error.find("waves.hs"), std::string::npos)
+      << r.runs[1].error;
+  EXPECT_EQ(r.failed, 1);
+  SimulateOptions so;
+  so.progress = false;
+  so.overrides = o.overrides;
+  for (const char* kv : {"waves.hs=6", "waves.tp=12"}) {
+    so.overrides.emplace_back();
+    ASSERT_TRUE(ParseKeyOverride(kv, &so.overrides.back(), &error));
+  }
+  so.channel_patterns = {"surge"};
+  RunSimulate(kCase.substr(6, kCase.size() - 7), (dir / "single").string(), so);
+  const json::Json single =
+      json::ReadFile((dir / "single" / "summary.json").string());
+  EXPECT_EQ(r.runs[0].statistics[0],
+            single.at("channels").at("surge").at("std").get<double>());
+  const std::string csv = ReadFile(r.csv);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "run [-],status [-],waves.hs [-],waves.tp [-],surge.std [m],"
+            "wall_time [s],error [-]");
+  const json::Json js = json::ReadFile(r.json);
+  EXPECT_EQ(js.at("keys"), json::Json({"waves.hs", "waves.tp"}));
+  EXPECT_EQ(js.at("table").at("rows"), 2);
 }
 
 TEST(BatchStatistics, GumbelByMoments) {

@@ -29,6 +29,12 @@ struct BatchConfig {
   std::string name;       ///< name (default: the file's stem)
   std::string case_file;  ///< case: relative to the batch file, resolved
   std::vector<BatchVariation> vary;  ///< vary: in the file's order
+  /// table: a CSV file of runs (relative to the batch file, resolved; ""
+  /// without), its header the key paths, a run per row; with `vary` too,
+  /// every row runs for each of vary's combinations.
+  std::string table_file;
+  std::vector<std::string> table_keys;
+  std::vector<std::vector<std::string>> table_rows;
   /// combine: product (every combination, the last key varying fastest) or
   /// zip (the i-th values together; the lists of one length).
   bool zip = false;
@@ -47,8 +53,12 @@ struct BatchConfig {
 /// line, key path, value, expectation) and a bound on the number of runs.
 BatchConfig ReadBatchConfig(const std::string& path);
 
-/// The runs of a batch: per run the value of each varied key (the order of
-/// BatchConfig::vary), by `product` or `zip`.
+/// The varied keys of a batch: the table's, then vary's.
+std::vector<std::string> BatchKeys(const BatchConfig& config);
+
+/// The runs of a batch: per run the value of each key of BatchKeys. The
+/// table's rows in order, each with every combination of vary's values
+/// (by `product` or `zip`).
 std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& config);
 
 /// The processes of a job that share one batch (an MPI job: src/cli/

@@ -37,11 +37,14 @@ std::vector<KeyOverride> RunOverrides(const BatchConfig& c,
                                       const std::vector<std::string>& values,
                                       const std::vector<KeyOverride>& common) {
   std::vector<KeyOverride> overrides = common;
-  for (size_t k = 0; k < c.vary.size(); ++k) {
+  const std::vector<std::string> keys = BatchKeys(c);
+  for (size_t k = 0; k < keys.size(); ++k) {
     KeyOverride o;
     std::string error;
-    if (!ParseKeyOverride(c.vary[k].key + "=" + values[k], &o, &error)) {
-      throw InputError(c.source + ": vary: " + error);
+    if (!ParseKeyOverride(keys[k] + "=" + values[k], &o, &error)) {
+      throw InputError((k < c.table_keys.size() ? c.table_file + ": "
+                                                : c.source + ": vary: ") +
+                       error);
     }
     overrides.push_back(o);
   }
@@ -193,11 +196,12 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
                      BatchResult* out) {
   BatchResult& result = *out;
   const BatchConfig& c = result.config;
+  const std::vector<std::string> keys = BatchKeys(c);
   // batch.csv: a row per run, in the plan's order (whatever order the
   // threads finished in)
   std::ostringstream csv;
   csv << "run [-],status [-]";
-  for (const BatchVariation& v : c.vary) csv << "," << Cell(v.key + " [-]");
+  for (const std::string& k : keys) csv << "," << Cell(k + " [-]");
   for (size_t s = 0; s < c.statistics.size(); ++s) {
     const std::string& u = result.statistic_units[s];
     csv << "," << Cell(c.statistics[s] + " [" + (u.empty() ? "-" : u) + "]");
@@ -219,7 +223,7 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
     csv << "," << json::NumberText(r.wall_time) << "," << Cell(r.error)
         << "\n";
     json::Json values = json::Json::object();
-    for (size_t k = 0; k < c.vary.size(); ++k) values[c.vary[k].key] = r.values[k];
+    for (size_t k = 0; k < keys.size(); ++k) values[keys[k]] = r.values[k];
     runs.push_back({{"run", i + 1},
                     {"folder", fs::relative(r.folder, out_dir).string()},
                     {"status", r.status},
@@ -233,9 +237,9 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
   // a group per run), and per group and statistic over its runs that
   // finished: count, mean, std (n - 1), min, max, the mean's standard error
   // and 95 % interval, and for a max or min the Gumbel fit.
-  std::vector<size_t> group_keys;  // indices into c.vary
-  for (size_t k = 0; k < c.vary.size(); ++k) {
-    if (c.vary[k].key != "waves.seed") group_keys.push_back(k);
+  std::vector<size_t> group_keys;  // indices into keys
+  for (size_t k = 0; k < keys.size(); ++k) {
+    if (keys[k] != "waves.seed") group_keys.push_back(k);
   }
   std::vector<std::vector<std::string>> group_values;
   std::vector<std::vector<size_t>> group_runs;
@@ -255,7 +259,7 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
   for (size_t g = 0; g < group_values.size(); ++g) {
     json::Json values = json::Json::object();
     for (size_t j = 0; j < group_keys.size(); ++j) {
-      values[c.vary[group_keys[j]].key] = group_values[g][j];
+      values[keys[group_keys[j]]] = group_values[g][j];
     }
     json::Json stats = json::Json::object();
     for (size_t s = 0; s < c.statistics.size(); ++s) {
@@ -321,6 +325,12 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
       {"overrides", json::Overrides(options.overrides)},
       {"combine", c.zip ? "zip" : "product"},
       {"vary", vary},
+      {"table", c.table_file.empty()
+                    ? json::Json()
+                    : json::Json({{"file", c.table_file},
+                                  {"keys", c.table_keys},
+                                  {"rows", c.table_rows.size()}})},
+      {"keys", keys},
       {"statistics_from_s", json::Number(c.statistics_from)},
       {"runs_planned", plan.size()},
       {"runs_finished", finished},

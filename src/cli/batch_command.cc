@@ -21,7 +21,8 @@ int Batch(const std::vector<std::string>& args) {
       "batch",
       "Runs one case over a set of variations: lists or ranges of values for "
       "any key paths (waves.seed, waves.height, current.speed, ...), "
-      "combined as a product or a zip. Each run writes its own folder "
+      "combined as a product or a zip, or a table of runs (a CSV file, a "
+      "column per key path). Each run writes its own folder "
       "DIR/runs/NNNN (its summary, resolved case and the statistics' "
       "channels); the batch writes DIR/batch.csv (a row per run: the varied "
       "values, the statistics, wall time, status) and DIR/batch.json (the "
@@ -92,8 +93,8 @@ int Batch(const std::vector<std::string>& args) {
   }
   std::printf("\n");
   bool seeds_only = true;
-  for (const hydrofit::BatchVariation& v : r.config.vary) {
-    seeds_only = seeds_only && v.key == "waves.seed";
+  for (const std::string& key : hydrofit::BatchKeys(r.config)) {
+    seeds_only = seeds_only && key == "waves.seed";
   }
   // the means over the seeds (a matrix's statistics by group are in
   // batch.json)

@@ -1,6 +1,7 @@
 // Reading a batch file (`hydrofit batch BATCH.yaml`, docs/batch.md) on the
 // line-tracked YAML tree and its typed reads (yaml_tree.h, yaml_read.h).
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -91,6 +92,140 @@ std::vector<std::string> ReadValues(const io_internal::YamlNode& n,
   return values;
 }
 
+// One line of a CSV table split into its cells: commas separate them, a
+// cell in double quotes may hold commas ("[1, 2]") and "" for a quote;
+// spaces around a cell are dropped. False (with *error) for a quote that
+// does not close.
+bool SplitCsvLine(const std::string& line, std::vector<std::string>* cells,
+                  std::string* error) {
+  cells->clear();
+  size_t i = 0;
+  const size_t n = line.size();
+  while (true) {
+    while (i < n && (line[i] == ' ' || line[i] == '\t')) ++i;
+    std::string cell;
+    if (i < n && line[i] == '"') {
+      ++i;
+      bool closed = false;
+      while (i < n) {
+        if (line[i] == '"') {
+          if (i + 1 < n && line[i + 1] == '"') {
+            cell += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          closed = true;
+          break;
+        }
+        cell += line[i++];
+      }
+      if (!closed) {
+        *error = "a quoted cell does not close";
+        return false;
+      }
+      while (i < n && (line[i] == ' ' || line[i] == '\t')) ++i;
+      if (i < n && line[i] != ',') {
+        *error = "text after a quoted cell; expected a comma";
+        return false;
+      }
+    } else {
+      while (i < n && line[i] != ',') cell += line[i++];
+      while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\t' ||
+                               cell.back() == '\r')) {
+        cell.pop_back();
+      }
+    }
+    cells->push_back(cell);
+    if (i >= n) return true;
+    ++i;  // the comma
+  }
+}
+
+// The table of runs: a header of key paths, a row of values per run; blank
+// lines and lines starting with # are skipped. Messages name the file, the
+// line and the column's key.
+void ReadTable(const std::string& file, const std::vector<BatchVariation>& vary,
+               BatchConfig* c) {
+  std::string text, error;
+  if (!io_internal::ReadTextFile(file, &text, &error)) {
+    throw InputError(c->source + ": table: cannot open '" + file +
+                     "': " + error);
+  }
+  std::vector<std::string> cells;
+  int line_no = 0;
+  size_t at = 0;
+  bool header = true;
+  while (at <= text.size()) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    std::string line = text.substr(at, end - at);
+    at = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') {
+      if (end == text.size()) break;
+      continue;
+    }
+    if (!SplitCsvLine(line, &cells, &error)) {
+      Fail(file, line_no, "", error + "; got '" + line + "'");
+    }
+    if (header) {
+      for (size_t k = 0; k < cells.size(); ++k) {
+        const std::string& key = cells[k];
+        if (key.empty()) {
+          Fail(file, line_no, "",
+               "column " + std::to_string(k + 1) +
+                   " of the header is empty; expected a key path "
+                   "(waves.hs) per column");
+        }
+        if (io_internal::Contains(c->table_keys, key)) {
+          Fail(file, line_no, "",
+               "the key '" + key + "' heads two columns; expected each "
+               "key once");
+        }
+        for (const BatchVariation& v : vary) {
+          if (v.key == key) {
+            Fail(file, line_no, "",
+                 "the key '" + key + "' is a column here and in vary of " +
+                     c->source + "; expected it in one of them");
+          }
+        }
+        c->table_keys.push_back(key);
+      }
+      header = false;
+    } else {
+      if (cells.size() != c->table_keys.size()) {
+        Fail(file, line_no, "",
+             "the row has " + std::to_string(cells.size()) + " cell" +
+                 (cells.size() == 1 ? "" : "s") + "; expected " +
+                 std::to_string(c->table_keys.size()) + ", one per key of "
+                 "the header (" + io_internal::Join(c->table_keys) + ")");
+      }
+      for (size_t k = 0; k < cells.size(); ++k) {
+        if (cells[k].empty()) {
+          Fail(file, line_no, c->table_keys[k],
+               "the cell is empty; expected a value");
+        }
+      }
+      c->table_rows.push_back(cells);
+      if (c->table_rows.size() > kMaxRuns) {
+        Fail(file, line_no, "",
+             "more than " + std::to_string(kMaxRuns) +
+                 " rows; expected at most that many runs");
+      }
+    }
+    if (end == text.size()) break;
+  }
+  if (header) {
+    Fail(file, 0, "", "no header; expected a line of key paths (waves.hs, "
+                      "waves.tp) and a row of values per run");
+  }
+  if (c->table_rows.empty()) {
+    Fail(file, 0, "", "no rows under the header; expected a row per run");
+  }
+}
+
 }  // namespace
 
 BatchConfig ReadBatchConfig(const std::string& path) {
@@ -100,13 +235,13 @@ BatchConfig ReadBatchConfig(const std::string& path) {
   }
   const io_internal::YamlFileKind kind{
       "batch",
-      "name, case, vary, combine, statistics, timeseries_channels, "
+      "name, case, vary, table, combine, statistics, timeseries_channels, "
       "statistics_from",
       "a name such as 'vary'"};
   const io_internal::YamlNodePtr root =
       io_internal::LoadYamlTree(text, path, kind);
   MapReader m(*root, "",
-              {"name", "case", "vary", "combine", "statistics",
+              {"name", "case", "vary", "table", "combine", "statistics",
                "timeseries_channels", "statistics_from"});
   BatchConfig c;
   c.source = path;
@@ -119,17 +254,33 @@ BatchConfig ReadBatchConfig(const std::string& path) {
                     .string();
   if (c.case_file.empty()) c.case_file = case_file;
 
-  const io_internal::YamlNode& vary = m.NeedExpecting(
-      "vary", "a map of key paths to their values (waves.seed: [1, 2, 3])");
-  if (vary.kind != Kind::kMap || vary.entries.empty()) {
-    Fail(vary, "vary",
-         "wrong type; got " + Describe(vary) +
-             ", expected a map of key paths to their values (waves.seed: "
-             "[1, 2, 3])");
+  const io_internal::YamlNode* table = m.Find("table");
+  const io_internal::YamlNode* vary =
+      table != nullptr
+          ? m.Find("vary")
+          : &m.NeedExpecting("vary",
+                             "a map of key paths to their values (waves.seed: "
+                             "[1, 2, 3]), or a table of runs (table: "
+                             "runs.csv)");
+  if (vary != nullptr) {
+    if (vary->kind != Kind::kMap || vary->entries.empty()) {
+      Fail(*vary, "vary",
+           "wrong type; got " + Describe(*vary) +
+               ", expected a map of key paths to their values (waves.seed: "
+               "[1, 2, 3])");
+    }
+    for (const io_internal::YamlEntry& e : vary->entries) {
+      c.vary.push_back(
+          {e.key, ReadValues(*e.value, io_internal::Child("vary", e.key))});
+    }
   }
-  for (const io_internal::YamlEntry& e : vary.entries) {
-    c.vary.push_back(
-        {e.key, ReadValues(*e.value, io_internal::Child("vary", e.key))});
+  if (table != nullptr) {
+    const std::string file =
+        ReadString(*table, "table", "the path of a CSV file of runs");
+    c.table_file =
+        (fs::path(path).parent_path() / file).lexically_normal().string();
+    if (c.table_file.empty()) c.table_file = file;
+    ReadTable(c.table_file, c.vary, &c);
   }
   if (const io_internal::YamlNode* v = m.Find("combine")) {
     const std::string combine =
@@ -152,15 +303,19 @@ BatchConfig ReadBatchConfig(const std::string& path) {
                         ", expected the same number for every key");
       }
     }
-  } else {
-    double runs = 1.0;
+  }
+  double runs = c.table_rows.empty() ? 1.0 : c.table_rows.size();
+  if (c.zip && !c.vary.empty()) {
+    runs *= c.vary.front().values.size();
+  } else if (!c.zip) {
     for (const BatchVariation& v : c.vary) runs *= v.values.size();
-    if (runs > static_cast<double>(kMaxRuns)) {
-      m.FailAtKey("vary", "gives " + json::NumberText(runs) +
-                              " runs (the product of the lists); expected "
-                              "at most " +
-                              std::to_string(kMaxRuns));
-    }
+  }
+  if (runs > static_cast<double>(kMaxRuns)) {
+    m.FailAtKey(c.vary.empty() ? "table" : "vary",
+                "gives " + json::NumberText(runs) + " runs (" +
+                    (c.table_rows.empty() ? "" : "the table's rows times ") +
+                    (c.zip ? "the lists' length" : "the product of the lists") +
+                    "); expected at most " + std::to_string(kMaxRuns));
   }
 
   const auto& stats = ReadList(
@@ -212,9 +367,18 @@ BatchConfig ReadBatchConfig(const std::string& path) {
   return c;
 }
 
-std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& c) {
+std::vector<std::string> BatchKeys(const BatchConfig& c) {
+  std::vector<std::string> keys = c.table_keys;
+  for (const BatchVariation& v : c.vary) keys.push_back(v.key);
+  return keys;
+}
+
+namespace {
+
+// vary's combinations alone
+std::vector<std::vector<std::string>> VaryRuns(const BatchConfig& c) {
   std::vector<std::vector<std::string>> runs;
-  if (c.vary.empty()) return runs;
+  if (c.vary.empty()) return {{}};
   if (c.zip) {
     for (size_t i = 0; i < c.vary.front().values.size(); ++i) {
       std::vector<std::string> run;
@@ -239,6 +403,24 @@ std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& c) {
       if (k == 0) return runs;
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> BatchRuns(const BatchConfig& c) {
+  const std::vector<std::vector<std::string>> combos = VaryRuns(c);
+  if (c.table_rows.empty()) {
+    return c.vary.empty() ? std::vector<std::vector<std::string>>{} : combos;
+  }
+  std::vector<std::vector<std::string>> runs;
+  for (const std::vector<std::string>& row : c.table_rows) {
+    for (const std::vector<std::string>& combo : combos) {
+      std::vector<std::string> run = row;
+      run.insert(run.end(), combo.begin(), combo.end());
+      runs.push_back(run);
+    }
+  }
+  return runs;
 }
 
 }  // namespace hydrofit

@@ -1750,6 +1750,16 @@ void BatchSection(const Inputs& in, ReportPage* page) {
                    values.ToText();
     }
   }
+  // a table's keys come first (batch.json keys: every varied key in order)
+  if (const JsonValue* all = j.Find("keys"); all && all->is_array()) {
+    keys = Strings(all);
+  }
+  if (const JsonValue* table = j.Find("table"); table && table->is_object()) {
+    vary_text = "the rows of " + table->StringAt("file", "?") + " (" +
+                TextAt(*table, "rows") + ", keys " +
+                TextAt(*table, "keys") + ")" +
+                (vary_text.empty() ? "" : ", each with " + vary_text);
+  }
   page->Table(
       "Batch (batch.json)", {"item", "value"},
       {{"name", j.StringAt("name", "-")},
