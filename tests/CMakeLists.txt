@@ -49,8 +49,8 @@ if(HYDROFIT_TEST_INSTALL)
   set_tests_properties(InstallConsumer PROPERTIES TIMEOUT 900)
 endif()
 
-# hydrofit batch under mpirun -np 2 on localhost equals the serial batch
-# (issue 16), when the command was built with MPI and mpiexec is there (the
+# hydrofit batch (and fit) under mpirun -np 2 on localhost equals the serial
+# batch (fit) (issue 16), when the command was built with MPI and mpiexec is there (the
 # tables are compared by python3's csv and json modules)
 find_program(HYDROFIT_TEST_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND HYDROFIT_TEST_PYTHON3)
@@ -59,6 +59,12 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND HYDROFIT_TEST_PYTHON3)
             $<TARGET_FILE:hydrofit_cli> ${MPIEXEC_EXECUTABLE}
             ${PROJECT_SOURCE_DIR} ${HYDROFIT_TEST_PYTHON3})
   set_tests_properties(MpiBatch PROPERTIES TIMEOUT 600)
+  # and hydrofit fit's records shared among 2 ranks equals the serial fit
+  add_test(NAME MpiFit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_fit_test.sh
+            $<TARGET_FILE:hydrofit_cli> ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR} ${HYDROFIT_TEST_PYTHON3})
+  set_tests_properties(MpiFit PROPERTIES TIMEOUT 600)
 endif()
 
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under

@@ -123,6 +123,31 @@ void RecordResiduals(const FitRecord& record,
 /// Their number for a record.
 int NumRecordResiduals(const FitRecord& record);
 
+/// The processes of a job that share a fit's records (an MPI job: src/cli/
+/// mpi_ranks.cc; docs/fit_reference.md). The root runs the solver; before
+/// each of its evaluations it sends the point to the other ranks, each
+/// simulates its share of the records (record r on rank r mod size) and
+/// returns their residuals and Jacobians, and the root puts them where the
+/// solver reads them, in the records' order: the fit is a serial fit's to
+/// the last bit. The messages are opaque: this is a transport.
+class FitRanks {
+ public:
+  virtual ~FitRanks() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  /// Every rank, once after reading the fit: its error ("" if none) in;
+  /// the errors of all ranks joined ("" when none) out, on every rank.
+  virtual std::string Agree(const std::string& error) = 0;
+  /// Every rank: the root's `text` on every rank (the others wait for it
+  /// without spinning a core).
+  virtual std::string Broadcast(const std::string& text) = 0;
+  /// Not the root, from any of its threads (one at a time): a result to
+  /// the root.
+  virtual void SendToRoot(const std::string& bytes) = 0;
+  /// The root: the next result from any rank, in whatever order they come.
+  virtual std::string ReceiveAny() = 0;
+};
+
 struct FitOptions {
   /// When set and true, the solver stops after the current iteration and the
   /// best estimate so far is returned (interrupted = true).
@@ -158,6 +183,10 @@ struct FitOptions {
   /// simulated before the solver reads them and summed in their order.
   /// Starts side by side report no iterations to on_iteration.
   int threads = 0;
+  /// When set (the root's), the records are shared among the ranks of a
+  /// job (FitRanks); the starts of a multi-start then run one at a time,
+  /// each on every rank. The other ranks run ServeFitRanks meanwhile.
+  FitRanks* ranks = nullptr;
 };
 
 struct FitResult {
@@ -174,6 +203,9 @@ struct FitResult {
   std::vector<int> at_bound;
   std::vector<std::string> warnings;  ///< in words
   bool interrupted = false;           ///< stopped by FitOptions::stop
+  /// With FitOptions::ranks: the record evaluations the final solve took
+  /// from the other ranks (0 without ranks).
+  long results_from_other_ranks = 0;
   double residual_variance = 0.0;     ///< s^2 = 2 cost / (m - n)
   /// Per parameter, the standard error robust to serially correlated
   /// residuals (HacCovariance over each time-series channel's residuals;
@@ -327,6 +359,17 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
                                  const std::vector<FitParameter>& parameters,
                                  const FitResult& fit, int index,
                                  const FitOptions& options);
+
+/// A rank of a FitRanks job but the root: simulates its share of the
+/// records (their definitions and the parameters' as the root's; the
+/// weights, point and scales come with each request) on `threads` threads
+/// whenever the root asks, until the root ends the job (EndFitRanks).
+/// Returns the root's outcome text.
+std::string ServeFitRanks(const std::vector<FitRecord>& records,
+                          const std::vector<FitParameter>& parameters,
+                          FitRanks* ranks, int threads);
+/// The root: ends the other ranks' ServeFitRanks with `outcome`.
+void EndFitRanks(FitRanks* ranks, const std::string& outcome);
 
 /// Covariance of least-squares estimates robust to serial correlation (and
 /// unequal variance) of the residuals e within each segment

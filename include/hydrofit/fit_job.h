@@ -34,6 +34,10 @@ struct FitJobOptions {
   /// The command line's --set KEY.PATH=VALUE on the fit file's keys, in order
   /// (overrides.h).
   std::vector<KeyOverride> overrides;
+  /// When set, the records are shared among the ranks of a job (FitRanks,
+  /// fit.h): every rank calls RunFitJob; the root fits and writes DIR, the
+  /// others simulate their share of the records until it is done.
+  FitRanks* ranks = nullptr;
 };
 
 struct FitJobResult {
@@ -45,7 +49,10 @@ struct FitJobResult {
   double wall_time = 0.0;
 };
 
-/// Runs the fit file into out_dir. Throws InputError for bad input.
+/// Runs the fit file into out_dir. Throws InputError for bad input. With
+/// options.ranks, a rank other than the root returns an empty result once
+/// the root is done (and throws when the root failed: its message is the
+/// root's to print).
 FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                        const FitJobOptions& options);
 

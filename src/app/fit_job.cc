@@ -12,12 +12,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include <glog/logging.h>
 
@@ -613,7 +616,41 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   const auto start_time = Clock::now();
   FitReadOptions read;
   read.overrides = options.overrides;
-  const LoadedFit problem = LoadFit(ReadFitConfig(fit_path, read));
+  FitRanks* const ranks = options.ranks;
+  std::optional<LoadedFit> loaded_fit;
+  if (ranks == nullptr) {
+    loaded_fit.emplace(LoadFit(ReadFitConfig(fit_path, read)));
+  } else {
+    // every rank reads the fit (the records it will simulate are built
+    // from it); an error on any stops all
+    std::exception_ptr own;
+    std::string message;
+    try {
+      loaded_fit.emplace(LoadFit(ReadFitConfig(fit_path, read)));
+    } catch (const std::exception& e) {
+      own = std::current_exception();
+      message = e.what();
+    }
+    const std::string errors = ranks->Agree(message);
+    if (own) std::rethrow_exception(own);
+    if (!errors.empty()) throw InputError(errors);
+    if (ranks->rank() != 0) {
+      const json::Json outcome = json::Json::parse(
+          ServeFitRanks(loaded_fit->records, loaded_fit->parameters, ranks,
+                        options.threads));
+      if (outcome.value("error", false)) {
+        throw std::runtime_error("rank 0 stopped with an error");
+      }
+      return FitJobResult();
+    }
+  }
+  // the root ends the others' service however it ends
+  struct EndRanks {
+    FitRanks* ranks;
+    std::string outcome = json::Json({{"error", true}}).dump();
+    ~EndRanks() { EndFitRanks(ranks, outcome); }
+  } end_ranks{ranks};
+  const LoadedFit& problem = *loaded_fit;
   const FitConfig& fc = problem.config;
   const std::vector<LoadedRecord>& loaded = problem.loaded;
   const std::vector<FitRecord>& records = problem.records;
@@ -636,6 +673,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   fo.on_iteration = options.on_iteration;
   fo.stop = options.stop;
   fo.threads = options.threads;
+  fo.ranks = ranks;
   if (options.progress) {
     int m = 0;
     for (const FitRecord& r : records) m += NumRecordResiduals(r);
@@ -846,6 +884,11 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
       {"parameters", parameters},
       {"correlation", json::Matrix(f.correlation)},
       {"determined_combinations", determined}};
+  if (ranks != nullptr && ranks->size() > 1) {
+    // under MPI: how the records were shared (docs/fit_reference.md)
+    js["ranks"] = {{"size", ranks->size()},
+                   {"results_from_other_ranks", f.results_from_other_ranks}};
+  }
 
   // every record at the start values and at the fitted ones, and the
   // whiteness of each time-series channel's residuals at the fitted ones:
@@ -993,6 +1036,7 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   out.fit_json = (dir / "fit.json").string();
   WriteFileAtomically(out.fit_json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
+  end_ranks.outcome = json::Json({{"error", false}}).dump();
   return out;
 }
 

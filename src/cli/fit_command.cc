@@ -13,7 +13,9 @@
 #include "cli/cli_util.h"
 #include "cli/command_line.h"
 #include "cli/command_registry.h"
+#include "cli/mpi_ranks.h"
 #include "cli/report_after.h"
+#include "hydrofit/errors.h"
 #include "hydrofit/fit_job.h"
 
 namespace {
@@ -72,13 +74,33 @@ int Fit(const std::vector<std::string>& args) {
       "                                runnable by hydrofit simulate (and\n"
       "                                DIR/fitted_case.yaml for one record)\n"
       "  DIR/comparison_<record>.csv   time, measured, simulated before and after\n"
-      "                                for every fitted channel\n");
+      "                                for every fitted channel\n"
+      "\n"
+      "Under mpirun (a build with MPI) the ranks share the records, record r on\n"
+      "rank r mod the ranks; rank 0 solves and writes DIR. The fit is a serial\n"
+      "fit's to the last bit (docs/fit_reference.md).\n");
   if (const auto status = cl.Parse(args)) return *status;
 
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
   o.progress = !quiet;
   o.stop = &g_stop;
+  // under mpirun the ranks share the records; rank 0 fits and reports, the
+  // others end as it does, quietly
+  hydrofit::cli::MpiJob mpi;
+  o.ranks = mpi.fit_ranks();
+  if (!mpi.root()) {
+    try {
+      hydrofit::RunFitJob(fit_path, out_dir, o);
+      return 0;
+    } catch (const hydrofit::InputError&) {
+      return 1;
+    } catch (const hydrofit::DivergenceError&) {
+      return 2;
+    } catch (const std::exception&) {
+      return 3;
+    }
+  }
   const hydrofit::FitJobResult r = hydrofit::RunFitJob(fit_path, out_dir, o);
   std::printf("hydrofit fit: %s after %d iterations, cost %.6g -> %.6g%s\n",
               r.fit.termination.substr(0, r.fit.termination.find(':')).c_str(),

@@ -36,6 +36,7 @@ namespace {
 
 constexpr int kTagExchange = 1601;  // a worker's result and request
 constexpr int kTagRun = 1602;       // the root's answer: the next run
+constexpr int kTagFit = 1603;       // a record's residuals and Jacobian
 
 // One message of variable length from `source` (MPI_ANY_SOURCE: any).
 std::string Receive(MPI_Comm comm, int source, int tag, int* from) {
@@ -56,7 +57,7 @@ void Send(MPI_Comm comm, int dest, int tag, const std::string& text) {
 }
 
 // The text on the root, on every rank.
-std::string Broadcast(MPI_Comm comm, int rank, std::string text) {
+std::string BroadcastText(MPI_Comm comm, int rank, std::string text) {
   long long n = static_cast<long long>(text.size());
   MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, comm);
   if (rank != 0) text.assign(static_cast<size_t>(n), '\0');
@@ -64,7 +65,7 @@ std::string Broadcast(MPI_Comm comm, int rank, std::string text) {
   return text;
 }
 
-class MpiRanks : public BatchRanks {
+class MpiRanks : public BatchRanks, public FitRanks {
  public:
   MpiRanks() {
     // a communicator of our own, so that no other MPI traffic meets ours
@@ -87,10 +88,16 @@ class MpiRanks : public BatchRanks {
                     int* remote_threads) override {
     std::vector<int> counts(static_cast<size_t>(size_));
     MPI_Gather(&threads, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-    std::string errors;
     if (rank_ == 0) {
       *remote_threads = 0;
       for (int r = 1; r < size_; ++r) *remote_threads += counts[r];
+    }
+    return Agree(error);
+  }
+
+  std::string Agree(const std::string& error) override {
+    std::string errors;
+    if (rank_ == 0) {
       // the ranks' messages, each once with the ranks that gave it
       std::map<std::string, std::string> by_text;
       std::vector<std::string> order;
@@ -111,7 +118,7 @@ class MpiRanks : public BatchRanks {
     } else {
       Send(comm_, 0, kTagRun, error);
     }
-    return Broadcast(comm_, rank_, errors);
+    return BroadcastText(comm_, rank_, errors);
   }
 
   long Exchange(long last, const std::string& result, bool more) override {
@@ -164,7 +171,33 @@ class MpiRanks : public BatchRanks {
   }
 
   std::string Finish(const std::string& outcome) override {
-    return Broadcast(comm_, rank_, outcome);
+    return BroadcastText(comm_, rank_, outcome);
+  }
+
+  std::string Broadcast(const std::string& text) override {
+    // the length by a non-blocking broadcast, waited for in naps, so that a
+    // rank waiting for the root's next request takes no core from its work
+    long long n = static_cast<long long>(text.size());
+    MPI_Request request;
+    MPI_Ibcast(&n, 1, MPI_LONG_LONG, 0, comm_, &request);
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    }
+    std::string out = rank_ == 0 ? text : std::string(static_cast<size_t>(n), '\0');
+    MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, 0, comm_);
+    return out;
+  }
+
+  void SendToRoot(const std::string& bytes) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Send(comm_, 0, kTagFit, bytes);
+  }
+
+  std::string ReceiveAny() override {
+    return Receive(comm_, MPI_ANY_SOURCE, kTagFit, nullptr);
   }
 
  private:
@@ -196,20 +229,23 @@ MpiJob::MpiJob() {
         std::to_string(MPI_THREAD_SERIALIZED) +
         ") or more, so that a rank's threads can take runs in turn");
   }
-  ranks_ = std::make_unique<MpiRanks>();
+  auto ranks = std::make_unique<MpiRanks>();
+  fit_ranks_ = ranks.get();
+  ranks_ = std::move(ranks);
 #else
   if (announced > 1) {
     throw InputError(
         "started as one of " + std::to_string(announced) +
         " ranks of an MPI job, but this hydrofit was built without MPI (cmake "
         "found none: Debian's libopenmpi-dev), so every rank would run the "
-        "whole batch into the same DIR; expected a build with MPI, or one "
-        "process (hydrofit batch --threads N uses the cores of one machine)");
+        "whole command into the same DIR; expected a build with MPI, or one "
+        "process (--threads N uses the cores of one machine)");
   }
 #endif
 }
 
 MpiJob::~MpiJob() {
+  fit_ranks_ = nullptr;
   ranks_.reset();
 #ifdef HYDROFIT_HAVE_MPI
   if (initialised_) MPI_Finalize();

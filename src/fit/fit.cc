@@ -7,7 +7,9 @@
 #include <atomic>
 #include <exception>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -26,6 +28,7 @@
 #include <glog/logging.h>
 
 #include "hydrofit/errors.h"
+#include "io/json.h"
 
 namespace hydrofit {
 
@@ -255,6 +258,32 @@ class CachingCostFunction final : public ceres::CostFunction {
     Lookup(parameters, jacobian, nullptr, nullptr);
   }
 
+  /// Puts an evaluation made elsewhere (another rank's) into the cache:
+  /// the residuals and, when given (one block after another, m values
+  /// each), every block's Jacobian.
+  void Store(double const* const* parameters, const double* residuals,
+             const double* jacobian) const {
+    const std::vector<int32_t>& sizes = parameter_block_sizes();
+    const size_t m = static_cast<size_t>(num_residuals());
+    std::lock_guard<std::mutex> lock(mutex_);
+    x_.clear();
+    for (size_t i = 0; i < sizes.size(); ++i) {
+      x_.insert(x_.end(), parameters[i], parameters[i] + sizes[i]);
+    }
+    residuals_.assign(residuals, residuals + m);
+    has_jacobian_ = jacobian != nullptr;
+    if (has_jacobian_) {
+      jacobian_.resize(sizes.size());
+      size_t at = 0;
+      for (size_t i = 0; i < sizes.size(); ++i) {
+        const size_t k = m * static_cast<size_t>(sizes[i]);
+        jacobian_[i].assign(jacobian + at, jacobian + at + k);
+        at += k;
+      }
+    }
+    valid_ = true;
+  }
+
   int hits() const { return hits_; }
   int misses() const { return misses_; }
 
@@ -330,35 +359,82 @@ class ParallelRecords final : public ceres::EvaluationCallback {
   ParallelRecords(const std::vector<double*>& blocks, int threads)
       : blocks_(blocks.begin(), blocks.end()), threads_(threads) {}
   void Add(const CachingCostFunction* cost) { costs_.push_back(cost); }
+  long received() const { return received_; }
+  /// Shares the records among the ranks of `ranks` too: `request(x,
+  /// jacobian)` is the message that asks the others for their records.
+  void ShareAmong(FitRanks* ranks,
+                  std::function<std::string(const std::vector<double>&, bool)>
+                      request) {
+    ranks_ = ranks != nullptr && ranks->size() > 1 ? ranks : nullptr;
+    request_ = std::move(request);
+  }
 
   void PrepareForEvaluation(bool jacobians, bool new_point) override {
+    const int size = ranks_ != nullptr ? ranks_->size() : 1;
+    if (ranks_ != nullptr) {
+      std::vector<double> x;
+      for (const double* b : blocks_) x.push_back(*b);
+      ranks_->Broadcast(request_(x, jacobians));
+    }
+    // this rank's records (all of them without ranks)
+    std::vector<size_t> own;
+    for (size_t r = 0; r < costs_.size(); ++r) {
+      if (r % static_cast<size_t>(size) == 0) own.push_back(r);
+    }
     const size_t workers =
-        std::min(costs_.size(), static_cast<size_t>(std::max(threads_, 1)));
-    if (workers < 2) return;  // the solver's own call evaluates it
-    std::atomic<size_t> next{0};
-    std::mutex mutex;
-    std::exception_ptr error;
-    auto work = [&]() {
-      for (size_t r; (r = next.fetch_add(1)) < costs_.size();) {
-        try {
-          costs_[r]->Prefetch(blocks_.data(), jacobians);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!error) error = std::current_exception();
+        std::min(own.size(), static_cast<size_t>(std::max(threads_, 1)));
+    if (workers >= 2 || ranks_ != nullptr) {
+      std::atomic<size_t> next{0};
+      std::mutex mutex;
+      std::exception_ptr error;
+      auto work = [&]() {
+        for (size_t k; (k = next.fetch_add(1)) < own.size();) {
+          try {
+            costs_[own[k]]->Prefetch(blocks_.data(), jacobians);
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!error) error = std::current_exception();
+          }
+        }
+      };
+      std::vector<std::thread> pool;
+      for (size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+      work();
+      for (std::thread& t : pool) t.join();
+      // the others' records, as they come (a failed one is left for the
+      // solver's own call, which meets the failure again)
+      if (ranks_ != nullptr) {
+        for (size_t k = own.size(); k < costs_.size(); ++k) {
+          const std::string bytes = ranks_->ReceiveAny();
+          std::int64_t r = -1;
+          double ok = 0.0;
+          CHECK_GE(bytes.size(), 16u);
+          std::memcpy(&r, bytes.data(), 8);
+          std::memcpy(&ok, bytes.data() + 8, 8);
+          CHECK(r >= 0 && static_cast<size_t>(r) < costs_.size());
+          if (ok == 0.0) continue;
+          const size_t m =
+              static_cast<size_t>(costs_[r]->num_residuals());
+          const size_t doubles = (bytes.size() - 16) / sizeof(double);
+          CHECK(doubles == m || doubles == m * (1 + blocks_.size()));
+          std::vector<double> copy(doubles);
+          std::memcpy(copy.data(), bytes.data() + 16, doubles * sizeof(double));
+          costs_[r]->Store(blocks_.data(), copy.data(),
+                           doubles > m ? copy.data() + m : nullptr);
+          ++received_;
         }
       }
-    };
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+      if (error) std::rethrow_exception(error);
+    }
   }
 
  private:
   std::vector<const double*> blocks_;
   int threads_;
   std::vector<const CachingCostFunction*> costs_;
+  FitRanks* ranks_ = nullptr;
+  std::function<std::string(const std::vector<double>&, bool)> request_;
+  long received_ = 0;  // results from the other ranks
 };
 
 ceres::CostFunction* MakeCost(const FitRecord* record, int index,
@@ -949,6 +1025,30 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
           nullptr, blocks[i]);
     }
   }
+  // under MPI, what the other ranks need to simulate their records at a
+  // point: it, the scales, the records' weights and the loss
+  if (options.ranks != nullptr) {
+    json::Json weights = json::Json::array();
+    for (const FitRecord& r : records) {
+      json::Json w = json::Json::array();
+      for (const RecordChannel& ch : r.channels) w.push_back(ch.weight);
+      weights.push_back(w);
+    }
+    json::Json base = {{"op", "evaluate"},
+                       {"scales", scales},
+                       {"weights", weights},
+                       {"loss", options.loss},
+                       {"loss_scale", options.loss_scale},
+                       {"numeric", options.numeric_derivatives},
+                       {"records", records.size()}};
+    parallel.ShareAmong(options.ranks,
+                        [base](const std::vector<double>& at, bool jacobian) {
+                          json::Json request = base;
+                          request["x"] = at;
+                          request["jacobian"] = jacobian;
+                          return request.dump();
+                        });
+  }
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -1314,6 +1414,7 @@ FitResult FitOnce(const std::vector<FitRecord>& records,
                            std::to_string(options.max_iterations) +
                            ") before converging");
   }
+  out.results_from_other_ranks = parallel.received();
   return out;
 }
 
@@ -1556,7 +1657,9 @@ FitResult Fit(const std::vector<FitRecord>& records,
       options.threads > 0
           ? options.threads
           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int pool = std::max(1, std::min(m, threads));
+  // (under MPI one at a time: each start's evaluations use every rank)
+  const int pool =
+      options.ranks != nullptr ? 1 : std::max(1, std::min(m, threads));
   FitOptions start_options = options;
   start_options.threads = std::max(1, threads / pool);
   if (pool > 1) {
@@ -1826,6 +1929,85 @@ ProfileInterval ProfileParameter(const std::vector<FitRecord>& records,
     }
   }
   return out;
+}
+
+std::string ServeFitRanks(const std::vector<FitRecord>& records,
+                          const std::vector<FitParameter>& parameters,
+                          FitRanks* ranks, int threads) {
+  const size_t size = static_cast<size_t>(ranks->size());
+  const size_t rank = static_cast<size_t>(ranks->rank());
+  const size_t n = parameters.size();
+  std::vector<size_t> own;
+  for (size_t r = 0; r < records.size(); ++r) {
+    if (r % size == rank) own.push_back(r);
+  }
+  const int workers = std::max(
+      1, std::min<int>(static_cast<int>(own.size()),
+                       threads > 0 ? threads
+                                   : static_cast<int>(std::max(
+                                         1u, std::thread::hardware_concurrency()))));
+  while (true) {
+    const json::Json request = json::Json::parse(ranks->Broadcast(""));
+    if (request.at("op") == "done") return request.value("outcome", "");
+    const std::vector<double> x = request.at("x").get<std::vector<double>>();
+    const std::vector<double> scales =
+        request.at("scales").get<std::vector<double>>();
+    const auto weights =
+        request.at("weights").get<std::vector<std::vector<double>>>();
+    const bool jacobian = request.at("jacobian").get<bool>();
+    const RobustTransform robust{request.at("loss").get<std::string>(),
+                                 request.at("loss_scale").get<double>()};
+    const bool numeric = request.at("numeric").get<bool>();
+    CHECK_EQ(x.size(), n);
+    CHECK_EQ(request.at("records").get<size_t>(), records.size())
+        << "the root fits another set of records than this rank read";
+    std::vector<const double*> at(n);
+    for (size_t i = 0; i < n; ++i) at[i] = &x[i];
+    std::atomic<size_t> next{0};
+    auto work = [&]() {
+      for (size_t k; (k = next.fetch_add(1)) < own.size();) {
+        const size_t r = own[k];
+        FitRecord record = records[r];
+        for (size_t c = 0; c < record.channels.size(); ++c) {
+          record.channels[c].weight = weights[r][c];
+          record.channels[c].estimate_noise = false;
+        }
+        std::unique_ptr<ceres::CostFunction> cost(MakeCost(
+            &record, static_cast<int>(r), &parameters, scales, numeric,
+            robust));
+        const size_t m = static_cast<size_t>(cost->num_residuals());
+        std::vector<double> out(jacobian ? m * (1 + n) : m);
+        std::vector<double*> blocks(n);
+        for (size_t i = 0; i < n; ++i) blocks[i] = out.data() + m * (1 + i);
+        bool ok = false;
+        try {
+          ok = cost->Evaluate(at.data(), out.data(),
+                              jacobian ? blocks.data() : nullptr);
+        } catch (const std::exception&) {
+          ok = false;  // the root's own call meets it again and reports it
+        }
+        std::string bytes(16 + (ok ? out.size() * sizeof(double) : 0), '\0');
+        const std::int64_t index = static_cast<std::int64_t>(r);
+        const double flag = ok ? 1.0 : 0.0;
+        std::memcpy(bytes.data(), &index, 8);
+        std::memcpy(bytes.data() + 8, &flag, 8);
+        if (ok) {
+          std::memcpy(bytes.data() + 16, out.data(),
+                      out.size() * sizeof(double));
+        }
+        ranks->SendToRoot(bytes);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+}
+
+void EndFitRanks(FitRanks* ranks, const std::string& outcome) {
+  if (ranks == nullptr || ranks->size() < 2) return;
+  ranks->Broadcast(json::Json({{"op", "done"}, {"outcome", outcome}}).dump());
 }
 
 }  // namespace hydrofit
