@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_job.h"
 #include "hydrofit/simulate.h"
 #include "io/json.h"
 #include "test_util.h"
@@ -80,8 +81,9 @@ TEST(BatchConfig, MistakesNameTheLineKeyAndExpectation) {
   const std::string f = (testing::ScratchDir("batch") / "bad.yaml").string();
   EXPECT_EQ(BatchError(kCase + "vary: {waves.seed: [1]}\nstatistcs: [a.max]\n"),
             f + ":3: unknown top-level key 'statistcs'; allowed keys: name, "
-                "case, vary, table, combine, statistics, timeseries_channels, "
-                "statistics_from; did you mean 'statistics'?");
+                "case, fit, vary, table, combine, statistics, "
+                "timeseries_channels, statistics_from; did you mean "
+                "'statistics'?");
   EXPECT_EQ(BatchError(kCase + "vary: {waves.seed: [1]}\nstatistics: [surge.median]\n"),
             f + ":3: statistics[0]: not a channel.statistic; got "
                 "'surge.median', expected a channel name, '.', and one of "
@@ -232,6 +234,86 @@ TEST(BatchRun, ATableRowIsTheCaseWithItsValues) {
   const json::Json js = json::ReadFile(r.json);
   EXPECT_EQ(js.at("keys"), json::Json({"waves.hs", "waves.tp"}));
   EXPECT_EQ(js.at("table").at("rows"), 2);
+}
+
+// A batch of fits (fit: instead of case:): its statistics are fit.json's,
+// a parameter's value or std_error and the fit's cost and iterations; the
+// keys that only a case batch has are refused.
+TEST(BatchConfig, AFitBatchAndItsStatistics) {
+  const std::string fit =
+      "fit: " + SourcePath("data/issc_tlp/fit_example/fit_cd.yaml") + "\n";
+  const BatchConfig c = ReadBatchConfig(
+      Write("fits.yaml", fit +
+                             "vary: {parameters.0.start: [0.4, 1.5]}\n"
+                             "statistics: [cd.columns.value, "
+                             "cd.columns.std_error, fit.cost, fit.iterations]\n")
+          .string());
+  EXPECT_EQ(c.fit_file, SourcePath("data/issc_tlp/fit_example/fit_cd.yaml"));
+  EXPECT_TRUE(c.case_file.empty());
+  EXPECT_EQ(c.statistics.size(), 4u);
+  EXPECT_TRUE(c.timeseries_channels.empty());
+  const std::string f = (testing::ScratchDir("batch") / "bad.yaml").string();
+  EXPECT_EQ(BatchError(fit + "vary: {parameters.0.start: [1]}\n"
+                             "statistics: [cd.columns.max]\n"),
+            f + ":3: statistics[0]: not a statistic of a fit; got "
+                "'cd.columns.max', expected a parameter's name (as fit.json "
+                "has it), '.', and value or std_error (cd.columns.value), or "
+                "fit.cost or fit.iterations");
+  EXPECT_EQ(BatchError(fit + kCase + "vary: {waves.seed: [1]}\n"
+                             "statistics: [surge.max]\n"),
+            f + ":1: fit: a batch runs a case or a fit file; got both case "
+                "and fit, expected one of them");
+  EXPECT_EQ(BatchError(fit + "vary: {parameters.0.start: [1]}\n"
+                             "statistics: [cd.columns.value]\n"
+                             "statistics_from: 10\n"),
+            f + ":4: statistics_from: not a key of a fit batch; got "
+                "statistics_from, expected it only with case: (a fit's "
+                "statistics come from its fit.json)");
+}
+
+// A fit batch's run is the fit of the fit file with the run's values: two
+// starts of the worked C_d fit, side by side, each equal to a fit run by
+// itself with that start, and both at the same minimum.
+TEST(BatchRun, AFitBatchRunIsTheFitWithItsValues) {
+  const fs::path batch = Write(
+      "fits.yaml",
+      "fit: " + SourcePath("data/issc_tlp/fit_example/fit_cd.yaml") +
+          "\nvary: {parameters.0.start: [0.4, 1.5]}\n"
+          "statistics: [cd.columns.value, fit.iterations]\n");
+  BatchOptions o;
+  o.progress = false;
+  o.threads = 2;
+  const fs::path dir = testing::ScratchDir("batch") / "fits";
+  const BatchResult r = RunBatch(batch.string(), dir.string(), o);
+  ASSERT_EQ(r.runs.size(), 2u);
+  for (const BatchRunResult& run : r.runs) {
+    ASSERT_EQ(run.status, "ok") << run.error;
+    EXPECT_TRUE(fs::exists(fs::path(run.folder) / "fit.json"));
+    EXPECT_TRUE(fs::exists(fs::path(run.folder) / "complete.json"));
+  }
+  EXPECT_EQ(r.statistic_units[0], "-");
+  // the worked example's minimum, 0.99703 (fit_reference.md), from either
+  // side: within 1e-6, the solver's tolerance on the cost
+  EXPECT_NEAR(r.runs[0].statistics[0], 0.99703, 1e-5);
+  EXPECT_NEAR(r.runs[1].statistics[0], r.runs[0].statistics[0], 1e-6);
+  FitJobOptions fo;
+  fo.progress = false;
+  fo.threads = 1;
+  fo.overrides.resize(1);
+  std::string error;
+  ASSERT_TRUE(ParseKeyOverride("parameters.0.start=1.5", &fo.overrides[0],
+                               &error));
+  const FitJobResult single = RunFitJob(
+      SourcePath("data/issc_tlp/fit_example/fit_cd.yaml"),
+      (dir / "single").string(), fo);
+  // fit.json writes 10 digits, as the batch reads them
+  EXPECT_EQ(json::NumberText(single.fit.value[0]),
+            json::NumberText(r.runs[1].statistics[0]));
+  EXPECT_EQ(single.fit.iterations, r.runs[1].statistics[1]);
+  const json::Json js = json::ReadFile(r.json);
+  EXPECT_TRUE(js.at("case_file").is_null());
+  EXPECT_EQ(js.at("fit_file"),
+            SourcePath("data/issc_tlp/fit_example/fit_cd.yaml"));
 }
 
 TEST(BatchStatistics, GumbelByMoments) {

@@ -28,6 +28,10 @@ struct BatchConfig {
   std::string source;     ///< the batch file
   std::string name;       ///< name (default: the file's stem)
   std::string case_file;  ///< case: relative to the batch file, resolved
+  /// fit: a fit file instead of a case (relative, resolved; "" for a case
+  /// batch): every run is a fit of it with the run's values as --set on
+  /// the fit file's keys.
+  std::string fit_file;
   std::vector<BatchVariation> vary;  ///< vary: in the file's order
   /// table: a CSV file of runs (relative to the batch file, resolved; ""
   /// without), its header the key paths, a run per row; with `vary` too,
@@ -39,7 +43,9 @@ struct BatchConfig {
   /// zip (the i-th values together; the lists of one length).
   bool zip = false;
   /// statistics: "channel.stat", stat one of mean, std, min, max (over the
-  /// run's rows from statistics_from on, as summary.json).
+  /// run's rows from statistics_from on, as summary.json); of a fit batch
+  /// "parameter.value" or "parameter.std_error" (fit.json), or fit.cost
+  /// (cost_after) or fit.iterations.
   std::vector<std::string> statistics;
   /// timeseries_channels: the columns of each run's timeseries.csv (names
   /// or globs; default: the statistics' channels).

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "hydrofit/fit_job.h"
 #include "hydrofit/output.h"
 #include "hydrofit/simulate.h"
 #include "io/json.h"
@@ -90,15 +91,62 @@ void ReadStatistics(const BatchConfig& c, const std::string& folder,
   if (wall_time != nullptr) *wall_time = summary.value("wall_time_s", 0.0);
 }
 
-// Whether folder holds a complete run of these overrides.
+// The statistics of a finished fit from its fit.json, with their units:
+// a parameter's value or std_error, or the fit's cost_after or iterations;
+// InputError naming a parameter the fit does not have.
+void ReadFitStatistics(const BatchConfig& c, const std::string& folder,
+                       std::vector<double>* values,
+                       std::vector<std::string>* units) {
+  const json::Json fit = json::ReadFile((fs::path(folder) / "fit.json").string());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  values->assign(c.statistics.size(), nan);
+  units->assign(c.statistics.size(), "");
+  auto number = [nan](const json::Json& v) {
+    return v.is_number() ? v.get<double>() : nan;
+  };
+  for (size_t s = 0; s < c.statistics.size(); ++s) {
+    const std::string& name = c.statistics[s];
+    if (name == "fit.cost") {
+      (*values)[s] = number(fit.at("cost_after"));
+      (*units)[s] = "-";
+      continue;
+    }
+    if (name == "fit.iterations") {
+      (*values)[s] = number(fit.at("iterations"));
+      (*units)[s] = "-";
+      continue;
+    }
+    const size_t dot = name.rfind('.');
+    const std::string parameter = name.substr(0, dot);
+    const std::string stat = name.substr(dot + 1);
+    std::vector<std::string> names;
+    bool found = false;
+    for (const json::Json& p : fit.at("parameters")) {
+      names.push_back(p.at("name").get<std::string>());
+      if (names.back() != parameter) continue;
+      (*values)[s] = number(p.at(stat));
+      (*units)[s] = p.value("unit", "");
+      found = true;
+    }
+    if (!found) {
+      throw InputError(c.source + ": statistics: no parameter '" + parameter +
+                       "' in the fit (" + name + "); expected one of " +
+                       io_internal::Join(names));
+    }
+  }
+}
+
+// Whether folder holds a complete run of these overrides (a fit's: its
+// fit.json, a case's: its summary.json).
 bool Finished(const std::string& folder,
-              const std::vector<KeyOverride>& overrides) {
+              const std::vector<KeyOverride>& overrides, bool fit) {
   const fs::path f(folder);
-  if (!fs::exists(f / "complete.json") || !fs::exists(f / "summary.json")) {
+  const char* const summary_file = fit ? "fit.json" : "summary.json";
+  if (!fs::exists(f / "complete.json") || !fs::exists(f / summary_file)) {
     return false;
   }
   try {
-    const json::Json summary = json::ReadFile((f / "summary.json").string());
+    const json::Json summary = json::ReadFile((f / summary_file).string());
     return summary.at("overrides") == json::Json(OverrideTexts(overrides));
   } catch (const std::exception&) {
     return false;  // unreadable: run it again
@@ -321,7 +369,8 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
       {"hydrofit_version", HYDROFIT_VERSION},
       {"batch_file", batch_path},
       {"name", c.name},
-      {"case_file", c.case_file},
+      {"case_file", c.case_file.empty() ? json::Json() : json::Json(c.case_file)},
+      {"fit_file", c.fit_file.empty() ? json::Json() : json::Json(c.fit_file)},
       {"overrides", json::Overrides(options.overrides)},
       {"combine", c.zip ? "zip" : "product"},
       {"vary", vary},
@@ -411,6 +460,28 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
   }
 
   const bool progress = options.progress && root;
+  const bool fit_batch = !c.fit_file.empty();
+  // a fit stops on a flag of its own kind: set from the batch's while the
+  // runs go on
+  std::atomic<bool> fit_stop{false};
+  std::atomic<bool> runs_done{false};
+  std::thread stop_watch;
+  if (fit_batch && options.stop != nullptr) {
+    stop_watch = std::thread([&]() {
+      while (!runs_done.load()) {
+        if (options.stop->load() != 0) fit_stop.store(true);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    });
+  }
+  struct JoinOnExit {
+    std::atomic<bool>* done;
+    std::thread* t;
+    ~JoinOnExit() {
+      done->store(true);
+      if (t->joinable()) t->join();
+    }
+  } join_stop_watch{&runs_done, &stop_watch};
   std::mutex mutex;  // result.statistic_units, done, progress lines
   size_t done = 0;
   // a finished run's units and line (under the mutex)
@@ -437,9 +508,27 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
     const auto t0 = Clock::now();
     std::vector<std::string>& units = run_units[i];
     try {
-      if (options.resume && Finished(r.folder, overrides[i])) {
-        ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
+      if (options.resume && Finished(r.folder, overrides[i], fit_batch)) {
+        if (fit_batch) {
+          ReadFitStatistics(c, r.folder, &r.statistics, &units);
+          r.wall_time = json::ReadFile(
+                            (fs::path(r.folder) / "fit.json").string())
+                            .value("wall_time_s", 0.0);
+        } else {
+          ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
+        }
         r.status = "resumed";
+      } else if (fit_batch) {
+        FitJobOptions fo;
+        fo.progress = false;
+        fo.threads = 1;  // the batch runs its fits in parallel instead
+        fo.stop = &fit_stop;
+        fo.overrides = overrides[i];
+        const FitJobResult fit = RunFitJob(c.fit_file, r.folder, fo);
+        ReadFitStatistics(c, r.folder, &r.statistics, &units);
+        // a fit stopped by Ctrl-C wrote its best estimate: not a finished run
+        r.status = fit.fit.interrupted ? "interrupted" : "ok";
+        r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
       } else {
         SimulateOptions so;
         so.progress = false;

@@ -19,7 +19,8 @@ namespace {
 int Batch(const std::vector<std::string>& args) {
   hydrofit::cli::CommandLine cl(
       "batch",
-      "Runs one case over a set of variations: lists or ranges of values for "
+      "Runs one case (or one fit file: a fit per run) over a set of "
+      "variations: lists or ranges of values for "
       "any key paths (waves.seed, waves.height, current.speed, ...), "
       "combined as a product or a zip, or a table of runs (a CSV file, a "
       "column per key path). Each run writes its own folder "
@@ -35,7 +36,7 @@ int Batch(const std::vector<std::string>& args) {
   cl.Positional("BATCH.yaml", "batch file", "the batch (docs/batch.md)",
                 &batch_path);
   cl.Out(&out_dir, "DIR", "output directory (created if missing)");
-  cl.Set(&o.overrides, "the case, for every run");
+  cl.Set(&o.overrides, "the case (a batch of fits: the fit file), for every run");
   cl.Threads(&o.threads,
              "run N runs at a time (default: all cores; under mpirun, per "
              "rank, the machine's cores shared among its ranks; the results "

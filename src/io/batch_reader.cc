@@ -38,6 +38,12 @@ const std::vector<std::string>& StatisticKinds() {
   return kinds;
 }
 
+// Of a fit batch: a parameter's, or the fit's own (fit.cost, fit.iterations).
+const std::vector<std::string>& FitStatisticKinds() {
+  static const std::vector<std::string> kinds = {"value", "std_error"};
+  return kinds;
+}
+
 // The values of one varied key: a list of scalars, or {from, to, step} or
 // {from, to, count}.
 std::vector<std::string> ReadValues(const io_internal::YamlNode& n,
@@ -235,24 +241,36 @@ BatchConfig ReadBatchConfig(const std::string& path) {
   }
   const io_internal::YamlFileKind kind{
       "batch",
-      "name, case, vary, table, combine, statistics, timeseries_channels, "
-      "statistics_from",
+      "name, case, fit, vary, table, combine, statistics, "
+      "timeseries_channels, statistics_from",
       "a name such as 'vary'"};
   const io_internal::YamlNodePtr root =
       io_internal::LoadYamlTree(text, path, kind);
   MapReader m(*root, "",
-              {"name", "case", "vary", "table", "combine", "statistics",
-               "timeseries_channels", "statistics_from"});
+              {"name", "case", "fit", "vary", "table", "combine",
+               "statistics", "timeseries_channels", "statistics_from"});
   BatchConfig c;
   c.source = path;
   c.name = fs::path(path).stem().string();
   m.String("name", "a batch name", false, &c.name);
-  const std::string case_file =
-      ReadString(m.NeedExpecting("case", "the path of the case file run"),
-                 "case", "the path of a case file");
-  c.case_file = (fs::path(path).parent_path() / case_file).lexically_normal()
-                    .string();
-  if (c.case_file.empty()) c.case_file = case_file;
+  // a case, or a fit file: one of them
+  const io_internal::YamlNode* fit = m.Find("fit");
+  if (fit != nullptr && m.Find("case") != nullptr) {
+    m.FailAtKey("fit", "a batch runs a case or a fit file; got both case and "
+                       "fit, expected one of them");
+  }
+  const std::string file =
+      fit != nullptr
+          ? ReadString(*fit, "fit", "the path of a fit file")
+          : ReadString(m.NeedExpecting("case",
+                                       "the path of the case file run (or "
+                                       "fit: a fit file)"),
+                       "case", "the path of a case file");
+  std::string resolved =
+      (fs::path(path).parent_path() / file).lexically_normal().string();
+  if (resolved.empty()) resolved = file;
+  (fit != nullptr ? c.fit_file : c.case_file) = resolved;
+  const bool fit_batch = fit != nullptr;
 
   const io_internal::YamlNode* table = m.Find("table");
   const io_internal::YamlNode* vary =
@@ -329,6 +347,20 @@ BatchConfig ReadBatchConfig(const std::string& path) {
         ReadString(*stats[i], p, "channel.statistic (surge.std)");
     const size_t dot = s.rfind('.');
     const std::string stat = dot == std::string::npos ? "" : s.substr(dot + 1);
+    if (fit_batch) {
+      const bool own = s == "fit.cost" || s == "fit.iterations";
+      if (!own && (dot == std::string::npos || dot == 0 ||
+                   !io_internal::Contains(FitStatisticKinds(), stat))) {
+        Fail(*stats[i], p,
+             "not a statistic of a fit; got " + Describe(*stats[i]) +
+                 ", expected a parameter's name (as fit.json has it), '.', "
+                 "and value or std_error (cd.columns.value), or fit.cost or "
+                 "fit.iterations" +
+                 io_internal::DidYouMean(stat, FitStatisticKinds()));
+      }
+      c.statistics.push_back(s);
+      continue;
+    }
     if (dot == std::string::npos || dot == 0 ||
         !io_internal::Contains(StatisticKinds(), stat)) {
       Fail(*stats[i], p,
@@ -338,6 +370,16 @@ BatchConfig ReadBatchConfig(const std::string& path) {
                io_internal::DidYouMean(stat, StatisticKinds()));
     }
     c.statistics.push_back(s);
+  }
+  if (fit_batch) {
+    for (const char* key : {"timeseries_channels", "statistics_from"}) {
+      if (m.Find(key) != nullptr) {
+        m.FailAtKey(key, std::string("not a key of a fit batch; got ") + key +
+                             ", expected it only with case: (a fit's "
+                             "statistics come from its fit.json)");
+      }
+    }
+    return c;
   }
   if (const io_internal::YamlNode* v = m.Find("timeseries_channels")) {
     const auto& items = ReadList(*v, "timeseries_channels",

@@ -1763,7 +1763,9 @@ void BatchSection(const Inputs& in, ReportPage* page) {
   page->Table(
       "Batch (batch.json)", {"item", "value"},
       {{"name", j.StringAt("name", "-")},
-       {"case file", j.StringAt("case_file", "-")},
+       j.StringAt("fit_file").empty()
+           ? std::vector<std::string>{"case file", j.StringAt("case_file", "-")}
+           : std::vector<std::string>{"fit file", j.StringAt("fit_file")},
        {"varied", vary_text.empty() ? "-" : vary_text},
        {"combined", j.StringAt("combine", "-")},
        {"runs planned, finished, failed",
