@@ -346,6 +346,41 @@ TEST(BatchStatistics, GumbelByMoments) {
   EXPECT_NEAR(f.location, std::log(1000.0), 0.02 * std::log(1000.0));
   EXPECT_NEAR(f.scale, 1.0, 0.05);
   EXPECT_TRUE(std::isnan(FitGumbel({1.0}).location));
+  // the standard error of the location: sqrt(1.16782 / n) beta
+  EXPECT_NEAR(max.location_std_error, std::sqrt(1.16782 / 4.0) * beta, 1e-5);
+}
+
+// The interval of the most probable extreme covers the true mode as often
+// as it says: 4000 studies of 20 maxima each drawn from a Gumbel
+// distribution (mode 10, scale 2, by the inverse of its distribution
+// function) and 4000 of 20 minima, the interval from each. Measured: 93.5 %
+// of the maxima's and 94.3 % of the minima's intervals hold the mode here,
+// 93.8 to 94.6 % over six other generator seeds (the asymptotic standard
+// error is a little small at n = 20; Student's quantile makes most of it
+// up). Accepted from 92.5 to 97 %: the binomial spread of 4000 draws at
+// 94 % is 0.4 %, and 92.5 % lies 2.5 of them below the lowest measured.
+TEST(BatchStatistics, TheGumbelModeIntervalCovers) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const bool minima : {false, true}) {
+    int covered = 0;
+    const int studies = 4000;
+    for (int k = 0; k < studies; ++k) {
+      std::vector<double> x(20);
+      for (double& v : x) {
+        const double y = -std::log(-std::log(u(random)));  // standard maxima
+        v = minima ? 10.0 - 2.0 * y : 10.0 + 2.0 * y;
+      }
+      const GumbelFit f = FitGumbel(x, minima);
+      covered += f.location_ci95_low <= 10.0 && 10.0 <= f.location_ci95_high;
+    }
+    const double share = static_cast<double>(covered) / studies;
+    std::printf("Gumbel %s: the mode's interval covered it in %.1f %% of %d "
+                "studies\n", minima ? "minima" : "maxima", 100.0 * share,
+                studies);
+    EXPECT_GT(share, 0.925);
+    EXPECT_LT(share, 0.97);
+  }
 }
 
 TEST(BatchStatistics, StudentQuantiles) {

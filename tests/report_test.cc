@@ -731,8 +731,13 @@ TEST_F(ReportCli, BatchSeeds) {
                             v.Find("mean")->ToText() + "</td>";
     EXPECT_NE(html.find(row), std::string::npos) << row;
   }
-  EXPECT_NE(html.find(st->Find("surge.min")->Find("gumbel")->Find(
-                          "most_probable")->ToText() + " (scale"),
+  // the Gumbel mode with its interval, as batch.json has them
+  const JsonValue* gumbel = st->Find("surge.min")->Find("gumbel");
+  const JsonValue* ci = gumbel->Find("most_probable_ci95");
+  EXPECT_NE(html.find(gumbel->Find("most_probable")->ToText() + " (95 %: " +
+                      ci->items()[0].ToText() + " .. " +
+                      ci->items()[1].ToText() + "; scale " +
+                      gumbel->Find("scale")->ToText() + ")"),
             std::string::npos);
   EXPECT_EQ(html.find("Runs that failed"), std::string::npos);
   EXPECT_EQ(html.find("did not finish"), std::string::npos);

@@ -152,9 +152,19 @@ struct BatchResult {
 /// (minima: mean + gamma beta), gamma Euler's constant. The location is the
 /// distribution's mode: the most probable extreme of one realisation of the
 /// same length. NaN below 2 values.
+///
+/// The location's standard error is the moment estimator's asymptotic one,
+/// sqrt(1.1678 / n) beta (its variance from those of the mean and the
+/// standard deviation of a Gumbel sample and their covariance: skewness
+/// 1.1395, kurtosis 5.4), and its 95 % interval location -+ t(0.975, n - 1)
+/// standard errors (Student's quantile for the few realisations a study
+/// has; batch_test checks its coverage by Monte Carlo).
 struct GumbelFit {
   double location = std::numeric_limits<double>::quiet_NaN();
   double scale = std::numeric_limits<double>::quiet_NaN();
+  double location_std_error = std::numeric_limits<double>::quiet_NaN();
+  double location_ci95_low = std::numeric_limits<double>::quiet_NaN();
+  double location_ci95_high = std::numeric_limits<double>::quiet_NaN();
 };
 GumbelFit FitGumbel(const std::vector<double>& x, bool minima = false);
 

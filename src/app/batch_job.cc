@@ -181,6 +181,20 @@ GumbelFit FitGumbel(const std::vector<double>& x, bool minima) {
   f.scale = sd * std::sqrt(6.0) / kPi;
   f.location = minima ? mean + kEulerGamma * f.scale
                       : mean - kEulerGamma * f.scale;
+  // mu = mean -+ c s with c = gamma sqrt(6) / pi: var(mu) = var(mean) + c^2
+  // var(s) -+ 2 c cov(mean, s), with var(s) = sigma^2 (kurtosis - 1) /
+  // (4 n) and cov(mean, s) = skewness sigma^2 / (2 n) (the sign of the
+  // skewness and of the term flip together for minima): sigma^2 / n (1 +
+  // c^2 1.1 - c 1.13955) = 1.16782 beta^2 / n
+  const double c = kEulerGamma * std::sqrt(6.0) / kPi;
+  constexpr double kSkewness = 1.1395470994046486;  // 12 sqrt(6) zeta(3) / pi^3
+  constexpr double kKurtosis = 5.4;
+  const double factor = kPi * kPi / 6.0 *
+                        (1.0 + c * c * (kKurtosis - 1.0) / 4.0 - c * kSkewness);
+  f.location_std_error = std::sqrt(factor / n) * f.scale;
+  const double t = StudentT975(static_cast<int>(n) - 1);
+  f.location_ci95_low = f.location - t * f.location_std_error;
+  f.location_ci95_high = f.location + t * f.location_std_error;
   return f;
 }
 
@@ -347,9 +361,14 @@ void WriteBatchFiles(const std::string& batch_path, const std::string& out_dir,
       const std::string kind = name.substr(name.rfind('.') + 1);
       if ((kind == "max" || kind == "min") && n >= 3) {
         const GumbelFit fit = FitGumbel(x, kind == "min");
-        st["gumbel"] = {{"most_probable", json::Number(fit.location)},
-                        {"scale", json::Number(fit.scale)},
-                        {"method", "moments"}};
+        st["gumbel"] = {
+            {"most_probable", json::Number(fit.location)},
+            {"most_probable_std_error", json::Number(fit.location_std_error)},
+            {"most_probable_ci95",
+             json::Json::array({json::Number(fit.location_ci95_low),
+                                json::Number(fit.location_ci95_high)})},
+            {"scale", json::Number(fit.scale)},
+            {"method", "moments"}};
       }
       stats[name] = std::move(st);
     }

@@ -3,8 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/cli_util.h"
 #include "cli/command_line.h"
@@ -97,20 +100,36 @@ int Batch(const std::vector<std::string>& args) {
   for (const std::string& key : hydrofit::BatchKeys(r.config)) {
     seeds_only = seeds_only && key == "waves.seed";
   }
-  // the means over the seeds (a matrix's statistics by group are in
-  // batch.json)
-  for (size_t s = 0; seeds_only && s < r.config.statistics.size(); ++s) {
-    double sum = 0.0;
-    int n = 0;
-    for (const hydrofit::BatchRunResult& run : r.runs) {
-      if (std::isfinite(run.statistics[s])) {
-        sum += run.statistics[s];
-        ++n;
+  // a seed study's statistics as batch.json's summary has them (a
+  // matrix's, by group, are there too): the mean with its interval, and a
+  // max's or min's Gumbel most probable value with its
+  if (seeds_only) {
+    const nlohmann::json summary =
+        nlohmann::json::parse(std::ifstream(r.json)).at("summary");
+    const nlohmann::json& stats = summary.at(0).at("statistics");
+    auto number = [](const nlohmann::json& v) {
+      return v.is_number() ? v.get<double>() : NAN;
+    };
+    for (const std::string& name : r.config.statistics) {
+      const nlohmann::json& st = stats.at(name);
+      const std::string unit = st.value("unit", "");
+      std::printf("  %-28s mean %.6g %s over %d runs", name.c_str(),
+                  number(st.at("mean")), unit.c_str(), st.value("runs", 0));
+      if (st.at("ci95_of_mean").is_array()) {
+        std::printf(" (95 %%: %.6g to %.6g)",
+                    number(st.at("ci95_of_mean").at(0)),
+                    number(st.at("ci95_of_mean").at(1)));
+      }
+      std::printf("\n");
+      if (st.contains("gumbel")) {
+        const nlohmann::json& g = st.at("gumbel");
+        std::printf("  %-28s Gumbel most probable %.6g %s (95 %%: %.6g to "
+                    "%.6g)\n",
+                    "", number(g.at("most_probable")), unit.c_str(),
+                    number(g.at("most_probable_ci95").at(0)),
+                    number(g.at("most_probable_ci95").at(1)));
       }
     }
-    std::printf("  %-32s mean %.6g %s over %d runs\n",
-                r.config.statistics[s].c_str(), n ? sum / n : NAN,
-                r.statistic_units[s].c_str(), n);
   }
   std::printf("  results: %s\n           %s\n", r.csv.c_str(), r.json.c_str());
   if (report) hydrofit::cli::ReportAfter("batch", out_dir);

@@ -1858,8 +1858,11 @@ void BatchSection(const Inputs& in, ReportPage* page) {
                  ? Fmt(VectorEntry(ci, 0)) + " .. " + Fmt(VectorEntry(ci, 1))
                  : "-",
              v.Find("gumbel") != nullptr
-                 ? TextAt(v, "gumbel.most_probable") + " (scale " +
-                       TextAt(v, "gumbel.scale") + ")"
+                 ? TextAt(v, "gumbel.most_probable") + " (95 %: " +
+                       Fmt(VectorEntry(v.At("gumbel.most_probable_ci95"), 0)) +
+                       " .. " +
+                       Fmt(VectorEntry(v.At("gumbel.most_probable_ci95"), 1)) +
+                       "; scale " + TextAt(v, "gumbel.scale") + ")"
                  : "-"});
       }
     }
@@ -1873,10 +1876,12 @@ void BatchSection(const Inputs& in, ReportPage* page) {
       "of many more seeds would lie, not where one more run would). For a "
       "max or min over 3 runs or more, the Gumbel distribution fitted to "
       "them by moments: its mode is the most probable extreme of one run of "
-      "this duration.");
+      "this duration, given with its 95 % interval (the moment estimator's "
+      "standard error sqrt(1.1678 / n) x scale, Student's t).");
   page->Table("Statistics by group (batch.json summary)",
               {"group", "statistic", "runs", "mean", "std", "min", "max",
-               "95 % interval of the mean", "Gumbel most probable"},
+               "95 % interval of the mean",
+               "Gumbel most probable (95 % interval; scale)"},
               rows);
   if (names.empty() || runs.empty()) return;
 
