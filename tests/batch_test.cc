@@ -42,6 +42,19 @@ std::string BatchError(const std::string& text) {
   return "";
 }
 
+// Options of a quiet batch whose every run lasts `duration` seconds.
+BatchOptions QuietBatch(double duration) {
+  BatchOptions o;
+  o.progress = false;
+  o.overrides.resize(1);
+  std::string error;
+  EXPECT_TRUE(ParseKeyOverride(
+      "simulation.duration=" + json::NumberText(duration), &o.overrides[0],
+      &error))
+      << error;
+  return o;
+}
+
 const std::string kCase =
     "case: " + SourcePath("data/issc_tlp/bretschneider_current.yaml") + "\n";
 
@@ -199,13 +212,8 @@ TEST(BatchRun, ATableRowIsTheCaseWithItsValues) {
   Write("rows.csv", "waves.hs,waves.tp\n6,12\n-1,12\n");
   const fs::path batch = Write(
       "rows.yaml", kCase + "table: rows.csv\nstatistics: [surge.std]\n");
-  BatchOptions o;
-  o.progress = false;
+  BatchOptions o = QuietBatch(40);
   o.threads = 2;
-  o.overrides.resize(1);
-  std::string error;
-  ASSERT_TRUE(ParseKeyOverride("simulation.duration=40", &o.overrides[0],
-                               &error));
   const fs::path dir = testing::ScratchDir("batch") / "rows";
   const BatchResult r = RunBatch(batch.string(), dir.string(), o);
   ASSERT_EQ(r.runs.size(), 2u);
@@ -217,6 +225,7 @@ TEST(BatchRun, ATableRowIsTheCaseWithItsValues) {
   SimulateOptions so;
   so.progress = false;
   so.overrides = o.overrides;
+  std::string error;
   for (const char* kv : {"waves.hs=6", "waves.tp=12"}) {
     so.overrides.emplace_back();
     ASSERT_TRUE(ParseKeyOverride(kv, &so.overrides.back(), &error));
@@ -406,12 +415,7 @@ TEST(BatchRun, RunsEqualSimulationsAndThreadsEqualSerial) {
                         "vary: {waves.seed: [1, 2, 3]}\n"
                         "statistics: [tendon_t1_tension.max, surge.std]\n"
                         "statistics_from: ramp\n");
-  BatchOptions o;
-  o.progress = false;
-  o.overrides.resize(1);
-  std::string error;
-  ASSERT_TRUE(ParseKeyOverride("simulation.duration=40", &o.overrides[0],
-                               &error));
+  BatchOptions o = QuietBatch(40);
   const fs::path dir = testing::ScratchDir("batch");
   o.threads = 1;
   const BatchResult serial = RunBatch(batch.string(), (dir / "s").string(), o);
@@ -443,6 +447,7 @@ TEST(BatchRun, RunsEqualSimulationsAndThreadsEqualSerial) {
   so.stats_from = -1.0;
   so.overrides = o.overrides;
   KeyOverride seed;
+  std::string error;
   ASSERT_TRUE(ParseKeyOverride("waves.seed=2", &seed, &error));
   so.overrides.push_back(seed);
   RunSimulate(SourcePath("data/issc_tlp/bretschneider_current.yaml"),
@@ -474,12 +479,7 @@ TEST(BatchRun, TheSummaryGroupsTheSeedsOfEachSeaState) {
       "groups.yaml", kCase +
                          "vary: {waves.hs: [4, 8], waves.seed: [1, 2, 3]}\n"
                          "statistics: [surge.max]\n");
-  BatchOptions o;
-  o.progress = false;
-  o.overrides.resize(1);
-  std::string error;
-  ASSERT_TRUE(ParseKeyOverride("simulation.duration=20", &o.overrides[0],
-                               &error));
+  BatchOptions o = QuietBatch(20);
   const BatchResult r = RunBatch(
       batch.string(), (testing::ScratchDir("batch") / "g").string(), o);
   const json::Json js = json::ReadFile(r.json);
@@ -502,13 +502,8 @@ TEST(BatchRun, AFailedRunIsRecordedAndResumeRunsTheRest) {
       "heights.yaml", kCase +
                           "vary: {waves.hs: [2, -1, 4]}\n"
                           "statistics: [surge.max]\n");
-  BatchOptions o;
-  o.progress = false;
+  BatchOptions o = QuietBatch(30);
   o.threads = 2;
-  o.overrides.resize(1);
-  std::string error;
-  ASSERT_TRUE(ParseKeyOverride("simulation.duration=30", &o.overrides[0],
-                               &error));
   const fs::path dir = testing::ScratchDir("batch") / "h";
   const BatchResult r = RunBatch(batch.string(), dir.string(), o);
   EXPECT_EQ(r.failed, 1);
