@@ -67,6 +67,19 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND HYDROFIT_TEST_PYTHON3)
   set_tests_properties(MpiFit PROPERTIES TIMEOUT 600)
 endif()
 
+# A command built without MPI refuses to run as one of several ranks (each
+# would run the whole command into one DIR): the launcher's environment
+# alone, no mpirun needed
+if(NOT MPI_CXX_FOUND)
+  add_test(NAME NoMpiRefusesToRunAsRanks
+    COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2
+            $<TARGET_FILE:hydrofit_cli> batch
+            ${PROJECT_SOURCE_DIR}/data/issc_tlp/batch_seeds.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/no_mpi_never_written)
+  set_tests_properties(NoMpiRefusesToRunAsRanks PROPERTIES
+    PASS_REGULAR_EXPRESSION "started as one of 2 ranks of an MPI job, but this hydrofit was built without MPI")
+endif()
+
 # The fuzz targets (fuzz/), a short run of each: 20 s per reader under
 # libFuzzer with ASan and UBSan, built by clang into build/fuzz (scripts/
 # setup.sh builds them when clang is present; skipped, exit 77, without it).
