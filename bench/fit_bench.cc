@@ -3,7 +3,8 @@
 // narrowest width with a slot per parameter) in double forward runs of the
 // same case, for 1, 3 and 8 parameters, in the shipped regular-wave example
 // (truth.yaml, 120 s) and in the Bretschneider sea (600 s, the precomputed
-// sea); and whole fits of the shipped examples (fit_cd.yaml, fit_joint.yaml).
+// sea); whole fits of the shipped examples (fit_cd.yaml, fit_joint.yaml);
+// and a fit of two records on 1 and 2 threads.
 // Counter jacobian_in_double_runs: the Jacobian's wall time over a double
 // run's, both measured inside the benchmark. Run: ./build/bench/fit_bench
 // (docs/benchmarks.md). Compare ratios from one run.
@@ -117,6 +118,28 @@ void BM_JacobianCost(benchmark::State& state) {
   state.counters["jacobian_in_double_runs"] = jacobian / forward;
 }
 
+// The records of a fit on 1 and 2 threads (issue 16): the NTNU section's
+// joint fit of two records (five parameters), held to three iterations so
+// that the share of the record simulations is what is timed. The two give
+// the same fit to the last bit (fit_test); the ratio of their wall times is
+// what the threads buy. Counter evaluations: the solver's iterations.
+void BM_FitRecordsOnThreads(benchmark::State& state) {
+  const std::string file = std::string(HYDROFIT_SOURCE_DIR) +
+                           "/data/ntnu_2d_section/fit_joint.yaml";
+  for (auto _ : state) {
+    FitJobOptions o;
+    o.progress = false;
+    o.threads = static_cast<int>(state.range(0));
+    o.overrides.resize(1);
+    std::string error;
+    ParseKeyOverride("solver.max_iterations=3", &o.overrides[0], &error);
+    const FitJobResult r =
+        RunFitJob(file, "/tmp/hydrofit_fit_bench_threads", o);
+    state.counters["iterations"] = r.fit.iterations;
+    state.counters["records"] = 2;
+  }
+}
+
 void BM_FitShippedExample(benchmark::State& state) {
   const char* file = state.range(0) == 0 ? "fit_cd.yaml" : "fit_joint.yaml";
   for (auto _ : state) {
@@ -134,6 +157,9 @@ BENCHMARK(BM_Jacobian8Parameters)
     ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_JacobianCost)
     ->ArgsProduct({{1, 3, 8}, {0, 1}})
+    ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_FitRecordsOnThreads)
+    ->Arg(1)->Arg(2)
     ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_FitShippedExample)
     ->Arg(0)->Arg(1)
