@@ -319,6 +319,13 @@ TEST(BatchRun, AFitBatchRunIsTheFitWithItsValues) {
   EXPECT_EQ(json::NumberText(single.fit.value[0]),
             json::NumberText(r.runs[1].statistics[0]));
   EXPECT_EQ(single.fit.iterations, r.runs[1].statistics[1]);
+  // --resume keeps both fits, read back from their fit.json
+  o.resume = true;
+  const BatchResult again = RunBatch(batch.string(), dir.string(), o);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(again.runs[i].status, "resumed") << i;
+    EXPECT_EQ(again.runs[i].statistics, r.runs[i].statistics) << i;
+  }
   const json::Json js = json::ReadFile(r.json);
   EXPECT_TRUE(js.at("case_file").is_null());
   EXPECT_EQ(js.at("fit_file"),
