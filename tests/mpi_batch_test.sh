@@ -10,13 +10,7 @@
 #
 #   tests/mpi_batch_test.sh HYDROFIT MPIEXEC SOURCE_DIR PYTHON
 set -euo pipefail
-hydrofit=$1 mpiexec=$2 src=$3 python=$4
-work=$(mktemp -d "${TMPDIR:-/tmp}/hydrofit_mpi.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-# Open MPI refuses to start as root unless told (containers, CI machines)
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# no network probing for the local job: shared memory and the loopback
-export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "${BASH_SOURCE[0]}")/mpi_env.sh" "$@"
 
 cat > "$work/seeds.yaml" <<EOF
 case: $src/data/issc_tlp/bretschneider_current.yaml

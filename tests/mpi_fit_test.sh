@@ -10,11 +10,7 @@
 #
 #   tests/mpi_fit_test.sh HYDROFIT MPIEXEC SOURCE_DIR PYTHON
 set -euo pipefail
-hydrofit=$1 mpiexec=$2 src=$3 python=$4
-work=$(mktemp -d "${TMPDIR:-/tmp}/hydrofit_mpi_fit.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "${BASH_SOURCE[0]}")/mpi_env.sh" "$@"
 fit=$src/data/ntnu_2d_section/fit_joint.yaml
 args=(--quiet --threads 1 --set solver.max_iterations=3)
 
