@@ -93,11 +93,13 @@ void ReadStatistics(const BatchConfig& c, const std::string& folder,
 
 // The statistics of a finished fit from its fit.json, with their units:
 // a parameter's value or std_error, or the fit's cost_after or iterations;
-// InputError naming a parameter the fit does not have.
+// InputError naming a parameter the fit does not have. *wall_time (when
+// given): the fit's own, from the same file.
 void ReadFitStatistics(const BatchConfig& c, const std::string& folder,
                        std::vector<double>* values,
-                       std::vector<std::string>* units) {
+                       std::vector<std::string>* units, double* wall_time) {
   const json::Json fit = json::ReadFile((fs::path(folder) / "fit.json").string());
+  if (wall_time != nullptr) *wall_time = fit.value("wall_time_s", 0.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   values->assign(c.statistics.size(), nan);
   units->assign(c.statistics.size(), "");
@@ -529,10 +531,7 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
     try {
       if (options.resume && Finished(r.folder, overrides[i], fit_batch)) {
         if (fit_batch) {
-          ReadFitStatistics(c, r.folder, &r.statistics, &units);
-          r.wall_time = json::ReadFile(
-                            (fs::path(r.folder) / "fit.json").string())
-                            .value("wall_time_s", 0.0);
+          ReadFitStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
         } else {
           ReadStatistics(c, r.folder, &r.statistics, &units, &r.wall_time);
         }
@@ -544,7 +543,7 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
         fo.stop = &fit_stop;
         fo.overrides = overrides[i];
         const FitJobResult fit = RunFitJob(c.fit_file, r.folder, fo);
-        ReadFitStatistics(c, r.folder, &r.statistics, &units);
+        ReadFitStatistics(c, r.folder, &r.statistics, &units, nullptr);
         // a fit stopped by Ctrl-C wrote its best estimate: not a finished run
         r.status = fit.fit.interrupted ? "interrupted" : "ok";
         r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
