@@ -2,8 +2,8 @@
 # The input readers under libFuzzer with AddressSanitizer and
 # UndefinedBehaviorSanitizer (float-cast-overflow included; every report
 # fatal): the case reader, the fit reader, the record readers (delimited
-# text, OpenFAST .out, either xz-compressed), the WAMIT reader and the NEMOH
-# reader (fuzz/).
+# text, OpenFAST .out, either xz-compressed), the WAMIT reader, the NEMOH
+# reader and the batch reader with its CSV table of runs (fuzz/).
 #
 #   scripts/fuzz.sh [--seconds S] [--runs N] [--timeout S] [--targets a,b]
 #                   [--build DIR] [--out DIR]
@@ -14,7 +14,8 @@
 #              hang (default 10; a long run beside other work may need
 #              more, since a starved fuzzer's inputs take longer on the clock).
 # --targets    some of case_reader, fit_reader, record_reader, wamit_reader,
-#              nemoh_reader (default all five, one after the other).
+#              nemoh_reader, batch_reader (default all six, one after the
+#              other).
 # --build DIR  where the targets are built with clang (default build/fuzz;
 #              scripts/setup.sh builds them there when clang is present).
 # --out DIR    default out/fuzz: per target its corpus (the seeds from data/,
@@ -29,7 +30,7 @@
 # 1000000); docs/errors.md has the counts reached.
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
-SECONDS_EACH=60 RUNS="" TIMEOUT=10 TARGETS=case_reader,fit_reader,record_reader,wamit_reader,nemoh_reader
+SECONDS_EACH=60 RUNS="" TIMEOUT=10 TARGETS=case_reader,fit_reader,record_reader,wamit_reader,nemoh_reader,batch_reader
 BUILD=$REPO/build/fuzz OUT=$REPO/out/fuzz
 while [ $# -gt 0 ]; do
   case $1 in
@@ -97,13 +98,19 @@ for v in nemoh_v2.3 nemoh_v3.0.2; do
     printf '\n=exc=\n'; first_rows "$d/Results/ExcitationForce.tec"
     printf '\n=kh=\n'; cat "$d/Mesh/KH.dat"; } > "$OUT/nemoh_reader/corpus/sphere_$v"
 done
+# the batch target's input: the batch file, then "=table=" and its CSV table
+# (the table: key renamed to the file the target writes, fuzz_runs.csv)
+seed batch_reader "$REPO"/data/**/batch*.yaml "$REPO"/tests/data/bad_inputs/batch_*.yaml
+{ sed 's/^table: .*/table: fuzz_runs.csv/' "$REPO/data/issc_tlp/batch_table.yaml"
+  printf '=table=\n'; cat "$REPO/data/issc_tlp/batch_table.csv"; } \
+  > "$OUT/batch_reader/corpus/batch_table_with_rows"
 
 FOUND=0
 json="{\"seconds_each\": $SECONDS_EACH, \"timeout_s\": $TIMEOUT, \"runs_limit\": ${RUNS:-null}, \"targets\": {"
 first=1
 for t in ${TARGETS//,/ }; do
   bin=$BUILD/${t}_fuzz
-  [ -x "$bin" ] || { echo "fuzz: unknown target '$t' (case_reader, fit_reader, record_reader, wamit_reader, nemoh_reader)" >&2; exit 2; }
+  [ -x "$bin" ] || { echo "fuzz: unknown target '$t' (case_reader, fit_reader, record_reader, wamit_reader, nemoh_reader, batch_reader)" >&2; exit 2; }
   rm -f "$OUT/$t"/crash-* "$OUT/$t"/leak-* "$OUT/$t"/timeout-* "$OUT/$t"/oom-*
   args=(-max_total_time="$SECONDS_EACH" -timeout="$TIMEOUT" -rss_limit_mb=2048
         -max_len=65536 -print_final_stats=1 -artifact_prefix="$OUT/$t/")
