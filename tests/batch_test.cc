@@ -17,6 +17,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/fit_job.h"
 #include "hydrofit/simulate.h"
+#include "app/root_failure.h"
 #include "io/json.h"
 #include "test_util.h"
 
@@ -531,6 +532,47 @@ TEST(BatchRun, AFailedRunIsRecordedAndResumeRunsTheRest) {
   EXPECT_EQ(again.runs[2].status, "ok");
   EXPECT_EQ(again.runs[0].statistics, r.runs[0].statistics);
   EXPECT_EQ(again.runs[2].statistics, r.runs[2].statistics);
+}
+
+// Under MPI the other ranks end with the root's kind of error, so with its
+// exit status (main.cc: 1 input, 2 divergence, 128 + N signal, 3 other):
+// each kind survives the trip through the outcome's text.
+TEST(BatchRanks, TheRootsFailureCrossesWithItsKind) {
+  using hydrofit::app_internal::RootFailure;
+  using hydrofit::app_internal::ThrowRootFailure;
+  auto cross = [](const std::exception& e) {
+    return hydrofit::json::Json::parse(RootFailure(e).dump());
+  };
+  ThrowRootFailure(hydrofit::json::Json::parse("{\"complete\": true}"));
+  try {
+    ThrowRootFailure(cross(hydrofit::InputError("b.yaml:3: bad")));
+    FAIL() << "no throw";
+  } catch (const hydrofit::InputError& e) {
+    EXPECT_STREQ(e.what(), "rank 0 stopped: b.yaml:3: bad");
+  }
+  try {
+    ThrowRootFailure(cross(hydrofit::DivergenceError("diverged", 12.5)));
+    FAIL() << "no throw";
+  } catch (const hydrofit::DivergenceError& e) {
+    EXPECT_EQ(e.time(), 12.5);
+    EXPECT_STREQ(e.what(), "rank 0 stopped: diverged");
+  }
+  try {
+    ThrowRootFailure(cross(hydrofit::InterruptedError("stopped", 15)));
+    FAIL() << "no throw";
+  } catch (const hydrofit::InterruptedError& e) {
+    EXPECT_EQ(e.signal(), 15);
+  }
+  try {
+    ThrowRootFailure(cross(std::runtime_error("disk full")));
+    FAIL() << "no throw";
+  } catch (const hydrofit::InputError&) {
+    FAIL() << "an other error crossed as bad input";
+  } catch (const hydrofit::DivergenceError&) {
+    FAIL() << "an other error crossed as a divergence";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "rank 0 stopped: disk full");
+  }
 }
 
 TEST(BatchCli, ExitStatusSaysWhetherARunFailed) {

@@ -41,3 +41,20 @@ if a != b:
 print("serial and mpirun fits equal; %d results from rank 1"
       % ranks["results_from_other_ranks"])
 PY
+
+# a fit that rank 0 stops after the ranks agreed on the input (its start
+# values diverge: the bad-input catalogue's fit_start_diverges, exit 2)
+# ends every rank with rank 0's status, so mpirun's status (one of the
+# ranks') is the serial command's, and nothing is written
+bad=$src/tests/data/bad_inputs/fit_start_diverges.yaml
+status=0
+(cd "$(dirname "$bad")" && "$hydrofit" fit "$bad" --out "$work/bad_serial" --quiet) \
+  > /dev/null 2>&1 || status=$?
+[ "$status" -eq 2 ] || { echo "serial fit_start_diverges: exit $status, expected 2" >&2; exit 1; }
+status=0
+(cd "$(dirname "$bad")" && "$mpiexec" -np 2 --oversubscribe "$hydrofit" fit "$bad" \
+  --out "$work/bad_mpi" --quiet) > "$work/bad.out" 2>&1 || status=$?
+[ "$status" -eq 2 ] ||
+  { echo "mpirun fit_start_diverges: exit $status, expected 2 as serial" >&2; cat "$work/bad.out" >&2; exit 1; }
+[ ! -e "$work/bad_mpi/fit.json" ] || { echo "a failed fit wrote fit.json" >&2; exit 1; }
+echo "a fit that rank 0 stops ends mpirun with its status (2)"

@@ -18,6 +18,7 @@
 #include "hydrofit/fit_job.h"
 #include "hydrofit/output.h"
 #include "hydrofit/simulate.h"
+#include "app/root_failure.h"
 #include "io/json.h"
 #include "io/text_util.h"
 
@@ -627,10 +628,7 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
     result.failed = outcome.value("failed", 0);
     result.wall_time =
         std::chrono::duration<double>(Clock::now() - start).count();
-    if (!outcome.value("error", std::string()).empty()) {
-      throw std::runtime_error("rank 0: " +
-                               outcome.value("error", std::string()));
-    }
+    app_internal::ThrowRootFailure(outcome);
     if (!outcome.value("complete", false)) {
       throw InterruptedError("stopped; rank 0 wrote what finished",
                              outcome.value("signal", 0));
@@ -642,7 +640,7 @@ BatchResult RunBatch(const std::string& batch_path, const std::string& out_dir,
     WriteBatchFiles(batch_path, out_dir, plan, options, start, &result);
   } catch (const std::exception& e) {
     if (ranks != nullptr) {
-      ranks->Finish(json::Json({{"error", e.what()}}).dump());
+      ranks->Finish(app_internal::RootFailure(e).dump());
     }
     throw;
   }

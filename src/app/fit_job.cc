@@ -30,6 +30,7 @@
 #include "hydrofit/output.h"
 #include "app/fit_records.h"
 #include "app/fit_setup.h"
+#include "app/root_failure.h"
 #include "io/json.h"
 
 namespace hydrofit {
@@ -610,6 +611,12 @@ std::string ComparisonCsv(const FitRecord& record, const LoadedRecord& loaded,
 
 }  // namespace app_internal
 
+namespace {
+FitJobResult FitOnRoot(const std::string& fit_path, const std::string& out_dir,
+                       const FitJobOptions& options, const LoadedFit& problem,
+                       std::chrono::steady_clock::time_point start_time);
+}  // namespace
+
 FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
                        const FitJobOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -635,22 +642,40 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
     if (own) std::rethrow_exception(own);
     if (!errors.empty()) throw InputError(errors);
     if (ranks->rank() != 0) {
-      const json::Json outcome = json::Json::parse(
+      app_internal::ThrowRootFailure(json::Json::parse(
           ServeFitRanks(loaded_fit->records, loaded_fit->parameters, ranks,
-                        options.threads));
-      if (outcome.value("error", false)) {
-        throw std::runtime_error("rank 0 stopped with an error");
-      }
+                        options.threads)));
       return FitJobResult();
     }
   }
-  // the root ends the others' service however it ends
-  struct EndRanks {
-    FitRanks* ranks;
-    std::string outcome = json::Json({{"error", true}}).dump();
-    ~EndRanks() { EndFitRanks(ranks, outcome); }
-  } end_ranks{ranks};
-  const LoadedFit& problem = *loaded_fit;
+  if (ranks == nullptr) {
+    return FitOnRoot(fit_path, out_dir, options, *loaded_fit, start_time);
+  }
+  // the root ends the others' service however it ends, and tells them how
+  // (so that every rank exits with the root's status)
+  FitJobResult out;
+  try {
+    out = FitOnRoot(fit_path, out_dir, options, *loaded_fit, start_time);
+  } catch (const std::exception& e) {
+    EndFitRanks(ranks, app_internal::RootFailure(e).dump());
+    throw;
+  } catch (...) {
+    EndFitRanks(ranks, json::Json({{"error", "other"}}).dump());
+    throw;
+  }
+  EndFitRanks(ranks, json::Json::object().dump());
+  return out;
+}
+
+namespace {
+
+// The fit itself, on the root (the only process without MPI): the solve,
+// the standard errors and checks, and the output set.
+FitJobResult FitOnRoot(const std::string& fit_path, const std::string& out_dir,
+                       const FitJobOptions& options, const LoadedFit& problem,
+                       std::chrono::steady_clock::time_point start_time) {
+  using Clock = std::chrono::steady_clock;
+  FitRanks* const ranks = options.ranks;
   const FitConfig& fc = problem.config;
   const std::vector<LoadedRecord>& loaded = problem.loaded;
   const std::vector<FitRecord>& records = problem.records;
@@ -1036,11 +1061,8 @@ FitJobResult RunFitJob(const std::string& fit_path, const std::string& out_dir,
   out.fit_json = (dir / "fit.json").string();
   WriteFileAtomically(out.fit_json, json::Dump(js));
   directory_lock.Publish();  // the set is complete
-  end_ranks.outcome = json::Json({{"error", false}}).dump();
   return out;
 }
-
-namespace {
 
 // A 64-bit seed for channel `name` of a record made with `seed`: FNV-1a of
 // the name, mixed with the seed by SplitMix64's finaliser (so that seeds 1
