@@ -45,7 +45,8 @@ add_library(hydrofit_readers STATIC
   ${ROOT}/src/waves/linear_wave_field.cc
   ${ROOT}/src/waves/spectra.cc
   ${ROOT}/src/waves/dispersion.cc
-  ${ROOT}/src/signal/channel_map.cc)
+  ${ROOT}/src/signal/channel_map.cc
+  ${ROOT}/src/util/format.cc)
 target_include_directories(hydrofit_readers
   PUBLIC ${ROOT}/include ${ROOT}/src)
 target_link_libraries(hydrofit_readers PUBLIC Eigen3::Eigen glog::glog

@@ -14,17 +14,14 @@
 #include <vector>
 
 #include "hydrofit/errors.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", x);
-  return buf;
-}
+using util::Num;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;

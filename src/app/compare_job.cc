@@ -26,6 +26,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
 #include "hydrofit/report.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
@@ -39,12 +40,7 @@ using app_internal::LoadedFit;
 using app_internal::LoadedRecord;
 using app_internal::ParameterUnit;
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 const char kValuesExpected[] =
     "expected a fit.json written by hydrofit fit: {\"parameters\": "

@@ -13,6 +13,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 
 const char* const kDofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", x);
-  return buf;
-}
+using util::Num;
 
 std::string Csv(double x) {
   char buf[32];

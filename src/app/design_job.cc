@@ -21,6 +21,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -121,11 +122,7 @@ using app_internal::LoadFitOptions;
 using app_internal::ParameterUnit;
 using app_internal::SimulateRecord;
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os << std::setprecision(4) << x;
-  return os.str();
-}
+std::string Num(double x) { return util::Num(x, 4); }
 
 // A prediction's members: jacobian_rank, log_det, std_error by parameter,
 // correlation.

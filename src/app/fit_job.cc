@@ -32,6 +32,7 @@
 #include "app/fit_setup.h"
 #include "app/root_failure.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -114,12 +115,7 @@ ResidualSpectrum ResidualSpectrumOf(const std::vector<double>& time,
   return out;
 }
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 [[noreturn]] void Fail(const FitConfig& f, int line, const std::string& key,
                        const std::string& what) {

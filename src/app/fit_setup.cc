@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hydrofit/dynamics.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace app_internal {
@@ -18,12 +19,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "hydrofit/output.h"
 #include "hydrofit/sensitivity_config.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -28,12 +29,7 @@ using app_internal::ParameterUnit;
 using app_internal::ParseQuantity;
 using app_internal::QuantityInfo;
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 [[noreturn]] void Fail(const SensitivityConfig& c, int line,
                        const std::string& key, const std::string& what) {

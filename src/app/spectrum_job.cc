@@ -15,6 +15,7 @@
 #include "hydrofit/fit_config.h"
 #include "hydrofit/output.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
@@ -23,11 +24,7 @@ namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCoherent = 0.9;  // coherence above which an RAO is trusted
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", x);
-  return buf;
-}
+using util::Num;
 
 // A CSV field: %.10g (independent of the C locale, no "-0"), "nan" when
 // not finite.

@@ -15,6 +15,7 @@
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
 #include "hydrofit/signal.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -28,12 +29,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxElementsPerMember = 10000;
 constexpr double kMaxSteps = 1e9;
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 // "file:line" of a case key, for messages.
 std::string Where(const CaseConfig& c, int line) {

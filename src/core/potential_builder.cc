@@ -21,6 +21,7 @@
 #include "hydrofit/model.h"
 #include "hydrofit/parameters.h"
 #include "hydrofit/radiation.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -32,12 +33,7 @@ const char* const kDofNames[6] = {"surge", "sway", "heave",
 constexpr double kPi = 3.14159265358979323846;
 using Complex = std::complex<double>;
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 // The line of the potential: key only for keys of that section (it may
 // also come from a base file, so other keys get no line).

@@ -29,6 +29,7 @@
 
 #include "hydrofit/errors.h"
 #include "io/json.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -545,12 +546,7 @@ class ProgressCallback : public ceres::IterationCallback {
   bool stopped_ = false;
 };
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(4);
-  os << x;
-  return os.str();
-}
+std::string Num(double x) { return util::Num(x, 4); }
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include "hydrofit/errors.h"
 #include "hydrofit/radiation.h"
 #include "radiation/filon.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
@@ -26,10 +27,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTailShareWarning = 0.01;
 constexpr double kLowFrequencyWarning = 0.10;
 
-std::string Num(double v, const char* format = "%.4g") {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
+std::string Num(double v, int significant = 4) {
+  return util::Num(v, significant);
 }
 
 std::string Entry(const char* name, int i, int j) {
@@ -39,7 +38,7 @@ std::string Entry(const char* name, int i, int j) {
 void CheckInputs(const HydroDatabase& db, const KernelOptions& o) {
   const std::string where = "ComputeRadiationKernel(" + db.source + "): ";
   auto bad = [&](const std::string& what, double v, const std::string& exp) {
-    throw InputError(where + what + " = " + Num(v, "%.6g") + "; expected " +
+    throw InputError(where + what + " = " + Num(v, 6) + "; expected " +
                      exp);
   };
   if (!(o.dt > 0.0) || !std::isfinite(o.dt)) {
@@ -53,9 +52,9 @@ void CheckInputs(const HydroDatabase& db, const KernelOptions& o) {
   constexpr double kMaxLags = 1e5;
   if (!(o.tau_extent / o.dt <= kMaxLags)) {
     throw InputError(where + "option tau_extent / dt = " +
-                     Num(o.tau_extent, "%.6g") + " s / " + Num(o.dt, "%.6g") +
-                     " s = " + Num(o.tau_extent / o.dt, "%.6g") +
-                     " lags; expected at most " + Num(kMaxLags, "%.6g") +
+                     Num(o.tau_extent, 6) + " s / " + Num(o.dt, 6) +
+                     " s = " + Num(o.tau_extent / o.dt, 6) +
+                     " lags; expected at most " + Num(kMaxLags, 6) +
                      " (a shorter extent or a longer step: irf --extent, "
                      "--dt; potential.kernel_extent, kernel_dt)");
   }
@@ -267,7 +266,7 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
       meta.warnings.push_back(
           Entry("B", j, j) + " < 0 at " + std::to_string(count) + " of " +
           std::to_string(nf) + " frequencies (most negative " + Num(worst) +
-          " at " + Num(worst_w) + " rad/s, " + Num(100.0 * rel, "%.3g") +
+          " at " + Num(worst_w) + " rad/s, " + Num(100.0 * rel, 3) +
           " % of max |" + Entry("B", j, j) +
           "|); used as given (BEM noise where the damping is nearly zero)");
     }
@@ -282,7 +281,7 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
       if (meta.tail_share[j] > kTailShareWarning) {
         meta.warnings.push_back(
             "the tail past w_N = " + Num(wn) + " rad/s carries " +
-            Num(100.0 * meta.tail_share[j], "%.3g") + " % of int " +
+            Num(100.0 * meta.tail_share[j], 3) + " % of int " +
             Entry("B", j, j) +
             " dw: the database may end before the damping has decayed");
       }
@@ -290,7 +289,7 @@ RadiationKernel ComputeRadiationKernel(const HydroDatabase& db,
       if (first > kLowFrequencyWarning * b_max(j, j)) {
         meta.warnings.push_back(
             Entry("B", j, j) + "(w_1 = " + Num(meta.omega_first) +
-            " rad/s) is " + Num(100.0 * first / b_max(j, j), "%.3g") +
+            " rad/s) is " + Num(100.0 * first / b_max(j, j), 3) +
             " % of its maximum: the straight line from B(0) = 0 matters (a "
             "3D floating body has B -> 0 as w -> 0; a 2D section does not)");
       }

@@ -12,6 +12,7 @@
 
 #include "hydrofit/model.h"
 #include "hydrofit/radiation.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -27,12 +28,7 @@ constexpr int kMaxFrequencies = 4001;
 // tau_max candidates for the nearest passive value, over the kernel's extent
 constexpr int kTauCandidates = 60;
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
+std::string Num(double x) { return util::Num(x, 4); }
 
 // The trapezoid weights of the convolution times the taper, one per lag
 // (up to the last lag inside tau_max).

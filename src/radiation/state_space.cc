@@ -16,6 +16,7 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/radiation.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace {
@@ -32,10 +33,8 @@ constexpr double kPassivityTolerance = 1e-9;
 
 const char* const kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-std::string Num(double v, const char* format = "%.4g") {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
+std::string Num(double v, int significant = 4) {
+  return util::Num(v, significant);
 }
 
 std::string Entry(int i, int j) {
@@ -105,7 +104,7 @@ KernelRealization RealizeKernel(const std::vector<Matrix6d>& kernel, double dt,
                                 const RealizationOptions& o) {
   const std::string where = "RealizeKernel: ";
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) {
-    throw InputError(where + "option tolerance = " + Num(o.tolerance, "%.6g") +
+    throw InputError(where + "option tolerance = " + Num(o.tolerance, 6) +
                      "; expected a relative error > 0");
   }
   if (o.max_order < 1) {
@@ -117,7 +116,7 @@ KernelRealization RealizeKernel(const std::vector<Matrix6d>& kernel, double dt,
                      std::to_string(o.max_hankel) + "; expected >= 2");
   }
   if (!(dt > 0.0)) {
-    throw InputError(where + "dt = " + Num(dt, "%.6g") +
+    throw InputError(where + "dt = " + Num(dt, 6) +
                      "; expected a kernel step > 0 [s]");
   }
   KernelRealization out;

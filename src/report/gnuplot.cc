@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hydrofit/report.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace report {
@@ -71,9 +72,7 @@ std::string ShellQuote(const std::string& s) {
 
 std::string Num(double x) {
   if (!std::isfinite(x)) return "NaN";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.9g", x);
-  return buf;
+  return util::Num(x, 9);
 }
 
 bool HasFinitePoint(const Series& s, bool log_x, bool log_y) {

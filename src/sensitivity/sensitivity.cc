@@ -18,6 +18,7 @@
 
 #include "app/progress_line.h"
 #include "hydrofit/errors.h"
+#include "util/format.h"
 
 namespace hydrofit {
 
@@ -25,11 +26,8 @@ namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string Num(double x, int precision = 4) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << x;
-  return os.str();
+std::string Num(double x, int significant = 4) {
+  return util::Num(x, significant);
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {

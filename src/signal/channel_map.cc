@@ -6,18 +6,14 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/signal.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace signal {
 
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using util::Num;
 
 }  // namespace
 

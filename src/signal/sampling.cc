@@ -8,16 +8,13 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/signal.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace signal {
 namespace {
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.9g", x);
-  return buf;
-}
+std::string Num(double x) { return util::Num(x, 9); }
 
 // Throws unless the times ascend strictly (and there are at least two).
 void CheckAscending(const std::vector<double>& time, const std::string& what) {

@@ -11,6 +11,7 @@
 
 #include "hydrofit/errors.h"
 #include "hydrofit/signal.h"
+#include "util/format.h"
 
 namespace hydrofit {
 namespace signal {
@@ -18,11 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", x);
-  return buf;
-}
+using util::Num;
 
 void CheckSamples(const std::vector<double>& x, double dt, const char* name) {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
