@@ -123,6 +123,68 @@ TEST(BatchConfig, MistakesNameTheLineKeyAndExpectation) {
             std::string::npos);
 }
 
+// The plan's size is bounded before it is built (issue 17: every size
+// derived from an input has a bound naming the key and the limit): at most
+// 1000 varied keys, and 2e6 values in vary's lists and in the runs times
+// their keys. Without the bounds a 200,000-column table took over 10
+// minutes (the header's checks grow with the square of its columns), and
+// ranges of 1000 keys could expand to 1e8 values.
+TEST(BatchConfig, TheVariedKeysAndValuesAreBounded) {
+  const std::string f = (testing::ScratchDir("batch") / "bad.yaml").string();
+  const std::string csv = (testing::ScratchDir("batch") / "wide.csv").string();
+  std::string header, row;
+  for (int k = 0; k < 1001; ++k) {
+    header += (k ? "," : "") + ("k" + std::to_string(k));
+    row += k ? ",1" : "1";
+  }
+  Write("wide.csv", header + "\n" + row + "\n");
+  EXPECT_EQ(BatchError(kCase + "table: wide.csv\nstatistics: [surge.max]\n"),
+            csv + ":1: the header has 1001 columns; expected at most 1000 "
+                  "varied keys");
+  std::string vary = "vary:\n";
+  for (int k = 0; k < 1001; ++k) {
+    vary += "  k" + std::to_string(k) + ": [1]\n";
+  }
+  EXPECT_EQ(BatchError(kCase + vary + "statistics: [surge.max]\n"),
+            f + ":2: vary: has 1001 keys; expected at most 1000 varied keys");
+  // 21 ranges of 100,000 values: the 21st passes 2e6
+  std::string ranges = "combine: zip\nvary:\n";
+  for (int k = 0; k < 21; ++k) {
+    ranges += "  k" + std::to_string(k) + ": {from: 0, to: 1, count: 100000}\n";
+  }
+  EXPECT_EQ(BatchError(kCase + ranges + "statistics: [surge.max]\n"),
+            f + ":24: vary.k20: vary's lists reach 2100000 values here; "
+                "expected at most 2000000 in all (fewer or coarser ranges, "
+                "or several batches)");
+  // a row of 50 columns with 50,000 seeds: 50,000 runs of 51 keys
+  header.clear();
+  row.clear();
+  for (int k = 0; k < 50; ++k) {
+    header += (k ? "," : "") + ("k" + std::to_string(k));
+    row += k ? ",1" : "1";
+  }
+  Write("wide.csv", header + "\n" + row + "\n");
+  EXPECT_EQ(BatchError(kCase + "table: wide.csv\n"
+                               "vary: {waves.seed: {from: 1, to: 50000, "
+                               "step: 1}}\nstatistics: [surge.max]\n"),
+            f + ":3: vary: gives 50000 runs of 51 varied keys, 2550000 values; "
+                "expected at most 2000000 (fewer runs or keys, or several "
+                "batches)");
+  // just inside the bounds: 1000 columns read
+  header.clear();
+  row.clear();
+  for (int k = 0; k < 1000; ++k) {
+    header += (k ? "," : "") + ("k" + std::to_string(k));
+    row += k ? ",1" : "1";
+  }
+  Write("wide.csv", header + "\n" + row + "\n");
+  const BatchConfig wide = ReadBatchConfig(
+      Write("wide.yaml", kCase + "table: wide.csv\nstatistics: [surge.max]\n")
+          .string());
+  EXPECT_EQ(BatchKeys(wide).size(), 1000u);
+  EXPECT_EQ(BatchRuns(wide).size(), 1u);
+}
+
 // A table of runs (table: FILE.csv): the header's key paths, a run per row
 // (comments, blank lines, spaces and a quoted cell with commas allowed),
 // every row with each of vary's combinations, the table's keys first.

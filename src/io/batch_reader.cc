@@ -32,6 +32,15 @@ namespace fs = std::filesystem;
 // More runs than this is a mistake more often than a plan (a range with a
 // tiny step); a larger study is several batches.
 constexpr size_t kMaxRuns = 100000;
+// Varied keys (the table's columns and vary's keys together): a case has a
+// few hundred keys at most, so more is a wrong file (and a wide table's
+// checks grow with the square of its columns).
+constexpr size_t kMaxKeys = 1000;
+// Values a batch holds (vary's lists, ranges expanded, and the runs times
+// their keys, as BatchRuns lays them out): the memory of the plan, about
+// 64 MB at this bound, far above a real study (10,000 sea states of 5
+// keys: 50,000).
+constexpr double kMaxValues = 2e6;
 
 const std::vector<std::string>& StatisticKinds() {
   static const std::vector<std::string> kinds = {"mean", "std", "min", "max"};
@@ -174,9 +183,20 @@ void ReadTable(const std::string& file, const std::vector<BatchVariation>& vary,
       continue;
     }
     if (!SplitCsvLine(line, &cells, &error)) {
-      Fail(file, line_no, "", error + "; got '" + line + "'");
+      Fail(file, line_no, "",
+           error + "; got '" + io_internal::Truncate(line, 80) + "'");
     }
     if (header) {
+      if (cells.size() + vary.size() > kMaxKeys) {
+        Fail(file, line_no, "",
+             "the header has " + std::to_string(cells.size()) +
+                 " columns" +
+                 (vary.empty() ? ""
+                               : " beside vary's " +
+                                     std::to_string(vary.size()) + " keys") +
+                 "; expected at most " + std::to_string(kMaxKeys) +
+                 " varied keys");
+      }
       for (size_t k = 0; k < cells.size(); ++k) {
         const std::string& key = cells[k];
         if (key.empty()) {
@@ -206,7 +226,9 @@ void ReadTable(const std::string& file, const std::vector<BatchVariation>& vary,
              "the row has " + std::to_string(cells.size()) + " cell" +
                  (cells.size() == 1 ? "" : "s") + "; expected " +
                  std::to_string(c->table_keys.size()) + ", one per key of "
-                 "the header (" + io_internal::Join(c->table_keys) + ")");
+                 "the header (" +
+                 io_internal::Truncate(io_internal::Join(c->table_keys), 120) +
+                 ")");
       }
       for (size_t k = 0; k < cells.size(); ++k) {
         if (cells[k].empty()) {
@@ -287,9 +309,24 @@ BatchConfig ReadBatchConfig(const std::string& path) {
                ", expected a map of key paths to their values (waves.seed: "
                "[1, 2, 3])");
     }
+    if (vary->entries.size() > kMaxKeys) {
+      Fail(*vary, "vary",
+           "has " + std::to_string(vary->entries.size()) +
+               " keys; expected at most " + std::to_string(kMaxKeys) +
+               " varied keys");
+    }
+    double values = 0.0;
     for (const io_internal::YamlEntry& e : vary->entries) {
-      c.vary.push_back(
-          {e.key, ReadValues(*e.value, io_internal::Child("vary", e.key))});
+      const std::string key = io_internal::Child("vary", e.key);
+      c.vary.push_back({e.key, ReadValues(*e.value, key)});
+      values += static_cast<double>(c.vary.back().values.size());
+      if (values > kMaxValues) {
+        Fail(*e.value, key,
+             "vary's lists reach " + json::NumberText(values) +
+                 " values here; expected at most " +
+                 json::NumberText(kMaxValues) + " in all (fewer or coarser "
+                 "ranges, or several batches)");
+      }
     }
   }
   if (table != nullptr) {
@@ -327,6 +364,16 @@ BatchConfig ReadBatchConfig(const std::string& path) {
     runs *= c.vary.front().values.size();
   } else if (!c.zip) {
     for (const BatchVariation& v : c.vary) runs *= v.values.size();
+  }
+  const double keys =
+      static_cast<double>(c.table_keys.size() + c.vary.size());
+  if (runs <= static_cast<double>(kMaxRuns) && runs * keys > kMaxValues) {
+    m.FailAtKey(c.vary.empty() ? "table" : "vary",
+                "gives " + json::NumberText(runs) + " runs of " +
+                    json::NumberText(keys) + " varied keys, " +
+                    json::NumberText(runs * keys) + " values; expected at "
+                    "most " + json::NumberText(kMaxValues) +
+                    " (fewer runs or keys, or several batches)");
   }
   if (runs > static_cast<double>(kMaxRuns)) {
     m.FailAtKey(c.vary.empty() ? "table" : "vary",

@@ -1,0 +1,25 @@
+case: cylinder.yaml
+# 100,000 durations with 20 keys held: 2.1 million values to plan
+vary:
+  simulation.duration: {from: 10, to: 20, count: 100000}
+  members.0.cd: [1.0]
+  members.0.ca: [1.0]
+  members.1.cd: [1.0]
+  members.1.ca: [1.0]
+  members.2.cd: [1.0]
+  members.2.ca: [1.0]
+  members.3.cd: [1.0]
+  members.3.ca: [1.0]
+  members.4.cd: [1.0]
+  members.4.ca: [1.0]
+  members.5.cd: [1.0]
+  members.5.ca: [1.0]
+  members.6.cd: [1.0]
+  members.6.ca: [1.0]
+  members.7.cd: [1.0]
+  members.7.ca: [1.0]
+  members.8.cd: [1.0]
+  members.8.ca: [1.0]
+  members.9.cd: [1.0]
+  members.9.ca: [1.0]
+statistics: [heave.max]
