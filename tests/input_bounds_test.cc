@@ -167,6 +167,25 @@ TEST(InputBounds, ElementLengthThatWouldMakeTooManyElements) {
             "");
 }
 
+// Each member's `elements` may be up to 1e6, but the members together are
+// bounded too: ten members of a million elements each took 7.5 GB and 95 s
+// to build, a hundred would exhaust the memory.
+TEST(InputBounds, ManyMembersOfAMillionElementsAreRefused) {
+  std::string members;
+  for (int i = 0; i < 3; ++i) {
+    members += "  - name: leg" + std::to_string(i) +
+               "\n    end_a: [0.0, 0.0, -5.0]\n    end_b: [0.0, 0.0, 5.0]\n"
+               "    diameter: 1.0\n    elements: 400000\n";
+  }
+  const std::string e = ErrorOf(Cylinder("", members, kSimulation));
+  // the third leg passes the bound (the hull's 10 elements and 1.2e6)
+  EXPECT_NE(e.find("members[3] ('leg2').elements: its 400000 elements bring "
+                   "the members to 1.20001e+06 elements in all; expected at "
+                   "most 1e+06 (fewer or longer elements)"),
+            std::string::npos)
+      << e;
+}
+
 TEST(InputBounds, ComponentCountIsBounded) {
   // 1e9 components threw std::bad_alloc (exit 3) without naming the key
   const std::string e = ErrorOf(Cylinder(

@@ -27,6 +27,11 @@ constexpr double kPi = 3.14159265358979323846;
 // Sizes derived from input numbers, bounded so that they neither overflow
 // nor exhaust the memory: elements of one member, and time steps of a run.
 constexpr double kMaxElementsPerMember = 10000;
+// Elements of all members together (each `elements` may be up to 1e6 on
+// its own): about 750 bytes each, so this bounds the model at under 1 GB
+// before the sea; ten members of 1e6 elements took 7.5 GB and 95 s to
+// build. A detailed jacket of 2000 members of 50 elements is 100,000.
+constexpr double kMaxElements = 1e6;
 constexpr double kMaxSteps = 1e9;
 
 using util::Num;
@@ -471,6 +476,7 @@ Model BuildModel(const CaseConfig& c) {
   if (c.members.empty()) {
     Fail(c, 0, "members", "no members; expected at least one member");
   }
+  double total_elements = 0.0;
   for (size_t i = 0; i < c.members.size(); ++i) {
     const MemberConfig& mc = c.members[i];
     const std::string key = "members[" + std::to_string(i) + "] ('" +
@@ -544,6 +550,13 @@ Model BuildModel(const CaseConfig& c) {
       mm.n_elements = std::max(1, static_cast<int>(count));
     } else {
       mm.n_elements = mc.elements;
+    }
+    total_elements += mm.n_elements;
+    if (!(total_elements <= kMaxElements)) {
+      Fail(c, mc.line, key + (mc.elements > 0 ? ".elements" : ".element_length"),
+           "its " + Num(mm.n_elements) + " elements bring the members to " +
+               Num(total_elements) + " elements in all; expected at most " +
+               Num(kMaxElements) + " (fewer or longer elements)");
     }
     mm.first_node = static_cast<int>(m.nodes_b.size());
     const Eigen::Vector3d a_b = mc.end_a - m.cog_g;
