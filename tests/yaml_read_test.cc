@@ -1,6 +1,7 @@
 // Tests of src/io/yaml_read.cc, the typed reads every YAML input file goes
 // through (case, fit and sensitivity files): the messages name the file,
-// line, key path, the value and what was expected.
+// line, key path, the value and what was expected; and the YAML tree they
+// read (src/io/yaml_tree.cc).
 
 #include "io/yaml_read.h"
 
@@ -141,6 +142,34 @@ TEST(YamlRead, MapsCheckTheirKeys) {
                                   "waves.type", {"a"}); }),
             "f.yaml:2: waves.type: wrong type; got 'regular', expected a map "
             "with keys a");
+}
+
+// Maps of many keys (a hostile or generated file; the value limit allows
+// 100,000): each key was looked up among the ones before it, so a map of
+// 80,000 keys took 12 s to read, and merging a base as long as quadratic
+// too. Now the keys are indexed: the duplicate is still found with the line
+// of its first use, and a merge keeps the base's order with the override's
+// values.
+TEST(YamlTree, ManyKeysAreIndexedNotSearched) {
+  constexpr int kKeys = 50000;
+  std::string text;
+  for (int i = 0; i < kKeys; ++i) text += "k" + std::to_string(i) + ": 1\n";
+  const YamlNodePtr base = Load(text);
+  ASSERT_EQ(base->entries.size(), static_cast<size_t>(kKeys));
+  EXPECT_EQ(base->entries[kKeys - 1].key, "k49999");
+  EXPECT_EQ(Error([&] { Load(text + "k123: 2\n"); }),
+            "f.yaml:50001: duplicate key 'k123'; got it again here, expected "
+            "each key once (first given on line 124)");
+  std::string over_text = "extra: 3\n";
+  for (int i = 0; i < kKeys; i += 2) {
+    over_text += "k" + std::to_string(i) + ": 2\n";
+  }
+  const YamlNodePtr merged = MergeYaml(base, Load(over_text));
+  ASSERT_EQ(merged->entries.size(), static_cast<size_t>(kKeys + 1));
+  EXPECT_EQ(merged->entries[0].key, "k0");
+  EXPECT_EQ(merged->entries[0].value->text, "2");
+  EXPECT_EQ(merged->entries[1].value->text, "1");
+  EXPECT_EQ(merged->entries[kKeys].key, "extra");
 }
 
 }  // namespace

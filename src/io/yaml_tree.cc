@@ -7,7 +7,9 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include "hydrofit/errors.h"
@@ -219,6 +221,9 @@ MutableNode Convert(const YAML::Node& y, const std::string& file,
     case YAML::NodeType::Map: {
       n->kind = Kind::kMap;
       n->line = mark_line;
+      // the keys so far, to their entries: a linear search per key made a
+      // map of 80,000 keys take 12 s
+      std::unordered_map<std::string, size_t> seen;
       for (auto it = y.begin(); it != y.end(); ++it) {
         // Copies: it-> yields a proxy that dies with the expression.
         const YAML::Node key = it->first;
@@ -233,7 +238,8 @@ MutableNode Convert(const YAML::Node& y, const std::string& file,
                    " as a key, expected " + kind.key_example);
         }
         const std::string name = key.Scalar();
-        if (const YamlEntry* first = n->Find(name)) {
+        if (const auto at = seen.find(name); at != seen.end()) {
+          const YamlEntry* first = &n->entries[at->second];
           Fail(file, entry_line, path,
                "duplicate key '" + name +
                    "'; got it again here, expected each key once" +
@@ -248,6 +254,7 @@ MutableNode Convert(const YAML::Node& y, const std::string& file,
         entry.value = Convert(value, file, entry_line, entry_line,
                               Child(path, name), kind, with_lines, count,
                               depth + 1);
+        seen.emplace(name, n->entries.size());
         n->entries.push_back(std::move(entry));
       }
       break;
@@ -350,8 +357,17 @@ YamlNodePtr MergeYaml(const YamlNodePtr& base, const YamlNodePtr& over) {
   out->file = over->file;
   out->line = over->line;
   out->key_line = over->key_line;
+  // the entries by key (a search per key was quadratic in the map's size)
+  auto index = [](const YamlNode& n) {
+    std::unordered_map<std::string, const YamlEntry*> keys;
+    for (const YamlEntry& e : n.entries) keys.emplace(e.key, &e);
+    return keys;
+  };
+  const auto over_keys = index(*over);
+  const auto base_keys = index(*base);
   for (const YamlEntry& b : base->entries) {
-    const YamlEntry* o = over->Find(b.key);
+    const auto found = over_keys.find(b.key);
+    const YamlEntry* o = found == over_keys.end() ? nullptr : found->second;
     if (o == nullptr) {
       out->entries.push_back(b);
     } else if (o->value->kind != Kind::kNull) {
@@ -361,7 +377,7 @@ YamlNodePtr MergeYaml(const YamlNodePtr& base, const YamlNodePtr& over) {
     }
   }
   for (const YamlEntry& o : over->entries) {
-    if (base->Find(o.key) == nullptr) out->entries.push_back(o);
+    if (base_keys.count(o.key) == 0) out->entries.push_back(o);
   }
   return out;
 }
