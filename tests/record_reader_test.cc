@@ -556,6 +556,20 @@ TEST(RecordReaderErrors, DuplicateColumnName) {
                          "again, expected each name once (column 2 has it)"}));
 }
 
+// A header of many columns (a logger's export, or a hostile file): each
+// name was compared with every one before it, so 100,000 columns took 19 s;
+// the names are indexed now, and a duplicate far along still names both
+// columns.
+TEST(RecordReaderErrors, DuplicateColumnNameInAWideHeader) {
+  std::string header = "time [s]";
+  for (int k = 0; k < 50000; ++k) header += ", c" + std::to_string(k) + " [m]";
+  EXPECT_TRUE(FailsWith(header + ", c7 [m]\n0" + std::string(50001, ',') +
+                            "\n",
+                        1,
+                        {"column 50002 'c7': duplicate column name; got 'c7' "
+                         "again, expected each name once (column 9 has it)"}));
+}
+
 TEST(RecordReaderErrors, UnknownUnitOnTheHeadersLine) {
   EXPECT_TRUE(
       FailsWith("# exported\n# by a logger\ntime [s], surge [ft]\n0,1\n", 3,

@@ -28,6 +28,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -349,19 +350,21 @@ bool IsIndexName(std::string_view name) {
 
 // Appends one column (name and unit already split) to the table, checking the
 // name and the unit.
+// `seen`: the names so far to their columns (a search per column made a
+// header of 100,000 columns take 19 s).
 void AddColumn(const std::string& path, int line, size_t k,
                std::string_view name, std::string_view unit,
-               const DelimitedMode& mode, RecordTable* table) {
+               const DelimitedMode& mode, RecordTable* table,
+               std::unordered_map<std::string, size_t>* seen) {
   const std::string named = Named(k, name);
-  for (size_t j = 0; j < table->names.size(); ++j) {
-    if (table->names[j] == name) {
-      Fail(path, line,
-           named + ": duplicate column name; got " + Shown(name) +
-               " again, expected each name once "
-               "(column " +
-               std::to_string(j + 1) + " has it)");
-    }
+  if (const auto at = seen->find(std::string(name)); at != seen->end()) {
+    Fail(path, line,
+         named + ": duplicate column name; got " + Shown(name) +
+             " again, expected each name once "
+             "(column " +
+             std::to_string(at->second + 1) + " has it)");
   }
+  seen->emplace(std::string(name), table->names.size());
   const Unit* found = mode.as_written ? nullptr : FindUnit(unit);
   if (found == nullptr && !mode.as_written) {
     Fail(path, line,
@@ -502,6 +505,7 @@ RecordTable ParseDelimited(const std::string& path, const std::string& text,
     }
   }
   const char* kCellForm = "a header cell `name [unit]` or `name`";
+  std::unordered_map<std::string, size_t> seen;
   for (size_t k = skip; k < cells.size(); ++k) {
     const std::string column = "column " + std::to_string(k + 1);
     const std::string_view cell = cells[k];
@@ -527,7 +531,7 @@ RecordTable ParseDelimited(const std::string& path, const std::string& text,
            column + ": empty column name; got " + Shown(cell) + ", expected " +
                kCellForm);
     }
-    AddColumn(path, header_line, k, name, unit, mode, &table);
+    AddColumn(path, header_line, k, name, unit, mode, &table, &seen);
   }
   ReadRows(path, text, &lines, delimiter, skip, header_line, mode, &table);
   return table;
@@ -639,12 +643,14 @@ RecordTable ParseOpenFast(const std::string& path, const std::string& text) {
              std::to_string(names.size()) + " as there are channel names (line " +
              std::to_string(name_line) + ")");
   }
+  std::unordered_map<std::string, size_t> seen;
   for (size_t k = 0; k < names.size(); ++k) {
     const std::string_view cell = units[k];
     const std::string_view unit = Trim(cell.substr(1, cell.size() - 2));
     const std::string_view name = k == 0 ? std::string_view("time") : names[k];
     // Messages about the unit refer to the unit line.
-    AddColumn(path, unit_line, k, name, unit, DelimitedMode(), &table);
+    AddColumn(path, unit_line, k, name, unit, DelimitedMode(), &table,
+              &seen);
   }
   ReadRows(path, text, &lines, Delimiter::kBlanks, 0, unit_line,
            DelimitedMode(), &table);
