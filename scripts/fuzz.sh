@@ -100,7 +100,14 @@ for v in nemoh_v2.3 nemoh_v3.0.2; do
 done
 # the batch target's input: the batch file, then "=table=" and its CSV table
 # (the table: key renamed to the file the target writes, fuzz_runs.csv)
-seed batch_reader "$REPO"/data/**/batch*.yaml "$REPO"/tests/data/bad_inputs/batch_*.yaml
+# (not the catalogue's batch_too_many_values: its variants just inside the
+# bound plan 2 million values, 1 to 2 s each under the sanitizers, which
+# would take most of a short run)
+batch_seeds=()
+for f in "$REPO"/tests/data/bad_inputs/batch_*.yaml; do
+  [ "$(basename "$f")" = batch_too_many_values.yaml ] || batch_seeds+=("$f")
+done
+seed batch_reader "$REPO"/data/**/batch*.yaml "${batch_seeds[@]}"
 { sed 's/^table: .*/table: fuzz_runs.csv/' "$REPO/data/issc_tlp/batch_table.yaml"
   printf '=table=\n'; cat "$REPO/data/issc_tlp/batch_table.csv"; } \
   > "$OUT/batch_reader/corpus/batch_table_with_rows"
