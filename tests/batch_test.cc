@@ -132,12 +132,16 @@ TEST(BatchConfig, MistakesNameTheLineKeyAndExpectation) {
 TEST(BatchConfig, TheVariedKeysAndValuesAreBounded) {
   const std::string f = (testing::ScratchDir("batch") / "bad.yaml").string();
   const std::string csv = (testing::ScratchDir("batch") / "wide.csv").string();
-  std::string header, row;
-  for (int k = 0; k < 1001; ++k) {
-    header += (k ? "," : "") + ("k" + std::to_string(k));
-    row += k ? ",1" : "1";
-  }
-  Write("wide.csv", header + "\n" + row + "\n");
+  // wide.csv: a header of k0..k(n-1) and one row of 1s
+  auto wide_table = [](int columns) {
+    std::string header, row;
+    for (int k = 0; k < columns; ++k) {
+      header += (k ? "," : "") + ("k" + std::to_string(k));
+      row += k ? ",1" : "1";
+    }
+    Write("wide.csv", header + "\n" + row + "\n");
+  };
+  wide_table(1001);
   EXPECT_EQ(BatchError(kCase + "table: wide.csv\nstatistics: [surge.max]\n"),
             csv + ":1: the header has 1001 columns; expected at most 1000 "
                   "varied keys");
@@ -157,13 +161,7 @@ TEST(BatchConfig, TheVariedKeysAndValuesAreBounded) {
                 "expected at most 2000000 in all (fewer or coarser ranges, "
                 "or several batches)");
   // a row of 50 columns with 50,000 seeds: 50,000 runs of 51 keys
-  header.clear();
-  row.clear();
-  for (int k = 0; k < 50; ++k) {
-    header += (k ? "," : "") + ("k" + std::to_string(k));
-    row += k ? ",1" : "1";
-  }
-  Write("wide.csv", header + "\n" + row + "\n");
+  wide_table(50);
   EXPECT_EQ(BatchError(kCase + "table: wide.csv\n"
                                "vary: {waves.seed: {from: 1, to: 50000, "
                                "step: 1}}\nstatistics: [surge.max]\n"),
@@ -171,13 +169,7 @@ TEST(BatchConfig, TheVariedKeysAndValuesAreBounded) {
                 "expected at most 2000000 (fewer runs or keys, or several "
                 "batches)");
   // just inside the bounds: 1000 columns read
-  header.clear();
-  row.clear();
-  for (int k = 0; k < 1000; ++k) {
-    header += (k ? "," : "") + ("k" + std::to_string(k));
-    row += k ? ",1" : "1";
-  }
-  Write("wide.csv", header + "\n" + row + "\n");
+  wide_table(1000);
   const BatchConfig wide = ReadBatchConfig(
       Write("wide.yaml", kCase + "table: wide.csv\nstatistics: [surge.max]\n")
           .string());
