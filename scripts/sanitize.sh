@@ -7,7 +7,7 @@
 # Compiles with clang when it is installed (scripts/setup.sh installs it):
 # GCC with ASan and the core's raised inlining budgets (CMakeLists.txt, GCC
 # only) takes over 25 minutes per Jet instantiation, clang 35 s. Not part of
-# the README's test command; see docs/errors.md "Sanitizers" for its time.
+# the README's test command; docs/physics.md "Validation tests" gives its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 COMPILER=()
